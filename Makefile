@@ -1,0 +1,28 @@
+# The two commands a new user runs first: `make demo` and `make test`.
+# Both create .venv on a fresh machine and install everything they need into it.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed-stamp
+
+.PHONY: demo test bench clean vectors
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/magloc demo
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+bench: $(STAMP)
+	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+vectors: $(STAMP)
+	$(PY) protocol/vectors/generate.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis build host/src/*.egg-info

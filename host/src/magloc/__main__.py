@@ -1,0 +1,5 @@
+import sys
+
+from magloc.cli import main
+
+sys.exit(main())
