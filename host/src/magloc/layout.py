@@ -1,0 +1,381 @@
+"""Sensor-array layouts: the :class:`Layout` object and its TOML file format.
+
+A layout file (``*.toml``) describes one array and the magnet it tracks. Lengths in the file are in
+mm (``units = "mm"`` is the only accepted value), noise in µT; the :class:`Layout` object holds SI
+values (m, T, A·m²)::
+
+    units = "mm"
+    [magnet]
+    moment = 6.5e-3          # A·m²; or remanence (T) with diameter and length (mm)
+    diameter = 2.0           # mm, optional with moment
+    length = 2.0             # mm, optional with moment
+    [array]                  # optional: firmware wiring and MLX90393 settings (magloc flash / run)
+    board = "rp2040"
+    filter = 1
+    period_us = 0
+    [array.i2c]
+    id = 0
+    scl = 5
+    sda = 4
+    freq = 400000
+    [array.mlx]
+    gain_sel = 7
+    res = 0
+    osr = 0
+    dig_filt = 7
+    osr2 = 0
+    burst = 0
+    [[sensor]]
+    id = 0
+    position = [-45.0, -60.0, 0.0]   # mm, array frame
+    noise = 0.2                      # optional, µT RMS per axis (default 0.2)
+    rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]  # optional: rows = sensor x, y, z axes in the array frame
+    channel = 0                      # optional: TCA9548A channel
+    address = 0x0C                   # optional: I2C address
+    mux = 0x70                       # optional: multiplexer address
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from magloc.errors import InputError
+from magloc.model import moment_from_cylinder
+
+__all__ = ["DEFAULT_NOISE", "Layout", "dump_layout", "load_layout", "parse_layout"]
+
+DEFAULT_NOISE = 0.2e-6  # T RMS per axis; MLX90393 at gain_sel 7, res 0, osr 0, dig_filt 7 is ~0.2 µT
+
+# [array] defaults. A key absent from a sub-table keeps the default; MUST match what
+# `magloc flash` expects (it reads Layout.array).
+_ARRAY_DEFAULTS: dict[str, Any] = {
+    "board": None,
+    "filter": 1,
+    "period_us": 0,
+    "i2c": {"id": 0, "scl": None, "sda": None, "freq": 400000},
+    "mlx": {"gain_sel": 7, "res": 0, "osr": 0, "dig_filt": 7, "osr2": 0, "burst": 0},
+}
+# (min, max) for the MLX90393 register fields (datasheet widths).
+_MLX_RANGES = {"gain_sel": (0, 7), "res": (0, 3), "osr": (0, 3), "dig_filt": (0, 7), "osr2": (0, 3), "burst": (0, 63)}
+
+
+def _frozen(a):
+    a = np.array(a)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Layout:
+    """A sensor array and the magnet it tracks. SI units are used for all fields.
+
+    Attributes
+    ----------
+    ids : ndarray, shape (S,), int
+        Sensor ids (the ``s<id>_`` prefix in samples CSV columns), unique.
+    positions : ndarray, shape (S, 3)
+        Sensor positions in the array frame, m.
+    noise : ndarray, shape (S,)
+        Measurement noise, T RMS per axis; weights the fit and sets the Cramér-Rao bound.
+    moment : float
+        Magnet moment, A·m².
+    rotations : ndarray, shape (S, 3, 3) or None
+        Per-sensor rotation mapping array-frame components to sensor components (rows = sensor axes
+        in the array frame); ``None`` when every sensor is aligned with the array.
+    magnet_diameter, magnet_length : float or None
+        Magnet size in m (informational; the model is a point dipole).
+    channel, address, mux : tuple of (int or None), length S, or None
+        Firmware wiring per sensor.
+    array : dict
+        The ``[array]`` table with defaults filled in (see module docstring).
+    source : str or None
+        File the layout was read from (for messages).
+    """
+
+    ids: np.ndarray
+    positions: np.ndarray
+    noise: np.ndarray
+    moment: float
+    rotations: np.ndarray | None = None
+    magnet_diameter: float | None = None
+    magnet_length: float | None = None
+    channel: tuple | None = None
+    address: tuple | None = None
+    mux: tuple | None = None
+    array: dict = field(default_factory=lambda: _fill_array({}, "<default>"))
+    source: str | None = None
+
+    def __post_init__(self):
+        ids = np.asarray(self.ids, dtype=int).reshape(-1)
+        S = ids.size
+        pos = np.asarray(self.positions, dtype=float).reshape(S, 3)
+        noise = np.broadcast_to(np.asarray(self.noise, dtype=float), (S,))
+        if len(set(ids.tolist())) != S:
+            raise InputError(f"Input layout ids must be unique; instead received {ids.tolist()!r}.")
+        if not np.all(noise > 0):
+            raise InputError(f"Input layout noise must be positive; instead received {noise.tolist()!r}.")
+        if not (math.isfinite(self.moment) and self.moment > 0):
+            raise InputError(f"Input layout moment must be a positive number; instead received {self.moment!r}.")
+        object.__setattr__(self, "ids", _frozen(ids))
+        object.__setattr__(self, "positions", _frozen(pos))
+        object.__setattr__(self, "noise", _frozen(noise))
+        object.__setattr__(self, "moment", float(self.moment))
+        if self.rotations is not None:
+            object.__setattr__(self, "rotations", _frozen(np.asarray(self.rotations, float).reshape(S, 3, 3)))
+
+    @property
+    def n_sensors(self) -> int:
+        """Number of sensors S."""
+        return int(self.ids.size)
+
+    def index_of(self, sensor_id: int) -> int:
+        """Row of ``sensor_id`` in the per-sensor arrays (InputError if absent)."""
+        hits = np.flatnonzero(self.ids == sensor_id)
+        if hits.size == 0:
+            raise InputError(f"Input sensor id must be one of the layout's ids {self.ids.tolist()}; instead received {sensor_id!r}.")
+        return int(hits[0])
+
+    def replace(self, **changes) -> Layout:
+        """A copy with some attributes changed (``dataclasses.replace``)."""
+        return dataclasses.replace(self, **changes)
+
+    def subset(self, ids) -> Layout:
+        """The layout restricted to the given sensor ids, in that order."""
+        rows = [self.index_of(int(i)) for i in ids]
+        pick = lambda t: None if t is None else tuple(t[r] for r in rows)  # noqa: E731
+        return self.replace(
+            ids=self.ids[rows], positions=self.positions[rows], noise=self.noise[rows],
+            rotations=None if self.rotations is None else self.rotations[rows],
+            channel=pick(self.channel), address=pick(self.address), mux=pick(self.mux),
+        )
+
+    @classmethod
+    def grid(cls, nx: int, ny: int, pitch: float, z: float = 0.0, *, moment: float = 6.5e-3,
+             noise: float = DEFAULT_NOISE, pitch_y: float | None = None, **kwargs) -> Layout:
+        """A planar ``nx × ny`` grid centred on the origin in the plane ``z``.
+
+        Parameters
+        ----------
+        nx, ny : int
+            Sensors along x and y. Ids run 0..nx·ny−1, x fastest.
+        pitch : float
+            Spacing along x in m (and along y unless ``pitch_y`` is given).
+        z : float
+            Height of the plane, m.
+        moment : float
+            Magnet moment, A·m² (default 6.5e-3: 2 mm × 2 mm cylinder, Br 1.3 T).
+        noise : float
+            Noise per axis, T RMS.
+        **kwargs
+            Further :class:`Layout` attributes.
+
+        Examples
+        --------
+        >>> Layout.grid(4, 5, 0.030).positions[0] * 1e3
+        array([-45., -60.,   0.])
+        """
+        py = pitch if pitch_y is None else pitch_y
+        xs = (np.arange(nx) - (nx - 1) / 2) * pitch
+        ys = (np.arange(ny) - (ny - 1) / 2) * py
+        X, Y = np.meshgrid(xs, ys)  # x fastest in the flattened order
+        pos = np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, float(z))])
+        return cls(ids=np.arange(nx * ny), positions=pos, noise=np.full(nx * ny, noise), moment=moment, **kwargs)
+
+
+# ----------------------------------------------------------------------------------------------
+# reading
+
+
+def _fail(src, key, what, value):
+    raise InputError(f"{src}: input {key} must be {what}; instead received {value!r}.")
+
+
+def _number(src, key, value, *, positive=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        _fail(src, key, "a finite number", value)
+    if positive and value <= 0:
+        _fail(src, key, "a positive number", value)
+    return float(value)
+
+
+def _integer(src, key, value, lo=None, hi=None):
+    if isinstance(value, bool) or not isinstance(value, int):
+        _fail(src, key, "an integer", value)
+    if (lo is not None and value < lo) or (hi is not None and value > hi):
+        _fail(src, key, f"an integer in [{lo}, {hi}]", value)
+    return int(value)
+
+
+def _fill_array(table, src):
+    if not isinstance(table, dict):
+        _fail(src, "[array]", "a table", table)
+    out: dict[str, Any] = {}
+    for key, default in _ARRAY_DEFAULTS.items():
+        if isinstance(default, dict):
+            sub = table.get(key, {})
+            if not isinstance(sub, dict):
+                _fail(src, f"array.{key}", "a table", sub)
+            unknown = set(sub) - set(default)
+            if unknown:
+                _fail(src, f"array.{key}", f"a table with keys from {sorted(default)}", sorted(unknown))
+            filled = {}
+            for k, d in default.items():
+                v = sub.get(k, d)
+                if v is not None:
+                    rng = _MLX_RANGES.get(k, (0, None)) if key == "mlx" else (0, None)
+                    v = _integer(src, f"array.{key}.{k}", v, *rng)
+                filled[k] = v
+            out[key] = filled
+        else:
+            v = table.get(key, default)
+            if key == "board" and v is not None and not isinstance(v, str):
+                _fail(src, "array.board", "a string", v)
+            if key in ("filter", "period_us"):
+                v = _integer(src, f"array.{key}", v, 0 if key == "period_us" else 1)
+            out[key] = v
+    unknown = set(table) - set(_ARRAY_DEFAULTS)
+    for k in unknown:  # keep extra keys for the firmware configurator, untouched
+        out[k] = table[k]
+    return out
+
+
+def _parse_magnet(doc, src):
+    mag = doc.get("magnet")
+    if not isinstance(mag, dict):
+        _fail(src, "[magnet]", "a table with moment (A·m²) or remanence (T), diameter and length (mm)", mag)
+    dia = _number(src, "magnet.diameter", mag["diameter"], positive=True) * 1e-3 if "diameter" in mag else None
+    length = _number(src, "magnet.length", mag["length"], positive=True) * 1e-3 if "length" in mag else None
+    if "moment" in mag:
+        if "remanence" in mag:
+            _fail(src, "[magnet]", "either moment or remanence, not both", sorted(mag))
+        moment = _number(src, "magnet.moment", mag["moment"], positive=True)
+    elif "remanence" in mag:
+        br = _number(src, "magnet.remanence", mag["remanence"], positive=True)
+        if dia is None or length is None:
+            _fail(src, "[magnet]", "diameter and length (mm) together with remanence", sorted(mag))
+        moment = moment_from_cylinder(br, dia, length)
+    else:
+        _fail(src, "[magnet]", "a table with moment (A·m²) or remanence (T), diameter and length (mm)", sorted(mag))
+    return moment, dia, length
+
+
+def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
+    """Build a :class:`Layout` from an already parsed TOML document (see the module docstring)."""
+    src = source
+    units = doc.get("units")
+    if units != "mm":
+        _fail(src, "units", '"mm"', units)
+    moment, dia, length = _parse_magnet(doc, src)
+    sensors = doc.get("sensor")
+    if not isinstance(sensors, list) or not sensors:
+        _fail(src, "[[sensor]]", "a non-empty array of tables", sensors)
+    ids, pos, noise, rots, chan, addr, mux = [], [], [], [], [], [], []
+    for n, s in enumerate(sensors):
+        where = f"sensor[{n}]"
+        if not isinstance(s, dict):
+            _fail(src, where, "a table", s)
+        if "id" not in s:
+            _fail(src, f"{where}.id", "an integer", None)
+        sid = _integer(src, f"{where}.id", s["id"], 0)
+        if sid in ids:
+            _fail(src, f"{where}.id", "unique", sid)
+        where = f"sensor id {sid}"
+        p = s.get("position")
+        if not (isinstance(p, list) and len(p) == 3):
+            _fail(src, f"{where} position", "a list of 3 numbers (mm)", p)
+        pos.append([_number(src, f"{where} position", v) * 1e-3 for v in p])
+        noise.append(_number(src, f"{where} noise", s.get("noise", DEFAULT_NOISE * 1e6), positive=True) * 1e-6)
+        r = s.get("rotation")
+        if r is not None:
+            ok = isinstance(r, list) and len(r) == 3 and all(isinstance(row, list) and len(row) == 3 for row in r)
+            if not ok:
+                _fail(src, f"{where} rotation", "a 3x3 list of lists", r)
+            R = np.array([[_number(src, f"{where} rotation", v) for v in row] for row in r])
+            if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
+                _fail(src, f"{where} rotation", "a proper rotation matrix (orthonormal rows, det +1)", r)
+        rots.append(r if r is None else R)
+        chan.append(None if "channel" not in s else _integer(src, f"{where} channel", s["channel"], 0, 7))
+        addr.append(None if "address" not in s else _integer(src, f"{where} address", s["address"], 0, 127))
+        mux.append(None if "mux" not in s else _integer(src, f"{where} mux", s["mux"], 0, 127))
+        ids.append(sid)
+    rotations = None
+    if any(r is not None for r in rots):
+        rotations = np.stack([np.eye(3) if r is None else r for r in rots])
+    opt = lambda v: None if all(x is None for x in v) else tuple(v)  # noqa: E731
+    return Layout(
+        ids=np.array(ids), positions=np.array(pos), noise=np.array(noise), moment=moment,
+        rotations=rotations, magnet_diameter=dia, magnet_length=length,
+        channel=opt(chan), address=opt(addr), mux=opt(mux),
+        array=_fill_array(doc.get("array", {}), src), source=src,
+    )
+
+
+def load_layout(path) -> Layout:
+    """Read a layout TOML file (format in the module docstring).
+
+    Raises
+    ------
+    InputError
+        Unreadable file, TOML syntax error, or a key with a bad value; the message names the file,
+        the key and the value.
+    """
+    path = Path(path)
+    try:
+        with path.open("rb") as fh:
+            doc = tomllib.load(fh)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read layout file ({exc.strerror}).") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: not valid TOML ({exc}).") from exc
+    return parse_layout(doc, str(path))
+
+
+# ----------------------------------------------------------------------------------------------
+# writing
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, (float, np.floating)):
+        return repr(round(float(v), 12))
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {v!r} to TOML")
+
+
+def dump_layout(layout: Layout, path) -> None:
+    """Write ``layout`` as a TOML file that :func:`load_layout` reads back to an equal layout."""
+    lines = ['units = "mm"', "", "[magnet]", f"moment = {_toml_value(layout.moment)}  # A·m²"]
+    if layout.magnet_diameter is not None:
+        lines.append(f"diameter = {_toml_value(layout.magnet_diameter * 1e3)}  # mm")
+    if layout.magnet_length is not None:
+        lines.append(f"length = {_toml_value(layout.magnet_length * 1e3)}  # mm")
+    arr = layout.array or {}
+    scalars = {k: v for k, v in arr.items() if not isinstance(v, dict) and v is not None}
+    tables = {k: v for k, v in arr.items() if isinstance(v, dict)}
+    lines += ["", "[array]"] + [f"{k} = {_toml_value(v)}" for k, v in scalars.items()]
+    for name, tab in tables.items():
+        lines += ["", f"[array.{name}]"] + [f"{k} = {_toml_value(v)}" for k, v in tab.items() if v is not None]
+    for n in range(layout.n_sensors):
+        lines += ["", "[[sensor]]", f"id = {int(layout.ids[n])}",
+                  f"position = {_toml_value(layout.positions[n] * 1e3)}  # mm",
+                  f"noise = {_toml_value(layout.noise[n] * 1e6)}  # µT RMS per axis"]
+        if layout.rotations is not None:
+            lines.append(f"rotation = {_toml_value([list(r) for r in layout.rotations[n]])}")
+        for key in ("channel", "address", "mux"):
+            vals = getattr(layout, key)
+            if vals is not None and vals[n] is not None:
+                lines.append(f"{key} = {int(vals[n])}")
+    Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")

@@ -1,0 +1,100 @@
+"""Layout TOML: parsing, defaults, validation messages, round trip through dump_layout."""
+
+import numpy as np
+import pytest
+
+from magloc.errors import InputError
+from magloc.layout import DEFAULT_NOISE, Layout, dump_layout, load_layout
+
+GOOD = """
+units = "mm"
+[magnet]
+remanence = 1.3
+diameter = 2.0
+length = 2.0
+[array]
+board = "rp2040"
+[array.i2c]
+scl = 5
+sda = 4
+[array.mlx]
+gain_sel = 5
+[[sensor]]
+id = 3
+position = [-45.0, -60.0, 0.0]
+noise = 0.3
+channel = 1
+address = 12
+[[sensor]]
+id = 7
+position = [45.0, 60.0, 1.5]
+rotation = [[0, 1, 0], [-1, 0, 0], [0, 0, 1]]
+"""
+
+
+def test_parse_good(tmp_path):
+    p = tmp_path / "l.toml"
+    p.write_text(GOOD)
+    lay = load_layout(p)
+    assert lay.ids.tolist() == [3, 7]
+    np.testing.assert_allclose(lay.positions[1], [0.045, 0.060, 0.0015])
+    np.testing.assert_allclose(lay.noise, [0.3e-6, DEFAULT_NOISE])
+    assert lay.moment == pytest.approx(6.5e-3, rel=1e-9)
+    np.testing.assert_allclose(lay.rotations[0], np.eye(3))
+    assert lay.channel == (1, None) and lay.address == (12, None) and lay.mux is None
+    assert lay.array["i2c"] == {"id": 0, "scl": 5, "sda": 4, "freq": 400000}
+    assert lay.array["mlx"]["gain_sel"] == 5 and lay.array["mlx"]["osr"] == 0
+    assert lay.array["filter"] == 1 and lay.array["board"] == "rp2040"
+
+
+def test_round_trip(tmp_path):
+    p = tmp_path / "l.toml"
+    p.write_text(GOOD)
+    lay = load_layout(p)
+    q = tmp_path / "out.toml"
+    dump_layout(lay, q)
+    back = load_layout(q)
+    for name in ("ids", "positions", "noise", "rotations"):
+        np.testing.assert_allclose(getattr(back, name), getattr(lay, name), rtol=1e-12)
+    assert back.moment == pytest.approx(lay.moment)
+    assert back.array == lay.array and back.channel == lay.channel
+
+
+def test_grid():
+    g = Layout.grid(4, 5, 0.030)
+    assert g.n_sensors == 20
+    np.testing.assert_allclose(g.positions[0], [-0.045, -0.060, 0.0])
+    np.testing.assert_allclose(g.positions[1], [-0.015, -0.060, 0.0])
+    np.testing.assert_allclose(g.positions.mean(axis=0), 0.0, atol=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "match"),
+    [
+        pytest.param('units = "mm"', 'units = "cm"', r"units must be \"mm\"", id="units"),
+        pytest.param("remanence = 1.3", "remanence = -1.3", r"magnet.remanence must be a positive", id="remanence"),
+        pytest.param("length = 2.0\n", "\n", r"diameter and length", id="no-length"),
+        pytest.param("id = 7", "id = 3", r"sensor\[1\].id must be unique", id="dup-id"),
+        pytest.param("[45.0, 60.0, 1.5]", "[45.0, 60.0]", r"sensor id 7 position must be a list of 3", id="pos"),
+        pytest.param("noise = 0.3", 'noise = "x"', r"sensor id 3 noise must be a finite number; instead received 'x'", id="noise"),
+        pytest.param("[[0, 1, 0]", "[[0, 2, 0]", r"sensor id 7 rotation must be a proper rotation", id="rotation"),
+        pytest.param("gain_sel = 5", "gain_sel = 9", r"array.mlx.gain_sel must be an integer in \[0, 7\]", id="gain"),
+        pytest.param("channel = 1", "channel = 8", r"sensor id 3 channel", id="channel"),
+    ],
+)
+def test_bad_values_name_file_key_value(tmp_path, old, new, match):
+    p = tmp_path / "bad.toml"
+    assert old in GOOD
+    p.write_text(GOOD.replace(old, new, 1))
+    with pytest.raises(InputError, match=match) as info:
+        load_layout(p)
+    assert str(p) in str(info.value)
+
+
+def test_not_toml(tmp_path):
+    p = tmp_path / "bad.toml"
+    p.write_text("units = \n")
+    with pytest.raises(InputError, match="not valid TOML"):
+        load_layout(p)
+    with pytest.raises(InputError, match="cannot read"):
+        load_layout(tmp_path / "missing.toml")
