@@ -1,0 +1,271 @@
+"""The MLX90393 as it measures: sensitivity, noise, quantization, saturation, and the firmware filter.
+
+Everything here works on fields in µT in each sensor's own axes and on integer counts.
+
+Sensitivity (hardware-facts §3, closed form shared by the driver and the emulator)::
+
+    sens = base × gain_factor[GAIN_SEL] × 2**RES      µT/LSB
+    base = 0.150 (X, Y), 0.242 (Z); gain_factor = 5, 4, 3, 2.5, 2, 1.667, 1.333, 1
+
+Only HALLCONF = 0xC is modelled.
+
+Output encoding and saturation (protocol/SPEC.md §3.2.2): the chip's 16-bit word is two's complement
+for RES 0 and 1, ``count + 32768`` for RES 2 and ``count + 16384`` for RES 3; the word saturates at
+0..65535 (-32768..32767 for the signed forms); the firmware decodes the word back to a signed count
+and clamps it to int16. So the decoded count lies in [-32768, 32767] for RES 0..2 and in
+[-16384, 32767] for RES 3 (the RES 3 word cannot go below 0).
+
+Noise: **UNVERIFIED**. The datasheet's RMS noise table could not be retrieved (hardware-facts §3),
+so the noise is a configurable table `NoiseTable` indexed by (OSR, DIG_FILT). Its default is
+*assumed*: the analog noise is taken as white, so its RMS falls with the square root of the
+per-axis conversion time ``TCONVM = 67 + 64·2**OSR·(2 + 2**DIG_FILT)`` µs (the number of ADC samples
+averaged), anchored at 0.20 µT on every axis for OSR = 0, DIG_FILT = 7 (the engine's
+``layout.DEFAULT_NOISE`` and the ``[array.mlx]`` defaults). The Z channel is probably noisier in µT
+(its base sensitivity is 0.242 against 0.150 µT/LSB); ``NoiseTable.scaled(anchor_z_ut=...)`` sets
+that. Replace the table when the real figures are measured.
+Quantization is applied on top (rounding to the nearest count) and is not part of the table.
+
+Firmware moving average (SPEC §3.2.2): the filtered count is ``sum // W`` over the last W decoded
+counts (rounded toward negative infinity); while the window fills it is the mean of the samples
+so far (``sum // n``, status FILLING).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from magloc.errors import InputError
+
+__all__ = [
+    "BASE_SENS_UT",
+    "GAIN_FACTOR",
+    "NoiseTable",
+    "SensorConfig",
+    "count_limits",
+    "decode_word",
+    "effective_noise_ut",
+    "encode_word",
+    "measure",
+    "moving_average",
+    "quantize",
+    "sensitivity_ut",
+    "tconv_axis_us",
+    "to_field_ut",
+]
+
+# MUST match hardware-facts §3 and the virtual board's emulator (magloc.vboard).
+BASE_SENS_UT = (0.150, 0.242)  # µT/LSB at GAIN_SEL 7 (1×), RES 0: (X and Y, Z)
+GAIN_FACTOR = (5.0, 4.0, 3.0, 2.5, 2.0, 1.667, 1.333, 1.0)
+
+# (OSR, DIG_FILT) pairs the chip refuses (hardware-facts §3, from RIOT only).
+_FORBIDDEN = {(0, 0), (0, 1), (1, 0)}
+
+
+def _check_int(name: str, value, lo: int, hi: int) -> int:
+    if isinstance(value, bool) or int(value) != value or not lo <= int(value) <= hi:
+        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {value!r}."
+        raise InputError(msg)
+    return int(value)
+
+
+def tconv_axis_us(osr: int, dig_filt: int) -> float:
+    """Per-axis magnetic conversion time TCONVM in µs (hardware-facts §3, RIOT's formula)."""
+    return 67.0 + 64.0 * 2**osr * (2 + 2**dig_filt)
+
+
+@dataclass(frozen=True)
+class NoiseTable:
+    """RMS noise per axis in µT, by OSR (rows 0..3) and DIG_FILT (columns 0..7). UNVERIFIED default.
+
+    Parameters
+    ----------
+    xy, z : ndarray, shape (4, 8)
+        RMS noise in µT of the X/Y and of the Z channel (before quantization).
+    source : str
+        Where the numbers come from, printed in study reports.
+    """
+
+    xy: np.ndarray
+    z: np.ndarray
+    source: str = "assumed"
+
+    @classmethod
+    def scaled(
+        cls,
+        anchor_xy_ut: float = 0.20,
+        anchor_z_ut: float | None = None,
+        anchor_osr: int = 0,
+        anchor_dig_filt: int = 7,
+    ) -> NoiseTable:
+        """White-noise table: RMS ∝ 1/sqrt(TCONVM), anchored at one (OSR, DIG_FILT) setting.
+
+        ``anchor_z_ut`` defaults to ``anchor_xy_ut``.
+        """
+        if anchor_z_ut is None:
+            anchor_z_ut = anchor_xy_ut
+        t0 = tconv_axis_us(anchor_osr, anchor_dig_filt)
+        t = np.array([[tconv_axis_us(o, d) for d in range(8)] for o in range(4)])
+        scale = np.sqrt(t0 / t)
+        src = (
+            f"assumed (UNVERIFIED): white noise, RMS ∝ 1/sqrt(TCONVM), {anchor_xy_ut:g} µT XY / "
+            f"{anchor_z_ut:g} µT Z at OSR={anchor_osr}, DIG_FILT={anchor_dig_filt}"
+        )
+        return cls(anchor_xy_ut * scale, anchor_z_ut * scale, src)
+
+    @classmethod
+    def constant(cls, xy_ut: float, z_ut: float | None = None) -> NoiseTable:
+        """The same RMS noise at every setting (``z_ut`` defaults to ``xy_ut``)."""
+        z_ut = xy_ut if z_ut is None else z_ut
+        return cls(np.full((4, 8), float(xy_ut)), np.full((4, 8), float(z_ut)),
+                   f"constant {xy_ut:g} µT XY / {z_ut:g} µT Z")
+
+    def sigma_ut(self, osr: int, dig_filt: int) -> np.ndarray:
+        """RMS noise (X, Y, Z) in µT, shape (3,)."""
+        s_xy, s_z = float(self.xy[osr][dig_filt]), float(self.z[osr][dig_filt])
+        return np.array([s_xy, s_xy, s_z])
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    """MLX90393 settings that shape a measurement (HALLCONF = 0xC, TCMP_EN = 0).
+
+    Parameters
+    ----------
+    gain_sel : int 0..7
+    res : tuple of 3 int 0..3
+        RES_X, RES_Y, RES_Z.
+    osr, dig_filt : int
+        OSR 0..3 and DIG_FILT 0..7; the pairs (0, 0), (0, 1), (1, 0) are refused like the chip does.
+    noise : NoiseTable
+    """
+
+    gain_sel: int = 7
+    res: tuple[int, int, int] = (0, 0, 0)
+    osr: int = 0
+    dig_filt: int = 7
+    noise: NoiseTable = field(default_factory=NoiseTable.scaled)
+
+    def __post_init__(self) -> None:
+        _check_int("gain_sel", self.gain_sel, 0, 7)
+        res = self.res
+        if isinstance(res, int | np.integer):
+            res = (int(res),) * 3
+            object.__setattr__(self, "res", res)
+        if len(res) != 3:
+            msg = f"Input res must be an int or 3 ints 0..3; instead received {self.res!r}."
+            raise InputError(msg)
+        object.__setattr__(self, "res", tuple(_check_int("res", r, 0, 3) for r in res))
+        _check_int("osr", self.osr, 0, 3)
+        _check_int("dig_filt", self.dig_filt, 0, 7)
+        if (self.osr, self.dig_filt) in _FORBIDDEN:
+            msg = (f"Input (osr, dig_filt) must not be one of {sorted(_FORBIDDEN)} (the chip refuses "
+                   f"them); instead received {(self.osr, self.dig_filt)!r}.")
+            raise InputError(msg)
+
+    @property
+    def sensitivity(self) -> np.ndarray:
+        """µT per LSB for X, Y, Z, shape (3,)."""
+        return sensitivity_ut(self.gain_sel, self.res)
+
+    @property
+    def sigma_ut(self) -> np.ndarray:
+        """RMS analog noise (X, Y, Z) in µT from the noise table, shape (3,)."""
+        return self.noise.sigma_ut(self.osr, self.dig_filt)
+
+
+def sensitivity_ut(gain_sel: int, res) -> np.ndarray:
+    """µT/LSB for (X, Y, Z): ``base × GAIN_FACTOR[gain_sel] × 2**res``; shape (3,).
+
+    >>> sensitivity_ut(7, 0).tolist()
+    [0.15, 0.15, 0.242]
+    """
+    gain_sel = _check_int("gain_sel", gain_sel, 0, 7)
+    res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
+    base = np.array([BASE_SENS_UT[0], BASE_SENS_UT[0], BASE_SENS_UT[1]])
+    return base * GAIN_FACTOR[gain_sel] * 2.0 ** res
+
+
+def count_limits(res) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest and highest decoded count per axis for the RES setting(s); each shape (3,)."""
+    res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
+    lo = np.where(res == 3, -16384, -32768)
+    hi = np.full(3, 32767)
+    return lo, hi
+
+
+def encode_word(counts: np.ndarray, res) -> np.ndarray:
+    """The chip's saturated 16-bit output word (uint16 as int64) for signed counts ``(..., 3)``."""
+    res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
+    c = np.asarray(counts, dtype=np.int64)
+    signed = res <= 1
+    offset = np.where(res == 2, 32768, np.where(res == 3, 16384, 0))
+    word_signed = np.clip(c, -32768, 32767) & 0xFFFF
+    word_offset = np.clip(c + offset, 0, 65535)
+    return np.where(signed, word_signed, word_offset)
+
+
+def decode_word(word: np.ndarray, res) -> np.ndarray:
+    """Firmware decoding of output words to signed counts clamped to int16 (SPEC §3.2.2)."""
+    res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
+    w = np.asarray(word, dtype=np.int64)
+    twos = np.where(w >= 32768, w - 65536, w)
+    off = w - np.where(res == 2, 32768, 16384)
+    return np.clip(np.where(res <= 1, twos, off), -32768, 32767)
+
+
+def quantize(field_ut: np.ndarray, config: SensorConfig) -> np.ndarray:
+    """Noise-free field (µT, sensor axes, shape (..., 3)) to decoded, saturated counts (int64).
+
+    Rounds to the nearest count, then saturates the way the word encoding does.
+    """
+    counts = np.rint(np.asarray(field_ut, dtype=float) / config.sensitivity)
+    lo, hi = count_limits(config.res)
+    counts = np.clip(counts, lo - 1, hi + 1).astype(np.int64)  # keep within int64 before encoding
+    return decode_word(encode_word(counts, config.res), config.res)
+
+
+def measure(field_ut: np.ndarray, config: SensorConfig, rng: np.random.Generator | None) -> np.ndarray:
+    """One conversion per sample: field (µT, sensor axes, shape (..., 3)) + noise -> counts (int64).
+
+    ``rng=None`` gives the noise-free quantized reading.
+    """
+    b = np.asarray(field_ut, dtype=float)
+    if rng is not None:
+        b = b + rng.standard_normal(b.shape) * config.sigma_ut
+    return quantize(b, config)
+
+
+def to_field_ut(counts: np.ndarray, config: SensorConfig) -> np.ndarray:
+    """Counts (..., 3) to µT, the way the host converts (SPEC §3.2: count × lsb_ut)."""
+    return np.asarray(counts, dtype=float) * config.sensitivity
+
+
+def moving_average(counts: np.ndarray, window: int) -> np.ndarray:
+    """The firmware moving average along axis 0: ``sum // W`` of the last W counts (int64).
+
+    While fewer than W samples exist (FILLING), the result is ``sum // n`` of the n samples so far.
+    ``window = 1`` returns the input unchanged.
+    """
+    window = _check_int("window", window, 1, 64)
+    c = np.asarray(counts, dtype=np.int64)
+    csum = np.cumsum(c, axis=0)
+    prev = np.zeros_like(csum)
+    if len(c) > window:
+        prev[window:] = csum[:-window]
+    n = np.minimum(np.arange(1, len(c) + 1), window).reshape((-1,) + (1,) * (c.ndim - 1))
+    return (csum - prev) // n
+
+
+def effective_noise_ut(config: SensorConfig, window: int = 1) -> np.ndarray:
+    """RMS error (X, Y, Z) in µT of one filtered reading: analog noise, quantization and the floor.
+
+    Each sample's rounding is treated as uniform and independent (LSB²/12), which holds when the
+    analog noise is above about half an LSB. The ``sum // W`` floor adds a variance of
+    (W² − 1)/(12 W²) LSB² and a bias of −(W − 1)/(2W) LSB (the bias is not in this figure).
+    """
+    window = _check_int("window", window, 1, 64)
+    lsb = config.sensitivity
+    var = (config.sigma_ut**2 + lsb**2 / 12.0) / window + lsb**2 * (window**2 - 1) / (12.0 * window**2)
+    return np.sqrt(var)

@@ -1,0 +1,258 @@
+"""The simulator: a layout, a magnet and a path in; fields, MLX90393 counts and host samples out.
+
+Two levels:
+
+- :func:`sensor_fields` gives the *true* field each sensor sees at every time step, in T and in the
+  sensor's own axes, shape (T, S, 3). It includes the Earth field and per-sensor placement, gain
+  and offset errors, but no noise or quantization. This is the entry point for the virtual board:
+  its emulator encodes these fields into counts itself.
+- :func:`simulate` adds the MLX90393 measurement (:mod:`magloc.sim.sensor`: noise by OSR and
+  DIG_FILT, quantization by GAIN_SEL and RES, int16 saturation) and the firmware moving average,
+  and returns a :class:`Simulation` with the counts, the host-side samples in µT and the truth.
+  :func:`write_simulation` writes the samples and truth CSVs with :mod:`magloc.samples`.
+
+Units: SI in the API (m, T, s); the CSV files use mm and µT (the engine's formats). The same seed
+gives the same output, bit for bit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from magloc.errors import InputError
+from magloc.model import to_sensor_frame
+from magloc.sim.magnet import PointDipole, Source, source_from_layout
+from magloc.sim.paths import MagnetPath
+from magloc.sim.sensor import SensorConfig, measure, moving_average, to_field_ut
+
+__all__ = [
+    "EARTH_FIELD",
+    "SensorErrors",
+    "Simulation",
+    "config_from_layout",
+    "rotation_matrices",
+    "sensor_fields",
+    "simulate",
+    "write_simulation",
+]
+
+# A mid-latitude Earth field in the array frame, T (about 48 µT, 65° inclination). An example
+# value, not a location's; pass your own vector.
+EARTH_FIELD = np.array([0.0, 20e-6, -44e-6])
+
+
+def rotation_matrices(angles: np.ndarray) -> np.ndarray:
+    """Rotation matrices (n, 3, 3) from rotation vectors (n, 3) in rad (Rodrigues)."""
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_rotvec(np.asarray(angles, float).reshape(-1, 3)).as_matrix()
+
+
+@dataclass(frozen=True)
+class SensorErrors:
+    """What the real array does differently from its layout file.
+
+    Attributes
+    ----------
+    offset : ndarray, shape (S, 3)
+        Additive offset per sensor axis, T (sensor axes).
+    gain : ndarray, shape (S, 3)
+        Multiplicative gain per sensor axis (1 = exact).
+    position : ndarray, shape (S, 3)
+        Placement error, m: the sensor really sits at ``layout.positions + position``.
+    rotation : ndarray, shape (S, 3, 3)
+        Mounting error: the sensor really measures ``rotation[s] @ (nominal sensor-frame field)``.
+    """
+
+    offset: np.ndarray
+    gain: np.ndarray
+    position: np.ndarray
+    rotation: np.ndarray
+
+    @classmethod
+    def none(cls, n_sensors: int) -> SensorErrors:
+        """No errors."""
+        z = np.zeros((n_sensors, 3))
+        return cls(z, np.ones((n_sensors, 3)), z.copy(), np.broadcast_to(np.eye(3), (n_sensors, 3, 3)).copy())
+
+    @classmethod
+    def random(
+        cls,
+        n_sensors: int,
+        rng: np.random.Generator,
+        *,
+        offset: float = 0.0,
+        gain: float = 0.0,
+        position: float = 0.0,
+        angle: float = 0.0,
+    ) -> SensorErrors:
+        """Errors drawn as independent Gaussians of the given RMS per component.
+
+        Parameters
+        ----------
+        offset : float
+            T RMS per axis.
+        gain : float
+            Relative RMS (0.01 = 1 %).
+        position : float
+            m RMS per coordinate.
+        angle : float
+            rad RMS per rotation-vector component.
+        """
+        S = n_sensors
+        return cls(
+            rng.standard_normal((S, 3)) * offset,
+            1.0 + rng.standard_normal((S, 3)) * gain,
+            rng.standard_normal((S, 3)) * position,
+            rotation_matrices(rng.standard_normal((S, 3)) * angle),
+        )
+
+
+def sensor_fields(
+    layout,
+    path: MagnetPath,
+    source: Source | None = None,
+    *,
+    errors: SensorErrors | None = None,
+    earth: np.ndarray | None = None,
+) -> np.ndarray:
+    """True field at each sensor for every pose of the path, in each sensor's own axes.
+
+    This is the per-time-step API for the virtual board.
+
+    Parameters
+    ----------
+    layout : magloc.layout.Layout
+        The array (positions, rotations, moment).
+    path : MagnetPath
+        T poses (m, unit axis).
+    source : PointDipole or Cylinder, optional
+        Default: a point dipole with the layout's moment.
+    errors : SensorErrors, optional
+        Placement, mounting, gain and offset errors (default none).
+    earth : ndarray, shape (3,), optional
+        Uniform background field in the array frame, T (default none).
+
+    Returns
+    -------
+    ndarray, shape (T, S, 3)
+        Flux density in T, sensor axes, ``(gain · R_err · R_s · B_array) + offset``.
+
+    Examples
+    --------
+    >>> from magloc.layout import Layout
+    >>> from magloc.sim.paths import static
+    >>> B = sensor_fields(Layout.grid(4, 5, 0.030), static([0, 0, 0.03], n=2))
+    >>> B.shape
+    (2, 20, 3)
+    """
+    source = PointDipole(layout.moment) if source is None else source
+    S = layout.n_sensors
+    pos = np.asarray(layout.positions, float)
+    if errors is not None:
+        pos = pos + errors.position
+    B = source.field(pos, path.position, path.axis)  # (T, S, 3) array frame
+    if earth is not None:
+        B = B + np.asarray(earth, float).reshape(3)
+    B = to_sensor_frame(B, layout.rotations)
+    if errors is not None:
+        if errors.offset.shape != (S, 3):
+            msg = f"Input errors must be for {S} sensors; instead received shape {errors.offset.shape!r}."
+            raise InputError(msg)
+        B = np.einsum("sij,tsj->tsi", errors.rotation, B) * errors.gain + errors.offset
+    return B
+
+
+def config_from_layout(layout, noise=None) -> SensorConfig:
+    """The MLX90393 settings of a layout's ``[array.mlx]`` table as a :class:`SensorConfig`."""
+    mlx = (layout.array or {}).get("mlx", {})
+    kw = {k: mlx[k] for k in ("gain_sel", "res", "osr", "dig_filt") if mlx.get(k) is not None}
+    if noise is not None:
+        kw["noise"] = noise
+    return SensorConfig(**kw)
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """What :func:`simulate` produced.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+        Time, s.
+    counts : ndarray, shape (T, S, 3), int64
+        Decoded, saturated, moving-average-filtered counts as the firmware sends them (sensor axes).
+    field_ut : ndarray, shape (T, S, 3)
+        The host's samples: ``counts × lsb``, µT, sensor axes.
+    saturated : ndarray, shape (T, S), bool
+        An axis of the latest conversion sat at its rail (status SATURATED).
+    truth : MagnetPath
+        The poses.
+    config : SensorConfig
+    window : int
+        Moving-average window W.
+    """
+
+    t: np.ndarray
+    counts: np.ndarray
+    field_ut: np.ndarray
+    saturated: np.ndarray
+    truth: MagnetPath
+    config: SensorConfig
+    window: int
+
+
+def simulate(
+    layout,
+    path: MagnetPath,
+    source: Source | str = "dipole",
+    *,
+    config: SensorConfig | None = None,
+    window: int = 1,
+    errors: SensorErrors | None = None,
+    earth: np.ndarray | None = None,
+    seed: int | None = 0,
+) -> Simulation:
+    """Simulate a recording: true fields, one noisy MLX90393 conversion per step, firmware filter.
+
+    Parameters
+    ----------
+    layout : magloc.layout.Layout
+    path : MagnetPath
+        One pose per sample period.
+    source : PointDipole, Cylinder, or {'dipole', 'cylinder'}
+        The magnet (strings build it from the layout's magnet table).
+    config : SensorConfig, optional
+        Default: the layout's ``[array.mlx]`` settings with the default noise table.
+    window : int
+        Firmware moving-average window W (1 = off).
+    errors, earth
+        As in :func:`sensor_fields`.
+    seed : int or None
+        Noise seed; ``None`` gives a noise-free (quantized only) simulation.
+
+    Returns
+    -------
+    Simulation
+    """
+    if isinstance(source, str):
+        source = source_from_layout(layout, source)
+    config = config_from_layout(layout) if config is None else config
+    B = sensor_fields(layout, path, source, errors=errors, earth=earth)
+    rng = None if seed is None else np.random.default_rng(seed)
+    raw = measure(B * 1e6, config, rng)
+    lo = np.where(np.asarray(config.res) == 3, -16384, -32768)
+    saturated = np.any((raw <= lo) | (raw >= 32767), axis=-1)
+    counts = moving_average(raw, window)
+    return Simulation(path.t, counts, to_field_ut(counts, config), saturated, path, config, window)
+
+
+def write_simulation(sim: Simulation, layout, samples_path, truth_path=None) -> None:
+    """Write the samples CSV (µT) and, if asked, the truth CSV (mm) in the engine's formats."""
+    from magloc import samples  # the project's one CSV reader/writer
+
+    samples.write_samples(samples_path, layout.ids, sim.t, sim.field_ut * 1e-6)
+    if truth_path is not None:
+        samples.write_truth(truth_path, sim.t, sim.truth.position, sim.truth.axis)
