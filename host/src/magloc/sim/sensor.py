@@ -153,7 +153,7 @@ class SensorConfig:
         if isinstance(res, int | np.integer):
             res = (int(res),) * 3
             object.__setattr__(self, "res", res)
-        if len(res) != 3:
+        if not isinstance(res, tuple | list | np.ndarray) or len(res) != 3:
             msg = f"Input res must be an int or 3 ints 0..3; instead received {self.res!r}."
             raise InputError(msg)
         object.__setattr__(self, "res", tuple(_check_int("res", r, 0, 3) for r in res))
@@ -262,7 +262,7 @@ def effective_noise_ut(config: SensorConfig, window: int = 1) -> np.ndarray:
     """RMS error (X, Y, Z) in µT of one filtered reading: analog noise, quantization and the floor.
 
     Each sample's rounding is treated as uniform and independent (LSB²/12), which holds when the
-    analog noise is above about half an LSB. The ``sum // W`` floor adds a variance of
+    analog noise is about one LSB or more (at 0.8 LSB it is about 4 % low). The ``sum // W`` floor adds a variance of
     (W² − 1)/(12 W²) LSB² and a bias of −(W − 1)/(2W) LSB (the bias is not in this figure).
     """
     window = _check_int("window", window, 1, 64)

@@ -1,0 +1,99 @@
+"""The MLX90393 measurement model and the firmware filter, checked exactly."""
+
+import numpy as np
+import pytest
+
+from magloc.errors import InputError
+from magloc.sim import sensor as mlx
+
+
+@pytest.mark.parametrize("gain_sel", range(8))
+@pytest.mark.parametrize("res", range(4))
+def test_sensitivity_closed_form(gain_sel, res):
+    got = mlx.sensitivity_ut(gain_sel, res)
+    f = mlx.GAIN_FACTOR[gain_sel] * 2**res
+    assert got.tolist() == pytest.approx([0.150 * f, 0.150 * f, 0.242 * f], rel=1e-12)
+
+
+def test_sensitivity_table_spot_values():
+    # hardware-facts §3 table: GAIN_SEL 0, RES 3 = 6.009 / 9.680; GAIN_SEL 5, RES 2 = 1.001 / 1.613
+    assert mlx.sensitivity_ut(0, 3)[[0, 2]] == pytest.approx([6.0, 9.68], abs=0.01)
+    assert mlx.sensitivity_ut(5, 2)[[0, 2]] == pytest.approx([1.0002, 1.6137], abs=1e-3)
+
+
+def test_quantize_rounds_to_nearest_count():
+    cfg = mlx.SensorConfig(gain_sel=7, res=(0, 1, 2))
+    lsb = cfg.sensitivity  # 0.15, 0.30, 0.242*4
+    field = np.array([[3.4 * lsb[0], -2.6 * lsb[1], 10.49 * lsb[2]]])
+    assert mlx.quantize(field, cfg).tolist() == [[3, -3, 10]]
+
+
+@pytest.mark.parametrize(
+    ("res", "lo", "hi"), [(0, -32768, 32767), (1, -32768, 32767), (2, -32768, 32767), (3, -16384, 32767)]
+)
+def test_saturation_rails_by_res(res, lo, hi):
+    cfg = mlx.SensorConfig(gain_sel=0, res=res)
+    big = 1e9 * np.ones((1, 3))
+    assert mlx.quantize(big, cfg).tolist() == [[hi] * 3]
+    assert mlx.quantize(-big, cfg).tolist() == [[lo] * 3]
+    # just inside the rail stays exact
+    inside = (hi - 1) * cfg.sensitivity
+    assert mlx.quantize(inside[None], cfg).tolist() == [[hi - 1] * 3]
+
+
+def test_word_encoding_round_trip():
+    counts = np.array([[-32768, 0, 32767], [-5, 7, 1234]])
+    for res in range(3):
+        w = mlx.encode_word(counts, res)
+        assert np.all((w >= 0) & (w <= 65535))
+        assert mlx.decode_word(w, res).tolist() == counts.tolist()
+    assert mlx.encode_word(np.array([[0, -1, 1]]), 2).tolist() == [[32768, 32767, 32769]]
+    assert mlx.encode_word(np.array([[0, -1, 1]]), 3).tolist() == [[16384, 16383, 16385]]
+
+
+def test_moving_average_is_floor_of_window_sum():
+    rng = np.random.default_rng(3)
+    x = rng.integers(-40000, 40000, size=(50, 4, 3))
+    for w in (1, 2, 3, 4, 7, 16):
+        got = mlx.moving_average(x, w)
+        for t in range(50):
+            lo = max(0, t - w + 1)
+            want = x[lo : t + 1].sum(axis=0) // (t + 1 - lo)  # numpy // floors like Python
+            assert np.array_equal(got[t], want)
+    assert mlx.moving_average(np.array([-1, -2]), 2).tolist() == [-1, -2]  # -3 // 2 = -2
+
+
+def test_noise_rms_follows_table():
+    cfg = mlx.SensorConfig(osr=1, dig_filt=3, noise=mlx.NoiseTable.constant(1.5, 3.0))
+    rng = np.random.default_rng(0)
+    lsb = cfg.sensitivity
+    counts = mlx.measure(np.zeros((40000, 3)), cfg, rng)
+    rms = (counts * lsb).std(axis=0)
+    want = np.sqrt(np.array([1.5, 1.5, 3.0]) ** 2 + lsb**2 / 12)
+    assert rms == pytest.approx(want, rel=0.02)
+
+
+def test_default_noise_table_is_anchored_and_monotone():
+    t = mlx.NoiseTable.scaled()
+    assert t.xy[0][7] == pytest.approx(0.20)
+    assert np.all(np.diff(t.xy, axis=1) < 0) and np.all(np.diff(t.xy, axis=0) < 0)
+    assert "UNVERIFIED" in t.source
+
+
+def test_effective_noise_of_filtered_reading_matches_simulation():
+    cfg = mlx.SensorConfig(noise=mlx.NoiseTable.constant(0.3))  # ≥ 1 LSB, where the formula holds
+    rng = np.random.default_rng(1)
+    w = 4
+    counts = mlx.measure(np.full((80000, 3), 12.3), cfg, rng)
+    filt = mlx.moving_average(counts, w)[w - 1 :: w]  # independent windows
+    rms = (filt * cfg.sensitivity).std(axis=0)
+    assert rms == pytest.approx(mlx.effective_noise_ut(cfg, w), rel=0.03)
+
+
+@pytest.mark.parametrize(
+    "kw",
+    [{"gain_sel": 8}, {"res": (0, 4, 0)}, {"osr": 0, "dig_filt": 1}, {"osr": 1, "dig_filt": 0}, {"res": 1.5}],
+)
+def test_bad_settings_are_refused(kw):
+    with pytest.raises(InputError):
+        mlx.SensorConfig(**kw)
