@@ -188,7 +188,9 @@ class CycleAligner:
                         if d < P.SEQ_HALF:
                             c["gaps"] += 1
                             c["gap_cycles"] += d - 1
-                        elif seq < P.RESTART_WINDOW or _all_reset(status):
+                        elif _all_reset(status) or (
+                            seq < P.RESTART_WINDOW and (last - seq) & 0xFFFFFFFF >= P.RESTART_WINDOW
+                        ):
                             c["restarts"] += 1
                             restart = True
                         else:
