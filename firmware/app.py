@@ -1,0 +1,288 @@
+"""The firmware main loop: configuration, HELLO, streaming DATA, commands (SPEC §3, §4).
+
+Everything that touches hardware is injected, so the same code runs on a board (main.py)
+and on the virtual board (host/src/magloc/vboard/vboard_main.py):
+
+- ``port``: CDCPort-like (writable(), write(mv), read_byte() -> int or -1)
+- ``clock``: ticks_us(), ticks_diff(a, b), sleep_us(n) (the ``time`` module on a board)
+- ``make_bus(cfg)``: returns the I2C bus for a validated config
+- ``kbd_intr``: micropython.kbd_intr (or None)
+- ``wdt_factory(timeout_ms)``: machine.WDT-like with feed(), or None
+"""
+
+import wire
+import config as configmod
+from mlx90393 import lsb_pt, tconv_us, HALLCONF
+from scanner import Scanner
+from tca9548a import MuxSet
+
+FW_VERSION = "0.1.0"
+_RX_CHUNK = 256  # bytes of input handled per loop pass, so a flood cannot stall the scan
+_IDLE_US = 1000
+
+
+class App:
+    def __init__(self, port, clock, make_bus, cfg_source="config.json", board_id="unknown",
+                 kbd_intr=None, wdt_factory=None, watchdog_reset=False):
+        self.port = port
+        self.clock = clock
+        self.make_bus = make_bus
+        self.cfg_source = cfg_source
+        self.board_id = board_id
+        self.kbd_intr = kbd_intr
+        self.wdt_factory = wdt_factory
+        self.wdt = None
+        self.watchdog_reset = watchdog_reset
+        self.cfg = None
+        self.scanner = None
+        self.frame = None
+        self.streaming = False
+        self.first = True
+        self.drops = 0
+        self.lost_frames = 0  # non-DATA frames dropped (host not reading)
+        self.rx = bytearray(wire.MAX_ENCODED)
+        self.rx_n = 0
+        self.rx_over = False
+        self.exit = False
+        self.cycles = 0  # cycles since start (tests and benchmarks; wraps)
+
+    # --- output ---------------------------------------------------------------------------
+    def send_body(self, body):
+        if self.port.writable():
+            self.port.write(wire.frame(body))
+        else:
+            self.lost_frames += 1
+
+    def event(self, code, arg, text):
+        t = text.encode()
+        if len(t) > 64:
+            text = str(t[:64], "utf-8")
+        self.send_body(wire.packb([wire.PROTO_MAJOR, wire.EVENT, code, arg, text]))
+
+    def ack(self, cmd, token):
+        self.send_body(wire.packb([wire.PROTO_MAJOR, wire.ACK, cmd, token]))
+
+    def hello_info(self):
+        c = self.cfg
+        m = c["mlx"]
+        g = m["gain_sel"]
+        res = m["res"]
+        return wire.Map([
+            ("proto", [wire.PROTO_MAJOR, wire.PROTO_MINOR]),
+            ("fw", FW_VERSION),
+            ("board", c["board"] or self.board_id),
+            ("sensors", [list(s) for s in c["sensors"]]),
+            ("mlx", wire.Map([
+                ("gain_sel", g), ("res", list(res)), ("osr", m["osr"]), ("dig_filt", m["dig_filt"]),
+                ("hallconf", HALLCONF), ("osr2", m["osr2"]), ("burst", m["burst"]),
+            ])),
+            # lsb from the one sensitivity formula (pT/LSB, exact integers) -> µT.
+            ("lsb_ut", [wire.F32(lsb_pt(g, res[0], False) / 1e6), wire.F32(lsb_pt(g, res[2], True) / 1e6)]),
+            ("filter", c["filter"]),
+            ("period_us", c["period_us"]),
+            ("tconv_us", tconv_us(m["osr"], m["dig_filt"])),
+            ("ticks_bits", wire.TICKS_BITS),
+        ])
+
+    def hello(self):
+        self.send_body(wire.packb([wire.PROTO_MAJOR, wire.HELLO, self.hello_info()]))
+
+    # --- start-up -------------------------------------------------------------------------
+    def setup(self):
+        self.event(wire.EV_BOOT, -1, "magloc fw " + FW_VERSION)
+        if self.watchdog_reset:
+            self.event(wire.EV_WATCHDOG_RESET, -1, "watchdog reset")
+        try:
+            if isinstance(self.cfg_source, dict):
+                cfg = configmod.validate(self.cfg_source)
+            else:
+                cfg = configmod.load(self.cfg_source)
+        except Exception as e:  # any bad config: report it and idle, never a traceback loop
+            self.reject("config: %s" % (e.args[-1] if e.args else e))
+            return
+        try:
+            bus = self.make_bus(cfg)
+        except Exception as e:
+            self.reject("bus: %s" % (e,))
+            return
+        self.cfg = cfg
+        self.muxes = MuxSet(bus, cfg["muxes"])
+        for m in self.muxes.muxes():
+            try:
+                m.start()
+            except OSError:
+                self.event(wire.EV_MUX_ERROR, m.addr, "mux 0x%02x: no answer or bad mask" % m.addr)
+        self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event)
+        self.frame = wire.DataFrame(self.scanner.n)
+        self.scanner.init_all()
+        if cfg["watchdog_ms"] and self.wdt_factory:
+            self.wdt = self.wdt_factory(cfg["watchdog_ms"])
+        self.hello()
+        self.start_streaming()
+
+    def reject(self, text):
+        # Safe idle state: no scanning, Ctrl-C enabled, commands still answered.
+        self.cfg = None
+        self.streaming = False
+        self._kbd(3)
+        self.event(wire.EV_CONFIG_REJECTED, -1, text)
+
+    def _kbd(self, c):
+        if self.kbd_intr:
+            self.kbd_intr(c)
+
+    def start_streaming(self):
+        # While streaming, 0x03 bytes inside command frames must not raise KeyboardInterrupt.
+        self._kbd(-1)
+        self.streaming = True
+        self.first = True
+        self.frame.reset_seq()
+        self.drops = 0
+        # seq restarts at 0: RESET on every sensor lets the host see a restart (SPEC §6 rule 4).
+        self.scanner.all_reset = True
+
+    def stop_streaming(self):
+        self.streaming = False
+        self._kbd(3)
+
+    # --- commands -------------------------------------------------------------------------
+    def poll_input(self):
+        port = self.port
+        rx = self.rx
+        k = _RX_CHUNK
+        while k:
+            b = port.read_byte()
+            if b < 0:
+                return
+            k -= 1
+            if b == 0:
+                n = self.rx_n
+                self.rx_n = 0
+                if self.rx_over:
+                    self.rx_over = False
+                    self.event(wire.EV_BAD_COMMAND, -1, "oversize frame")
+                elif n:
+                    self.handle(bytes(rx[0:n]))
+                    if self.exit:
+                        return
+            elif self.rx_n < len(rx):
+                rx[self.rx_n] = b
+                self.rx_n += 1
+            else:
+                self.rx_over = True
+
+    def handle(self, enc):
+        try:
+            body = wire.decode_frame(enc)
+        except ValueError as e:
+            self.event(wire.EV_BAD_COMMAND, -1, "frame: %s" % (e,))
+            return
+        try:
+            obj = wire.unpack(body)
+        except Exception:
+            self.event(wire.EV_BAD_COMMAND, -1, "not one msgpack object")
+            return
+        if (not isinstance(obj, list) or len(obj) < 3 or not isinstance(obj[0], int)
+                or not isinstance(obj[1], int) or not isinstance(obj[2], int)
+                or isinstance(obj[2], bool) or not 0 <= obj[2] <= 0xFFFF):
+            self.event(wire.EV_BAD_COMMAND, -1, "not [major, type, token, ...]")
+            return
+        major, typ, token = obj[0], obj[1], obj[2]
+        if major != wire.PROTO_MAJOR:
+            self.event(wire.EV_BAD_COMMAND, token, "protocol major %d unknown" % major)
+            return
+        try:
+            self.dispatch(typ, token, obj)
+        except Exception as e:  # never let a command take the loop down
+            self.event(wire.EV_BAD_COMMAND, token, "failed: %s" % (e,))
+
+    def dispatch(self, typ, token, obj):
+        n = len(obj)
+        if typ in (wire.START, wire.STOP, wire.INFO, wire.REPL) and n != 3:
+            self.event(wire.EV_BAD_COMMAND, token, "expected 3 fields")
+            return
+        if typ == wire.START:
+            if self.cfg is None:
+                self.event(wire.EV_CONFIG_REJECTED, -1, "no valid config: not starting")
+                return
+            self.ack(typ, token)
+            self.scanner.apply(self.cfg)  # filter restarts with the stream
+            self.start_streaming()
+        elif typ == wire.STOP:
+            self.stop_streaming()
+            self.ack(typ, token)
+        elif typ == wire.INFO:
+            self.ack(typ, token)
+            if self.cfg is None:
+                self.event(wire.EV_CONFIG_REJECTED, -1, "no valid config")
+            else:
+                self.hello()
+        elif typ == wire.REPL:
+            self.stop_streaming()
+            self.ack(typ, token)
+            self.exit = True
+        elif typ == wire.SET:
+            if n != 4 or not isinstance(obj[3], dict):
+                self.event(wire.EV_BAD_COMMAND, token, "SET needs [1, 0x13, token, map]")
+                return
+            if self.cfg is None:
+                self.event(wire.EV_SET_REJECTED, token, "no valid config")
+                return
+            try:
+                new, mlx_changed = configmod.validate_set(self.cfg, obj[3])
+            except ValueError as e:
+                self.event(wire.EV_SET_REJECTED, token, str(e.args[0] if e.args else e))
+                return
+            self.cfg = new
+            self.scanner.apply(new)
+            if mlx_changed:
+                self.scanner.init_all()
+            self.ack(typ, token)
+            self.hello()
+            if mlx_changed and not self.streaming:
+                self.start_streaming()
+            else:
+                self.first = True if not self.streaming else self.first
+        else:
+            self.event(wire.EV_BAD_COMMAND, token, "unknown command type %d" % typ)
+
+    # --- the loop -------------------------------------------------------------------------
+    def step(self):
+        """One pass of the main loop: input, then one scan cycle (or an idle tick)."""
+        if self.wdt is not None:
+            self.wdt.feed()
+        self.poll_input()
+        if self.exit:
+            return
+        if not self.streaming:
+            self.clock.sleep_us(_IDLE_US)
+            return
+        sc = self.scanner
+        fr = self.frame
+        clock = self.clock
+        t0 = sc.cycle(fr)
+        if self.first:
+            self.first = False
+        else:
+            fr.next_seq()
+        fr.set_times(t0, sc.dur_us, self.drops)
+        if self.port.writable():
+            self.port.write(fr.encode())
+            self.drops = 0
+        elif self.drops < 0x3FFFFFFF:
+            self.drops += 1
+        self.cycles = (self.cycles + 1) & 0x3FFFFFFF
+        p = self.cfg["period_us"]
+        if p:
+            d = p - clock.ticks_diff(clock.ticks_us(), t0)
+            if d > 0:
+                clock.sleep_us(d)
+
+    def run(self):
+        """setup() then loop until a REPL command. Ctrl-C is restored on the way out."""
+        try:
+            self.setup()
+            while not self.exit:
+                self.step()
+        finally:
+            self._kbd(3)

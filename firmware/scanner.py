@@ -1,0 +1,359 @@
+"""Cycle-aligned scanner: SM every sensor, wait once for the conversion, RM every sensor.
+
+All sensors of a cycle start converting within one SM pass, so they sample in the same
+window. Because the RM pass visits the sensors in the same order and each RM transaction is
+longer on the bus than each SM (93 vs 39 clocks), waiting until ``tconv`` after the first SM
+guarantees every sensor had its full conversion time.
+
+Faults never stall the other sensors: a sensor that NACKs is marked MISSING and probed again
+only every ``retry_every`` cycles; its re-initialisation (EX, RT, then configure one cycle
+later) is spread over cycles instead of sleeping. Per-sensor status bits follow
+protocol/SPEC.md §3.2.1 (must match).
+
+The steady state (``cycle()`` with every sensor healthy, or a sensor merely missing between
+probes) allocates nothing: ints stay small, buffers are preallocated, no tuples or slices.
+"""
+
+from array import array
+
+import wire
+from mlx90393 import MLX90393, ST_ERROR, ST_RS, tconv_us
+
+try:
+    from micropython import const
+except ImportError:
+
+    def const(x):
+        return x
+
+
+# Sensor states
+_OK = const(0)
+_LOST = const(1)  # NACKing; probed every retry_every cycles
+_RESETTING = const(2)  # answered a probe, RT sent; configure once reset_wait_us passed
+_NEEDCFG = const(3)  # chip reset itself (RS seen): registers are defaults, reprogram
+
+_ERR_LIMIT = const(3)  # consecutive ERROR cycles before a sensor is reset
+
+
+class MovingAverage:
+    """Per sensor and axis integer ring buffers, window W (1 = off). Allocation-free.
+
+    The mean is ``sum // count`` (SPEC §3.2.2), with count < W while the window fills.
+    """
+
+    def __init__(self, n, w):
+        self.n = n
+        self.w = w
+        self.buf = array("h", bytes(2 * n * 3 * w))
+        self.sum = array("i", bytes(4 * n * 3))
+        self.count = array("B" if w < 256 else "H", bytes(2 * n))
+        self.pos = array("B" if w < 256 else "H", bytes(2 * n))
+        self.x = self.y = self.z = 0
+
+    def reset(self, i):
+        self.count[i] = 0
+        self.pos[i] = 0
+        j = 3 * i
+        self.sum[j] = self.sum[j + 1] = self.sum[j + 2] = 0
+
+    def push(self, i, x, y, z):
+        """Add a sample; the filtered values land in self.x/y/z. Returns True while filling."""
+        w = self.w
+        if w == 1:
+            self.x = x
+            self.y = y
+            self.z = z
+            return False
+        c = self.count[i]
+        p = self.pos[i]
+        j = 3 * i
+        k = 3 * (i * w + p)
+        s = self.sum
+        b = self.buf
+        if c == w:
+            s[j] -= b[k]
+            s[j + 1] -= b[k + 1]
+            s[j + 2] -= b[k + 2]
+        else:
+            c += 1
+            self.count[i] = c
+        b[k] = x
+        b[k + 1] = y
+        b[k + 2] = z
+        s[j] += x
+        s[j + 1] += y
+        s[j + 2] += z
+        p += 1
+        self.pos[i] = 0 if p == w else p
+        self.x = s[j] // c
+        self.y = s[j + 1] // c
+        self.z = s[j + 2] // c
+        return c < w
+
+
+class Sensor:
+    def __init__(self, i2c, sid, mux, ch, addr, retries):
+        self.id = sid
+        self.mux = mux
+        self.ch = ch
+        self.addr = addr
+        self.drv = MLX90393(i2c, addr, retries)
+        self.state = _LOST
+        self.retry_in = 0  # cycles until the next probe while LOST (a countdown: no wrap)
+        self.t_reset = 0  # ticks_us of the RT while RESETTING
+        self.measuring = False  # an SM was accepted this cycle
+        self.errs = 0  # consecutive cycles with ERROR
+        self.fresh = False  # (re-)initialised: flag RESET on the next cycle
+
+
+def _put16(buf, off, v):
+    buf[off] = v & 0xFF
+    buf[off + 1] = (v >> 8) & 0xFF
+
+
+class Scanner:
+    """Scans the sensors of a validated config in its scan order.
+
+    ``emit(code, arg, text)`` reports SENSOR_LOST / SENSOR_RECOVERED / MUX_ERROR events; it
+    is called only on changes, so it may allocate.
+    """
+
+    def __init__(self, i2c, muxset, cfg, clock, emit):
+        self.i2c = i2c
+        self.muxes = muxset
+        self.clock = clock
+        self.emit = emit
+        self.sensors = [Sensor(i2c, s[0], s[1], s[2], s[3], cfg["retries"]) for s in cfg["sensors"]]
+        self.n = len(self.sensors)
+        self.mux_bad = 0  # address of a mux whose last select failed (one event per failure run)
+        self.apply(cfg)
+
+    def apply(self, cfg):
+        """Take the settings of cfg (filter, period, mlx); the caller re-initialises sensors."""
+        m = cfg["mlx"]
+        self.mlx = m
+        self.burst = m["burst"]
+        self.retry_every = cfg["retry_every"]
+        self.reset_wait_us = cfg["reset_wait_us"]
+        self.tconv = tconv_us(m["osr"], m["dig_filt"]) + cfg["tconv_margin_us"]
+        self.filter = MovingAverage(self.n, cfg["filter"])
+        self.t_last = None  # burst mode: start of the previous RM pass
+        self.all_reset = True  # next cycle flags RESET on every sensor (SPEC §6 rule 4)
+
+    # --- sensor lifecycle ---------------------------------------------------------------
+    def _select(self, s):
+        """Route the bus to s. Returns False (and reports MUX_ERROR once) when the mux fails."""
+        try:
+            self.muxes.select(s.mux, s.ch)
+            if self.mux_bad == s.mux:
+                self.mux_bad = 0
+            return True
+        except OSError:
+            if self.mux_bad != s.mux:
+                self.mux_bad = s.mux
+                self.emit(wire.EV_MUX_ERROR, s.mux, "mux 0x%02x select failed" % s.mux)
+            return False
+
+    def _configure(self, s):
+        m = self.mlx
+        s.drv.configure(m["gain_sel"], m["res"], m["osr"], m["dig_filt"], m["osr2"], m["burst"])
+        if m["burst"]:
+            st = s.drv.start_burst()
+            if st & ST_ERROR:
+                raise OSError(5, "SB rejected")
+
+    def _lose(self, s, why):
+        was_ok = s.state != _LOST
+        s.state = _LOST
+        s.measuring = False
+        s.retry_in = self.retry_every
+        self.filter.reset(self.sensors.index(s))
+        if was_ok:
+            self.emit(wire.EV_SENSOR_LOST, s.id, "sensor %d 0x%02x: %s" % (s.id, s.addr, why))
+
+    def init_all(self):
+        """Blocking start-up of every sensor (not steady state): EX, RT, wait, configure."""
+        clock = self.clock
+        for s in self.sensors:
+            s.state = _OK
+            s.measuring = False
+            if not self._select(s):
+                self._lose(s, "mux")
+                continue
+            try:
+                # EX first: RT does not leave burst mode (hardware-facts §1, TY PR #36).
+                s.drv.exit_mode()
+            except OSError:
+                self._lose(s, "no answer")
+        clock.sleep_us(1000)
+        for s in self.sensors:
+            if s.state == _OK and self._select(s):
+                try:
+                    s.drv.reset()
+                except OSError:
+                    self._lose(s, "no answer to RT")
+        # POR/reset takes up to 1.6 ms (TY); reset_wait_us is configurable (default 2000).
+        clock.sleep_us(self.reset_wait_us)
+        for i, s in enumerate(self.sensors):
+            if s.state != _OK:
+                continue
+            self.filter.reset(i)
+            try:
+                if not self._select(s):
+                    raise OSError(5, "mux")
+                self._configure(s)
+                s.fresh = True
+                s.errs = 0
+            except OSError:
+                self._lose(s, "configure failed")
+        self.t_last = None
+
+    def _recover_step(self, i, s):
+        """One non-blocking step of bringing a sensor back (SM phase). Returns True if it
+        is healthy again and should be measured this cycle."""
+        if s.state == _LOST:
+            s.retry_in -= 1
+            if s.retry_in > 0:
+                return False
+            s.retry_in = self.retry_every
+            if not self._select(s):
+                return False
+            try:
+                s.drv.exit_mode()
+                s.drv.reset()
+            except OSError:
+                return False
+            s.state = _RESETTING
+            s.t_reset = self.clock.ticks_us()
+            return False
+        if s.state == _RESETTING:
+            if self.clock.ticks_diff(self.clock.ticks_us(), s.t_reset) < self.reset_wait_us:
+                return False
+        # _RESETTING after the wait, or _NEEDCFG
+        if not self._select(s):
+            return False
+        was_lost = s.state == _RESETTING
+        try:
+            self._configure(s)
+        except OSError:
+            s.state = _OK  # so _lose reports it if it was NEEDCFG
+            self._lose(s, "re-init failed")
+            return False
+        s.state = _OK
+        s.errs = 0
+        s.fresh = True
+        self.filter.reset(i)
+        if was_lost:
+            self.emit(wire.EV_SENSOR_RECOVERED, s.id, "sensor %d back" % s.id)
+        return True
+
+    # --- the cycle ------------------------------------------------------------------------
+    def cycle(self, frame):
+        """One scan cycle into frame (a wire.DataFrame). Returns t0 (ticks_us of the first SM);
+        the duration is in self.dur_us."""
+        clock = self.clock
+        status = frame.status
+        raw = frame.raw
+        sensors = self.sensors
+        burst = self.burst
+        t0 = clock.ticks_us()
+        # Phase 1: SM (skipped in burst mode: the chips convert continuously).
+        i = 0
+        for s in sensors:
+            st = 0
+            s.measuring = False
+            if s.state != _OK:
+                if not self._recover_step(i, s):
+                    status[i] = wire.ST_MISSING if s.state != _NEEDCFG else wire.ST_STALE
+                    i += 1
+                    continue
+            if burst:
+                s.measuring = True
+            elif self._select(s):
+                try:
+                    r = s.drv.start_measurement()
+                    if r & ST_RS:
+                        # The chip reset itself (brown-out): its registers are defaults now.
+                        s.state = _NEEDCFG
+                        st = wire.ST_STALE | wire.ST_RESET
+                    elif r & ST_ERROR:
+                        st = wire.ST_CHIP_ERROR | wire.ST_STALE
+                    else:
+                        s.measuring = True
+                except OSError:
+                    self._lose(s, "NACK on SM")
+                    st = wire.ST_MISSING
+            else:
+                st = wire.ST_MISSING
+            status[i] = st
+            i += 1
+        # Wait for the conversion. In burst mode: since the previous pass (a new sample each tconv).
+        if burst:
+            tl = self.t_last
+            if tl is not None:
+                d = clock.ticks_diff(t0, tl)
+                if d < self.tconv:
+                    clock.sleep_us(self.tconv - d)
+                    t0 = clock.ticks_us()
+            self.t_last = t0
+        else:
+            d = clock.ticks_diff(clock.ticks_us(), t0)
+            if d < self.tconv:
+                clock.sleep_us(self.tconv - d)
+        # Phase 2: RM.
+        flt = self.filter
+        drv = None
+        i = 0
+        for s in sensors:
+            st = status[i]
+            off = 6 * i
+            if s.measuring:
+                if self._select(s):
+                    drv = s.drv
+                    try:
+                        r = drv.read_measurement()
+                        if r & ST_RS:
+                            s.state = _NEEDCFG
+                            st |= wire.ST_STALE | wire.ST_RESET
+                        elif r & ST_ERROR:
+                            st |= wire.ST_CHIP_ERROR | wire.ST_STALE
+                        elif (r & 3) != 2:
+                            st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
+                        elif drv.saturated:
+                            # Unusable: report the raw sample, restart the filter after it.
+                            st |= wire.ST_SATURATED
+                            flt.reset(i)
+                            _put16(raw, off, drv.x)
+                            _put16(raw, off + 2, drv.y)
+                            _put16(raw, off + 4, drv.z)
+                        else:
+                            if flt.push(i, drv.x, drv.y, drv.z):
+                                st |= wire.ST_FILLING
+                            _put16(raw, off, flt.x)
+                            _put16(raw, off + 2, flt.y)
+                            _put16(raw, off + 4, flt.z)
+                    except OSError:
+                        self._lose(s, "NACK on RM")
+                        st = wire.ST_MISSING
+                else:
+                    st = wire.ST_MISSING
+            if st & wire.ST_CHIP_ERROR:
+                s.errs += 1
+                if s.errs >= _ERR_LIMIT:
+                    # Persistent ERROR (ECC fault, stuck mode): reset it like a lost sensor.
+                    s.state = _OK
+                    self._lose(s, "repeated ERROR")
+                    s.retry_in = 1
+            elif s.state == _OK:
+                s.errs = 0
+            if st & wire.ST_MISSING:
+                raw[off] = raw[off + 1] = raw[off + 2] = raw[off + 3] = raw[off + 4] = raw[off + 5] = 0
+            if s.fresh or self.all_reset:
+                st |= wire.ST_RESET
+                s.fresh = False
+            status[i] = st
+            i += 1
+        self.all_reset = False
+        self.dur_us = clock.ticks_diff(clock.ticks_us(), t0)
+        return t0

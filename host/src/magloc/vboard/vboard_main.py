@@ -1,0 +1,105 @@
+"""Virtual board: the real firmware (firmware/*.py) on emulated chips, stdin/stdout as USB CDC.
+
+    micropython -X heapsize=160k host/src/magloc/vboard/vboard_main.py --config CFG.json \\
+        [--fields FILE [--loop]] [--realtime] [--until-us N] [--board-id ID] [--fw DIR]
+
+From an interactive ``micropython`` (e.g. behind a pty for mpremote), with this directory and
+firmware/ on sys.path::
+
+    import vboard_main; vboard_main.run(config="config.json", realtime=True)
+
+``run`` returns when the host sends REPL (SPEC §4), like main.py on a board.
+Runs under CPython too (tests, coverage). The board's "filesystem" is the working directory:
+without --config the firmware reads ./config.json, as on a board.
+"""
+
+import sys
+
+_HERE = __file__.rpartition("/")[0] if "/" in __file__ else "."
+
+
+def _default_fw():
+    # host/src/magloc/vboard -> repository root -> firmware
+    parts = _HERE.split("/")
+    if len(parts) >= 4:
+        return "/".join(parts[:-4] + ["firmware"]) if parts[:-4] else "firmware"
+    return _HERE + "/../../../../firmware"
+
+
+def _paths(fw):
+    for p in (fw, _HERE):
+        if p not in sys.path:
+            sys.path.insert(0, p)
+
+
+def make(config="config.json", fields=None, loop=None, realtime=False, until_us=0,
+         board_id="vboard-0", fw=None, log_limit=0, port=None, cfg_dict=None):
+    """Build (app, holder) without running. holder["board"] is the emulated Board once the
+    firmware has asked for its bus (tests use it for faults and the transaction log)."""
+    _paths(fw or _default_fw())
+    import app as appmod
+    import port as portmod
+    import emu
+
+    clock = emu.VirtualClock(realtime=realtime, limit_us=until_us)
+    p = port or portmod.CDCPort()
+    holder = {"clock": clock, "port": p, "board": None}
+
+    def on_fault(op, arg):
+        if op == "stall_out":
+            p.stalled = True
+        elif op == "resume_out":
+            p.stalled = False
+        else:
+            raise ValueError("unknown fault op " + str(op))
+
+    def make_bus(cfg):
+        b = emu.Board(cfg, clock, fields, loop, log_limit, on_fault)
+        holder["board"] = b
+        return b.bus
+
+    try:
+        import micropython
+
+        kbd = micropython.kbd_intr
+    except (ImportError, AttributeError):
+        kbd = None
+    a = appmod.App(p, clock, make_bus, cfg_dict if cfg_dict is not None else config, board_id, kbd)
+    holder["app"] = a
+    return a, holder
+
+
+def run(**kw):
+    a, holder = make(**kw)
+    try:
+        a.run()
+    except SystemExit:
+        pass  # --until-us reached
+    return holder
+
+
+def main(argv):
+    kw = {}
+    i = 1
+    flags = {"--realtime": "realtime", "--loop": "loop"}
+    opts = {"--config": "config", "--fields": "fields", "--until-us": "until_us",
+            "--board-id": "board_id", "--fw": "fw"}
+    while i < len(argv):
+        a = argv[i]
+        if a in flags:
+            kw[flags[a]] = True
+            i += 1
+        elif a in opts and i + 1 < len(argv):
+            v = argv[i + 1]
+            kw[opts[a]] = int(v) if a == "--until-us" else v
+            i += 2
+        else:
+            sys.stderr.write("usage: vboard_main.py [--config CFG.json] [--fields FILE [--loop]] "
+                             "[--realtime] [--until-us N] [--board-id ID] [--fw DIR]\n")
+            return 2
+    run(**kw)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
