@@ -127,6 +127,7 @@ class Scanner:
         self.sensors = [Sensor(i2c, s[0], s[1], s[2], s[3], cfg["retries"]) for s in cfg["sensors"]]
         self.n = len(self.sensors)
         self.mux_bad = 0  # address of a mux whose last select failed (one event per failure run)
+        self.all_reset = True  # next cycle flags RESET on every sensor (SPEC §6 rule 4)
         self.apply(cfg)
 
     def apply(self, cfg):
@@ -139,7 +140,6 @@ class Scanner:
         self.tconv = tconv_us(m["osr"], m["dig_filt"]) + cfg["tconv_margin_us"]
         self.filter = MovingAverage(self.n, cfg["filter"])
         self.t_last = None  # burst mode: start of the previous RM pass
-        self.all_reset = True  # next cycle flags RESET on every sensor (SPEC §6 rule 4)
 
     # --- sensor lifecycle ---------------------------------------------------------------
     def _select(self, s):

@@ -1,7 +1,8 @@
 """Virtual board: the real firmware (firmware/*.py) on emulated chips, stdin/stdout as USB CDC.
 
     micropython -X heapsize=160k host/src/magloc/vboard/vboard_main.py --config CFG.json \\
-        [--fields FILE [--loop]] [--realtime] [--until-us N] [--board-id ID] [--fw DIR]
+        [--fields FILE [--loop]] [--realtime] [--until-us N] [--hold-input-us N]
+        [--board-id ID] [--fw DIR]
 
 From an interactive ``micropython`` (e.g. behind a pty for mpremote), with this directory and
 firmware/ on sys.path::
@@ -32,8 +33,29 @@ def _paths(fw):
             sys.path.insert(0, p)
 
 
+class HeldInput:
+    """Wraps a port so no input byte is seen before virtual time hold_us (deterministic
+    mid-run commands in tests: the whole script is on stdin from the start)."""
+
+    def __init__(self, port, clock, hold_us):
+        self.p = port
+        self.clock = clock
+        self.hold_us = hold_us
+
+    def writable(self):
+        return self.p.writable()
+
+    def write(self, mv):
+        self.p.write(mv)
+
+    def read_byte(self):
+        if self.clock.now_us() < self.hold_us:
+            return -1
+        return self.p.read_byte()
+
+
 def make(config="config.json", fields=None, loop=None, realtime=False, until_us=0,
-         board_id="vboard-0", fw=None, log_limit=0, port=None, cfg_dict=None):
+         board_id="vboard-0", fw=None, log_limit=0, port=None, cfg_dict=None, hold_input_us=0):
     """Build (app, holder) without running. holder["board"] is the emulated Board once the
     firmware has asked for its bus (tests use it for faults and the transaction log)."""
     _paths(fw or _default_fw())
@@ -44,6 +66,7 @@ def make(config="config.json", fields=None, loop=None, realtime=False, until_us=
     clock = emu.VirtualClock(realtime=realtime, limit_us=until_us)
     p = port or portmod.CDCPort()
     holder = {"clock": clock, "port": p, "board": None}
+    outer = HeldInput(p, clock, hold_input_us) if hold_input_us else p
 
     def on_fault(op, arg):
         if op == "stall_out":
@@ -64,7 +87,7 @@ def make(config="config.json", fields=None, loop=None, realtime=False, until_us=
         kbd = micropython.kbd_intr
     except (ImportError, AttributeError):
         kbd = None
-    a = appmod.App(p, clock, make_bus, cfg_dict if cfg_dict is not None else config, board_id, kbd)
+    a = appmod.App(outer, clock, make_bus, cfg_dict if cfg_dict is not None else config, board_id, kbd)
     holder["app"] = a
     return a, holder
 
@@ -83,7 +106,7 @@ def main(argv):
     i = 1
     flags = {"--realtime": "realtime", "--loop": "loop"}
     opts = {"--config": "config", "--fields": "fields", "--until-us": "until_us",
-            "--board-id": "board_id", "--fw": "fw"}
+            "--board-id": "board_id", "--fw": "fw", "--hold-input-us": "hold_input_us"}
     while i < len(argv):
         a = argv[i]
         if a in flags:
@@ -91,11 +114,11 @@ def main(argv):
             i += 1
         elif a in opts and i + 1 < len(argv):
             v = argv[i + 1]
-            kw[opts[a]] = int(v) if a == "--until-us" else v
+            kw[opts[a]] = int(v) if a in ("--until-us", "--hold-input-us") else v
             i += 2
         else:
             sys.stderr.write("usage: vboard_main.py [--config CFG.json] [--fields FILE [--loop]] "
-                             "[--realtime] [--until-us N] [--board-id ID] [--fw DIR]\n")
+                             "[--realtime] [--until-us N] [--hold-input-us N] [--board-id ID] [--fw DIR]\n")
             return 2
     run(**kw)
     return 0
