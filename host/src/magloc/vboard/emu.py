@@ -139,6 +139,7 @@ class FileFields:
         self.fh = open(path, "rb")
         h = bytearray(FIELD_HEADER)
         if self.fh.readinto(h) != FIELD_HEADER or bytes(h[0:4]) != FIELD_MAGIC or h[4] != 1:
+            self.fh.close()
             raise ValueError("not a version-1 MLXF field file")
         self.loop = bool(h[5] & 1) if loop is None else loop
         self.n_steps = self._u32(h, 8)
@@ -152,6 +153,9 @@ class FileFields:
     @staticmethod
     def _u32(b, o):
         return b[o] | (b[o + 1] << 8) | (b[o + 2] << 16) | (b[o + 3] << 24)
+
+    def close(self):
+        self.fh.close()
 
     def field(self, i, axis, t_ns):
         if i >= self.n_sensors:
