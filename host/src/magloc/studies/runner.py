@@ -42,6 +42,7 @@ class Progress:
         self.enabled = enabled
         self.done = 0
         self.t0 = time.monotonic()
+        self._last = -1.0
         self._draw()
 
     def update(self, n: int = 1) -> None:
@@ -51,6 +52,10 @@ class Progress:
     def _draw(self) -> None:
         if not self.enabled:
             return
+        now = time.monotonic()
+        if self.done < self.total and now - self._last < 0.2:  # redraw at most 5 times a second
+            return
+        self._last = now
         frac = min(1.0, self.done / self.total)
         bar = "#" * int(frac * self.width)
         dt = time.monotonic() - self.t0
