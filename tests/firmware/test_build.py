@@ -1,0 +1,49 @@
+"""Every firmware file compiles with mpy-cross; the steady state allocates nothing."""
+
+import json
+import os
+import subprocess
+
+import pytest
+
+from conftest import FW, MICROPYTHON, MPY_CROSS, HEAP
+
+
+@pytest.mark.parametrize("src", sorted(p.name for p in FW.glob("*.py")))
+def test_mpy_cross_compiles(src, tmp_path):
+    if MPY_CROSS is None:
+        pytest.skip("mpy-cross not installed")
+    p = subprocess.run([MPY_CROSS, "-o", str(tmp_path / "x.mpy"), str(FW / src)], capture_output=True)
+    assert p.returncode == 0, p.stderr.decode()
+
+
+def bench(mpy_dir, cfg, tmp_path, cycles=1000):
+    (tmp_path / "cfg.json").write_text(json.dumps(cfg))
+    p = subprocess.run([MICROPYTHON, "-X", "heapsize=" + HEAP, "-m", "bench_mp", str(tmp_path / "cfg.json"),
+                        str(cycles)], capture_output=True, env=dict(os.environ, MICROPYPATH=str(mpy_dir)),
+                       timeout=120)
+    assert p.returncode == 0, p.stderr.decode() + p.stdout.decode()
+    return json.loads(p.stdout)
+
+
+def test_no_allocation_in_steady_state(mpy_dir, tmp_path):
+    cfg = json.loads((FW / "config.json").read_text())
+    cfg["filter"] = 8
+    cfg["vboard"] = {"fields": {str(i): [100 * i, -50 * i, 30000] for i in range(20)}}
+    r = bench(mpy_dir, cfg, tmp_path)
+    assert r["alloc_bytes"] == 0
+    # bus: exactly the topology minimum (mux write per channel per phase, one SM + one RM each)
+    assert r["clocks_per_cycle"] == 2 * 5 * 20 + 20 * 39 + 20 * 93
+
+
+def test_no_allocation_with_a_missing_sensor(mpy_dir, tmp_path):
+    cfg = json.loads((FW / "config.json").read_text())
+    cfg["retry_every"] = 7
+    cfg["vboard"] = {"absent": [4]}
+    r = bench(mpy_dir, cfg, tmp_path, cycles=700)
+    # Only the probes allocate: each NACK raises an OSError (exception object + traceback, on a
+    # board too). 100 probes in 700 cycles; the other 600 cycles must add nothing.
+    probes = 700 // 7
+    assert 0 < r["alloc_bytes"] <= 512 * probes
+    r2 = bench(mpy_dir, dict(cfg, retry_every=100000), tmp_path, cycles=700)
+    assert r2["alloc_bytes"] == 0  # a missing sensor between probes costs nothing
