@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from magloc import protocol as P
 from magloc.framing import FrameDecoder
 
-SETTINGS = settings(max_examples=300, derandomize=True, deadline=None,
+SETTINGS = settings(max_examples=300, derandomize=True, deadline=None, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 
@@ -131,3 +131,18 @@ def test_all_causes_counted_individually():
     assert r["cobs"] + r["crc"] == 1
     assert (r["msgpack"], r["schema"], r["version"], r["type"]) == (1, 1, 1, 1)
     assert dec.last_version == 9
+
+
+def test_non_canonical_data_takes_the_general_path_and_decodes_the_same():
+    import msgpack
+
+    status, raw = bytes([0, 1, 2]), bytes(range(18))
+    canonical = P.encode_data(5, 6, 7, 8, status, raw)
+    compact = msgpack.packb([1, 2, 5, 6, 7, 8, status, raw], use_bin_type=True)  # fixints, not uint 32
+    assert compact != canonical
+    a, b = FrameDecoder(), FrameDecoder()
+    assert a.feed(P.frame(canonical)) == b.feed(P.frame(compact)) == [[1, 2, 5, 6, 7, 8, status, raw]]
+    # A canonical-looking prefix with a wrong inner length is refused, not misparsed.
+    bad = bytearray(canonical)
+    bad[24] = 4  # status length byte says 4, but 3 bytes follow before the raw header
+    assert FrameDecoder().feed(P.frame(bytes(bad))) == []

@@ -157,35 +157,48 @@ class CycleAligner:
         self._last_seq: int | None = None
         self._last_tus = 0
         self._t_acc = 0  # µs since restart
-        self._pending: list = []  # (seq, t_us_unwrapped, t_host, drops, status, raw)
 
     # -- frames --------------------------------------------------------------------------------
     def push(self, frames, t_host: float = float("nan")) -> list[CycleBatch]:
-        """Process frames in order; return the batches of cycles they completed."""
+        """Process frames in order; return the batches of cycles they completed.
+
+        ``t_host`` is the host receive time (s) of the bytes these frames came from; every cycle
+        completed by this call gets it.
+        """
         out: list[CycleBatch] = []
-        c = self.counters
-        pending = self._pending
+        rows: list = []  # accepted DATA frames of the current map
+        times: list = []  # their unwrapped firmware time, µs
         smap = self.sensor_map
         n = smap.n if smap is not None else 0
+        n6 = 6 * n
+        mod = smap.ticks_mod if smap is not None else 1
+        last = self._last_seq
+        last_tus = self._last_tus
+        t_acc = self._t_acc
+        drops = 0
+        c = self.counters
         for obj in frames:
             kind = obj[1]
-            if kind == 2:
-                if smap is None:
-                    c["before_hello"] += 1
-                    continue
-                seq, t_us, _dur, drops, status, raw = obj[2:]
-                if len(status) != n or len(raw) != 6 * n:
+            if kind == 2 and smap is not None:
+                status = obj[6]
+                if len(status) != n or len(obj[7]) != n6:
                     c["bad_size"] += 1
                     continue
-                last = self._last_seq
-                restart = False
-                if last is not None:
-                    d = (seq - last) & 0xFFFFFFFF
-                    if d != 1:
+                seq = obj[2]
+                # Hot path: the next cycle, no sensor re-initialized in it.
+                if last is not None and ((seq - last) & 0xFFFFFFFF) == 1 and not status[0] & P.ST_RESET:
+                    t_acc += (obj[3] - last_tus) % mod
+                else:
+                    restart = last is None
+                    if not restart:
+                        d = (seq - last) & 0xFFFFFFFF
                         if d == 0:
                             c["duplicates"] += 1
                             continue
-                        if d < P.SEQ_HALF:
+                        if d == 1:
+                            # RESET on the first sensor: a restart if every sensor was re-initialized.
+                            restart = _all_reset(status)
+                        elif d < P.SEQ_HALF:
                             c["gaps"] += 1
                             c["gap_cycles"] += d - 1
                         elif _all_reset(status) or (
@@ -196,33 +209,36 @@ class CycleAligner:
                         else:
                             c["out_of_order"] += 1
                             continue
-                    elif status[0] & P.ST_RESET and _all_reset(status):
-                        restart = True  # every sensor re-initialized: a restart that kept counting
-                else:
-                    restart = True
-                if restart:
-                    self._t_acc = 0
-                else:
-                    self._t_acc += (t_us - self._last_tus) % smap.ticks_mod
-                self._last_tus = t_us
-                self._last_seq = seq
-                c["device_drops"] += drops
-                c["cycles"] += 1
-                pending.append((seq, self._t_acc, t_host, drops, status, raw))
+                    t_acc = 0 if restart else t_acc + (obj[3] - last_tus) % mod
+                last_tus = obj[3]
+                last = seq
+                drops += obj[5]
+                rows.append(obj)
+                times.append(t_acc)
+            elif kind == 2:
+                c["before_hello"] += 1
             elif kind == 1:
                 c["hellos"] += 1
-                if pending:
-                    out.append(self._flush())
+                if rows:
+                    out.append(_build_batch(smap, rows, times, t_host))
+                    rows, times = [], []
                 smap = self._accept_hello(obj[2])
                 n = smap.n if smap is not None else 0
+                n6 = 6 * n
+                mod = smap.ticks_mod if smap is not None else 1
+                # A HELLO comes at boot, on INFO and after SET: sequence tracking starts anew.
+                last, last_tus, t_acc = None, 0, 0
             elif kind == 3:
                 c["events"] += 1
                 self._bounded(self.events, (obj[2], obj[3], obj[4]))
             elif kind == 4:
                 c["acks"] += 1
                 self._bounded(self.acks, (obj[2], obj[3]))
-        if pending:
-            out.append(self._flush())
+        self._last_seq, self._last_tus, self._t_acc = last, last_tus, t_acc
+        if rows:
+            out.append(_build_batch(smap, rows, times, t_host))
+        c["device_drops"] += drops
+        c["cycles"] += sum(len(b) for b in out)
         return out
 
     def _bounded(self, lst: list, item) -> None:
@@ -241,39 +257,29 @@ class CycleAligner:
                 f"and lacks layout ids {missing}"
             )
             self.sensor_map = None
-            self._last_seq = None
             return None
         self.mismatch = None
         if self.sensor_map is None or not _same_map(self.sensor_map.hello, info):
             self.sensor_map = SensorMap.from_hello(info)
         else:
             self.sensor_map = SensorMap(info, *(getattr(self.sensor_map, k) for k in ("ids_scan", "ids", "order", "scale", "ticks_mod")))
-        # A HELLO comes at boot, on INFO and after SET: sequence tracking starts anew.
-        self._last_seq = None
         return self.sensor_map
-
-    def _flush(self) -> CycleBatch:
-        # Called before the map changes, so the pending rows belong to the current map.
-        rows = self._pending[:]
-        self._pending.clear()  # in place: push() holds a reference to this list
-        return _build_batch(self.sensor_map, rows)
 
 
 def _all_reset(status: bytes) -> bool:
     return all(b & P.ST_RESET for b in status)
 
 
-def _build_batch(smap: SensorMap, rows: list) -> CycleBatch:
+def _build_batch(smap: SensorMap, rows: list, times: list, t_host: float) -> CycleBatch:
     k = len(rows)
     n = smap.n
-    seq = np.fromiter((r[0] for r in rows), dtype=np.int64, count=k)
-    t = np.fromiter((r[1] for r in rows), dtype=np.float64, count=k) * 1e-6
-    t_host = np.fromiter((r[2] for r in rows), dtype=np.float64, count=k)
-    drops = np.fromiter((r[3] for r in rows), dtype=np.int64, count=k)
-    status_scan = np.frombuffer(b"".join(r[4] for r in rows), dtype=np.uint8).reshape(k, n)
-    raw_scan = np.frombuffer(b"".join(r[5] for r in rows), dtype="<i2").reshape(k, n, 3)
+    seq = np.array([r[2] for r in rows], dtype=np.int64)
+    drops = np.array([r[5] for r in rows], dtype=np.int64)
+    t = np.array(times, dtype=np.float64) * 1e-6
+    status_scan = np.frombuffer(b"".join([r[6] for r in rows]), dtype=np.uint8).reshape(k, n)
+    raw_scan = np.frombuffer(b"".join([r[7] for r in rows]), dtype="<i2").reshape(k, n, 3)
     order = smap.order
     status = status_scan[:, order]
     field_ut = raw_scan[:, order, :] * smap.scale
     valid = (status & P.ST_UNUSABLE) == 0
-    return CycleBatch(smap, seq, t, t_host, field_ut, valid, status, drops)
+    return CycleBatch(smap, seq, t, np.full(k, t_host), field_ut, valid, status, drops)

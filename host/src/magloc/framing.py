@@ -10,6 +10,7 @@ the hot path builds no extra objects; ``frame_to_dict`` turns one into a JSON-fr
 
 from __future__ import annotations
 
+import struct
 import zlib
 
 import msgpack
@@ -26,7 +27,8 @@ _cobs_decode = cobs.decode
 _CobsError = cobs.DecodeError
 _crc32 = zlib.crc32
 _unpackb = msgpack.unpackb
-_from_le = int.from_bytes
+# CRC-32 of (body ‖ CRC32_LE(body)) for every body: the standard CRC-32 residue.
+_CRC_RESIDUE = 0x2144DF1C
 
 
 def _is_int(v) -> bool:
@@ -84,6 +86,38 @@ def _check_data(obj: list) -> bool:
         if type(v) is not int or not 0 <= v <= 0xFFFFFFFF:
             return False
     return True
+
+
+_DATA_PREFIX = b"\x98\x01\x02\xce"
+_U32X4 = struct.Struct(">IxIxIxI")
+
+
+def _parse_canonical_data(dec: bytes):
+    """Parse a DATA body in the canonical fixed layout of SPEC §3.2 without msgpack.
+
+    ``dec`` is the COBS-decoded frame (body + 4 CRC bytes), starting with ``_DATA_PREFIX``. Returns
+    the same list msgpack would give, or None when the bytes are not exactly that layout (the
+    caller then takes the general msgpack path). The checks make the two paths equivalent: a body
+    accepted here is exactly one msgpack array of the DATA schema.
+    """
+    end = len(dec) - 4
+    if end < 29 or dec[8] != 0xCE or dec[13] != 0xCE or dec[18] != 0xCE or dec[23] != 0xC4:
+        return None
+    n = dec[24]
+    p = 25 + n
+    n6 = 6 * n
+    if n == 0 or p + 2 > end:
+        return None
+    if n6 <= 255:
+        if dec[p] != 0xC4 or dec[p + 1] != n6 or end != p + 2 + n6:
+            return None
+        raw = dec[p + 2 : end]
+    else:
+        if dec[p] != 0xC5 or end != p + 3 + n6 or (dec[p + 1] << 8 | dec[p + 2]) != n6:
+            return None
+        raw = dec[p + 3 : end]
+    seq, t_us, dur_us, drops = _U32X4.unpack_from(dec, 4)
+    return [1, 2, seq, t_us, dur_us, drops, dec[25:p], raw]
 
 
 def _check_event(obj: list) -> bool:
@@ -207,6 +241,7 @@ class FrameDecoder:
         accept = self._accept
         accepted = self.accepted
         maxlen = self._max
+        data_ok = P.DATA in accept
         for enc in parts:
             if not enc:
                 continue  # empty frame between the two delimiters, or a part already counted
@@ -221,12 +256,18 @@ class FrameDecoder:
             if len(dec) < 5:
                 rej["cobs"] += 1
                 continue
-            body = dec[:-4]
-            if _crc32(body) != _from_le(dec[-4:], "little"):
+            # CRC over body and its appended CRC gives the fixed residue iff they agree.
+            if _crc32(dec) != _CRC_RESIDUE:
                 rej["crc"] += 1
                 continue
+            if data_ok and dec[:4] == _DATA_PREFIX:
+                obj = _parse_canonical_data(dec)
+                if obj is not None:
+                    accepted[2] = accepted.get(2, 0) + 1
+                    out.append(obj)
+                    continue
             try:
-                obj = _unpackb(body, raw=False, strict_map_key=False)
+                obj = _unpackb(dec[:-4], raw=False, strict_map_key=False)
             except Exception:  # noqa: BLE001 - any unpack failure is the 'msgpack' cause, by spec
                 rej["msgpack"] += 1
                 continue
@@ -236,8 +277,18 @@ class FrameDecoder:
                 and len(obj) == 8
                 and obj[0] == 1
                 and obj[1] == 2
-                and 2 in accept
-                and _check_data(obj)
+                and data_ok
+                and type(obj[6]) is bytes
+                and type(obj[7]) is bytes
+                and len(obj[7]) == 6 * len(obj[6]) > 0
+                and type(obj[2]) is int
+                and 0 <= obj[2] <= 0xFFFFFFFF
+                and type(obj[3]) is int
+                and 0 <= obj[3] <= 0xFFFFFFFF
+                and type(obj[4]) is int
+                and 0 <= obj[4] <= 0xFFFFFFFF
+                and type(obj[5]) is int
+                and 0 <= obj[5] <= 0xFFFFFFFF
             ):
                 accepted[2] = accepted.get(2, 0) + 1
                 out.append(obj)
