@@ -1,0 +1,69 @@
+"""Firmware benchmarks on the virtual board under the micropython unix port.
+
+Prints (1) heap bytes allocated per steady-state cycle (gc.mem_alloc over 1,000 cycles; goal 0),
+(2) I2C bus time per cycle from the emulator's bus accounting at 400 kHz, 20 sensors on
+5 channels x 4 addresses, with its ratio to the topology minimum (goal <= 1.05x) and the
+modeled cycle rate, (3) interpreter time per cycle on this host (a relative figure).
+
+    .venv/bin/python benchmarks/firmware.py
+"""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+FW = ROOT / "firmware"
+VB = ROOT / "host" / "src" / "magloc" / "vboard"
+BIN = Path(sys.executable).parent
+MP = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
+MPYC = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
+CYCLES = 1000
+# Interpreter-time baseline: measured on the development host (2-core VM) at commit time;
+# compare like with like (same machine), the ratio is what catches regressions.
+WALL_BASELINE_US = 630.0
+
+
+def main():
+    if not MP or not MPYC:
+        print("micropython / mpy-cross not found; install the test extras")
+        return 1
+    with tempfile.TemporaryDirectory() as d:
+        for src in list(FW.glob("*.py")) + list(VB.glob("*.py")):
+            if src.stem in ("__init__", "main", "boot", "manifest"):
+                continue
+            subprocess.run([MPYC, "-o", os.path.join(d, src.stem + ".mpy"), str(src)], check=True)
+        cfg = json.loads((FW / "config.json").read_text())
+        cfg["vboard"] = {"fields": {str(i): [1000 * i, -700 * i, 30000] for i in range(20)}}
+        cp = os.path.join(d, "cfg.json")
+        with open(cp, "w") as f:
+            json.dump(cfg, f)
+        p = subprocess.run([MP, "-X", "heapsize=160k", "-m", "bench_mp", cp, str(CYCLES)], capture_output=True,
+                           text=True, env=dict(os.environ, MICROPYPATH=d), check=True)
+        r = json.loads(p.stdout)
+    n, ch, freq = r["n"], r["channels"], r["freq"]
+    # Topology minimum: per phase one mux write (S, addr, mask, P = 20 clocks) per channel;
+    # SM + status = 39 clocks and RM XYZ = 93 clocks per sensor (hardware-facts §8).
+    min_clocks = 2 * ch * 20 + n * (39 + 93)
+    bus_us = r["clocks_per_cycle"] * 1e6 / freq
+    min_us = min_clocks * 1e6 / freq
+    cycle_us = r["virtual_us_per_cycle"]
+    bound = "bus" if bus_us >= r["tconv_us"] else "conversion"
+    print(f"firmware benchmark: {n} sensors, {ch} channels, {freq // 1000} kHz, {CYCLES} cycles, micropython -X heapsize=160k")
+    print(f"(1) heap allocated per steady-state cycle: {r['alloc_bytes'] / CYCLES:.1f} B "
+          f"(total {r['alloc_bytes']} B; baseline/goal 0 B)")
+    print(f"(2) I2C bus time per cycle: {bus_us:.1f} us ({r['clocks_per_cycle']:.0f} clocks, "
+          f"{r['xfers_per_cycle']:.0f} transactions); topology minimum {min_us:.1f} us; ratio {bus_us / min_us:.3f}x (goal <= 1.05x)")
+    print(f"    modeled cycle: {cycle_us:.0f} us = {1e6 / cycle_us:.1f} Hz, {bound}-bound "
+          f"(tconv {r['tconv_us']} us overlaps the SM pass; SM pass + wait + RM pass)")
+    print(f"(3) interpreter time per cycle (unix port, this host): {r['wall_us_per_cycle']:.0f} us "
+          f"(baseline {WALL_BASELINE_US:.0f} us; ratio {r['wall_us_per_cycle'] / WALL_BASELINE_US:.2f}x)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
