@@ -171,7 +171,7 @@ def parse_path(spec: str, steps: int, rate_hz: float, axis, rng: np.random.Gener
         elif kind == "line" and len(parts) == 2:
             path = line(_vec(parts[0], "start") * mm, _vec(parts[1], "end") * mm, steps, (0, 0, 1), rate_hz)
         elif kind == "circle" and len(parts) == 2:
-            ax = "tangent" if axis == "tangent" else (0, 0, 1)
+            ax = "tangent" if isinstance(axis, str) and axis == "tangent" else (0, 0, 1)
             path = circle(_vec(parts[0], "center") * mm, float(parts[1]) * mm, steps, ax, rate_hz)
         elif kind == "grid" and len(parts) == 3:
             axes = []
@@ -188,7 +188,7 @@ def parse_path(spec: str, steps: int, rate_hz: float, axis, rng: np.random.Gener
     except ValueError:
         msg = f"Input path must be one of {_PATH_FORMS}; instead received {spec!r}."
         raise InputError(msg) from None
-    if axis == "random" and kind != "random":
+    if isinstance(axis, str) and axis == "random" and kind != "random":
         return MagnetPath(path.t, path.position, random_axes(len(path), rng))
     if fixed is not None:
         return MagnetPath(path.t, path.position, np.broadcast_to(np.asarray(fixed, float), path.position.shape))

@@ -253,6 +253,6 @@ def write_simulation(sim: Simulation, layout, samples_path, truth_path=None) -> 
     """Write the samples CSV (µT) and, if asked, the truth CSV (mm) in the engine's formats."""
     from magloc import samples  # the project's one CSV reader/writer
 
-    samples.write_samples(samples_path, layout.ids, sim.t, sim.field_ut * 1e-6)
+    samples.write_samples(samples_path, sim.t, sim.field_ut * 1e-6, layout.ids)
     if truth_path is not None:
         samples.write_truth(truth_path, sim.t, sim.truth.position, sim.truth.axis)
