@@ -43,7 +43,7 @@ def corrupted_streams(draw):
         st.sampled_from(["flip", "delete", "insert", "zero", "truncate"]),
         st.integers(0, len(stream) - 1),
         st.integers(0, 255),
-    ), max_size=6))
+    ), max_size=6, unique_by=lambda op: op[1]))  # distinct positions: applied top-down, none shifts another
     touched = set()
     # Apply from the highest position down so earlier positions keep their meaning.
     for kind, pos, val in sorted(ops, key=lambda o: -o[1]):
