@@ -75,7 +75,9 @@ ASSUMPTIONS = [
      f"search heights {SEARCH_HEIGHTS[0] / MM:g}-{SEARCH_HEIGHTS[1] / MM:g} mm; the noise weights are the "
      "effective per-reading noise."),
     ("Metrics", "position error = paper eq. 10; angle = paper eq. 12 (arccos |cos θ|, sign ignored). "
-     f"A gross failure is > {GROSS[0]:g} mm or > {GROSS[1]:g}° (axis sign counted)."),
+     f"A gross failure is > {GROSS[0]:g} mm or > {GROSS[1]:g}° (axis sign counted), or a failed fit. Statistics "
+     "are over the converged fits; a fit the solver calls converged but that lies more than 1 m from the board "
+     "counts as failed (it happens only where the field is at the noise level)."),
 ]
 
 
@@ -127,6 +129,8 @@ def cases(quick: bool = False) -> list[Case]:
             continue
         out.append(Case("exp2_height", f"height {h} mm", ("4xm", 5), (0.0, 0.0, h * MM), FILTER_WINDOW,
                         {"pos_mean": p, "ang_mean": a}))
+    out.append(Case("exp2_height_debias", "height 50 mm, floor bias removed on the host", ("4xm", 5),
+                    (0.0, 0.0, 50 * MM), FILTER_WINDOW, {}, debias=True))
     horiz = {50: (2.46, 5.16, 1.65, 4.56, 7.52, 2.16), 100: (4.0, 7.68, 2.48, 5.12, 11.5, 2.17),
              150: (3.7, 6.15, 1.66, 5.03, 11.32, 1.54), 200: (4.32, 9.87, 2.16, 5.45, 12.4, 2.58)}
     keys = ("pos_mean", "pos_max", "pos_min", "ang_mean", "ang_max", "ang_min")
@@ -141,6 +145,9 @@ def cases(quick: bool = False) -> list[Case]:
     for k, xy in EXP3_POSITIONS.items():
         out.append(Case("exp3", f"No.{k}", ("4xm", 5), (xy[0], xy[1], HEIGHT), FILTER_WINDOW,
                         dict(zip(keys, t1[k] + t2[k], strict=True))))
+    xy = EXP3_POSITIONS[1]
+    out.append(Case("exp3", "No.1, floor bias removed on the host", ("4xm", 5), (xy[0], xy[1], HEIGHT),
+                    FILTER_WINDOW, {}, debias=True))
     return out
 
 
@@ -159,6 +166,7 @@ class CaseResult:
     ang: list  # per-trial angle error (eq. 12), degrees
     estimates: list  # per-trial estimated position, mm
     converged: float
+    runaway: int  # solver said converged, but the pose is more than 1 m away (counted as failed)
     gross: int
     bound_pos_rms: float
     bound_ang_rms: float
@@ -196,7 +204,9 @@ def run_case(task) -> CaseResult:
     pos = metrics.position_error(sol.position, truth_p) / MM
     ang = np.degrees(metrics.angle_error(sol.axis, truth_a, signed_axis=False))
     ang_signed = np.degrees(metrics.angle_error(sol.axis, truth_a))
-    ok = sol.converged
+    # a "converged" fit more than 1 m from the board is a failure, not a number to average
+    runaway = np.linalg.norm(sol.position, axis=1) > 1.0
+    ok = sol.converged & ~runaway
     pos = np.where(ok, pos, np.nan)
     ang = np.where(ok, ang, np.nan)
     gross = int(np.sum(~ok | (pos > GROSS[0]) | (ang_signed > GROSS[1])))
@@ -205,7 +215,7 @@ def run_case(task) -> CaseResult:
     cov_a = b.covariance[0, 3:5, 3:5] * (180 / math.pi) ** 2
     return CaseResult(
         case=case, n_trials=len(frames), noise_ut=sigma, pos=pos.tolist(), ang=ang.tolist(),
-        estimates=(sol.position / MM).tolist(), converged=float(ok.mean()), gross=gross,
+        estimates=(sol.position / MM).tolist(), converged=float(ok.mean()), runaway=int(runaway.sum()), gross=gross,
         bound_pos_rms=float(b.position_rms[0] / MM), bound_ang_rms=float(np.degrees(b.angle_rms[0])),
         bound_pos_mean=bound_mean_norm(cov_p), bound_ang_mean=bound_mean_norm(cov_a),
         bound_pos_cov=cov_p.tolist(), bound_ang_cov=cov_a.tolist(),
@@ -383,7 +393,7 @@ def _fig_positions(results, kind, path, fig_no):
 
 def _fig_exp3(results, path):
     plt = pyplot()
-    rs = [r for r in results if r.case.experiment == "exp3"]
+    rs = [r for r in results if r.case.experiment == "exp3" and not r.case.debias]
     layout = board("4xm", 5)
     fig, ax = plt.subplots(figsize=(6, 6.5))
     ax.scatter(layout.positions[:, 0] / MM, layout.positions[:, 1] / MM, marker="s", s=60, color="0.6", label="sensors")
@@ -436,6 +446,15 @@ def _notes(results: list[CaseResult]) -> list[str]:
                    f"reading; the bound on the mean error there is {_fmt(far.bound_pos_mean)} mm, while the paper "
                    f"reports {far.case.paper['pos_mean']} mm. Errors far below the bound can only come from an "
                    "estimator that leans on prior knowledge (e.g. an LM start near the truth that the data cannot move).")
+    low = [r for r in h if r.stats("pos")["rms"] > 1.5 * r.bound_pos_rms and r.peak_field_ut < 20 * r.noise_ut]
+    if low:
+        out.append("**Far cases: our errors exceed the bound.** " + "; ".join(
+            f"{r.case.label}: peak field {r.peak_field_ut:.2f} µT over {r.noise_ut:.2f} µT noise, RMS error "
+            f"{r.stats('pos')['rms']:.3g} mm against a bound of {r.bound_pos_rms:.3g} mm, {r.gross} of {r.n_trials} gross"
+            for r in low) + ". The bound is a small-error (high signal-to-noise) limit; when the signal is a few "
+            "times the noise the fit's errors are non-Gaussian and larger. The bound holds for unbiased estimators; "
+            "a fit beats it only by leaning on prior knowledge (a start near the truth, a bounded search), so the "
+            "paper's few-mm errors at 100-200 mm say more about its starting point than about its readings.")
     f_u = by.get(("filter", "2×8 unfiltered"))
     f_f = by.get(("filter", "2×8 filtered"))
     if f_u and f_f:
@@ -443,15 +462,23 @@ def _notes(results: list[CaseResult]) -> list[str]:
                    f"does the bound (2×8: {_fmt(f_u.bound_pos_mean)} → {_fmt(f_f.bound_pos_mean)} mm). The paper's "
                    "2×n result (filtered worse than unfiltered in its Figure 4) cannot come from random noise; "
                    "it points to a systematic error, which no filter removes.")
-    fb = by.get(("filter", "4×5 filtered, floor bias removed on the host"))
-    ff = by.get(("filter", "4×5 filtered"))
-    if fb and ff:
+    pairs = []
+    for r in results:
+        if r.case.debias:
+            plain = by.get((r.case.experiment.removesuffix("_debias"), r.case.label.split(",")[0]))
+            if plain is not None:
+                pairs.append((plain, r))
+    if pairs:
+        txt = "; ".join(f"{p.case.label}: RMS position error {p.stats('pos')['rms']:.3f} mm with the floor, "
+                        f"{r.stats('pos')['rms']:.3f} mm with the bias added back, bound {p.bound_pos_rms:.3f} mm "
+                        f"(angle {p.stats('ang')['rms']:.2f}° / {r.stats('ang')['rms']:.2f}° / bound "
+                        f"{p.bound_ang_rms:.2f}°)" for p, r in pairs)
         out.append(f"**Our own filter has a bias.** The firmware's `sum // W` (SPEC §3.2.2) rounds toward −∞, a "
                    f"bias of −(W−1)/(2W) LSB = {-(FILTER_WINDOW - 1) / (2 * FILTER_WINDOW) * SENSOR.sensitivity[0]:.3f} µT "
-                   "on every axis of every sensor, which the dipole fit cannot absorb. 4×5 filtered: RMS error "
-                   f"{ff.stats('pos')['rms']:.3f} mm with the floor, {fb.stats('pos')['rms']:.3f} mm when the host adds "
-                   f"the bias back, against a bound of {ff.bound_pos_rms:.3f} mm. Rounding to nearest in the firmware "
-                   "(`(sum + W // 2) // W`) or the host correction removes it.")
+                   f"(X, Y) on every sensor, which the dipole fit cannot absorb. {txt}. Rounding to nearest in the "
+                   "firmware (`(sum + W // 2) // W`), or the host adding (W−1)/(2W) LSB, removes it. This is the "
+                   "main reason our filtered errors sit above the bound at 30 mm; the finite-cylinder model error "
+                   "is negligible there.")
     out.append("**Field noise quoted by the paper** (0.13, 1.735, 1.153 mT between filtered and unfiltered): the "
                "magnet's field at 30 mm is about 0.05 mT, so an mT-level noise would make every bound metres wide. "
                "The figures are likely µT (or refer to something other than noise); at 1.7 µT the bounds in the "
@@ -489,7 +516,7 @@ def write_report(results: list[CaseResult], out: Path, *, seed: int, trials: int
          ["fig10_exp3_positions.png"]),
     ]
     for exp, title, keys, figs in groups:
-        rs = [r for r in results if r.case.experiment == exp]
+        rs = [r for r in results if r.case.experiment in (exp, exp + "_debias")]
         if not rs:
             continue
         sections += ["", f"## {title}", ""]
