@@ -24,12 +24,12 @@ def test_sensitivity_table_spot_values():
 def test_quantize_rounds_to_nearest_count():
     cfg = mlx.SensorConfig(gain_sel=7, res=(0, 1, 2))
     lsb = cfg.sensitivity  # 0.15, 0.30, 0.242*4
-    field = np.array([[3.4 * lsb[0], -2.6 * lsb[1], 10.49 * lsb[2]]])
-    assert mlx.quantize(field, cfg).tolist() == [[3, -3, 10]]
+    field = np.array([[3.4 * lsb[0], -2.6 * lsb[1], 10.49 * lsb[2]], [2.5 * lsb[0], -2.5 * lsb[1], 0]])
+    assert mlx.quantize(field, cfg).tolist() == [[3, -3, 10], [3, -2, 0]]  # halves up, like the emulator
 
 
 @pytest.mark.parametrize(
-    ("res", "lo", "hi"), [(0, -32768, 32767), (1, -32768, 32767), (2, -32768, 32767), (3, -16384, 32767)]
+    ("res", "lo", "hi"), [(0, -32768, 32767), (1, -32768, 32767), (2, -32768, 32767), (3, -16384, 16383)]
 )
 def test_saturation_rails_by_res(res, lo, hi):
     cfg = mlx.SensorConfig(gain_sel=0, res=res)
@@ -97,3 +97,15 @@ def test_effective_noise_of_filtered_reading_matches_simulation():
 def test_bad_settings_are_refused(kw):
     with pytest.raises(InputError):
         mlx.SensorConfig(**kw)
+
+
+def test_same_sensitivity_rails_and_rounding_as_the_virtual_board():
+    emu = pytest.importorskip("magloc.vboard.emu")
+    for g in range(8):
+        for r in range(4):
+            want = [emu.lsb_pt(g, r, False) * 1e-6] * 2 + [emu.lsb_pt(g, r, True) * 1e-6]
+            # the emulator keeps gain factors in thousandths (1.667, 1.333), as the closed form does
+            assert mlx.sensitivity_ut(g, r).tolist() == pytest.approx(want, rel=1e-9)
+    for r in range(4):
+        lo, hi = mlx.count_limits(r)
+        assert (lo[0], hi[0]) == (emu._RAIL_LO[r], emu._RAIL_HI[r])

@@ -9,11 +9,11 @@ Sensitivity (hardware-facts §3, closed form shared by the driver and the emulat
 
 Only HALLCONF = 0xC is modelled.
 
-Output encoding and saturation (protocol/SPEC.md §3.2.2): the chip's 16-bit word is two's complement
-for RES 0 and 1, ``count + 32768`` for RES 2 and ``count + 16384`` for RES 3; the word saturates at
-0..65535 (-32768..32767 for the signed forms); the firmware decodes the word back to a signed count
-and clamps it to int16. So the decoded count lies in [-32768, 32767] for RES 0..2 and in
-[-16384, 32767] for RES 3 (the RES 3 word cannot go below 0).
+Output encoding and saturation (hardware-facts §3, protocol/SPEC.md §3.2.2): the chip's 16-bit word is
+two's complement for RES 0 and 1, ``count + 32768`` for RES 2 and ``count + 16384`` for RES 3. The
+count saturates at the rails [-32768, 32767] for RES 0..2 and [-16384, 16383] for RES 3 (the RES 3
+range is UNVERIFIED; these rails MUST match firmware/mlx90393.py ``RAIL_*`` and the virtual board's
+emulator, magloc/vboard/emu.py). Rounding is to the nearest count, halves up, as the emulator does.
 
 Noise: **UNVERIFIED**. The datasheet's RMS noise table could not be retrieved (hardware-facts §3),
 so the noise is a configurable table `NoiseTable` indexed by (OSR, DIG_FILT). Its default is
@@ -191,7 +191,7 @@ def count_limits(res) -> tuple[np.ndarray, np.ndarray]:
     """Lowest and highest decoded count per axis for the RES setting(s); each shape (3,)."""
     res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
     lo = np.where(res == 3, -16384, -32768)
-    hi = np.full(3, 32767)
+    hi = np.where(res == 3, 16383, 32767)
     return lo, hi
 
 
@@ -218,11 +218,12 @@ def decode_word(word: np.ndarray, res) -> np.ndarray:
 def quantize(field_ut: np.ndarray, config: SensorConfig) -> np.ndarray:
     """Noise-free field (µT, sensor axes, shape (..., 3)) to decoded, saturated counts (int64).
 
-    Rounds to the nearest count, then saturates the way the word encoding does.
+    Rounds to the nearest count (halves up), saturates at the rails, encodes the output word and
+    decodes it the way the firmware does.
     """
-    counts = np.rint(np.asarray(field_ut, dtype=float) / config.sensitivity)
+    counts = np.floor(np.asarray(field_ut, dtype=float) / config.sensitivity + 0.5)
     lo, hi = count_limits(config.res)
-    counts = np.clip(counts, lo - 1, hi + 1).astype(np.int64)  # keep within int64 before encoding
+    counts = np.clip(counts, lo, hi).astype(np.int64)
     return decode_word(encode_word(counts, config.res), config.res)
 
 

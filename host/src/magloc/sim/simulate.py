@@ -25,7 +25,7 @@ from magloc.errors import InputError
 from magloc.model import to_sensor_frame
 from magloc.sim.magnet import PointDipole, Source, source_from_layout
 from magloc.sim.paths import MagnetPath
-from magloc.sim.sensor import SensorConfig, measure, moving_average, to_field_ut
+from magloc.sim.sensor import SensorConfig, count_limits, measure, moving_average, to_field_ut
 
 __all__ = [
     "EARTH_FIELD",
@@ -243,8 +243,8 @@ def simulate(
     B = sensor_fields(layout, path, source, errors=errors, earth=earth)
     rng = None if seed is None else np.random.default_rng(seed)
     raw = measure(B * 1e6, config, rng)
-    lo = np.where(np.asarray(config.res) == 3, -16384, -32768)
-    saturated = np.any((raw <= lo) | (raw >= 32767), axis=-1)
+    lo, hi = count_limits(config.res)
+    saturated = np.any((raw <= lo) | (raw >= hi), axis=-1)
     counts = moving_average(raw, window)
     return Simulation(path.t, counts, to_field_ut(counts, config), saturated, path, config, window)
 
