@@ -6,7 +6,7 @@ import subprocess
 
 import pytest
 
-from conftest import FW, MICROPYTHON, MPY_CROSS, HEAP
+from fwhelpers import FW, MICROPYTHON, MPY_CROSS, HEAP
 
 
 @pytest.mark.parametrize("src", sorted(p.name for p in FW.glob("*.py")))

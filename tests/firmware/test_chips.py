@@ -2,7 +2,7 @@
 
 import pytest
 
-from conftest import FW, VB
+from fwhelpers import FW, VB
 
 
 @pytest.fixture

@@ -4,7 +4,7 @@ import struct
 
 import pytest
 
-from conftest import P, base_config, command, expected_counts
+from fwhelpers import P, base_config, command, expected_counts
 
 FIELDS = {str(i): [1000 * i - 7000, -450 * i + 3000, 20000 + 731 * i] for i in range(20)}
 CYCLE_US = 7100  # 20 sensors, 5 channels, 400 kHz: bus time bounds the cycle

@@ -1,0 +1,148 @@
+"""Helpers and fixtures for the firmware tests (imported by conftest.py; a module name of its own so
+that `from fwhelpers import ...` cannot clash with another directory's conftest.py): build .mpy files, run the virtual board under the real
+``micropython`` unix port (or in-process under CPython for coverage), decode its output with
+the host decoder (magloc.framing.FrameDecoder)."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+FW = ROOT / "firmware"
+VB = ROOT / "host" / "src" / "magloc" / "vboard"
+BIN = Path(sys.executable).parent
+MICROPYTHON = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
+MPY_CROSS = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
+HEAP = "160k"  # about an RP2040's free heap
+
+from magloc import protocol as P  # noqa: E402
+from magloc.framing import FrameDecoder  # noqa: E402
+
+
+def base_config(**over):
+    c = json.loads((FW / "config.json").read_text())
+    c.update(over)
+    return c
+
+
+def expected_counts(n_t, gain=7, res=0, z=False):
+    lsb_pt = (242 if z else 150) * (5000, 4000, 3000, 2500, 2000, 1667, 1333, 1000)[gain] << res
+    return round(n_t * 1000 / lsb_pt)
+
+
+@pytest.fixture(scope="session")
+def mpy_dir(tmp_path_factory):
+    if MICROPYTHON is None or MPY_CROSS is None:
+        pytest.skip("micropython / mpy-cross not installed")
+    d = tmp_path_factory.mktemp("mpy")
+    for src in list(FW.glob("*.py")) + list(VB.glob("*.py")):
+        if src.stem in ("__init__", "main", "boot", "manifest"):
+            continue
+        subprocess.run([MPY_CROSS, "-o", str(d / (src.stem + ".mpy")), str(src)], check=True)
+    return d
+
+
+class Result:
+    def __init__(self, out, err=b"", rc=0):
+        self.out = out
+        self.err = err
+        self.rc = rc
+        self.dec = FrameDecoder()
+        self.frames = self.dec.feed(out)
+        self.data = [f for f in self.frames if f[1] == P.DATA]
+        self.hellos = [f[2] for f in self.frames if f[1] == P.HELLO]
+        self.events = [(f[2], f[3], f[4]) for f in self.frames if f[1] == P.EVENT]
+        self.acks = [(f[2], f[3]) for f in self.frames if f[1] == P.ACK]
+
+    def events_of(self, code):
+        return [e for e in self.events if e[0] == code]
+
+    def raw(self, frame, i):
+        r = frame[7]
+        return tuple(int.from_bytes(r[6 * i + 2 * k : 6 * i + 2 * k + 2], "little", signed=True) for k in range(3))
+
+
+def command(cmd_type, token, changes=None):
+    return P.frame(P.encode_command(cmd_type, token, changes))
+
+
+@pytest.fixture
+def vboard(mpy_dir, tmp_path):
+    """run(cfg, until_us, stdin=b"", fields=None, hold_input_us=0, cpython=False) -> Result"""
+
+    def run(cfg, until_us, stdin=b"", fields=None, hold_input_us=0, cpython=False, extra=()):
+        (tmp_path / "config.json").write_text(json.dumps(cfg) if isinstance(cfg, dict) else cfg)
+        args = ["--until-us", str(until_us)]
+        if fields:
+            args += ["--fields", str(fields)]
+        if hold_input_us:
+            args += ["--hold-input-us", str(hold_input_us)]
+        args += list(extra)
+        if cpython:
+            cmd = [sys.executable, str(VB / "vboard_main.py"), "--fw", str(FW)] + args
+            env = dict(os.environ)
+        else:
+            cmd = [MICROPYTHON, "-X", "heapsize=" + HEAP, "-m", "vboard_main"] + args
+            env = dict(os.environ, MICROPYPATH=str(mpy_dir))
+        p = subprocess.run(cmd, input=stdin, capture_output=True, cwd=tmp_path, env=env, timeout=120)
+        assert p.returncode == 0, p.stderr.decode() + p.stdout[-2000:].decode("latin-1")
+        return Result(p.stdout, p.stderr, p.returncode)
+
+    return run
+
+
+@pytest.fixture
+def inproc(tmp_path, monkeypatch):
+    """Run the firmware + emulator in this CPython process (coverage). Returns a function
+    run(cfg, until_us, script=[(t_us, bytes)], fields=None) -> (Result, holder)."""
+    for p in (str(FW), str(VB)):
+        monkeypatch.syspath_prepend(p)
+    for m in ("app", "wire", "config", "scanner", "mlx90393", "tca9548a", "port", "emu", "vboard_main"):
+        sys.modules.pop(m, None)
+    import vboard_main
+
+    class ScriptPort:
+        def __init__(self):
+            self.out = bytearray()
+            self.script = []
+            self.clock = None
+            self.stalled = False
+            self.pending = b""
+
+        def writable(self):
+            return not self.stalled
+
+        def write(self, mv):
+            self.out += bytes(mv)
+
+        def read_byte(self):
+            if not self.pending and self.script and self.clock.now_us() >= self.script[0][0]:
+                self.pending = self.script.pop(0)[1]
+            if not self.pending:
+                return -1
+            b = self.pending[0]
+            self.pending = self.pending[1:]
+            return b
+
+    def run(cfg, until_us, script=(), fields=None, log_limit=0):
+        monkeypatch.chdir(tmp_path)
+        (tmp_path / "config.json").write_text(json.dumps(cfg) if isinstance(cfg, dict) else cfg)
+        port = ScriptPort()
+        port.script = sorted(script)
+        a, holder = vboard_main.make(config="config.json", fields=fields, until_us=until_us,
+                                     fw=str(FW), port=port, log_limit=log_limit)
+        port.clock = holder["clock"]
+        try:
+            a.run()
+        except SystemExit:
+            pass
+        return Result(bytes(port.out)), holder
+
+    yield run
+    for m in ("app", "wire", "config", "scanner", "mlx90393", "tca9548a", "port", "emu", "vboard_main"):
+        sys.modules.pop(m, None)
