@@ -39,7 +39,7 @@ _ERR_LIMIT = const(3)  # consecutive ERROR cycles before a sensor is reset
 class MovingAverage:
     """Per sensor and axis integer ring buffers, window W (1 = off). Allocation-free.
 
-    The mean is ``sum // count`` (SPEC §3.2.2), with count < W while the window fills.
+    The mean is ``(sum + count // 2) // count`` (SPEC §3.2.2), with count < W while the window fills.
     """
 
     def __init__(self, n, w):
@@ -86,9 +86,12 @@ class MovingAverage:
         s[j + 2] += z
         p += 1
         self.pos[i] = 0 if p == w else p
-        self.x = s[j] // c
-        self.y = s[j + 1] // c
-        self.z = s[j + 2] // c
+        # Round half up, not floor: a floor biases every axis by -(W-1)/(2W) LSB, which the
+        # dipole fit cannot absorb (must match protocol/SPEC.md §3.2.2).
+        h = c >> 1
+        self.x = (s[j] + h) // c
+        self.y = (s[j + 1] + h) // c
+        self.z = (s[j + 2] + h) // c
         return c < w
 
 

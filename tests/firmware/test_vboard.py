@@ -137,7 +137,7 @@ def test_garbage_and_malformed_commands(vboard):
 
 
 def test_set_filter_window(vboard, tmp_path):
-    """SET filter=4 mid-run: ACK, new HELLO, FILLING, and each output is floor(mean) of the
+    """SET filter=4 mid-run: ACK, new HELLO, FILLING, and each output is the rounded-half-up mean of the
     last 4 unfiltered samples (compared with an identical run without filter)."""
     steps = [[(300 * ((k * 7 + i) % 11) - 1500, 40 * k, -25 * k + 90 * i) for i in range(20)] for k in range(60)]
     ff = tmp_path / "ramp.mlxf"
@@ -156,7 +156,8 @@ def test_set_filter_window(vboard, tmp_path):
         s = f[2]
         for i in (0, 5, 19):
             window = [ref.raw(by_seq[q], i) for q in range(max(res.data[k0][2], s - 3), s + 1)]
-            want = tuple(sum(w[a] for w in window) // len(window) for a in range(3))
+            n = len(window)
+            want = tuple((sum(w[a] for w in window) + n // 2) // n for a in range(3))
             assert res.raw(f, i) == want
     assert any(ref.raw(by_seq[f[2]], 0) != res.raw(f, 0) for f in res.data[k0 + 4:])
 

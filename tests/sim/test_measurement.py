@@ -51,16 +51,18 @@ def test_word_encoding_round_trip():
     assert mlx.encode_word(np.array([[0, -1, 1]]), 3).tolist() == [[16384, 16383, 16385]]
 
 
-def test_moving_average_is_floor_of_window_sum():
+def test_moving_average_rounds_half_up():
     rng = np.random.default_rng(3)
     x = rng.integers(-40000, 40000, size=(50, 4, 3))
     for w in (1, 2, 3, 4, 7, 16):
         got = mlx.moving_average(x, w)
         for t in range(50):
             lo = max(0, t - w + 1)
-            want = x[lo : t + 1].sum(axis=0) // (t + 1 - lo)  # numpy // floors like Python
+            n = t + 1 - lo
+            want = (x[lo : t + 1].sum(axis=0) + n // 2) // n  # numpy // floors like Python
             assert np.array_equal(got[t], want)
-    assert mlx.moving_average(np.array([-1, -2]), 2).tolist() == [-1, -2]  # -3 // 2 = -2
+    assert mlx.moving_average(np.array([-1, -2]), 2).tolist() == [-1, -1]  # (-3 + 1) // 2 = -1
+    assert mlx.moving_average(np.array([1, 2]), 2).tolist() == [1, 2]  # (3 + 1) // 2 = 2
 
 
 def test_noise_rms_follows_table():

@@ -25,9 +25,9 @@ averaged), anchored at 0.20 µT on every axis for OSR = 0, DIG_FILT = 7 (the eng
 that. Replace the table when the real figures are measured.
 Quantization is applied on top (rounding to the nearest count) and is not part of the table.
 
-Firmware moving average (SPEC §3.2.2): the filtered count is ``sum // W`` over the last W decoded
-counts (rounded toward negative infinity); while the window fills it is the mean of the samples
-so far (``sum // n``, status FILLING).
+Firmware moving average (SPEC §3.2.2): the filtered count is the mean of the last W decoded counts
+rounded half up, ``(sum + W // 2) // W``; while the window fills it is the mean of the n samples so
+far (``(sum + n // 2) // n``, status FILLING).
 """
 
 from __future__ import annotations
@@ -244,9 +244,10 @@ def to_field_ut(counts: np.ndarray, config: SensorConfig) -> np.ndarray:
 
 
 def moving_average(counts: np.ndarray, window: int) -> np.ndarray:
-    """The firmware moving average along axis 0: ``sum // W`` of the last W counts (int64).
+    """The firmware moving average along axis 0: ``(sum + W // 2) // W`` of the last W counts (int64).
 
-    While fewer than W samples exist (FILLING), the result is ``sum // n`` of the n samples so far.
+    Rounded half up, as the firmware does (protocol/SPEC.md §3.2.2). While fewer than W samples
+    exist (FILLING), the result is ``(sum + n // 2) // n`` of the n samples so far.
     ``window = 1`` returns the input unchanged.
     """
     window = _check_int("window", window, 1, 64)
@@ -256,15 +257,15 @@ def moving_average(counts: np.ndarray, window: int) -> np.ndarray:
     if len(c) > window:
         prev[window:] = csum[:-window]
     n = np.minimum(np.arange(1, len(c) + 1), window).reshape((-1,) + (1,) * (c.ndim - 1))
-    return (csum - prev) // n
+    return (csum - prev + n // 2) // n
 
 
 def effective_noise_ut(config: SensorConfig, window: int = 1) -> np.ndarray:
-    """RMS error (X, Y, Z) in µT of one filtered reading: analog noise, quantization and the floor.
+    """RMS error (X, Y, Z) in µT of one filtered reading: analog noise, quantization and the rounding.
 
     Each sample's rounding is treated as uniform and independent (LSB²/12), which holds when the
-    analog noise is about one LSB or more (at 0.8 LSB it is about 4 % low). The ``sum // W`` floor adds a variance of
-    (W² − 1)/(12 W²) LSB² and a bias of −(W − 1)/(2W) LSB (the bias is not in this figure).
+    analog noise is about one LSB or more (at 0.8 LSB it is about 4 % low). Rounding the mean to a count adds a
+    variance of (W² − 1)/(12 W²) LSB² (its bias, under 1/(2W²) LSB with the half-up rule, is left out).
     """
     window = _check_int("window", window, 1, 64)
     lsb = config.sensitivity

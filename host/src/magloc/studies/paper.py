@@ -102,7 +102,6 @@ class Case:
     position: tuple[float, float, float]  # m
     window: int
     paper: dict = field(default_factory=dict)  # keys pos_mean, pos_max, pos_min, ang_mean, ang_max, ang_min
-    debias: bool = False  # host adds (W-1)/(2W) LSB to undo the floor of the firmware's sum // W
 
 
 def cases(quick: bool = False) -> list[Case]:
@@ -113,8 +112,6 @@ def cases(quick: bool = False) -> list[Case]:
     for kind, n, pf, pu in (("2xn", 8, 14.97, 17.85), ("4xm", 5, 3.32, 12.06)):
         out.append(Case("filter", f"{kind[0]}×{n} filtered", (kind, n), c, FILTER_WINDOW, {"pos_mean": pf}))
         out.append(Case("filter", f"{kind[0]}×{n} unfiltered", (kind, n), c, 1, {"pos_mean": pu}))
-    out.append(Case("filter", "4×5 filtered, floor bias removed on the host", ("4xm", 5), c, FILTER_WINDOW,
-                    {}, debias=True))
     # Experiment 1 (Figures 6 and 7).
     e1 = {("2xn", 3): (23.44, 18.03), ("2xn", 4): (15.17, 12.62), ("2xn", 6): (13.8, 8.0), ("2xn", 8): (10.0, 5.7),
           ("4xm", 2): (16.34, 11.58), ("4xm", 3): (10.2, 9.79), ("4xm", 4): (4.74, 5.75), ("4xm", 5): (0.72, 1.35)}
@@ -129,8 +126,6 @@ def cases(quick: bool = False) -> list[Case]:
             continue
         out.append(Case("exp2_height", f"height {h} mm", ("4xm", 5), (0.0, 0.0, h * MM), FILTER_WINDOW,
                         {"pos_mean": p, "ang_mean": a}))
-    out.append(Case("exp2_height_debias", "height 50 mm, floor bias removed on the host", ("4xm", 5),
-                    (0.0, 0.0, 50 * MM), FILTER_WINDOW, {}, debias=True))
     horiz = {50: (2.46, 5.16, 1.65, 4.56, 7.52, 2.16), 100: (4.0, 7.68, 2.48, 5.12, 11.5, 2.17),
              150: (3.7, 6.15, 1.66, 5.03, 11.32, 1.54), 200: (4.32, 9.87, 2.16, 5.45, 12.4, 2.58)}
     keys = ("pos_mean", "pos_max", "pos_min", "ang_mean", "ang_max", "ang_min")
@@ -145,9 +140,6 @@ def cases(quick: bool = False) -> list[Case]:
     for k, xy in EXP3_POSITIONS.items():
         out.append(Case("exp3", f"No.{k}", ("4xm", 5), (xy[0], xy[1], HEIGHT), FILTER_WINDOW,
                         dict(zip(keys, t1[k] + t2[k], strict=True))))
-    xy = EXP3_POSITIONS[1]
-    out.append(Case("exp3", "No.1, floor bias removed on the host", ("4xm", 5), (xy[0], xy[1], HEIGHT),
-                    FILTER_WINDOW, {}, debias=True))
     return out
 
 
@@ -195,8 +187,6 @@ def run_case(task) -> CaseResult:
     src = Cylinder(MAGNET_DIAMETER, MAGNET_LENGTH, REMANENCE)
     sim = simulate(layout, path, src, config=SENSOR, window=case.window, seed=seed)
     frames = sim.field_ut[case.window - 1 :: case.window] * 1e-6  # independent averages
-    if case.debias:
-        frames = frames + (case.window - 1) / (2 * case.window) * SENSOR.sensitivity * 1e-6
     cold = ColdStart(layout, heights=SEARCH_HEIGHTS)
     sol = solver.solve(layout, frames, cold_start=cold)
     truth_p = np.broadcast_to(np.array(case.position), (len(frames), 3))
@@ -350,7 +340,7 @@ def _fig_exp2(results, exp, xkey, xlabel, path, title):
 def _fig_positions(results, kind, path, fig_no):
     plt = pyplot()
     rs = {r.case.window: r for r in results
-          if r.case.experiment == "filter" and r.case.board[0] == kind and not r.case.debias}
+          if r.case.experiment == "filter" and r.case.board[0] == kind}
     layout = board(*rs[1].case.board)
     fig = plt.figure(figsize=(10, 8))
     for col, (w, name) in enumerate(((1, "without filter"), (FILTER_WINDOW, "with filter"))):
@@ -393,7 +383,7 @@ def _fig_positions(results, kind, path, fig_no):
 
 def _fig_exp3(results, path):
     plt = pyplot()
-    rs = [r for r in results if r.case.experiment == "exp3" and not r.case.debias]
+    rs = [r for r in results if r.case.experiment == "exp3"]
     layout = board("4xm", 5)
     fig, ax = plt.subplots(figsize=(6, 6.5))
     ax.scatter(layout.positions[:, 0] / MM, layout.positions[:, 1] / MM, marker="s", s=60, color="0.6", label="sensors")
@@ -462,23 +452,6 @@ def _notes(results: list[CaseResult]) -> list[str]:
                    f"does the bound (2×8: {_fmt(f_u.bound_pos_mean)} → {_fmt(f_f.bound_pos_mean)} mm). The paper's "
                    "2×n result (filtered worse than unfiltered in its Figure 4) cannot come from random noise; "
                    "it points to a systematic error, which no filter removes.")
-    pairs = []
-    for r in results:
-        if r.case.debias:
-            plain = by.get((r.case.experiment.removesuffix("_debias"), r.case.label.split(",")[0]))
-            if plain is not None:
-                pairs.append((plain, r))
-    if pairs:
-        txt = "; ".join(f"{p.case.label}: RMS position error {p.stats('pos')['rms']:.3f} mm with the floor, "
-                        f"{r.stats('pos')['rms']:.3f} mm with the bias added back, bound {p.bound_pos_rms:.3f} mm "
-                        f"(angle {p.stats('ang')['rms']:.2f}° / {r.stats('ang')['rms']:.2f}° / bound "
-                        f"{p.bound_ang_rms:.2f}°)" for p, r in pairs)
-        out.append(f"**Our own filter has a bias.** The firmware's `sum // W` (SPEC §3.2.2) rounds toward −∞, a "
-                   f"bias of −(W−1)/(2W) LSB = {-(FILTER_WINDOW - 1) / (2 * FILTER_WINDOW) * SENSOR.sensitivity[0]:.3f} µT "
-                   f"(X, Y) on every sensor, which the dipole fit cannot absorb. {txt}. Rounding to nearest in the "
-                   "firmware (`(sum + W // 2) // W`), or the host adding (W−1)/(2W) LSB, removes it. This is the "
-                   "main reason our filtered errors sit above the bound at 30 mm; the finite-cylinder model error "
-                   "is negligible there.")
     out.append("**Field noise quoted by the paper** (0.13, 1.735, 1.153 mT between filtered and unfiltered): the "
                "magnet's field at 30 mm is about 0.05 mT, so an mT-level noise would make every bound metres wide. "
                "The figures are likely µT (or refer to something other than noise); at 1.7 µT the bounds in the "
@@ -516,7 +489,7 @@ def write_report(results: list[CaseResult], out: Path, *, seed: int, trials: int
          ["fig10_exp3_positions.png"]),
     ]
     for exp, title, keys, figs in groups:
-        rs = [r for r in results if r.case.experiment in (exp, exp + "_debias")]
+        rs = [r for r in results if r.case.experiment == exp]
         if not rs:
             continue
         sections += ["", f"## {title}", ""]
