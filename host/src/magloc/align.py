@@ -86,7 +86,7 @@ class CycleBatch:
 
     Attributes are arrays over the k cycles: ``seq`` (k,) int64, ``t`` (k,) s, ``t_host`` (k,) s,
     ``field_ut`` (k, N, 3) µT in sensor-id order, ``valid`` (k, N) bool, ``status`` (k, N) uint8,
-    ``drops`` (k,) int64, plus the ``sensor_map``.
+    ``drops`` (k,) int64, ``t_us`` (k,) int64 raw firmware timestamps (SPEC §3.2), plus the ``sensor_map``.
     """
 
     sensor_map: SensorMap
@@ -97,6 +97,7 @@ class CycleBatch:
     valid: np.ndarray
     status: np.ndarray
     drops: np.ndarray
+    t_us: np.ndarray
 
     def __len__(self) -> int:
         return len(self.seq)
@@ -282,4 +283,5 @@ def _build_batch(smap: SensorMap, rows: list, times: list, t_host: float) -> Cyc
     status = status_scan[:, order]
     field_ut = raw_scan[:, order, :] * smap.scale
     valid = (status & P.ST_UNUSABLE) == 0
-    return CycleBatch(smap, seq, t, np.full(k, t_host), field_ut, valid, status, drops)
+    t_us = np.array([r[3] for r in rows], dtype=np.int64)
+    return CycleBatch(smap, seq, t, np.full(k, t_host), field_ut, valid, status, drops, t_us)
