@@ -1,0 +1,272 @@
+"""CSV files at the localization edge: samples (µT), poses and truth (mm, unit axis).
+
+* **Samples**: ``t,s<id>_bx,s<id>_by,s<id>_bz,...`` — t in s, field in µT in each sensor's axes, one
+  row per cycle, three columns for every sensor of the layout (other columns are ignored). An empty
+  cell or ``nan`` is a missing value.
+* **Poses** (written by ``magloc solve``): ``t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,
+  iterations,converged,moment,chi2,status`` — mm, unit axis south→north, 1σ RMS position (mm) and
+  angle (deg) uncertainty, residual RMS (µT), moment (A·m²), weighted chi², status code
+  (:data:`magloc.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
+  ``nan`` pose and uncertainties.
+* **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading).
+
+Lines starting with ``#`` are comments; the writers put one stating the units first. Every reading
+error names the file, the line and the column.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import re
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from magloc.errors import InputError
+from magloc.layout import Layout
+
+__all__ = [
+    "POSE_COLUMNS",
+    "Samples",
+    "Truth",
+    "read_poses",
+    "read_samples",
+    "read_truth",
+    "write_poses",
+    "write_samples",
+    "write_truth",
+]
+
+_SENSOR_COL = re.compile(r"^s(\d+)_b([xyz])$")
+POSE_COLUMNS = ("t", "x", "y", "z", "mx", "my", "mz", "sigma_pos", "sigma_angle", "residual_rms",
+                "iterations", "converged", "moment", "chi2", "status")
+_POSE_UNITS = ("# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
+               "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
+               "status: magloc.solver.TERMINATION_MESSAGES; converged=0 rows have nan pose")
+_NAN_POLICIES = ("raise", "mask")
+
+
+@dataclass(frozen=True, eq=False)
+class Samples:
+    """Field samples in layout order. SI units.
+
+    Attributes
+    ----------
+    t : ndarray, shape (F,)
+        s.
+    field : ndarray, shape (F, S, 3)
+        T, sensor axes; invalid entries are NaN.
+    valid : ndarray of bool, shape (F, S)
+        False where a sensor had a missing value in that row.
+    ids : ndarray, shape (S,)
+    """
+
+    t: np.ndarray
+    field: np.ndarray
+    valid: np.ndarray
+    ids: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class Truth:
+    """Known poses: ``t`` (F,) s, ``position`` (F, 3) m, ``axis`` (F, 3) unit."""
+
+    t: np.ndarray
+    position: np.ndarray
+    axis: np.ndarray
+
+
+def _open_text(path):
+    try:
+        return open(path, newline="", encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror}).") from exc
+
+
+def _read_table(path):
+    """Header and rows (list of (line number, fields)) of a CSV with ``#`` comments."""
+    header = None
+    rows = []
+    with _open_text(path) as fh:
+        reader = csv.reader(fh)
+        try:
+            for fields in reader:
+                line = reader.line_num
+                if not fields or (fields[0].lstrip().startswith("#")) or all(not f.strip() for f in fields):
+                    continue
+                fields = [f.strip() for f in fields]
+                if header is None:
+                    header = (line, fields)
+                    if len(set(fields)) != len(fields):
+                        dup = sorted({f for f in fields if fields.count(f) > 1})
+                        raise InputError(f"{path}: line {line}: duplicate column(s) {', '.join(dup)}.")
+                    continue
+                if len(fields) != len(header[1]):
+                    raise InputError(
+                        f"{path}: line {line}: expected {len(header[1])} columns as in the header, found {len(fields)}."
+                    )
+                rows.append((line, fields))
+        except (csv.Error, UnicodeDecodeError) as exc:
+            raise InputError(f"{path}: line {reader.line_num}: not valid CSV ({exc}).") from exc
+    if header is None:
+        raise InputError(f"{path}: no header line (expected column names such as 't').")
+    return header[1], rows
+
+
+def _floats(path, header, rows, cols, *, allow_nan):
+    """Float matrix (rows, len(cols)) of the named columns, with precise errors."""
+    idx = [header.index(c) for c in cols]
+    out = np.empty((len(rows), len(cols)))
+    for r, (line, fields) in enumerate(rows):
+        for k, j in enumerate(idx):
+            text = fields[j]
+            try:
+                v = float(text) if text else math.nan
+            except ValueError:
+                raise InputError(
+                    f"{path}: line {line}, column {j + 1} ({header[j]}): not a number: {text!r}."
+                ) from None
+            if not math.isfinite(v) and not (allow_nan and math.isnan(v)):
+                what = "missing value" if not text else f"non-finite value {text!r}"
+                raise InputError(f"{path}: line {line}, column {j + 1} ({header[j]}): {what}.")
+            out[r, k] = v
+    return out
+
+
+def _require(path, header, cols):
+    missing = [c for c in cols if c not in header]
+    if missing:
+        raise InputError(f"{path}: missing column(s) {', '.join(missing)} (header: {','.join(header)}).")
+
+
+def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
+    """Read a samples CSV for ``layout``.
+
+    Parameters
+    ----------
+    path : str or Path
+    layout : Layout
+    nan_policy : {'raise', 'mask'}
+        ``'raise'``: a missing or NaN value is an error. ``'mask'``: that sensor is marked invalid
+        for that row (the fit excludes it).
+
+    Raises
+    ------
+    InputError
+        Missing ``t`` or sensor columns, a sensor id not in the layout, a cell that is not a number,
+        a NaN under ``nan_policy='raise'``, non-increasing... (times may repeat but not be NaN).
+    """
+    if nan_policy not in _NAN_POLICIES:
+        raise InputError(f"Input nan_policy must be one of {_NAN_POLICIES}; instead received {nan_policy!r}.")
+    header, rows = _read_table(path)
+    _require(path, header, ["t"])
+    known = set(layout.ids.tolist())
+    for j, name in enumerate(header):
+        m = _SENSOR_COL.match(name)
+        if m and int(m.group(1)) not in known:
+            raise InputError(
+                f"{path}: column {j + 1} ({name}): sensor id {int(m.group(1))} is not in the layout "
+                f"{layout.source or ''} (ids {layout.ids.tolist()})."
+            )
+    cols = [f"s{int(i)}_b{c}" for i in layout.ids for c in "xyz"]
+    _require(path, header, cols)
+    t = _floats(path, header, rows, ["t"], allow_nan=False)[:, 0]
+    vals = _floats(path, header, rows, cols, allow_nan=nan_policy == "mask")
+    field = vals.reshape(len(rows), layout.n_sensors, 3) * 1e-6
+    valid = np.isfinite(field).all(axis=-1)
+    field[~valid] = np.nan
+    return Samples(t=t, field=field, valid=valid, ids=layout.ids.copy())
+
+
+def read_truth(path) -> Truth:
+    """Read a truth (or poses) CSV: ``t,x,y,z,mx,my,mz`` in s, mm and a (normalized) axis."""
+    header, rows = _read_table(path)
+    cols = ["t", "x", "y", "z", "mx", "my", "mz"]
+    _require(path, header, cols)
+    v = _floats(path, header, rows, cols, allow_nan=False)
+    axis = v[:, 4:7]
+    n = np.linalg.norm(axis, axis=1)
+    bad = np.flatnonzero(n < 1e-9)
+    if bad.size:
+        raise InputError(f"{path}: line {rows[bad[0]][0]}: axis (mx,my,mz) is zero.")
+    return Truth(t=v[:, 0], position=v[:, 1:4] * 1e-3, axis=axis / n[:, None])
+
+
+def read_poses(path) -> dict:
+    """Read a poses CSV into a dict of arrays (columns of :data:`POSE_COLUMNS` present; units as in the file)."""
+    header, rows = _read_table(path)
+    _require(path, header, ["t", "x", "y", "z", "mx", "my", "mz", "converged"])
+    cols = [c for c in POSE_COLUMNS if c in header]
+    v = _floats(path, header, rows, cols, allow_nan=True)
+    return {c: v[:, k] for k, c in enumerate(cols)}
+
+
+def _sink(dest):
+    if dest is None or dest == "-":
+        return sys.stdout, False
+    if isinstance(dest, io.TextIOBase):
+        return dest, False
+    try:
+        return open(dest, "w", newline="", encoding="utf-8"), True
+    except OSError as exc:
+        raise InputError(f"{dest}: cannot write ({exc.strerror}).") from exc
+
+
+def write_samples(dest, t, field, ids) -> None:
+    """Write a samples CSV. ``field`` (F, S, 3) in T, ``ids`` (S,); NaN becomes an empty cell."""
+    fh, close = _sink(dest)
+    try:
+        fh.write("# magloc samples: t [s]; s<id>_b{x,y,z} [uT] in sensor axes\n")
+        fh.write(",".join(["t"] + [f"s{int(i)}_b{c}" for i in ids for c in "xyz"]) + "\n")
+        F = np.asarray(field).reshape(len(t), -1) * 1e6
+        for k in range(len(t)):
+            cells = ["" if not np.isfinite(x) else f"{x:.4f}" for x in F[k]]
+            fh.write(f"{float(t[k]):.6f}," + ",".join(cells) + "\n")
+    finally:
+        if close:
+            fh.close()
+
+
+def write_truth(dest, t, position, axis) -> None:
+    """Write a truth CSV from ``position`` (F, 3) m and ``axis`` (F, 3)."""
+    fh, close = _sink(dest)
+    try:
+        fh.write("# magloc truth: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north\n")
+        fh.write("t,x,y,z,mx,my,mz\n")
+        for k in range(len(t)):
+            p = np.asarray(position[k]) * 1e3
+            a = np.asarray(axis[k])
+            fh.write(f"{float(t[k]):.6f},{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
+    finally:
+        if close:
+            fh.close()
+
+
+def write_poses(dest, t, solution) -> None:
+    """Write a poses CSV for a :class:`magloc.solver.Solution` (one row per frame)."""
+    fh, close = _sink(dest)
+    try:
+        fh.write(_POSE_UNITS + "\n")
+        fh.write(",".join(POSE_COLUMNS) + "\n")
+        ok = solution.converged
+        sp = solution.sigma_position * 1e3
+        sa = np.degrees(solution.sigma_angle)
+        for k in range(len(t)):
+            if ok[k]:
+                p = solution.position[k] * 1e3
+                a = solution.axis[k]
+                pose = (f"{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f},"
+                        f"{sp[k]:.5f},{sa[k]:.5f}")
+            else:
+                pose = ",".join(["nan"] * 8)
+            fh.write(
+                f"{float(t[k]):.6f},{pose},{solution.residual_rms[k] * 1e6:.5f},{int(solution.iterations[k])},"
+                f"{int(ok[k])},{solution.moment[k]:.6e},{solution.chi2[k]:.4f},{int(solution.status[k])}\n"
+            )
+    finally:
+        if close:
+            fh.close()
