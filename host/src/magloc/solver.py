@@ -23,7 +23,7 @@ from magloc.initial import ColdStart
 from magloc.layout import Layout
 from magloc.pose import Unknowns, exp_axis, predict_and_jacobian
 
-__all__ = ["TERMINATION_MESSAGES", "FrameResult", "Solution", "levenberg_marquardt", "solve"]
+__all__ = ["TERMINATION_MESSAGES", "FrameResult", "Solution", "Tracker", "cold_solve", "levenberg_marquardt", "solve"]
 
 TERMINATION_MESSAGES = {
     -3: "The measurements or the model are not finite.",
@@ -328,8 +328,6 @@ def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solutio
         layout, rep(field), pos.reshape(-1, 3), axis.reshape(-1, 3), moment=mom,
         background=None if bg is None else bg.reshape(-1, 3), valid=rep(valid), unknowns=unknowns, **lm,
     )
-    if unknowns.fit_moment:  # keep the candidate that found a physical (non-degenerate) moment
-        pass
     return _select(sol, F, K)
 
 
@@ -413,33 +411,66 @@ def _empty(unknowns):
                     status=e.astype(int), names=unknowns.names)
 
 
-def _track(layout, field, valid, unknowns, cold, lost_factor, progress, **lm):
-    F = field.shape[0]
-    out = []
-    prev = None
-    typical = 1.0
-    for f in range(F):
-        fr = field[f:f + 1]
-        vf = None if valid is None else valid[f:f + 1]
-        best = None
+class Tracker:
+    """Frame-by-frame tracking (the live pipeline's entry point); ``solve(mode='track')`` uses it.
+
+    Each :meth:`update` warm-starts LM from the last converged pose. The track counts as lost when the
+    warm fit does not converge or its ``chi2/dof`` exceeds ``lost_factor · max(1, typical)``, where
+    ``typical`` is an exponential average (weight 0.1) of the track's ``chi2/dof``; a cold start is
+    then run and the better of the two fits kept.
+    """
+
+    def __init__(self, layout: Layout, *, fit_moment: bool = False, fit_background: bool = False,
+                 cold_start: ColdStart | None = None, lost_factor: float = 3.0, **lm):
+        self.layout = layout
+        self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+        self.cold = cold_start if cold_start is not None else ColdStart(layout, fit_background=fit_background)
+        self.lost_factor = lost_factor
+        self.lm = lm
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the track (the next frame is a cold start)."""
+        self._prev = None
+        self._typical = None
+
+    def update_solution(self, field, valid=None) -> Solution:
+        """Fit one frame ``(S, 3)`` (T) and return a one-frame :class:`Solution`."""
+        fr = np.asarray(field, float).reshape(1, self.layout.n_sensors, 3)
+        vf = None if valid is None else np.asarray(valid, bool).reshape(1, -1)
+        prev, unk = self._prev, self.unknowns
+        best = warm = None
         if prev is not None:
-            warm = levenberg_marquardt(layout, fr, prev.position, prev.axis, moment=prev.moment,
-                                       background=prev.background if unknowns.fit_background else None,
-                                       valid=vf, unknowns=unknowns, **lm)
+            warm = levenberg_marquardt(self.layout, fr, prev.position, prev.axis, moment=prev.moment,
+                                       background=prev.background if unk.fit_background else None,
+                                       valid=vf, unknowns=unk, **self.lm)
             red = warm.chi2[0] / max(int(warm.dof[0]), 1)
-            if warm.status[0] > 0 and red <= lost_factor * max(1.0, typical):
+            if warm.status[0] > 0 and red <= self.lost_factor * max(1.0, self._typical):
                 best = warm
         if best is None:
-            best = cold_solve(layout, fr, vf, unknowns, cold, **lm)
-            if prev is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
+            best = cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm)
+            if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
                 best = warm
-        out.append(best)
         if best.status[0] > 0:
-            prev = best
+            self._prev = best
             red = best.chi2[0] / max(int(best.dof[0]), 1)
-            typical = 0.9 * typical + 0.1 * red if f else red
+            self._typical = red if self._typical is None else 0.9 * self._typical + 0.1 * red
         else:
-            prev = None
+            self.reset()
+        return best
+
+    def update(self, field, valid=None) -> FrameResult:
+        """Fit one frame ``(S, 3)`` (T); see the class docstring."""
+        return self.update_solution(field, valid)[0]
+
+
+def _track(layout, field, valid, unknowns, cold, lost_factor, progress, **lm):
+    F = field.shape[0]
+    tracker = Tracker(layout, fit_moment=unknowns.fit_moment, fit_background=unknowns.fit_background,
+                      cold_start=cold, lost_factor=lost_factor, **lm)
+    out = []
+    for f in range(F):
+        out.append(tracker.update_solution(field[f], None if valid is None else valid[f]))
         if progress is not None and (f + 1) % 100 == 0:
             progress(f + 1, F)
     if progress is not None:
