@@ -55,9 +55,12 @@ class HeldInput:
 
 
 def make(config="config.json", fields=None, loop=None, realtime=False, until_us=0,
-         board_id="vboard-0", fw=None, log_limit=0, port=None, cfg_dict=None, hold_input_us=0):
+         board_id="vboard-0", fw=None, log_limit=0, port=None, cfg_dict=None, hold_input_us=0,
+         vboard=None):
     """Build (app, holder) without running. holder["board"] is the emulated Board once the
-    firmware has asked for its bus (tests use it for faults and the transaction log)."""
+    firmware has asked for its bus (tests use it for faults and the transaction log).
+    ``vboard``: a world map (the config's "vboard" key) that replaces the config's own, so the
+    emulated world (noise, faults) survives a config.json written by ``magloc flash``."""
     _paths(fw or _default_fw())
     import app as appmod
     import port as portmod
@@ -77,6 +80,9 @@ def make(config="config.json", fields=None, loop=None, realtime=False, until_us=
             raise ValueError("unknown fault op " + str(op))
 
     def make_bus(cfg):
+        if vboard is not None:
+            cfg = dict(cfg)
+            cfg["vboard"] = vboard
         b = emu.Board(cfg, clock, fields, loop, log_limit, on_fault)
         holder["board"] = b
         return b.bus
