@@ -76,7 +76,7 @@ class PortReader(threading.Thread):
         self.bytes = 0
         self.reconnects = 0
         self.connected = threading.Event()
-        self._stop = threading.Event()
+        self._halt = threading.Event()
         self._port: serial.Serial | None = None
         self._lock = threading.Lock()
         self.error: Exception | None = None
@@ -104,17 +104,17 @@ class PortReader(threading.Thread):
         return self.write(P.frame(P.encode_command(cmd_type, token, changes)))
 
     def stop(self) -> None:
-        self._stop.set()
+        self._halt.set()
 
     def run(self) -> None:
         backoff = 0.1
         lost_at = None
-        while not self._stop.is_set():
+        while not self._halt.is_set():
             if self._port is None:
                 try:
                     port = open_port(self.path)
                 except DeviceError:
-                    self._stop.wait(backoff)
+                    self._halt.wait(backoff)
                     backoff = min(backoff * 2, self.max_backoff)
                     continue
                 with self._lock:

@@ -244,7 +244,7 @@ class MLX90393Emu:
             x ^= (x << 5) & 0xFFFFFFFF
             s += x & 0xFFFF
         self.rng = x
-        return ((s - 6 * 0x8000) * self.noise_nt) >> 16
+        return ((s - 6 * 0x10000) * self.noise_nt) >> 16  # 12 uniforms on [0, 2^16): mean 6 * 2^16
 
     def _word(self, axis, t_ns):
         """Output word of one axis (0 X, 1 Y, 2 Z) for a measurement sampled at t_ns."""
