@@ -20,9 +20,7 @@ from magloc.calibration import Calibration, apply_calibration
 from magloc.errors import ProtocolError
 from magloc.framing import FrameDecoder
 from magloc.layout import Layout
-from magloc.pose import Unknowns
-from magloc.solver import Solution
-from magloc.tracker import Tracker
+from magloc.solver import Solution, Tracker
 
 __all__ = ["Localizer", "Pipeline", "PoseRecord"]
 
@@ -40,7 +38,7 @@ class Localizer:
     fit_background : bool
         Estimate a uniform background per frame as well (3 more unknowns).
     lost_factor : float
-        Track-loss threshold, see :class:`magloc.tracker.Tracker`.
+        Track-loss threshold, see :class:`magloc.solver.Tracker`.
     """
 
     def __init__(self, layout: Layout, *, background: Background | None = None,
@@ -49,7 +47,7 @@ class Localizer:
         self.background = background
         self.calibration = calibration
         _, corrected = apply_calibration(layout, np.zeros((1, layout.n_sensors, 3)), calibration, background)
-        self.tracker = Tracker(corrected, unknowns=Unknowns(fit_background=fit_background), lost_factor=lost_factor)
+        self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor)
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
 
@@ -74,7 +72,7 @@ class Localizer:
         idx = self._index
         f = field_ut[idx][None] * 1e-6
         f, _ = apply_calibration(self.layout, f, self.calibration, self.background)
-        return self.tracker.step(f[0], valid[idx])
+        return self.tracker.update_solution(f[0], valid[idx])
 
 
 @dataclass
