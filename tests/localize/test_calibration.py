@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import random_axes, simulate
+from lochelpers import random_axes, simulate
 
 from magloc.calibration import apply_calibration, dump_calibration, fit_calibration, load_calibration
 from magloc.errors import LocalizationError

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import random_axes, simulate
+from lochelpers import random_axes, simulate
 
 from magloc.cli import main
 from magloc.layout import dump_layout

@@ -3,7 +3,7 @@ agreement with scipy's MINPACK LM, masks, optional unknowns, tracking."""
 
 import numpy as np
 import pytest
-from conftest import random_axes, simulate
+from lochelpers import random_axes, simulate
 from scipy.optimize import least_squares
 
 from magloc.crlb import crlb
