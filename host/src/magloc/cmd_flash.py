@@ -25,6 +25,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--layout", "-l", default=None, help=f"layout TOML (default: the built-in {flashing.DEFAULT_LAYOUT.name})")
     parser.add_argument("--mpy", action="store_true", help="compile the firmware with mpy-cross first (checked against the board's .mpy version)")
     parser.add_argument("--timeout", type=float, default=10.0, metavar="S", help="seconds to wait for each answer of the board (default 10)")
+    parser.add_argument("--check", action="store_true", help="copy nothing: only ask the running board for its HELLO (INFO) and compare it with the layout")
     parser.add_argument("--firmware", default=None, metavar="DIR", help="firmware sources (default: the repository's firmware/ or $MAGLOC_FIRMWARE)")
 
 
@@ -36,10 +37,13 @@ def run(args) -> int:
         import os
 
         os.environ["MAGLOC_FIRMWARE"] = str(fw)
-    res = flashing.flash(args.port, args.layout, mpy=args.mpy, timeout=args.timeout, fw=fw)
-    h = res.hello
+    if args.check:
+        h = flashing.check_board(args.port, args.layout, args.timeout)
+    else:
+        res = flashing.flash(args.port, args.layout, mpy=args.mpy, timeout=args.timeout, fw=fw)
+        h = res.hello
+        print(f"flashed {args.port}: {len(res.files)} files ({', '.join(res.files)}) in {res.seconds:.1f} s")
     mlx = h.get("mlx", {})
-    print(f"flashed {args.port}: {len(res.files)} files ({', '.join(res.files)}) in {res.seconds:.1f} s")
     print(f"HELLO: board {h.get('board')!r} fw {h.get('fw')} proto {h.get('proto')}; {len(h['sensors'])} sensors "
           f"(ids {[s[0] for s in h['sensors']]}), gain_sel {mlx.get('gain_sel')} res {mlx.get('res')} "
           f"osr {mlx.get('osr')} dig_filt {mlx.get('dig_filt')}, filter {h.get('filter')}, period_us {h.get('period_us')}, "
