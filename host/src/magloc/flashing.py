@@ -270,6 +270,12 @@ def take_repl(port: str, timeout: float = 5.0) -> BoardInfo:
             if not got:
                 raise DeviceError(f"the board on {port} does not answer: no byte within {timeout} s after the REPL "
                                   "command and Ctrl-C (is a MicroPython board there? is another program holding the port?)")
+            from magloc.framing import FrameDecoder
+
+            if FrameDecoder().feed(got):
+                raise DeviceError(f"the magloc firmware on {port} keeps streaming and did not give the REPL back within "
+                                  f"{timeout} s (an old firmware?): reset the board and flash within 1 s, or hold the "
+                                  "escape pin (GP15) to GND at reset (firmware/README.md, 'Getting back to the REPL')")
             raise DeviceError(f"{port} is not a MicroPython board: no raw REPL prompt within {timeout} s "
                               f"(it sent {len(got)} bytes, e.g. {got[-60:]!r})")
         code = b"import sys\nprint('MAGLOC', sys.implementation._mpy, sys.platform, repr(sys.implementation._machine))\n"
