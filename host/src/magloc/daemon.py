@@ -182,11 +182,21 @@ def run_live(port: str, pipeline: Pipeline, *, sinks=(), recorder=None, seconds:
         reader.stop()
         reader.join(timeout=2.0)
         stats.end_line()
+    # Bytes read before the stop but not yet processed: count their cycles (they are recorded).
+    while True:
+        try:
+            _, _, data = reader.queue.get_nowait()
+        except queue.Empty:
+            break
+        try:
+            pipeline.feed(data, solve=False)
+        except ProtocolError:
+            break
     counts = pipeline.counts()
     counts["elapsed"] = time.monotonic() - t0
     counts["interrupted"] = interrupted
     counts["bytes"] = reader.bytes
-    counts["reconnects"] = max(reader.reconnects - 1, 0)
+    counts["reconnects"] = reader.reconnects
     counts["latency_p50"], counts["latency_p99"] = stats.percentiles()
     return counts
 
@@ -211,7 +221,7 @@ def record_live(port: str, recorder, *, seconds=None, expected_ids=None, log=_lo
                 data = b""
             al.push(dec.feed(data))
             now = time.monotonic()
-            if al.sensor_map is None and hello_timeout is not None and now - t0 > hello_timeout and not reader.reconnects > 1:
+            if al.sensor_map is None and hello_timeout is not None and now - t0 > hello_timeout and not reader.reconnects:
                 raise _wait_problem(path, reader, dec, now - t0)
             if now - last > 2.0:
                 log(f"recording: {reader.bytes} bytes, {al.counters['cycles']} cycles")

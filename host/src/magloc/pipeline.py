@@ -117,9 +117,11 @@ class Pipeline:
         self._events_seen = 0
         self.sensor_map: SensorMap | None = None
 
-    def feed(self, chunk: bytes, t_host: float = float("nan"), t_arrival: float | None = None) -> list[PoseRecord]:
+    def feed(self, chunk: bytes, t_host: float = float("nan"), t_arrival: float | None = None,
+             solve: bool = True) -> list[PoseRecord]:
         """Process one chunk as read from the port. ``t_arrival`` is ``time.perf_counter()`` when the
-        chunk was read, for the latency figure."""
+        chunk was read, for the latency figure. ``solve=False`` only decodes and aligns (counting
+        the cycles as skipped), e.g. for what is still queued when a live run stops."""
         frames = self.decoder.feed(chunk)
         if not frames:
             return []
@@ -128,6 +130,9 @@ class Pipeline:
         if self.aligner.mismatch:
             raise ProtocolError(self.aligner.mismatch)
         jobs = [(b, i) for b in batches for i in range(len(b))]
+        if not solve:
+            self.skipped += len(jobs)
+            return []
         if self.newest_only and len(jobs) > 1:
             self.skipped += len(jobs) - 1
             jobs = jobs[-1:]

@@ -1,0 +1,195 @@
+"""`magloc run`, `record` and `replay` end to end: real processes, real pty, real mpremote.
+
+The virtual board is the real firmware under the MicroPython unix port with emulated chips (see
+tests/e2e/conftest.py). Tolerances come from the layout's stated noise: the board emulates no
+noise here, so errors are quantization (0.15/0.24 µT LSB) plus the magnet's motion within a cycle.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pty
+import threading
+import time
+import tty
+
+import numpy as np
+import pytest
+
+from magloc import protocol as P
+from magloc.cli import main
+from magloc.daemon import LiveStats, run_live
+from magloc.layout import load_layout
+from magloc.pipeline import Localizer, Pipeline
+from magloc.recording import RecordingWriter, iter_chunks
+from magloc.framing import FrameDecoder
+from magloc.align import CycleAligner
+
+
+class _Null:
+    def write(self, _):
+        pass
+
+    def flush(self):
+        pass
+
+
+def quiet_stats():
+    return LiveStats(stream=_Null())
+
+
+def read_jsonl(path):
+    return [json.loads(x) for x in path.read_text().splitlines()]
+
+
+def pose_errors(vb, rows):
+    errs = []
+    for r in rows:
+        p, _ = vb.truth_at(r["t_us"])
+        errs.append(np.linalg.norm(np.array([r["x"], r["y"], r["z"]]) - p * 1e3))
+    return np.array(errs)
+
+
+def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
+    assert main(["flash", "--port", vboard.port, "--layout", str(layout_file)]) == 0
+    poses, rec = tmp_path / "poses.jsonl", tmp_path / "run.mlrec"
+    code = main(["run", "--port", vboard.port, "--layout", str(layout_file), "--cycles", "80", "--quiet",
+                 "--format", "jsonl", "--out", str(poses), "--record", str(rec)])
+    err = capsys.readouterr().err
+    assert code == 0, err
+    rows = read_jsonl(poses)
+    assert len(rows) >= 60 and "summary:" in err
+    seqs = [r["seq"] for r in rows]
+    assert all(b > a for a, b in zip(seqs, seqs[1:]))  # ordered; gaps only where the solver skipped
+    assert all(r["converged"] and r["n_valid"] == 20 for r in rows)
+    e = pose_errors(vboard, rows)
+    assert np.median(e) < 0.5 and e.max() < 2.0, (np.median(e), e.max())
+    # Replay of the recording: the same poses for the same cycles.
+    out2 = tmp_path / "replay.jsonl"
+    assert main(["replay", str(rec), "--layout", str(layout_file), "--quiet", "--format", "jsonl", "--out", str(out2)]) == 0
+    replayed = {r["seq"]: r for r in read_jsonl(out2)}
+    assert set(seqs) <= set(replayed)
+    for r in rows:
+        q = replayed[r["seq"]]
+        assert abs(q["x"] - r["x"]) < 1e-3 and abs(q["y"] - r["y"]) < 1e-3 and abs(q["z"] - r["z"]) < 1e-3
+
+
+def test_board_unplugged_and_rebooted_mid_run_reconnects(vboard, layout_file):
+    layout = load_layout(layout_file)
+    pipe = Pipeline(Localizer(layout), newest_only=True)
+    logs = []
+    done = {}
+
+    def go():
+        done["counts"] = run_live(vboard.port, pipe, seconds=9.0, stats=quiet_stats(), log=logs.append)
+
+    th = threading.Thread(target=go)
+    th.start()
+    time.sleep(3.0)
+    before = pipe.counts()["alignment"]["cycles"]
+    vboard.unplug(1.0)  # the port goes away for 1 s and the board reboots when it comes back
+    th.join(timeout=30)
+    assert not th.is_alive()
+    c = done["counts"]
+    assert before > 20
+    assert c["reconnects"] >= 1 and any("reconnected" in m for m in logs), logs
+    assert c["alignment"]["hellos"] >= 2  # the rebooted board said HELLO again
+    assert c["alignment"]["cycles"] > before + 20  # and it kept tracking afterwards
+    assert c["converged"] == c["solved"]
+
+
+def test_slow_solver_skips_cycles_but_recording_is_complete(vboard, layout_file, tmp_path, monkeypatch):
+    layout = load_layout(layout_file)
+    loc = Localizer(layout)
+    real = loc.solve
+
+    def slow(*a, **k):
+        time.sleep(0.08)  # slower than the board's cycle: the solver falls behind
+        return real(*a, **k)
+
+    monkeypatch.setattr(loc, "solve", slow)
+    pipe = Pipeline(loc, newest_only=True)
+    rec = tmp_path / "slow.mlrec"
+    with RecordingWriter(rec) as w:
+        c = run_live(vboard.port, pipe, recorder=w, seconds=4.0, stats=quiet_stats(), log=lambda m: None)
+    assert c["skipped"] > 0 and c["solved"] < c["alignment"]["cycles"]
+    # Every cycle the live run aligned is in the recording, and the recording has no gap.
+    dec, al = FrameDecoder(), CycleAligner()
+    n = 0
+    for _, chunk in iter_chunks(rec):
+        n += sum(len(b) for b in al.push(dec.feed(chunk)))
+    assert n == c["alignment"]["cycles"]
+    assert al.counters["gap_cycles"] == c["alignment"]["gap_cycles"] == 0
+    assert sum(dec.rejections.values()) == 0
+
+
+def test_layout_that_does_not_match_the_board(vboard, layout_file, tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(layout_file.read_text().replace("id = 19\n", "id = 77\n"))
+    code = main(["run", "--port", vboard.port, "--layout", str(bad), "--seconds", "10", "--quiet", "--out", str(tmp_path / "p.csv")])
+    err = capsys.readouterr().err
+    assert code == 1 and "does not match the layout" in err and "77" in err
+
+
+class FakeDevice:
+    """A pty whose far end is this test: it answers nothing, or writes what it is told."""
+
+    def __init__(self):
+        self.master, slave = pty.openpty()
+        tty.setraw(slave)
+        self.path = os.ttyname(slave)
+        self._slave = slave
+        self._stop = threading.Event()
+        self._thread = None
+
+    def stream(self, data: bytes, period: float = 0.01):
+        def loop():
+            while not self._stop.is_set():
+                try:
+                    os.write(self.master, data)
+                except OSError:
+                    return
+                self._stop.wait(period)
+
+        self._thread = threading.Thread(target=loop, daemon=True)
+        self._thread.start()
+
+    def close(self):
+        self._stop.set()
+        if self._thread:
+            self._thread.join(2)
+        os.close(self.master)
+        os.close(self._slave)
+
+
+@pytest.fixture
+def fake():
+    dev = FakeDevice()
+    yield dev
+    dev.close()
+
+
+def test_port_that_is_not_a_board(fake, layout_file, tmp_path, capsys):
+    fake.stream(b"hello, I am a GPS receiver $GPGGA,123519,4807.038,N\r\n", period=0.1)
+    t0 = time.monotonic()
+    code = main(["run", "--port", fake.path, "--layout", str(layout_file), "--hello-timeout", "2", "--quiet",
+                 "--out", str(tmp_path / "p.csv")])
+    err = capsys.readouterr().err
+    assert code == 1 and time.monotonic() - t0 < 10
+    assert f"no HELLO from {fake.path}" in err and "magloc firmware" in err
+
+
+def test_unknown_protocol_version(fake, layout_file, tmp_path, capsys):
+    body = P._packb([2, P.HELLO, {"future": True}])
+    fake.stream(P.frame(body), period=0.05)
+    code = main(["run", "--port", fake.path, "--layout", str(layout_file), "--hello-timeout", "2", "--quiet",
+                 "--out", str(tmp_path / "p.csv")])
+    err = capsys.readouterr().err
+    assert code == 1 and "protocol major version 2" in err and "this host knows 1" in err
+
+
+def test_missing_port(layout_file, tmp_path, capsys):
+    code = main(["run", "--port", str(tmp_path / "ttyNOPE"), "--layout", str(layout_file), "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 1 and "cannot open serial port" in err and "ttyNOPE" in err
