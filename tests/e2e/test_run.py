@@ -193,3 +193,25 @@ def test_missing_port(layout_file, tmp_path, capsys):
     code = main(["run", "--port", str(tmp_path / "ttyNOPE"), "--layout", str(layout_file), "--quiet"])
     err = capsys.readouterr().err
     assert code == 1 and "cannot open serial port" in err and "ttyNOPE" in err
+
+
+def test_background_live_and_from_a_recording(make_vboard, layout_file, tmp_path, capsys):
+    import tomllib
+
+    # No magnet, a static per-sensor field instead (Earth + offsets), nT in each sensor's axes.
+    rng = np.random.default_rng(5)
+    world = {str(i): [int(v) for v in rng.integers(-40000, 40000, 3)] for i in range(20)}
+    vb = make_vboard("bg", layout_file, None, world={"fields": world})
+    live, rec, from_rec = tmp_path / "live.toml", tmp_path / "bg.mlrec", tmp_path / "rec.toml"
+    assert main(["calibrate", "background", "--layout", str(layout_file), "--port", vb.port, "--cycles", "40",
+                 "--out", str(live)]) == 0
+    assert main(["record", "--port", vb.port, "--out", str(rec), "--seconds", "1.5", "--layout", str(layout_file)]) == 0
+    assert main(["calibrate", "background", "--layout", str(layout_file), "--recording", str(rec), "--out", str(from_rec)]) == 0
+    capsys.readouterr()
+    for path in (live, from_rec):
+        doc = tomllib.loads(path.read_text())
+        got = {s["id"]: np.array(s["field"]) for s in doc["sensor"]}
+        for sid, want in world.items():
+            # one count of quantization: 0.15 µT (x, y), 0.242 µT (z) at GAIN_SEL 7, RES 0
+            np.testing.assert_allclose(got[int(sid)], np.array(want) / 1e3, atol=0.25)
+    assert tomllib.loads(live.read_text())["frames"] == 40

@@ -4,8 +4,11 @@
       fits per-sensor offsets (always), gains, position corrections and the magnet moment from a
       samples CSV whose rows match the truth CSV row by row; reports the residual; refuses to fit what
       the frames cannot determine.
-  magloc calibrate background --layout L --samples S --out BG.toml
-      averages a no-magnet samples CSV per sensor.
+  magloc calibrate background --layout L (--samples S | --recording R | --port P) --out BG.toml [--cycles N]
+      averages a no-magnet recording per sensor: a samples CSV, a .mlrec recording (or raw capture)
+      of the board, or N cycles read live from the board (default 500).
+
+Units: samples and backgrounds in µT, truth in mm.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import numpy as np
 
 from magloc.background import dump_background, mean_background
 from magloc.calibration import dump_calibration, fit_calibration
+from magloc.capture import samples_from_live, samples_from_recording
 from magloc.errors import InputError
 from magloc.layout import load_layout
 from magloc.samples import read_samples, read_truth
@@ -24,7 +28,11 @@ from magloc.samples import read_samples, read_truth
 def add_arguments(parser) -> None:
     parser.add_argument("target", nargs="?", choices=("background",), help="`background`: average a no-magnet recording")
     parser.add_argument("--layout", required=True, help="layout TOML file")
-    parser.add_argument("--samples", required=True, help="samples CSV (µT)")
+    src = parser.add_mutually_exclusive_group(required=True)
+    src.add_argument("--samples", help="samples CSV (µT)")
+    src.add_argument("--recording", help="background only: a .mlrec recording or raw capture of the board")
+    src.add_argument("--port", help="background only: read cycles live from this serial port ('auto' to find it)")
+    parser.add_argument("--cycles", type=int, default=500, help="background only: cycles to average (default 500)")
     parser.add_argument("--truth", help="truth CSV (t,x,y,z,mx,my,mz; mm), one row per samples row")
     parser.add_argument("--out", required=True, help="TOML file to write")
     parser.add_argument("--gain", action="store_true", help="also fit per-sensor gains (3 per sensor)")
@@ -35,9 +43,24 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     layout = load_layout(args.layout)
-    samples = read_samples(args.samples, layout, nan_policy=args.nan)
+    if args.target != "background" and args.samples is None:
+        raise InputError("Input --samples is required to fit a calibration (--recording and --port are for "
+                         "`magloc calibrate background`).")
+    if args.cycles < 1:
+        raise InputError(f"Input --cycles must be at least 1; instead received {args.cycles!r}.")
+    if args.samples is not None:
+        source = args.samples
+        samples = read_samples(args.samples, layout, nan_policy=args.nan)
+    elif args.recording is not None:
+        source = args.recording
+        samples = samples_from_recording(args.recording, layout, args.cycles)
+    else:
+        source = args.port
+        print(f"magloc: reading {args.cycles} cycles from {args.port} (keep the magnet away)", file=sys.stderr)
+        samples = samples_from_live(args.port, layout, args.cycles,
+                                    log=lambda m: print(f"magloc: {m}", file=sys.stderr))
     if args.target == "background":
-        bg = mean_background(samples, source=args.samples)
+        bg = mean_background(samples, source=source)
         dump_background(bg, args.out)
         print(f"background from {bg.frames} rows: mean |B| {np.linalg.norm(bg.field, axis=1).mean() * 1e6:.2f} µT, "
               f"row-to-row std {bg.std.mean() * 1e6:.3f} µT (mean over axes) -> {args.out}", file=sys.stderr)
