@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import pty
+import re
 import subprocess
 import sys
 import threading
@@ -159,13 +160,13 @@ def test_flash_then_mpy_then_check(vboard, magloc_cli, layout_file, tmp_path):
     assert "v6." in r.stderr and "matches the layout" in r.stdout
     # a different layout: --check names the differences, exit 1
     other = tmp_path / "other.toml"
-    text = layout_file.read_text().replace("dig_filt = 7", "dig_filt = 5")
+    text = layout_file.read_text().replace("dig_filt = 2", "dig_filt = 5")
     text = text.replace("id = 19\n", "id = 42\n")
     other.write_text(text)
     r = magloc_cli("flash", "--port", vboard.port, "--layout", other, "--check", "--timeout", "8")
     assert r.returncode == 1
     assert "does not match the layout" in r.stderr
-    assert "[19]" in r.stderr and "[42]" in r.stderr and "dig_filt: board 7, layout 5" in r.stderr
+    assert "[19]" in r.stderr and "[42]" in r.stderr and "dig_filt: board 2, layout 5" in r.stderr
 
 
 def test_flash_mpy_version_mismatch_is_named(vboard, monkeypatch, layout_file):
@@ -231,7 +232,7 @@ def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
     cfg = flashing.config_from_layout(layout)
     full = flashing.validate_config(cfg)  # firmware/config.py validate
     assert [s[0] for s in full["sensors"]] == list(range(20)) and full["muxes"] == [0x70]
-    assert full["mlx"]["dig_filt"] == 7 and full["mlx"]["res"] == [0, 0, 0]
+    assert full["mlx"]["dig_filt"] == 2 and full["mlx"]["res"] == [0, 0, 0]
     # the same file through the real MicroPython (the board's json + config.py)
     (tmp_path / "config.json").write_text(flashing.config_json(cfg))
     code = ("import sys; sys.path.insert(0, %r); import config; c = config.load('config.json'); "
@@ -241,11 +242,12 @@ def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
     mp = _tool("micropython")
     if mp:
         r = subprocess.run([mp, "-X", "heapsize=320k", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=30)
-        assert r.stdout.split() == ["20", "7"], r.stderr
+        assert r.stdout.split() == ["20", "2"], r.stderr
     # wiring missing on one sensor -> the error names it
     bad = tmp_path / "bad.toml"
-    bad.write_text(layout_file.read_text().replace("id = 7\nposition = [45.0, -30.0, 0.0]\nnoise = 0.2\nchannel = 1\naddress = 0x0F\n",
-                                                   "id = 7\nposition = [45.0, -30.0, 0.0]\nnoise = 0.2\nchannel = 1\n"))
+    text, n = re.subn(r"(\nid = 7\n(?:[^\[].*\n)*?)address = 0x0F\n", r"\1", layout_file.read_text(), count=1)
+    assert n == 1
+    bad.write_text(text)
     with pytest.raises(InputError, match="sensor id 7 has no wiring"):
         flashing.config_from_layout(load_layout(bad))
 

@@ -31,7 +31,7 @@ def add_arguments(parser) -> None:
                         help="magnet path spec in mm, as for `magloc simulate` (default: %(default)s)")
     parser.add_argument("--period", type=float, default=10.0, help="time for one pass of the path, s (default 10)")
     parser.add_argument("--noise", type=float,
-                        help="emulated sensor noise, µT RMS per axis (default: the layout's noise)")
+                        help="emulated chip noise, µT RMS per axis (default: the layout's noise × √filter window)")
     parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
 
@@ -46,7 +46,7 @@ def run(args) -> int:
     if args.seconds <= 0 or args.period <= 0:
         raise InputError(f"Input --seconds and --period must be positive; instead received {args.seconds!r}, {args.period!r}.")
     layout = load_layout(args.layout) if args.layout else flashing.resolve_layout(None)
-    noise_ut = float(np.median(layout.noise) * 1e6) if args.noise is None else args.noise
+    noise_ut = flashing.chip_noise_ut(layout) if args.noise is None else args.noise
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     # Field steps of 1 ms: much finer than the ~7 ms cycle, so the magnet hardly moves between the

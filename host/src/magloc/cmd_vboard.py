@@ -31,7 +31,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seconds", type=float, default=None, metavar="S", help="stop after S seconds (default: until Ctrl-C)")
     parser.add_argument("--no-realtime", action="store_true", help="run the board's clock as fast as it can instead of wall time")
     parser.add_argument("--heap", default=None, metavar="SIZE", help="MicroPython heap (default 320k: an RP2040's 160 KB at 64-bit object sizes)")
-    parser.add_argument("--noise", type=float, default=None, metavar="UT", help="sensor noise, µT RMS (default: the layout's mean noise; 0 = off)")
+    parser.add_argument("--noise", type=float, default=None, metavar="UT", help="emulated chip noise, µT RMS per axis (default: the layout's noise × √filter window; 0 = off)")
     parser.add_argument("--seed", type=int, default=1, help="noise seed (default 1)")
 
 
@@ -55,7 +55,7 @@ def run(args) -> int:
 
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
     layout = flashing.resolve_layout(args.layout)
-    noise = float(layout.noise.mean() * 1e6) if args.noise is None else args.noise
+    noise = flashing.chip_noise_ut(layout) if args.noise is None else args.noise
     root = args.dir or tempfile.mkdtemp(prefix="magloc-vboard-")
     path = None if args.path == "none" else args.path
     vb = VirtualBoard.create(

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import math
 import os
 import re
 import shutil
@@ -31,6 +32,8 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import numpy as np
 
 from magloc import protocol as P
 from magloc.errors import DeviceError, InputError, ProtocolError
@@ -90,6 +93,16 @@ def resolve_layout(layout):
     if isinstance(layout, Layout):
         return layout
     return load_layout(DEFAULT_LAYOUT if layout is None else layout)
+
+
+def chip_noise_ut(layout) -> float:
+    """Noise of one chip reading, µT RMS, for the virtual board's emulated chips.
+
+    A layout's ``noise`` is that of the data the solver sees, i.e. after the firmware's moving
+    average over ``[array] filter`` = W cycles, which divides white noise by √W.
+    """
+    w = int((layout.array or {}).get("filter", 1) or 1)
+    return float(np.median(layout.noise) * 1e6 * math.sqrt(w))
 
 
 def config_from_layout(layout) -> dict:
