@@ -1,7 +1,7 @@
 """Live latency and replay throughput of the host pipeline, on the virtual board.
 
-1. Latency: a virtual board (real firmware under the MicroPython unix port, emulated chips, behind a
-   pty) runs the built-in 4×5 layout in real time at its full cycle rate (20 sensors, 400 kHz). The
+1. Latency: a virtual board (`magloc vboard` in its own process: real firmware under the MicroPython
+   unix port, emulated chips, behind a pty) runs the built-in 4×5 layout in real time at its full cycle rate (20 sensors, 400 kHz). The
    same loop as `magloc run` reads, decodes, aligns, tracks and writes each pose to a CSV file.
    Latency = from the read that delivered a frame's last byte to its pose being written. Printed:
    median and p99, and p99's ratio to the cycle period (goal: p99 < 20 % of the period).
@@ -12,6 +12,7 @@ Usage: python benchmarks/pipeline.py [--seconds S]
 """
 
 import argparse
+import subprocess
 import sys
 import tempfile
 import time
@@ -27,7 +28,6 @@ from magloc.daemon import LiveStats, run_live  # noqa: E402
 from magloc.pipeline import Localizer, Pipeline  # noqa: E402
 from magloc.recording import RecordingWriter  # noqa: E402
 from magloc.sinks import PoseSink  # noqa: E402
-from magloc.vboard.board import VirtualBoard  # noqa: E402
 
 
 class _Null:
@@ -45,17 +45,26 @@ def main(argv=None):
     layout = flashing.resolve_layout(None)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        vb = VirtualBoard.create(tmp / "vb", layout, "circle:0,0,40:30", realtime=True, steps=20000, rate_hz=1000.0,
-                                 axis="tangent", noise_nt=int(flashing.chip_noise_ut(layout) * 1e3))
-        with vb:
+        # The board runs in its own process (`magloc vboard`), as a real board would be a separate
+        # device: in this process its pty bridge thread would compete with the pipeline for the GIL.
+        vb = subprocess.Popen([sys.executable, "-m", "magloc", "vboard", "--dir", str(tmp / "vb"),
+                               "--seconds", str(args.seconds + 30), "--steps", "20000", "--rate", "1000",
+                               "--axis", "tangent"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        try:
+            port = vb.stdout.readline().strip()
+            if not port:
+                sys.exit("the virtual board did not start")
             pipe = Pipeline(Localizer(layout), newest_only=True)
             t_us = []
             stats = LiveStats(stream=_Null())
             sink = PoseSink(str(tmp / "poses.csv"))
             with RecordingWriter(tmp / "live.mlrec") as rec:
-                counts = run_live(vb.port, pipe, sinks=[sink], recorder=rec, seconds=args.seconds, stats=stats,
+                counts = run_live(port, pipe, sinks=[sink], recorder=rec, seconds=args.seconds, stats=stats,
                                   on_pose=lambda r, d: t_us.append(r.t_us), log=lambda m: None)
             sink.close()
+        finally:
+            vb.terminate()
+            vb.wait(10)
         lat = np.fromiter(stats.latency, float)
         period = float(np.median(np.diff(np.array(t_us)))) * 1e-6
         p50, p99 = np.median(lat), np.percentile(lat, 99)

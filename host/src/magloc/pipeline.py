@@ -47,7 +47,10 @@ class Localizer:
         self.background = background
         self.calibration = calibration
         _, corrected = apply_calibration(layout, np.zeros((1, layout.n_sensors, 3)), calibration, background)
-        self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor)
+        # xtol: stop once a step is below 0.05 standard deviations of the pose. From a warm start that
+        # takes 2-3 iterations instead of 4 (the solver's default 1e-3 is for certified fits) and
+        # changes the pose by a negligible fraction of its own uncertainty.
+        self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05)
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
 

@@ -61,6 +61,13 @@ class Unknowns:
         return out
 
 
+def _cross(a, b):
+    """``np.cross`` over the last axis, without its axis bookkeeping (it dominated small solves)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+
+
 def tangent_basis(axis):
     """Orthonormal ``(e1, e2)`` spanning the plane perpendicular to each unit ``axis`` (..., 3).
 
@@ -70,9 +77,9 @@ def tangent_basis(axis):
     u = np.asarray(axis, dtype=float)
     pick = np.argmin(np.abs(u), axis=-1)
     helper = np.eye(3)[pick]
-    e1 = np.cross(u, helper)
+    e1 = _cross(u, helper)
     e1 /= np.linalg.norm(e1, axis=-1, keepdims=True)
-    e2 = np.cross(u, e1)
+    e2 = _cross(u, e1)
     return e1, e2
 
 
