@@ -23,9 +23,8 @@ BIN = Path(sys.executable).parent
 MP = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
 MPYC = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
 CYCLES = 1000
-# Interpreter-time baseline: measured on the development host (2-core VM) at commit time;
-# compare like with like (same machine), the ratio is what catches regressions.
-WALL_BASELINE_US = 630.0
+# Interpreter time is given relative to a fixed reference loop run in the same interpreter and the
+# same run (bench_mp.py), so the ratio is comparable across machines and loads: it catches regressions.
 
 
 def main():
@@ -60,8 +59,9 @@ def main():
           f"{r['xfers_per_cycle']:.0f} transactions); topology minimum {min_us:.1f} us; ratio {bus_us / min_us:.3f}x (goal <= 1.05x)")
     print(f"    modeled cycle: {cycle_us:.0f} us = {1e6 / cycle_us:.1f} Hz, {bound}-bound "
           f"(tconv {r['tconv_us']} us overlaps the SM pass; SM pass + wait + RM pass)")
-    print(f"(3) interpreter time per cycle (unix port, this host): {r['wall_us_per_cycle']:.0f} us "
-          f"(baseline {WALL_BASELINE_US:.0f} us; ratio {r['wall_us_per_cycle'] / WALL_BASELINE_US:.2f}x)")
+    print(f"(3) interpreter time per cycle (unix port, this host): {r['wall_us_per_cycle']:.0f} us; "
+          f"reference loop (20,000 iterations, same run) {r['reference_us']} us; "
+          f"ratio {r['wall_us_per_cycle'] / r['reference_us']:.3f} reference loops per cycle")
     return 0
 
 

@@ -22,6 +22,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.initial import ColdStart
 from magloc.layout import Layout
 from magloc.pose import Unknowns, exp_axis, predict_and_jacobian
+from magloc.tracklm import lm_single
 
 __all__ = ["TERMINATION_MESSAGES", "FrameResult", "Solution", "Tracker", "cold_solve", "levenberg_marquardt", "solve"]
 
@@ -212,6 +213,13 @@ def levenberg_marquardt(layout: Layout, field, position, axis, *, moment=None, b
     F, S = field.shape[:2]
     if S != layout.n_sensors:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
+    if F == 1 and unknowns.n == 5 and background is None:
+        # One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping.
+        mom0 = layout.moment if moment is None else float(np.asarray(moment, float).reshape(-1)[0])
+        out = lm_single(layout, field[0], np.asarray(position, float).reshape(3), np.asarray(axis, float).reshape(3),
+                        mom0, None if valid is None else np.asarray(valid, bool).reshape(S),
+                        max_iter=max_iter, ftol=ftol, xtol=xtol)
+        return Solution(background=np.zeros((1, 3)), names=unknowns.names, **out)
     n = unknowns.n
     pos = np.array(position, dtype=float).reshape(F, 3)
     ax = np.array(axis, dtype=float).reshape(F, 3)

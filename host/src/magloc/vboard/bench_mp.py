@@ -59,6 +59,15 @@ def main(cfg_path, cycles):
     w1 = time.ticks_us()
     m1 = gc.mem_alloc()
     gc.enable()
+    # Reference workload in the same interpreter and run (integer arithmetic and buffer writes, like
+    # the scan loop's), so the cycle time can be given relative to this machine's speed right now.
+    buf = bytearray(256)
+    acc = 1
+    r0 = time.ticks_us()
+    for i in range(20000):
+        acc = (acc * 31 + i) & 0xFFFF
+        buf[i & 255] = acc & 0xFF
+    r1 = time.ticks_us()
     out = {
         "cycles": cycles,
         "alloc_bytes": m1 - m0,
@@ -66,6 +75,7 @@ def main(cfg_path, cycles):
         "xfers_per_cycle": (bus.xfers - x0) / cycles,
         "virtual_us_per_cycle": (clock.t_ns - v0) / 1000 / cycles,
         "wall_us_per_cycle": time.ticks_diff(w1, w0) / cycles,
+        "reference_us": time.ticks_diff(r1, r0),
         "freq": cfg["i2c"]["freq"],
         "n": len(cfg["sensors"]),
         "channels": len(set([(s.get("mux", 0), s.get("channel", 0)) for s in cfg["sensors"]])),
