@@ -54,7 +54,7 @@ import numpy as np
 
 from magloc.errors import DeviceError, InputError
 
-__all__ = ["DEFAULT_HEAP", "VirtualBoard", "write_fields", "write_truth_csv"]
+__all__ = ["DEFAULT_HEAP", "VirtualBoard", "write_fields"]
 
 # The unix port's objects are about twice the size of a 32-bit MCU's: 320 KB here is roughly the
 # 160 KB free heap of an RP2040 running the same firmware.
@@ -84,17 +84,6 @@ def write_fields(path, fields_nt: np.ndarray, dt_us: int, loop: bool) -> None:
     with open(path, "wb") as fh:
         fh.write(hdr)
         fh.write(np.ascontiguousarray(f, dtype="<i4").tobytes())
-
-
-def write_truth_csv(path, t, position, axis) -> None:
-    """Truth CSV ``t,x,y,z,mx,my,mz`` (s, mm, unit axis), the engine's truth format."""
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write("# magloc truth: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north\n")
-        fh.write("t,x,y,z,mx,my,mz\n")
-        for k in range(len(t)):
-            p = np.asarray(position[k]) * 1e3
-            a = np.asarray(axis[k])
-            fh.write(f"{float(t[k]):.6f},{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
 
 
 class VirtualBoard:
@@ -252,7 +241,9 @@ class VirtualBoard:
         self.truth_path = self.root / "truth.csv"
         write_fields(self.fields_path, nt, dt_us, loop)
         ts = np.arange(len(t)) * dt_us * 1e-6
-        write_truth_csv(self.truth_path, ts, path.position, path.axis)
+        from magloc.samples import write_truth
+
+        write_truth(self.truth_path, ts, path.position, path.axis)
         self.dt_us, self.n_steps, self.loop = dt_us, len(t), bool(loop)
         self.truth_t, self.truth_position, self.truth_axis = ts, np.array(path.position), np.array(path.axis)
         self.scan_ids = [int(s["id"]) for s in cfg["sensors"]]
