@@ -10,6 +10,10 @@ from __future__ import annotations
 import json
 import os
 import pty
+import signal
+import socket
+import subprocess
+import sys
 import threading
 import time
 import tty
@@ -54,12 +58,26 @@ def pose_errors(vb, rows):
 def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     assert main(["flash", "--port", vboard.port, "--layout", str(layout_file)]) == 0
     poses, rec = tmp_path / "poses.jsonl", tmp_path / "run.mlrec"
-    code = main(["run", "--port", vboard.port, "--layout", str(layout_file), "--cycles", "80", "--quiet",
-                 "--format", "jsonl", "--out", str(poses), "--record", str(rec)])
+    udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    udp.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 21)  # read only after the run: hold them all
+    udp.bind(("127.0.0.1", 0))
+    udp.settimeout(0.2)
+    code = main(["run", "--port", vboard.port, "--layout", str(layout_file), "--cycles", "400",
+                 "--format", "jsonl", "--out", str(poses), "--record", str(rec), "--udp", str(udp.getsockname()[1])])
     err = capsys.readouterr().err
     assert code == 0, err
+    assert "cycles @" in err and "latency p50" in err  # the status line (a line every 2 s when not a tty)
+    datagrams = []
+    try:
+        while True:
+            datagrams.append(json.loads(udp.recv(65536)))
+    except socket.timeout:
+        pass
+    udp.close()
     rows = read_jsonl(poses)
-    assert len(rows) >= 60 and "summary:" in err
+    by_seq = {r["seq"]: r for r in rows}
+    assert len(datagrams) > 300 and all(d == by_seq[d["seq"]] for d in datagrams)  # same content as the file
+    assert len(rows) >= 300 and "summary:" in err
     seqs = [r["seq"] for r in rows]
     assert all(b > a for a, b in zip(seqs, seqs[1:]))  # ordered; gaps only where the solver skipped
     assert all(r["converged"] and r["n_valid"] == 20 for r in rows)
@@ -215,3 +233,38 @@ def test_background_live_and_from_a_recording(make_vboard, layout_file, tmp_path
             # one count of quantization: 0.15 µT (x, y), 0.242 µT (z) at GAIN_SEL 7, RES 0
             np.testing.assert_allclose(got[int(sid)], np.array(want) / 1e3, atol=0.25)
     assert tomllib.loads(live.read_text())["frames"] == 40
+
+
+def test_ctrl_c_prints_a_summary(vboard, layout_file, tmp_path):
+    proc = subprocess.Popen([sys.executable, "-m", "magloc", "run", "--port", vboard.port, "--layout", str(layout_file),
+                             "--out", str(tmp_path / "p.csv")], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and (not (tmp_path / "p.csv").exists()
+                                               or len((tmp_path / "p.csv").read_text().splitlines()) < 50):
+            time.sleep(0.2)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=20)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, err
+    assert "summary:" in err and "cycles in" in err and "Traceback" not in err
+
+
+def test_port_auto_finds_a_micropython_board_by_usb_id(monkeypatch):
+    from serial.tools import list_ports_common
+
+    from magloc import serialport
+    from magloc.errors import DeviceError
+
+    def port(dev, vid=None, pid=None):
+        p = list_ports_common.ListPortInfo(dev)
+        p.vid, p.pid = vid, pid
+        return p
+
+    monkeypatch.setattr(serialport.list_ports, "comports",
+                        lambda: [port("/dev/ttyS0"), port("/dev/ttyUSB0", 0x10C4, 0xEA60), port("/dev/ttyACM3", 0x2E8A, 0x0005)])
+    assert serialport.resolve_port("auto") == "/dev/ttyACM3"
+    monkeypatch.setattr(serialport.list_ports, "comports", lambda: [port("/dev/ttyUSB0", 0x10C4, 0xEA60)])
+    with pytest.raises(DeviceError, match=r"no MicroPython board.*ttyUSB0 \(10c4:ea60\)"):
+        serialport.resolve_port("auto")

@@ -33,8 +33,8 @@ def _log(msg: str) -> None:
 class LiveStats:
     """Rates, latencies and the status line."""
 
-    def __init__(self, stream=sys.stderr, interval: float = 0.5):
-        self.stream = stream
+    def __init__(self, stream=None, interval: float = 0.5):
+        self.stream = sys.stderr if stream is None else stream  # looked up now: sys.stderr may be replaced
         self.tty = bool(getattr(stream, "isatty", lambda: False)())
         self.interval = interval if self.tty else max(interval, 2.0)
         self.t0 = time.monotonic()
