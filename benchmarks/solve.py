@@ -22,8 +22,7 @@ from magloc.layout import Layout
 from magloc.metrics import angle_error, position_error
 from magloc.model import moment_from_cylinder
 from magloc.pose import predict
-from magloc.solver import Tracker, cold_solve, levenberg_marquardt, solve
-from magloc.pose import Unknowns
+from magloc.solver import Tracker, levenberg_marquardt, solve
 
 NOISE = 0.2e-6
 
@@ -88,7 +87,7 @@ def main(argv=None):
     print(f"  scipy least_squares lm (numeric J) {r_sp:9.0f} solves/s  ({n_sp} frames)")
     print(f"  speed-up                          {r_ours / r_sp:10.1f} x   (goal >= 30)")
     t = time.perf_counter()
-    full = solve(layout, b, cold_start=cold)
+    solve(layout, b, cold_start=cold)
     t_full = time.perf_counter() - t
     print(f"  magloc full cold start + 3-start LM {n_thr / t_full:8.0f} frames/s  (grid search included)")
 

@@ -17,7 +17,7 @@ import pytest
 from magloc import flashing
 from magloc import protocol as P
 from magloc.align import CycleAligner
-from magloc.errors import DeviceError, InputError, ProtocolError
+from magloc.errors import DeviceError, InputError
 from magloc.layout import load_layout
 
 BOOT = P.EV_BOOT

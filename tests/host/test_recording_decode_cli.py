@@ -5,7 +5,6 @@ from pathlib import Path
 
 import pytest
 
-from magloc import protocol as P
 from magloc.cli import main
 from magloc.errors import InputError
 from magloc.recording import RecordingWriter, iter_chunks, is_recording, read_header

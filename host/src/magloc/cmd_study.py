@@ -175,7 +175,7 @@ def _run_design(args) -> int:
     with open(args.out / "report.md", "a", encoding="utf-8") as fh:
         fh.write("\n".join(extra) + "\n")
     print(args.out / "layout.toml")
-    print(f"designed vs others, volume with both bounds under threshold (cm³): "
+    print("designed vs others, volume with both bounds under threshold (cm³): "
           + ", ".join(f"{r['layout']}: {r['vol_both_cm3']:.1f}" for r in rows), file=sys.stderr)
     return 0
 

@@ -498,7 +498,7 @@ def write_report(results: list[CaseResult], out: Path, *, seed: int, trials: int
         sections += [f"![{f}]({f})" for f in figs]
     sections += ["", "## Where the paper's numbers cannot be right", ""]
     sections += [f"- {n}" for n in _notes(results)]
-    sections += ["", f"Per-reading noise used for fit and bound: "
+    sections += ["", "Per-reading noise used for fit and bound: "
                  + ", ".join(sorted({f"{r.noise_ut:.3f} µT (W = {r.case.window})" for r in results})) + ".",
                  "Raw numbers: `results.json`."]
     (out / "report.md").write_text("\n".join(sections) + "\n", encoding="utf-8")
