@@ -73,9 +73,10 @@ class Localizer:
     def solve(self, field_ut: np.ndarray, valid: np.ndarray) -> Solution:
         """Fit one cycle: ``field_ut`` (N, 3) µT and ``valid`` (N,) in the bound sensor order."""
         idx = self._index
-        f = field_ut[idx][None] * 1e-6
-        f, _ = apply_calibration(self.layout, f, self.calibration, self.background)
-        return self.tracker.update_solution(f[0], valid[idx])
+        f = field_ut[idx] * 1e-6
+        if self.calibration is not None or self.background is not None:
+            f = apply_calibration(self.layout, f[None], self.calibration, self.background)[0][0]
+        return self.tracker.update_solution(f, valid[idx])
 
 
 @dataclass

@@ -83,6 +83,12 @@ def lm_single(layout, field, position, axis, moment, valid=None, *, max_iter: in
         ``position (1,3), axis (1,3), moment (1,), covariance (1,5,5), residual_rms (1,), chi2 (1,),
         dof (1,), iterations (1,), status (1,)`` as in :class:`magloc.solver.Solution`.
     """
+    with np.errstate(all="ignore"):  # once: a trial step may overflow; the tests below reject it
+        return _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol)
+
+
+def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol):
+    """The body of :func:`lm_single`."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
     field = np.asarray(field, float)
@@ -100,10 +106,9 @@ def lm_single(layout, field, position, axis, moment, valid=None, *, max_iter: in
     km = _K * float(moment)
     status = -2 if n_valid < 5 else 0
     iters = 0
-    with np.errstate(all="ignore"):
-        pred, J, basis = _model(s, rot, p, u, km, w)
-        r = meas_w - pred
-        cost = 0.5 * (r @ r)
+    pred, J, basis = _model(s, rot, p, u, km, w)
+    r = meas_w - pred
+    cost = 0.5 * (r @ r)
     if status == 0 and not np.isfinite(cost):
         status = -3
     lam = _LAMBDA0
@@ -121,10 +126,9 @@ def lm_single(layout, field, position, axis, moment, valid=None, *, max_iter: in
         ang = np.sqrt(v @ v)
         t_u = np.cos(ang) * u + (np.sin(ang) / ang if ang > 0 else 1.0) * v
         t_u /= np.sqrt(t_u @ t_u)
-        with np.errstate(all="ignore"):
-            pred_t, J_t, basis_t = _model(s, rot, t_p, t_u, km, w)
-            r_t = meas_w - pred_t
-            cost_t = 0.5 * (r_t @ r_t)
+        pred_t, J_t, basis_t = _model(s, rot, t_p, t_u, km, w)
+        r_t = meas_w - pred_t
+        cost_t = 0.5 * (r_t @ r_t)
         iters += 1
         old = cost
         ok = bool(np.isfinite(cost_t) and cost_t <= old)
@@ -140,18 +144,17 @@ def lm_single(layout, field, position, axis, moment, valid=None, *, max_iter: in
             status = 2
         elif not ok and lam > _LAMBDA_MAX:
             status = 3
-    with np.errstate(all="ignore"):
-        A = J.T @ J
-        try:
-            cov = np.linalg.inv(A)  # 5×5 and well conditioned in practice; pinv costs 5× more
-        except np.linalg.LinAlgError:
-            cov = np.linalg.pinv(A, hermitian=True)
-        if not np.all(np.isfinite(cov)):
-            cov = np.linalg.pinv(A, hermitian=True)
-        if status < 0:
-            cov[:] = np.nan
-        resid = r / np.where(wf > 0, wf, 1.0)
-        rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan
+    A = J.T @ J
+    try:
+        cov = np.linalg.inv(A)  # 5×5 and well conditioned in practice; pinv costs 5× more
+    except np.linalg.LinAlgError:
+        cov = np.linalg.pinv(A, hermitian=True)
+    if not np.all(np.isfinite(cov)):
+        cov = np.linalg.pinv(A, hermitian=True)
+    if status < 0:
+        cov[:] = np.nan
+    resid = r / np.where(wf > 0, wf, 1.0)
+    rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan
     return {
         "position": p[None], "axis": u[None], "moment": np.array([float(moment)]), "covariance": cov[None],
         "residual_rms": np.array([rms]), "chi2": np.array([2 * cost]), "dof": np.array([n_valid - 5]),
