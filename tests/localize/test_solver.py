@@ -93,7 +93,9 @@ def test_same_minima_as_scipy_lm(grid_layout):
         # same minimum to far below the statistical uncertainty
         assert position_error(ours.position[k], ref.x[:3]) < 1e-3 * ours.sigma_position[k]
         assert angle_error(ours.axis[k], u) < 1e-3 * ours.sigma_angle[k]
-        assert ours.chi2[k] == pytest.approx(2 * ref.cost, rel=1e-8)
+        # LM stops once the remaining step is below xtol = 1e-3 standard deviations without taking it,
+        # so chi² may sit above scipy's minimum by at most |J δ|² < xtol² = 1e-6.
+        assert 2 * ref.cost - 1e-8 <= ours.chi2[k] <= 2 * ref.cost + 1e-6
 
 
 def test_validity_mask_excludes_sensors(grid_layout):

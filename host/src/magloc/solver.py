@@ -203,7 +203,8 @@ def levenberg_marquardt(layout: Layout, field, position, axis, *, moment=None, b
     ftol : float
         Stop when an accepted step lowers the cost by less than ``ftol`` times the cost.
     xtol : float
-        Stop when the step is below ``xtol`` standard deviations (``sqrt(δᵀ JᵀJ δ) < xtol``).
+        Stop when the step from the start or from a just-accepted point is below ``xtol`` standard
+        deviations (``sqrt(δᵀ JᵀJ δ) < xtol``); that last, negligible step is not taken.
 
     Returns
     -------
@@ -243,6 +244,7 @@ def levenberg_marquardt(layout: Layout, field, position, axis, *, moment=None, b
     status[~np.isfinite(cost) & (status == 0)] = -3
     lam = np.full(F, _LAMBDA0)
     active = np.flatnonzero(status == 0)
+    fresh = np.ones(F, dtype=bool)  # at the start or just after an accepted step
     eye = np.eye(n)
     for _ in range(max_iter):
         if active.size == 0:
@@ -257,6 +259,16 @@ def levenberg_marquardt(layout: Layout, field, position, axis, *, moment=None, b
             step = np.linalg.solve(M, g[..., None])[..., 0]
         except np.linalg.LinAlgError:
             step = np.einsum("fij,fj->fi", np.linalg.pinv(M), g)
+        # xtol: when the step from a freshly accepted point (or the start) is below xtol standard
+        # deviations, the fit has converged; stop without spending an evaluation on that step.
+        mstep = np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step)))
+        small_x = fresh[active] & (mstep < xtol)
+        if small_x.any():
+            status[active[small_x]] = 2
+            keep = ~small_x
+            active, step, A, mstep = active[keep], step[keep], A[keep], mstep[keep]
+            if active.size == 0:
+                break
         t_pos = pos[active] + step[:, :3]
         t_ax = exp_axis(ax[active], step[:, 3:5])
         t_mom = mom[active] + step[:, 5] if unknowns.fit_moment else mom[active]
@@ -275,12 +287,11 @@ def levenberg_marquardt(layout: Layout, field, position, axis, *, moment=None, b
         lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
         rej = active[~ok]
         lam[rej] *= 4.0
+        fresh[acc] = True
+        fresh[rej] = False
         # termination tests (accepted steps only; rejected ones retry with a larger damping)
-        mstep = np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step)))
         small_f = ok & ((old - cost_t) <= ftol * old)
-        small_x = ok & (mstep < xtol)
         status[active[small_f]] = 1
-        status[active[small_x & ~small_f]] = 2
         status[rej[lam[rej] > _LAMBDA_MAX]] = 3
         active = active[status[active] == 0]
 

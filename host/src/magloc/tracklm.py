@@ -112,6 +112,7 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
     if status == 0 and not np.isfinite(cost):
         status = -3
     lam = _LAMBDA0
+    fresh = True  # at the start or just after an accepted step (must match magloc.solver)
     while status == 0 and iters < max_iter:
         A = J.T @ J
         g = J.T @ r
@@ -121,6 +122,9 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
             step = np.linalg.solve(A + np.diag(lam * diag), g)
         except np.linalg.LinAlgError:
             step = np.linalg.pinv(A + np.diag(lam * diag)) @ g
+        if fresh and np.sqrt(abs(step @ A @ step)) < xtol:
+            status = 2  # converged: the remaining step is below xtol standard deviations
+            break
         t_p = p + step[:3]
         v = step[3] * basis[0] + step[4] * basis[1]
         ang = np.sqrt(v @ v)
@@ -137,11 +141,9 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
             lam = max(lam / 3.0, 1e-12)
         else:
             lam *= 4.0
-        mstep = np.sqrt(abs(step @ A @ step))
+        fresh = ok
         if ok and (old - cost_t) <= ftol * old:
             status = 1
-        elif ok and mstep < xtol:
-            status = 2
         elif not ok and lam > _LAMBDA_MAX:
             status = 3
     A = J.T @ J
