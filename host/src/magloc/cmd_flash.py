@@ -21,7 +21,7 @@ from magloc import flashing
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--port", "-p", required=True, help="serial device of the board (e.g. /dev/ttyACM0, or the path `magloc vboard` printed)")
+    parser.add_argument("--port", "-p", required=True, help="serial device of the board (e.g. /dev/ttyACM0, the path `magloc vboard` printed, or 'auto' to find a MicroPython board by USB id)")
     parser.add_argument("--layout", "-l", default=None, help=f"layout TOML (default: the built-in {flashing.DEFAULT_LAYOUT.name})")
     parser.add_argument("--mpy", action="store_true", help="compile the firmware with mpy-cross first (checked against the board's .mpy version)")
     parser.add_argument("--timeout", type=float, default=10.0, metavar="S", help="seconds to wait for each answer of the board (default 10)")
@@ -37,6 +37,9 @@ def run(args) -> int:
         import os
 
         os.environ["MAGLOC_FIRMWARE"] = str(fw)
+    from magloc.serialport import resolve_port
+
+    args.port = resolve_port(args.port)
     if args.check:
         h = flashing.check_board(args.port, args.layout, args.timeout)
     else:
