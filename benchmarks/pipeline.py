@@ -29,14 +29,6 @@ from magloc.recording import RecordingWriter  # noqa: E402
 from magloc.sinks import PoseSink  # noqa: E402
 
 
-class _Null:
-    def write(self, _):
-        pass
-
-    def flush(self):
-        pass
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=15.0, help="live run length (default 15)")
@@ -55,7 +47,7 @@ def main(argv=None):
                 sys.exit("the virtual board did not start")
             pipe = Pipeline(Localizer(layout), newest_only=True)
             t_us = []
-            stats = LiveStats(stream=_Null())
+            stats = LiveStats(quiet=True)
             sink = PoseSink(str(tmp / "poses.csv"))
             with RecordingWriter(tmp / "live.mlrec") as rec:
                 counts = run_live(port, pipe, sinks=[sink], recorder=rec, seconds=args.seconds, stats=stats,

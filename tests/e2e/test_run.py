@@ -31,16 +31,8 @@ from magloc.framing import FrameDecoder
 from magloc.align import CycleAligner
 
 
-class _Null:
-    def write(self, _):
-        pass
-
-    def flush(self):
-        pass
-
-
 def quiet_stats():
-    return LiveStats(stream=_Null())
+    return LiveStats(quiet=True)
 
 
 def read_jsonl(path):
@@ -88,9 +80,15 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     assert main(["replay", str(rec), "--layout", str(layout_file), "--quiet", "--format", "jsonl", "--out", str(out2)]) == 0
     replayed = {r["seq"]: r for r in read_jsonl(out2)}
     assert set(seqs) <= set(replayed)
+    # Same bytes, same pipeline: the same poses. Where the live run skipped a cycle (solver behind) its
+    # next warm start differed, so the fit stopped elsewhere within its xtol (0.05 sigma) of the minimum.
+    same = 0
     for r in rows:
         q = replayed[r["seq"]]
-        assert abs(q["x"] - r["x"]) < 1e-3 and abs(q["y"] - r["y"]) < 1e-3 and abs(q["z"] - r["z"]) < 1e-3
+        d = max(abs(q[k] - r[k]) for k in ("x", "y", "z"))
+        assert d < 0.1 * r["sigma_pos"], (r["seq"], d)
+        same += d < 1e-4
+    assert same >= 0.9 * len(rows)
 
 
 def test_board_unplugged_and_rebooted_mid_run_reconnects(vboard, layout_file):

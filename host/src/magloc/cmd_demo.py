@@ -86,7 +86,7 @@ def run(args) -> int:
                           f"± {d['sigma_pos']:.2f}  truth ({p_true[0] * 1e3:7.2f}, {p_true[1] * 1e3:7.2f}, "
                           f"{p_true[2] * 1e3:7.2f})  error {err:5.2f} mm {ang:5.2f}°", flush=True)
 
-            stats = LiveStats(stream=_Quiet())
+            stats = LiveStats(quiet=True)
             try:
                 counts = run_live(vb.port, pipeline, sinks=[sink], seconds=args.seconds, stats=stats,
                                   on_pose=on_pose, hello_timeout=15.0, log=log)
@@ -131,11 +131,3 @@ def _plot(track, png: Path) -> None:
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
-
-
-class _Quiet:
-    def write(self, _):
-        pass
-
-    def flush(self):
-        pass

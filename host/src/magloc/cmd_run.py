@@ -70,7 +70,7 @@ def run(args) -> int:
     recorder = RecordingWriter(args.record, port=args.port, layout=args.layout) if args.record else None
     pipeline = Pipeline(localizer, newest_only=True,
                         on_event=lambda c, a, t: print(f"magloc: board event {c} ({a}): {t}", file=sys.stderr))
-    stats = LiveStats() if not args.quiet else LiveStats(stream=_Null())
+    stats = LiveStats(quiet=args.quiet)
     try:
         counts = run_live(args.port, pipeline, sinks=sinks, recorder=recorder, seconds=args.seconds,
                           cycles=args.cycles, hello_timeout=args.hello_timeout, stats=stats)
@@ -83,11 +83,3 @@ def run(args) -> int:
     if recorder is not None:
         print(f"magloc: recorded {recorder.bytes} bytes to {args.record}", file=sys.stderr)
     return 0
-
-
-class _Null:
-    def write(self, _):
-        pass
-
-    def flush(self):
-        pass

@@ -30,11 +30,20 @@ def _log(msg: str) -> None:
     print(f"magloc: {msg}", file=sys.stderr, flush=True)
 
 
-class LiveStats:
-    """Rates, latencies and the status line."""
+class _Discard:
+    def write(self, _):
+        pass
 
-    def __init__(self, stream=None, interval: float = 0.5):
-        self.stream = sys.stderr if stream is None else stream  # looked up now: sys.stderr may be replaced
+    def flush(self):
+        pass
+
+
+class LiveStats:
+    """Rates, latencies and the status line (``quiet=True``: the figures without the line)."""
+
+    def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False):
+        # sys.stderr is looked up now, not at import: it may have been replaced since.
+        self.stream = _Discard() if quiet else (sys.stderr if stream is None else stream)
         self.tty = bool(getattr(stream, "isatty", lambda: False)())
         self.interval = interval if self.tty else max(interval, 2.0)
         self.t0 = time.monotonic()
