@@ -71,3 +71,13 @@ def test_replay_with_mismatched_layout_is_a_clear_error(tmp_path, capsys):
     code = main(["replay", str(DATA / "circle_4x5.bin"), "--layout", str(bad), "--quiet", "--out", str(tmp_path / "p.csv")])
     err = capsys.readouterr().err
     assert code == 1 and "does not match the layout" in err and "[19]" in err and "[99]" in err
+
+
+def test_replay_of_a_file_without_cycles_is_an_error_and_writes_no_poses(tmp_path, capsys):
+    junk = tmp_path / "junk.bin"
+    junk.write_bytes(bytes(range(1, 256)) * 12)
+    out = tmp_path / "p.csv"
+    code = main(["replay", str(junk), "--layout", str(DATA / "grid4x5.toml"), "--quiet", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 1 and "no aligned cycle" in err and "junk.bin" in err
+    assert out.read_text() == ""  # the CSV header comes with the first pose

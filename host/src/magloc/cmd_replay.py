@@ -13,6 +13,7 @@ import time
 
 from magloc.cmd_run import add_pipeline_arguments, build_localizer, build_sinks
 from magloc.daemon import LiveStats, format_summary
+from magloc.errors import InputError, ProtocolError
 from magloc.pipeline import Pipeline
 from magloc.recording import iter_chunks
 from magloc.sinks import pose_dict
@@ -66,6 +67,9 @@ def run(args) -> int:
     print("magloc: " + format_summary(counts, elapsed), file=sys.stderr)
     problem = pipeline.version_problem()
     if problem:
-        print(f"magloc: {problem}", file=sys.stderr)
-        return 1
+        raise ProtocolError(f"{args.file}: {problem}")
+    if counts["alignment"]["cycles"] == 0:
+        raise InputError(f"{args.file}: no aligned cycle in it ({counts['decoder_bytes']} bytes; frames rejected: "
+                         f"{ {k: v for k, v in counts['rejections'].items() if v} or 'none'}; "
+                         f"DATA before any HELLO: {counts['alignment']['before_hello']})")
     return 0

@@ -173,6 +173,7 @@ class Pipeline:
             "skipped": self.skipped,
             "solved": self.solved,
             "converged": self.converged,
+            "decoder_bytes": self.decoder.bytes_in,
         }
 
     def version_problem(self) -> str | None:

@@ -67,11 +67,12 @@ class PoseSink:
                 self._fh, self._close = open(dest, "w", encoding="utf-8", newline=""), True
             except OSError as exc:
                 raise InputError(f"{dest}: cannot write poses ({exc.strerror})") from exc
-        if fmt == "csv":
-            self._fh.write(_HEADER + "\n" + ",".join(LIVE_COLUMNS) + "\n")
         self.rows = 0
 
     def write(self, d: dict) -> None:
+        if self.rows == 0 and self.fmt == "csv":
+            # The header comes with the first pose, so a run that fails at start writes nothing.
+            self._fh.write(_HEADER + "\n" + ",".join(LIVE_COLUMNS) + "\n")
         if self.fmt == "csv":
             self._fh.write(",".join("nan" if d[c] is None else str(d[c]) for c in LIVE_COLUMNS) + "\n")
         else:
