@@ -82,6 +82,7 @@ class App:
             ("period_us", c["period_us"]),
             ("tconv_us", tconv_us(m["osr"], m["dig_filt"])),
             ("ticks_bits", wire.TICKS_BITS),
+            ("tconv_meas_us", self.scanner.tconv_meas if self.scanner else -1),
         ])
 
     def hello(self):

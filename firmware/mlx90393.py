@@ -19,6 +19,7 @@ except ImportError:  # CPython (host tests, virtual board)
 
 
 # Command bytes (hardware-facts §1). The low nibble is zyxt: Z=8, Y=4, X=2, T=1.
+_CMD_NOP = const(0x00)
 _CMD_SB = const(0x10)
 _CMD_SM = const(0x30)
 _CMD_RM = const(0x40)
@@ -128,6 +129,10 @@ class MLX90393:
     def reset(self):
         """RT: soft reset. Send EX first (RT does not clear burst mode, TY PR #36), wait >= 1.6 ms after."""
         return self._xfer(_CMD_RT, self._b1, 8)
+
+    def nop(self):
+        """NOP: only the status byte, e.g. to poll SM_MODE while a conversion runs."""
+        return self._xfer(_CMD_NOP, self._b1, 8)
 
     def start_measurement(self):
         """SM XYZ. Returns the status byte; the caller checks ST_ERROR / ST_RS."""

@@ -17,7 +17,7 @@ probes) allocates nothing: ints stay small, buffers are preallocated, no tuples 
 from array import array
 
 import wire
-from mlx90393 import MLX90393, ST_ERROR, ST_RS, tconv_us
+from mlx90393 import MLX90393, ST_ERROR, ST_RS, ST_SM, tconv_us
 
 try:
     from micropython import const
@@ -141,6 +141,9 @@ class Scanner:
         self.retry_every = cfg["retry_every"]
         self.reset_wait_us = cfg["reset_wait_us"]
         self.tconv = tconv_us(m["osr"], m["dig_filt"]) + cfg["tconv_margin_us"]
+        # The RM pass may start this long before its first command reaches the chip: address and
+        # command byte, 9 clocks each plus start (hardware-facts §8). Used in the SM -> RM wait.
+        self.rm_lead = 19 * 1000000 // cfg["i2c"]["freq"]
         self.filter = MovingAverage(self.n, cfg["filter"])
         self.t_last = None  # burst mode: start of the previous RM pass
 
@@ -211,6 +214,41 @@ class Scanner:
             except OSError:
                 self._lose(s, "configure failed")
         self.t_last = None
+        self.tconv_meas = self.measure_tconv()
+
+    def measure_tconv(self):
+        """Time one conversion on the last healthy sensor: SM, then NOP until SM_MODE clears (µs).
+
+        The datasheet overheads in the computed tconv are UNVERIFIED; this figure, sent in HELLO
+        (SPEC §3.1 tconv_meas_us), shows a host the real one. Its resolution is one NOP transaction
+        (~0.1 ms at 400 kHz). -1 in burst mode or when no sensor answers. Start-up only. The last
+        sensor in scan order, so the mux stays on the channel the configuration pass ended on.
+        """
+        if self.burst:
+            return -1
+        clock = self.clock
+        for s in reversed(self.sensors):
+            if s.state == _OK and self._select(s):
+                break
+        else:
+            return -1
+        limit = 4 * self.tconv + 20000
+        try:
+            if s.drv.start_measurement() & ST_ERROR:
+                return -1
+            t0 = clock.ticks_us()
+            while True:
+                st = s.drv.nop()
+                dt = clock.ticks_diff(clock.ticks_us(), t0)
+                if not st & ST_SM:
+                    break
+                if dt > limit:
+                    return -1
+                clock.sleep_us(50)
+            s.drv.read_measurement()  # take the sample, so the first cycle starts from idle
+        except OSError:
+            return -1
+        return dt
 
     def _recover_step(self, i, s):
         """One non-blocking step of bringing a sensor back (SM phase). Returns True if it
@@ -261,6 +299,7 @@ class Scanner:
         sensors = self.sensors
         burst = self.burst
         t0 = clock.ticks_us()
+        t_sm = -1  # when the first SM of this cycle was acknowledged
         # Phase 1: SM (skipped in burst mode: the chips convert continuously).
         i = 0
         for s in sensors:
@@ -284,6 +323,8 @@ class Scanner:
                         st = wire.ST_CHIP_ERROR | wire.ST_STALE
                     else:
                         s.measuring = True
+                        if t_sm < 0:
+                            t_sm = clock.ticks_us()
                 except OSError:
                     self._lose(s, "NACK on SM")
                     st = wire.ST_MISSING
@@ -300,10 +341,14 @@ class Scanner:
                     clock.sleep_us(self.tconv - d)
                     t0 = clock.ticks_us()
             self.t_last = t0
-        else:
-            d = clock.ticks_diff(clock.ticks_us(), t0)
-            if d < self.tconv:
-                clock.sleep_us(self.tconv - d)
+        elif t_sm >= 0:
+            # Count from the acknowledged first SM, not from the cycle start (timing from t0 left no
+            # margin: an early RM reads ERROR). The chip got SM before its status byte came back, and
+            # RM reaches it rm_lead after the pass starts, so this never reads before tconv.
+            d = clock.ticks_diff(clock.ticks_us(), t_sm)
+            w = self.tconv - self.rm_lead
+            if d < w:
+                clock.sleep_us(w - d)
         # Phase 2: RM.
         flt = self.filter
         drv = None

@@ -23,7 +23,7 @@ except ImportError:  # CPython
 
 # §3, §5: protocol version. Must match protocol/SPEC.md §3.
 PROTO_MAJOR = const(1)
-PROTO_MINOR = const(0)
+PROTO_MINOR = const(1)
 # §2.1 size limits.
 MAX_BODY = const(4096)
 MAX_ENCODED = const(4117)

@@ -75,6 +75,7 @@ def hello_info(sensors, filt=1):
         "period_us": PERIOD_US,
         "tconv_us": 1839,
         "ticks_bits": 30,
+        "tconv_meas_us": 1901,
     }
 
 

@@ -7,7 +7,9 @@ import pytest
 from fwhelpers import P, base_config, command, expected_counts
 
 FIELDS = {str(i): [1000 * i - 7000, -450 * i + 3000, 20000 + 731 * i] for i in range(20)}
-CYCLE_US = 7100  # 20 sensors, 5 channels, 400 kHz: bus time bounds the cycle
+# 20 sensors, 5 channels, 400 kHz: the bus time (7,100 µs) plus the SM -> RM wait that the SM pass
+# does not quite hide (tconv 2,169 µs, counted from the first acknowledged SM).
+CYCLE_US = 7169
 
 
 def write_field_file(path, steps, dt_us, flags=0):
@@ -47,6 +49,9 @@ def test_static_fields_streamed(vboard, cpython):
     assert h["sensors"] == [[i, 112, i // 4, 12 + i % 4] for i in range(20)]
     assert h["lsb_ut"] == pytest.approx([0.150, 0.242], rel=1e-6)
     assert h["tconv_us"] == 816 + 3 * (67 + 64 * 6)
+    # Measured at start-up (SM, then NOP polls until SM_MODE clears): the emulated chip converts in
+    # the datasheet time, and each poll is one ~0.1 ms transaction plus a 50 µs pause.
+    assert h["tconv_us"] <= h["tconv_meas_us"] <= h["tconv_us"] + 300
     assert 25 <= len(res.data) <= 31
     check_aligned(res)
     assert res.data[0][2] == 0
@@ -105,8 +110,9 @@ def test_saturated_sensor(vboard):
 
 
 def test_host_stops_reading(vboard):
-    cfg = cfg_with(faults=[{"t_us": 40_000, "op": "stall_out"}, {"t_us": 100_000, "op": "resume_out"}])
-    res = vboard(cfg, 150_000)
+    # The stall starts well after the first DATA frame (start-up takes ~33 ms of virtual time).
+    cfg = cfg_with(faults=[{"t_us": 60_000, "op": "stall_out"}, {"t_us": 120_000, "op": "resume_out"}])
+    res = vboard(cfg, 170_000)
     assert sum(res.dec.rejections.values()) == 0
     seqs = [f[2] for f in res.data]
     gaps = [(a, b, f[5]) for a, b, f in zip(seqs, seqs[1:], res.data[1:]) if b - a != 1]

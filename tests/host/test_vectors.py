@@ -82,3 +82,16 @@ def test_data_body_layout_matches_spec():
     assert body[:8] == bytes([0x98, 0x01, 0x02, 0xCE, 1, 2, 3, 4])
     big = P.encode_data(0, 0, 0, 0, bytes(50), bytes(300))
     assert big[23:25] == bytes([0xC4, 50]) and big[75:78] == bytes([0xC5, 0x01, 0x2C])
+
+
+def test_a_1_0_hello_without_the_1_1_key_is_accepted():
+    from magloc.framing import FrameDecoder
+
+    _, doc = load("hello_50_data")
+    info = {k: v for k, v in doc["frames"][0].items() if k not in ("type", *P.HELLO_KEYS_ADDED)}
+    info["proto"] = [1, 0]
+    (got,) = FrameDecoder().feed(P.frame(P.encode_hello(info)))
+    assert got[1] == P.HELLO and "tconv_meas_us" not in got[2]
+    bad = dict(info, tconv_meas_us="soon")
+    dec = FrameDecoder()
+    assert dec.feed(P.frame(P.encode_hello(bad))) == [] and dec.rejections["schema"] == 1

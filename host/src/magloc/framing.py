@@ -70,6 +70,8 @@ def _check_hello(obj: list) -> bool:
     for key in ("filter", "period_us", "tconv_us", "ticks_bits"):
         if not _is_int(info[key]):
             return False
+    if "tconv_meas_us" in info and not _is_int(info["tconv_meas_us"]):  # 1.1; absent from 1.0 boards
+        return False
     return info["filter"] >= 1 and 1 <= info["ticks_bits"] <= 32
 
 

@@ -15,7 +15,7 @@ from cobs import cobs
 
 # §3, §5: protocol version.
 PROTO_MAJOR = 1
-PROTO_MINOR = 0
+PROTO_MINOR = 1
 
 # §2.1: size limits.
 MAX_BODY = 4096
@@ -73,10 +73,11 @@ EVENT_NAMES = {
     EV_MUX_ERROR: "MUX_ERROR",
 }
 
-# §3.1: the HELLO keys, in canonical order.
+# §3.1: the HELLO keys, in canonical order: those of 1.0 (required), then those minor versions added.
 HELLO_KEYS = (
     "proto", "fw", "board", "sensors", "mlx", "lsb_ut", "filter", "period_us", "tconv_us", "ticks_bits",
 )
+HELLO_KEYS_ADDED = ("tconv_meas_us",)  # 1.1
 MLX_KEYS = ("gain_sel", "res", "osr", "dig_filt", "hallconf", "osr2", "burst")
 
 # §6: sequence arithmetic.
@@ -105,7 +106,7 @@ def encode_hello(info: dict) -> bytes:
     if missing:
         raise ValueError(f"Input info lacks HELLO keys {missing}.")
     mlx = info["mlx"]
-    ordered = {k: info[k] for k in HELLO_KEYS}
+    ordered = {k: info[k] for k in HELLO_KEYS + HELLO_KEYS_ADDED if k in info}
     ordered["mlx"] = {k: mlx[k] for k in MLX_KEYS}
     ordered["lsb_ut"] = [float(v) for v in info["lsb_ut"]]
     return _packb([PROTO_MAJOR, HELLO, ordered])
