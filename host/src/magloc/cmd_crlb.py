@@ -8,18 +8,13 @@ from __future__ import annotations
 import numpy as np
 
 from magloc.crlb import crlb, worst_case_crlb
+from magloc.checks import floats
 from magloc.errors import InputError
 from magloc.layout import load_layout
 
 
 def _vec3(text: str, name: str) -> np.ndarray:
-    try:
-        v = np.array([float(x) for x in text.split(",")])
-    except ValueError:
-        v = np.zeros(0)
-    if v.shape != (3,) or not np.all(np.isfinite(v)):
-        raise InputError(f"Input {name} must be three comma-separated numbers x,y,z; instead received {text!r}.")
-    return v
+    return floats(text, 3, name, "three comma-separated numbers x,y,z")
 
 
 def add_arguments(parser) -> None:

@@ -17,17 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
+from magloc.checks import floats
 from magloc.errors import InputError
 
 
 def _vec3(text: str, name: str) -> np.ndarray:
-    try:
-        v = np.array([float(x) for x in text.split(",")])
-    except ValueError:
-        v = np.array([])
-    if v.shape != (3,):
-        raise InputError(f"Input --{name} must be three comma-separated numbers; instead received {text!r}.")
-    return v
+    return floats(text, 3, f"--{name}", "three comma-separated numbers")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

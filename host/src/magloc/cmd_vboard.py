@@ -38,15 +38,9 @@ def add_arguments(parser) -> None:
 def _axis(text):
     if text in ("tangent", "random"):
         return text
-    from magloc.errors import InputError
+    from magloc.checks import floats
 
-    try:
-        v = [float(x) for x in text.split(",")]
-    except ValueError:
-        v = []
-    if len(v) != 3:
-        raise InputError(f"Input --axis must be X,Y,Z, tangent or random; instead received {text!r}.")
-    return v
+    return floats(text, 3, "--axis", "X,Y,Z, tangent or random").tolist()
 
 
 def run(args) -> int:

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from magloc.checks import floats
 from magloc.errors import InputError
 
 __all__ = [
@@ -138,14 +139,7 @@ def from_truth_csv(path: str | Path) -> MagnetPath:
 
 
 def _vec(text: str, what: str) -> np.ndarray:
-    try:
-        v = np.array([float(x) for x in text.split(",")])
-    except ValueError:
-        v = np.array([])
-    if v.shape != (3,):
-        msg = f"Input {what} must be three comma-separated numbers (mm); instead received {text!r}."
-        raise InputError(msg)
-    return v
+    return floats(text, 3, what, "three comma-separated numbers (mm)")
 
 
 _PATH_FORMS = (

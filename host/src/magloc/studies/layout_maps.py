@@ -14,7 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
+from magloc.checks import floats
 from magloc.crlb import worst_case_crlb
+from magloc.errors import InputError
 from magloc.layout import Layout
 from magloc.studies.common import pyplot
 from magloc.studies.runner import run_tasks
@@ -53,12 +55,10 @@ class Workspace:
     @classmethod
     def parse(cls, text: str, step_mm: float) -> Workspace:
         """From ``"x0,x1,y0,y1,z0,z1"`` in mm."""
-        v = [float(t) for t in text.split(",")]
-        if len(v) != 6 or v[0] >= v[1] or v[2] >= v[3] or v[4] >= v[5]:
-            from magloc.errors import InputError
-
-            msg = f"Input workspace must be x0,x1,y0,y1,z0,z1 in mm with each min < max; instead received {text!r}."
-            raise InputError(msg)
+        form = "x0,x1,y0,y1,z0,z1 in mm with each min < max"
+        v = floats(text, 6, "workspace", form)
+        if v[0] >= v[1] or v[2] >= v[3] or v[4] >= v[5]:
+            raise InputError(f"Input workspace must be {form}; instead received {text!r}.")
         return cls((v[0] * MM, v[2] * MM, v[4] * MM), (v[1] * MM, v[3] * MM, v[5] * MM), step_mm * MM)
 
 
