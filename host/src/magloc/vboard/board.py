@@ -565,28 +565,28 @@ class VirtualBoard:
                 self._to_client += data
 
     def _write_child(self, m1: int) -> None:
+        self._drain(m1, "_m1", "_to_child")
+
+    def _write_client(self, m2: int) -> None:
+        # OSError here is EIO with no client: output is dropped, as on a CDC port with no host.
+        self._drain(m2, "_m2", "_to_client")
+
+    def _drain(self, fd: int, which: str, name: str) -> None:
+        """Write the buffer ``name`` to ``fd`` (if it is still the current ``which`` pty) without blocking.
+
+        Both attributes are read under the lock: a boot replaces ``_to_child`` from another thread.
+        """
         with self._lock:
-            if m1 != self._m1 or not self._to_child:
+            buf = getattr(self, name)
+            if fd != getattr(self, which) or not buf:
                 return
             try:
-                n = os.write(m1, self._to_child)
+                n = os.write(fd, buf)
             except (BlockingIOError, InterruptedError):
                 return
             except OSError:
-                n = len(self._to_child)
-            del self._to_child[:n]
-
-    def _write_client(self, m2: int) -> None:
-        with self._lock:
-            if m2 != self._m2 or not self._to_client:
-                return
-            try:
-                n = os.write(m2, self._to_client)
-            except (BlockingIOError, InterruptedError):
-                return
-            except OSError:  # no client (EIO): output is dropped, as on a CDC port with no host
-                n = len(self._to_client)
-            del self._to_client[:n]
+                n = len(buf)
+            del buf[:n]
 
     def _from_client(self, m2: int) -> None:
         try:
