@@ -18,9 +18,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 
 import msgpack  # noqa: E402
 
-from magloc import protocol as P  # noqa: E402
-from magloc.align import CycleAligner  # noqa: E402
-from magloc.framing import FrameDecoder  # noqa: E402
+from magloc.wire import protocol as P  # noqa: E402
+from magloc.wire.align import CycleAligner  # noqa: E402
+from magloc.wire.framing import FrameDecoder  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "protocol" / "vectors"))
 from generate import hello_info, sensor_map  # noqa: E402
@@ -71,10 +71,14 @@ def main(argv=None):
         best_full = min(best_full, dt)
         best_bare = min(best_bare, bare_unpack(bodies))
     print(f"stream: {args.frames} DATA frames x 20 sensors, {len(stream)} bytes, fed in {args.chunk}-byte chunks")
-    print(f"full path (split+COBS+CRC+msgpack+schema+align+numpy): {args.frames / best_full:,.0f} frames/s "
-          f"({best_full / args.frames * 1e6:.2f} us/frame)   goal >= 100,000 frames/s")
-    print(f"baseline bare msgpack.unpackb loop:                  {args.frames / best_bare:,.0f} frames/s "
-          f"({best_bare / args.frames * 1e6:.2f} us/frame)")
+    print(
+        f"full path (split+COBS+CRC+msgpack+schema+align+numpy): {args.frames / best_full:,.0f} frames/s "
+        f"({best_full / args.frames * 1e6:.2f} us/frame)   goal >= 100,000 frames/s"
+    )
+    print(
+        f"baseline bare msgpack.unpackb loop:                  {args.frames / best_bare:,.0f} frames/s "
+        f"({best_bare / args.frames * 1e6:.2f} us/frame)"
+    )
     print(f"ratio full/baseline: {best_full / best_bare:.2f}x   goal <= 3x")
 
 

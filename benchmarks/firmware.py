@@ -41,8 +41,13 @@ def main():
         cp = os.path.join(d, "cfg.json")
         with open(cp, "w") as f:
             json.dump(cfg, f)
-        p = subprocess.run([MP, "-X", "heapsize=160k", "-m", "bench_mp", cp, str(CYCLES)], capture_output=True,
-                           text=True, env=dict(os.environ, MICROPYPATH=d), check=True)
+        p = subprocess.run(
+            [MP, "-X", "heapsize=160k", "-m", "bench_mp", cp, str(CYCLES)],
+            capture_output=True,
+            text=True,
+            env=dict(os.environ, MICROPYPATH=d),
+            check=True,
+        )
         r = json.loads(p.stdout)
     n, ch, freq = r["n"], r["channels"], r["freq"]
     # Topology minimum: per phase one mux write (S, addr, mask, P = 20 clocks) per channel;
@@ -52,16 +57,28 @@ def main():
     min_us = min_clocks * 1e6 / freq
     cycle_us = r["virtual_us_per_cycle"]
     idle_us = cycle_us - bus_us  # waiting for the conversion beyond what the SM pass hides
-    print(f"firmware benchmark: {n} sensors, {ch} channels, {freq // 1000} kHz, {CYCLES} cycles, micropython -X heapsize=160k")
-    print(f"(1) heap allocated per steady-state cycle: {r['alloc_bytes'] / CYCLES:.1f} B "
-          f"(total {r['alloc_bytes']} B; baseline/goal 0 B)")
-    print(f"(2) I2C bus time per cycle: {bus_us:.1f} us ({r['clocks_per_cycle']:.0f} clocks, "
-          f"{r['xfers_per_cycle']:.0f} transactions); topology minimum {min_us:.1f} us; ratio {bus_us / min_us:.3f}x (goal <= 1.05x)")
-    print(f"    modeled cycle: {cycle_us:.0f} us = {1e6 / cycle_us:.1f} Hz (SM pass, wait for tconv {r['tconv_us']} us "
-          f"from the first SM, RM pass): bus {bus_us:.0f} us + conversion wait {idle_us:.0f} us")
-    print(f"(3) interpreter time per cycle (unix port, this host): {r['wall_us_per_cycle']:.0f} us; "
-          f"reference loop (20,000 iterations, same run) {r['reference_us']} us; "
-          f"ratio {r['wall_us_per_cycle'] / r['reference_us']:.3f} reference loops per cycle")
+    print(
+        f"firmware benchmark: {n} sensors, {ch} channels, {freq // 1000} kHz, {CYCLES} cycles, micropython -X "
+        "heapsize=160k"
+    )
+    print(
+        f"(1) heap allocated per steady-state cycle: {r['alloc_bytes'] / CYCLES:.1f} B "
+        f"(total {r['alloc_bytes']} B; baseline/goal 0 B)"
+    )
+    print(
+        f"(2) I2C bus time per cycle: {bus_us:.1f} us ({r['clocks_per_cycle']:.0f} clocks, "
+        f"{r['xfers_per_cycle']:.0f} transactions); topology minimum {min_us:.1f} us; "
+        f"ratio {bus_us / min_us:.3f}x (goal <= 1.05x)"
+    )
+    print(
+        f"    modeled cycle: {cycle_us:.0f} us = {1e6 / cycle_us:.1f} Hz (SM pass, wait for tconv {r['tconv_us']} us "
+        f"from the first SM, RM pass): bus {bus_us:.0f} us + conversion wait {idle_us:.0f} us"
+    )
+    print(
+        f"(3) interpreter time per cycle (unix port, this host): {r['wall_us_per_cycle']:.0f} us; "
+        f"reference loop (20,000 iterations, same run) {r['reference_us']} us; "
+        f"ratio {r['wall_us_per_cycle'] / r['reference_us']:.3f} reference loops per cycle"
+    )
     return 0
 
 

@@ -16,13 +16,13 @@ import time
 import numpy as np
 from scipy.optimize import least_squares
 
-from magloc.crlb import crlb
-from magloc.initial import ColdStart
 from magloc.layout import Layout
-from magloc.metrics import angle_error, position_error
-from magloc.model import moment_from_cylinder
-from magloc.pose import predict
-from magloc.solver import Tracker, levenberg_marquardt, solve
+from magloc.localize.coldstart import ColdStart
+from magloc.localize.crlb import crlb
+from magloc.localize.metrics import angle_error, position_error
+from magloc.localize.model import moment_from_cylinder
+from magloc.localize.pose import predict
+from magloc.localize.solver import Tracker, levenberg_marquardt, solve
 
 NOISE = 0.2e-6
 
@@ -51,8 +51,10 @@ def summary(name, est_p, est_a, pos, axis, bound):
     ang = np.degrees(angle_error(est_a, axis))
     ratio = np.sqrt(np.nanmean(e**2)) / np.sqrt(np.mean(bound.position_rms**2))
     gross = int(np.count_nonzero(~((e <= 0.010) & (ang <= 20))))
-    print(f"  {name:<34s} RMS err {np.sqrt(np.nanmean(e**2)) * 1e3:7.3f} mm  RMS/CRLB {ratio:6.3f}  "
-          f"mean angle {np.nanmean(ang):6.3f} deg  gross {gross:5d}/{len(e)}")
+    print(
+        f"  {name:<34s} RMS err {np.sqrt(np.nanmean(e**2)) * 1e3:7.3f} mm  RMS/CRLB {ratio:6.3f}  "
+        f"mean angle {np.nanmean(ang):6.3f} deg  gross {gross:5d}/{len(e)}"
+    )
 
 
 def main(argv=None):
@@ -66,8 +68,10 @@ def main(argv=None):
     n_sp = 150 if args.quick else 400
     layout = Layout.grid(4, 5, 0.030, moment=moment_from_cylinder(1.3, 2e-3, 2e-3), noise=NOISE)
     cold = ColdStart(layout)
-    print(f"layout 4x5 grid, 30 mm pitch; moment {layout.moment:.4e} A m^2; noise {NOISE * 1e6} uT; "
-          f"cold-start grid {len(cold.grid)} points")
+    print(
+        f"layout 4x5 grid, 30 mm pitch; moment {layout.moment:.4e} A m^2; noise {NOISE * 1e6} uT; "
+        f"cold-start grid {len(cold.grid)} points"
+    )
 
     # ---------------- throughput, same starts (the cold start's best candidate) ----------------
     pos, axis, b = make(layout, n_thr, rng)
@@ -83,7 +87,10 @@ def main(argv=None):
     t_sp = time.perf_counter() - t
     r_ours, r_sp = n_thr / t_ours, n_sp / t_sp
     print("\nthroughput, 20-sensor frames, LM from identical starts")
-    print(f"  magloc batch LM (analytic J)      {r_ours:10.0f} solves/s  ({n_thr} frames, mean {ours.iterations.mean():.1f} iterations)")
+    print(
+        f"  magloc batch LM (analytic J)      {r_ours:10.0f} solves/s  ({n_thr} frames, mean "
+        f"{ours.iterations.mean():.1f} iterations)"
+    )
     print(f"  scipy least_squares lm (numeric J) {r_sp:9.0f} solves/s  ({n_sp} frames)")
     print(f"  speed-up                          {r_ours / r_sp:10.1f} x   (goal >= 30)")
     t = time.perf_counter()
@@ -114,13 +121,21 @@ def main(argv=None):
         lat_sp.append(time.perf_counter() - t)
     lat_sp = np.array(lat_sp)
     print(f"\ntracking mode, {F} frames of a smooth trajectory (first frame cold)")
-    print(f"  magloc Tracker                    median {np.median(lat[1:]) * 1e3:6.3f} ms  p99 {np.percentile(lat[1:], 99) * 1e3:6.3f} ms  "
-          f"({1 / np.mean(lat):.0f} frames/s; max position error {position_error(tp, tpos).max() * 1e3:.2f} mm)")
-    print(f"  scipy lm warm-started             median {np.median(lat_sp) * 1e3:6.3f} ms  p99 {np.percentile(lat_sp, 99) * 1e3:6.3f} ms")
+    print(
+        f"  magloc Tracker                    median {np.median(lat[1:]) * 1e3:6.3f} ms  "
+        f"p99 {np.percentile(lat[1:], 99) * 1e3:6.3f} ms  "
+        f"({1 / np.mean(lat):.0f} frames/s; max position error {position_error(tp, tpos).max() * 1e3:.2f} mm)"
+    )
+    print(
+        f"  scipy lm warm-started             median {np.median(lat_sp) * 1e3:6.3f} ms  "
+        f"p99 {np.percentile(lat_sp, 99) * 1e3:6.3f} ms"
+    )
 
     # ---------------- accuracy, cold start ----------------
-    for label, xy, z in (("heights 20-60 mm over the board", (0.045, 0.060), (0.020, 0.060)),
-                         ("volume above the board (+15 mm margin, 10-80 mm)", (0.060, 0.075), (0.010, 0.080))):
+    for label, xy, z in (
+        ("heights 20-60 mm over the board", (0.045, 0.060), (0.020, 0.060)),
+        ("volume above the board (+15 mm margin, 10-80 mm)", (0.060, 0.075), (0.010, 0.080)),
+    ):
         pos, axis, b = make(layout, n_acc, rng, xy, z)
         bound = crlb(layout, pos, axis)
         t = time.perf_counter()
@@ -130,18 +145,26 @@ def main(argv=None):
         wrong = int(np.count_nonzero(sol.chi2 > ref.chi2 * (1 + 1e-6) + 1e-6))
         print(f"\naccuracy, {label}: {n_acc} cold-start frames ({dt:.1f} s)")
         summary("magloc cold start", sol.position, sol.axis, pos, axis, bound)
-        print(f"  {'':34s} wrong minima (chi2 above LM-from-truth): {wrong}; not converged: {int((~sol.converged).sum())}")
+        print(
+            f"  {'':34s} wrong minima (chi2 above LM-from-truth): {wrong}; not converged: {int((~sol.converged).sum())}"
+        )
         summary("LM started at the truth (reference)", ref.position, ref.axis, pos, axis, bound)
         # scipy from the same cold-start candidate, and from a naive fixed start
         m = n_sp
-        sp_same = np.array([scipy_fit(layout, b[k], *_first(cold, b[k])) [:2] for k in range(m)], dtype=object)
+        sp_same = np.array([scipy_fit(layout, b[k], *_first(cold, b[k]))[:2] for k in range(m)], dtype=object)
         sp_p = np.array([x[0] for x in sp_same])
         sp_a = np.array([x[1] for x in sp_same])
         sub = crlb(layout, pos[:m], axis[:m])
         summary(f"scipy lm, same starts ({m})", sp_p, sp_a, pos[:m], axis[:m], sub)
         naive = [scipy_fit(layout, b[k], np.array([0, 0, 0.04]), np.array([0, 0, 1.0]))[:2] for k in range(m)]
-        summary(f"scipy lm, naive start ({m})", np.array([x[0] for x in naive]), np.array([x[1] for x in naive]),
-                pos[:m], axis[:m], sub)
+        summary(
+            f"scipy lm, naive start ({m})",
+            np.array([x[0] for x in naive]),
+            np.array([x[1] for x in naive]),
+            pos[:m],
+            axis[:m],
+            sub,
+        )
         summary(f"magloc on the same {m} frames", sol.position[:m], sol.axis[:m], pos[:m], axis[:m], sub)
 
 

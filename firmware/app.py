@@ -10,9 +10,9 @@ and on the virtual board (host/src/magloc/vboard/vboard_main.py):
 - ``wdt_factory(timeout_ms)``: machine.WDT-like with feed(), or None
 """
 
-import wire
 import config as configmod
-from mlx90393 import lsb_pt, tconv_us, HALLCONF
+import wire
+from mlx90393 import HALLCONF, lsb_pt, tconv_us
 from scanner import Scanner
 from tca9548a import MuxSet
 
@@ -22,8 +22,17 @@ _IDLE_US = 1000
 
 
 class App:
-    def __init__(self, port, clock, make_bus, cfg_source="config.json", board_id="unknown",
-                 kbd_intr=None, wdt_factory=None, watchdog_reset=False):
+    def __init__(
+        self,
+        port,
+        clock,
+        make_bus,
+        cfg_source="config.json",
+        board_id="unknown",
+        kbd_intr=None,
+        wdt_factory=None,
+        watchdog_reset=False,
+    ):
         self.port = port
         self.clock = clock
         self.make_bus = make_bus
@@ -67,23 +76,35 @@ class App:
         m = c["mlx"]
         g = m["gain_sel"]
         res = m["res"]
-        return wire.Map([
-            ("proto", [wire.PROTO_MAJOR, wire.PROTO_MINOR]),
-            ("fw", FW_VERSION),
-            ("board", c["board"] or self.board_id),
-            ("sensors", [list(s) for s in c["sensors"]]),
-            ("mlx", wire.Map([
-                ("gain_sel", g), ("res", list(res)), ("osr", m["osr"]), ("dig_filt", m["dig_filt"]),
-                ("hallconf", HALLCONF), ("osr2", m["osr2"]), ("burst", m["burst"]),
-            ])),
-            # lsb from the one sensitivity formula (pT/LSB, exact integers) -> µT.
-            ("lsb_ut", [wire.F32(lsb_pt(g, res[0], False) / 1e6), wire.F32(lsb_pt(g, res[2], True) / 1e6)]),
-            ("filter", c["filter"]),
-            ("period_us", c["period_us"]),
-            ("tconv_us", tconv_us(m["osr"], m["dig_filt"])),
-            ("ticks_bits", wire.TICKS_BITS),
-            ("tconv_meas_us", self.scanner.tconv_meas if self.scanner else -1),
-        ])
+        return wire.Map(
+            [
+                ("proto", [wire.PROTO_MAJOR, wire.PROTO_MINOR]),
+                ("fw", FW_VERSION),
+                ("board", c["board"] or self.board_id),
+                ("sensors", [list(s) for s in c["sensors"]]),
+                (
+                    "mlx",
+                    wire.Map(
+                        [
+                            ("gain_sel", g),
+                            ("res", list(res)),
+                            ("osr", m["osr"]),
+                            ("dig_filt", m["dig_filt"]),
+                            ("hallconf", HALLCONF),
+                            ("osr2", m["osr2"]),
+                            ("burst", m["burst"]),
+                        ]
+                    ),
+                ),
+                # lsb from the one sensitivity formula (pT/LSB, exact integers) -> µT.
+                ("lsb_ut", [wire.F32(lsb_pt(g, res[0], False) / 1e6), wire.F32(lsb_pt(g, res[2], True) / 1e6)]),
+                ("filter", c["filter"]),
+                ("period_us", c["period_us"]),
+                ("tconv_us", tconv_us(m["osr"], m["dig_filt"])),
+                ("ticks_bits", wire.TICKS_BITS),
+                ("tconv_meas_us", self.scanner.tconv_meas if self.scanner else -1),
+            ]
+        )
 
     def hello(self):
         self.send_body(wire.packb([wire.PROTO_MAJOR, wire.HELLO, self.hello_info()]))
@@ -183,9 +204,15 @@ class App:
         except Exception:
             self.event(wire.EV_BAD_COMMAND, -1, "not one msgpack object")
             return
-        if (not isinstance(obj, list) or len(obj) < 3 or not isinstance(obj[0], int)
-                or not isinstance(obj[1], int) or not isinstance(obj[2], int)
-                or isinstance(obj[2], bool) or not 0 <= obj[2] <= 0xFFFF):
+        if (
+            not isinstance(obj, list)
+            or len(obj) < 3
+            or not isinstance(obj[0], int)
+            or not isinstance(obj[1], int)
+            or not isinstance(obj[2], int)
+            or isinstance(obj[2], bool)
+            or not 0 <= obj[2] <= 0xFFFF
+        ):
             self.event(wire.EV_BAD_COMMAND, -1, "not [major, type, token, ...]")
             return
         major, typ, token = obj[0], obj[1], obj[2]

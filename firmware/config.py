@@ -161,7 +161,7 @@ def load(path="config.json"):
     try:
         d = json.loads(text)
     except ValueError:
-        raise ValueError("config.json is not valid JSON")
+        raise ValueError("config.json is not valid JSON") from None
     return validate(d)
 
 

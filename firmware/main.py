@@ -29,11 +29,10 @@ def main():
         print("magloc: escape pin held, staying in the REPL")
         return
     time.sleep_ms(START_DELAY_MS)  # Ctrl-C window (see above)
-    import micropython
-    import ubinascii
-
     import app
+    import micropython
     import port
+    import ubinascii
 
     def make_bus(cfg):
         c = cfg["i2c"]
@@ -45,8 +44,16 @@ def main():
     except Exception:
         pass
     board_id = ubinascii.hexlify(machine.unique_id()).decode()
-    a = app.App(port.CDCPort(), time, make_bus, "config.json", board_id, micropython.kbd_intr,
-                lambda ms: machine.WDT(timeout=ms), wdt_reset)
+    a = app.App(
+        port.CDCPort(),
+        time,
+        make_bus,
+        "config.json",
+        board_id,
+        micropython.kbd_intr,
+        lambda ms: machine.WDT(timeout=ms),
+        wdt_reset,
+    )
     a.run()
 
 

@@ -2,7 +2,7 @@
 buffer, a small msgpack encoder (HELLO/EVENT/ACK) and decoder (commands).
 
 Everything here must match protocol/SPEC.md (section numbers beside each block);
-tests/firmware/test_wire.py checks it against host/src/magloc/protocol.py.
+tests/firmware/test_wire.py checks it against host/src/magloc/wire/protocol.py.
 Runs under MicroPython and CPython (the same code is exercised by host tests).
 
 Allocation: DataFrame.* and frame_into() allocate nothing; they are the

@@ -48,8 +48,14 @@ def main():
     data.mkdir(exist_ok=True)
     n = 20
     wires = wiring(n)
-    lay = Layout.grid(4, 5, 0.030, channel=tuple(w["channel"] for w in wires),
-                      address=tuple(w["address"] for w in wires), mux=tuple(w["mux"] for w in wires))
+    lay = Layout.grid(
+        4,
+        5,
+        0.030,
+        channel=tuple(w["channel"] for w in wires),
+        address=tuple(w["address"] for w in wires),
+        mux=tuple(w["mux"] for w in wires),
+    )
     lay = lay.replace(array={**lay.array, "mlx": {**lay.array["mlx"], "dig_filt": 2}})
     path = circle([0.0, 0.0, 0.040], 0.030, 500, rate_hz=1e6 / DT_US)
     with tempfile.TemporaryDirectory() as tmp:
@@ -57,7 +63,9 @@ def main():
         build = tmp / "mpy"
         build.mkdir()
         for name in FW:
-            subprocess.run(["mpy-cross", "-o", str(build / f"{name}.mpy"), str(ROOT / "firmware" / f"{name}.py")], check=True)
+            subprocess.run(
+                ["mpy-cross", "-o", str(build / f"{name}.mpy"), str(ROOT / "firmware" / f"{name}.py")], check=True
+            )
         for name in ("emu", "vboard_main"):
             src = ROOT / "host" / "src" / "magloc" / "vboard" / f"{name}.py"
             subprocess.run(["mpy-cross", "-o", str(build / f"{name}.mpy"), str(src)], check=True)
@@ -67,9 +75,24 @@ def main():
         B = sensor_fields(lay, path)
         write_field_file(tmp / "fields.mlxf", np.rint(B * 1e9).astype(int).tolist(), DT_US)
         env = dict(os.environ, MICROPYPATH=str(build))
-        out = subprocess.run(["micropython", "-X", "heapsize=160k", "-m", "vboard_main", "--fields", "fields.mlxf",
-                              "--until-us", "3000000"], cwd=tmp, env=env, stdin=subprocess.DEVNULL,
-                             capture_output=True, check=True).stdout
+        out = subprocess.run(
+            [
+                "micropython",
+                "-X",
+                "heapsize=160k",
+                "-m",
+                "vboard_main",
+                "--fields",
+                "fields.mlxf",
+                "--until-us",
+                "3000000",
+            ],
+            cwd=tmp,
+            env=env,
+            stdin=subprocess.DEVNULL,
+            capture_output=True,
+            check=True,
+        ).stdout
     (data / "circle_4x5.bin").write_bytes(out)
     write_truth(data / "circle_4x5_truth.csv", path.t, path.position, path.axis)
     dump_layout(lay, data / "grid4x5.toml")

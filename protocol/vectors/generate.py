@@ -29,7 +29,7 @@ cycle: "t" firmware time in s since the last restart; "status" and "valid" per s
 ```
 
 The script uses only the standard library plus the ``cobs`` and ``msgpack`` packages, and the
-canonical encoders of ``magloc.protocol``.
+canonical encoders of ``magloc.wire.protocol``.
 """
 
 from __future__ import annotations
@@ -46,12 +46,23 @@ from cobs import cobs
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "host" / "src"))
 
-from magloc import protocol as P  # noqa: E402
+from magloc.wire import protocol as P  # noqa: E402
 
 CAUSES = ("oversize", "cobs", "crc", "msgpack", "schema", "version", "type")
 COUNTERS = (
-    "cycles", "hellos", "before_hello", "map_mismatch", "bad_size", "gaps", "gap_cycles",
-    "duplicates", "out_of_order", "restarts", "device_drops", "events", "acks",
+    "cycles",
+    "hellos",
+    "before_hello",
+    "map_mismatch",
+    "bad_size",
+    "gaps",
+    "gap_cycles",
+    "duplicates",
+    "out_of_order",
+    "restarts",
+    "device_drops",
+    "events",
+    "acks",
 )
 LSB = (struct.unpack("<f", struct.pack("<f", 0.150))[0], struct.unpack("<f", struct.pack("<f", 0.242))[0])
 PERIOD_US = 7100
@@ -123,8 +134,15 @@ class Stream:
             t_us = (123456 + seq * PERIOD_US) % TICKS
         flat = b"".join(struct.pack("<hhh", *v) for v in raw)
         body = P.encode_data(seq, t_us, 6800, drops, bytes(status), flat)
-        frame = {"type": "DATA", "seq": seq, "t_us": t_us, "dur_us": 6800, "drops": drops,
-                 "status": list(status), "raw": [list(v) for v in raw]}
+        frame = {
+            "type": "DATA",
+            "seq": seq,
+            "t_us": t_us,
+            "dur_us": 6800,
+            "drops": drops,
+            "status": list(status),
+            "raw": [list(v) for v in raw],
+        }
         return body, frame
 
     def random_raw(self, n):
@@ -166,13 +184,15 @@ class Stream:
         self.cnt["cycles"] += 1
         order = sorted(range(n), key=lambda i: self.sensors[i][0])
         unusable = P.ST_UNUSABLE
-        self.cycles.append({
-            "seq": seq,
-            "t": self.t_acc * 1e-6,
-            "status": [status[i] for i in order],
-            "valid": [not (status[i] & unusable) for i in order],
-            "field_ut": [[raw[i][0] * LSB[0], raw[i][1] * LSB[0], raw[i][2] * LSB[1]] for i in order],
-        })
+        self.cycles.append(
+            {
+                "seq": seq,
+                "t": self.t_acc * 1e-6,
+                "status": [status[i] for i in order],
+                "valid": [not (status[i] & unusable) for i in order],
+                "field_ut": [[raw[i][0] * LSB[0], raw[i][1] * LSB[0], raw[i][2] * LSB[1]] for i in order],
+            }
+        )
 
     def garbage(self, data, cause):
         """Insert bytes that a receiver must reject, as one frame, under ``cause``."""
@@ -351,8 +371,12 @@ def main():
 
     s = Stream("host-to-device commands, with garbage between them", seed=7)
     for kind, token, changes in (
-        (P.INFO, 1, None), (P.START, 2, None), (P.SET, 3, {"filter": 4}),
-        (P.SET, 4, {"period_us": 10000, "gain_sel": 5, "res": [0, 0, 1]}), (P.STOP, 5, None), (P.REPL, 6, None),
+        (P.INFO, 1, None),
+        (P.START, 2, None),
+        (P.SET, 3, {"filter": 4}),
+        (P.SET, 4, {"period_us": 10000, "gain_sel": 5, "res": [0, 0, 1]}),
+        (P.STOP, 5, None),
+        (P.REPL, 6, None),
     ):
         s.put(P.encode_command(kind, token, changes))
         fr = {"type": P.TYPE_NAMES[kind], "token": token}

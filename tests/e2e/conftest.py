@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from magloc import protocol as P
-from magloc.flashing import DEFAULT_LAYOUT
-from magloc.framing import FrameDecoder
+from magloc.device.flash import DEFAULT_LAYOUT
 from magloc.vboard.board import VirtualBoard, _tool
+from magloc.wire import protocol as P
+from magloc.wire.framing import FrameDecoder
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_PATH = "circle:0,0,40:30"
@@ -84,8 +84,10 @@ class SerialIO:
                 self.frames += self.dec.feed(data)
                 if pred(self.frames[start:]):
                     return self.frames[start:]
-        raise AssertionError(f"timeout after {timeout} s: {len(self.frames) - start} frames, "
-                             f"types {[f[1] for f in self.frames[start:]][:20]}, rejections {self.dec.rejections}")
+        raise AssertionError(
+            f"timeout after {timeout} s: {len(self.frames) - start} frames, "
+            f"types {[f[1] for f in self.frames[start:]][:20]}, rejections {self.dec.rejections}"
+        )
 
     def close(self) -> None:
         self.ser.close()
@@ -115,7 +117,8 @@ def magloc_cli():
     import subprocess
 
     def run(*args, timeout=60):
-        return subprocess.run([sys.executable, "-m", "magloc", *map(str, args)], capture_output=True, text=True,
-                              timeout=timeout, cwd=ROOT)
+        return subprocess.run(
+            [sys.executable, "-m", "magloc", *map(str, args)], capture_output=True, text=True, timeout=timeout, cwd=ROOT
+        )
 
     return run

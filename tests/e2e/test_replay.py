@@ -6,11 +6,11 @@ from pathlib import Path
 import numpy as np
 
 from magloc.cli import main
-from magloc.cmd_replay import replay
+from magloc.cli.replay import replay
 from magloc.layout import load_layout
-from magloc.pipeline import Localizer, Pipeline
-from magloc.recording import RecordingWriter
+from magloc.live.pipeline import Localizer, Pipeline
 from magloc.samples import read_truth
+from magloc.wire.recording import RecordingWriter
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 DT_US = 10_000  # must match tools/make_test_streams.py
@@ -54,7 +54,22 @@ def test_replay_cli_and_recording_give_the_same_poses(tmp_path, capsys):
             w.write(raw[i : i + 777], t_ns=1_700_000_000_000_000_000 + i * 1000)
     out_a, out_b = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
     layout = str(DATA / "grid4x5.toml")
-    assert main(["replay", str(DATA / "circle_4x5.bin"), "--layout", layout, "--quiet", "--format", "jsonl", "--out", str(out_a)]) == 0
+    assert (
+        main(
+            [
+                "replay",
+                str(DATA / "circle_4x5.bin"),
+                "--layout",
+                layout,
+                "--quiet",
+                "--format",
+                "jsonl",
+                "--out",
+                str(out_a),
+            ]
+        )
+        == 0
+    )
     assert main(["replay", str(rec), "--layout", layout, "--quiet", "--format", "jsonl", "--out", str(out_b)]) == 0
     a = [json.loads(x) for x in out_a.read_text().splitlines()]
     b = [json.loads(x) for x in out_b.read_text().splitlines()]
@@ -68,7 +83,9 @@ def test_replay_with_mismatched_layout_is_a_clear_error(tmp_path, capsys):
     lay = (DATA / "grid4x5.toml").read_text().replace("id = 19", "id = 99")
     bad = tmp_path / "bad.toml"
     bad.write_text(lay)
-    code = main(["replay", str(DATA / "circle_4x5.bin"), "--layout", str(bad), "--quiet", "--out", str(tmp_path / "p.csv")])
+    code = main(
+        ["replay", str(DATA / "circle_4x5.bin"), "--layout", str(bad), "--quiet", "--out", str(tmp_path / "p.csv")]
+    )
     err = capsys.readouterr().err
     assert code == 1 and "does not match the layout" in err and "[19]" in err and "[99]" in err
 

@@ -21,14 +21,14 @@ import tty
 import numpy as np
 import pytest
 
-from magloc import protocol as P
 from magloc.cli import main
-from magloc.daemon import LiveStats, run_live
 from magloc.layout import load_layout
-from magloc.pipeline import Localizer, Pipeline
-from magloc.recording import RecordingWriter, iter_chunks
-from magloc.framing import FrameDecoder
-from magloc.align import CycleAligner
+from magloc.live.loop import LiveStats, run_live
+from magloc.live.pipeline import Localizer, Pipeline
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder
+from magloc.wire.recording import RecordingWriter, iter_chunks
 
 
 def quiet_stats():
@@ -54,8 +54,25 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     udp.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 21)  # read only after the run: hold them all
     udp.bind(("127.0.0.1", 0))
     udp.settimeout(0.2)
-    code = main(["run", "--port", vboard.port, "--layout", str(layout_file), "--cycles", "400",
-                 "--format", "jsonl", "--out", str(poses), "--record", str(rec), "--udp", str(udp.getsockname()[1])])
+    code = main(
+        [
+            "run",
+            "--port",
+            vboard.port,
+            "--layout",
+            str(layout_file),
+            "--cycles",
+            "400",
+            "--format",
+            "jsonl",
+            "--out",
+            str(poses),
+            "--record",
+            str(rec),
+            "--udp",
+            str(udp.getsockname()[1]),
+        ]
+    )
     err = capsys.readouterr().err
     assert code == 0, err
     assert "cycles @" in err and "latency p50" in err  # the status line (a line every 2 s when not a tty)
@@ -63,7 +80,7 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     try:
         while True:
             datagrams.append(json.loads(udp.recv(65536)))
-    except socket.timeout:
+    except TimeoutError:
         pass
     udp.close()
     rows = read_jsonl(poses)
@@ -77,7 +94,10 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     assert np.median(e) < 0.5 and e.max() < 2.0, (np.median(e), e.max())
     # Replay of the recording: the same poses for the same cycles.
     out2 = tmp_path / "replay.jsonl"
-    assert main(["replay", str(rec), "--layout", str(layout_file), "--quiet", "--format", "jsonl", "--out", str(out2)]) == 0
+    assert (
+        main(["replay", str(rec), "--layout", str(layout_file), "--quiet", "--format", "jsonl", "--out", str(out2)])
+        == 0
+    )
     replayed = {r["seq"]: r for r in read_jsonl(out2)}
     assert set(seqs) <= set(replayed)
     # Same bytes, same pipeline: the same poses. Where the live run skipped a cycle (solver behind) its
@@ -143,7 +163,20 @@ def test_slow_solver_skips_cycles_but_recording_is_complete(vboard, layout_file,
 def test_layout_that_does_not_match_the_board(vboard, layout_file, tmp_path, capsys):
     bad = tmp_path / "bad.toml"
     bad.write_text(layout_file.read_text().replace("id = 19\n", "id = 77\n"))
-    code = main(["run", "--port", vboard.port, "--layout", str(bad), "--seconds", "10", "--quiet", "--out", str(tmp_path / "p.csv")])
+    code = main(
+        [
+            "run",
+            "--port",
+            vboard.port,
+            "--layout",
+            str(bad),
+            "--seconds",
+            "10",
+            "--quiet",
+            "--out",
+            str(tmp_path / "p.csv"),
+        ]
+    )
     err = capsys.readouterr().err
     assert code == 1 and "does not match the layout" in err and "77" in err
 
@@ -189,8 +222,20 @@ def fake():
 def test_port_that_is_not_a_board(fake, layout_file, tmp_path, capsys):
     fake.stream(b"hello, I am a GPS receiver $GPGGA,123519,4807.038,N\r\n", period=0.1)
     t0 = time.monotonic()
-    code = main(["run", "--port", fake.path, "--layout", str(layout_file), "--hello-timeout", "2", "--quiet",
-                 "--out", str(tmp_path / "p.csv")])
+    code = main(
+        [
+            "run",
+            "--port",
+            fake.path,
+            "--layout",
+            str(layout_file),
+            "--hello-timeout",
+            "2",
+            "--quiet",
+            "--out",
+            str(tmp_path / "p.csv"),
+        ]
+    )
     err = capsys.readouterr().err
     assert code == 1 and time.monotonic() - t0 < 10
     assert f"no HELLO from {fake.path}" in err and "magloc firmware" in err
@@ -199,8 +244,20 @@ def test_port_that_is_not_a_board(fake, layout_file, tmp_path, capsys):
 def test_unknown_protocol_version(fake, layout_file, tmp_path, capsys):
     body = P._packb([2, P.HELLO, {"future": True}])
     fake.stream(P.frame(body), period=0.05)
-    code = main(["run", "--port", fake.path, "--layout", str(layout_file), "--hello-timeout", "2", "--quiet",
-                 "--out", str(tmp_path / "p.csv")])
+    code = main(
+        [
+            "run",
+            "--port",
+            fake.path,
+            "--layout",
+            str(layout_file),
+            "--hello-timeout",
+            "2",
+            "--quiet",
+            "--out",
+            str(tmp_path / "p.csv"),
+        ]
+    )
     err = capsys.readouterr().err
     assert code == 1 and "protocol major version 2" in err and "this host knows 1" in err
 
@@ -219,10 +276,28 @@ def test_background_live_and_from_a_recording(make_vboard, layout_file, tmp_path
     world = {str(i): [int(v) for v in rng.integers(-40000, 40000, 3)] for i in range(20)}
     vb = make_vboard("bg", layout_file, None, world={"fields": world})
     live, rec, from_rec = tmp_path / "live.toml", tmp_path / "bg.mlrec", tmp_path / "rec.toml"
-    assert main(["calibrate", "background", "--layout", str(layout_file), "--port", vb.port, "--cycles", "40",
-                 "--out", str(live)]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "background",
+                "--layout",
+                str(layout_file),
+                "--port",
+                vb.port,
+                "--cycles",
+                "40",
+                "--out",
+                str(live),
+            ]
+        )
+        == 0
+    )
     assert main(["record", "--port", vb.port, "--out", str(rec), "--seconds", "1.5", "--layout", str(layout_file)]) == 0
-    assert main(["calibrate", "background", "--layout", str(layout_file), "--recording", str(rec), "--out", str(from_rec)]) == 0
+    assert (
+        main(["calibrate", "background", "--layout", str(layout_file), "--recording", str(rec), "--out", str(from_rec)])
+        == 0
+    )
     capsys.readouterr()
     for path in (live, from_rec):
         doc = tomllib.loads(path.read_text())
@@ -234,12 +309,28 @@ def test_background_live_and_from_a_recording(make_vboard, layout_file, tmp_path
 
 
 def test_ctrl_c_prints_a_summary(vboard, layout_file, tmp_path):
-    proc = subprocess.Popen([sys.executable, "-m", "magloc", "run", "--port", vboard.port, "--layout", str(layout_file),
-                             "--out", str(tmp_path / "p.csv")], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "magloc",
+            "run",
+            "--port",
+            vboard.port,
+            "--layout",
+            str(layout_file),
+            "--out",
+            str(tmp_path / "p.csv"),
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         deadline = time.monotonic() + 20
-        while time.monotonic() < deadline and (not (tmp_path / "p.csv").exists()
-                                               or len((tmp_path / "p.csv").read_text().splitlines()) < 50):
+        while time.monotonic() < deadline and (
+            not (tmp_path / "p.csv").exists() or len((tmp_path / "p.csv").read_text().splitlines()) < 50
+        ):
             time.sleep(0.2)
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=20)
@@ -252,16 +343,19 @@ def test_ctrl_c_prints_a_summary(vboard, layout_file, tmp_path):
 def test_port_auto_finds_a_micropython_board_by_usb_id(monkeypatch):
     from serial.tools import list_ports_common
 
-    from magloc import serialport
     from magloc.errors import DeviceError
+    from magloc.live import serialport
 
     def port(dev, vid=None, pid=None):
         p = list_ports_common.ListPortInfo(dev)
         p.vid, p.pid = vid, pid
         return p
 
-    monkeypatch.setattr(serialport.list_ports, "comports",
-                        lambda: [port("/dev/ttyS0"), port("/dev/ttyUSB0", 0x10C4, 0xEA60), port("/dev/ttyACM3", 0x2E8A, 0x0005)])
+    monkeypatch.setattr(
+        serialport.list_ports,
+        "comports",
+        lambda: [port("/dev/ttyS0"), port("/dev/ttyUSB0", 0x10C4, 0xEA60), port("/dev/ttyACM3", 0x2E8A, 0x0005)],
+    )
     assert serialport.resolve_port("auto") == "/dev/ttyACM3"
     monkeypatch.setattr(serialport.list_ports, "comports", lambda: [port("/dev/ttyUSB0", 0x10C4, 0xEA60)])
     with pytest.raises(DeviceError, match=r"no MicroPython board.*ttyUSB0 \(10c4:ea60\)"):

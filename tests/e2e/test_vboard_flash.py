@@ -14,11 +14,11 @@ import time
 import numpy as np
 import pytest
 
-from magloc import flashing
-from magloc import protocol as P
-from magloc.align import CycleAligner
+from magloc.device import flash as flashing
 from magloc.errors import DeviceError, InputError
 from magloc.layout import load_layout
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
 
 BOOT = P.EV_BOOT
 
@@ -39,8 +39,12 @@ def _repl(io):
 
 
 def _mpremote(port, *args, timeout=30):
-    return subprocess.run([sys.executable, "-m", "mpremote", "connect", port, "resume", *args],
-                          capture_output=True, text=True, timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-m", "mpremote", "connect", port, "resume", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
 
 
 # -- the virtual board ----------------------------------------------------------------------------
@@ -235,13 +239,17 @@ def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
     assert full["mlx"]["dig_filt"] == 2 and full["mlx"]["res"] == [0, 0, 0]
     # the same file through the real MicroPython (the board's json + config.py)
     (tmp_path / "config.json").write_text(flashing.config_json(cfg))
-    code = ("import sys; sys.path.insert(0, %r); import config; c = config.load('config.json'); "
-            "print(len(c['sensors']), c['mlx']['dig_filt'])" % str(flashing.firmware_dir()))
+    code = (
+        "import sys; sys.path.insert(0, %r); import config; c = config.load('config.json'); "
+        "print(len(c['sensors']), c['mlx']['dig_filt'])" % str(flashing.firmware_dir())
+    )
     from magloc.vboard.board import _tool
 
     mp = _tool("micropython")
     if mp:
-        r = subprocess.run([mp, "-X", "heapsize=320k", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=30)
+        r = subprocess.run(
+            [mp, "-X", "heapsize=320k", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=30
+        )
         assert r.stdout.split() == ["20", "2"], r.stderr
     # wiring missing on one sensor -> the error names it
     bad = tmp_path / "bad.toml"
@@ -253,10 +261,22 @@ def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
 
 
 def test_hello_differences_and_mismatch_error():
-    cfg = {"sensors": [{"id": 0, "mux": 0x70, "channel": 0, "address": 12}, {"id": 1, "mux": 0x70, "channel": 1, "address": 12}],
-           "muxes": [0x70], "mlx": {"gain_sel": 7}, "filter": 1, "period_us": 0}
-    hello = {"sensors": [[0, 0x70, 0, 12], [1, 0x70, 2, 12]], "mlx": {"gain_sel": 5, "res": [0, 0, 0], "osr": 0,
-             "dig_filt": 2, "osr2": 0, "burst": False}, "filter": 4, "period_us": 0}
+    cfg = {
+        "sensors": [
+            {"id": 0, "mux": 0x70, "channel": 0, "address": 12},
+            {"id": 1, "mux": 0x70, "channel": 1, "address": 12},
+        ],
+        "muxes": [0x70],
+        "mlx": {"gain_sel": 7},
+        "filter": 1,
+        "period_us": 0,
+    }
+    hello = {
+        "sensors": [[0, 0x70, 0, 12], [1, 0x70, 2, 12]],
+        "mlx": {"gain_sel": 5, "res": [0, 0, 0], "osr": 0, "dig_filt": 2, "osr2": 0, "burst": False},
+        "filter": 4,
+        "period_us": 0,
+    }
     d = flashing.hello_differences(hello, cfg)
     assert "id 1: board mux 0x70 ch 2 addr 0x0c, layout mux 0x70 ch 1 addr 0x0c" in d
     assert "mlx gain_sel: board 5, layout 7" in d and "filter: board 4, layout 1" in d
@@ -267,8 +287,12 @@ def test_hello_differences_and_mismatch_error():
 
 def test_cli_vboard_prints_the_port_and_streams(tmp_path, serial_io):
     d = tmp_path / "cli"
-    p = subprocess.Popen([sys.executable, "-m", "magloc", "vboard", "--dir", str(d), "--seconds", "20", "--noise", "0"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(
+        [sys.executable, "-m", "magloc", "vboard", "--dir", str(d), "--seconds", "20", "--noise", "0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         line = p.stdout.readline().strip()
         assert line == str(d / "ttyVB0")

@@ -1,7 +1,7 @@
 """Helpers and fixtures for the firmware tests (imported by conftest.py; a module name of its own so
-that `from fwhelpers import ...` cannot clash with another directory's conftest.py): build .mpy files, run the virtual board under the real
-``micropython`` unix port (or in-process under CPython for coverage), decode its output with
-the host decoder (magloc.framing.FrameDecoder)."""
+that `from fwhelpers import ...` cannot clash with another directory's conftest.py): build .mpy files,
+run the virtual board under the real ``micropython`` unix port (or in-process under CPython for coverage),
+decode its output with the host decoder (magloc.wire.framing.FrameDecoder)."""
 
 import json
 import os
@@ -20,8 +20,8 @@ MICROPYTHON = shutil.which("micropython", path=str(BIN)) or shutil.which("microp
 MPY_CROSS = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
 HEAP = "160k"  # about an RP2040's free heap
 
-from magloc import protocol as P  # noqa: E402
-from magloc.framing import FrameDecoder  # noqa: E402
+from magloc.wire import protocol as P  # noqa: E402
+from magloc.wire.framing import FrameDecoder  # noqa: E402
 
 
 def base_config(**over):
@@ -134,8 +134,9 @@ def inproc(tmp_path, monkeypatch):
         (tmp_path / "config.json").write_text(json.dumps(cfg) if isinstance(cfg, dict) else cfg)
         port = ScriptPort()
         port.script = sorted(script)
-        a, holder = vboard_main.make(config="config.json", fields=fields, until_us=until_us,
-                                     fw=str(FW), port=port, log_limit=log_limit)
+        a, holder = vboard_main.make(
+            config="config.json", fields=fields, until_us=until_us, fw=str(FW), port=port, log_limit=log_limit
+        )
         port.clock = holder["clock"]
         try:
             a.run()

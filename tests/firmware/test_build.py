@@ -6,7 +6,7 @@ import subprocess
 
 import pytest
 
-from fwhelpers import FW, MICROPYTHON, MPY_CROSS, HEAP
+from fwhelpers import FW, HEAP, MICROPYTHON, MPY_CROSS
 
 
 @pytest.mark.parametrize("src", sorted(p.name for p in FW.glob("*.py")))
@@ -19,9 +19,12 @@ def test_mpy_cross_compiles(src, tmp_path):
 
 def bench(mpy_dir, cfg, tmp_path, cycles=1000):
     (tmp_path / "cfg.json").write_text(json.dumps(cfg))
-    p = subprocess.run([MICROPYTHON, "-X", "heapsize=" + HEAP, "-m", "bench_mp", str(tmp_path / "cfg.json"),
-                        str(cycles)], capture_output=True, env=dict(os.environ, MICROPYPATH=str(mpy_dir)),
-                       timeout=120)
+    p = subprocess.run(
+        [MICROPYTHON, "-X", "heapsize=" + HEAP, "-m", "bench_mp", str(tmp_path / "cfg.json"), str(cycles)],
+        capture_output=True,
+        env=dict(os.environ, MICROPYPATH=str(mpy_dir)),
+        timeout=120,
+    )
     assert p.returncode == 0, p.stderr.decode() + p.stdout.decode()
     return json.loads(p.stdout)
 

@@ -65,8 +65,9 @@ def test_static_fields_streamed(vboard, cpython):
 
 
 def test_unplug_and_replug(vboard):
-    cfg = cfg_with(faults=[{"t_us": 50_000, "op": "unplug", "sensor": 6},
-                           {"t_us": 120_000, "op": "replug", "sensor": 6}])
+    cfg = cfg_with(
+        faults=[{"t_us": 50_000, "op": "unplug", "sensor": 6}, {"t_us": 120_000, "op": "replug", "sensor": 6}]
+    )
     cfg["retry_every"] = 3
     res = vboard(cfg, 220_000)
     check_aligned(res)
@@ -93,8 +94,9 @@ def test_unplug_and_replug(vboard):
 
 
 def test_saturated_sensor(vboard):
-    cfg = cfg_with(faults=[{"t_us": 40_000, "op": "saturate", "sensor": 3},
-                           {"t_us": 80_000, "op": "unsaturate", "sensor": 3}])
+    cfg = cfg_with(
+        faults=[{"t_us": 40_000, "op": "saturate", "sensor": 3}, {"t_us": 80_000, "op": "unsaturate", "sensor": 3}]
+    )
     cfg["filter"] = 2
     res = vboard(cfg, 130_000)
     check_aligned(res)
@@ -123,16 +125,19 @@ def test_host_stops_reading(vboard):
 
 
 def test_garbage_and_malformed_commands(vboard):
-    junk = (b"hello\r\n\x00"  # text: a bad COBS/CRC frame
-            + b"\x00\x05\x01\x02\x03\x04\x00"  # bad CRC
-            + P.frame(b"\x93\x01\x55\x07")  # unknown type 0x55, token 7
-            + P.frame(b"\xc1\xc1")  # invalid msgpack
-            + P.frame(b"\x92\x01\x12")  # [1, INFO] without token
-            + P.frame(P.encode_command(P.SET, 9, {"filter": 0}))  # out of range
-            + P.frame(P.encode_command(P.SET, 10, {"bogus": 1}))
-            + P.frame(b"\x94\x01\x13\x0b\x05")  # SET with a non-map
-            + b"\x01" * 5000 + b"\x00"  # oversize
-            + command(P.INFO, 12))
+    junk = (
+        b"hello\r\n\x00"  # text: a bad COBS/CRC frame
+        + b"\x00\x05\x01\x02\x03\x04\x00"  # bad CRC
+        + P.frame(b"\x93\x01\x55\x07")  # unknown type 0x55, token 7
+        + P.frame(b"\xc1\xc1")  # invalid msgpack
+        + P.frame(b"\x92\x01\x12")  # [1, INFO] without token
+        + P.frame(P.encode_command(P.SET, 9, {"filter": 0}))  # out of range
+        + P.frame(P.encode_command(P.SET, 10, {"bogus": 1}))
+        + P.frame(b"\x94\x01\x13\x0b\x05")  # SET with a non-map
+        + b"\x01" * 5000
+        + b"\x00"  # oversize
+        + command(P.INFO, 12)
+    )
     res = vboard(cfg_with(), 40 * CYCLE_US, stdin=junk, hold_input_us=10 * CYCLE_US)
     check_aligned(res)
     bad = res.events_of(P.EV_BAD_COMMAND)
@@ -165,7 +170,7 @@ def test_set_filter_window(vboard, tmp_path):
             n = len(window)
             want = tuple((sum(w[a] for w in window) + n // 2) // n for a in range(3))
             assert res.raw(f, i) == want
-    assert any(ref.raw(by_seq[f[2]], 0) != res.raw(f, 0) for f in res.data[k0 + 4:])
+    assert any(ref.raw(by_seq[f[2]], 0) != res.raw(f, 0) for f in res.data[k0 + 4 :])
 
 
 def test_bad_config_idles_and_answers(vboard):
@@ -183,8 +188,7 @@ def test_bad_config_idles_and_answers(vboard):
 
 
 def test_stop_start_repl(vboard):
-    res = vboard(cfg_with(), 30 * CYCLE_US, stdin=command(P.STOP, 1) + command(P.START, 2),
-                 hold_input_us=10 * CYCLE_US)
+    res = vboard(cfg_with(), 30 * CYCLE_US, stdin=command(P.STOP, 1) + command(P.START, 2), hold_input_us=10 * CYCLE_US)
     assert res.acks == [(P.STOP, 1), (P.START, 2)]
     # START restarted seq at 0 with RESET on every sensor (SPEC §6 rule 4)
     restart = [k for k, f in enumerate(res.data) if f[2] == 0]
@@ -196,12 +200,17 @@ def test_stop_start_repl(vboard):
 
 
 def test_inprocess_faults_and_log(inproc):
-    cfg = cfg_with(faults=[{"t_us": 100_000, "op": "glitch", "sensor": 2},
-                           {"t_us": 130_000, "op": "mux_off", "sensor": 112},
-                           {"t_us": 145_000, "op": "mux_on", "sensor": 112}])
+    cfg = cfg_with(
+        faults=[
+            {"t_us": 100_000, "op": "glitch", "sensor": 2},
+            {"t_us": 130_000, "op": "mux_off", "sensor": 112},
+            {"t_us": 145_000, "op": "mux_on", "sensor": 112},
+        ]
+    )
     cfg["retry_every"] = 2
-    res, holder = inproc(cfg, 250_000, script=[(50_000, command(P.SET, 5, {"gain_sel": 5, "res": 1}))],
-                         log_limit=100000)
+    res, holder = inproc(
+        cfg, 250_000, script=[(50_000, command(P.SET, 5, {"gain_sel": 5, "res": 1}))], log_limit=100000
+    )
     assert (P.SET, 5) in res.acks and res.hellos[-1]["mlx"]["res"] == [1, 1, 1]
     assert res.hellos[-1]["lsb_ut"] == pytest.approx([0.150 * 1.667 * 2, 0.242 * 1.667 * 2], rel=1e-6)
     st2 = [f[6][2] for f in res.data]
@@ -210,6 +219,9 @@ def test_inprocess_faults_and_log(inproc):
     assert any(all(s & P.ST_MISSING for s in f[6]) for f in res.data)
     last = res.data[-1]
     assert list(last[6]) == [0] * 20
-    assert res.raw(last, 1) == (expected_counts(int(FIELDS["1"][0]), 5, 1), expected_counts(FIELDS["1"][1], 5, 1),
-                                expected_counts(FIELDS["1"][2], 5, 1, True))
+    assert res.raw(last, 1) == (
+        expected_counts(int(FIELDS["1"][0]), 5, 1),
+        expected_counts(FIELDS["1"][1], 5, 1),
+        expected_counts(FIELDS["1"][2], 5, 1, True),
+    )
     assert holder["board"].bus.log and holder["board"].bus.nacks > 0

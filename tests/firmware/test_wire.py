@@ -15,9 +15,27 @@ VECTORS = ROOT / "protocol" / "vectors"
 
 
 def test_constants_match_protocol():
-    names = ["PROTO_MAJOR", "PROTO_MINOR", "MAX_BODY", "MAX_ENCODED", "HELLO", "DATA", "EVENT", "ACK",
-             "START", "STOP", "INFO", "SET", "REPL", "ST_MISSING", "ST_STALE", "ST_SATURATED",
-             "ST_CHIP_ERROR", "ST_RESET", "ST_FILLING"]
+    names = [
+        "PROTO_MAJOR",
+        "PROTO_MINOR",
+        "MAX_BODY",
+        "MAX_ENCODED",
+        "HELLO",
+        "DATA",
+        "EVENT",
+        "ACK",
+        "START",
+        "STOP",
+        "INFO",
+        "SET",
+        "REPL",
+        "ST_MISSING",
+        "ST_STALE",
+        "ST_SATURATED",
+        "ST_CHIP_ERROR",
+        "ST_RESET",
+        "ST_FILLING",
+    ]
     names += ["EV_" + n for n in P.EVENT_NAMES.values()]
     for n in names:
         assert getattr(wire, n) == getattr(P, n), n
@@ -80,8 +98,17 @@ def test_hello_event_ack_match_protocol(tmp_path, monkeypatch):
 def test_unpack_roundtrip_and_rejects():
     import msgpack
 
-    for obj in [[1, 0x13, 5, {"filter": 4, "res": [1, 2, 3]}], [1, 0x10, 65535], -5, "x" * 40, 2.5, None, True,
-                b"\x00\x01", [-200, -40000, 2**40, {"a": [1.5]}]]:
+    for obj in [
+        [1, 0x13, 5, {"filter": 4, "res": [1, 2, 3]}],
+        [1, 0x10, 65535],
+        -5,
+        "x" * 40,
+        2.5,
+        None,
+        True,
+        b"\x00\x01",
+        [-200, -40000, 2**40, {"a": [1.5]}],
+    ]:
         assert wire.unpack(msgpack.packb(obj, use_bin_type=True)) == obj
     for bad in [b"", b"\xc1", b"\x92\x01", b"\x01\x02", b"\xa5ab"]:
         with pytest.raises(ValueError):

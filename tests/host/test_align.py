@@ -5,18 +5,25 @@ import struct
 import numpy as np
 import pytest
 
-from magloc import protocol as P
-from magloc.align import CycleAligner
-from magloc.framing import FrameDecoder
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder
 
 SENSORS = [[3, 0x70, 0, 0x0C], [1, 0x70, 0, 0x0D], [2, 0x70, 1, 0x0C]]  # scan order != id order
 
 
 def hello(sensors=SENSORS, lsb=(0.15, 0.242)):
     return {
-        "proto": [1, 0], "fw": "t", "board": "b", "sensors": sensors,
+        "proto": [1, 0],
+        "fw": "t",
+        "board": "b",
+        "sensors": sensors,
         "mlx": {"gain_sel": 7, "res": [0, 0, 0], "osr": 0, "dig_filt": 2, "hallconf": 12, "osr2": 0, "burst": False},
-        "lsb_ut": list(lsb), "filter": 1, "period_us": 1000, "tconv_us": 900, "ticks_bits": 30,
+        "lsb_ut": list(lsb),
+        "filter": 1,
+        "period_us": 1000,
+        "tconv_us": 900,
+        "ticks_bits": 30,
     }
 
 
@@ -103,8 +110,9 @@ def test_wrong_sensor_count_is_bad_size():
 def test_map_change_splits_batches():
     dec, al = FrameDecoder(), CycleAligner()
     two = [[1, 0x70, 0, 0x0C], [2, 0x70, 0, 0x0D]]
-    stream = b"".join(P.frame(b) for b in (
-        P.encode_hello(hello()), data(0), P.encode_hello(hello(two)), data(0, n=2), data(1, n=2)))
+    stream = b"".join(
+        P.frame(b) for b in (P.encode_hello(hello()), data(0), P.encode_hello(hello(two)), data(0, n=2), data(1, n=2))
+    )
     batches = al.push(dec.feed(stream))
     assert [len(b) for b in batches] == [1, 2]
     assert batches[0].field_ut.shape == (1, 3, 3) and batches[1].field_ut.shape == (2, 2, 3)

@@ -9,11 +9,16 @@ import struct
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from magloc import protocol as P
-from magloc.framing import FrameDecoder
+from magloc.wire import protocol as P
+from magloc.wire.framing import FrameDecoder
 
-SETTINGS = settings(max_examples=300, derandomize=True, deadline=None, database=None,
-                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+SETTINGS = settings(
+    max_examples=300,
+    derandomize=True,
+    deadline=None,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
 
 
 @st.composite
@@ -22,7 +27,9 @@ def bodies(draw):
     if kind == "data":
         n = draw(st.integers(1, 48))
         status = bytes(draw(st.lists(st.integers(0, 0x3F), min_size=n, max_size=n)))
-        raw = b"".join(struct.pack("<h", v) for v in draw(st.lists(st.integers(-32768, 32767), min_size=3 * n, max_size=3 * n)))
+        raw = b"".join(
+            struct.pack("<h", v) for v in draw(st.lists(st.integers(-32768, 32767), min_size=3 * n, max_size=3 * n))
+        )
         seq = draw(st.integers(0, 2**32 - 1))
         return P.encode_data(seq, draw(st.integers(0, 2**30 - 1)), 6800, draw(st.integers(0, 5)), status, raw)
     if kind == "event":
@@ -39,11 +46,17 @@ def corrupted_streams(draw):
         start = len(stream)
         stream += P.frame(b)
         spans.append((start, len(stream)))  # includes both of the frame's own delimiters
-    ops = draw(st.lists(st.tuples(
-        st.sampled_from(["flip", "delete", "insert", "zero", "truncate"]),
-        st.integers(0, len(stream) - 1),
-        st.integers(0, 255),
-    ), max_size=6, unique_by=lambda op: op[1]))  # distinct positions: applied top-down, none shifts another
+    ops = draw(
+        st.lists(
+            st.tuples(
+                st.sampled_from(["flip", "delete", "insert", "zero", "truncate"]),
+                st.integers(0, len(stream) - 1),
+                st.integers(0, 255),
+            ),
+            max_size=6,
+            unique_by=lambda op: op[1],
+        )
+    )  # distinct positions: applied top-down, none shifts another
     touched = set()
     # Apply from the highest position down so earlier positions keep their meaning.
     for kind, pos, val in sorted(ops, key=lambda o: -o[1]):

@@ -7,7 +7,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.errors import InputError
-from magloc.recording import RecordingWriter, iter_chunks, is_recording, read_header
+from magloc.wire.recording import RecordingWriter, is_recording, iter_chunks, read_header
 
 VECTORS = Path(__file__).resolve().parents[2] / "protocol" / "vectors"
 

@@ -6,9 +6,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from magloc import protocol as P
-from magloc.align import CycleAligner
-from magloc.framing import FrameDecoder, frame_to_dict
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder, frame_to_dict
 
 VECTORS = Path(__file__).resolve().parents[2] / "protocol" / "vectors"
 NAMES = sorted(p.stem for p in VECTORS.glob("*.bin"))
@@ -33,7 +33,15 @@ def decode_all(data, doc, chunk=None):
 
 
 def test_vectors_exist():
-    assert {"hello_50_data", "mid_frame_start", "sensor_missing", "seq_wrap", "corrupted", "restart", "commands"} <= set(NAMES)
+    assert {
+        "hello_50_data",
+        "mid_frame_start",
+        "sensor_missing",
+        "seq_wrap",
+        "corrupted",
+        "restart",
+        "commands",
+    } <= set(NAMES)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -85,7 +93,7 @@ def test_data_body_layout_matches_spec():
 
 
 def test_a_1_0_hello_without_the_1_1_key_is_accepted():
-    from magloc.framing import FrameDecoder
+    from magloc.wire.framing import FrameDecoder
 
     _, doc = load("hello_50_data")
     info = {k: v for k, v in doc["frames"][0].items() if k not in ("type", *P.HELLO_KEYS_ADDED)}

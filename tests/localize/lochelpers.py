@@ -1,11 +1,12 @@
-"""Helpers for tests/localize (not conftest.py, so no clash with other folders' conftest). Shared synthetic data: the paper's 4×5 grid (30 mm pitch), 2 mm × 2 mm N45 magnet, 0.2 µT noise."""
+"""Helpers for tests/localize (not conftest.py, so no clash with other folders' conftest). Shared synthetic data: "
+"the paper's 4×5 grid (30 mm pitch), 2 mm × 2 mm N45 magnet, 0.2 µT noise."""
 
 import numpy as np
 import pytest
 
 from magloc.layout import Layout
-from magloc.model import moment_from_cylinder
-from magloc.pose import predict
+from magloc.localize.model import moment_from_cylinder
+from magloc.localize.pose import predict
 
 NOISE = 0.2e-6
 

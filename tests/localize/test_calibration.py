@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
-from lochelpers import random_axes, simulate
 
-from magloc.calibration import apply_calibration, dump_calibration, fit_calibration, load_calibration
+from lochelpers import random_axes, simulate
 from magloc.errors import LocalizationError
-from magloc.pose import predict
+from magloc.localize.calibration import apply_calibration, dump_calibration, fit_calibration, load_calibration
+from magloc.localize.pose import predict
 
 
 @pytest.fixture(scope="module")
@@ -67,5 +67,6 @@ def test_refuses_what_data_cannot_determine(grid_layout, synthetic):
     far = np.tile([0.045, 0.06, 0.05], (30, 1))
     rng = np.random.default_rng(0)
     with pytest.raises(LocalizationError, match="too poorly"):
-        fit_calibration(grid_layout, simulate(grid_layout, far, random_axes(rng, 30), rng), far,
-                        random_axes(rng, 30), fit_gain=True)
+        fit_calibration(
+            grid_layout, simulate(grid_layout, far, random_axes(rng, 30), rng), far, random_axes(rng, 30), fit_gain=True
+        )

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-from lochelpers import random_axes, simulate
 
+from lochelpers import random_axes, simulate
 from magloc.cli import main
 from magloc.layout import dump_layout
 from magloc.samples import read_poses, write_samples, write_truth
@@ -20,26 +20,69 @@ def files(tmp_path, grid_layout):
     lay = tmp_path / "layout.toml"
     dump_layout(grid_layout, lay)
     write_samples(tmp_path / "s.csv", t, simulate(grid_layout, pos, axis, rng) + bg, grid_layout.ids)
-    write_samples(tmp_path / "bg.csv", t, simulate(grid_layout, pos * 0 + [0, 0, 10.0], axis, rng) + bg, grid_layout.ids)
+    write_samples(
+        tmp_path / "bg.csv", t, simulate(grid_layout, pos * 0 + [0, 0, 10.0], axis, rng) + bg, grid_layout.ids
+    )
     write_truth(tmp_path / "truth.csv", t, pos, axis)
     return tmp_path, pos
 
 
 def test_background_then_solve(files, capsys):
     d, pos = files
-    assert main(["calibrate", "background", "--layout", str(d / "layout.toml"), "--samples", str(d / "bg.csv"),
-                 "--out", str(d / "bg.toml")]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "background",
+                "--layout",
+                str(d / "layout.toml"),
+                "--samples",
+                str(d / "bg.csv"),
+                "--out",
+                str(d / "bg.toml"),
+            ]
+        )
+        == 0
+    )
     for mode in ("batch", "track"):
-        assert main(["solve", "--layout", str(d / "layout.toml"), "--samples", str(d / "s.csv"),
-                     "--background", str(d / "bg.toml"), "--out", str(d / "p.csv"), "--mode", mode]) == 0
+        assert (
+            main(
+                [
+                    "solve",
+                    "--layout",
+                    str(d / "layout.toml"),
+                    "--samples",
+                    str(d / "s.csv"),
+                    "--background",
+                    str(d / "bg.toml"),
+                    "--out",
+                    str(d / "p.csv"),
+                    "--mode",
+                    mode,
+                ]
+            )
+            == 0
+        )
         p = read_poses(d / "p.csv")
         assert p["converged"].all()
         err = np.linalg.norm(np.column_stack([p["x"], p["y"], p["z"]]) - pos * 1e3, axis=1)
         assert err.max() < 5 * p["sigma_pos"].max()
     # stdout when no --out
     capsys.readouterr()
-    assert main(["solve", "--layout", str(d / "layout.toml"), "--samples", str(d / "s.csv"),
-                 "--background", str(d / "bg.toml")]) == 0
+    assert (
+        main(
+            [
+                "solve",
+                "--layout",
+                str(d / "layout.toml"),
+                "--samples",
+                str(d / "s.csv"),
+                "--background",
+                str(d / "bg.toml"),
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out.splitlines()
     assert out[1].startswith("t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,iterations,converged")
     assert len(out) == 2 + 30
@@ -47,18 +90,60 @@ def test_background_then_solve(files, capsys):
 
 def test_calibrate_writes_cal_and_solve_uses_it(files, capsys):
     d, _ = files
-    assert main(["calibrate", "--layout", str(d / "layout.toml"), "--samples", str(d / "s.csv"),
-                 "--truth", str(d / "truth.csv"), "--out", str(d / "cal.toml")]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "--layout",
+                str(d / "layout.toml"),
+                "--samples",
+                str(d / "s.csv"),
+                "--truth",
+                str(d / "truth.csv"),
+                "--out",
+                str(d / "cal.toml"),
+            ]
+        )
+        == 0
+    )
     assert "residual RMS 0.2" in capsys.readouterr().err
-    assert main(["solve", "--layout", str(d / "layout.toml"), "--samples", str(d / "s.csv"),
-                 "--calibration", str(d / "cal.toml"), "--out", str(d / "p.csv")]) == 0
+    assert (
+        main(
+            [
+                "solve",
+                "--layout",
+                str(d / "layout.toml"),
+                "--samples",
+                str(d / "s.csv"),
+                "--calibration",
+                str(d / "cal.toml"),
+                "--out",
+                str(d / "p.csv"),
+            ]
+        )
+        == 0
+    )
     assert read_poses(d / "p.csv")["converged"].all()
 
 
 def test_calibrate_refuses_undetermined(files, capsys):
     d, _ = files
-    rc = main(["calibrate", "--layout", str(d / "layout.toml"), "--samples", str(d / "s.csv"),
-               "--truth", str(d / "truth.csv"), "--out", str(d / "cal.toml"), "--gain", "--positions", "--moment"])
+    rc = main(
+        [
+            "calibrate",
+            "--layout",
+            str(d / "layout.toml"),
+            "--samples",
+            str(d / "s.csv"),
+            "--truth",
+            str(d / "truth.csv"),
+            "--out",
+            str(d / "cal.toml"),
+            "--gain",
+            "--positions",
+            "--moment",
+        ]
+    )
     assert rc == 1
     assert capsys.readouterr().err.startswith("magloc: The frames")
 

@@ -4,7 +4,7 @@ import magpylib as magpy
 import numpy as np
 import pytest
 
-from magloc.model import (
+from magloc.localize.model import (
     dipole_field,
     dipole_jacobian,
     jacobian_to_sensor_frame,

@@ -5,8 +5,8 @@ import pytest
 
 from magloc.errors import InputError
 from magloc.layout import Layout
+from magloc.localize.solver import solve
 from magloc.samples import read_poses, read_samples, read_truth, write_poses, write_samples, write_truth
-from magloc.solver import solve
 
 LAY = Layout.grid(2, 2, 0.03)
 
@@ -51,12 +51,34 @@ def test_columns_in_any_order_and_extra_columns(tmp_path):
 @pytest.mark.parametrize(
     ("mutate", "match"),
     [
-        pytest.param(lambda h, r: (h.replace(",s2_by", ",s2_bq"), r), r"missing column\(s\) s2_by", id="missing-column"),
-        pytest.param(lambda h, r: (h.replace("s3_bz", "s9_bz"), r), r"column 13 \(s9_bz\): sensor id 9 is not in the layout", id="unknown-id"),
-        pytest.param(lambda h, r: (h, [r[0], r[1].replace(",5.0,", ",nan,"), r[2]]), r"line 3, column 6 \(s1_by\): non-finite value 'nan'", id="nan"),
-        pytest.param(lambda h, r: (h, [r[0], r[1].replace(",5.0,", ",,"), r[2]]), r"line 3, column 6 \(s1_by\): missing value", id="empty"),
-        pytest.param(lambda h, r: (h, [r[0], r[1], r[2].replace(",5.0,", ",abc,")]), r"line 4, column 6 \(s1_by\): not a number: 'abc'", id="text"),
-        pytest.param(lambda h, r: (h, [r[0], r[1] + ",1"]), r"line 3: expected 13 columns as in the header, found 14", id="ragged"),
+        pytest.param(
+            lambda h, r: (h.replace(",s2_by", ",s2_bq"), r), r"missing column\(s\) s2_by", id="missing-column"
+        ),
+        pytest.param(
+            lambda h, r: (h.replace("s3_bz", "s9_bz"), r),
+            r"column 13 \(s9_bz\): sensor id 9 is not in the layout",
+            id="unknown-id",
+        ),
+        pytest.param(
+            lambda h, r: (h, [r[0], r[1].replace(",5.0,", ",nan,"), r[2]]),
+            r"line 3, column 6 \(s1_by\): non-finite value 'nan'",
+            id="nan",
+        ),
+        pytest.param(
+            lambda h, r: (h, [r[0], r[1].replace(",5.0,", ",,"), r[2]]),
+            r"line 3, column 6 \(s1_by\): missing value",
+            id="empty",
+        ),
+        pytest.param(
+            lambda h, r: (h, [r[0], r[1], r[2].replace(",5.0,", ",abc,")]),
+            r"line 4, column 6 \(s1_by\): not a number: 'abc'",
+            id="text",
+        ),
+        pytest.param(
+            lambda h, r: (h, [r[0], r[1] + ",1"]),
+            r"line 3: expected 13 columns as in the header, found 14",
+            id="ragged",
+        ),
         pytest.param(lambda h, r: (h.replace("t,", "time,"), r), r"missing column\(s\) t", id="no-t"),
     ],
 )

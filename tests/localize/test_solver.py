@@ -3,15 +3,15 @@ agreement with scipy's MINPACK LM, masks, optional unknowns, tracking."""
 
 import numpy as np
 import pytest
-from lochelpers import random_axes, simulate
 from scipy.optimize import least_squares
 
-from magloc.crlb import crlb
+from lochelpers import random_axes, simulate
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
-from magloc.metrics import angle_error, position_error
-from magloc.pose import predict
-from magloc.solver import TERMINATION_MESSAGES, levenberg_marquardt, solve
+from magloc.localize.crlb import crlb
+from magloc.localize.metrics import angle_error, position_error
+from magloc.localize.pose import predict
+from magloc.localize.solver import TERMINATION_MESSAGES, levenberg_marquardt, solve
 
 # Certified cases: a pose, many noise realizations; the estimator must be unbiased and efficient.
 CERTIFIED = [

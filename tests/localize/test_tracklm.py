@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 
 from magloc.layout import Layout
-from magloc.model import dipole_field, to_sensor_frame
-from magloc.pose import Unknowns
-from magloc.solver import levenberg_marquardt
+from magloc.localize.model import dipole_field, to_sensor_frame
+from magloc.localize.pose import Unknowns
+from magloc.localize.solver import levenberg_marquardt
 
 
 def rot(angles):
     out = []
-    for a, b, c in angles:
+    for a, _b, c in angles:
         Rx = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
         Rz = np.array([[np.cos(c), -np.sin(c), 0], [np.sin(c), np.cos(c), 0], [0, 0, 1]])
         out.append(Rz @ Rx)
@@ -24,7 +24,7 @@ def test_single_frame_path_matches_the_batch_path(rotated):
     lay = Layout.grid(4, 5, 0.03)
     if rotated:
         lay = lay.replace(rotations=rot(rng.normal(0, 0.3, (20, 3))))
-    for k in range(25):
+    for _ in range(25):
         p = rng.uniform([-0.04, -0.05, 0.02], [0.04, 0.05, 0.07])
         u = rng.normal(size=3)
         u /= np.linalg.norm(u)
@@ -36,8 +36,13 @@ def test_single_frame_path_matches_the_batch_path(rotated):
         start_u = u + rng.normal(0, 0.05, 3)
         one = levenberg_marquardt(lay, field[None], start_p[None], start_u[None], valid=valid[None])
         # A batch of two frames takes the general path; frame 0 is the same problem.
-        two = levenberg_marquardt(lay, np.stack([field, field]), np.stack([start_p, start_p]),
-                                  np.stack([start_u, start_u]), valid=np.stack([valid, valid]))
+        two = levenberg_marquardt(
+            lay,
+            np.stack([field, field]),
+            np.stack([start_p, start_p]),
+            np.stack([start_u, start_u]),
+            valid=np.stack([valid, valid]),
+        )
         assert one.status[0] == two.status[0] and one.iterations[0] == two.iterations[0]
         np.testing.assert_allclose(one.position[0], two.position[0], rtol=0, atol=1e-9)
         np.testing.assert_allclose(one.axis[0], two.axis[0], rtol=0, atol=1e-8)
@@ -49,19 +54,21 @@ def test_single_frame_path_matches_the_batch_path(rotated):
 
 def test_single_frame_path_reports_too_few_measurements():
     lay = Layout.grid(2, 1, 0.03)
-    sol = levenberg_marquardt(lay, np.zeros((1, 2, 3)), np.array([[0, 0, 0.03]]), np.array([[0, 0, 1.0]]),
-                              valid=np.array([[True, False]]))
+    sol = levenberg_marquardt(
+        lay, np.zeros((1, 2, 3)), np.array([[0, 0, 0.03]]), np.array([[0, 0, 1.0]]), valid=np.array([[True, False]])
+    )
     assert sol.status[0] == -2 and np.isnan(sol.covariance[0]).all()
     assert Unknowns().n == 5
 
 
 def test_float_basis_equals_the_array_basis():
-    from magloc.pose import tangent_basis
-    from magloc.tracklm import _basis
+    from magloc.localize.lm_single import _basis
+    from magloc.localize.pose import tangent_basis
 
     rng = np.random.default_rng(0)
-    axes = [rng.normal(size=3) for _ in range(500)] + [np.array(v, float) for v in
-                                                        ([1, 0, 0], [0, 1, 0], [0, 0, 1], [0.6, 0.6, 0], [0, 0.6, 0.8])]
+    axes = [rng.normal(size=3) for _ in range(500)] + [
+        np.array(v, float) for v in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [0.6, 0.6, 0], [0, 0.6, 0.8])
+    ]
     for u in axes:
         u = u / np.linalg.norm(u)
         for got, want in zip(_basis(u), tangent_basis(u)):

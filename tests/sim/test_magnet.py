@@ -36,8 +36,9 @@ def test_cylinder_matches_magpylib_cylinder_in_any_orientation():
     got = cyl.field(sensors, pos, ax)
     for k in range(4):
         rot, _ = Rotation.align_vectors([ax[k]], [[0, 0, 1]])
-        want = magpy.magnet.Cylinder(polarization=(0, 0, 1.3), dimension=(2e-3, 3e-3),
-                                     position=pos[k], orientation=rot).getB(sensors)
+        want = magpy.magnet.Cylinder(
+            polarization=(0, 0, 1.3), dimension=(2e-3, 3e-3), position=pos[k], orientation=rot
+        ).getB(sensors)
         np.testing.assert_allclose(got[k], want, rtol=1e-9, atol=1e-15)
 
 

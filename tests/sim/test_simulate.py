@@ -51,8 +51,23 @@ def test_measured_noise_matches_configuration():
 def test_cli_writes_engine_formats(tmp_path):
     lay = _layout()
     dump_layout(lay, tmp_path / "l.toml")
-    argv = ["simulate", "--layout", str(tmp_path / "l.toml"), "--path", "line:-20,0,30:20,0,40", "--steps", "9",
-            "--seed", "5", "--out", str(tmp_path / "s.csv"), "--truth", str(tmp_path / "t.csv"), "--filter", "2"]
+    argv = [
+        "simulate",
+        "--layout",
+        str(tmp_path / "l.toml"),
+        "--path",
+        "line:-20,0,30:20,0,40",
+        "--steps",
+        "9",
+        "--seed",
+        "5",
+        "--out",
+        str(tmp_path / "s.csv"),
+        "--truth",
+        str(tmp_path / "t.csv"),
+        "--filter",
+        "2",
+    ]
     assert main(argv) == 0
     s = samples.read_samples(tmp_path / "s.csv", lay)
     t = samples.read_truth(tmp_path / "t.csv")
@@ -71,7 +86,7 @@ def test_cli_bad_path_is_an_input_error(tmp_path, capsys):
 
 @pytest.mark.parametrize("magnet", ["dipole", "cylinder"])
 def test_solver_error_is_within_a_small_factor_of_the_bound(magnet):
-    from magloc import crlb, solver
+    from magloc.localize import crlb, solver
 
     noise = 0.3  # µT, above one LSB so quantization adds ~LSB²/12 as the bound assumes
     cfg = SensorConfig(noise=NoiseTable.constant(noise))

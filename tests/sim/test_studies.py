@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from magloc.cli import main
-from magloc.crlb import worst_case_crlb
 from magloc.layout import Layout, dump_layout
+from magloc.localize.crlb import worst_case_crlb
 from magloc.studies.runner import run_tasks, task_seed
 
 pytest.importorskip("matplotlib")
@@ -35,12 +35,28 @@ def test_study_paper_quick(tmp_path):
     out = tmp_path / "paper"
     assert main(["study", "paper", "--out", str(out), "--quick", "--workers", "2", "--no-progress"]) == 0
     report = (out / "report.md").read_text(encoding="utf-8")
-    for title in ("Filter experiment", "Experiment 1", "Experiment 2: height", "Experiment 2: horizontal",
-                  "Experiment 3", "Assumptions", "Where the paper's numbers cannot be right"):
+    for title in (
+        "Filter experiment",
+        "Experiment 1",
+        "Experiment 2: height",
+        "Experiment 2: horizontal",
+        "Experiment 3",
+        "Assumptions",
+        "Where the paper's numbers cannot be right",
+    ):
         assert title in report
     head = _table_header(report, "case")
-    for col in ("paper mean (mm)", "paper max", "paper min", "ours mean [95 % CI] (mm)", "ours max", "ours min",
-                "bound mean (mm)", "bound RMS (mm)", "paper vs bound"):
+    for col in (
+        "paper mean (mm)",
+        "paper max",
+        "paper min",
+        "ours mean [95 % CI] (mm)",
+        "ours max",
+        "ours min",
+        "bound mean (mm)",
+        "bound RMS (mm)",
+        "paper vs bound",
+    ):
         assert col in head
     for n in (4, 5, 6, 7, 8, 9, 10):
         fig = next(out.glob(f"fig{n}_*.png"))
@@ -62,12 +78,35 @@ def test_study_layout_quick_and_bound_volume(tmp_path):
     dump_layout(Layout.grid(4, 5, 0.03), a)
     dump_layout(Layout.grid(2, 3, 0.03), b)
     out = tmp_path / "lay"
-    assert main(["study", "layout", "--layout", str(a), "--compare", str(b), "--out", str(out), "--quick",
-                 "--workers", "1", "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "study",
+                "layout",
+                "--layout",
+                str(a),
+                "--compare",
+                str(b),
+                "--out",
+                str(out),
+                "--quick",
+                "--workers",
+                "1",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     report = (out / "report.md").read_text(encoding="utf-8")
     head = _table_header(report, "layout")
-    assert head[:6] == ["layout", "sensors", "noise (µT)", "volume pos < 1 mm (cm³)", "volume angle < 1° (cm³)",
-                        "volume both (cm³)"]
+    assert head[:6] == [
+        "layout",
+        "sensors",
+        "noise (µT)",
+        "volume pos < 1 mm (cm³)",
+        "volume angle < 1° (cm³)",
+        "volume both (cm³)",
+    ]
     for f in ("volume.png", "map_g4x5.png", "map_g2x3.png"):
         assert (out / f).stat().st_size > 10_000
     rows = {r["layout"]: r for r in json.loads((out / "summary.json").read_text())}
@@ -96,8 +135,10 @@ def test_study_design_quick_writes_a_layout_no_worse_than_a_grid(tmp_path):
     from magloc.layout import load_layout
 
     out = tmp_path / "des"
-    assert main(["study", "design", "--sensors", "12", "--out", str(out), "--quick", "--workers", "1",
-                 "--no-progress"]) == 0
+    assert (
+        main(["study", "design", "--sensors", "12", "--out", str(out), "--quick", "--workers", "1", "--no-progress"])
+        == 0
+    )
     lay = load_layout(out / "layout.toml")
     assert lay.n_sensors == 12
     report = (out / "report.md").read_text(encoding="utf-8")

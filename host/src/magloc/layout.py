@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.model import moment_from_cylinder
+from magloc.localize.model import moment_from_cylinder
 
 __all__ = ["DEFAULT_NOISE", "Layout", "dump_layout", "load_layout", "parse_layout"]
 
@@ -139,7 +139,9 @@ class Layout:
         """Row of ``sensor_id`` in the per-sensor arrays (InputError if absent)."""
         hits = np.flatnonzero(self.ids == sensor_id)
         if hits.size == 0:
-            raise InputError(f"Input sensor id must be one of the layout's ids {self.ids.tolist()}; instead received {sensor_id!r}.")
+            raise InputError(
+                f"Input sensor id must be one of the layout's ids {self.ids.tolist()}; instead received {sensor_id!r}."
+            )
         return int(hits[0])
 
     def replace(self, **changes) -> Layout:
@@ -151,14 +153,28 @@ class Layout:
         rows = [self.index_of(int(i)) for i in ids]
         pick = lambda t: None if t is None else tuple(t[r] for r in rows)  # noqa: E731
         return self.replace(
-            ids=self.ids[rows], positions=self.positions[rows], noise=self.noise[rows],
+            ids=self.ids[rows],
+            positions=self.positions[rows],
+            noise=self.noise[rows],
             rotations=None if self.rotations is None else self.rotations[rows],
-            channel=pick(self.channel), address=pick(self.address), mux=pick(self.mux),
+            channel=pick(self.channel),
+            address=pick(self.address),
+            mux=pick(self.mux),
         )
 
     @classmethod
-    def grid(cls, nx: int, ny: int, pitch: float, z: float = 0.0, *, moment: float = 6.5e-3,
-             noise: float = DEFAULT_NOISE, pitch_y: float | None = None, **kwargs) -> Layout:
+    def grid(
+        cls,
+        nx: int,
+        ny: int,
+        pitch: float,
+        z: float = 0.0,
+        *,
+        moment: float = 6.5e-3,
+        noise: float = DEFAULT_NOISE,
+        pitch_y: float | None = None,
+        **kwargs,
+    ) -> Layout:
         """A planar ``nx × ny`` grid centred on the origin in the plane ``z``.
 
         Parameters
@@ -310,10 +326,18 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         rotations = np.stack([np.eye(3) if r is None else r for r in rots])
     opt = lambda v: None if all(x is None for x in v) else tuple(v)  # noqa: E731
     return Layout(
-        ids=np.array(ids), positions=np.array(pos), noise=np.array(noise), moment=moment,
-        rotations=rotations, magnet_diameter=dia, magnet_length=length,
-        channel=opt(chan), address=opt(addr), mux=opt(mux),
-        array=_fill_array(doc.get("array", {}), src), source=src,
+        ids=np.array(ids),
+        positions=np.array(pos),
+        noise=np.array(noise),
+        moment=moment,
+        rotations=rotations,
+        magnet_diameter=dia,
+        magnet_length=length,
+        channel=opt(chan),
+        address=opt(addr),
+        mux=opt(mux),
+        array=_fill_array(doc.get("array", {}), src),
+        source=src,
     )
 
 
@@ -369,9 +393,13 @@ def dump_layout(layout: Layout, path) -> None:
     for name, tab in tables.items():
         lines += ["", f"[array.{name}]"] + [f"{k} = {_toml_value(v)}" for k, v in tab.items() if v is not None]
     for n in range(layout.n_sensors):
-        lines += ["", "[[sensor]]", f"id = {int(layout.ids[n])}",
-                  f"position = {_toml_value(layout.positions[n] * 1e3)}  # mm",
-                  f"noise = {_toml_value(layout.noise[n] * 1e6)}  # µT RMS per axis"]
+        lines += [
+            "",
+            "[[sensor]]",
+            f"id = {int(layout.ids[n])}",
+            f"position = {_toml_value(layout.positions[n] * 1e3)}  # mm",
+            f"noise = {_toml_value(layout.noise[n] * 1e6)}  # µT RMS per axis",
+        ]
         if layout.rotations is not None:
             lines.append(f"rotation = {_toml_value([list(r) for r in layout.rotations[n]])}")
         for key in ("channel", "address", "mux"):

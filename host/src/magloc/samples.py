@@ -6,7 +6,7 @@
 * **Poses** (written by ``magloc solve``): ``t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,
   iterations,converged,moment,chi2,status`` — mm, unit axis south→north, 1σ RMS position (mm) and
   angle (deg) uncertainty, residual RMS (µT), moment (A·m²), weighted chi², status code
-  (:data:`magloc.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
+  (:data:`magloc.localize.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
   ``nan`` pose and uncertainties.
 * **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading).
 
@@ -41,11 +41,28 @@ __all__ = [
 ]
 
 _SENSOR_COL = re.compile(r"^s(\d+)_b([xyz])$")
-POSE_COLUMNS = ("t", "x", "y", "z", "mx", "my", "mz", "sigma_pos", "sigma_angle", "residual_rms",
-                "iterations", "converged", "moment", "chi2", "status")
-_POSE_UNITS = ("# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
-               "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
-               "status: magloc.solver.TERMINATION_MESSAGES; converged=0 rows have nan pose")
+POSE_COLUMNS = (
+    "t",
+    "x",
+    "y",
+    "z",
+    "mx",
+    "my",
+    "mz",
+    "sigma_pos",
+    "sigma_angle",
+    "residual_rms",
+    "iterations",
+    "converged",
+    "moment",
+    "chi2",
+    "status",
+)
+_POSE_UNITS = (
+    "# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
+    "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
+    "status: magloc.localize.solver.TERMINATION_MESSAGES; converged=0 rows have nan pose"
+)
 _NAN_POLICIES = ("raise", "mask")
 
 
@@ -246,7 +263,7 @@ def write_truth(dest, t, position, axis) -> None:
 
 
 def write_poses(dest, t, solution) -> None:
-    """Write a poses CSV for a :class:`magloc.solver.Solution` (one row per frame)."""
+    """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame)."""
     fh, close = _sink(dest)
     try:
         fh.write(_POSE_UNITS + "\n")
@@ -258,8 +275,7 @@ def write_poses(dest, t, solution) -> None:
             if ok[k]:
                 p = solution.position[k] * 1e3
                 a = solution.axis[k]
-                pose = (f"{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f},"
-                        f"{sp[k]:.5f},{sa[k]:.5f}")
+                pose = f"{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f},{sp[k]:.5f},{sa[k]:.5f}"
             else:
                 pose = ",".join(["nan"] * 8)
             fh.write(

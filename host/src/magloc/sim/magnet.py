@@ -3,7 +3,7 @@
 SI units: positions in m, fields in T, moments in A·m², remanence in T. Fields come out in the array
 frame, shape (T, S, 3) for T poses and S sensors.
 
-The point dipole calls :func:`magloc.model.dipole_field`, the same formula the solver fits, so a
+The point dipole calls :func:`magloc.localize.model.dipole_field`, the same formula the solver fits, so a
 dipole simulation tests the solver against its own model. The cylinder uses magpylib's exact
 field of a uniformly magnetized cylinder (install the ``sim`` extra: ``pip install magloc[sim]``),
 which differs from the dipole near the magnet and converges to it far away; that is the model
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.model import MU0, dipole_field, moment_from_cylinder
+from magloc.localize.model import MU0, dipole_field, moment_from_cylinder
 
 __all__ = ["Cylinder", "PointDipole", "Source", "source_from_layout"]
 
@@ -126,8 +126,10 @@ def source_from_layout(layout, kind: str = "dipole") -> Source:
         return PointDipole(layout.moment)
     if kind == "cylinder":
         if layout.magnet_diameter is None or layout.magnet_length is None:
-            msg = (f"Input layout {layout.source or ''} must give [magnet] diameter and length for the "
-                   "cylinder model; instead received none.")
+            msg = (
+                f"Input layout {layout.source or ''} must give [magnet] diameter and length for the "
+                "cylinder model; instead received none."
+            )
             raise InputError(msg)
         return Cylinder.from_moment(layout.moment, layout.magnet_diameter, layout.magnet_length)
     msg = f"Input magnet model must be 'dipole' or 'cylinder'; instead received {kind!r}."

@@ -118,8 +118,9 @@ class NoiseTable:
     def constant(cls, xy_ut: float, z_ut: float | None = None) -> NoiseTable:
         """The same RMS noise at every setting (``z_ut`` defaults to ``xy_ut``)."""
         z_ut = xy_ut if z_ut is None else z_ut
-        return cls(np.full((4, 8), float(xy_ut)), np.full((4, 8), float(z_ut)),
-                   f"constant {xy_ut:g} µT XY / {z_ut:g} µT Z")
+        return cls(
+            np.full((4, 8), float(xy_ut)), np.full((4, 8), float(z_ut)), f"constant {xy_ut:g} µT XY / {z_ut:g} µT Z"
+        )
 
     def sigma_ut(self, osr: int, dig_filt: int) -> np.ndarray:
         """RMS noise (X, Y, Z) in µT, shape (3,)."""
@@ -160,8 +161,10 @@ class SensorConfig:
         _check_int("osr", self.osr, 0, 3)
         _check_int("dig_filt", self.dig_filt, 0, 7)
         if (self.osr, self.dig_filt) in _FORBIDDEN:
-            msg = (f"Input (osr, dig_filt) must not be one of {sorted(_FORBIDDEN)} (the chip refuses "
-                   f"them); instead received {(self.osr, self.dig_filt)!r}.")
+            msg = (
+                f"Input (osr, dig_filt) must not be one of {sorted(_FORBIDDEN)} (the chip refuses "
+                f"them); instead received {(self.osr, self.dig_filt)!r}."
+            )
             raise InputError(msg)
 
     @property
@@ -184,7 +187,7 @@ def sensitivity_ut(gain_sel: int, res) -> np.ndarray:
     gain_sel = _check_int("gain_sel", gain_sel, 0, 7)
     res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
     base = np.array([BASE_SENS_UT[0], BASE_SENS_UT[0], BASE_SENS_UT[1]])
-    return base * GAIN_FACTOR[gain_sel] * 2.0 ** res
+    return base * GAIN_FACTOR[gain_sel] * 2.0**res
 
 
 def count_limits(res) -> tuple[np.ndarray, np.ndarray]:

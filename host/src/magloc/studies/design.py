@@ -9,7 +9,7 @@ criterion, evaluated at target poses = workspace points × magnet axes:
 - ``D``: −log det of the 5×5 Fisher information (volume of the uncertainty ellipsoid);
 
 aggregated by ``mean`` or ``worst`` (max) over the target poses. Per-candidate information comes
-from :func:`magloc.crlb.fisher_information` on one-sensor layouts, so the physics is the engine's.
+from :func:`magloc.localize.crlb.fisher_information` on one-sensor layouts, so the physics is the engine's.
 A weak prior (100 mm on position, 1 rad on the axis angle) keeps the first steps, with fewer than
 two sensors, well defined; it is far below what two sensors contribute.
 Greedy selection of a submodular-like criterion is not guaranteed optimal; a Fedorov-style exchange
@@ -22,9 +22,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from magloc.crlb import fibonacci_hemisphere, fisher_information
 from magloc.errors import InputError
 from magloc.layout import Layout
+from magloc.localize.crlb import fibonacci_hemisphere, fisher_information
 from magloc.studies.runner import Progress
 
 __all__ = ["DesignResult", "candidates", "evaluate", "greedy_design", "target_poses"]
@@ -33,8 +33,16 @@ MM = 1e-3
 _PRIOR = np.diag([1 / 0.1**2] * 3 + [1.0, 1.0])  # information of the weak prior (m⁻², rad⁻²)
 
 
-def candidates(kind: str, *, extent: float = 0.12, pitch: float = 0.01, planes=(0.0,), radius: float = 0.08,
-               n_shell: int = 200, center=(0.0, 0.0, 0.0)) -> np.ndarray:
+def candidates(
+    kind: str,
+    *,
+    extent: float = 0.12,
+    pitch: float = 0.01,
+    planes=(0.0,),
+    radius: float = 0.08,
+    n_shell: int = 200,
+    center=(0.0, 0.0, 0.0),
+) -> np.ndarray:
     """Candidate sensor positions (N, 3), m.
 
     ``plane``: a square grid ``extent`` wide at z = 0 with ``pitch`` spacing; ``planes``: the same grid
@@ -88,9 +96,18 @@ class DesignResult:
     aggregate: str
 
 
-def greedy_design(candidate_pos: np.ndarray, n_sensors: int, poses: tuple[np.ndarray, np.ndarray], *,
-                  moment: float, noise: float, criterion: str = "A", aggregate: str = "mean",
-                  exchange: bool = True, progress: bool = True) -> DesignResult:
+def greedy_design(
+    candidate_pos: np.ndarray,
+    n_sensors: int,
+    poses: tuple[np.ndarray, np.ndarray],
+    *,
+    moment: float,
+    noise: float,
+    criterion: str = "A",
+    aggregate: str = "mean",
+    exchange: bool = True,
+    progress: bool = True,
+) -> DesignResult:
     """Greedy (then exchange) selection of ``n_sensors`` of the candidates.
 
     Parameters
@@ -158,8 +175,9 @@ def greedy_design(candidate_pos: np.ndarray, n_sensors: int, poses: tuple[np.nda
     return DesignResult(candidate_pos[chosen], np.array(chosen), history, swaps, criterion, aggregate)
 
 
-def evaluate(layout: Layout, poses: tuple[np.ndarray, np.ndarray], criterion: str = "A",
-             aggregate: str = "mean") -> float:
+def evaluate(
+    layout: Layout, poses: tuple[np.ndarray, np.ndarray], criterion: str = "A", aggregate: str = "mean"
+) -> float:
     """The design criterion of any layout at the target poses (same prior as the design)."""
     info = fisher_information(layout, poses[0], poses[1]) + _PRIOR
     return float(_criterion(info, criterion, aggregate))

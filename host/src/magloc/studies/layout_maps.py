@@ -1,7 +1,7 @@
 """`magloc study layout`: Cramér-Rao maps of a layout over a workspace, and a comparison of layouts.
 
 For every point of a workspace grid the bound is taken at its worst over the magnet axis
-(:func:`magloc.crlb.worst_case_crlb`), with each layout's own sensor noise and magnet moment. The
+(:func:`magloc.localize.crlb.worst_case_crlb`), with each layout's own sensor noise and magnet moment. The
 study writes heatmaps of the position and angle bound at a few heights, the volume where both
 bounds are under the thresholds, and a table comparing the layouts.
 """
@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 
 from magloc.checks import floats
-from magloc.crlb import worst_case_crlb
 from magloc.errors import InputError
 from magloc.layout import Layout
+from magloc.localize.crlb import worst_case_crlb
 from magloc.studies.common import pyplot
 from magloc.studies.runner import run_tasks
 
@@ -49,8 +49,10 @@ class Workspace:
 
     def describe(self) -> str:
         lo, hi = np.array(self.lo) / MM, np.array(self.hi) / MM
-        return (f"x {lo[0]:g}..{hi[0]:g} mm, y {lo[1]:g}..{hi[1]:g} mm, z {lo[2]:g}..{hi[2]:g} mm, "
-                f"step {self.step / MM:g} mm")
+        return (
+            f"x {lo[0]:g}..{hi[0]:g} mm, y {lo[1]:g}..{hi[1]:g} mm, z {lo[2]:g}..{hi[2]:g} mm, "
+            f"step {self.step / MM:g} mm"
+        )
 
     @classmethod
     def parse(cls, text: str, step_mm: float) -> Workspace:
@@ -62,14 +64,21 @@ class Workspace:
         return cls((v[0] * MM, v[2] * MM, v[4] * MM), (v[1] * MM, v[3] * MM, v[5] * MM), step_mm * MM)
 
 
-def default_workspace(layouts: list[Layout], *, step: float = 5 * MM, margin: float = 20 * MM,
-                      z_range: tuple[float, float] = (10 * MM, 100 * MM)) -> Workspace:
+def default_workspace(
+    layouts: list[Layout],
+    *,
+    step: float = 5 * MM,
+    margin: float = 20 * MM,
+    z_range: tuple[float, float] = (10 * MM, 100 * MM),
+) -> Workspace:
     """The box over all layouts' sensors (plus ``margin`` around them), ``z_range`` above the top sensor."""
     p = np.concatenate([lay.positions for lay in layouts])
     lo = p.min(axis=0) - margin
     hi = p.max(axis=0) + margin
     top = float(p[:, 2].max())
-    return Workspace((float(lo[0]), float(lo[1]), top + z_range[0]), (float(hi[0]), float(hi[1]), top + z_range[1]), step)
+    return Workspace(
+        (float(lo[0]), float(lo[1]), top + z_range[0]), (float(hi[0]), float(hi[1]), top + z_range[1]), step
+    )
 
 
 def _bound_chunk(task):
@@ -78,8 +87,15 @@ def _bound_chunk(task):
     return pos, ang
 
 
-def bound_maps(layout: Layout, ws: Workspace, *, n_axes: int = 32, workers: int | None = None,
-               progress: bool = True, desc: str = "bound map") -> tuple[np.ndarray, np.ndarray]:
+def bound_maps(
+    layout: Layout,
+    ws: Workspace,
+    *,
+    n_axes: int = 32,
+    workers: int | None = None,
+    progress: bool = True,
+    desc: str = "bound map",
+) -> tuple[np.ndarray, np.ndarray]:
     """Worst-case (over the axis) position and angle bound on the workspace grid.
 
     Returns
@@ -143,10 +159,12 @@ def plot_maps(m: LayoutMaps, ws: Workspace, thr_mm: float, thr_deg: float, path:
     fig, axs = plt.subplots(2, len(iz), figsize=(3.6 * len(iz), 7.0), squeeze=False)
     fig.subplots_adjust(hspace=0.4, top=0.9)
     ext = [ws.lo[0] / MM, ws.hi[0] / MM, ws.lo[1] / MM, ws.hi[1] / MM]
-    for row, (data, scale, thr, label) in enumerate((
-        (m.pos, 1 / MM, thr_mm, "position bound (mm RMS)"),
-        (m.ang, 180 / np.pi, thr_deg, "angle bound (° RMS)"),
-    )):
+    for row, (data, scale, thr, label) in enumerate(
+        (
+            (m.pos, 1 / MM, thr_mm, "position bound (mm RMS)"),
+            (m.ang, 180 / np.pi, thr_deg, "angle bound (° RMS)"),
+        )
+    ):
         d = np.clip(data * scale, 1e-3, 1e4)
         vmin, vmax = float(np.nanmin(d)), float(np.nanmax(d))
         norm = LogNorm(vmin=vmin, vmax=max(vmax, vmin * 1.01))
@@ -161,8 +179,11 @@ def plot_maps(m: LayoutMaps, ws: Workspace, thr_mm: float, thr_deg: float, path:
             if col == 0:
                 ax.set_ylabel("y (mm)")
         fig.colorbar(im, ax=axs[row, :].tolist(), label=label, shrink=0.9)
-    fig.suptitle(f"{m.name}: Cramér-Rao bound, worst case over the magnet axis "
-                 f"(white: {thr_mm:g} mm / {thr_deg:g}°; red: sensors)", fontsize=10)
+    fig.suptitle(
+        f"{m.name}: Cramér-Rao bound, worst case over the magnet axis "
+        f"(white: {thr_mm:g} mm / {thr_deg:g}°; red: sensors)",
+        fontsize=10,
+    )
     fig.savefig(path, dpi=80)
     plt.close(fig)
 
@@ -193,10 +214,20 @@ def _safe(name: str) -> str:
     return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
 
 
-def run_layout_study(layouts: list[tuple[str, Layout]], out, *, workspace: Workspace | None = None,
-                     thr_mm: float = 1.0, thr_deg: float = 1.0, n_axes: int = 32, quick: bool = False,
-                     workers: int | None = None, progress: bool = True, title: str | None = None,
-                     command: str = "magloc study layout") -> list[dict]:
+def run_layout_study(
+    layouts: list[tuple[str, Layout]],
+    out,
+    *,
+    workspace: Workspace | None = None,
+    thr_mm: float = 1.0,
+    thr_deg: float = 1.0,
+    n_axes: int = 32,
+    quick: bool = False,
+    workers: int | None = None,
+    progress: bool = True,
+    title: str | None = None,
+    command: str = "magloc study layout",
+) -> list[dict]:
     """Maps, volume curves, ``report.md`` and ``summary.json`` for each layout; returns the table rows."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -206,8 +237,7 @@ def run_layout_study(layouts: list[tuple[str, Layout]], out, *, workspace: Works
         n_axes = min(n_axes, 8)
     maps = []
     for name, lay in layouts:
-        pos, ang = bound_maps(lay, workspace, n_axes=n_axes, workers=workers, progress=progress,
-                              desc=f"bound {name}")
+        pos, ang = bound_maps(lay, workspace, n_axes=n_axes, workers=workers, progress=progress, desc=f"bound {name}")
         maps.append(LayoutMaps(name, lay, pos, ang))
     rows = [m.summary(workspace, thr_mm, thr_deg) for m in maps]
     figs = []
@@ -216,22 +246,51 @@ def run_layout_study(layouts: list[tuple[str, Layout]], out, *, workspace: Works
         plot_maps(m, workspace, thr_mm, thr_deg, out / f)
         figs.append(f)
     plot_volume_curves(maps, workspace, out / "volume.png")
-    head = ["layout", "sensors", "noise (µT)", f"volume pos < {thr_mm:g} mm (cm³)", f"volume angle < {thr_deg:g}° (cm³)",
-            "volume both (cm³)", "median pos bound (mm)", "median angle bound (°)", "probe point (mm)",
-            "pos bound at probe (mm)", "angle bound at probe (°)"]
-    lines = [f"# {title or 'Layout comparison: Cramér-Rao bound maps'}", "",
-             f"Generated by `{command}`. Workspace: {workspace.describe()} "
-             f"({workspace.cell_volume * 1e6 * np.prod([len(a) for a in workspace.axes()]):.0f} cm³). "
-             f"Bounds are the worst case over {n_axes} magnet axes (a hemisphere; ±axis give the same bound), "
-             "for the 5-DOF fit with each layout's own noise and magnet moment. The probe is the grid point "
-             "nearest 30 mm above the array centre.", "",
-             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    head = [
+        "layout",
+        "sensors",
+        "noise (µT)",
+        f"volume pos < {thr_mm:g} mm (cm³)",
+        f"volume angle < {thr_deg:g}° (cm³)",
+        "volume both (cm³)",
+        "median pos bound (mm)",
+        "median angle bound (°)",
+        "probe point (mm)",
+        "pos bound at probe (mm)",
+        "angle bound at probe (°)",
+    ]
+    lines = [
+        f"# {title or 'Layout comparison: Cramér-Rao bound maps'}",
+        "",
+        f"Generated by `{command}`. Workspace: {workspace.describe()} "
+        f"({workspace.cell_volume * 1e6 * np.prod([len(a) for a in workspace.axes()]):.0f} cm³). "
+        f"Bounds are the worst case over {n_axes} magnet axes (a hemisphere; ±axis give the same bound), "
+        "for the 5-DOF fit with each layout's own noise and magnet moment. The probe is the grid point "
+        "nearest 30 mm above the array centre.",
+        "",
+        "| " + " | ".join(head) + " |",
+        "|" + "---|" * len(head),
+    ]
     for r in rows:
-        lines.append("| " + " | ".join([
-            r["layout"], str(r["sensors"]), f"{r['noise_ut']:.3g}", f"{r['vol_pos_cm3']:.1f}", f"{r['vol_ang_cm3']:.1f}",
-            f"{r['vol_both_cm3']:.1f}", f"{r['median_pos_mm']:.3g}", f"{r['median_ang_deg']:.3g}",
-            ",".join(f"{v:.0f}" for v in r["probe"]), f"{r['probe_pos_mm']:.3g}", f"{r['probe_ang_deg']:.3g}",
-        ]) + " |")
+        lines.append(
+            "| "
+            + " | ".join(
+                [
+                    r["layout"],
+                    str(r["sensors"]),
+                    f"{r['noise_ut']:.3g}",
+                    f"{r['vol_pos_cm3']:.1f}",
+                    f"{r['vol_ang_cm3']:.1f}",
+                    f"{r['vol_both_cm3']:.1f}",
+                    f"{r['median_pos_mm']:.3g}",
+                    f"{r['median_ang_deg']:.3g}",
+                    ",".join(f"{v:.0f}" for v in r["probe"]),
+                    f"{r['probe_pos_mm']:.3g}",
+                    f"{r['probe_ang_deg']:.3g}",
+                ]
+            )
+            + " |"
+        )
     lines += ["", "![volume](volume.png)", ""] + [f"![{f}]({f})" for f in figs]
     (out / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     (out / "summary.json").write_text(json.dumps(rows, indent=1), encoding="utf-8")

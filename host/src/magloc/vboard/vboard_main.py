@@ -54,17 +54,28 @@ class HeldInput:
         return self.p.read_byte()
 
 
-def make(config="config.json", fields=None, loop=None, realtime=False, until_us=0,
-         board_id="vboard-0", fw=None, log_limit=0, port=None, cfg_dict=None, hold_input_us=0,
-         vboard=None):
+def make(
+    config="config.json",
+    fields=None,
+    loop=None,
+    realtime=False,
+    until_us=0,
+    board_id="vboard-0",
+    fw=None,
+    log_limit=0,
+    port=None,
+    cfg_dict=None,
+    hold_input_us=0,
+    vboard=None,
+):
     """Build (app, holder) without running. holder["board"] is the emulated Board once the
     firmware has asked for its bus (tests use it for faults and the transaction log).
     ``vboard``: a world map (the config's "vboard" key) that replaces the config's own, so the
     emulated world (noise, faults) survives a config.json written by ``magloc flash``."""
     _paths(fw or _default_fw())
     import app as appmod
-    import port as portmod
     import emu
+    import port as portmod
 
     clock = emu.VirtualClock(realtime=realtime, limit_us=until_us)
     p = port or portmod.CDCPort()
@@ -111,8 +122,14 @@ def main(argv):
     kw = {}
     i = 1
     flags = {"--realtime": "realtime", "--loop": "loop"}
-    opts = {"--config": "config", "--fields": "fields", "--until-us": "until_us",
-            "--board-id": "board_id", "--fw": "fw", "--hold-input-us": "hold_input_us"}
+    opts = {
+        "--config": "config",
+        "--fields": "fields",
+        "--until-us": "until_us",
+        "--board-id": "board_id",
+        "--fw": "fw",
+        "--hold-input-us": "hold_input_us",
+    }
     while i < len(argv):
         a = argv[i]
         if a in flags:
@@ -123,8 +140,10 @@ def main(argv):
             kw[opts[a]] = int(v) if a in ("--until-us", "--hold-input-us") else v
             i += 2
         else:
-            sys.stderr.write("usage: vboard_main.py [--config CFG.json] [--fields FILE [--loop]] "
-                             "[--realtime] [--until-us N] [--hold-input-us N] [--board-id ID] [--fw DIR]\n")
+            sys.stderr.write(
+                "usage: vboard_main.py [--config CFG.json] [--fields FILE [--loop]] "
+                "[--realtime] [--until-us N] [--hold-input-us N] [--board-id ID] [--fw DIR]\n"
+            )
             return 2
     run(**kw)
     return 0

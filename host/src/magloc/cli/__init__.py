@@ -1,0 +1,93 @@
+"""The ``magloc`` command: a table of sub-commands and one error boundary.
+
+Each sub-command lives in its own module ``magloc.cli.<name>`` that provides
+``add_arguments(parser)`` and ``run(args) -> int``; its docstring's first line is the help text.
+Data goes to stdout, logs and progress to stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from magloc import __version__
+from magloc.errors import MaglocError
+
+_PROG = "magloc"
+
+# name -> module; the module is imported only when its command runs (or for --help).
+_COMMANDS = {
+    "decode": "magloc.cli.decode",
+    "solve": "magloc.cli.solve",
+    "crlb": "magloc.cli.crlb",
+    "calibrate": "magloc.cli.calibrate",
+    "simulate": "magloc.cli.simulate",
+    "study": "magloc.cli.study",
+    "vboard": "magloc.cli.vboard",
+    "flash": "magloc.cli.flash",
+    "run": "magloc.cli.run",
+    "record": "magloc.cli.record",
+    "replay": "magloc.cli.replay",
+    "demo": "magloc.cli.demo",
+}
+
+
+def _load(name: str):
+    try:
+        return importlib.import_module(_COMMANDS[name])
+    except ModuleNotFoundError as exc:
+        if exc.name == _COMMANDS[name]:
+            return None
+        raise
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog=_PROG,
+        description=(
+            "Track a small permanent magnet with an MLX90393 sensor array. "
+            "Units at this edge: positions in mm, fields in µT, angles in degrees."
+        ),
+    )
+    parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in _COMMANDS:
+        mod = _load(name)
+        if mod is None:
+            continue
+        doc = (mod.__doc__ or "").strip()
+        summary = doc.splitlines()[0] if doc else name
+        p = sub.add_parser(
+            name,
+            help=summary,
+            description=doc,
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
+        mod.add_arguments(p)
+        p.set_defaults(_run=mod.run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if getattr(args, "_run", None) is None:
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        return int(args._run(args) or 0)
+    except MaglocError as exc:
+        print(f"{_PROG}: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"{_PROG}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # stdout closed early (e.g. `magloc decode x | head`): not an error for the user.
+        sys.stdout = None  # type: ignore[assignment]  # no flush of the closed pipe at exit
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

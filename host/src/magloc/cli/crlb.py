@@ -1,0 +1,58 @@
+"""Cramér-Rao bound of the pose fit for a layout at given magnet positions (mm, degrees).
+
+Without --axis the bound is the worst case over magnet axes (sampled on a hemisphere).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from magloc.checks import floats
+from magloc.errors import InputError
+from magloc.layout import load_layout
+from magloc.localize.crlb import crlb, worst_case_crlb
+
+
+def _vec3(text: str, name: str) -> np.ndarray:
+    return floats(text, 3, name, "three comma-separated numbers x,y,z")
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--layout", required=True, help="layout TOML file")
+    parser.add_argument(
+        "--at", required=True, action="append", metavar="X,Y,Z", help="magnet position in mm (repeatable)"
+    )
+    parser.add_argument("--axis", metavar="MX,MY,MZ", help="magnet axis (normalized); default: worst case")
+    parser.add_argument("--fit-moment", action="store_true", help="the moment is an unknown too")
+    parser.add_argument("--fit-background", action="store_true", help="a uniform background is an unknown too")
+
+
+def run(args) -> int:
+    layout = load_layout(args.layout)
+    kw = {"fit_moment": args.fit_moment, "fit_background": args.fit_background}
+    axis = None
+    if args.axis is not None:
+        axis = _vec3(args.axis, "--axis")
+        if np.linalg.norm(axis) == 0:
+            raise InputError(f"Input --axis must be a non-zero vector; instead received {args.axis!r}.")
+        axis = axis / np.linalg.norm(axis)
+    print("# x,y,z [mm]; axis (given or worst case); position_rms [mm]; sigma_x,sigma_y,sigma_z [mm]; angle_rms [deg]")
+    print("x,y,z,mx,my,mz,position_rms,sigma_x,sigma_y,sigma_z,angle_rms")
+    for text in args.at:
+        p = _vec3(text, "--at") * 1e-3
+        if np.min(np.linalg.norm(layout.positions - p, axis=1)) < 1e-4:
+            raise InputError(f"Input --at must not coincide with a sensor; instead received {text!r}.")
+        if axis is None:
+            _, ang, ax = worst_case_crlb(layout, p, **kw)
+            b = crlb(layout, p, ax, **kw)
+            ang_deg = np.degrees(ang)
+        else:
+            ax = axis
+            b = crlb(layout, p, ax, **kw)
+            ang_deg = np.degrees(b.angle_rms)
+        s = b.position_std * 1e3
+        print(
+            f"{p[0] * 1e3:.3f},{p[1] * 1e3:.3f},{p[2] * 1e3:.3f},{ax[0]:.5f},{ax[1]:.5f},{ax[2]:.5f},"
+            f"{float(b.position_rms) * 1e3:.5f},{s[0]:.5f},{s[1]:.5f},{s[2]:.5f},{float(ang_deg):.5f}"
+        )
+    return 0

@@ -1,0 +1,164 @@
+"""Run the whole path with no hardware: a virtual board, a moving magnet, live tracking.
+
+Starts a virtual board (the real firmware under the MicroPython unix port, with emulated MLX90393
+and TCA9548A chips, behind a pseudo-terminal) with a magnet circling above a 4×5 sensor grid,
+then runs the same pipeline as `magloc run` over the pty: decode, align, track. It prints live
+poses with their error against the truth (mm, degrees), stops by itself after --seconds, and ends
+with a summary (cycles, drops, mean and p95 error, rate) and a PNG of the estimated track
+against the truth in --out.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from magloc.errors import InputError
+from magloc.live.loop import LiveStats, format_summary, run_live
+
+DEFAULT_PATH = "circle:0,0,40:30"  # mm: centre (0, 0, 40), radius 30
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--seconds", type=float, default=20.0, help="how long to track, s (default 20)")
+    parser.add_argument("--layout", help="layout TOML (default: the built-in 4×5 grid, 30 mm pitch)")
+    parser.add_argument(
+        "--path", default=DEFAULT_PATH, help="magnet path spec in mm, as for `magloc simulate` (default: %(default)s)"
+    )
+    parser.add_argument("--period", type=float, default=10.0, help="time for one pass of the path, s (default 10)")
+    parser.add_argument(
+        "--noise",
+        type=float,
+        help="emulated chip noise, µT RMS per axis (default: the layout's noise × √filter window)",
+    )
+    parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
+    parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
+
+
+def run(args) -> int:
+    from magloc.device import flash as flashing
+    from magloc.layout import load_layout
+    from magloc.live.pipeline import Localizer, Pipeline
+    from magloc.live.sinks import PoseSink
+    from magloc.vboard.board import VirtualBoard
+
+    if args.seconds <= 0 or args.period <= 0:
+        raise InputError(
+            f"Input --seconds and --period must be positive; instead received {args.seconds!r}, {args.period!r}."
+        )
+    layout = load_layout(args.layout) if args.layout else flashing.resolve_layout(None)
+    noise_ut = flashing.chip_noise_ut(layout) if args.noise is None else args.noise
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    # Field steps of 1 ms: much finer than the ~7 ms cycle, so the magnet hardly moves between the
+    # sensors of one cycle (a coarse step would mix two poses in one cycle).
+    rate = 1000.0
+    steps = max(2, int(round(args.period * rate)))
+    log = lambda m: print(f"magloc: {m}", file=sys.stderr, flush=True)  # noqa: E731
+    with tempfile.TemporaryDirectory(prefix="magloc-demo-") as tmp:
+        log(f"starting a virtual board (real firmware under MicroPython, emulated chips) in {tmp}")
+        vb = VirtualBoard.create(
+            Path(tmp) / "board",
+            layout,
+            args.path,
+            realtime=True,
+            steps=steps,
+            rate_hz=rate,
+            axis="tangent",
+            noise_nt=int(round(noise_ut * 1e3)),
+            log=None,
+        )
+        with vb:
+            log(
+                f"virtual board on {vb.port}; magnet path {args.path} (mm), {args.period:g} s per pass; "
+                f"emulated noise {noise_ut:g} µT RMS"
+            )
+            pipeline = Pipeline(
+                Localizer(layout), newest_only=True, on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}")
+            )
+            sink = PoseSink(str(out / "poses.csv"), "csv")
+            track = {"t": [], "est": [], "truth": [], "err": [], "ang": []}
+            last_print = [0.0]
+
+            def on_pose(rec, d):
+                if not d["converged"]:
+                    return
+                p_true, a_true = vb.truth_at(rec.t_us)
+                est = np.array([d["x"], d["y"], d["z"]]) * 1e-3
+                err = float(np.linalg.norm(est - p_true) * 1e3)
+                ang = math.degrees(math.acos(min(1.0, abs(float(np.dot([d["mx"], d["my"], d["mz"]], a_true))))))
+                track["t"].append(rec.t)
+                track["est"].append(est)
+                track["truth"].append(p_true)
+                track["err"].append(err)
+                track["ang"].append(ang)
+                now = time.monotonic()
+                if now - last_print[0] >= args.every:
+                    last_print[0] = now
+                    print(
+                        f"t {rec.t:7.2f} s  pose ({d['x']:7.2f}, {d['y']:7.2f}, {d['z']:7.2f}) mm "
+                        f"± {d['sigma_pos']:.2f}  truth ({p_true[0] * 1e3:7.2f}, {p_true[1] * 1e3:7.2f}, "
+                        f"{p_true[2] * 1e3:7.2f})  error {err:5.2f} mm {ang:5.2f}°",
+                        flush=True,
+                    )
+
+            stats = LiveStats(quiet=True)
+            try:
+                counts = run_live(
+                    vb.port,
+                    pipeline,
+                    sinks=[sink],
+                    seconds=args.seconds,
+                    stats=stats,
+                    on_pose=on_pose,
+                    hello_timeout=15.0,
+                    log=log,
+                )
+            finally:
+                sink.close()
+    err = np.array(track["err"])
+    ang = np.array(track["ang"])
+    print(format_summary(counts, counts["elapsed"], stats))
+    if len(err):
+        print(
+            f"  error against the truth: position mean {err.mean():.2f} mm, p95 {np.percentile(err, 95):.2f} mm; "
+            f"axis mean {ang.mean():.2f}°, p95 {np.percentile(ang, 95):.2f}° over {len(err)} converged poses"
+        )
+        png = out / "demo_track.png"
+        _plot(track, png)
+        print(f"  wrote {png} and {out / 'poses.csv'}")
+    else:
+        print("  no converged pose: nothing to compare")
+        return 1
+    return 0
+
+
+def _plot(track, png: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    est = np.array(track["est"]) * 1e3
+    tru = np.array(track["truth"]) * 1e3
+    t = np.array(track["t"])
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    a.plot(tru[:, 0], tru[:, 1], "-", color="0.6", lw=3, label="truth")
+    a.plot(est[:, 0], est[:, 1], ".", ms=2, label="estimated")
+    a.set_xlabel("x (mm)")
+    a.set_ylabel("y (mm)")
+    a.set_aspect("equal")
+    a.set_title("Magnet track above the 4×5 grid (top view)")
+    a.legend()
+    b.plot(t, track["err"], lw=0.8)
+    b.set_xlabel("firmware time (s)")
+    b.set_ylabel("position error (mm)")
+    b.set_title("Error against the truth")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)

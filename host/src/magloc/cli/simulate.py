@@ -1,0 +1,115 @@
+"""Simulate a recording: magnet path + layout -> MLX90393 samples CSV (µT) and truth CSV (mm).
+
+  magloc simulate --layout L --path static:0,0,30 --steps 200 --out samples.csv --truth truth.csv
+  magloc simulate --layout L --path circle:0,0,40:30 --axis tangent --steps 500 --filter 4 --magnet cylinder
+
+Path forms (mm): static:X,Y,Z | line:X0,Y0,Z0:X1,Y1,Z1 | circle:CX,CY,CZ:R | grid:X0,X1,NX:Y0,Y1,NY:Z0,Z1,NZ |
+random:X0,Y0,Z0:X1,Y1,Z1 | csv:TRUTH.csv. The MLX90393 settings come from the layout's [array.mlx]
+table unless given; the noise table is an assumption (UNVERIFIED, see magloc.sim.sensor). The same
+--seed gives the same files.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from magloc.checks import floats
+from magloc.errors import InputError
+
+
+def _vec3(text: str, name: str) -> np.ndarray:
+    return floats(text, 3, f"--{name}", "three comma-separated numbers")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--layout", required=True, type=Path, help="layout TOML")
+    parser.add_argument("--path", required=True, help="magnet path (forms above; mm)")
+    parser.add_argument("--steps", type=int, default=100, help="samples (static, line, circle, random)")
+    parser.add_argument("--rate", type=float, default=50.0, help="sample rate, Hz (default 50)")
+    parser.add_argument("--repeat", type=int, default=1, help="hold each pose for this many samples")
+    parser.add_argument("--axis", default="0,0,1", help="magnet axis MX,MY,MZ, 'random' or 'tangent' (circle)")
+    parser.add_argument(
+        "--magnet",
+        choices=("dipole", "cylinder"),
+        default="dipole",
+        help="point dipole, or finite cylinder (exact, needs magpylib and [magnet] size)",
+    )
+    parser.add_argument("--filter", type=int, default=None, help="firmware moving-average window W (default: layout's)")
+    for key in ("gain_sel", "res", "osr", "dig_filt"):
+        parser.add_argument(f"--{key.replace('_', '-')}", type=int, default=None, help=f"MLX90393 {key.upper()}")
+    parser.add_argument(
+        "--noise",
+        type=float,
+        default=None,
+        help="RMS noise per axis, µT, at every setting (default: the assumed OSR/DIG_FILT table)",
+    )
+    parser.add_argument("--earth", default=None, help="uniform background BX,BY,BZ in µT (array frame), or 'default'")
+    parser.add_argument("--offset", type=float, default=0.0, help="per-sensor offset errors, µT RMS")
+    parser.add_argument("--gain-error", type=float, default=0.0, help="per-sensor gain errors, relative RMS")
+    parser.add_argument("--placement", type=float, default=0.0, help="per-sensor placement errors, mm RMS")
+    parser.add_argument("--tilt", type=float, default=0.0, help="per-sensor mounting errors, degrees RMS")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (noise, errors, random paths)")
+    parser.add_argument("--noiseless", action="store_true", help="no noise (quantization and saturation remain)")
+    parser.add_argument("--out", default="-", help="samples CSV (default stdout)")
+    parser.add_argument("--truth", default=None, help="truth CSV to write")
+
+
+def run(args) -> int:
+    from magloc.layout import load_layout
+    from magloc.sim import (
+        EARTH_FIELD,
+        NoiseTable,
+        SensorErrors,
+        config_from_layout,
+        parse_path,
+        simulate,
+        write_simulation,
+    )
+
+    layout = load_layout(args.layout)
+    if args.steps < 1 or args.repeat < 1:
+        raise InputError(
+            f"Input --steps and --repeat must be positive; instead received {args.steps!r}, {args.repeat!r}."
+        )
+    rng = np.random.default_rng(np.random.SeedSequence([args.seed, 1]))
+    axis = args.axis if args.axis in ("random", "tangent") else _vec3(args.axis, "axis")
+    path = parse_path(args.path, args.steps, args.rate, axis, rng)
+    if args.repeat > 1:
+        path = path.repeat(args.repeat, args.rate)
+    noise = None if args.noise is None else NoiseTable.constant(args.noise)
+    base = config_from_layout(layout, noise)
+    overrides = {k: getattr(args, k) for k in ("gain_sel", "res", "osr", "dig_filt") if getattr(args, k) is not None}
+    config = type(base)(
+        **{**{f: getattr(base, f) for f in ("gain_sel", "res", "osr", "dig_filt", "noise")}, **overrides}
+    )
+    window = args.filter if args.filter is not None else int((layout.array or {}).get("filter", 1))
+    earth = None
+    if args.earth == "default":
+        earth = EARTH_FIELD
+    elif args.earth is not None:
+        earth = _vec3(args.earth, "earth") * 1e-6
+    errors = None
+    if any((args.offset, args.gain_error, args.placement, args.tilt)):
+        errors = SensorErrors.random(
+            layout.n_sensors,
+            np.random.default_rng(np.random.SeedSequence([args.seed, 2])),
+            offset=args.offset * 1e-6,
+            gain=args.gain_error,
+            position=args.placement * 1e-3,
+            angle=np.radians(args.tilt),
+        )
+    seed = None if args.noiseless else int(np.random.SeedSequence([args.seed, 3]).generate_state(1)[0])
+    sim = simulate(layout, path, args.magnet, config=config, window=window, errors=errors, earth=earth, seed=seed)
+    write_simulation(sim, layout, args.out, args.truth)
+    n_sat = int(sim.saturated.sum())
+    print(
+        f"simulate: {len(path)} samples × {layout.n_sensors} sensors, W = {window}, "
+        f"lsb {sim.config.sensitivity[0]:.3g}/{sim.config.sensitivity[2]:.3g} µT, noise "
+        f"{sim.config.sigma_ut[0]:.3g} µT; {n_sat} saturated sensor-samples",
+        file=sys.stderr,
+    )
+    return 0

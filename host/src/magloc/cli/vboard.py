@@ -1,0 +1,121 @@
+"""Start a virtual board (the real firmware on the MicroPython unix port) and print its serial port.
+
+The board runs the firmware files in DIR/fs (flashed with `magloc flash` or mpremote; the factory
+firmware and a config.json for the layout are installed when it is empty) on emulated MLX90393 and
+TCA9548A chips, behind a pseudo-terminal. The port path (DIR/ttyVB0, stable across resets) is printed
+on stdout, one line; logs go to stderr. The magnet follows --path (mm; default a 30 mm circle 40 mm
+above the board, one lap in 20 s, looping); its truth (t in s of the board's clock since boot, mm, unit
+axis) is written to DIR/truth.csv. Runs until Ctrl-C or --seconds.
+
+Path forms: static:X,Y,Z | line:X0,Y0,Z0:X1,Y1,Z1 | circle:CX,CY,CZ:R | grid:... | random:... |
+csv:FILE | none (no magnet).
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+import time
+
+DEFAULT_PATH = "circle:0,0,40:30"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument(
+        "--layout", "-l", default=None, help="layout TOML (default: the built-in 4x5 grid, 30 mm pitch, mux 0x70)"
+    )
+    parser.add_argument(
+        "--path", default=DEFAULT_PATH, metavar="SPEC", help=f"magnet path, mm (default {DEFAULT_PATH})"
+    )
+    parser.add_argument("--steps", type=int, default=2000, help="poses of the path (default 2000)")
+    parser.add_argument(
+        "--rate", type=float, default=100.0, metavar="HZ", help="path steps per second (default 100: 20 s a lap)"
+    )
+    parser.add_argument("--axis", default="0,0,1", help="magnet axis: X,Y,Z, tangent or random (default 0,0,1)")
+    parser.add_argument("--no-loop", action="store_true", help="hold the last pose instead of repeating the path")
+    parser.add_argument(
+        "--dir",
+        default=None,
+        help="the board's directory (filesystem DIR/fs, port DIR/ttyVB0; default a temporary one)",
+    )
+    parser.add_argument(
+        "--seconds", type=float, default=None, metavar="S", help="stop after S seconds (default: until Ctrl-C)"
+    )
+    parser.add_argument(
+        "--no-realtime", action="store_true", help="run the board's clock as fast as it can instead of wall time"
+    )
+    parser.add_argument(
+        "--heap",
+        default=None,
+        metavar="SIZE",
+        help="MicroPython heap (default 320k: an RP2040's 160 KB at 64-bit object sizes)",
+    )
+    parser.add_argument(
+        "--noise",
+        type=float,
+        default=None,
+        metavar="UT",
+        help="emulated chip noise, µT RMS per axis (default: the layout's noise × √filter window; 0 = off)",
+    )
+    parser.add_argument("--seed", type=int, default=1, help="noise seed (default 1)")
+
+
+def _axis(text):
+    if text in ("tangent", "random"):
+        return text
+    from magloc.checks import floats
+
+    return floats(text, 3, "--axis", "X,Y,Z, tangent or random").tolist()
+
+
+def run(args) -> int:
+    from magloc.device import flash as flashing
+    from magloc.vboard.board import DEFAULT_HEAP, VirtualBoard
+
+    log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
+    layout = flashing.resolve_layout(args.layout)
+    noise = flashing.chip_noise_ut(layout) if args.noise is None else args.noise
+    root = args.dir or tempfile.mkdtemp(prefix="magloc-vboard-")
+    path = None if args.path == "none" else args.path
+    vb = VirtualBoard.create(
+        root,
+        layout,
+        path,
+        realtime=not args.no_realtime,
+        noise_nt=int(round(noise * 1000)),
+        seed=args.seed,
+        steps=args.steps,
+        rate_hz=args.rate,
+        axis=_axis(args.axis),
+        loop=not args.no_loop,
+        heap=args.heap or DEFAULT_HEAP,
+        log=log,
+        start=False,
+    )
+    try:
+        vb.start()
+        print(vb.port, flush=True)
+        log(
+            f"vboard: {layout.n_sensors} sensors from {layout.source or 'the built-in layout'}; filesystem "
+            f"{vb.board_dir}"
+        )
+        if vb.truth_path:
+            log(
+                f"vboard: magnet path {args.path}: {vb.n_steps} steps of {vb.dt_us} us"
+                f"{' (looping)' if vb.loop else ''}; "
+                f"truth in {vb.truth_path}"
+            )
+        log(
+            f"vboard: try `mpremote connect {vb.port} resume exec ...` after `magloc flash`, "
+            f"or `magloc run --port {vb.port}`"
+        )
+        t_end = None if args.seconds is None else time.monotonic() + args.seconds
+        while t_end is None or time.monotonic() < t_end:
+            time.sleep(0.2 if t_end is None else max(0.0, min(0.2, t_end - time.monotonic())))
+            if vb.error:
+                log(f"vboard: {vb.error}")
+    except KeyboardInterrupt:
+        log("vboard: stopped (Ctrl-C)")
+    finally:
+        vb.close()
+    return 0

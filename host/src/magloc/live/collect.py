@@ -1,0 +1,98 @@
+"""Cycles from a board or a recording as ``Samples`` (layout order, T), e.g. for a background.
+
+Uses the same decoder and alignment as ``magloc run``; invalid readings (SPEC §3.2.1) become NaN
+with ``valid = False``.
+"""
+
+from __future__ import annotations
+
+import queue
+import time
+
+import numpy as np
+
+from magloc.errors import DeviceError, InputError, ProtocolError
+from magloc.layout import Layout
+from magloc.live.serialport import PortReader, resolve_port
+from magloc.samples import Samples
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder
+from magloc.wire.recording import iter_chunks
+
+__all__ = ["samples_from_live", "samples_from_recording"]
+
+
+class _Collector:
+    def __init__(self, layout: Layout, limit: int | None):
+        self.layout = layout
+        self.dec = FrameDecoder()
+        self.al = CycleAligner(expected_ids=[int(i) for i in layout.ids])
+        self.limit = limit
+        self.t, self.field, self.valid = [], [], []
+
+    @property
+    def full(self) -> bool:
+        return self.limit is not None and len(self.t) >= self.limit
+
+    def feed(self, data: bytes) -> None:
+        for batch in self.al.push(self.dec.feed(data)):
+            pos = {int(sid): k for k, sid in enumerate(batch.ids)}
+            idx = np.array([pos[int(i)] for i in self.layout.ids])
+            for i in range(len(batch)):
+                if self.full:
+                    return
+                v = batch.valid[i][idx]
+                f = batch.field_ut[i][idx] * 1e-6
+                f[~v] = np.nan
+                self.t.append(batch.t[i])
+                self.field.append(f)
+                self.valid.append(v)
+        if self.al.mismatch:
+            raise ProtocolError(self.al.mismatch)
+
+    def samples(self, source: str) -> Samples:
+        if not self.t:
+            extra = (
+                f"; the device speaks protocol major version {self.dec.last_version}" if self.dec.last_version else ""
+            )
+            raise InputError(
+                f"{source}: no aligned cycle in it (frames rejected: "
+                f"{ {k: v for k, v in self.dec.rejections.items() if v} or 'none' }){extra}"
+            )
+        return Samples(
+            t=np.array(self.t), field=np.array(self.field), valid=np.array(self.valid), ids=np.array(self.layout.ids)
+        )
+
+
+def samples_from_recording(path, layout: Layout, cycles: int | None = None) -> Samples:
+    """The aligned cycles of a recording or raw capture (at most ``cycles`` of them)."""
+    col = _Collector(layout, cycles)
+    for _, chunk in iter_chunks(path):
+        col.feed(chunk)
+        if col.full:
+            break
+    return col.samples(str(path))
+
+
+def samples_from_live(port: str, layout: Layout, cycles: int, timeout: float = 30.0, log=print) -> Samples:
+    """Read ``cycles`` aligned cycles from a board (asks it for a HELLO first)."""
+    path = resolve_port(port)
+    reader = PortReader(path, log=log, on_open=lambda ser: ser.write(P.frame(P.encode_command(P.INFO, 1))))
+    reader.open_first()
+    reader.start()
+    col = _Collector(layout, cycles)
+    t0 = time.monotonic()
+    try:
+        while not col.full:
+            if time.monotonic() - t0 > timeout:
+                raise DeviceError(f"{path}: only {len(col.t)} of {cycles} cycles within {timeout:g} s")
+            try:
+                _, _, data = reader.queue.get(timeout=0.2)
+            except queue.Empty:
+                continue
+            col.feed(data)
+    finally:
+        reader.stop()
+        reader.join(timeout=2.0)
+    return col.samples(path)

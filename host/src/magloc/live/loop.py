@@ -1,0 +1,273 @@
+"""The live loop behind ``magloc run``, ``magloc record`` and ``magloc demo``.
+
+A reader thread (:class:`magloc.live.serialport.PortReader`) reads, records and queues; this loop
+decodes, aligns and solves what is queued. When the solver falls behind, the whole backlog is
+decoded and aligned (so every counter stays exact) but only the newest cycle is solved; the
+others are counted as skipped. The recording, written by the reader thread, never loses a byte.
+"""
+
+from __future__ import annotations
+
+import queue
+import sys
+import time
+from collections import deque
+
+import numpy as np
+
+from magloc.errors import DeviceError, ProtocolError
+from magloc.live.pipeline import Pipeline
+from magloc.live.serialport import PortReader, resolve_port
+from magloc.live.sinks import pose_dict
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder
+
+__all__ = ["LiveStats", "run_live", "record_live", "format_summary"]
+
+
+def _log(msg: str) -> None:
+    print(f"magloc: {msg}", file=sys.stderr, flush=True)
+
+
+class _Discard:
+    def write(self, _):
+        pass
+
+    def flush(self):
+        pass
+
+
+class LiveStats:
+    """Rates, latencies and the status line (``quiet=True``: the figures without the line)."""
+
+    def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False):
+        # sys.stderr is looked up now, not at import: it may have been replaced since.
+        self.stream = _Discard() if quiet else (sys.stderr if stream is None else stream)
+        self.tty = bool(getattr(stream, "isatty", lambda: False)())
+        self.interval = interval if self.tty else max(interval, 2.0)
+        self.t0 = time.monotonic()
+        self._last_print = self.t0
+        self._last_cycles = 0
+        self.latency: deque = deque(maxlen=100_000)
+        self.last: dict | None = None
+        self.rate = 0.0
+
+    def add(self, d: dict, latency: float) -> None:
+        self.last = d
+        if np.isfinite(latency):
+            self.latency.append(latency)
+
+    def percentiles(self):
+        if not self.latency:
+            return float("nan"), float("nan")
+        a = np.fromiter(self.latency, float)
+        return float(np.median(a)), float(np.percentile(a, 99))
+
+    def maybe_print(self, counts: dict, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self._last_print < self.interval:
+            return
+        cycles = counts["alignment"]["cycles"]
+        self.rate = (cycles - self._last_cycles) / max(now - self._last_print, 1e-9)
+        self._last_print, self._last_cycles = now, cycles
+        rej = sum(counts["rejections"].values())
+        al = counts["alignment"]
+        p50, p99 = self.percentiles()
+        pose = "pose: none yet"
+        if self.last is not None:
+            d = self.last
+            if d["converged"]:
+                pose = (
+                    f"pose ({d['x']:7.2f}, {d['y']:7.2f}, {d['z']:7.2f}) mm ± {d['sigma_pos']:.2f} mm, "
+                    f"axis ({d['mx']:+.2f}, {d['my']:+.2f}, {d['mz']:+.2f}) ± {d['sigma_angle']:.2f}°"
+                )
+            else:
+                pose = "pose: not converged"
+        line = (
+            f"{cycles} cycles @ {self.rate:5.1f} Hz | lost: {al['gap_cycles']} gap, {al['device_drops']} dev, "
+            f"{rej} bad frames, {counts['skipped']} skipped | latency p50 {p50 * 1e3:.1f} ms p99 {p99 * 1e3:.1f} ms "
+            f"| {pose}"
+        )
+        if self.tty:
+            self.stream.write("\r\x1b[2K" + line[:200])
+        else:
+            self.stream.write(line + "\n")
+        self.stream.flush()
+
+    def end_line(self) -> None:
+        if self.tty:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None) -> str:
+    al = counts["alignment"]
+    rej = {k: v for k, v in counts["rejections"].items() if v}
+    lines = [
+        f"summary: {al['cycles']} cycles in {elapsed:.1f} s ({al['cycles'] / max(elapsed, 1e-9):.1f} Hz); "
+        f"solved {counts['solved']} ({counts['converged']} converged), skipped {counts['skipped']} (solver behind)",
+        f"  lost cycles: {al['gap_cycles']} in {al['gaps']} gaps; device drops {al['device_drops']}; "
+        f"duplicates {al['duplicates']}; out of order {al['out_of_order']}; restarts {al['restarts']}; "
+        f"before HELLO {al['before_hello']}",
+        f"  rejected frames by cause: {rej or 'none'}",
+    ]
+    if stats is not None and stats.latency:
+        p50, p99 = stats.percentiles()
+        lines.append(f"  latency (frame arrival to pose written): median {p50 * 1e3:.2f} ms, p99 {p99 * 1e3:.2f} ms")
+    return "\n".join(lines)
+
+
+def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: float) -> Exception:
+    if dec.last_version is not None:
+        return ProtocolError(
+            f"device on {port} speaks protocol major version {dec.last_version}; "
+            f"this host knows {P.PROTO_MAJOR} (update magloc or reflash the board)"
+        )
+    rej = {k: v for k, v in dec.rejections.items() if v}
+    return DeviceError(
+        f"no HELLO from {port} within {waited:.0f} s (received {reader.bytes} bytes, rejected frames {rej or 'none'}): "
+        "is it a MicroPython board running magloc firmware? Flash it with `magloc flash --port P --layout L`."
+    )
+
+
+def run_live(
+    port: str,
+    pipeline: Pipeline,
+    *,
+    sinks=(),
+    recorder=None,
+    seconds: float | None = None,
+    cycles: int | None = None,
+    hello_timeout: float = 5.0,
+    stats: LiveStats | None = None,
+    on_pose=None,
+    log=_log,
+    stop=None,
+) -> dict:
+    """Run until Ctrl-C, ``seconds`` or ``cycles``; return the counts plus elapsed time and latency.
+
+    ``on_pose(record, pose_dict)`` is called for every solved cycle, after the sinks.
+    ``stop`` is an optional ``threading.Event`` that ends the run.
+    """
+    path = resolve_port(port)
+    token = [0]
+
+    def send_info(ser):
+        token[0] = (token[0] + 1) & 0xFFFF
+        ser.write(P.frame(P.encode_command(P.INFO, token[0])))
+
+    reader = PortReader(path, recorder=recorder, log=log, on_open=send_info)
+    reader.open_first()
+    reader.start()
+    t0 = time.monotonic()
+    last_info = t0
+    stats = stats if stats is not None else LiveStats()
+    interrupted = False
+    try:
+        while True:
+            now = time.monotonic()
+            if seconds is not None and now - t0 >= seconds:
+                break
+            if cycles is not None and pipeline.aligner.counters["cycles"] >= cycles:
+                break
+            if stop is not None and stop.is_set():
+                break
+            if pipeline.aligner.sensor_map is None:
+                if now - last_info > 1.0:  # ask again: the first INFO may have been lost in a reset
+                    reader.send_command(P.INFO, 0)
+                    last_info = now
+                if hello_timeout is not None and now - t0 > hello_timeout and reader.reconnects == 0:
+                    raise _wait_problem(path, reader, pipeline.decoder, now - t0)
+            try:
+                item = reader.queue.get(timeout=0.1)
+            except queue.Empty:
+                stats.maybe_print(pipeline.counts())
+                continue
+            items = [item]
+            while True:
+                try:
+                    items.append(reader.queue.get_nowait())
+                except queue.Empty:
+                    break
+            chunk = b"".join(i[2] for i in items) if len(items) > 1 else item[2]
+            t_ns, t_perf = items[-1][0], items[-1][1]
+            for rec in pipeline.feed(chunk, t_ns * 1e-9, t_perf):
+                d = pose_dict(rec)
+                for s in sinks:
+                    s.write(d)
+                rec.latency = time.perf_counter() - t_perf
+                d["latency_ms"] = round(rec.latency * 1e3, 3)
+                stats.add(d, rec.latency)
+                if on_pose is not None:
+                    on_pose(rec, d)
+            stats.maybe_print(pipeline.counts())
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        reader.stop()
+        reader.join(timeout=2.0)
+        stats.end_line()
+    # Bytes read before the stop but not yet processed: count their cycles (they are recorded).
+    while True:
+        try:
+            _, _, data = reader.queue.get_nowait()
+        except queue.Empty:
+            break
+        try:
+            pipeline.feed(data, solve=False)
+        except ProtocolError:
+            break
+    counts = pipeline.counts()
+    counts["elapsed"] = time.monotonic() - t0
+    counts["interrupted"] = interrupted
+    counts["bytes"] = reader.bytes
+    counts["reconnects"] = reader.reconnects
+    counts["latency_p50"], counts["latency_p99"] = stats.percentiles()
+    return counts
+
+
+def record_live(port: str, recorder, *, seconds=None, expected_ids=None, log=_log, hello_timeout=5.0) -> dict:
+    """Record a port until Ctrl-C or ``seconds``, decoding only to show progress (no solving)."""
+    path = resolve_port(port)
+    reader = PortReader(
+        path, recorder=recorder, log=log, on_open=lambda ser: ser.write(P.frame(P.encode_command(P.INFO, 1)))
+    )
+    reader.open_first()
+    reader.start()
+    dec = FrameDecoder()
+    al = CycleAligner(expected_ids=expected_ids)
+    t0 = time.monotonic()
+    last = t0
+    interrupted = False
+    try:
+        while seconds is None or time.monotonic() - t0 < seconds:
+            try:
+                _, _, data = reader.queue.get(timeout=0.2)
+            except queue.Empty:
+                data = b""
+            al.push(dec.feed(data))
+            now = time.monotonic()
+            if (
+                al.sensor_map is None
+                and hello_timeout is not None
+                and now - t0 > hello_timeout
+                and not reader.reconnects
+            ):
+                raise _wait_problem(path, reader, dec, now - t0)
+            if now - last > 2.0:
+                log(f"recording: {reader.bytes} bytes, {al.counters['cycles']} cycles")
+                last = now
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        reader.stop()
+        reader.join(timeout=2.0)
+    return {
+        "bytes": reader.bytes,
+        "cycles": al.counters["cycles"],
+        "alignment": dict(al.counters),
+        "rejections": dict(dec.rejections),
+        "elapsed": time.monotonic() - t0,
+        "interrupted": interrupted,
+    }

@@ -1,0 +1,198 @@
+"""The host pipeline shared by ``magloc run`` and ``magloc replay``: bytes in, poses out.
+
+``Pipeline.feed(chunk, ...)`` runs the decoder (SPEC §2), the cycle alignment (SPEC §6) and the
+localizer in tracking mode, and returns one ``PoseRecord`` per solved cycle. A live run and a replay
+of its recording call the same code with the same bytes, so they give the same poses (unless the
+live run had to skip cycles because the solver fell behind; those are counted).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from magloc.errors import ProtocolError
+from magloc.layout import Layout
+from magloc.localize.background import Background
+from magloc.localize.calibration import Calibration, apply_calibration
+from magloc.localize.solver import Solution, Tracker
+from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner, SensorMap
+from magloc.wire.framing import FrameDecoder
+
+__all__ = ["Localizer", "Pipeline", "PoseRecord"]
+
+
+class Localizer:
+    """Cycle fields (µT, sensor-id order) to poses, with background and calibration applied.
+
+    Parameters
+    ----------
+    layout : Layout
+    background : Background, optional
+        Subtracted from every cycle (it holds the sensor offsets too).
+    calibration : Calibration, optional
+        Offsets, gains, position corrections and moment (see :mod:`magloc.localize.calibration`).
+    fit_background : bool
+        Estimate a uniform background per frame as well (3 more unknowns).
+    lost_factor : float
+        Track-loss threshold, see :class:`magloc.localize.solver.Tracker`.
+    """
+
+    def __init__(
+        self,
+        layout: Layout,
+        *,
+        background: Background | None = None,
+        calibration: Calibration | None = None,
+        fit_background: bool = False,
+        lost_factor: float = 3.0,
+    ):
+        self.layout = layout
+        self.background = background
+        self.calibration = calibration
+        _, corrected = apply_calibration(layout, np.zeros((1, layout.n_sensors, 3)), calibration, background)
+        # xtol: stop once a step is below 0.05 standard deviations of the pose. From a warm start that
+        # takes 2-3 iterations instead of 4 (the solver's default 1e-3 is for certified fits) and
+        # changes the pose by a negligible fraction of its own uncertainty.
+        self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05)
+        self._index: np.ndarray | None = None
+        self._ids: tuple | None = None
+
+    def bind(self, ids) -> None:
+        """Map the cycle's sensor order (ascending ids, SPEC §6) to the layout's order."""
+        ids = tuple(int(i) for i in ids)
+        if ids == self._ids:
+            return
+        pos = {sid: k for k, sid in enumerate(ids)}
+        missing = [int(i) for i in self.layout.ids if int(i) not in pos]
+        if missing or len(ids) != self.layout.n_sensors:
+            extra = sorted(set(ids) - {int(i) for i in self.layout.ids})
+            raise ProtocolError(
+                f"the board's sensors {list(ids)} do not match the layout: missing {missing}, not in layout {extra}"
+            )
+        self._index = np.array([pos[int(i)] for i in self.layout.ids])
+        self._ids = ids
+        self.tracker.reset()
+
+    def solve(self, field_ut: np.ndarray, valid: np.ndarray) -> Solution:
+        """Fit one cycle: ``field_ut`` (N, 3) µT and ``valid`` (N,) in the bound sensor order."""
+        idx = self._index
+        f = field_ut[idx] * 1e-6
+        if self.calibration is not None or self.background is not None:
+            f = apply_calibration(self.layout, f[None], self.calibration, self.background)[0][0]
+        return self.tracker.update_solution(f, valid[idx])
+
+
+@dataclass
+class PoseRecord:
+    """One solved cycle. ``t`` firmware time (s since restart), ``t_us`` its raw timestamp (SPEC
+    §3.2), ``t_host`` host receive time (s, epoch), ``latency`` s from the frame's last byte arriving
+    to this record being made (``nan`` when unknown), ``solution`` of length 1."""
+
+    seq: int
+    t: float
+    t_us: int
+    t_host: float
+    n_valid: int
+    solution: Solution
+    latency: float = float("nan")
+
+
+@dataclass
+class Pipeline:
+    """Decoder + alignment + localizer.
+
+    Parameters
+    ----------
+    localizer : Localizer
+    newest_only : bool
+        Live mode: when several cycles arrive in one ``feed`` (the solver fell behind), solve only the
+        newest and count the others in ``skipped``. Replays solve every cycle.
+    on_event : callable(code, arg, text), optional
+        Called for each EVENT frame (SPEC §3.3).
+    """
+
+    localizer: Localizer
+    newest_only: bool = False
+    on_event: object = None
+    decoder: FrameDecoder = field(default_factory=FrameDecoder)
+    skipped: int = 0
+    solved: int = 0
+    converged: int = 0
+
+    def __post_init__(self):
+        self.aligner = CycleAligner(expected_ids=[int(i) for i in self.localizer.layout.ids])
+        self._events_seen = 0
+        self.sensor_map: SensorMap | None = None
+
+    def feed(
+        self, chunk: bytes, t_host: float = float("nan"), t_arrival: float | None = None, solve: bool = True
+    ) -> list[PoseRecord]:
+        """Process one chunk as read from the port. ``t_arrival`` is ``time.perf_counter()`` when the
+        chunk was read, for the latency figure. ``solve=False`` only decodes and aligns (counting
+        the cycles as skipped), e.g. for what is still queued when a live run stops."""
+        frames = self.decoder.feed(chunk)
+        if not frames:
+            return []
+        batches = self.aligner.push(frames, t_host)
+        self._report_events()
+        if self.aligner.mismatch:
+            raise ProtocolError(self.aligner.mismatch)
+        jobs = [(b, i) for b in batches for i in range(len(b))]
+        if not solve:
+            self.skipped += len(jobs)
+            return []
+        if self.newest_only and len(jobs) > 1:
+            self.skipped += len(jobs) - 1
+            jobs = jobs[-1:]
+        out = []
+        for batch, i in jobs:
+            if batch.sensor_map is not self.sensor_map:
+                self.sensor_map = batch.sensor_map
+                self.localizer.bind(batch.ids)
+            sol = self.localizer.solve(batch.field_ut[i], batch.valid[i])
+            self.solved += 1
+            self.converged += int(sol.status[0] > 0)
+            rec = PoseRecord(
+                int(batch.seq[i]),
+                float(batch.t[i]),
+                int(batch.t_us[i]),
+                float(batch.t_host[i]),
+                int(batch.valid[i].sum()),
+                sol,
+            )
+            if t_arrival is not None:
+                rec.latency = time.perf_counter() - t_arrival
+            out.append(rec)
+        return out
+
+    def _report_events(self) -> None:
+        ev = self.aligner.events
+        n = self.aligner.counters["events"]
+        new = min(n - self._events_seen, len(ev))
+        if self.on_event is not None and new > 0:
+            for code, arg, text in ev[len(ev) - new :]:
+                self.on_event(code, arg, text)
+        self._events_seen = n
+
+    def counts(self) -> dict:
+        """Every counter: frames by type, rejections by cause, alignment, skipped and solved cycles."""
+        return {
+            "frames": {P.TYPE_NAMES.get(k, str(k)): v for k, v in sorted(self.decoder.accepted.items())},
+            "rejections": dict(self.decoder.rejections),
+            "alignment": dict(self.aligner.counters),
+            "skipped": self.skipped,
+            "solved": self.solved,
+            "converged": self.converged,
+            "decoder_bytes": self.decoder.bytes_in,
+        }
+
+    def version_problem(self) -> str | None:
+        """A message if the device speaks a protocol major version this host does not know."""
+        v = self.decoder.last_version
+        if v is not None and self.aligner.sensor_map is None:
+            return f"device speaks protocol major version {v}; this host knows {P.PROTO_MAJOR}"
+        return None

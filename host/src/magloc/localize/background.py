@@ -1,0 +1,116 @@
+"""Background field: the per-sensor mean of a no-magnet recording, and its TOML file.
+
+Background file (``BG.toml``, written by ``magloc calibrate background``)::
+
+    format = "magloc-background"
+    version = 1
+    frames = 500                  # rows averaged
+    [[sensor]]
+    id = 0
+    field = [12.3, -4.5, 40.1]    # µT, sensor axes: subtracted from every sample
+    std = [0.21, 0.20, 0.22]      # µT, row-to-row standard deviation (informational)
+
+It holds whatever the sensors read without the magnet: the Earth's and nearby iron's field and the
+sensor offsets together. A background estimated jointly with the pose instead is the solver option
+``fit_background`` (a uniform field, 3 unknowns per frame).
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from magloc.errors import InputError
+from magloc.layout import Layout, _toml_value
+from magloc.samples import Samples
+
+__all__ = ["Background", "dump_background", "load_background", "mean_background"]
+
+
+@dataclass(frozen=True, eq=False)
+class Background:
+    """Per-sensor background: ``ids`` (S,), ``field`` and ``std`` (S, 3) in T, ``frames`` averaged."""
+
+    ids: np.ndarray
+    field: np.ndarray
+    std: np.ndarray
+    frames: int
+
+
+def mean_background(samples: Samples, *, source: str = "samples") -> Background:
+    """Mean of a no-magnet recording per sensor and axis (missing values skipped)."""
+    n = samples.valid.sum(axis=0)
+    if samples.field.shape[0] == 0 or np.any(n == 0):
+        empty = samples.ids[n == 0].tolist() if samples.field.shape[0] else samples.ids.tolist()
+        raise InputError(f"{source}: no valid rows for sensor(s) {empty}; cannot average a background.")
+    with np.errstate(invalid="ignore"):
+        mean = np.nanmean(samples.field, axis=0)
+        std = np.nanstd(samples.field, axis=0)
+    return Background(ids=samples.ids.copy(), field=mean, std=std, frames=int(samples.field.shape[0]))
+
+
+def dump_background(bg: Background, path) -> None:
+    """Write ``bg`` in the format of the module docstring."""
+    lines = ['format = "magloc-background"', "version = 1", f"frames = {bg.frames}"]
+    for k, sid in enumerate(bg.ids):
+        lines += [
+            "",
+            "[[sensor]]",
+            f"id = {int(sid)}",
+            f"field = {_toml_value(np.round(bg.field[k] * 1e6, 5))}  # uT",
+            f"std = {_toml_value(np.round(bg.std[k] * 1e6, 5))}  # uT",
+        ]
+    Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+def _load_toml(path, kind):
+    try:
+        with open(path, "rb") as fh:
+            doc = tomllib.load(fh)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read {kind} file ({exc.strerror}).") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: not valid TOML ({exc}).") from exc
+    fmt = f"magloc-{kind}"
+    if doc.get("format") != fmt:
+        raise InputError(f'{path}: input format must be "{fmt}"; instead received {doc.get("format")!r}.')
+    if doc.get("version") != 1:
+        raise InputError(f"{path}: input version must be 1; instead received {doc.get('version')!r}.")
+    return doc
+
+
+def sensor_vectors(path, doc, layout: Layout, key: str, default=None, scale=1.0):
+    """(S, 3) array of ``[[sensor]] key`` in layout order; sensors absent from the file get ``default``."""
+    out = np.full((layout.n_sensors, 3), np.nan if default is None else default, dtype=float)
+    seen = set()
+    for n, s in enumerate(doc.get("sensor", [])):
+        sid = s.get("id")
+        if sid not in set(layout.ids.tolist()):
+            raise InputError(f"{path}: sensor[{n}].id {sid!r} is not in the layout (ids {layout.ids.tolist()}).")
+        v = s.get(key, default if default is None else [default] * 3)
+        ok = (
+            isinstance(v, list)
+            and len(v) == 3
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)
+        )
+        if not ok or not np.all(np.isfinite(v)):
+            raise InputError(
+                f"{path}: input sensor id {sid} {key} must be a list of 3 finite numbers; instead received {v!r}."
+            )
+        out[layout.index_of(sid)] = np.asarray(v, float) * scale
+        seen.add(sid)
+    missing = [int(i) for i in layout.ids if int(i) not in seen]
+    if missing and default is None:
+        raise InputError(f"{path}: no {key} for sensor id(s) {missing} of the layout.")
+    return out
+
+
+def load_background(path, layout: Layout) -> Background:
+    """Read a background file; its per-sensor fields in the order of ``layout.ids``."""
+    doc = _load_toml(path, "background")
+    field = sensor_vectors(path, doc, layout, "field", scale=1e-6)
+    std = sensor_vectors(path, doc, layout, "std", default=0.0, scale=1e-6)
+    return Background(ids=layout.ids.copy(), field=field, std=std, frames=int(doc.get("frames", 0)))

@@ -1,0 +1,116 @@
+"""Cramér-Rao bound of the pose fit for a layout, a magnet pose and the sensor noise.
+
+With independent Gaussian noise σ_s per sensor axis, the Fisher information of the parameters is
+``I = Jᵀ J`` of the noise-whitened Jacobian (:func:`magloc.localize.pose.predict_and_jacobian`), and no
+unbiased estimator beats ``C = I⁻¹``. Reported figures:
+
+* position RMS bound ``sqrt(trace C_pos)`` (m): the bound on ``sqrt(E|p̂ − p|²)``;
+* angle RMS bound ``sqrt(C_t1 + C_t2)`` (rad): the bound on the RMS angle between the estimated
+  and the true axis (the tangent-plane parameters of :mod:`magloc.localize.pose`).
+
+The bound depends on the axis; :func:`worst_case_crlb` maximizes over axes (the study maps use it).
+Fisher information is the same for ``u`` and ``−u``, so a hemisphere of axes suffices.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from magloc.layout import Layout
+from magloc.localize.pose import Unknowns, predict_and_jacobian
+
+__all__ = ["Bound", "crlb", "fibonacci_hemisphere", "fisher_information", "worst_case_crlb"]
+
+
+@dataclass(frozen=True, eq=False)
+class Bound:
+    """Cramér-Rao bound at a batch of poses (leading shape ``...``).
+
+    Attributes
+    ----------
+    covariance : ndarray, shape (..., n, n)
+        Bound on the parameter covariance (order of :class:`magloc.localize.pose.Unknowns`).
+    position_rms : ndarray, shape (...)
+        m.
+    angle_rms : ndarray, shape (...)
+        rad.
+    position_std : ndarray, shape (..., 3)
+        Per-coordinate standard deviation bound, m.
+    """
+
+    covariance: np.ndarray
+    position_rms: np.ndarray
+    angle_rms: np.ndarray
+    position_std: np.ndarray
+
+
+def fisher_information(
+    layout: Layout, position, axis, *, moment=None, fit_moment=False, fit_background=False, valid=None
+):
+    """Fisher information ``(..., n, n)`` of the fit at poses ``position``, ``axis`` (..., 3) (m, unit).
+
+    ``valid`` (S,) bool restricts the sensors used.
+    """
+    position = np.asarray(position, float)
+    shape = position.shape[:-1]
+    pos = position.reshape(-1, 3)
+    ax = np.broadcast_to(np.asarray(axis, float), position.shape).reshape(-1, 3)
+    ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+    F = pos.shape[0]
+    mom = np.full(F, layout.moment if moment is None else float(moment))
+    unk = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+    bg = np.zeros((F, 3)) if fit_background else None
+    _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk)
+    w = 1.0 / layout.noise
+    if valid is not None:
+        w = w * np.asarray(valid, bool)
+    J = (jac * w[None, :, None, None]).reshape(F, -1, unk.n)
+    info = np.einsum("fmi,fmj->fij", J, J)
+    return info.reshape(shape + (unk.n, unk.n))
+
+
+def crlb(layout: Layout, position, axis, **kw) -> Bound:
+    """Cramér-Rao bound at the given poses; keywords as :func:`fisher_information`."""
+    info = fisher_information(layout, position, axis, **kw)
+    with np.errstate(all="ignore"):
+        cov = np.linalg.pinv(info, hermitian=True)
+        # a singular information matrix means some parameter is not determined at all
+        singular = np.linalg.matrix_rank(info, hermitian=True) < info.shape[-1]
+    cov = np.where(singular[..., None, None], np.inf, cov)
+    var_p = np.einsum("...ii->...i", cov[..., :3, :3])
+    return Bound(
+        covariance=cov,
+        position_rms=np.sqrt(var_p.sum(axis=-1)),
+        angle_rms=np.sqrt(cov[..., 3, 3] + cov[..., 4, 4]),
+        position_std=np.sqrt(var_p),
+    )
+
+
+def fibonacci_hemisphere(n: int):
+    """``n`` nearly uniform unit vectors on the upper hemisphere (z ≥ 0), shape (n, 3)."""
+    k = np.arange(n) + 0.5
+    z = 1.0 - k / n  # uniform in z on [0, 1]
+    phi = np.pi * (1 + 5**0.5) * k
+    s = np.sqrt(1 - z * z)
+    return np.column_stack([s * np.cos(phi), s * np.sin(phi), z])
+
+
+def worst_case_crlb(layout: Layout, position, *, n_axes: int = 64, **kw):
+    """Largest bound over magnet axes (the 3 array axes and ``n_axes`` on a hemisphere) at each position (..., 3).
+
+    Returns
+    -------
+    position_rms, angle_rms : ndarray, shape (...)
+        Worst-case bounds (m, rad); each maximized separately over the axes.
+    worst_axis : ndarray, shape (..., 3)
+        Axis giving the worst position bound.
+    """
+    position = np.asarray(position, float)
+    axes = np.vstack([np.eye(3), fibonacci_hemisphere(n_axes)])  # the array axes are common worst cases
+    n_axes = axes.shape[0]
+    P = np.broadcast_to(position[..., None, :], position.shape[:-1] + (n_axes, 3))
+    b = crlb(layout, P, np.broadcast_to(axes, P.shape), **kw)
+    i = np.argmax(b.position_rms, axis=-1)
+    return b.position_rms.max(axis=-1), b.angle_rms.max(axis=-1), axes[i]

@@ -1,0 +1,174 @@
+"""Levenberg-Marquardt for one frame and the 5-DOF pose only: the live tracker's fast path.
+
+:func:`magloc.localize.solver.levenberg_marquardt` is written for batches, and for a single frame its array
+bookkeeping costs more than the arithmetic. This is the same algorithm (same damping schedule, same
+acceptance and termination tests, same covariance) specialized to one frame and the unknowns
+``x, y, z, t1, t2``, with the dipole Jacobian written out for (S, 3) arrays. The solver dispatches
+here for single frames without optional unknowns; tests/localize/test_tracklm.py checks that both
+give the same fit. SI units: m, T, A·m², rad.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from magloc.localize.model import _K
+
+__all__ = ["lm_single"]
+
+_LAMBDA0 = 1e-3  # must match magloc.localize.solver
+_LAMBDA_MAX = 1e10
+_EYE3 = np.eye(3)  # must stay float64
+
+
+def _basis(u):
+    """:func:`magloc.localize.pose.tangent_basis` for one axis, in plain floats (numpy calls on 3-vectors cost
+    more than the arithmetic)."""
+    x, y, z = (float(v) for v in u)
+    ax, ay, az = abs(x), abs(y), abs(z)
+    k = 0 if ax <= ay and ax <= az else (1 if ay <= az else 2)  # np.argmin: first of the smallest
+    if k == 0:  # u × ex
+        a, b, c = 0.0, z, -y
+    elif k == 1:  # u × ey
+        a, b, c = -z, 0.0, x
+    else:  # u × ez
+        a, b, c = y, -x, 0.0
+    n = (a * a + b * b + c * c) ** 0.5
+    a, b, c = a / n, b / n, c / n
+    return np.array((a, b, c)), np.array((y * c - z * b, z * a - x * c, x * b - y * a))
+
+
+def _model(s, rot, p, u, km, w):
+    """Weighted prediction (3S,) and weighted Jacobian (3S, 5) at pose (p, u)."""
+    r = s - p  # (S, 3)
+    R2 = np.einsum("si,si->s", r, r)
+    iR2 = 1.0 / R2
+    iR3 = iR2 * np.sqrt(iR2)
+    a = r @ u
+    q5 = 3.0 * km * iR3 * iR2  # 3 k m / R^5
+    B = (q5 * a)[:, None] * r - (km * iR3)[:, None] * u
+    e1, e2 = _basis(u)
+    # dB/dr_j = 3km/R^5 [u_j r + (u.r) e_j + u r_j - 5 (u.r) r r_j / R^2]; dB/dp = -dB/dr
+    dBdr = q5[:, None, None] * (
+        r[:, :, None] * u[None, None, :]
+        + a[:, None, None] * _EYE3
+        + u[None, :, None] * r[:, None, :]
+        - (5.0 * a * iR2)[:, None, None] * r[:, :, None] * r[:, None, :]
+    )
+    # dB/dt_k = (dB/du) e_k = 3km r (r.e_k)/R^5 - km e_k / R^3
+    d1 = (q5 * (r @ e1))[:, None] * r - (km * iR3)[:, None] * e1
+    d2 = (q5 * (r @ e2))[:, None] * r - (km * iR3)[:, None] * e2
+    J = np.concatenate((-dBdr, d1[:, :, None], d2[:, :, None]), axis=2)  # (S, 3, 5)
+    if rot is not None:
+        B = np.einsum("sij,sj->si", rot, B)
+        J = np.einsum("sij,sjk->sik", rot, J)
+    return (B * w).reshape(-1), (J * w[:, :, None]).reshape(-1, 5), (e1, e2)
+
+
+def lm_single(
+    layout, field, position, axis, moment, valid=None, *, max_iter: int = 100, ftol: float = 1e-9, xtol: float = 1e-3
+):
+    """Fit one frame from one start; returns the arrays of a one-frame :class:`magloc.localize.solver.Solution`.
+
+    Parameters
+    ----------
+    layout : Layout
+    field : ndarray, shape (S, 3)
+        T, sensor axes, ``layout.ids`` order.
+    position, axis : ndarray, shape (3,)
+        Start, m and unit vector.
+    moment : float
+        A·m² (fixed).
+    valid : ndarray of bool, shape (S,), optional
+
+    Returns
+    -------
+    dict
+        ``position (1,3), axis (1,3), moment (1,), covariance (1,5,5), residual_rms (1,), chi2 (1,),
+        dof (1,), iterations (1,), status (1,)`` as in :class:`magloc.localize.solver.Solution`.
+    """
+    with np.errstate(all="ignore"):  # once: a trial step may overflow; the tests below reject it
+        return _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol)
+
+
+def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol):
+    """The body of :func:`lm_single`."""
+    s = np.asarray(layout.positions, float)
+    rot = layout.rotations
+    field = np.asarray(field, float)
+    w = np.broadcast_to(1.0 / np.asarray(layout.noise, float)[:, None], field.shape).copy()
+    if valid is not None:
+        w *= np.asarray(valid, bool)[:, None]
+    finite = np.isfinite(field)
+    w[~finite] = 0.0
+    meas_w = (np.where(finite, field, 0.0) * w).reshape(-1)
+    wf = w.reshape(-1)
+    n_valid = int(np.count_nonzero(wf))
+    p = np.array(position, float).reshape(3)
+    u = np.array(axis, float).reshape(3)
+    u /= np.sqrt(u @ u)
+    km = _K * float(moment)
+    status = -2 if n_valid < 5 else 0
+    iters = 0
+    pred, J, basis = _model(s, rot, p, u, km, w)
+    r = meas_w - pred
+    cost = 0.5 * (r @ r)
+    if status == 0 and not np.isfinite(cost):
+        status = -3
+    lam = _LAMBDA0
+    fresh = True  # at the start or just after an accepted step (must match magloc.localize.solver)
+    while status == 0 and iters < max_iter:
+        A = J.T @ J
+        g = J.T @ r
+        diag = np.diag(A)
+        diag = np.maximum(diag, 1e-12 * diag.max() + 1e-300)
+        try:
+            step = np.linalg.solve(A + np.diag(lam * diag), g)
+        except np.linalg.LinAlgError:
+            step = np.linalg.pinv(A + np.diag(lam * diag)) @ g
+        if fresh and np.sqrt(abs(step @ A @ step)) < xtol:
+            status = 2  # converged: the remaining step is below xtol standard deviations
+            break
+        t_p = p + step[:3]
+        v = step[3] * basis[0] + step[4] * basis[1]
+        ang = np.sqrt(v @ v)
+        t_u = np.cos(ang) * u + (np.sin(ang) / ang if ang > 0 else 1.0) * v
+        t_u /= np.sqrt(t_u @ t_u)
+        pred_t, J_t, basis_t = _model(s, rot, t_p, t_u, km, w)
+        r_t = meas_w - pred_t
+        cost_t = 0.5 * (r_t @ r_t)
+        iters += 1
+        old = cost
+        ok = bool(np.isfinite(cost_t) and cost_t <= old)
+        if ok:
+            p, u, r, J, cost, basis = t_p, t_u, r_t, J_t, cost_t, basis_t
+            lam = max(lam / 3.0, 1e-12)
+        else:
+            lam *= 4.0
+        fresh = ok
+        if ok and (old - cost_t) <= ftol * old:
+            status = 1
+        elif not ok and lam > _LAMBDA_MAX:
+            status = 3
+    A = J.T @ J
+    try:
+        cov = np.linalg.inv(A)  # 5×5 and well conditioned in practice; pinv costs 5× more
+    except np.linalg.LinAlgError:
+        cov = np.linalg.pinv(A, hermitian=True)
+    if not np.all(np.isfinite(cov)):
+        cov = np.linalg.pinv(A, hermitian=True)
+    if status < 0:
+        cov[:] = np.nan
+    resid = r / np.where(wf > 0, wf, 1.0)
+    rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan
+    return {
+        "position": p[None],
+        "axis": u[None],
+        "moment": np.array([float(moment)]),
+        "covariance": cov[None],
+        "residual_rms": np.array([rms]),
+        "chi2": np.array([2 * cost]),
+        "dof": np.array([n_valid - 5]),
+        "iterations": np.array([iters]),
+        "status": np.array([status]),
+    }

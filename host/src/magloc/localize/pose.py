@@ -1,0 +1,140 @@
+"""The fit's unknowns: a 5-DOF pose with the unit-axis constraint built in (paper eq. 5), plus options.
+
+Parameter vector, per frame, in this order:
+
+==========  =====  ================================================================
+name        unit   meaning
+==========  =====  ================================================================
+x, y, z     m      magnet centre in the array frame
+t1, t2      rad    axis step in the tangent plane of the current axis (see below)
+moment      A·m²   magnitude of the moment — only with ``fit_moment=True``
+bx, by, bz  T      uniform background field in the array frame — only with ``fit_background=True``
+==========  =====  ================================================================
+
+The axis lives on the unit sphere. Rather than spherical angles (singular at the poles), each
+Levenberg-Marquardt step is taken in the tangent plane at the current axis ``u`` with an orthonormal
+basis ``(e1, e2)`` and mapped back onto the sphere by the exponential map
+``u' = cos|t| u + sin|t| (t1 e1 + t2 e2)/|t|``; so ``|u'| = 1`` exactly and the two angle
+parameters are rotations in radians. The covariance of ``(t1, t2)`` is the axis covariance in
+rad², and its trace is the mean squared angle between the estimated and the true axis.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
+
+__all__ = ["Unknowns", "exp_axis", "predict", "predict_and_jacobian", "tangent_basis"]
+
+
+@dataclass(frozen=True)
+class Unknowns:
+    """Which quantities the fit estimates besides the 5-DOF pose.
+
+    Attributes
+    ----------
+    fit_moment : bool
+        Estimate the moment magnitude (otherwise the layout's value is used).
+    fit_background : bool
+        Estimate a uniform background field (3 components, array frame) per frame.
+    """
+
+    fit_moment: bool = False
+    fit_background: bool = False
+
+    @property
+    def n(self) -> int:
+        """Number of parameters per frame (5, 6, 8 or 9)."""
+        return 5 + int(self.fit_moment) + 3 * int(self.fit_background)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Parameter names in vector order."""
+        out = ("x", "y", "z", "t1", "t2")
+        if self.fit_moment:
+            out += ("moment",)
+        if self.fit_background:
+            out += ("bx", "by", "bz")
+        return out
+
+
+def _cross(a, b):
+    """``np.cross`` over the last axis, without its axis bookkeeping (it dominated small solves)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+
+
+def tangent_basis(axis):
+    """Orthonormal ``(e1, e2)`` spanning the plane perpendicular to each unit ``axis`` (..., 3).
+
+    ``e1`` is built from the array axis least aligned with ``axis``, so the basis is smooth away from
+    those switch points and never degenerate.
+    """
+    u = np.asarray(axis, dtype=float)
+    pick = np.argmin(np.abs(u), axis=-1)
+    helper = np.eye(3)[pick]
+    e1 = _cross(u, helper)
+    e1 /= np.linalg.norm(e1, axis=-1, keepdims=True)
+    e2 = _cross(u, e1)
+    return e1, e2
+
+
+def exp_axis(axis, t, basis=None):
+    """Move unit ``axis`` (..., 3) by tangent step ``t`` (..., 2) rad along the great circle."""
+    e1, e2 = tangent_basis(axis) if basis is None else basis
+    v = t[..., :1] * e1 + t[..., 1:2] * e2
+    ang = np.linalg.norm(v, axis=-1, keepdims=True)
+    safe = np.where(ang > 0, ang, 1.0)
+    new = np.cos(ang) * axis + np.where(ang > 0, np.sin(ang) / safe, 1.0) * v
+    return new / np.linalg.norm(new, axis=-1, keepdims=True)  # remove rounding drift
+
+
+def predict(sensor_pos, rotations, position, axis, moment, background=None):
+    """What each sensor reads, ``(..., S, 3)`` T in sensor axes: dipole field plus background."""
+    from magloc.localize.model import dipole_field
+
+    B = dipole_field(sensor_pos, position, axis, moment)
+    if background is not None:
+        B = B + np.asarray(background)[..., None, :]
+    return to_sensor_frame(B, rotations)
+
+
+def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, background, unknowns):
+    """Predicted readings and their Jacobian with respect to the parameter vector.
+
+    Parameters
+    ----------
+    sensor_pos : ndarray, shape (S, 3)
+        m.
+    rotations : ndarray, shape (S, 3, 3) or None
+        Array→sensor rotations (see :func:`magloc.localize.model.to_sensor_frame`).
+    position, axis : ndarray, shape (F, 3)
+        m, unit.
+    moment : ndarray, shape (F,)
+        A·m².
+    background : ndarray, shape (F, 3) or None
+        T, array frame.
+    unknowns : Unknowns
+
+    Returns
+    -------
+    pred : ndarray, shape (F, S, 3)
+        T, sensor axes.
+    jac : ndarray, shape (F, S, 3, n)
+        ``∂pred / ∂params`` in the units of the table in the module docstring.
+    """
+    B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
+    e1, e2 = tangent_basis(axis)
+    cols = [dp, np.einsum("fsij,fj->fsi", du, e1)[..., None], np.einsum("fsij,fj->fsi", du, e2)[..., None]]
+    if unknowns.fit_moment:
+        cols.append(dm[..., None])
+    if background is not None:
+        B = B + background[:, None, :]
+    if unknowns.fit_background:
+        cols.append(np.broadcast_to(np.eye(3), B.shape + (3,)))
+    jac = np.concatenate(cols, axis=-1)
+    return to_sensor_frame(B, rotations), jacobian_to_sensor_frame(jac, rotations)

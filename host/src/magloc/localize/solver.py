@@ -1,0 +1,607 @@
+"""Noise-weighted Levenberg-Marquardt for the 5-DOF magnet pose, batched over frames, with tracking.
+
+:func:`solve` is the entry point: a whole recording ``(F, S, 3)`` is fitted in vectorized passes
+(``mode='batch'``, cold start for every frame), or frame by frame warm-starting from the previous
+pose (``mode='track'``), falling back to a cold start when the track is lost. :func:`levenberg_marquardt`
+is the bare batched iteration from given starts. SI units throughout (m, T, A·m², rad).
+
+The cost per frame is ``½ Σ ((b − b̂)/σ)²`` over the valid sensor components (paper eqs. 6-9, with
+each sensor weighted by its noise). The axis constraint (eq. 5) is built into the parametrization,
+see :mod:`magloc.localize.pose`. The covariance is ``(JᵀJ)⁻¹`` of the whitened Jacobian at the solution: the
+Cramér-Rao covariance at the estimate for the stated sensor noise (not rescaled by the residual; use
+``reduced_chi2`` to judge whether the stated noise and the model fit the data).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from magloc.errors import InputError, LocalizationError
+from magloc.layout import Layout
+from magloc.localize.coldstart import ColdStart
+from magloc.localize.lm_single import lm_single
+from magloc.localize.pose import Unknowns, exp_axis, predict_and_jacobian
+
+__all__ = ["TERMINATION_MESSAGES", "FrameResult", "Solution", "Tracker", "cold_solve", "levenberg_marquardt", "solve"]
+
+TERMINATION_MESSAGES = {
+    -3: "The measurements or the model are not finite.",
+    -2: "Too few valid measurements for the number of unknowns.",
+    0: "The maximum number of iterations is exceeded.",
+    1: "`ftol` termination condition is satisfied.",
+    2: "`xtol` termination condition is satisfied (step below xtol standard deviations).",
+    3: "No downhill step exists: the fit is at a minimum to machine precision.",
+}
+
+_MODES = ("batch", "track")
+_LAMBDA0 = 1e-3
+_LAMBDA_MAX = 1e10
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """The fit of one frame. SI units: m, A·m², T, rad.
+
+    Attributes
+    ----------
+    position : ndarray, shape (3,)
+    axis : ndarray, shape (3,)
+        Unit vector, south to north pole.
+    moment : float
+    background : ndarray, shape (3,)
+        Estimated uniform background (array frame), zeros when not estimated.
+    covariance : ndarray, shape (n, n)
+        In the parameter order of :class:`magloc.localize.pose.Unknowns`; NaN when the fit failed.
+    sigma_position : float
+        1σ RMS position uncertainty ``sqrt(trace(C_pos))``, m.
+    sigma_angle : float
+        1σ RMS axis-angle uncertainty ``sqrt(C_t1 + C_t2)``, rad.
+    residual_rms : float
+        RMS of the unweighted residual over the valid components, T.
+    chi2 : float
+        Weighted residual sum of squares.
+    dof : int
+        Valid components minus unknowns.
+    iterations : int
+    status : int
+        Key of :data:`TERMINATION_MESSAGES`; > 0 means converged.
+    """
+
+    position: np.ndarray
+    axis: np.ndarray
+    moment: float
+    background: np.ndarray
+    covariance: np.ndarray
+    sigma_position: float
+    sigma_angle: float
+    residual_rms: float
+    chi2: float
+    dof: int
+    iterations: int
+    status: int
+
+    @property
+    def converged(self) -> bool:
+        """Whether a termination test was met. An optimistic view, as in lmfit: check ``chi2 / dof`` too."""
+        return self.status > 0
+
+    @property
+    def message(self) -> str:
+        """Text for :attr:`status`."""
+        return TERMINATION_MESSAGES[self.status]
+
+
+@dataclass(frozen=True, eq=False)
+class Solution:
+    """Fits of a batch of F frames; index it (``sol[i]``) for a :class:`FrameResult`.
+
+    Attributes have the shapes of :class:`FrameResult` with a leading ``F`` axis; ``names`` lists the
+    parameters behind the covariance's last two axes.
+    """
+
+    position: np.ndarray
+    axis: np.ndarray
+    moment: np.ndarray
+    background: np.ndarray
+    covariance: np.ndarray
+    residual_rms: np.ndarray
+    chi2: np.ndarray
+    dof: np.ndarray
+    iterations: np.ndarray
+    status: np.ndarray
+    names: tuple
+
+    def __len__(self) -> int:
+        return int(self.status.shape[0])
+
+    @property
+    def converged(self) -> np.ndarray:
+        """Boolean (F,): a termination test was met."""
+        return self.status > 0
+
+    @property
+    def sigma_position(self) -> np.ndarray:
+        """(F,) 1σ RMS position uncertainty, m."""
+        return np.sqrt(np.einsum("fii->f", self.covariance[:, :3, :3]))
+
+    @property
+    def sigma_angle(self) -> np.ndarray:
+        """(F,) 1σ RMS axis-angle uncertainty, rad."""
+        return np.sqrt(self.covariance[:, 3, 3] + self.covariance[:, 4, 4])
+
+    @property
+    def reduced_chi2(self) -> np.ndarray:
+        """(F,) ``chi2 / dof`` (≈ 1 when the model and the stated noise fit the data)."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return self.chi2 / self.dof
+
+    def message(self, i: int) -> str:
+        """Termination message of frame ``i``."""
+        return TERMINATION_MESSAGES[int(self.status[i])]
+
+    def __getitem__(self, i: int) -> FrameResult:
+        return FrameResult(
+            position=self.position[i],
+            axis=self.axis[i],
+            moment=float(self.moment[i]),
+            background=self.background[i],
+            covariance=self.covariance[i],
+            sigma_position=float(self.sigma_position[i]),
+            sigma_angle=float(self.sigma_angle[i]),
+            residual_rms=float(self.residual_rms[i]),
+            chi2=float(self.chi2[i]),
+            dof=int(self.dof[i]),
+            iterations=int(self.iterations[i]),
+            status=int(self.status[i]),
+        )
+
+    @staticmethod
+    def concatenate(parts) -> Solution:
+        """Join solutions of consecutive frame ranges."""
+        parts = list(parts)
+        kw = {
+            f: np.concatenate([getattr(p, f) for p in parts])
+            for f in (
+                "position",
+                "axis",
+                "moment",
+                "background",
+                "covariance",
+                "residual_rms",
+                "chi2",
+                "dof",
+                "iterations",
+                "status",
+            )
+        }
+        return Solution(names=parts[0].names, **kw)
+
+
+# ----------------------------------------------------------------------------------------------
+
+
+def _weights(layout, valid, F):
+    w = np.broadcast_to(1.0 / layout.noise[:, None], (layout.n_sensors, 3))
+    w = np.broadcast_to(w, (F, layout.n_sensors, 3)).copy()
+    if valid is not None:
+        w *= np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)[..., None]
+    return w.reshape(F, -1)
+
+
+def _evaluate(layout, unknowns, meas_w, w, pos, axis, mom, bg):
+    pred, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, axis, mom, bg, unknowns)
+    F = pos.shape[0]
+    r = meas_w - pred.reshape(F, -1) * w
+    J = jac.reshape(F, r.shape[1], -1) * w[..., None]
+    return r, J
+
+
+def levenberg_marquardt(
+    layout: Layout,
+    field,
+    position,
+    axis,
+    *,
+    moment=None,
+    background=None,
+    valid=None,
+    unknowns: Unknowns = Unknowns(),  # noqa: B008 (frozen dataclass: a shared default is safe)
+    max_iter: int = 100,
+    ftol: float = 1e-9,
+    xtol: float = 1e-3,
+) -> Solution:
+    """Batched Levenberg-Marquardt from given starts.
+
+    Parameters
+    ----------
+    layout : Layout
+    field : ndarray, shape (F, S, 3)
+        Measured field in T, sensor axes, sensors in ``layout.ids`` order.
+    position, axis : ndarray, shape (F, 3)
+        Starting pose (m, unit vector).
+    moment : ndarray, shape (F,) or float, optional
+        Starting (or, without ``fit_moment``, fixed) moment; default ``layout.moment``.
+    background : ndarray, shape (F, 3), optional
+        Starting (or fixed) uniform background in T, array frame; default zero.
+    valid : ndarray of bool, shape (F, S), optional
+        Sensors to use per frame.
+    unknowns : Unknowns
+    max_iter : int
+        Iterations (Jacobian evaluations) per frame.
+    ftol : float
+        Stop when an accepted step lowers the cost by less than ``ftol`` times the cost.
+    xtol : float
+        Stop when the step from the start or from a just-accepted point is below ``xtol`` standard
+        deviations (``sqrt(δᵀ JᵀJ δ) < xtol``); that last, negligible step is not taken.
+
+    Returns
+    -------
+    Solution
+    """
+    field = np.asarray(field, dtype=float)
+    F, S = field.shape[:2]
+    if S != layout.n_sensors:
+        raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
+    if F == 1 and unknowns.n == 5 and background is None:
+        # One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping.
+        mom0 = layout.moment if moment is None else float(np.asarray(moment, float).reshape(-1)[0])
+        out = lm_single(
+            layout,
+            field[0],
+            np.asarray(position, float).reshape(3),
+            np.asarray(axis, float).reshape(3),
+            mom0,
+            None if valid is None else np.asarray(valid, bool).reshape(S),
+            max_iter=max_iter,
+            ftol=ftol,
+            xtol=xtol,
+        )
+        return Solution(background=np.zeros((1, 3)), names=unknowns.names, **out)
+    n = unknowns.n
+    pos = np.array(position, dtype=float).reshape(F, 3)
+    ax = np.array(axis, dtype=float).reshape(F, 3)
+    ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
+    mom = np.broadcast_to(np.asarray(layout.moment if moment is None else moment, dtype=float), (F,)).copy()
+    fit_bg = unknowns.fit_background
+    bg = None
+    if fit_bg or background is not None:
+        bg = np.zeros((F, 3)) if background is None else np.array(background, float).reshape(F, 3)
+    w = _weights(layout, valid, F)
+    finite = np.isfinite(field).reshape(F, -1)
+    w[~finite] = 0.0  # a NaN component never enters the fit (callers decide whether that is an error)
+    meas_w = np.where(finite, field.reshape(F, -1), 0.0) * w
+    n_valid = np.count_nonzero(w, axis=1)
+    status = np.full(F, 0, dtype=int)
+    status[n_valid < n] = -2
+    iters = np.zeros(F, dtype=int)
+
+    r, J = _evaluate(layout, unknowns, meas_w, w, pos, ax, mom, bg)
+    cost = 0.5 * np.einsum("fm,fm->f", r, r)
+    status[~np.isfinite(cost) & (status == 0)] = -3
+    lam = np.full(F, _LAMBDA0)
+    active = np.flatnonzero(status == 0)
+    fresh = np.ones(F, dtype=bool)  # at the start or just after an accepted step
+    eye = np.eye(n)
+    for _ in range(max_iter):
+        if active.size == 0:
+            break
+        Ja, ra = J[active], r[active]
+        A = np.einsum("fmi,fmj->fij", Ja, Ja)
+        g = np.einsum("fmi,fm->fi", Ja, ra)
+        diag = np.einsum("fii->fi", A)
+        diag = np.maximum(diag, 1e-12 * diag.max(axis=1, keepdims=True) + 1e-300)
+        M = A + (lam[active, None] * diag)[..., None] * eye
+        try:
+            step = np.linalg.solve(M, g[..., None])[..., 0]
+        except np.linalg.LinAlgError:
+            step = np.einsum("fij,fj->fi", np.linalg.pinv(M), g)
+        # xtol: when the step from a freshly accepted point (or the start) is below xtol standard
+        # deviations, the fit has converged; stop without spending an evaluation on that step.
+        mstep = np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step)))
+        small_x = fresh[active] & (mstep < xtol)
+        if small_x.any():
+            status[active[small_x]] = 2
+            keep = ~small_x
+            active, step, A, mstep = active[keep], step[keep], A[keep], mstep[keep]
+            if active.size == 0:
+                break
+        t_pos = pos[active] + step[:, :3]
+        t_ax = exp_axis(ax[active], step[:, 3:5])
+        t_mom = mom[active] + step[:, 5] if unknowns.fit_moment else mom[active]
+        t_bg = None if bg is None else (bg[active] + step[:, n - 3 :] if fit_bg else bg[active])
+        with np.errstate(all="ignore"):
+            r_t, J_t = _evaluate(layout, unknowns, meas_w[active], w[active], t_pos, t_ax, t_mom, t_bg)
+            cost_t = 0.5 * np.einsum("fm,fm->f", r_t, r_t)
+        iters[active] += 1
+        old = cost[active]
+        ok = np.isfinite(cost_t) & (cost_t <= old)
+        acc = active[ok]
+        pos[acc], ax[acc], mom[acc] = t_pos[ok], t_ax[ok], t_mom[ok]
+        if fit_bg:
+            bg[acc] = t_bg[ok]
+        r[acc], J[acc], cost[acc] = r_t[ok], J_t[ok], cost_t[ok]
+        lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
+        rej = active[~ok]
+        lam[rej] *= 4.0
+        fresh[acc] = True
+        fresh[rej] = False
+        # termination tests (accepted steps only; rejected ones retry with a larger damping)
+        small_f = ok & ((old - cost_t) <= ftol * old)
+        status[active[small_f]] = 1
+        status[rej[lam[rej] > _LAMBDA_MAX]] = 3
+        active = active[status[active] == 0]
+
+    if unknowns.fit_moment:  # a negative moment is the flipped axis
+        neg = mom < 0
+        mom[neg] *= -1
+        ax[neg] *= -1
+    A = np.einsum("fmi,fmj->fij", J, J)
+    with np.errstate(all="ignore"):
+        cov = np.linalg.pinv(A, hermitian=True)
+    bad = status < 0
+    cov[bad] = np.nan
+    resid = r / np.where(w > 0, w, 1.0)
+    with np.errstate(all="ignore"):
+        rms = np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
+    return Solution(
+        position=pos,
+        axis=ax,
+        moment=mom,
+        background=np.zeros((F, 3)) if bg is None else bg,
+        covariance=cov,
+        residual_rms=rms,
+        chi2=2 * cost,
+        dof=n_valid - n,
+        iterations=iters,
+        status=status,
+        names=unknowns.names,
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+
+
+def _select(sol: Solution, F: int, K: int) -> Solution:
+    """Per frame, the best of K candidate fits (lowest chi², converged preferred)."""
+    key = np.where(sol.status > 0, sol.chi2, np.inf).reshape(F, K)
+    fallback = np.where(np.isfinite(sol.chi2), sol.chi2, np.inf).reshape(F, K)
+    key = np.where(np.isinf(key).all(axis=1, keepdims=True), fallback, key)
+    pick = np.arange(F) * K + np.argmin(key, axis=1)
+    return _take(sol, pick)
+
+
+def _take(sol: Solution, idx) -> Solution:
+    kw = {
+        f: getattr(sol, f)[idx]
+        for f in (
+            "position",
+            "axis",
+            "moment",
+            "background",
+            "covariance",
+            "residual_rms",
+            "chi2",
+            "dof",
+            "iterations",
+            "status",
+        )
+    }
+    return Solution(names=sol.names, **kw)
+
+
+def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solution:
+    """Multi-start fit: the candidates of ``cold`` each refined by LM, best kept per frame."""
+    F = field.shape[0]
+    w = _weights(layout, valid, F)
+    w[~np.isfinite(field).reshape(F, -1)] = 0.0
+    pos, mvec, bg, _ = cold.search(np.nan_to_num(field), w)
+    K = pos.shape[1]
+    norm = np.linalg.norm(mvec, axis=-1)
+    axis = np.where(norm[..., None] > 0, mvec / np.where(norm > 0, norm, 1)[..., None], [0, 0, 1.0])
+    mom = norm.reshape(-1) if unknowns.fit_moment else None
+    rep = lambda a: None if a is None else np.repeat(a, K, axis=0)  # noqa: E731
+    sol = levenberg_marquardt(
+        layout,
+        rep(field),
+        pos.reshape(-1, 3),
+        axis.reshape(-1, 3),
+        moment=mom,
+        background=None if bg is None else bg.reshape(-1, 3),
+        valid=rep(valid),
+        unknowns=unknowns,
+        **lm,
+    )
+    return _select(sol, F, K)
+
+
+def solve(
+    layout: Layout,
+    field,
+    *,
+    valid=None,
+    mode: str = "batch",
+    fit_moment: bool = False,
+    fit_background: bool = False,
+    cold_start: ColdStart | None = None,
+    lost_factor: float = 3.0,
+    chunk: int = 2000,
+    progress=None,
+    **lm,
+) -> Solution:
+    """Fit the magnet pose in every frame of a recording.
+
+    Parameters
+    ----------
+    layout : Layout
+    field : ndarray, shape (F, S, 3)
+        Measured field in T, each sensor in its own axes, sensors in ``layout.ids`` order, with any
+        known background already subtracted.
+    valid : ndarray of bool, shape (F, S), optional
+        Sensors to use per frame (others are excluded from the fit); NaN components are excluded too.
+    mode : {'batch', 'track'}
+        ``'batch'``: cold start (multi-start) on every frame, frames fitted together.
+        ``'track'``: each frame warm-starts from the previous converged pose; a cold start is run
+        when the warm fit does not converge or its ``chi2/dof`` exceeds ``lost_factor`` times
+        ``max(1, typical chi2/dof of the track)``, and the better of the two fits is kept.
+    fit_moment, fit_background : bool
+        Estimate the moment magnitude / a uniform background too (see :class:`magloc.localize.pose.Unknowns`).
+    cold_start : ColdStart, optional
+        Reuse a prepared cold start (its ``fit_background`` must match).
+    lost_factor : float
+        Track-loss threshold for ``mode='track'``.
+    chunk : int
+        Frames per vectorized pass in batch mode (bounds memory).
+    progress : callable(done, total), optional
+        Called after each chunk (batch) or every 100 frames (track).
+    **lm
+        ``max_iter``, ``ftol``, ``xtol`` for :func:`levenberg_marquardt`.
+
+    Returns
+    -------
+    Solution
+        One entry per frame; frames that failed have ``status <= 0``.
+
+    Raises
+    ------
+    LocalizationError
+        The layout has fewer measurements than unknowns.
+    """
+    if mode not in _MODES:
+        raise InputError(f"Input mode must be one of {_MODES}; instead received {mode!r}.")
+    unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+    if 3 * layout.n_sensors < unknowns.n:
+        raise LocalizationError(
+            f"The layout has {layout.n_sensors} sensors ({3 * layout.n_sensors} measurements) but the fit "
+            f"has {unknowns.n} unknowns ({', '.join(unknowns.names)}); add sensors or fit fewer unknowns."
+        )
+    field = np.asarray(field, dtype=float)
+    if field.ndim != 3 or field.shape[1:] != (layout.n_sensors, 3):
+        raise InputError(f"Input field must have shape (F, {layout.n_sensors}, 3); instead received {field.shape!r}.")
+    F = field.shape[0]
+    if valid is not None:
+        valid = np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)
+    if cold_start is None:
+        cold_start = ColdStart(layout, fit_background=fit_background)
+    elif cold_start.fit_background != fit_background:
+        raise InputError("Input cold_start must be built with the same fit_background as the fit.")
+    if mode == "batch":
+        parts = []
+        for a in range(0, F, chunk):
+            sl = slice(a, min(F, a + chunk))
+            parts.append(
+                cold_solve(layout, field[sl], None if valid is None else valid[sl], unknowns, cold_start, **lm)
+            )
+            if progress is not None:
+                progress(sl.stop, F)
+        return Solution.concatenate(parts) if parts else _empty(unknowns)
+    return _track(layout, field, valid, unknowns, cold_start, lost_factor, progress, **lm)
+
+
+def _empty(unknowns):
+    n = unknowns.n
+    z = np.zeros((0, 3))
+    e = np.zeros(0)
+    return Solution(
+        position=z,
+        axis=z,
+        moment=e,
+        background=z,
+        covariance=np.zeros((0, n, n)),
+        residual_rms=e,
+        chi2=e,
+        dof=e.astype(int),
+        iterations=e.astype(int),
+        status=e.astype(int),
+        names=unknowns.names,
+    )
+
+
+class Tracker:
+    """Frame-by-frame tracking (the live pipeline's entry point); ``solve(mode='track')`` uses it.
+
+    Each :meth:`update` warm-starts LM from the last converged pose. The track counts as lost when the
+    warm fit does not converge or its ``chi2/dof`` exceeds ``lost_factor · max(1, typical)``, where
+    ``typical`` is an exponential average (weight 0.1) of the track's ``chi2/dof``; a cold start is
+    then run and the better of the two fits kept.
+    """
+
+    def __init__(
+        self,
+        layout: Layout,
+        *,
+        fit_moment: bool = False,
+        fit_background: bool = False,
+        cold_start: ColdStart | None = None,
+        lost_factor: float = 3.0,
+        **lm,
+    ):
+        self.layout = layout
+        self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+        self.cold = cold_start if cold_start is not None else ColdStart(layout, fit_background=fit_background)
+        self.lost_factor = lost_factor
+        self.lm = lm
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the track (the next frame is a cold start)."""
+        self._prev = None
+        self._typical = None
+
+    def update_solution(self, field, valid=None) -> Solution:
+        """Fit one frame ``(S, 3)`` (T) and return a one-frame :class:`Solution`."""
+        fr = np.asarray(field, float).reshape(1, self.layout.n_sensors, 3)
+        vf = None if valid is None else np.asarray(valid, bool).reshape(1, -1)
+        prev, unk = self._prev, self.unknowns
+        best = warm = None
+        if prev is not None:
+            warm = levenberg_marquardt(
+                self.layout,
+                fr,
+                prev.position,
+                prev.axis,
+                moment=prev.moment,
+                background=prev.background if unk.fit_background else None,
+                valid=vf,
+                unknowns=unk,
+                **self.lm,
+            )
+            red = warm.chi2[0] / max(int(warm.dof[0]), 1)
+            if warm.status[0] > 0 and red <= self.lost_factor * max(1.0, self._typical):
+                best = warm
+        if best is None:
+            best = cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm)
+            if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
+                best = warm
+        if best.status[0] > 0:
+            self._prev = best
+            red = best.chi2[0] / max(int(best.dof[0]), 1)
+            self._typical = red if self._typical is None else 0.9 * self._typical + 0.1 * red
+        else:
+            self.reset()
+        return best
+
+    def update(self, field, valid=None) -> FrameResult:
+        """Fit one frame ``(S, 3)`` (T); see the class docstring."""
+        return self.update_solution(field, valid)[0]
+
+
+def _track(layout, field, valid, unknowns, cold, lost_factor, progress, **lm):
+    F = field.shape[0]
+    tracker = Tracker(
+        layout,
+        fit_moment=unknowns.fit_moment,
+        fit_background=unknowns.fit_background,
+        cold_start=cold,
+        lost_factor=lost_factor,
+        **lm,
+    )
+    out = []
+    for f in range(F):
+        out.append(tracker.update_solution(field[f], None if valid is None else valid[f]))
+        if progress is not None and (f + 1) % 100 == 0:
+            progress(f + 1, F)
+    if progress is not None:
+        progress(F, F)
+    return Solution.concatenate(out) if out else _empty(unknowns)
