@@ -15,14 +15,10 @@ count saturates at the rails [-32768, 32767] for RES 0..2 and [-16384, 16383] fo
 range is UNVERIFIED; these rails MUST match firmware/mlx90393.py ``RAIL_*`` and the virtual board's
 emulator, magloc/vboard/emu.py). Rounding is to the nearest count, halves up, as the emulator does.
 
-Noise: **UNVERIFIED**. The datasheet's RMS noise table could not be retrieved (hardware-facts §3),
-so the noise is a configurable table `NoiseTable` indexed by (OSR, DIG_FILT). Its default is
-*assumed*: the analog noise is taken as white, so its RMS falls with the square root of the
-per-axis conversion time ``TCONVM = 67 + 64·2**OSR·(2 + 2**DIG_FILT)`` µs (the number of ADC samples
-averaged), anchored at 0.20 µT on every axis for OSR = 0, DIG_FILT = 7 (the engine's
-``layout.DEFAULT_NOISE`` and the ``[array.mlx]`` defaults). The Z channel is probably noisier in µT
-(its base sensitivity is 0.242 against 0.150 µT/LSB); ``NoiseTable.scaled(anchor_z_ut=...)`` sets
-that. Replace the table when the real figures are measured.
+Noise: :class:`NoiseTable`, indexed by (OSR, DIG_FILT), X/Y and Z separately. Its default is
+:meth:`NoiseTable.datasheet`, the one table of :mod:`magloc.noise` (MLX90393 datasheet Rev003,
+Figures 2 and 3, read off the plots; about 3.0 / 4.6 µT XY / Z at OSR 0 / DIG_FILT 2 and 0.6 / 0.9 µT
+at DIG_FILT 7). :meth:`NoiseTable.constant` replaces it (``magloc simulate --noise``).
 Quantization is applied on top (rounding to the nearest count) and is not part of the table.
 
 Firmware moving average (SPEC §3.2.2): the filtered count is the mean of the last W decoded counts
@@ -37,6 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from magloc.errors import InputError
+from magloc.noise import FIGURE_SOURCE, average_noise, noise_table
 
 __all__ = [
     "BASE_SENS_UT",
@@ -51,7 +48,6 @@ __all__ = [
     "moving_average",
     "quantize",
     "sensitivity_ut",
-    "tconv_axis_us",
     "to_field_ut",
 ]
 
@@ -70,14 +66,9 @@ def _check_int(name: str, value, lo: int, hi: int) -> int:
     return int(value)
 
 
-def tconv_axis_us(osr: int, dig_filt: int) -> float:
-    """Per-axis magnetic conversion time TCONVM in µs (hardware-facts §3, RIOT's formula)."""
-    return 67.0 + 64.0 * 2**osr * (2 + 2**dig_filt)
-
-
 @dataclass(frozen=True)
 class NoiseTable:
-    """RMS noise per axis in µT, by OSR (rows 0..3) and DIG_FILT (columns 0..7). UNVERIFIED default.
+    """RMS noise per axis in µT, by OSR (rows 0..3) and DIG_FILT (columns 0..7).
 
     Parameters
     ----------
@@ -89,30 +80,13 @@ class NoiseTable:
 
     xy: np.ndarray
     z: np.ndarray
-    source: str = "assumed"
+    source: str = FIGURE_SOURCE
 
     @classmethod
-    def scaled(
-        cls,
-        anchor_xy_ut: float = 0.20,
-        anchor_z_ut: float | None = None,
-        anchor_osr: int = 0,
-        anchor_dig_filt: int = 7,
-    ) -> NoiseTable:
-        """White-noise table: RMS ∝ 1/sqrt(TCONVM), anchored at one (OSR, DIG_FILT) setting.
-
-        ``anchor_z_ut`` defaults to ``anchor_xy_ut``.
-        """
-        if anchor_z_ut is None:
-            anchor_z_ut = anchor_xy_ut
-        t0 = tconv_axis_us(anchor_osr, anchor_dig_filt)
-        t = np.array([[tconv_axis_us(o, d) for d in range(8)] for o in range(4)])
-        scale = np.sqrt(t0 / t)
-        src = (
-            f"assumed (UNVERIFIED): white noise, RMS ∝ 1/sqrt(TCONVM), {anchor_xy_ut:g} µT XY / "
-            f"{anchor_z_ut:g} µT Z at OSR={anchor_osr}, DIG_FILT={anchor_dig_filt}"
-        )
-        return cls(anchor_xy_ut * scale, anchor_z_ut * scale, src)
+    def datasheet(cls) -> NoiseTable:
+        """The MLX90393 datasheet Rev003, Figures 2 and 3 table (:func:`magloc.noise.noise_table`), µT."""
+        t = noise_table() * 1e6
+        return cls(t[:, :, 0], t[:, :, 2], FIGURE_SOURCE)
 
     @classmethod
     def constant(cls, xy_ut: float, z_ut: float | None = None) -> NoiseTable:
@@ -146,7 +120,7 @@ class SensorConfig:
     res: tuple[int, int, int] = (0, 0, 0)
     osr: int = 0
     dig_filt: int = 7
-    noise: NoiseTable = field(default_factory=NoiseTable.scaled)
+    noise: NoiseTable = field(default_factory=NoiseTable.datasheet)
 
     def __post_init__(self) -> None:
         _check_int("gain_sel", self.gain_sel, 0, 7)
@@ -264,13 +238,8 @@ def moving_average(counts: np.ndarray, window: int) -> np.ndarray:
 
 
 def effective_noise_ut(config: SensorConfig, window: int = 1) -> np.ndarray:
-    """RMS error (X, Y, Z) in µT of one filtered reading: analog noise, quantization and the rounding.
+    """RMS error (X, Y, Z) in µT of one filtered reading: noise, quantization and the rounding of the mean.
 
-    Each sample's rounding is treated as uniform and independent (LSB²/12), which holds when the
-    analog noise is about one LSB or more (at 0.8 LSB it is about 4 % low). Rounding the mean to a count adds a
-    variance of (W² − 1)/(12 W²) LSB² (its bias, under 1/(2W²) LSB with the half-up rule, is left out).
+    :func:`magloc.noise.average_noise` of the table's noise and the LSB (its docstring gives the rule).
     """
-    window = _check_int("window", window, 1, 64)
-    lsb = config.sensitivity
-    var = (config.sigma_ut**2 + lsb**2 / 12.0) / window + lsb**2 * (window**2 - 1) / (12.0 * window**2)
-    return np.sqrt(var)
+    return average_noise(config.sigma_ut, config.sensitivity, window)
