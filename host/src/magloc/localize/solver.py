@@ -190,12 +190,159 @@ def _weights(layout, valid, F):
     return w.reshape(F, -1)
 
 
-def _evaluate(layout, unknowns, meas_w, w, pos, axis, mom, bg):
-    pred, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, axis, mom, bg, unknowns)
-    F = pos.shape[0]
+@dataclass
+class _Params:
+    """The parameters of F frames being fitted (SI units); updated in place as steps are accepted.
+
+    ``background`` is None when the background is neither fitted nor given.
+    """
+
+    position: np.ndarray  # (F, 3) m
+    axis: np.ndarray  # (F, 3) unit vector
+    moment: np.ndarray  # (F,) A·m²
+    background: np.ndarray | None  # (F, 3) T, array frame
+
+    @classmethod
+    def start(cls, layout, F, position, axis, moment, background, unknowns) -> _Params:
+        """Validated copies of the starting values, broadcast to F frames."""
+        ax = np.array(axis, dtype=float).reshape(F, 3)
+        ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
+        mom = np.broadcast_to(np.asarray(layout.moment if moment is None else moment, dtype=float), (F,)).copy()
+        bg = None
+        if unknowns.fit_background or background is not None:
+            bg = np.zeros((F, 3)) if background is None else np.array(background, float).reshape(F, 3)
+        return cls(np.array(position, dtype=float).reshape(F, 3), ax, mom, bg)
+
+    def stepped(self, idx, step, unknowns: Unknowns) -> _Params:
+        """The trial parameters of frames ``idx`` after ``step`` (len(idx), n) in :class:`Unknowns` order."""
+        mom = self.moment[idx] + step[:, 5] if unknowns.fit_moment else self.moment[idx]
+        bg = None if self.background is None else self.background[idx]
+        if unknowns.fit_background:
+            bg = bg + step[:, unknowns.n - 3 :]
+        return _Params(self.position[idx] + step[:, :3], exp_axis(self.axis[idx], step[:, 3:5]), mom, bg)
+
+    def assign(self, idx, other: _Params, sel) -> None:
+        """Take ``other``'s rows ``sel`` as the parameters of frames ``idx``."""
+        self.position[idx], self.axis[idx], self.moment[idx] = other.position[sel], other.axis[sel], other.moment[sel]
+        if self.background is not None:
+            self.background[idx] = other.background[sel]
+
+
+def _evaluate(layout, unknowns, meas_w, w, p: _Params):
+    """Whitened residual ``(F, M)`` and Jacobian ``(F, M, n)`` at ``p``; M = 3·S components."""
+    pred, jac = predict_and_jacobian(
+        layout.positions, layout.rotations, p.position, p.axis, p.moment, p.background, unknowns
+    )
+    F = p.position.shape[0]
     r = meas_w - pred.reshape(F, -1) * w
     J = jac.reshape(F, r.shape[1], -1) * w[..., None]
     return r, J
+
+
+def _damped_step(J, r, lam):
+    """Levenberg-Marquardt step ``(F, n)`` and the normal matrix ``JᵀJ`` ``(F, n, n)``.
+
+    The damping scales the diagonal of ``JᵀJ`` (Marquardt), floored so a parameter the data do not
+    constrain still gets a finite step; a singular system falls back to the pseudo-inverse.
+    """
+    A = np.einsum("fmi,fmj->fij", J, J)
+    g = np.einsum("fmi,fm->fi", J, r)
+    diag = np.einsum("fii->fi", A)
+    diag = np.maximum(diag, 1e-12 * diag.max(axis=1, keepdims=True) + 1e-300)
+    M = A + (lam[:, None] * diag)[..., None] * np.eye(A.shape[-1])
+    try:
+        step = np.linalg.solve(M, g[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        step = np.einsum("fij,fj->fi", np.linalg.pinv(M), g)
+    return step, A
+
+
+def _iterate(layout, unknowns, meas_w, w, p: _Params, status, max_iter, ftol, xtol):
+    """Run LM on the frames with ``status == 0``, updating ``p`` and ``status`` in place.
+
+    Returns the whitened residual, Jacobian and cost at the final parameters and the iteration counts.
+    """
+    F = status.shape[0]
+    iters = np.zeros(F, dtype=int)
+    r, J = _evaluate(layout, unknowns, meas_w, w, p)
+    cost = 0.5 * np.einsum("fm,fm->f", r, r)
+    status[~np.isfinite(cost) & (status == 0)] = -3
+    lam = np.full(F, _LAMBDA0)
+    active = np.flatnonzero(status == 0)
+    fresh = np.ones(F, dtype=bool)  # at the start or just after an accepted step
+    for _ in range(max_iter):
+        if active.size == 0:
+            break
+        step, A = _damped_step(J[active], r[active], lam[active])
+        # xtol: when the step from a freshly accepted point (or the start) is below xtol standard
+        # deviations, the fit has converged; stop without spending an evaluation on that step.
+        small_x = fresh[active] & (np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step))) < xtol)
+        status[active[small_x]] = 2
+        active, step = active[~small_x], step[~small_x]
+        if active.size == 0:
+            break
+        trial = p.stepped(active, step, unknowns)
+        with np.errstate(all="ignore"):
+            r_t, J_t = _evaluate(layout, unknowns, meas_w[active], w[active], trial)
+            cost_t = 0.5 * np.einsum("fm,fm->f", r_t, r_t)
+        iters[active] += 1
+        old = cost[active]
+        ok = np.isfinite(cost_t) & (cost_t <= old)
+        acc, rej = active[ok], active[~ok]
+        p.assign(acc, trial, ok)
+        r[acc], J[acc], cost[acc] = r_t[ok], J_t[ok], cost_t[ok]
+        lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
+        lam[rej] *= 4.0
+        fresh[acc] = True
+        fresh[rej] = False
+        # termination tests (accepted steps only; rejected ones retry with a larger damping)
+        status[active[ok & ((old - cost_t) <= ftol * old)]] = 1
+        status[rej[lam[rej] > _LAMBDA_MAX]] = 3
+        active = active[status[active] == 0]
+    return r, J, cost, iters
+
+
+def _solution(p: _Params, unknowns, r, J, cost, w, n_valid, iters, status) -> Solution:
+    """Package the final state: the sign convention, the covariance ``(JᵀJ)⁻¹`` and the residual RMS."""
+    F = status.shape[0]
+    if unknowns.fit_moment:  # a negative moment is the flipped axis
+        neg = p.moment < 0
+        p.moment[neg] *= -1
+        p.axis[neg] *= -1
+    with np.errstate(all="ignore"):
+        cov = np.linalg.pinv(np.einsum("fmi,fmj->fij", J, J), hermitian=True)
+    cov[status < 0] = np.nan
+    resid = r / np.where(w > 0, w, 1.0)
+    with np.errstate(all="ignore"):
+        rms = np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
+    return Solution(
+        position=p.position,
+        axis=p.axis,
+        moment=p.moment,
+        background=np.zeros((F, 3)) if p.background is None else p.background,
+        covariance=cov,
+        residual_rms=rms,
+        chi2=2 * cost,
+        dof=n_valid - unknowns.n,
+        iterations=iters,
+        status=status,
+        names=unknowns.names,
+    )
+
+
+def _single_frame(layout, field, position, axis, moment, valid, unknowns, **lm) -> Solution:
+    """One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping."""
+    mom0 = layout.moment if moment is None else float(np.asarray(moment, float).reshape(-1)[0])
+    out = lm_single(
+        layout,
+        field[0],
+        np.asarray(position, float).reshape(3),
+        np.asarray(axis, float).reshape(3),
+        mom0,
+        None if valid is None else np.asarray(valid, bool).reshape(layout.n_sensors),
+        **lm,
+    )
+    return Solution(background=np.zeros((1, 3)), names=unknowns.names, **out)
 
 
 def levenberg_marquardt(
@@ -245,119 +392,18 @@ def levenberg_marquardt(
     if S != layout.n_sensors:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
     if F == 1 and unknowns.n == 5 and background is None:
-        # One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping.
-        mom0 = layout.moment if moment is None else float(np.asarray(moment, float).reshape(-1)[0])
-        out = lm_single(
-            layout,
-            field[0],
-            np.asarray(position, float).reshape(3),
-            np.asarray(axis, float).reshape(3),
-            mom0,
-            None if valid is None else np.asarray(valid, bool).reshape(S),
-            max_iter=max_iter,
-            ftol=ftol,
-            xtol=xtol,
+        return _single_frame(
+            layout, field, position, axis, moment, valid, unknowns, max_iter=max_iter, ftol=ftol, xtol=xtol
         )
-        return Solution(background=np.zeros((1, 3)), names=unknowns.names, **out)
-    n = unknowns.n
-    pos = np.array(position, dtype=float).reshape(F, 3)
-    ax = np.array(axis, dtype=float).reshape(F, 3)
-    ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
-    mom = np.broadcast_to(np.asarray(layout.moment if moment is None else moment, dtype=float), (F,)).copy()
-    fit_bg = unknowns.fit_background
-    bg = None
-    if fit_bg or background is not None:
-        bg = np.zeros((F, 3)) if background is None else np.array(background, float).reshape(F, 3)
+    p = _Params.start(layout, F, position, axis, moment, background, unknowns)
     w = _weights(layout, valid, F)
     finite = np.isfinite(field).reshape(F, -1)
     w[~finite] = 0.0  # a NaN component never enters the fit (callers decide whether that is an error)
     meas_w = np.where(finite, field.reshape(F, -1), 0.0) * w
     n_valid = np.count_nonzero(w, axis=1)
-    status = np.full(F, 0, dtype=int)
-    status[n_valid < n] = -2
-    iters = np.zeros(F, dtype=int)
-
-    r, J = _evaluate(layout, unknowns, meas_w, w, pos, ax, mom, bg)
-    cost = 0.5 * np.einsum("fm,fm->f", r, r)
-    status[~np.isfinite(cost) & (status == 0)] = -3
-    lam = np.full(F, _LAMBDA0)
-    active = np.flatnonzero(status == 0)
-    fresh = np.ones(F, dtype=bool)  # at the start or just after an accepted step
-    eye = np.eye(n)
-    for _ in range(max_iter):
-        if active.size == 0:
-            break
-        Ja, ra = J[active], r[active]
-        A = np.einsum("fmi,fmj->fij", Ja, Ja)
-        g = np.einsum("fmi,fm->fi", Ja, ra)
-        diag = np.einsum("fii->fi", A)
-        diag = np.maximum(diag, 1e-12 * diag.max(axis=1, keepdims=True) + 1e-300)
-        M = A + (lam[active, None] * diag)[..., None] * eye
-        try:
-            step = np.linalg.solve(M, g[..., None])[..., 0]
-        except np.linalg.LinAlgError:
-            step = np.einsum("fij,fj->fi", np.linalg.pinv(M), g)
-        # xtol: when the step from a freshly accepted point (or the start) is below xtol standard
-        # deviations, the fit has converged; stop without spending an evaluation on that step.
-        mstep = np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step)))
-        small_x = fresh[active] & (mstep < xtol)
-        if small_x.any():
-            status[active[small_x]] = 2
-            keep = ~small_x
-            active, step, A, mstep = active[keep], step[keep], A[keep], mstep[keep]
-            if active.size == 0:
-                break
-        t_pos = pos[active] + step[:, :3]
-        t_ax = exp_axis(ax[active], step[:, 3:5])
-        t_mom = mom[active] + step[:, 5] if unknowns.fit_moment else mom[active]
-        t_bg = None if bg is None else (bg[active] + step[:, n - 3 :] if fit_bg else bg[active])
-        with np.errstate(all="ignore"):
-            r_t, J_t = _evaluate(layout, unknowns, meas_w[active], w[active], t_pos, t_ax, t_mom, t_bg)
-            cost_t = 0.5 * np.einsum("fm,fm->f", r_t, r_t)
-        iters[active] += 1
-        old = cost[active]
-        ok = np.isfinite(cost_t) & (cost_t <= old)
-        acc = active[ok]
-        pos[acc], ax[acc], mom[acc] = t_pos[ok], t_ax[ok], t_mom[ok]
-        if fit_bg:
-            bg[acc] = t_bg[ok]
-        r[acc], J[acc], cost[acc] = r_t[ok], J_t[ok], cost_t[ok]
-        lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
-        rej = active[~ok]
-        lam[rej] *= 4.0
-        fresh[acc] = True
-        fresh[rej] = False
-        # termination tests (accepted steps only; rejected ones retry with a larger damping)
-        small_f = ok & ((old - cost_t) <= ftol * old)
-        status[active[small_f]] = 1
-        status[rej[lam[rej] > _LAMBDA_MAX]] = 3
-        active = active[status[active] == 0]
-
-    if unknowns.fit_moment:  # a negative moment is the flipped axis
-        neg = mom < 0
-        mom[neg] *= -1
-        ax[neg] *= -1
-    A = np.einsum("fmi,fmj->fij", J, J)
-    with np.errstate(all="ignore"):
-        cov = np.linalg.pinv(A, hermitian=True)
-    bad = status < 0
-    cov[bad] = np.nan
-    resid = r / np.where(w > 0, w, 1.0)
-    with np.errstate(all="ignore"):
-        rms = np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
-    return Solution(
-        position=pos,
-        axis=ax,
-        moment=mom,
-        background=np.zeros((F, 3)) if bg is None else bg,
-        covariance=cov,
-        residual_rms=rms,
-        chi2=2 * cost,
-        dof=n_valid - n,
-        iterations=iters,
-        status=status,
-        names=unknowns.names,
-    )
+    status = np.where(n_valid < unknowns.n, -2, 0)
+    r, J, cost, iters = _iterate(layout, unknowns, meas_w, w, p, status, max_iter, ftol, xtol)
+    return _solution(p, unknowns, r, J, cost, w, n_valid, iters, status)
 
 
 # ----------------------------------------------------------------------------------------------
