@@ -13,9 +13,8 @@ import numpy as np
 
 from magloc.errors import DeviceError, InputError, ProtocolError
 from magloc.layout import Layout
-from magloc.live.serialport import PortReader, resolve_port
+from magloc.live.serialport import PortReader, request_hello, resolve_port
 from magloc.samples import Samples
-from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
 from magloc.wire.recording import iter_chunks
@@ -78,12 +77,9 @@ def samples_from_recording(path, layout: Layout, cycles: int | None = None) -> S
 def samples_from_live(port: str, layout: Layout, cycles: int, timeout: float = 30.0, log=print) -> Samples:
     """Read ``cycles`` aligned cycles from a board (asks it for a HELLO first)."""
     path = resolve_port(port)
-    reader = PortReader(path, log=log, on_open=lambda ser: ser.write(P.frame(P.encode_command(P.INFO, 1))))
-    reader.open_first()
-    reader.start()
     col = _Collector(layout, cycles)
     t0 = time.monotonic()
-    try:
+    with PortReader(path, log=log, on_open=request_hello) as reader:
         while not col.full:
             if time.monotonic() - t0 > timeout:
                 raise DeviceError(f"{path}: only {len(col.t)} of {cycles} cycles within {timeout:g} s")
@@ -92,7 +88,4 @@ def samples_from_live(port: str, layout: Layout, cycles: int, timeout: float = 3
             except queue.Empty:
                 continue
             col.feed(data)
-    finally:
-        reader.stop()
-        reader.join(timeout=2.0)
     return col.samples(path)

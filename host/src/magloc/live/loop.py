@@ -17,7 +17,7 @@ import numpy as np
 
 from magloc.errors import DeviceError, ProtocolError
 from magloc.live.pipeline import Pipeline
-from magloc.live.serialport import PortReader, resolve_port
+from magloc.live.serialport import PortReader, request_hello, resolve_port
 from magloc.live.sinks import pose_dict
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
@@ -44,7 +44,7 @@ class LiveStats:
     def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False):
         # sys.stderr is looked up now, not at import: it may have been replaced since.
         self.stream = _Discard() if quiet else (sys.stderr if stream is None else stream)
-        self.tty = bool(getattr(stream, "isatty", lambda: False)())
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.interval = interval if self.tty else max(interval, 2.0)
         self.t0 = time.monotonic()
         self._last_print = self.t0
@@ -131,6 +131,80 @@ def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: floa
     )
 
 
+def _check_hello(reader: PortReader, dec: FrameDecoder, t0: float, hello_timeout: float | None) -> None:
+    """Raise the reason when no HELLO came within ``hello_timeout`` s of the first connection."""
+    waited = time.monotonic() - t0
+    if hello_timeout is not None and waited > hello_timeout and not reader.reconnects:
+        raise _wait_problem(reader.path, reader, dec, waited)
+
+
+def _take_all(q: queue.Queue, timeout: float) -> list:
+    """Everything queued: wait up to ``timeout`` s for the first item, then take the rest without waiting."""
+    try:
+        items = [q.get(timeout=timeout)]
+    except queue.Empty:
+        return []
+    while True:
+        try:
+            items.append(q.get_nowait())
+        except queue.Empty:
+            return items
+
+
+class _Run:
+    """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
+
+    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout):
+        self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, sinks, stats
+        self.on_pose, self.hello_timeout = on_pose, hello_timeout
+        self.t0 = self.last_info = time.monotonic()
+
+    def done(self, seconds, cycles, stop) -> bool:
+        return (
+            (seconds is not None and time.monotonic() - self.t0 >= seconds)
+            or (cycles is not None and self.pipeline.aligner.counters["cycles"] >= cycles)
+            or (stop is not None and stop.is_set())
+        )
+
+    def await_hello(self) -> None:
+        now = time.monotonic()
+        if now - self.last_info > 1.0:  # ask again: the first INFO may have been lost in a reset
+            self.reader.send_command(P.INFO, 0)
+            self.last_info = now
+        _check_hello(self.reader, self.pipeline.decoder, self.t0, self.hello_timeout)
+
+    def process(self, items: list) -> None:
+        """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
+        chunk = b"".join(i[2] for i in items)
+        t_ns, t_perf = items[-1][0], items[-1][1]
+        for rec in self.pipeline.feed(chunk, t_ns * 1e-9, t_perf):
+            d = pose_dict(rec)
+            for s in self.sinks:
+                s.write(d)
+            rec.latency = time.perf_counter() - t_perf
+            d["latency_ms"] = round(rec.latency * 1e3, 3)
+            self.stats.add(d, rec.latency)
+            if self.on_pose is not None:
+                self.on_pose(rec, d)
+
+    def count_backlog(self) -> None:
+        """Bytes read before the stop but not yet processed: count their cycles (they are recorded)."""
+        for _, _, data in _take_all(self.reader.queue, timeout=0):
+            try:
+                self.pipeline.feed(data, solve=False)
+            except ProtocolError:
+                break
+
+    def counts(self, interrupted: bool) -> dict:
+        counts = self.pipeline.counts()
+        counts["elapsed"] = time.monotonic() - self.t0
+        counts["interrupted"] = interrupted
+        counts["bytes"] = self.reader.bytes
+        counts["reconnects"] = self.reader.reconnects
+        counts["latency_p50"], counts["latency_p99"] = self.stats.percentiles()
+        return counts
+
+
 def run_live(
     port: str,
     pipeline: Pipeline,
@@ -150,119 +224,44 @@ def run_live(
     ``on_pose(record, pose_dict)`` is called for every solved cycle, after the sinks.
     ``stop`` is an optional ``threading.Event`` that ends the run.
     """
-    path = resolve_port(port)
-    token = [0]
-
-    def send_info(ser):
-        token[0] = (token[0] + 1) & 0xFFFF
-        ser.write(P.frame(P.encode_command(P.INFO, token[0])))
-
-    reader = PortReader(path, recorder=recorder, log=log, on_open=send_info)
-    reader.open_first()
-    reader.start()
-    t0 = time.monotonic()
-    last_info = t0
     stats = stats if stats is not None else LiveStats()
     interrupted = False
-    try:
-        while True:
-            now = time.monotonic()
-            if seconds is not None and now - t0 >= seconds:
-                break
-            if cycles is not None and pipeline.aligner.counters["cycles"] >= cycles:
-                break
-            if stop is not None and stop.is_set():
-                break
-            if pipeline.aligner.sensor_map is None:
-                if now - last_info > 1.0:  # ask again: the first INFO may have been lost in a reset
-                    reader.send_command(P.INFO, 0)
-                    last_info = now
-                if hello_timeout is not None and now - t0 > hello_timeout and reader.reconnects == 0:
-                    raise _wait_problem(path, reader, pipeline.decoder, now - t0)
-            try:
-                item = reader.queue.get(timeout=0.1)
-            except queue.Empty:
+    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello) as reader:
+        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout)
+        try:
+            while not run.done(seconds, cycles, stop):
+                if pipeline.aligner.sensor_map is None:
+                    run.await_hello()
+                items = _take_all(reader.queue, timeout=0.1)
+                if items:
+                    run.process(items)
                 stats.maybe_print(pipeline.counts())
-                continue
-            items = [item]
-            while True:
-                try:
-                    items.append(reader.queue.get_nowait())
-                except queue.Empty:
-                    break
-            chunk = b"".join(i[2] for i in items) if len(items) > 1 else item[2]
-            t_ns, t_perf = items[-1][0], items[-1][1]
-            for rec in pipeline.feed(chunk, t_ns * 1e-9, t_perf):
-                d = pose_dict(rec)
-                for s in sinks:
-                    s.write(d)
-                rec.latency = time.perf_counter() - t_perf
-                d["latency_ms"] = round(rec.latency * 1e3, 3)
-                stats.add(d, rec.latency)
-                if on_pose is not None:
-                    on_pose(rec, d)
-            stats.maybe_print(pipeline.counts())
-    except KeyboardInterrupt:
-        interrupted = True
-    finally:
-        reader.stop()
-        reader.join(timeout=2.0)
-        stats.end_line()
-    # Bytes read before the stop but not yet processed: count their cycles (they are recorded).
-    while True:
-        try:
-            _, _, data = reader.queue.get_nowait()
-        except queue.Empty:
-            break
-        try:
-            pipeline.feed(data, solve=False)
-        except ProtocolError:
-            break
-    counts = pipeline.counts()
-    counts["elapsed"] = time.monotonic() - t0
-    counts["interrupted"] = interrupted
-    counts["bytes"] = reader.bytes
-    counts["reconnects"] = reader.reconnects
-    counts["latency_p50"], counts["latency_p99"] = stats.percentiles()
-    return counts
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            stats.end_line()
+    run.count_backlog()
+    return run.counts(interrupted)
 
 
 def record_live(port: str, recorder, *, seconds=None, expected_ids=None, log=_log, hello_timeout=5.0) -> dict:
     """Record a port until Ctrl-C or ``seconds``, decoding only to show progress (no solving)."""
-    path = resolve_port(port)
-    reader = PortReader(
-        path, recorder=recorder, log=log, on_open=lambda ser: ser.write(P.frame(P.encode_command(P.INFO, 1)))
-    )
-    reader.open_first()
-    reader.start()
     dec = FrameDecoder()
     al = CycleAligner(expected_ids=expected_ids)
-    t0 = time.monotonic()
-    last = t0
     interrupted = False
-    try:
-        while seconds is None or time.monotonic() - t0 < seconds:
-            try:
-                _, _, data = reader.queue.get(timeout=0.2)
-            except queue.Empty:
-                data = b""
-            al.push(dec.feed(data))
-            now = time.monotonic()
-            if (
-                al.sensor_map is None
-                and hello_timeout is not None
-                and now - t0 > hello_timeout
-                and not reader.reconnects
-            ):
-                raise _wait_problem(path, reader, dec, now - t0)
-            if now - last > 2.0:
-                log(f"recording: {reader.bytes} bytes, {al.counters['cycles']} cycles")
-                last = now
-    except KeyboardInterrupt:
-        interrupted = True
-    finally:
-        reader.stop()
-        reader.join(timeout=2.0)
+    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello) as reader:
+        t0 = last = time.monotonic()
+        try:
+            while seconds is None or time.monotonic() - t0 < seconds:
+                for _, _, data in _take_all(reader.queue, timeout=0.2):
+                    al.push(dec.feed(data))
+                if al.sensor_map is None:
+                    _check_hello(reader, dec, t0, hello_timeout)
+                if time.monotonic() - last > 2.0:
+                    log(f"recording: {reader.bytes} bytes, {al.counters['cycles']} cycles")
+                    last = time.monotonic()
+        except KeyboardInterrupt:
+            interrupted = True
     return {
         "bytes": reader.bytes,
         "cycles": al.counters["cycles"],

@@ -17,7 +17,7 @@ from serial.tools import list_ports
 from magloc.errors import DeviceError
 from magloc.wire import protocol as P
 
-__all__ = ["BOARD_VIDS", "PortReader", "find_board", "resolve_port"]
+__all__ = ["BOARD_VIDS", "PortReader", "find_board", "request_hello", "resolve_port"]
 
 # USB vendor ids of boards that run MicroPython's USB CDC: Raspberry Pi (RP2040), Espressif
 # (ESP32-S3 native USB), and MicroPython's own id used by several ports.
@@ -48,8 +48,16 @@ def open_port(path: str, timeout: float = 0.05) -> serial.Serial:
         raise DeviceError(f"cannot open serial port {path}: {exc}") from exc
 
 
+def request_hello(ser) -> None:
+    """``on_open`` for :class:`PortReader`: ask the board for its HELLO (INFO command, SPEC §4)."""
+    ser.write(P.frame(P.encode_command(P.INFO, 1)))
+
+
 class PortReader(threading.Thread):
     """Read a serial port into a queue of ``(t_ns, t_perf, bytes)``; reconnect with backoff.
+
+    Use it as a context manager: entering opens the port in the caller's thread (a bad path is a
+    clear error at once) and starts the thread; leaving stops it and waits for it.
 
     Parameters
     ----------
@@ -87,6 +95,15 @@ class PortReader(threading.Thread):
         self.connected.set()
         if self.on_open:
             self.on_open(self._port)
+
+    def __enter__(self) -> PortReader:
+        self.open_first()
+        self.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+        self.join(timeout=2.0)
 
     def write(self, data: bytes) -> bool:
         """Send bytes to the board if connected (commands); False if not connected."""
