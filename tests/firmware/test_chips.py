@@ -40,7 +40,7 @@ def test_status_rules_and_timing(mods):
     assert not d.exit_mode() & mlx.ST_RS  # ... and only the first
     assert d.reset() & mlx.ST_RS
     d.configure(7, [0, 0, 0], 0, 2)
-    assert not d.read_measurement() & 0 or d.status & mlx.ST_ERROR  # nothing measured: ERROR
+    assert d.read_measurement() & mlx.ST_ERROR  # nothing measured: ERROR
     d.start_measurement()
     assert d.read_measurement() & mlx.ST_ERROR  # before the conversion is done
     clock.sleep_us(mlx.tconv_us(0, 2))

@@ -5,8 +5,7 @@ import pytest
 
 from magloc.layout import Layout
 from magloc.localize.model import dipole_field, to_sensor_frame
-from magloc.localize.pose import Unknowns
-from magloc.localize.solver import levenberg_marquardt
+from magloc.localize.solver import TERMINATION_MESSAGES, levenberg_marquardt
 
 
 def rot(angles):
@@ -58,7 +57,17 @@ def test_single_frame_path_reports_too_few_measurements():
         lay, np.zeros((1, 2, 3)), np.array([[0, 0, 0.03]]), np.array([[0, 0, 1.0]]), valid=np.array([[True, False]])
     )
     assert sol.status[0] == -2 and np.isnan(sol.covariance[0]).all()
-    assert Unknowns().n == 5
+    assert sol.iterations[0] == 0 and sol.dof[0] == 3 - 5
+    assert sol.message(0) == TERMINATION_MESSAGES[-2]
+    # the batch path says the same for the same frame
+    two = levenberg_marquardt(
+        lay,
+        np.zeros((2, 2, 3)),
+        np.array([[0, 0, 0.03]] * 2),
+        np.array([[0, 0, 1.0]] * 2),
+        valid=np.array([[True, False]] * 2),
+    )
+    assert list(two.status) == [-2, -2] and list(two.dof) == [-2, -2] and np.isnan(two.covariance).all()
 
 
 def test_float_basis_equals_the_array_basis():
