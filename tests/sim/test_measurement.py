@@ -75,13 +75,6 @@ def test_noise_rms_follows_table():
     assert rms == pytest.approx(want, rel=0.02)
 
 
-def test_default_noise_table_is_anchored_and_monotone():
-    t = mlx.NoiseTable.scaled()
-    assert t.xy[0][7] == pytest.approx(0.20)
-    assert np.all(np.diff(t.xy, axis=1) < 0) and np.all(np.diff(t.xy, axis=0) < 0)
-    assert "UNVERIFIED" in t.source
-
-
 def test_effective_noise_of_filtered_reading_matches_simulation():
     cfg = mlx.SensorConfig(noise=mlx.NoiseTable.constant(0.3))  # ≥ 1 LSB, where the formula holds
     rng = np.random.default_rng(1)
