@@ -9,6 +9,8 @@ values (m, T, A·m²)::
     moment = 6.5e-3          # A·m²; or remanence (T) with diameter and length (mm)
     diameter = 2.0           # mm, optional with moment
     length = 2.0             # mm, optional with moment
+    model = "dipole"         # optional: "dipole" (default), "cylinder" or "cuboid" (exact finite-magnet field)
+    dimensions = [2.0, 2.0]  # mm, optional: cylinder [diameter, length], cuboid [x, y, z] (z along the axis)
     [array]                  # optional: firmware wiring and MLX90393 settings (magloc flash / run)
     board = "rp2040"
     filter = 1
@@ -47,7 +49,8 @@ from typing import Any
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.localize.model import moment_from_cylinder
+from magloc.localize.fields import MODELS, MagnetSpec, magnet_volume
+from magloc.localize.model import MU0, moment_from_cylinder
 
 __all__ = ["DEFAULT_NOISE", "Layout", "dump_layout", "load_layout", "parse_layout"]
 
@@ -90,7 +93,12 @@ class Layout:
         Per-sensor rotation mapping array-frame components to sensor components (rows = sensor axes
         in the array frame); ``None`` when every sensor is aligned with the array.
     magnet_diameter, magnet_length : float or None
-        Magnet size in m (informational; the model is a point dipole).
+        Cylinder magnet size in m (the model's for ``magnet_model = "cylinder"``, else informational).
+    magnet_model : str
+        Field model of the magnet: ``"dipole"``, ``"cylinder"`` or ``"cuboid"``.
+    magnet_dimensions : tuple of float
+        m: the cylinder's ``(diameter, length)`` or the cuboid's ``(x, y, z)`` sides; empty for a dipole
+        without a size.
     channel, address, mux : tuple of (int or None), length S, or None
         Firmware wiring per sensor.
     array : dict
@@ -106,6 +114,8 @@ class Layout:
     rotations: np.ndarray | None = None
     magnet_diameter: float | None = None
     magnet_length: float | None = None
+    magnet_model: str = "dipole"
+    magnet_dimensions: tuple = ()
     channel: tuple | None = None
     address: tuple | None = None
     mux: tuple | None = None
@@ -129,6 +139,17 @@ class Layout:
         object.__setattr__(self, "moment", float(self.moment))
         if self.rotations is not None:
             object.__setattr__(self, "rotations", _frozen(np.asarray(self.rotations, float).reshape(S, 3, 3)))
+        dims = tuple(self.magnet_dimensions)
+        if not dims and self.magnet_model == "cylinder" and self.magnet_diameter and self.magnet_length:
+            dims = (self.magnet_diameter, self.magnet_length)
+        object.__setattr__(self, "magnet_dimensions", tuple(float(d) for d in dims))
+        self.magnet  # noqa: B018 (validates model and dimensions)
+
+    @property
+    def magnet(self) -> MagnetSpec:
+        """The magnet's spec (moment, field model, size) for :mod:`magloc.localize.fields`."""
+        dims = self.magnet_dimensions if self.magnet_model != "dipole" else ()
+        return MagnetSpec(moment=self.moment, model=self.magnet_model, dimensions=dims)
 
     @property
     def n_sensors(self) -> int:
@@ -274,12 +295,37 @@ def _parse_magnet(doc, src):
         moment = _number(src, "magnet.moment", mag["moment"], positive=True)
     elif "remanence" in mag:
         br = _number(src, "magnet.remanence", mag["remanence"], positive=True)
-        if dia is None or length is None:
-            _fail(src, "[magnet]", "diameter and length (mm) together with remanence", sorted(mag))
-        moment = moment_from_cylinder(br, dia, length)
+        if "dimensions" in mag:
+            moment = None  # from the volume of the model's dimensions, see parse_layout
+        elif dia is None or length is None:
+            _fail(src, "[magnet]", "diameter and length (mm), or dimensions, together with remanence", sorted(mag))
+        else:
+            moment = moment_from_cylinder(br, dia, length)
     else:
         _fail(src, "[magnet]", "a table with moment (A·m²) or remanence (T), diameter and length (mm)", sorted(mag))
     return moment, dia, length
+
+
+def _parse_magnet_model(mag, src, dia, length):
+    """``model`` and ``dimensions`` (m) of the [magnet] table; checked against the model."""
+    model = mag.get("model", "dipole")
+    if model not in MODELS:
+        _fail(src, "magnet.model", f"one of {list(MODELS)}", model)
+    dims = mag.get("dimensions")
+    if dims is None:
+        dims = (dia, length) if model == "cylinder" and dia and length else ()
+        if model != "dipole" and not dims:
+            need = "[diameter, length]" if model == "cylinder" else "[x, y, z]"
+            _fail(src, "magnet.dimensions", f"given for model {model!r}: {need} in mm", None)
+        return model, tuple(dims)
+    n = {"cylinder": 2, "cuboid": 3}.get(model)
+    if not (isinstance(dims, list) and (n is None or len(dims) == n) and len(dims) in (2, 3)):
+        what = {2: "[diameter, length]", 3: "[x, y, z]"}.get(n, "[diameter, length] or [x, y, z]")
+        _fail(src, "magnet.dimensions", f"a list {what} in mm for model {model!r}", dims)
+    vals = [_number(src, "magnet.dimensions", v) for v in dims]
+    if any(v <= 0 for v in vals):
+        _fail(src, "magnet.dimensions", "positive lengths in mm (a magnet with a zero side has no field)", dims)
+    return model, tuple(v * 1e-3 for v in vals)
 
 
 def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
@@ -289,6 +335,11 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
     if units != "mm":
         _fail(src, "units", '"mm"', units)
     moment, dia, length = _parse_magnet(doc, src)
+    model, dims = _parse_magnet_model(doc["magnet"], src, dia, length)
+    if moment is None:
+        if model == "dipole":
+            _fail(src, "magnet.model", '"cylinder" or "cuboid" to take the volume of dimensions with remanence', model)
+        moment = float(doc["magnet"]["remanence"]) * magnet_volume(model, dims) / MU0
     sensors = doc.get("sensor")
     if not isinstance(sensors, list) or not sensors:
         _fail(src, "[[sensor]]", "a non-empty array of tables", sensors)
@@ -333,6 +384,8 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         rotations=rotations,
         magnet_diameter=dia,
         magnet_length=length,
+        magnet_model=model,
+        magnet_dimensions=dims,
         channel=opt(chan),
         address=opt(addr),
         mux=opt(mux),
@@ -386,6 +439,10 @@ def dump_layout(layout: Layout, path) -> None:
         lines.append(f"diameter = {_toml_value(layout.magnet_diameter * 1e3)}  # mm")
     if layout.magnet_length is not None:
         lines.append(f"length = {_toml_value(layout.magnet_length * 1e3)}  # mm")
+    if layout.magnet_model != "dipole":
+        lines.append(f"model = {_toml_value(layout.magnet_model)}")
+    if layout.magnet_dimensions:
+        lines.append(f"dimensions = {_toml_value([d * 1e3 for d in layout.magnet_dimensions])}  # mm")
     arr = layout.array or {}
     scalars = {k: v for k, v in arr.items() if not isinstance(v, dict) and v is not None}
     tables = {k: v for k, v in arr.items() if isinstance(v, dict)}

@@ -34,9 +34,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--axis", default="0,0,1", help="magnet axis MX,MY,MZ, 'random' or 'tangent' (circle)")
     parser.add_argument(
         "--magnet",
-        choices=("dipole", "cylinder"),
-        default="dipole",
-        help="point dipole, or finite cylinder (exact, needs magpylib and [magnet] size)",
+        choices=("layout", "dipole", "cylinder"),
+        default="layout",
+        help="the layout's [magnet] model (default), a point dipole, or magpylib's finite cylinder",
     )
     parser.add_argument("--filter", type=int, default=None, help="firmware moving-average window W (default: layout's)")
     for key in ("gain_sel", "res", "osr", "dig_filt"):

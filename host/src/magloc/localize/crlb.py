@@ -62,7 +62,7 @@ def fisher_information(
     mom = np.full(F, layout.moment if moment is None else float(moment))
     unk = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
     bg = np.zeros((F, 3)) if fit_background else None
-    _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk)
+    _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk, layout.magnet, exact=True)
     w = 1.0 / layout.noise
     if valid is not None:
         w = w * np.asarray(valid, bool)

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from magloc.localize.fields import MagnetSpec, magnet_field, magnet_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 
 __all__ = ["Unknowns", "exp_axis", "predict", "predict_and_jacobian", "tangent_basis"]
@@ -61,6 +62,9 @@ class Unknowns:
         return out
 
 
+_DIPOLE = MagnetSpec(moment=1.0)  # the point dipole; its field takes the moment passed in
+
+
 def _cross(a, b):
     """``np.cross`` over the last axis, without its axis bookkeeping (it dominated small solves)."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
@@ -93,17 +97,18 @@ def exp_axis(axis, t, basis=None):
     return new / np.linalg.norm(new, axis=-1, keepdims=True)  # remove rounding drift
 
 
-def predict(sensor_pos, rotations, position, axis, moment, background=None):
-    """What each sensor reads, ``(..., S, 3)`` T in sensor axes: dipole field plus background."""
-    from magloc.localize.model import dipole_field
+def predict(sensor_pos, rotations, position, axis, moment, background=None, magnet=None):
+    """What each sensor reads, ``(..., S, 3)`` T in sensor axes: the magnet's field plus background.
 
-    B = dipole_field(sensor_pos, position, axis, moment)
+    ``magnet`` (:class:`magloc.localize.fields.MagnetSpec`) picks the field model; ``None`` is the dipole.
+    """
+    B = magnet_field(magnet or _DIPOLE, sensor_pos, position, axis, moment)
     if background is not None:
         B = B + np.asarray(background)[..., None, :]
     return to_sensor_frame(B, rotations)
 
 
-def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, background, unknowns):
+def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, background, unknowns, magnet=None, exact=False):
     """Predicted readings and their Jacobian with respect to the parameter vector.
 
     Parameters
@@ -119,6 +124,11 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     background : ndarray, shape (F, 3) or None
         T, array frame.
     unknowns : Unknowns
+    magnet : MagnetSpec or None
+        Field model (``None``: point dipole).
+    exact : bool
+        For a finite magnet, exact derivatives (bounds) instead of the dipole's (the solver's step);
+        see :func:`magloc.localize.fields.magnet_jacobian`.
 
     Returns
     -------
@@ -127,7 +137,10 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     jac : ndarray, shape (F, S, 3, n)
         ``∂pred / ∂params`` in the units of the table in the module docstring.
     """
-    B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
+    if magnet is None or magnet.model == "dipole":
+        B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
+    else:
+        B, dp, du, dm = magnet_jacobian(magnet, sensor_pos, position, axis, moment, exact=exact)
     e1, e2 = tangent_basis(axis)
     cols = [dp, np.einsum("fsij,fj->fsi", du, e1)[..., None], np.einsum("fsij,fj->fsi", du, e2)[..., None]]
     if unknowns.fit_moment:

@@ -228,10 +228,14 @@ class _Params:
             self.background[idx] = other.background[sel]
 
 
-def _evaluate(layout, unknowns, meas_w, w, p: _Params):
-    """Whitened residual ``(F, M)`` and Jacobian ``(F, M, n)`` at ``p``; M = 3·S components."""
+def _evaluate(layout, unknowns, meas_w, w, p: _Params, exact=False):
+    """Whitened residual ``(F, M)`` and Jacobian ``(F, M, n)`` at ``p``; M = 3·S components.
+
+    For a finite magnet the Jacobian's pose columns are the dipole's unless ``exact`` (see
+    :func:`magloc.localize.fields.magnet_jacobian`).
+    """
     pred, jac = predict_and_jacobian(
-        layout.positions, layout.rotations, p.position, p.axis, p.moment, p.background, unknowns
+        layout.positions, layout.rotations, p.position, p.axis, p.moment, p.background, unknowns, layout.magnet, exact
     )
     F = p.position.shape[0]
     r = meas_w - pred.reshape(F, -1) * w
@@ -391,7 +395,7 @@ def levenberg_marquardt(
     F, S = field.shape[:2]
     if S != layout.n_sensors:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
-    if F == 1 and unknowns.n == 5 and background is None:
+    if F == 1 and unknowns.n == 5 and background is None and layout.magnet_model == "dipole":
         return _single_frame(
             layout, field, position, axis, moment, valid, unknowns, max_iter=max_iter, ftol=ftol, xtol=xtol
         )
@@ -403,6 +407,10 @@ def levenberg_marquardt(
     n_valid = np.count_nonzero(w, axis=1)
     status = np.where(n_valid < unknowns.n, -2, 0)
     r, J, cost, iters = _iterate(layout, unknowns, meas_w, w, p, status, max_iter, ftol, xtol)
+    if layout.magnet_model != "dipole":
+        # the steps used the dipole's pose derivatives; the covariance takes the exact ones, once
+        with np.errstate(all="ignore"):
+            J = _evaluate(layout, unknowns, meas_w, w, p, exact=True)[1]
     return _solution(p, unknowns, r, J, cost, w, n_valid, iters, status)
 
 

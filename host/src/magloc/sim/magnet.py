@@ -17,9 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
+from magloc.localize.fields import MagnetSpec, magnet_field
 from magloc.localize.model import MU0, dipole_field, moment_from_cylinder
 
-__all__ = ["Cylinder", "PointDipole", "Source", "source_from_layout"]
+__all__ = ["Cylinder", "FiniteMagnet", "PointDipole", "Source", "source_from_layout"]
 
 
 @dataclass(frozen=True)
@@ -113,15 +114,38 @@ class Cylinder:
         return np.asarray(B, dtype=float).reshape(len(position), len(sensor_pos), 3)
 
 
-Source = PointDipole | Cylinder
+@dataclass(frozen=True)
+class FiniteMagnet:
+    """A magnet of any model of :mod:`magloc.localize.fields` (closed-form field, no extra dependency)."""
+
+    spec: MagnetSpec
+
+    @property
+    def moment(self) -> float:
+        """Magnetic moment in A·m²."""
+        return self.spec.moment
+
+    def field(self, sensor_pos: np.ndarray, position: np.ndarray, axis: np.ndarray) -> np.ndarray:
+        """Field at the sensors for each pose; shapes and units as :meth:`PointDipole.field`."""
+        position = np.atleast_2d(np.asarray(position, float))
+        axis = np.atleast_2d(np.asarray(axis, float))
+        axis = axis / np.linalg.norm(axis, axis=1, keepdims=True)
+        return magnet_field(self.spec, np.asarray(sensor_pos, float), position, axis)
+
+
+Source = PointDipole | Cylinder | FiniteMagnet
 
 
 def source_from_layout(layout, kind: str = "dipole") -> Source:
     """The magnet a layout describes, as a point dipole or (``kind="cylinder"``) a finite cylinder.
 
     The cylinder needs the layout's magnet diameter and length; its remanence follows from the
-    layout's moment, so both sources have the same moment.
+    layout's moment, so both sources have the same moment. ``kind="layout"`` takes the layout's own
+    ``[magnet] model`` (closed-form fields of :mod:`magloc.localize.fields`).
     """
+    if kind == "layout":
+        spec = layout.magnet
+        return PointDipole(spec.moment) if spec.model == "dipole" else FiniteMagnet(spec)
     if kind == "dipole":
         return PointDipole(layout.moment)
     if kind == "cylinder":
@@ -132,5 +156,5 @@ def source_from_layout(layout, kind: str = "dipole") -> Source:
             )
             raise InputError(msg)
         return Cylinder.from_moment(layout.moment, layout.magnet_diameter, layout.magnet_length)
-    msg = f"Input magnet model must be 'dipole' or 'cylinder'; instead received {kind!r}."
+    msg = f"Input magnet model must be 'layout', 'dipole' or 'cylinder'; instead received {kind!r}."
     raise InputError(msg)

@@ -23,7 +23,7 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.localize.model import to_sensor_frame
-from magloc.sim.magnet import PointDipole, Source, source_from_layout
+from magloc.sim.magnet import Source, source_from_layout
 from magloc.sim.paths import MagnetPath
 from magloc.sim.sensor import SensorConfig, count_limits, measure, moving_average, to_field_ut
 
@@ -148,7 +148,7 @@ def sensor_fields(
     >>> B.shape
     (2, 20, 3)
     """
-    source = PointDipole(layout.moment) if source is None else source
+    source = source_from_layout(layout, "layout") if source is None else source
     S = layout.n_sensors
     pos = np.asarray(layout.positions, float)
     if errors is not None:
@@ -207,7 +207,7 @@ class Simulation:
 def simulate(
     layout,
     path: MagnetPath,
-    source: Source | str = "dipole",
+    source: Source | str = "layout",
     *,
     config: SensorConfig | None = None,
     window: int = 1,
@@ -222,8 +222,8 @@ def simulate(
     layout : magloc.layout.Layout
     path : MagnetPath
         One pose per sample period.
-    source : PointDipole, Cylinder, or {'dipole', 'cylinder'}
-        The magnet (strings build it from the layout's magnet table).
+    source : PointDipole, Cylinder, FiniteMagnet, or {'dipole', 'cylinder', 'layout'}
+        The magnet (strings build it from the layout's magnet table; 'layout' takes its model).
     config : SensorConfig, optional
         Default: the layout's ``[array.mlx]`` settings with the default noise table.
     window : int
