@@ -90,7 +90,7 @@ def test_layout_model_and_dimensions_parse_and_refuse():
 
 
 def test_solver_fits_the_exact_cylinder_where_the_dipole_is_biased():
-    """Noise-free close-range data from the exact cylinder: the cylinder model recovers the pose, the dipole does not."""
+    """Noise-free close-range data from the exact cylinder: the cylinder model recovers it, the dipole does not."""
     spec = dict(magnet_model="cylinder", magnet_dimensions=(5e-3, 5e-3))
     cyl = Layout.grid(4, 5, 0.030, moment=0.1, noise=0.2e-6, **spec)
     dip = Layout.grid(4, 5, 0.030, moment=0.1, noise=0.2e-6)
