@@ -135,23 +135,17 @@ def cel(kc, p, c, s, iterations: int = 12):
     pp = np.where(pos, pp_pos, pp_neg)
     cc = np.where(pos, c, cc_neg)
     ss = np.where(pos, ss_pos, ss_neg)
-    f = cc
-    cc = cc + ss / pp
-    g = k / pp
-    ss = 2.0 * (ss + f * g)
-    pp = g + pp
-    g = em
-    em = k + em
-    kk = k
-    for _ in range(iterations):
-        k = 2.0 * np.sqrt(kk)
-        kk = k * em
+    # Bulirsch's first round uses kc itself, each later one the AGM's next term 2·sqrt(kk)
+    kk, k_term = k, k
+    for n in range(iterations + 1):
+        if n:
+            k = 2.0 * np.sqrt(kk)
+            k_term = k * em
+            kk = k_term
         f = cc
         cc = cc + ss / pp
-        g = kk / pp
-        ss = 2.0 * (ss + f * g)
-        pp = g + pp
-        g = em
+        ss = 2.0 * (ss + f * k_term / pp)
+        pp = k_term / pp + pp
         em = k + em
     return 0.5 * np.pi * (ss + cc * em) / (em * (em + pp))
 
