@@ -31,20 +31,26 @@ def _bad(key, val):
     raise ValueError("bad %s: %s" % (key, s))
 
 
+def _is_int(v):
+    # bool is a subclass of int, and 112.0 == 112: both would pass a bare range or `in` test and
+    # fail later in a driver (TypeError in a bus call), after the board left the idle state.
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
 def _int(d, key, lo, hi, name=None):
     v = d[key]
-    if not isinstance(v, int) or isinstance(v, bool) or not lo <= v <= hi:
+    if not _is_int(v) or not lo <= v <= hi:
         _bad(name or key, v)
     return v
 
 
 def _res(v):
-    if isinstance(v, int) and not isinstance(v, bool):
+    if _is_int(v):
         v = [v, v, v]
     if not isinstance(v, list) or len(v) != 3:
         _bad("res", v)
     for r in v:
-        if not isinstance(r, int) or isinstance(r, bool) or not 0 <= r <= 3:
+        if not _is_int(r) or not 0 <= r <= 3:
             _bad("res", v)
     # HELLO's lsb_ut has one X/Y value (SPEC §3.1), so RES_X and RES_Y must agree.
     if v[0] != v[1]:
@@ -101,7 +107,7 @@ def validate(d):
     if not isinstance(muxes, list) or len(muxes) > 8:
         _bad("muxes", muxes)
     for a in muxes:
-        if not isinstance(a, int) or not 0x70 <= a <= 0x77 or muxes.count(a) > 1:
+        if not _is_int(a) or not 0x70 <= a <= 0x77 or muxes.count(a) > 1:
             _bad("muxes", muxes)
     sensors = d.get("sensors")
     if not isinstance(sensors, list) or not 1 <= len(sensors) <= 255:
@@ -125,7 +131,7 @@ def validate(d):
             _bad("duplicate sensor id", sid)
         ids[sid] = 1
         mux = s["mux"]
-        if mux != 0 and mux not in muxes:
+        if not _is_int(mux) or (mux != 0 and mux not in muxes):
             _bad("sensor mux", mux)
         ch = _int(s, "channel", 0, 7, "sensor channel")
         if mux == 0 and ch != 0:
