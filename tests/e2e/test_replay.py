@@ -97,4 +97,9 @@ def test_replay_of_a_file_without_cycles_is_an_error_and_writes_no_poses(tmp_pat
     code = main(["replay", str(junk), "--layout", str(DATA / "grid4x5.toml"), "--quiet", "--out", str(out)])
     err = capsys.readouterr().err
     assert code == 1 and "no aligned cycle" in err and "junk.bin" in err
-    assert out.read_text() == ""  # the CSV header comes with the first pose
+    assert "{" not in err  # counts in words, not a Python dict
+    assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["junk.bin"]
+    # An existing poses file is left as it was (it was emptied before the replay failed).
+    out.write_text("keep\n")
+    assert main(["replay", str(junk), "--quiet", "--out", str(out)]) == 1
+    assert out.read_text() == "keep\n" and sorted(p.name for p in tmp_path.iterdir()) == ["junk.bin", "p.csv"]

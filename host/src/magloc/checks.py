@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import argparse
 import math
 
 import numpy as np
 
 from magloc.errors import InputError
 
-__all__ = ["floats"]
+__all__ = ["floats", "positive_int", "positive_seconds"]
 
 
 def floats(text: str, n: int, name: str, form: str = "") -> np.ndarray:
@@ -24,3 +25,25 @@ def floats(text: str, n: int, name: str, form: str = "") -> np.ndarray:
         what = form or f"{n} comma-separated numbers"
         raise InputError(f"Input {name} must be {what}; instead received {text!r}.")
     return np.array(v)
+
+
+def positive_seconds(text: str) -> float:
+    """argparse type: a finite duration > 0 s (``--seconds -1`` or ``nan`` would never stop, or stop at once)."""
+    try:
+        v = float(text)
+    except ValueError:
+        v = math.nan
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds; instead received {text}")
+    return v
+
+
+def positive_int(text: str) -> int:
+    """argparse type: an integer ≥ 1 (``--cycles 0``)."""
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number ≥ 1; instead received {text}")
+    return v

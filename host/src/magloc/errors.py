@@ -23,3 +23,7 @@ class DeviceError(MaglocError, OSError):
 
 class LocalizationError(MaglocError, RuntimeError):
     """The solver cannot run on this problem (for example fewer measurements than unknowns)."""
+
+
+class OutputError(MaglocError, OSError):
+    """An output file cannot be written (disk full, no permission, folder missing)."""

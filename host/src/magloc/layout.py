@@ -48,6 +48,7 @@ from typing import Any
 
 import numpy as np
 
+from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError
 from magloc.localize.fields import MODELS, MagnetSpec, magnet_volume
 from magloc.localize.model import MU0, moment_from_cylinder
@@ -463,4 +464,4 @@ def dump_layout(layout: Layout, path) -> None:
             vals = getattr(layout, key)
             if vals is not None and vals[n] is not None:
                 lines.append(f"{key} = {int(vals[n])}")
-    Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(path, "\n".join(lines) + "\n")

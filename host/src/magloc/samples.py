@@ -16,6 +16,7 @@ error names the file, the line and the column.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import math
@@ -25,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from magloc.atomicio import atomic_output
 from magloc.errors import InputError
 from magloc.layout import Layout
 
@@ -221,51 +223,43 @@ def read_poses(path) -> dict:
     return {c: v[:, k] for k, c in enumerate(cols)}
 
 
+@contextlib.contextmanager
 def _sink(dest):
+    """stdout, an open text stream, or a path written whole (temporary file + atomic rename)."""
     if dest is None or dest == "-":
-        return sys.stdout, False
-    if isinstance(dest, io.TextIOBase):
-        return dest, False
-    try:
-        return open(dest, "w", newline="", encoding="utf-8"), True
-    except OSError as exc:
-        raise InputError(f"{dest}: cannot write ({exc.strerror}).") from exc
+        yield sys.stdout
+    elif isinstance(dest, io.TextIOBase):
+        yield dest
+    else:
+        with atomic_output(dest) as fh:
+            yield fh
 
 
 def write_samples(dest, t, field, ids) -> None:
     """Write a samples CSV. ``field`` (F, S, 3) in T, ``ids`` (S,); NaN becomes an empty cell."""
-    fh, close = _sink(dest)
-    try:
+    with _sink(dest) as fh:
         fh.write("# magloc samples: t [s]; s<id>_b{x,y,z} [uT] in sensor axes\n")
         fh.write(",".join(["t"] + [f"s{int(i)}_b{c}" for i in ids for c in "xyz"]) + "\n")
         F = np.asarray(field).reshape(len(t), -1) * 1e6
         for k in range(len(t)):
             cells = ["" if not np.isfinite(x) else f"{x:.4f}" for x in F[k]]
             fh.write(f"{float(t[k]):.6f}," + ",".join(cells) + "\n")
-    finally:
-        if close:
-            fh.close()
 
 
 def write_truth(dest, t, position, axis) -> None:
     """Write a truth CSV from ``position`` (F, 3) m and ``axis`` (F, 3)."""
-    fh, close = _sink(dest)
-    try:
+    with _sink(dest) as fh:
         fh.write("# magloc truth: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north\n")
         fh.write("t,x,y,z,mx,my,mz\n")
         for k in range(len(t)):
             p = np.asarray(position[k]) * 1e3
             a = np.asarray(axis[k])
             fh.write(f"{float(t[k]):.6f},{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
-    finally:
-        if close:
-            fh.close()
 
 
 def write_poses(dest, t, solution) -> None:
     """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame)."""
-    fh, close = _sink(dest)
-    try:
+    with _sink(dest) as fh:
         fh.write(_POSE_UNITS + "\n")
         fh.write(",".join(POSE_COLUMNS) + "\n")
         ok = solution.converged
@@ -282,6 +276,3 @@ def write_poses(dest, t, solution) -> None:
                 f"{float(t[k]):.6f},{pose},{solution.residual_rms[k] * 1e6:.5f},{int(solution.iterations[k])},"
                 f"{int(ok[k])},{solution.moment[k]:.6e},{solution.chi2[k]:.4f},{int(solution.status[k])}\n"
             )
-    finally:
-        if close:
-            fh.close()

@@ -81,7 +81,7 @@ def run(args) -> int:
             pipeline = Pipeline(
                 Localizer(layout), newest_only=True, on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}")
             )
-            sink = PoseSink(str(out / "poses.csv"), "csv")
+            sink = PoseSink(str(out / "poses.csv"), "csv", live=True, force=True)
             track = {"t": [], "est": [], "truth": [], "err": [], "ang": []}
             last_print = [0.0]
 

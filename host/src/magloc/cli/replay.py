@@ -11,9 +11,9 @@ from __future__ import annotations
 import sys
 import time
 
-from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks
+from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks
 from magloc.errors import InputError, ProtocolError
-from magloc.live.loop import LiveStats, format_summary
+from magloc.live.loop import LiveStats, counts_text, format_summary
 from magloc.live.pipeline import Pipeline
 from magloc.live.sinks import pose_dict
 from magloc.wire.recording import iter_chunks
@@ -56,11 +56,13 @@ def run(args) -> int:
     def warn(msg):
         print(f"magloc: warning: {msg}", file=sys.stderr)
 
+    ok = False
     try:
         n, elapsed = replay(args.file, pipeline, sinks, args.realtime, stats, warn)
+        ok = pipeline.counts()["alignment"]["cycles"] > 0 and pipeline.version_problem() is None
     finally:
-        for s in sinks:
-            s.close()
+        # The poses file replaces an existing one only if the replay worked (atomic rename).
+        close_sinks(sinks, ok=ok)
     if stats is not None:
         stats.end_line()
     counts = pipeline.counts()
@@ -71,7 +73,7 @@ def run(args) -> int:
     if counts["alignment"]["cycles"] == 0:
         raise InputError(
             f"{args.file}: no aligned cycle in it ({counts['decoder_bytes']} bytes; frames rejected: "
-            f"{ {k: v for k, v in counts['rejections'].items() if v} or 'none' }; "
+            f"{counts_text({k: v for k, v in counts['rejections'].items() if v})}; "
             f"DATA before any HELLO: {counts['alignment']['before_hello']})"
         )
     return 0

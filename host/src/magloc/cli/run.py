@@ -13,15 +13,23 @@ falls behind, the newest cycle is solved and the skipped ones are counted; the r
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
-from magloc.live.loop import LiveStats, format_summary, run_live
+from magloc.atomicio import check_new
+from magloc.checks import positive_int, positive_seconds
+from magloc.errors import InputError
+from magloc.live.loop import LiveStats, format_summary, run_live, sigterm_as_interrupt
 from magloc.live.sinks import PoseSink, UdpSink
 from magloc.wire.recording import RecordingWriter
 
 
 def add_pipeline_arguments(parser) -> None:
     """Options shared by run, replay and demo."""
-    parser.add_argument("--layout", required=True, help="array layout TOML (sensor positions in mm)")
+    parser.add_argument(
+        "--layout",
+        help="array layout TOML (sensor positions in mm); default: the built-in 4x5 grid, "
+        "host/src/magloc/data/grid4x5.toml (as `magloc flash`)",
+    )
     parser.add_argument("--background", help="background TOML from `magloc calibrate background` (µT)")
     parser.add_argument("--calibration", help="calibration TOML from `magloc calibrate`")
     parser.add_argument(
@@ -43,65 +51,98 @@ def add_arguments(parser) -> None:
     parser.add_argument(
         "--record", metavar="FILE", help="also record every byte received (.mlrec, protocol/SPEC.md §8)"
     )
-    parser.add_argument("--seconds", type=float, help="stop after this many seconds (default: until Ctrl-C)")
-    parser.add_argument("--cycles", type=int, help="stop after this many aligned cycles")
+    parser.add_argument(
+        "--force", action="store_true", help="overwrite an existing --out or --record file (refused otherwise)"
+    )
+    parser.add_argument(
+        "--seconds", type=positive_seconds, help="stop after this many seconds, wall clock (default: until Ctrl-C)"
+    )
+    parser.add_argument("--cycles", type=positive_int, help="stop after this many aligned cycles")
     parser.add_argument(
         "--hello-timeout",
-        type=float,
+        type=positive_seconds,
         default=5.0,
         help="give up if the board sends no HELLO within this many seconds (default 5)",
     )
 
 
 def build_localizer(args):
-    """Layout, background and calibration from the command line."""
-    from magloc.layout import load_layout
+    """Layout (the built-in one without --layout), background and calibration from the command line."""
+    from magloc.device.flash import resolve_layout
     from magloc.live.pipeline import Localizer
     from magloc.localize.background import load_background
     from magloc.localize.calibration import load_calibration
 
-    layout = load_layout(args.layout)
+    layout = resolve_layout(args.layout)
     bg = load_background(args.background, layout) if args.background else None
     cal = load_calibration(args.calibration, layout) if args.calibration else None
     return layout, Localizer(layout, background=bg, calibration=cal, fit_background=args.fit_background)
 
 
-def build_sinks(args):
-    sinks = [PoseSink(args.out, args.format)]
+def build_sinks(args, live: bool = False):
+    """The pose outputs: ``live`` (run: never blocks, drops and counts) or whole-file (replay)."""
+    sinks = [PoseSink(args.out, args.format, live=live, force=getattr(args, "force", False))]
     if args.udp:
         sinks.append(UdpSink(args.udp))
     return sinks
 
 
+def close_sinks(sinks, counts: dict | None = None, ok: bool = True) -> None:
+    """Close every sink; add the poses a slow consumer missed to ``counts["poses_dropped"]``."""
+    for s in sinks:
+        s.close(ok) if isinstance(s, PoseSink) else s.close()
+    if counts is not None:
+        counts["poses_dropped"] = sum(getattr(s, "dropped", 0) for s in sinks)
+
+
 def run(args) -> int:
     from magloc.live.pipeline import Pipeline
 
+    # Everything is checked before the port or any output is touched (issue: an existing
+    # recording emptied by a bad --port): inputs first, then existing outputs refused...
     layout, localizer = build_localizer(args)
-    sinks = build_sinks(args)
-    recorder = RecordingWriter(args.record, port=args.port, layout=args.layout) if args.record else None
+    if args.udp:
+        UdpSink(args.udp).close()
+    check_new(args.out, args.force, "poses file")
+    check_new(args.record, args.force, "recording")
+    if args.record and args.out != "-" and Path(args.record).resolve() == Path(args.out).resolve():
+        raise InputError(f"Input --record and --out must be different files; instead both are {args.out}.")
     pipeline = Pipeline(
         localizer,
         newest_only=True,
         on_event=lambda c, a, t: print(f"magloc: board event {c} ({a}): {t}", file=sys.stderr),
     )
     stats = LiveStats(quiet=args.quiet)
+    opened: dict = {"sinks": [], "recorder": None}
+
+    def open_outputs():
+        # ...and the outputs are created only once the port opened and the board's HELLO passed.
+        opened["sinks"] = build_sinks(args, live=True)
+        if args.record:
+            opened["recorder"] = RecordingWriter(args.record, port=args.port, layout=args.layout, force=args.force)
+        return opened["sinks"], opened["recorder"]
+
+    counts = None
     try:
-        counts = run_live(
-            args.port,
-            pipeline,
-            sinks=sinks,
-            recorder=recorder,
-            seconds=args.seconds,
-            cycles=args.cycles,
-            hello_timeout=args.hello_timeout,
-            stats=stats,
-        )
+        with sigterm_as_interrupt():
+            counts = run_live(
+                args.port,
+                pipeline,
+                open_outputs=open_outputs,
+                seconds=args.seconds,
+                cycles=args.cycles,
+                hello_timeout=args.hello_timeout,
+                stats=stats,
+            )
     finally:
-        for s in sinks:
-            s.close()
-        if recorder is not None:
-            recorder.close()
+        close_sinks(opened["sinks"], counts)
+        if opened["recorder"] is not None:
+            opened["recorder"].close()
+    problem = counts["stopped_by"]
+    if problem is not None:
+        print(f"magloc: {problem}", file=sys.stderr)
     print("magloc: " + format_summary(counts, counts["elapsed"], stats), file=sys.stderr)
-    if recorder is not None:
-        print(f"magloc: recorded {recorder.bytes} bytes to {args.record}", file=sys.stderr)
-    return 0
+    rec = opened["recorder"]
+    if rec is not None:
+        print(f"magloc: recorded {rec.bytes} bytes to {args.record}", file=sys.stderr)
+    return 1 if problem is not None else 0

@@ -8,14 +8,16 @@ others are counted as skipped. The recording, written by the reader thread, neve
 
 from __future__ import annotations
 
+import contextlib
 import queue
+import signal
 import sys
 import time
 from collections import deque
 
 import numpy as np
 
-from magloc.errors import DeviceError, ProtocolError
+from magloc.errors import DeviceError, OutputError, ProtocolError
 from magloc.live.pipeline import Pipeline
 from magloc.live.serialport import PortReader, request_hello, resolve_port
 from magloc.live.sinks import pose_dict
@@ -23,7 +25,7 @@ from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
 
-__all__ = ["LiveStats", "run_live", "record_live", "format_summary"]
+__all__ = ["LiveStats", "counts_text", "format_summary", "record_live", "run_live", "sigterm_as_interrupt"]
 
 
 def _log(msg: str) -> None:
@@ -101,6 +103,11 @@ class LiveStats:
             self.stream.flush()
 
 
+def counts_text(d: dict) -> str:
+    """``{'cobs': 1, 'crc': 2}`` as ``cobs 1, crc 2`` (no Python reprs in messages)."""
+    return ", ".join(f"{k} {v}" for k, v in d.items()) or "none"
+
+
 def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None) -> str:
     al = counts["alignment"]
     rej = {k: v for k, v in counts["rejections"].items() if v}
@@ -110,8 +117,13 @@ def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None)
         f"  lost cycles: {al['gap_cycles']} in {al['gaps']} gaps; device drops {al['device_drops']}; "
         f"duplicates {al['duplicates']}; out of order {al['out_of_order']}; restarts {al['restarts']}; "
         f"before HELLO {al['before_hello']}",
-        f"  rejected frames by cause: {rej or 'none'}",
+        f"  rejected frames by cause: {counts_text(rej)}",
     ]
+    if counts.get("poses_dropped") or counts.get("queue_dropped"):
+        lines.append(
+            f"  not written: {counts.get('poses_dropped', 0)} poses (output read too slowly); "
+            f"not decoded: {counts.get('queue_dropped', 0)} chunks (decoder behind; they are in the recording)"
+        )
     if stats is not None and stats.latency:
         p50, p99 = stats.percentiles()
         lines.append(f"  latency (frame arrival to pose written): median {p50 * 1e3:.2f} ms, p99 {p99 * 1e3:.2f} ms")
@@ -126,7 +138,8 @@ def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: floa
         )
     rej = {k: v for k, v in dec.rejections.items() if v}
     return DeviceError(
-        f"no HELLO from {port} within {waited:.0f} s (received {reader.bytes} bytes, rejected frames {rej or 'none'}): "
+        f"no HELLO from {port} within {waited:.0f} s (received {reader.bytes} bytes, rejected frames "
+        f"{counts_text(rej)}): "
         "is it a MicroPython board running magloc firmware? Flash it with `magloc flash --port P --layout L`."
     )
 
@@ -154,9 +167,11 @@ def _take_all(q: queue.Queue, timeout: float) -> list:
 class _Run:
     """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
 
-    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout):
-        self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, sinks, stats
+    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None):
+        self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, list(sinks), stats
         self.on_pose, self.hello_timeout = on_pose, hello_timeout
+        self.open_outputs = open_outputs
+        self.problem: Exception | None = None  # what stopped the run early (disk full, reader gone)
         self.t0 = self.last_info = time.monotonic()
 
     def done(self, seconds, cycles, stop) -> bool:
@@ -164,6 +179,8 @@ class _Run:
             (seconds is not None and time.monotonic() - self.t0 >= seconds)
             or (cycles is not None and self.pipeline.aligner.counters["cycles"] >= cycles)
             or (stop is not None and stop.is_set())
+            or self.problem is not None
+            or self.reader.error is not None
         )
 
     def await_hello(self) -> None:
@@ -177,7 +194,10 @@ class _Run:
         """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
         chunk = b"".join(i[2] for i in items)
         t_ns, t_perf = items[-1][0], items[-1][1]
-        for rec in self.pipeline.feed(chunk, t_ns * 1e-9, t_perf):
+        records = self.pipeline.feed(chunk, t_ns * 1e-9, t_perf)
+        if self.open_outputs is not None and self.pipeline.aligner.sensor_map is not None:
+            self._open_outputs()
+        for rec in records:
             d = pose_dict(rec)
             for s in self.sinks:
                 s.write(d)
@@ -186,6 +206,18 @@ class _Run:
             self.stats.add(d, rec.latency)
             if self.on_pose is not None:
                 self.on_pose(rec, d)
+        self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
+
+    def _open_outputs(self) -> None:
+        """The first HELLO passed the layout check: create the outputs now (see ``run_live``)."""
+        opener, self.open_outputs = self.open_outputs, None
+        sinks, recorder = opener()
+        self.sinks += sinks
+        if recorder is not None:
+            try:
+                self.reader.attach_recorder(recorder)
+            except OutputError as exc:  # disk full while writing the bytes held until the HELLO
+                self.problem = exc
 
     def count_backlog(self) -> None:
         """Bytes read before the stop but not yet processed: count their cycles (they are recorded)."""
@@ -199,10 +231,30 @@ class _Run:
         counts = self.pipeline.counts()
         counts["elapsed"] = time.monotonic() - self.t0
         counts["interrupted"] = interrupted
+        counts["stopped_by"] = self.problem if self.problem is not None else self.reader.error
+        counts["queue_dropped"] = self.reader.queue_dropped
         counts["bytes"] = self.reader.bytes
         counts["reconnects"] = self.reader.reconnects
         counts["latency_p50"], counts["latency_p99"] = self.stats.percentiles()
         return counts
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt():
+    """SIGTERM (``kill``, a service manager) stops like Ctrl-C: same clean stop, same summary."""
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        old = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread (tests): leave SIGTERM alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 def run_live(
@@ -211,6 +263,7 @@ def run_live(
     *,
     sinks=(),
     recorder=None,
+    open_outputs=None,
     seconds: float | None = None,
     cycles: int | None = None,
     hello_timeout: float = 5.0,
@@ -219,15 +272,22 @@ def run_live(
     log=_log,
     stop=None,
 ) -> dict:
-    """Run until Ctrl-C, ``seconds`` or ``cycles``; return the counts plus elapsed time and latency.
+    """Run until Ctrl-C, ``seconds`` (wall clock) or ``cycles``; return the counts plus elapsed time
+    and latency.
 
-    ``on_pose(record, pose_dict)`` is called for every solved cycle, after the sinks.
+    ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first
+    HELLO has passed the checks against the layout: outputs are created only once the port and
+    the board are known good, so a bad port or a wrong board leaves existing files alone. The
+    recording still holds every byte from the port's opening (the reader holds them until then).
+    A sink or the recording failing (disk full, reader gone) stops the run; ``counts["stopped_by"]``
+    is the error. ``on_pose(record, pose_dict)`` is called for every solved cycle, after the sinks.
     ``stop`` is an optional ``threading.Event`` that ends the run.
     """
     stats = stats if stats is not None else LiveStats()
     interrupted = False
-    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello) as reader:
-        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout)
+    hold = open_outputs is not None
+    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
+        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs)
         try:
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
@@ -244,24 +304,41 @@ def run_live(
     return run.counts(interrupted)
 
 
-def record_live(port: str, recorder, *, seconds=None, expected_ids=None, log=_log, hello_timeout=5.0) -> dict:
-    """Record a port until Ctrl-C or ``seconds``, decoding only to show progress (no solving)."""
+def record_live(
+    port: str, recorder=None, *, open_recorder=None, seconds=None, expected_ids=None, log=_log, hello_timeout=5.0
+) -> dict:
+    """Record a port until Ctrl-C or ``seconds``, decoding only to show progress (no solving).
+
+    Give an open ``recorder``, or ``open_recorder()`` to create it once the first HELLO came (the
+    bytes before it are held and recorded too). A recording error (disk full) ends the recording;
+    it is returned as ``stopped_by``.
+    """
     dec = FrameDecoder()
     al = CycleAligner(expected_ids=expected_ids)
     interrupted = False
-    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello) as reader:
+    problem = None
+    hold = open_recorder is not None
+    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
         t0 = last = time.monotonic()
         try:
-            while seconds is None or time.monotonic() - t0 < seconds:
+            while (seconds is None or time.monotonic() - t0 < seconds) and reader.error is None:
                 for _, _, data in _take_all(reader.queue, timeout=0.2):
                     al.push(dec.feed(data))
                 if al.sensor_map is None:
                     _check_hello(reader, dec, t0, hello_timeout)
+                elif open_recorder is not None:
+                    reader.attach_recorder(open_recorder())
+                    open_recorder = None
                 if time.monotonic() - last > 2.0:
                     log(f"recording: {reader.bytes} bytes, {al.counters['cycles']} cycles")
                     last = time.monotonic()
         except KeyboardInterrupt:
             interrupted = True
+        except OutputError as exc:
+            problem = exc
+    # Count what was read (and recorded) but not decoded yet, as `decode` of the file will.
+    for _, _, data in _take_all(reader.queue, timeout=0):
+        al.push(dec.feed(data))
     return {
         "bytes": reader.bytes,
         "cycles": al.counters["cycles"],
@@ -269,4 +346,6 @@ def record_live(port: str, recorder, *, seconds=None, expected_ids=None, log=_lo
         "rejections": dict(dec.rejections),
         "elapsed": time.monotonic() - t0,
         "interrupted": interrupted,
+        "stopped_by": problem if problem is not None else reader.error,
+        "queue_dropped": reader.queue_dropped,
     }

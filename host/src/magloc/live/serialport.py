@@ -14,10 +14,16 @@ import time
 import serial
 from serial.tools import list_ports
 
-from magloc.errors import DeviceError
+from magloc.errors import DeviceError, MaglocError
 from magloc.wire import protocol as P
 
-__all__ = ["BOARD_VIDS", "PortReader", "find_board", "request_hello", "resolve_port"]
+__all__ = ["BOARD_VIDS", "PortBusyError", "PortReader", "find_board", "open_port", "request_hello", "resolve_port"]
+
+# Chunks waiting for the decoder (one chunk is one read, ~ one frame at 139 Hz: minutes of backlog).
+# Beyond that the decoder is dropped behind, counted in ``queue_dropped``; the recording keeps them.
+MAX_QUEUED = 20_000
+# Bytes held for a recording that opens after the HELLO (5 s of a 20-sensor stream is ~100 kB).
+MAX_BACKLOG = 16 << 20
 
 # USB vendor ids of boards that run MicroPython's USB CDC: Raspberry Pi (RP2040), Espressif
 # (ESP32-S3 native USB), and MicroPython's own id used by several ports.
@@ -40,12 +46,33 @@ def resolve_port(port: str) -> str:
     return find_board() if port == "auto" else port
 
 
+class PortBusyError(DeviceError):
+    """Another program holds the port's exclusive lock (a second ``magloc run`` on one board)."""
+
+
 def open_port(path: str, timeout: float = 0.05) -> serial.Serial:
-    """Open the board's port (USB CDC ignores the baud rate; 115200 8N1, SPEC §1)."""
+    """Open the board's port (USB CDC ignores the baud rate; 115200 8N1, SPEC §1), locked.
+
+    ``exclusive=True`` takes an flock on POSIX: two readers of one port would each get about
+    half the bytes and lose cycles, so the second is refused (:class:`PortBusyError`).
+    """
     try:
-        return serial.Serial(path, 115200, timeout=timeout, write_timeout=1.0)
+        return serial.Serial(path, 115200, timeout=timeout, write_timeout=1.0, exclusive=True)
     except (serial.SerialException, OSError) as exc:
-        raise DeviceError(f"cannot open serial port {path}: {exc}") from exc
+        if "exclusively lock" in str(exc):
+            raise PortBusyError(
+                f"serial port {path} is in use by another program (another `magloc run` or `record`?); "
+                "only one reader at a time"
+            ) from exc
+        raise DeviceError(f"cannot open serial port {path}: {_reason(exc)}") from exc
+
+
+def _reason(exc: Exception) -> str:
+    # pyserial wraps OSError as "[Errno 2] could not open port X: [Errno 2] No such file...": keep the reason.
+    err = exc if isinstance(exc, OSError) else exc.__context__
+    if isinstance(err, OSError) and err.strerror:
+        return err.strerror
+    return str(exc)
 
 
 def request_hello(ser) -> None:
@@ -73,14 +100,29 @@ class PortReader(threading.Thread):
         Longest wait between reconnection attempts, s.
     """
 
-    def __init__(self, path: str, *, recorder=None, log=print, on_open=None, max_backoff: float = 2.0):
+    def __init__(
+        self,
+        path: str,
+        *,
+        recorder=None,
+        log=print,
+        on_open=None,
+        max_backoff: float = 2.0,
+        hold: bool = False,
+        max_queued: int = MAX_QUEUED,
+    ):
         super().__init__(name="magloc-reader", daemon=True)
         self.path = path
         self.recorder = recorder
         self.log = log
         self.on_open = on_open
         self.max_backoff = max_backoff
-        self.queue: queue.Queue = queue.Queue()
+        self.queue: queue.Queue = queue.Queue(max_queued)
+        self.queue_dropped = 0  # chunks the decoder never saw (queue full); they are recorded
+        # hold=True: keep every chunk until attach_recorder() (a recording opened after the HELLO).
+        self._backlog: list | None = [] if hold else None
+        self._backlog_bytes = 0
+        self.backlog_dropped = 0
         self.bytes = 0
         self.reconnects = 0
         self.connected = threading.Event()
@@ -116,6 +158,27 @@ class PortReader(threading.Thread):
                 return True
             except (serial.SerialException, OSError):
                 return False
+
+    def attach_recorder(self, recorder) -> None:
+        """Start recording: the chunks held since the port opened first, then every new one."""
+        with self._lock:
+            for t_ns, data in self._backlog or ():
+                recorder.write(data, t_ns)
+            self._backlog = None
+            self.recorder = recorder
+
+    def _keep(self, data: bytes, t_ns: int) -> None:
+        """Record a chunk (in this thread, before it is queued), or hold it for a later recorder."""
+        with self._lock:
+            if self.recorder is not None:
+                self.recorder.write(data, t_ns)
+            elif self._backlog is not None:
+                self._backlog.append((t_ns, data))
+                self._backlog_bytes += len(data)
+                while self._backlog_bytes > MAX_BACKLOG:
+                    old = self._backlog.pop(0)[1]
+                    self._backlog_bytes -= len(old)
+                    self.backlog_dropped += len(old)
 
     def send_command(self, cmd_type: int, token: int = 0, changes=None) -> bool:
         return self.write(P.frame(P.encode_command(cmd_type, token, changes)))
@@ -167,10 +230,17 @@ class PortReader(threading.Thread):
             if data:
                 t_ns = time.time_ns()
                 t_perf = time.perf_counter()
-                if self.recorder is not None:
-                    self.recorder.write(data, t_ns)
+                try:
+                    self._keep(data, t_ns)
+                except MaglocError as exc:  # disk full: stop cleanly, the loop reports it
+                    self.error = exc
+                    self._halt.set()
+                    break
                 self.bytes += len(data)
-                self.queue.put((t_ns, t_perf, data))
+                try:
+                    self.queue.put_nowait((t_ns, t_perf, data))
+                except queue.Full:
+                    self.queue_dropped += 1
         with self._lock:
             if self._port is not None:
                 try:

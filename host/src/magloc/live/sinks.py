@@ -8,10 +8,14 @@ from __future__ import annotations
 
 import json
 import math
+import queue
+import select
 import socket
 import sys
+import threading
 
-from magloc.errors import InputError
+from magloc.atomicio import AtomicFile, WholeRecords, open_stream, os_problem
+from magloc.errors import InputError, OutputError
 from magloc.samples import POSE_COLUMNS
 
 __all__ = ["LIVE_COLUMNS", "PoseSink", "UdpSink", "parse_udp", "pose_dict"]
@@ -59,36 +63,144 @@ def pose_dict(rec) -> dict:
     }
 
 
-class PoseSink:
-    """Write poses as CSV (``fmt='csv'``) or JSON lines (``fmt='jsonl'``) to a path or ``-``."""
+class _RowWriter(threading.Thread):
+    """Write lines to a file descriptor from a bounded queue, so the producer never waits.
 
-    def __init__(self, dest: str = "-", fmt: str = "csv"):
-        if fmt not in ("csv", "jsonl"):
-            raise InputError(f"Input format must be one of ('csv', 'jsonl'); instead received {fmt!r}.")
-        self.fmt = fmt
-        if dest in (None, "-"):
-            self._fh, self._close = sys.stdout, False
-        else:
+    A line that does not fit in the queue is dropped and counted (``dropped``): a consumer that
+    reads slowly (``magloc run | slow-program``) costs poses, never the tracking or its clock.
+    Each line goes out in one ``os.write`` once ``select`` says the descriptor takes data (a line is
+    far below PIPE_BUF, so a pipe takes it whole); a file is cut back to its last whole line if the
+    disk fills. The first error (disk full, reader gone) is kept in ``error`` and ends the thread.
+    """
+
+    def __init__(self, fh, name: str, maxsize: int = 2048):
+        super().__init__(name="magloc-poses", daemon=True)
+        self._fh = fh
+        self._out = WholeRecords(fh, name)
+        self._q: queue.Queue = queue.Queue(maxsize)
+        self._closing = threading.Event()
+        self._halt = threading.Event()
+        self.dropped = 0
+        self.error: Exception | None = None
+        self.start()
+
+    def put(self, line: str) -> None:
+        if self.error is not None:
+            return
+        try:
+            self._q.put_nowait(line.encode())
+        except queue.Full:
+            self.dropped += 1
+
+    def run(self) -> None:
+        fd = self._fh.fileno()
+        while not self._halt.is_set():
             try:
-                self._fh, self._close = open(dest, "w", encoding="utf-8", newline=""), True
-            except OSError as exc:
-                raise InputError(f"{dest}: cannot write poses ({exc.strerror})") from exc
-        self.rows = 0
+                data = self._q.get(timeout=0.05)
+            except queue.Empty:
+                if self._closing.is_set():
+                    return
+                continue
+            while not self._halt.is_set():
+                try:
+                    _, ready, _ = select.select([], [fd], [], 0.1)
+                except (OSError, ValueError):
+                    ready = [fd]
+                if ready:
+                    break
+            else:
+                self.dropped += 1
+                break
+            try:
+                self._out.write(data)
+            except OutputError as exc:
+                self.error = exc
+                return
 
-    def write(self, d: dict) -> None:
+    def close(self, timeout: float = 1.0) -> None:
+        """Write what is queued for up to ``timeout`` s; what is left then is counted as dropped."""
+        self._closing.set()
+        self.join(timeout)
+        self._halt.set()
+        self.join(0.5)
+        self.dropped += self._q.qsize()
+
+
+class PoseSink:
+    """Write poses as CSV (``fmt='csv'``) or JSON lines (``fmt='jsonl'``) to a path or ``-`` (stdout).
+
+    ``live=True`` (``run``, ``demo``): through a :class:`_RowWriter`, never blocking the caller; a
+    file is opened with :func:`magloc.atomicio.open_stream` (an existing one is refused unless
+    ``force``), and ``dropped`` counts poses a slow consumer missed. ``live=False`` (``replay``):
+    every row is written; a file is written whole through a temporary file and replaces ``dest``
+    only at :meth:`close` with ``ok=True``. Write errors raise :class:`magloc.errors.OutputError`.
+    """
+
+    def __init__(self, dest: str = "-", fmt: str = "csv", *, live: bool = False, force: bool = False):
+        if fmt not in ("csv", "jsonl"):
+            raise InputError(f"Input format must be csv or jsonl; instead received {fmt}.")
+        self.fmt = fmt
+        self.dest = "-" if dest in (None, "-") else str(dest)
+        self.rows = 0
+        self._atomic: AtomicFile | None = None
+        self._writer: _RowWriter | None = None
+        self._fh = None
+        if live:
+            fh = sys.stdout if self.dest == "-" else open_stream(self.dest, force)
+            if fh is sys.stdout:
+                fh.flush()  # nothing of ours may sit in its buffer: the thread writes to the descriptor
+            self._writer = _RowWriter(fh, "standard output" if self.dest == "-" else self.dest)
+            self._close_fh = fh is not sys.stdout
+            self._fh = fh
+        elif self.dest == "-":
+            self._fh = sys.stdout
+        else:
+            self._atomic = AtomicFile(self.dest)
+            self._fh = self._atomic.fh
+
+    @property
+    def dropped(self) -> int:
+        return 0 if self._writer is None else self._writer.dropped
+
+    @property
+    def error(self) -> Exception | None:
+        return None if self._writer is None else self._writer.error
+
+    def _lines(self, d: dict) -> str:
+        out = ""
         if self.rows == 0 and self.fmt == "csv":
             # The header comes with the first pose, so a run that fails at start writes nothing.
-            self._fh.write(_HEADER + "\n" + ",".join(LIVE_COLUMNS) + "\n")
+            out = _HEADER + "\n" + ",".join(LIVE_COLUMNS) + "\n"
         if self.fmt == "csv":
-            self._fh.write(",".join("nan" if d[c] is None else str(d[c]) for c in LIVE_COLUMNS) + "\n")
-        else:
-            self._fh.write(json.dumps(d) + "\n")
-        self._fh.flush()
-        self.rows += 1
+            return out + ",".join("nan" if d[c] is None else str(d[c]) for c in LIVE_COLUMNS) + "\n"
+        return out + json.dumps(d) + "\n"
 
-    def close(self) -> None:
-        if self._close:
-            self._fh.close()
+    def write(self, d: dict) -> None:
+        text = self._lines(d)
+        self.rows += 1
+        if self._writer is not None:
+            self._writer.put(text)
+            return
+        try:
+            self._fh.write(text)
+            if self._atomic is None:
+                self._fh.flush()
+        except OSError as exc:
+            if isinstance(exc, BrokenPipeError):
+                raise
+            raise os_problem(self.dest, exc) from exc
+
+    def close(self, ok: bool = True) -> None:
+        """Finish the output; ``ok=False`` (the command failed) keeps an existing ``dest`` as it was."""
+        if self._writer is not None:
+            self._writer.close()
+            if self._close_fh:
+                self._fh.close()
+        elif self._atomic is not None:
+            if ok:
+                self._atomic.commit()
+            else:
+                self._atomic.discard()
 
 
 def parse_udp(spec: str) -> tuple[str, int]:

@@ -19,10 +19,10 @@ from __future__ import annotations
 
 import tomllib
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
+from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError
 from magloc.layout import Layout, _toml_value
 from magloc.samples import Samples
@@ -63,7 +63,7 @@ def dump_background(bg: Background, path) -> None:
             f"field = {_toml_value(np.round(bg.field[k] * 1e6, 5))}  # uT",
             f"std = {_toml_value(np.round(bg.std[k] * 1e6, 5))}  # uT",
         ]
-    Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def _load_toml(path, kind):

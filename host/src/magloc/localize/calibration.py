@@ -33,11 +33,11 @@ field together), and returns the layout with corrected positions and moment.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.optimize import least_squares
 
+from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout, _toml_value
 from magloc.localize.background import Background, _load_toml, sensor_vectors
@@ -304,7 +304,7 @@ def dump_calibration(cal: Calibration, path) -> None:
             f"gain = {_toml_value(np.round(cal.gain[k], 8))}",
             f"position_correction = {_toml_value(np.round(cal.position_correction[k] * 1e3, 6))}  # mm",
         ]
-    Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def load_calibration(path, layout: Layout) -> Calibration:

@@ -7,13 +7,13 @@ the decoder exactly what a live run saw. Files that do not start with the magic 
 from __future__ import annotations
 
 import json
-import os
 import socket
 import struct
 import time
 from datetime import UTC, datetime
 from pathlib import Path
 
+from magloc.atomicio import WholeRecords, open_stream
 from magloc.errors import InputError
 
 __all__ = ["MAGIC", "RecordingWriter", "is_recording", "iter_chunks", "read_header"]
@@ -32,12 +32,14 @@ def is_recording(path) -> bool:
 
 
 class RecordingWriter:
-    """Append chunks to a new recording file; every chunk is flushed so a crash loses nothing.
+    """Append chunks to a new recording file, each record whole (a crash or a full disk loses none
+    of the records before it; see :class:`magloc.atomicio.WholeRecords`).
 
-    Use as a context manager, or call ``close()``.
+    An existing file is refused unless ``force``. Use as a context manager, or call ``close()``.
+    Raises :class:`magloc.errors.OutputError` when a record cannot be written (disk full).
     """
 
-    def __init__(self, path, port: str = "", layout: str | None = None):
+    def __init__(self, path, port: str = "", layout: str | None = None, force: bool = False):
         self.path = Path(path)
         meta = {
             "created": datetime.now(UTC).isoformat(timespec="seconds"),
@@ -46,14 +48,15 @@ class RecordingWriter:
             "host": socket.gethostname(),
         }
         blob = json.dumps(meta).encode()
-        try:
-            self._f = open(self.path, "wb")
-        except OSError as exc:
-            raise InputError(f"cannot create recording {self.path}: {exc.strerror}") from exc
-        self._f.write(_HEAD.pack(MAGIC, VERSION, 0, 0) + struct.pack("<I", len(blob)) + blob)
-        self._f.flush()
+        self._out = WholeRecords(open_stream(self.path, force, binary=True), self.path)
         self.bytes = 0
         self.chunks = 0
+        self._out.write(_HEAD.pack(MAGIC, VERSION, 0, 0) + struct.pack("<I", len(blob)) + blob)
+
+    @property
+    def error(self):
+        """The :class:`OutputError` that stopped the recording, or None."""
+        return self._out.error
 
     def write(self, data: bytes, t_ns: int | None = None) -> None:
         """Store one chunk as read from the port, stamped with ``t_ns`` (default: now)."""
@@ -64,17 +67,12 @@ class RecordingWriter:
         mv = memoryview(data)
         for i in range(0, len(mv), MAX_CHUNK):
             part = mv[i : i + MAX_CHUNK]
-            self._f.write(_REC.pack(t_ns, len(part)))
-            self._f.write(part)
-        self._f.flush()
+            self._out.write(_REC.pack(t_ns, len(part)) + part)
         self.bytes += len(data)
         self.chunks += 1
 
     def close(self) -> None:
-        if not self._f.closed:
-            self._f.flush()
-            os.fsync(self._f.fileno())
-            self._f.close()
+        self._out.close()
 
     def __enter__(self):
         return self

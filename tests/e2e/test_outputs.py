@@ -1,0 +1,193 @@
+"""Outputs under faults (issue 10): nothing existing destroyed, nothing blocked, nothing torn.
+
+Real processes on the virtual board (real firmware under MicroPython behind a pty); the full disk
+is a real 64 kB tmpfs (root only: skipped with the reason otherwise).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from magloc.cli import main
+from magloc.live.sinks import LIVE_COLUMNS
+from magloc.wire.recording import iter_chunks
+
+ROOT = Path(__file__).resolve().parents[2]
+KEEP = b"MAGLOCREC\x00 an old recording that must survive\n" * 20
+
+
+def _cli(*args, **kw):
+    return subprocess.Popen(
+        [sys.executable, "-m", "magloc", *map(str, args)],
+        cwd=ROOT,
+        stderr=subprocess.PIPE,
+        text=True,
+        **kw,
+    )
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 64 kB tmpfs mounted at tmp_path/disk (needs root and mount permission, else skip)."""
+    d = tmp_path / "disk"
+    d.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(d)], capture_output=True, text=True)
+    if r.returncode != 0:
+        pytest.skip(f"cannot mount a small tmpfs for the full-disk test: {r.stderr.strip() or r.returncode}")
+    try:
+        yield d
+    finally:
+        subprocess.run(["umount", "-l", str(d)], check=False)
+
+
+def test_existing_recording_refused_before_the_port_is_opened(tmp_path, capsys):
+    keep = tmp_path / "keep.mlrec"
+    keep.write_bytes(KEEP)
+    nope = str(tmp_path / "ttyNOPE")
+    assert main(["record", "--port", nope, "--out", str(keep)]) == 1
+    err = capsys.readouterr().err
+    assert "already exists" in err and "--force" in err and "ttyNOPE" not in err
+    # With --force the bad port still fails first, and the old file is intact.
+    assert main(["record", "--port", nope, "--out", str(keep), "--force"]) == 1
+    assert "cannot open serial port" in capsys.readouterr().err
+    assert keep.read_bytes() == KEEP
+
+
+def test_run_with_a_bad_port_or_a_silent_board_keeps_existing_outputs(tmp_path, capsys):
+    import pty
+    import tty
+
+    out, rec = tmp_path / "poses.csv", tmp_path / "run.mlrec"
+    out.write_text("old poses\n")
+    rec.write_bytes(KEEP)
+    args = ["run", "--out", str(out), "--record", str(rec), "--quiet"]
+    assert main([*args, "--port", str(tmp_path / "ttyNOPE")]) == 1
+    assert "already exists" in capsys.readouterr().err
+    assert main([*args, "--port", str(tmp_path / "ttyNOPE"), "--force"]) == 1
+    assert "cannot open serial port" in capsys.readouterr().err
+    master, slave = pty.openpty()  # a port that never sends a HELLO
+    tty.setraw(slave)
+    try:
+        assert main([*args, "--port", os.ttyname(slave), "--force", "--hello-timeout", "1"]) == 1
+    finally:
+        os.close(master)
+        os.close(slave)
+    assert "no HELLO" in capsys.readouterr().err
+    assert out.read_text() == "old poses\n" and rec.read_bytes() == KEEP
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["poses.csv", "run.mlrec"]  # no temporary left
+
+
+def test_run_outputs_opened_after_hello_still_hold_every_byte(vboard, tmp_path, capsys):
+    """The recording is created after the HELLO, yet starts with the port's first bytes (the DATA
+    frames already streaming when the port opened, before the HELLO the host asked for)."""
+    out, rec = tmp_path / "p.csv", tmp_path / "r.mlrec"
+    assert (
+        main(["run", "--port", vboard.port, "--seconds", "2", "--quiet", "--out", str(out), "--record", str(rec)]) == 0
+    )
+    err = capsys.readouterr().err
+    from magloc.wire import protocol as P
+    from magloc.wire.framing import FrameDecoder
+
+    data = b"".join(c for _, c in iter_chunks(rec))
+    frames = FrameDecoder().feed(data)
+    first_hello = next(k for k, f in enumerate(frames) if f[1] == P.HELLO)
+    assert first_hello > 0 and frames[0][1] == P.DATA  # the bytes held before the HELLO were recorded
+    assert f"recorded {len(data)} bytes" in err
+    rows = [r for r in out.read_text().splitlines() if not r.startswith("#")]
+    solved = int(err.split("; solved ")[1].split(" ")[0])
+    assert len(rows) - 1 == solved and solved > 100
+
+
+def test_slow_consumer_neither_blocks_nor_grows(vboard, tmp_path):
+    """`run | (never read)`: --seconds is kept, the summary printed, poses dropped and counted,
+    the recording complete."""
+    rec = tmp_path / "s.mlrec"
+    t0 = time.monotonic()
+    p = _cli("run", "--port", vboard.port, "--record", rec, "--seconds", "4", stdout=subprocess.PIPE)
+    try:
+        # Read nothing from stdout until the process has exited (a pipe holds 64 kB: ~300 rows).
+        while p.poll() is None and time.monotonic() - t0 < 30:
+            time.sleep(0.1)
+        elapsed = time.monotonic() - t0
+        err = p.stderr.read()
+        got = p.stdout.read()
+    finally:
+        p.kill()
+        p.stdout.close()
+        p.stderr.close()
+    assert p.returncode == 0, err
+    assert elapsed < 4 + 6, f"ran {elapsed:.1f} s for --seconds 4"
+    assert "summary:" in err and "not written:" in err
+    dropped = int(err.split("not written: ")[1].split(" poses")[0])
+    solved = int(err.split("; solved ")[1].split(" ")[0])
+    rows = [r for r in got.splitlines() if not r.startswith("#")][1:]
+    assert dropped > 0 and len(rows) + dropped == solved  # every pose written or counted
+    assert got.endswith("\n") and all(len(r.split(",")) == len(LIVE_COLUMNS) for r in rows)  # whole rows
+    recorded = sum(len(c) for _, c in iter_chunks(rec))
+    assert f"recorded {recorded} bytes" in err
+
+
+def test_full_disk_stops_cleanly_with_whole_records(vboard, small_disk):
+    rec, out = small_disk / "r.mlrec", small_disk / "p.csv"
+    p = _cli("run", "--port", vboard.port, "--record", rec, "--out", out, "--seconds", "20", "--quiet")
+    try:
+        _, err = p.communicate(timeout=40)
+    finally:
+        p.kill()
+    assert p.returncode == 1, err
+    assert "disk full" in err and "summary:" in err and "Traceback" not in err and "Exception" not in err
+    problems = []
+    chunks = list(iter_chunks(rec, report=problems.append))
+    assert chunks and problems == []  # every record whole
+    text = out.read_text() if out.exists() else ""
+    assert text == "" or text.endswith("\n")
+    for row in text.splitlines()[2:]:
+        assert len(row.split(",")) == len(LIVE_COLUMNS)
+
+
+def test_second_reader_is_refused(vboard, tmp_path):
+    first = _cli("run", "--port", vboard.port, "--out", tmp_path / "a.csv", "--quiet", stdout=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and not (tmp_path / "a.csv").exists():
+            time.sleep(0.1)
+        second = subprocess.run(
+            [sys.executable, "-m", "magloc", "run", "--port", vboard.port, "--out", tmp_path / "b.csv", "--quiet"],
+            capture_output=True,
+            text=True,
+            timeout=30,
+            cwd=ROOT,
+        )
+        assert second.returncode == 1
+        assert "in use by another program" in second.stderr and "Traceback" not in second.stderr
+        assert not (tmp_path / "b.csv").exists()
+        first.send_signal(signal.SIGINT)
+        _, err = first.communicate(timeout=20)
+    finally:
+        first.kill()
+    assert first.returncode == 0 and "lost cycles: 0 in 0 gaps" in err
+
+
+def test_sigterm_prints_the_same_summary_as_ctrl_c(vboard, tmp_path):
+    out = tmp_path / "p.csv"
+    p = _cli("run", "--port", vboard.port, "--out", out, stdout=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and (not out.exists() or len(out.read_text().splitlines()) < 50):
+            time.sleep(0.2)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=20)
+    finally:
+        with contextlib.suppress(OSError):
+            p.kill()
+    assert p.returncode == 0, err
+    assert "summary:" in err and "cycles in" in err and "Traceback" not in err
+    assert out.read_text().endswith("\n")
