@@ -85,25 +85,32 @@ def test_run_with_a_bad_port_or_a_silent_board_keeps_existing_outputs(tmp_path, 
     assert sorted(p.name for p in tmp_path.iterdir()) == ["poses.csv", "run.mlrec"]  # no temporary left
 
 
-def test_run_outputs_opened_after_hello_still_hold_every_byte(vboard, tmp_path, capsys):
-    """The recording is created after the HELLO, yet starts with the port's first bytes (the DATA
-    frames already streaming when the port opened, before the HELLO the host asked for)."""
-    out, rec = tmp_path / "p.csv", tmp_path / "r.mlrec"
-    assert (
-        main(["run", "--port", vboard.port, "--seconds", "2", "--quiet", "--out", str(out), "--record", str(rec)]) == 0
-    )
-    err = capsys.readouterr().err
-    from magloc.wire import protocol as P
-    from magloc.wire.framing import FrameDecoder
+def test_run_outputs_opened_after_hello_still_hold_every_byte(vboard, layout_file, tmp_path):
+    """The recording is created once the HELLO passed, yet holds every byte read from the port's
+    opening on; the poses file gets every solved cycle."""
+    from magloc.layout import load_layout
+    from magloc.live.loop import LiveStats, run_live
+    from magloc.live.pipeline import Localizer, Pipeline
+    from magloc.live.sinks import PoseSink
+    from magloc.wire.recording import RecordingWriter
 
-    data = b"".join(c for _, c in iter_chunks(rec))
-    frames = FrameDecoder().feed(data)
-    first_hello = next(k for k, f in enumerate(frames) if f[1] == P.HELLO)
-    assert first_hello > 0 and frames[0][1] == P.DATA  # the bytes held before the HELLO were recorded
-    assert f"recorded {len(data)} bytes" in err
+    out, rec = tmp_path / "p.csv", tmp_path / "r.mlrec"
+    made = {}
+
+    def open_outputs():
+        made["t_files"] = (out.exists(), rec.exists())
+        made["sink"] = PoseSink(str(out), live=True)
+        made["rec"] = RecordingWriter(rec)
+        return [made["sink"]], made["rec"]
+
+    pipe = Pipeline(Localizer(load_layout(layout_file)), newest_only=True)
+    counts = run_live(vboard.port, pipe, open_outputs=open_outputs, seconds=2.0, stats=LiveStats(quiet=True))
+    made["sink"].close()
+    made["rec"].close()
+    assert made["t_files"] == (False, False)
+    assert sum(len(c) for _, c in iter_chunks(rec)) == counts["bytes"] > 10_000
     rows = [r for r in out.read_text().splitlines() if not r.startswith("#")]
-    solved = int(err.split("; solved ")[1].split(" ")[0])
-    assert len(rows) - 1 == solved and solved > 100
+    assert len(rows) - 1 == counts["solved"] > 100
 
 
 def test_slow_consumer_neither_blocks_nor_grows(vboard, tmp_path):
