@@ -22,10 +22,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 
-from magloc.cli.replay import replay  # noqa: E402
 from magloc.device import flash as flashing  # noqa: E402
 from magloc.live.loop import LiveStats, run_live  # noqa: E402
 from magloc.live.pipeline import Localizer, Pipeline  # noqa: E402
+from magloc.live.replay import replay  # noqa: E402
 from magloc.live.sinks import PoseSink  # noqa: E402
 from magloc.wire.recording import RecordingWriter  # noqa: E402
 

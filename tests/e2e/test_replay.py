@@ -6,9 +6,9 @@ from pathlib import Path
 import numpy as np
 
 from magloc.cli import main
-from magloc.cli.replay import replay
 from magloc.layout import load_layout
 from magloc.live.pipeline import Localizer, Pipeline
+from magloc.live.replay import replay
 from magloc.samples import read_truth
 from magloc.wire.recording import RecordingWriter
 

@@ -60,7 +60,7 @@ def test_stream_boot_hello_cycles_and_fields_match_the_path(vboard, serial_io, l
     assert accepted[0][1] == P.EVENT and accepted[0][2] == BOOT
     assert accepted[1][1] == P.HELLO
     hello = accepted[1][2]
-    cfg = flashing.config_from_layout(layout)
+    cfg = flashing.firmware_config(layout)
     assert hello["sensors"] == [[s["id"], s["mux"], s["channel"], s["address"]] for s in cfg["sensors"]]
     assert flashing.hello_differences(hello, cfg) == []
     assert hello["board"] == vboard.board_id
@@ -152,7 +152,7 @@ def test_flash_then_mpy_then_check(vboard, magloc_cli, layout_file, tmp_path):
     assert "matches the layout" in r.stdout and "config.json" in r.stdout
     assert vboard.boots == boots + 1  # the reset rebooted the board
     cfg = json.loads((vboard.board_dir / "config.json").read_text())
-    assert cfg == json.loads(flashing.config_json(flashing.config_from_layout(load_layout(layout_file))))
+    assert cfg == json.loads(flashing.config_json(flashing.firmware_config(load_layout(layout_file))))
     assert time.monotonic() - t0 < 30
     # --mpy: the board's .mpy version matches .venv's mpy-cross; .py modules give way to .mpy
     r = magloc_cli("flash", "--port", vboard.port, "--layout", layout_file, "--mpy", "--timeout", "8")
@@ -233,7 +233,7 @@ def test_flash_port_that_is_not_a_board(magloc_cli):
 
 def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
     layout = load_layout(layout_file)
-    cfg = flashing.config_from_layout(layout)
+    cfg = flashing.firmware_config(layout)
     full = flashing.validate_config(cfg)  # firmware/config.py validate
     assert [s[0] for s in full["sensors"]] == list(range(20)) and full["muxes"] == [0x70]
     assert full["mlx"]["dig_filt"] == 2 and full["mlx"]["res"] == [0, 0, 0]
@@ -257,7 +257,7 @@ def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
     assert n == 1
     bad.write_text(text)
     with pytest.raises(InputError, match="sensor id 7 has no wiring"):
-        flashing.config_from_layout(load_layout(bad))
+        flashing.firmware_config(load_layout(bad))
 
 
 def test_hello_differences_and_mismatch_error():

@@ -41,13 +41,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError
 from magloc.localize.fields import MODELS, MagnetSpec, magnet_volume
@@ -404,62 +403,40 @@ def load_layout(path) -> Layout:
         Unreadable file, TOML syntax error, or a key with a bad value; the message names the file,
         the key and the value.
     """
-    path = Path(path)
-    try:
-        with path.open("rb") as fh:
-            doc = tomllib.load(fh)
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read layout file ({exc.strerror}).") from exc
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc}).") from exc
-    return parse_layout(doc, str(path))
+    return parse_layout(toml.load(path, "layout"), str(path))
 
 
 # ----------------------------------------------------------------------------------------------
 # writing
 
 
-def _toml_value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, (int, np.integer)):
-        return str(int(v))
-    if isinstance(v, (float, np.floating)):
-        return repr(round(float(v), 12))
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, (list, tuple, np.ndarray)):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    raise TypeError(f"cannot write {v!r} to TOML")
-
-
 def dump_layout(layout: Layout, path) -> None:
     """Write ``layout`` as a TOML file that :func:`load_layout` reads back to an equal layout."""
-    lines = ['units = "mm"', "", "[magnet]", f"moment = {_toml_value(layout.moment)}  # A·m²"]
+    lines = ['units = "mm"', "", "[magnet]", f"moment = {toml.format_value(layout.moment)}  # A·m²"]
     if layout.magnet_diameter is not None:
-        lines.append(f"diameter = {_toml_value(layout.magnet_diameter * 1e3)}  # mm")
+        lines.append(f"diameter = {toml.format_value(layout.magnet_diameter * 1e3)}  # mm")
     if layout.magnet_length is not None:
-        lines.append(f"length = {_toml_value(layout.magnet_length * 1e3)}  # mm")
+        lines.append(f"length = {toml.format_value(layout.magnet_length * 1e3)}  # mm")
     if layout.magnet_model != "dipole":
-        lines.append(f"model = {_toml_value(layout.magnet_model)}")
+        lines.append(f"model = {toml.format_value(layout.magnet_model)}")
     if layout.magnet_dimensions:
-        lines.append(f"dimensions = {_toml_value([d * 1e3 for d in layout.magnet_dimensions])}  # mm")
+        lines.append(f"dimensions = {toml.format_value([d * 1e3 for d in layout.magnet_dimensions])}  # mm")
     arr = layout.array or {}
     scalars = {k: v for k, v in arr.items() if not isinstance(v, dict) and v is not None}
     tables = {k: v for k, v in arr.items() if isinstance(v, dict)}
-    lines += ["", "[array]"] + [f"{k} = {_toml_value(v)}" for k, v in scalars.items()]
+    lines += ["", "[array]"] + [f"{k} = {toml.format_value(v)}" for k, v in scalars.items()]
     for name, tab in tables.items():
-        lines += ["", f"[array.{name}]"] + [f"{k} = {_toml_value(v)}" for k, v in tab.items() if v is not None]
+        lines += ["", f"[array.{name}]"] + [f"{k} = {toml.format_value(v)}" for k, v in tab.items() if v is not None]
     for n in range(layout.n_sensors):
         lines += [
             "",
             "[[sensor]]",
             f"id = {int(layout.ids[n])}",
-            f"position = {_toml_value(layout.positions[n] * 1e3)}  # mm",
-            f"noise = {_toml_value(layout.noise[n] * 1e6)}  # µT RMS per axis",
+            f"position = {toml.format_value(layout.positions[n] * 1e3)}  # mm",
+            f"noise = {toml.format_value(layout.noise[n] * 1e6)}  # µT RMS per axis",
         ]
         if layout.rotations is not None:
-            lines.append(f"rotation = {_toml_value([list(r) for r in layout.rotations[n]])}")
+            lines.append(f"rotation = {toml.format_value([list(r) for r in layout.rotations[n]])}")
         for key in ("channel", "address", "mux"):
             vals = getattr(layout, key)
             if vals is not None and vals[n] is not None:

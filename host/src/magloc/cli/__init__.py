@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import shlex
 import sys
 
 from magloc import __version__
@@ -71,7 +72,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
+    args.command_line = shlex.join([_PROG, *argv])  # as typed, for reports that say how they were made
     if getattr(args, "_run", None) is None:
         parser.print_help(sys.stderr)
         return 2

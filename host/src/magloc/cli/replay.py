@@ -9,42 +9,18 @@ mm, unit axis, degrees, µT.
 from __future__ import annotations
 
 import sys
-import time
 
 from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks
 from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary
 from magloc.live.pipeline import Pipeline
-from magloc.live.sinks import pose_dict
-from magloc.wire.recording import iter_chunks
+from magloc.live.replay import replay
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", help="recording (.mlrec) or raw serial capture")
     add_pipeline_arguments(parser)
     parser.add_argument("--realtime", action="store_true", help="pace by the recorded timestamps")
-
-
-def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=None):
-    """Feed a recording through ``pipeline``; return (poses, elapsed s)."""
-    t0 = time.monotonic()
-    first = None
-    n = 0
-    for t_ns, chunk in iter_chunks(path, report=warn):
-        if realtime and t_ns is not None:
-            if first is None:
-                first = (t_ns, time.monotonic())
-            delay = (t_ns - first[0]) * 1e-9 - (time.monotonic() - first[1])
-            if delay > 0:
-                time.sleep(delay)
-        for rec in pipeline.feed(chunk, float("nan") if t_ns is None else t_ns * 1e-9):
-            d = pose_dict(rec)
-            for s in sinks:
-                s.write(d)
-            n += 1
-        if stats is not None:
-            stats.maybe_print(pipeline.counts())
-    return n, time.monotonic() - t0
 
 
 def run(args) -> int:

@@ -64,8 +64,8 @@ def run(args) -> int:
         EARTH_FIELD,
         NoiseTable,
         SensorErrors,
-        config_from_layout,
         parse_path,
+        sensor_config,
         simulate,
         write_simulation,
     )
@@ -81,7 +81,7 @@ def run(args) -> int:
     if args.repeat > 1:
         path = path.repeat(args.repeat, args.rate)
     noise = None if args.noise is None else NoiseTable.constant(args.noise)
-    base = config_from_layout(layout, noise)
+    base = sensor_config(layout, noise)
     overrides = {k: getattr(args, k) for k in ("gain_sel", "res", "osr", "dig_filt") if getattr(args, k) is not None}
     config = type(base)(
         **{**{f: getattr(base, f) for f in ("gain_sel", "res", "osr", "dig_filt", "noise")}, **overrides}

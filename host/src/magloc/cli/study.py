@@ -113,7 +113,6 @@ def _run_layout(args) -> int:
     _check_positive("threshold-mm", args.threshold_mm)
     _check_positive("threshold-deg", args.threshold_deg)
     ws = _workspace(args, [lay for _, lay in layouts])
-    cmd = "magloc study layout " + " ".join(sys.argv[3:]) if len(sys.argv) > 3 else "magloc study layout"
     run_layout_study(
         layouts,
         args.out,
@@ -124,7 +123,7 @@ def _run_layout(args) -> int:
         quick=args.quick,
         workers=args.workers,
         progress=not args.no_progress,
-        command=cmd,
+        command=args.command_line,
     )
     print(args.out / "report.md")
     return 0
@@ -133,9 +132,9 @@ def _run_layout(args) -> int:
 def _run_design(args) -> int:
     import numpy as np
 
-    from magloc.layout import Layout, dump_layout, load_layout
-    from magloc.studies.design import candidates, evaluate, greedy_design, target_poses
-    from magloc.studies.layout_maps import Workspace, run_layout_study
+    from magloc.layout import load_layout
+    from magloc.studies.design import candidates, run_design_study
+    from magloc.studies.layout_maps import Workspace
 
     for name in ("extent", "pitch", "radius", "moment", "noise"):
         _check_positive(name, getattr(args, name))
@@ -165,70 +164,25 @@ def _run_design(args) -> int:
         n_shell=args.shell_points,
         center=(center[0], center[1], ws.lo[2]),
     )
-    n_axes = min(args.axes, 4) if args.quick else min(args.axes, 12)
-    poses = target_poses(ws, n_axes)
-    res = greedy_design(
+    _, rows = run_design_study(
+        args.out,
         cand,
         args.sensors,
-        poses,
+        ws,
+        candidate_kind=args.candidates,
+        n_axes=min(args.axes, 4) if args.quick else min(args.axes, 12),
         moment=moment,
         noise=noise,
         criterion=args.criterion,
         aggregate=args.aggregate,
-        progress=not args.no_progress,
-    )
-    lay = Layout(
-        ids=np.arange(args.sensors), positions=res.positions, noise=np.full(args.sensors, noise), moment=moment
-    )
-    args.out.mkdir(parents=True, exist_ok=True)
-    dump_layout(lay, args.out / "layout.toml")
-    compare = [("designed", lay)] + [(p.stem, load_layout(p)) for p in args.compare]
-    if args.candidates == "plane":  # baseline: the most nearly square regular grid with the same count
-        nx = max(d for d in range(1, int(math.isqrt(args.sensors)) + 1) if args.sensors % d == 0)
-        ny = args.sensors // nx
-        if nx > 1:
-            pitch = (ws.hi[0] - ws.lo[0]) / (ny - 1) if ny > 1 else 0.03
-            compare.append(
-                (f"grid {nx}x{ny} ({pitch / MM:.0f} mm)", Layout.grid(nx, ny, pitch, moment=moment, noise=noise))
-            )
-    rows = run_layout_study(
-        compare,
-        args.out,
-        workspace=Workspace(ws.lo, ws.hi, ws.step),
+        compare=[(p.stem, load_layout(p)) for p in args.compare],
         thr_mm=args.threshold_mm,
         thr_deg=args.threshold_deg,
-        n_axes=args.axes,
         quick=args.quick,
         workers=args.workers,
         progress=not args.no_progress,
-        title=f"Designed layout: {args.sensors} sensors, {args.criterion}-optimal "
-        f"({args.aggregate} over the target), candidates: {args.candidates}",
-        command="magloc study design " + " ".join(sys.argv[3:]),
+        command=args.command_line,
     )
-    unit = "mm RMS" if args.criterion == "A" else "−log det"
-    hist = [math.sqrt(h) / MM if args.criterion == "A" else h for h in res.history]
-    extra = [
-        "",
-        "## Design",
-        "",
-        f"Candidates: {len(cand)} ({args.candidates}); target: {ws.describe()} × {n_axes} axes "
-        f"({len(poses[0])} poses); moment {moment:.3g} A·m², noise {noise * 1e6:.3g} µT.",
-        f"Criterion after each greedy addition ({unit}): " + ", ".join(f"{h:.3g}" for h in hist[: args.sensors]),
-        f"Exchange pass: {res.exchange_swaps} swaps, final {hist[-1]:.3g}.",
-        "",
-        f"The criterion ({unit}, {args.aggregate} over the target poses) for each compared layout: "
-        + ", ".join(
-            f"{n}: {_crit_value(evaluate(lay_, poses, args.criterion, args.aggregate), args.criterion):.3g}"
-            for n, lay_ in compare
-        )
-        + ".",
-        "",
-        "Chosen positions (mm): " + "; ".join(",".join(f"{v:.0f}" for v in p / MM) for p in res.positions),
-        "",
-        "The layout is in `layout.toml` (no wiring; add `channel`/`address` before `magloc flash`).",
-    ]
-    with open(args.out / "report.md", "a", encoding="utf-8") as fh:
-        fh.write("\n".join(extra) + "\n")
     print(args.out / "layout.toml")
     print(
         "designed vs others, volume with both bounds under threshold (cm³): "
@@ -236,10 +190,6 @@ def _run_design(args) -> int:
         file=sys.stderr,
     )
     return 0
-
-
-def _crit_value(v: float, criterion: str) -> float:
-    return math.sqrt(v) / MM if criterion == "A" else v
 
 
 def run(args) -> int:

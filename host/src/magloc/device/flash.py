@@ -2,7 +2,7 @@
 
 The steps of :func:`flash` (``magloc flash``):
 
-1. :func:`config_from_layout`: the ``[array]`` table and the per-sensor wiring become a config.json
+1. :func:`firmware_config`: the ``[array]`` table and the per-sensor wiring become a config.json
    (schema: firmware/README.md and ``firmware/config.py validate``, which it is checked against);
    scan order = sorted by (mux, channel, address), so one mux channel is selected once per cycle.
 2. :func:`take_repl`: send the REPL command frame (SPEC §4) so a streaming magloc firmware leaves its
@@ -41,7 +41,7 @@ from magloc.wire import protocol as P
 __all__ = [
     "DEFAULT_LAYOUT",
     "FlashResult",
-    "config_from_layout",
+    "firmware_config",
     "config_json",
     "firmware_dir",
     "firmware_files",
@@ -107,7 +107,7 @@ def chip_noise_ut(layout) -> float:
     return float(np.median(layout.noise) * 1e6 * math.sqrt(w))
 
 
-def config_from_layout(layout) -> dict:
+def firmware_config(layout) -> dict:
     """The firmware config.json (as a dict) for a layout's ``[array]`` table and sensor wiring.
 
     Every sensor needs an address; a sensor with a channel needs a mux; raises InputError naming the
@@ -545,7 +545,7 @@ def flash(
     """Flash the firmware and the layout's config.json to the board on ``port``; check its HELLO."""
     t0 = time.monotonic()
     lay = resolve_layout(layout)
-    cfg = config_from_layout(lay)
+    cfg = firmware_config(lay)
     files = firmware_files(fw)
     _require_port(port)
     info = take_repl(port, timeout)
@@ -581,7 +581,7 @@ def flash(
 
 def check_board(port: str, layout, timeout: float = 10.0) -> dict:
     """Ask a running board for its HELLO (INFO) and compare it with a layout; ProtocolError on a mismatch."""
-    cfg = config_from_layout(resolve_layout(layout))
+    cfg = firmware_config(resolve_layout(layout))
     _require_port(port)
     hello = wait_hello(port, timeout)
     diffs = hello_differences(hello, cfg)

@@ -17,14 +17,14 @@ sensor offsets together. A background estimated jointly with the pose instead is
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 
 import numpy as np
 
+from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError
-from magloc.layout import Layout, _toml_value
+from magloc.layout import Layout
 from magloc.samples import Samples
 
 __all__ = ["Background", "dump_background", "load_background", "mean_background"]
@@ -60,26 +60,10 @@ def dump_background(bg: Background, path) -> None:
             "",
             "[[sensor]]",
             f"id = {int(sid)}",
-            f"field = {_toml_value(np.round(bg.field[k] * 1e6, 5))}  # uT",
-            f"std = {_toml_value(np.round(bg.std[k] * 1e6, 5))}  # uT",
+            f"field = {toml.format_value(np.round(bg.field[k] * 1e6, 5))}  # uT",
+            f"std = {toml.format_value(np.round(bg.std[k] * 1e6, 5))}  # uT",
         ]
     write_text_atomic(path, "\n".join(lines) + "\n")
-
-
-def _load_toml(path, kind):
-    try:
-        with open(path, "rb") as fh:
-            doc = tomllib.load(fh)
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read {kind} file ({exc.strerror}).") from exc
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc}).") from exc
-    fmt = f"magloc-{kind}"
-    if doc.get("format") != fmt:
-        raise InputError(f'{path}: input format must be "{fmt}"; instead received {doc.get("format")!r}.')
-    if doc.get("version") != 1:
-        raise InputError(f"{path}: input version must be 1; instead received {doc.get('version')!r}.")
-    return doc
 
 
 def sensor_vectors(path, doc, layout: Layout, key: str, default=None, scale=1.0):
@@ -110,7 +94,7 @@ def sensor_vectors(path, doc, layout: Layout, key: str, default=None, scale=1.0)
 
 def load_background(path, layout: Layout) -> Background:
     """Read a background file; its per-sensor fields in the order of ``layout.ids``."""
-    doc = _load_toml(path, "background")
+    doc = toml.load_versioned(path, "background")
     field = sensor_vectors(path, doc, layout, "field", scale=1e-6)
     std = sensor_vectors(path, doc, layout, "std", default=0.0, scale=1e-6)
     return Background(ids=layout.ids.copy(), field=field, std=std, frames=int(doc.get("frames", 0)))

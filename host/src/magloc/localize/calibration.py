@@ -37,10 +37,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
+from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError, LocalizationError
-from magloc.layout import Layout, _toml_value
-from magloc.localize.background import Background, _load_toml, sensor_vectors
+from magloc.layout import Layout
+from magloc.localize.background import Background, sensor_vectors
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 
 __all__ = ["Calibration", "apply_calibration", "dump_calibration", "fit_calibration", "load_calibration"]
@@ -290,26 +291,26 @@ def dump_calibration(cal: Calibration, path) -> None:
         'format = "magloc-calibration"',
         "version = 1",
         f"frames = {cal.frames}",
-        f"fitted = {_toml_value(list(cal.fitted))}",
-        f"residual_rms = {_toml_value(cal.residual_rms * 1e6)}  # uT",
+        f"fitted = {toml.format_value(list(cal.fitted))}",
+        f"residual_rms = {toml.format_value(cal.residual_rms * 1e6)}  # uT",
     ]
     if cal.moment is not None:
-        lines.append(f"moment = {_toml_value(cal.moment)}  # A m^2")
+        lines.append(f"moment = {toml.format_value(cal.moment)}  # A m^2")
     for k, sid in enumerate(cal.ids):
         lines += [
             "",
             "[[sensor]]",
             f"id = {int(sid)}",
-            f"offset = {_toml_value(np.round(cal.offset[k] * 1e6, 6))}  # uT",
-            f"gain = {_toml_value(np.round(cal.gain[k], 8))}",
-            f"position_correction = {_toml_value(np.round(cal.position_correction[k] * 1e3, 6))}  # mm",
+            f"offset = {toml.format_value(np.round(cal.offset[k] * 1e6, 6))}  # uT",
+            f"gain = {toml.format_value(np.round(cal.gain[k], 8))}",
+            f"position_correction = {toml.format_value(np.round(cal.position_correction[k] * 1e3, 6))}  # mm",
         ]
     write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def load_calibration(path, layout: Layout) -> Calibration:
     """Read a CAL.toml for ``layout`` (sensors absent from the file: no correction)."""
-    doc = _load_toml(path, "calibration")
+    doc = toml.load_versioned(path, "calibration")
     offset = sensor_vectors(path, doc, layout, "offset", default=0.0, scale=1e-6)
     gain = sensor_vectors(path, doc, layout, "gain", default=1.0)
     if np.any(gain <= 0):

@@ -31,7 +31,7 @@ __all__ = [
     "EARTH_FIELD",
     "SensorErrors",
     "Simulation",
-    "config_from_layout",
+    "sensor_config",
     "rotation_matrices",
     "sensor_fields",
     "simulate",
@@ -165,7 +165,7 @@ def sensor_fields(
     return B
 
 
-def config_from_layout(layout, noise=None) -> SensorConfig:
+def sensor_config(layout, noise=None) -> SensorConfig:
     """The MLX90393 settings of a layout's ``[array.mlx]`` table as a :class:`SensorConfig`."""
     mlx = (layout.array or {}).get("mlx", {})
     kw = {k: mlx[k] for k in ("gain_sel", "res", "osr", "dig_filt") if mlx.get(k) is not None}
@@ -239,7 +239,7 @@ def simulate(
     """
     if isinstance(source, str):
         source = source_from_layout(layout, source)
-    config = config_from_layout(layout) if config is None else config
+    config = sensor_config(layout) if config is None else config
     B = sensor_fields(layout, path, source, errors=errors, earth=earth)
     rng = None if seed is None else np.random.default_rng(seed)
     raw = measure(B * 1e6, config, rng)

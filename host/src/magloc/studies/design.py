@@ -18,7 +18,9 @@ pass (swap one chosen sensor for one unchosen while it improves) follows.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -27,7 +29,7 @@ from magloc.layout import Layout
 from magloc.localize.crlb import fibonacci_hemisphere, fisher_information
 from magloc.studies.runner import Progress
 
-__all__ = ["DesignResult", "candidates", "evaluate", "greedy_design", "target_poses"]
+__all__ = ["DesignResult", "candidates", "evaluate", "greedy_design", "run_design_study", "target_poses"]
 
 MM = 1e-3
 _PRIOR = np.diag([1 / 0.1**2] * 3 + [1.0, 1.0])  # information of the weak prior (m⁻², rad⁻²)
@@ -181,3 +183,118 @@ def evaluate(
     """The design criterion of any layout at the target poses (same prior as the design)."""
     info = fisher_information(layout, poses[0], poses[1]) + _PRIOR
     return float(_criterion(info, criterion, aggregate))
+
+
+def _grid_baseline(n_sensors: int, ws, moment: float, noise: float):
+    """The most nearly square regular grid with ``n_sensors`` spanning the workspace, or None (a line)."""
+    nx = max(d for d in range(1, int(math.isqrt(n_sensors)) + 1) if n_sensors % d == 0)
+    ny = n_sensors // nx
+    if nx == 1:
+        return None
+    pitch = (ws.hi[0] - ws.lo[0]) / (ny - 1) if ny > 1 else 0.03
+    return f"grid {nx}x{ny} ({pitch * 1e3:.0f} mm)", Layout.grid(nx, ny, pitch, moment=moment, noise=noise)
+
+
+def run_design_study(
+    out,
+    candidate_pos: np.ndarray,
+    n_sensors: int,
+    ws,
+    *,
+    candidate_kind: str,
+    n_axes: int,
+    moment: float,
+    noise: float,
+    criterion: str = "A",
+    aggregate: str = "mean",
+    compare=(),
+    thr_mm: float = 1.0,
+    thr_deg: float = 1.0,
+    quick: bool = False,
+    workers: int | None = None,
+    progress: bool = True,
+    command: str = "magloc study design",
+) -> tuple[Layout, list[dict]]:
+    """Design a layout, write ``out/layout.toml`` and a report comparing it with ``compare``.
+
+    Parameters
+    ----------
+    candidate_pos : ndarray, shape (N, 3)
+        Candidate sensor positions, m (see :func:`candidates`).
+    ws : magloc.studies.layout_maps.Workspace
+        Target workspace (m).
+    candidate_kind : str
+        Named in the report; ``'plane'`` also adds the regular grid with the same count to the comparison.
+    compare : sequence of (name, Layout)
+        Further layouts to compare the design with.
+    moment, noise : float
+        A·m², T RMS per axis.
+
+    Returns
+    -------
+    (Layout, list of dict)
+        The designed layout and the comparison rows of :func:`run_layout_study`.
+    """
+    from magloc.layout import dump_layout
+    from magloc.studies.layout_maps import Workspace, run_layout_study
+
+    poses = target_poses(ws, n_axes)
+    kw = {"moment": moment, "noise": noise, "criterion": criterion, "aggregate": aggregate}
+    res = greedy_design(candidate_pos, n_sensors, poses, progress=progress, **kw)
+    lay = Layout(ids=np.arange(n_sensors), positions=res.positions, noise=np.full(n_sensors, noise), moment=moment)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    dump_layout(lay, out / "layout.toml")
+    layouts = [("designed", lay), *compare]
+    baseline = _grid_baseline(n_sensors, ws, moment, noise) if candidate_kind == "plane" else None
+    if baseline is not None:
+        layouts.append(baseline)
+    rows = run_layout_study(
+        layouts,
+        out,
+        workspace=Workspace(ws.lo, ws.hi, ws.step),
+        thr_mm=thr_mm,
+        thr_deg=thr_deg,
+        n_axes=n_axes,
+        quick=quick,
+        workers=workers,
+        progress=progress,
+        title=f"Designed layout: {n_sensors} sensors, {criterion}-optimal "
+        f"({aggregate} over the target), candidates: {candidate_kind}",
+        command=command,
+    )
+    with open(out / "report.md", "a", encoding="utf-8") as fh:
+        notes = _design_notes(res, layouts, poses, ws, n_axes, len(candidate_pos), candidate_kind, **kw)
+        fh.write("\n".join(notes) + "\n")
+    return lay, rows
+
+
+def _criterion_shown(v: float, criterion: str) -> float:
+    """The criterion as reported: mm RMS for A, −log det for D."""
+    return math.sqrt(v) * 1e3 if criterion == "A" else v
+
+
+def _design_notes(res, layouts, poses, ws, n_axes, n_cand, kind, *, moment, noise, criterion, aggregate) -> list[str]:
+    unit = "mm RMS" if criterion == "A" else "−log det"
+    hist = [_criterion_shown(h, criterion) for h in res.history]
+    n = len(res.positions)
+    return [
+        "",
+        "## Design",
+        "",
+        f"Candidates: {n_cand} ({kind}); target: {ws.describe()} × {n_axes} axes "
+        f"({len(poses[0])} poses); moment {moment:.3g} A·m², noise {noise * 1e6:.3g} µT.",
+        f"Criterion after each greedy addition ({unit}): " + ", ".join(f"{h:.3g}" for h in hist[:n]),
+        f"Exchange pass: {res.exchange_swaps} swaps, final {hist[-1]:.3g}.",
+        "",
+        f"The criterion ({unit}, {aggregate} over the target poses) for each compared layout: "
+        + ", ".join(
+            f"{name}: {_criterion_shown(evaluate(lay, poses, criterion, aggregate), criterion):.3g}"
+            for name, lay in layouts
+        )
+        + ".",
+        "",
+        "Chosen positions (mm): " + "; ".join(",".join(f"{v:.0f}" for v in p * 1e3) for p in res.positions),
+        "",
+        "The layout is in `layout.toml` (no wiring; add `channel`/`address` before `magloc flash`).",
+    ]

@@ -231,7 +231,7 @@ class VirtualBoard:
         self.board_dir.mkdir(parents=True, exist_ok=True)
         for src in flashing.firmware_files():
             shutil.copy2(src, self.board_dir / src.name)
-        cfg = flashing.config_from_layout(layout)
+        cfg = flashing.firmware_config(layout)
         (self.board_dir / "config.json").write_text(flashing.config_json(cfg))
 
     def set_path(
@@ -271,7 +271,7 @@ class VirtualBoard:
         else:
             dt = 1.0
         dt_us = max(1, int(round(dt * 1e6)))
-        cfg = config if config is not None else flashing.config_from_layout(layout)
+        cfg = config if config is not None else flashing.firmware_config(layout)
         order = [layout.index_of(int(s["id"])) for s in cfg["sensors"]]
         B = sensor_fields(layout, path)[:, order, :]  # (T, S, 3) T, scan order, sensor axes
         nt = np.clip(np.rint(B * 1e9), -(2**31), 2**31 - 1).astype(np.int32)

@@ -1,0 +1,41 @@
+"""Replay a recording (or raw capture) through a :class:`~magloc.live.pipeline.Pipeline`.
+
+Gives the poses of the live run that recorded it; cycles the live run skipped because its solver fell
+behind are solved here too (build the pipeline with ``newest_only=False``).
+"""
+
+from __future__ import annotations
+
+import time
+
+from magloc.live.pipeline import Pipeline
+from magloc.live.sinks import pose_dict
+from magloc.wire.recording import iter_chunks
+
+__all__ = ["replay"]
+
+
+def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=None) -> tuple[int, float]:
+    """Feed a recording through ``pipeline``; return (poses written, elapsed s).
+
+    ``realtime`` paces the chunks by their recorded host timestamps; ``stats`` (a
+    :class:`magloc.live.loop.LiveStats`) gets the status line; ``warn(msg)`` hears of a damaged file.
+    """
+    t0 = time.monotonic()
+    first = None
+    n = 0
+    for t_ns, chunk in iter_chunks(path, report=warn):
+        if realtime and t_ns is not None:
+            if first is None:
+                first = (t_ns, time.monotonic())
+            delay = (t_ns - first[0]) * 1e-9 - (time.monotonic() - first[1])
+            if delay > 0:
+                time.sleep(delay)
+        for rec in pipeline.feed(chunk, float("nan") if t_ns is None else t_ns * 1e-9):
+            d = pose_dict(rec)
+            for s in sinks:
+                s.write(d)
+            n += 1
+        if stats is not None:
+            stats.maybe_print(pipeline.counts())
+    return n, time.monotonic() - t0
