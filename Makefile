@@ -4,6 +4,8 @@ PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
+# The 32-bit MicroPython (WebAssembly port, npm) that tests/firmware/test_mp32.py runs under node.
+NODE_STAMP := node_modules/.installed-stamp
 
 .PHONY: demo test lint bench clean vectors
 
@@ -12,6 +14,10 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[test]'
 	touch $(STAMP)
 
+$(NODE_STAMP): package.json package-lock.json
+	npm ci --no-audit --no-fund
+	touch $(NODE_STAMP)
+
 demo: $(STAMP)
 	$(VENV)/bin/magloc demo
 
@@ -19,14 +25,14 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
 
-test: $(STAMP) lint
+test: $(STAMP) $(NODE_STAMP) lint
 	$(PY) -m pytest -q
 
-bench: $(STAMP)
+bench: $(STAMP) $(NODE_STAMP)
 	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 vectors: $(STAMP)
 	$(PY) protocol/vectors/generate.py
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis build host/src/*.egg-info
+	rm -rf $(VENV) node_modules .pytest_cache .hypothesis build host/src/*.egg-info

@@ -4,6 +4,9 @@ metadata(
     version="0.1.0",
     license="MIT",
 )
+module("compat.py", opt=3)
+module("crc.py", opt=3)
+module("crc_viper.py", opt=3)  # native code: built for the port's own -march
 module("wire.py", opt=3)
 module("mlx90393.py", opt=3)
 module("tca9548a.py", opt=3)

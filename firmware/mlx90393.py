@@ -10,13 +10,7 @@ heap buffer for the command bytes (hardware-facts §6).
 Chip facts are from hardware-facts §1-§3 (MLX90393 datasheet Rev002/Rev003).
 """
 
-try:
-    from micropython import const
-except ImportError:  # CPython (host tests, virtual board)
-
-    def const(x):
-        return x
-
+from compat import const
 
 # Command bytes (hardware-facts §1). The low nibble is zyxt: Z=8, Y=4, X=2, T=1.
 _CMD_NOP = const(0x00)
@@ -102,6 +96,7 @@ class MLX90393:
         self.retries = retries
         self._b1 = bytearray(1)
         self._b3 = bytearray(3)
+        self._b4 = bytearray(4)
         self._b7 = bytearray(7)
         self.status = 0
         self.res_x = self.res_y = self.res_z = 0
@@ -189,9 +184,26 @@ class MLX90393:
         return (b[1] << 8) | b[2]
 
     def write_reg(self, reg, value):
-        """WR, then read the status. Not in the steady-state loop (the memaddr is a large int)."""
-        memaddr = (_CMD_WR << 24) | ((value & 0xFFFF) << 8) | ((reg & 0x3F) << 2)
-        st = self._xfer(memaddr, self._b1, 32)
+        """WR, then read the status. Four bytes out (cmd, data MSB, data LSB, reg << 2) from a
+        preallocated buffer, then a read of the status byte: as one 32-bit "memory address" the
+        command would be ``0x60 << 24``, a long int on 32-bit ports. writeto(stop=False) gives a
+        repeated start where the port supports it; a STOP before the read works on the chip too."""
+        b = self._b4
+        b[0] = _CMD_WR
+        b[1] = (value >> 8) & 0xFF
+        b[2] = value & 0xFF
+        b[3] = (reg & 0x3F) << 2
+        n = self.retries
+        while True:
+            try:
+                self.i2c.writeto(self.addr, b, False)
+                self.i2c.readfrom_into(self.addr, self._b1)
+                break
+            except OSError:
+                if n <= 0:
+                    raise
+                n -= 1
+        st = self.status = self._b1[0]
         if st & ST_ERROR:
             raise MLXError(5, "WR error, addr 0x%02x reg %d" % (self.addr, reg))
         return st

@@ -17,15 +17,8 @@ probes) allocates nothing: ints stay small, buffers are preallocated, no tuples 
 from array import array
 
 import wire
+from compat import const
 from mlx90393 import MLX90393, ST_ERROR, ST_RS, ST_SM, tconv_us
-
-try:
-    from micropython import const
-except ImportError:
-
-    def const(x):
-        return x
-
 
 # Sensor states
 _OK = const(0)

@@ -5,13 +5,7 @@ same address on two of them would collide (TI SCPS207F; hardware-facts §5). The
 register is written only when the channel changes; each write is one preallocated byte.
 """
 
-try:
-    from micropython import const
-except ImportError:
-
-    def const(x):
-        return x
-
+from compat import const
 
 _BASE = const(0x70)
 NONE = const(-1)  # "no channel enabled"

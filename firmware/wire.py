@@ -11,15 +11,9 @@ EVENT, ACK and commands, never once per cycle.
 """
 
 import struct
-from binascii import crc32
 
-try:
-    from micropython import const
-except ImportError:  # CPython
-
-    def const(x):
-        return x
-
+from compat import const
+from crc import crc32_into
 
 # §3, §5: protocol version. Must match protocol/SPEC.md §3.
 PROTO_MAJOR = const(1)
@@ -192,6 +186,7 @@ class DataFrame:
             i -= 1
 
     def seq(self):
+        # Tests only: (b[4] << 24) is a long int on 32-bit ports once seq >= 2**30.
         b = self.body
         return (b[4] << 24) | (b[5] << 16) | (b[6] << 8) | b[7]
 
@@ -205,11 +200,7 @@ class DataFrame:
         """CRC + COBS the current body; return a memoryview of the wire bytes (with delimiters)."""
         n = self.size
         st = self.body
-        c = crc32(self.body_mv)
-        st[n] = c & 0xFF
-        st[n + 1] = (c >> 8) & 0xFF
-        st[n + 2] = (c >> 16) & 0xFF
-        st[n + 3] = (c >> 24) & 0xFF
+        crc32_into(st, n, self.body_mv)  # no long int on 32-bit ports (crc.py)
         out = self.out
         out[0] = 0
         end = cobs_encode_into(st, n + 4, out, 1)
@@ -226,12 +217,9 @@ class DataFrame:
 def frame(body):
     """Frame one body (bytes) for the wire; allocates (non-steady-state frames)."""
     n = len(body)
-    c = crc32(body)
-    st = bytearray(body)
-    st.append(c & 0xFF)
-    st.append((c >> 8) & 0xFF)
-    st.append((c >> 16) & 0xFF)
-    st.append((c >> 24) & 0xFF)
+    st = bytearray(n + 4)
+    st[0:n] = body
+    crc32_into(st, n, memoryview(st)[0:n])
     out = bytearray(cobs_max(n + 4) + 2)
     end = cobs_encode_into(st, n + 4, out, 1)
     out[end] = 0
@@ -447,7 +435,8 @@ def decode_frame(enc):
     if len(dec) < 5:
         raise ValueError("short frame")
     n = len(dec) - 4
-    c = crc32(memoryview(dec)[0:n])
-    if (dec[n] | (dec[n + 1] << 8) | (dec[n + 2] << 16) | (dec[n + 3] << 24)) != c:
+    got = bytes(dec[n:])
+    crc32_into(dec, n, memoryview(dec)[0:n])
+    if dec[n:] != got:
         raise ValueError("crc")
     return bytes(dec[0:n])

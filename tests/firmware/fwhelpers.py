@@ -19,7 +19,9 @@ BIN = Path(sys.executable).parent
 MICROPYTHON = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
 MPY_CROSS = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
 HEAP = "160k"  # about an RP2040's free heap
+_NOT_MODULES = ("__init__", "main", "boot", "manifest")
 
+from magloc.device.flash import compile_mpy, uses_native_code  # noqa: E402
 from magloc.wire import protocol as P  # noqa: E402
 from magloc.wire.framing import FrameDecoder  # noqa: E402
 
@@ -40,11 +42,48 @@ def mpy_dir(tmp_path_factory):
     if MICROPYTHON is None or MPY_CROSS is None:
         pytest.skip("micropython / mpy-cross not installed")
     d = tmp_path_factory.mktemp("mpy")
-    for src in list(FW.glob("*.py")) + list(VB.glob("*.py")):
-        if src.stem in ("__init__", "main", "boot", "manifest"):
-            continue
-        subprocess.run([MPY_CROSS, "-o", str(d / (src.stem + ".mpy")), str(src)], check=True)
+    build_mpy(d)
     return d
+
+
+def build_mpy(d, march="host"):
+    """Firmware + virtual-board modules as .mpy in ``d`` (viper code for ``march``; None: left out)."""
+    srcs = [p for p in list(FW.glob("*.py")) + list(VB.glob("*.py")) if p.stem not in _NOT_MODULES]
+    if march is None:
+        srcs = [p for p in srcs if not uses_native_code(p)]
+    compile_mpy(srcs, Path(d), MPY_CROSS, march)
+
+
+NODE = shutil.which("node")
+MP32 = ROOT / "tools" / "mp32.mjs"
+MP32_PKG = ROOT / "node_modules" / "@micropython" / "micropython-webassembly-pyscript"
+
+
+class Mp32Run:
+    def __init__(self, p):
+        self.out = p.stdout
+        self.err = p.stderr.decode(errors="replace")
+        tail = [ln for ln in self.err.splitlines() if ln.startswith("mp32: heap_total=")][-1].split()
+        self.heap_total = int(tail[1].split("=")[1])
+        self.heap_used = int(tail[2].split("=")[1])
+
+    def json(self):
+        return json.loads(self.out.decode().strip().splitlines()[-1])
+
+
+def mp32(script, *args, dirs=(), heap="1m", cwd=None, timeout=300, extra=()):
+    """Run ``script`` on the 32-bit MicroPython (WebAssembly port under node, tools/mp32.mjs)."""
+    if NODE is None or not MP32_PKG.exists():
+        pytest.skip("32-bit MicroPython not installed (make test runs npm ci)")
+    cmd = [NODE, str(MP32), "--heap", heap]
+    for d in dirs:
+        cmd += ["--dir", str(d)]
+    if cwd is not None:
+        cmd += ["--cwd", str(cwd)]
+    cmd += list(extra)
+    p = subprocess.run(cmd + [str(script)] + [str(a) for a in args], capture_output=True, timeout=timeout)
+    assert p.returncode == 0, p.stderr.decode(errors="replace")[-3000:]
+    return Mp32Run(p)
 
 
 class Result:

@@ -6,15 +6,28 @@ import subprocess
 
 import pytest
 
-from fwhelpers import FW, HEAP, MICROPYTHON, MPY_CROSS
+from fwhelpers import FW, HEAP, MICROPYTHON, MPY_CROSS, compile_mpy, uses_native_code
 
 
 @pytest.mark.parametrize("src", sorted(p.name for p in FW.glob("*.py")))
 def test_mpy_cross_compiles(src, tmp_path):
     if MPY_CROSS is None:
         pytest.skip("mpy-cross not installed")
-    p = subprocess.run([MPY_CROSS, "-o", str(tmp_path / "x.mpy"), str(FW / src)], capture_output=True)
+    arch = ["-march=host"] if uses_native_code(FW / src) else []
+    p = subprocess.run([MPY_CROSS, *arch, "-o", str(tmp_path / "x.mpy"), str(FW / src)], capture_output=True)
     assert p.returncode == 0, p.stderr.decode()
+
+
+@pytest.mark.parametrize("march", ["armv6m", "xtensawin"])  # RP2040, ESP32-S3
+def test_cross_compiles_for_the_boards_viper_included(march, tmp_path):
+    if MPY_CROSS is None:
+        pytest.skip("mpy-cross not installed")
+    out = compile_mpy(sorted(FW.glob("*.py")), tmp_path, MPY_CROSS, march)
+    assert {p.name for p in out if p.suffix == ".py"} == {"main.py", "boot.py"}
+    viper = (tmp_path / "crc_viper.mpy").read_bytes()
+    # .mpy header: magic "M", version 6, then flags whose bits 2.. hold the native arch (py/persistentcode.h)
+    arch = {"armv6m": 4, "xtensawin": 10}[march]
+    assert viper[0] == ord("M") and viper[1] == 6 and viper[2] >> 2 == arch
 
 
 def bench(mpy_dir, cfg, tmp_path, cycles=1000):

@@ -367,14 +367,23 @@ def _find_tool(name: str) -> str | None:
     return shutil.which(name, path=str(Path(sys.executable).parent)) or shutil.which(name)
 
 
-def compile_mpy(files: list[Path], out_dir: Path, mpy_cross: str) -> list[Path]:
+def uses_native_code(src: Path) -> bool:
+    """Whether a firmware file has ``@micropython.viper``/``native`` code (mpy-cross then needs ``-march``)."""
+    return "@micropython.viper" in src.read_text() or "@micropython.native" in src.read_text()
+
+
+def compile_mpy(files: list[Path], out_dir: Path, mpy_cross: str, march: str | None = None) -> list[Path]:
+    """Compile ``files`` into ``out_dir`` (main.py/boot.py stay .py). A file with native code is compiled
+    for ``march`` (an mpy-cross ``-march`` name, "host" for the unix port); with no ``march`` (a board
+    without a native emitter) it stays .py, and the firmware falls back to its pure-Python path."""
     out = []
     for f in files:
-        if f.name in _ENTRY:
+        if f.name in _ENTRY or (uses_native_code(f) and not march):
             out.append(f)
             continue
         dst = out_dir / (f.stem + ".mpy")
-        r = subprocess.run([mpy_cross, "-o", str(dst), str(f)], capture_output=True, text=True, timeout=60)
+        arch = [f"-march={march}"] if uses_native_code(f) else []
+        r = subprocess.run([mpy_cross, *arch, "-o", str(dst), str(f)], capture_output=True, text=True, timeout=60)
         if r.returncode:
             raise DeviceError(f"mpy-cross failed on {f}: {r.stderr.strip()}")
         out.append(dst)
@@ -560,7 +569,8 @@ def flash(
             if cross is None:
                 raise DeviceError("--mpy needs mpy-cross (pip install mpy-cross matching the board's MicroPython)")
             check_mpy(info, mpy_cross_version(cross), port)
-            files = compile_mpy(files, tmpd, cross)
+            arch = _ARCH.get(info.arch, "none")
+            files = compile_mpy(files, tmpd, cross, None if arch == "none" else arch)
         (tmpd / "config.json").write_text(config_json(cfg))
         send = files + [tmpd / "config.json"]
         remove = []
