@@ -190,20 +190,23 @@ def validate_config(cfg: dict) -> dict:
     global _FW_CONFIG
     if _FW_CONFIG is None:
         fw = firmware_dir()
-        saved = sys.modules.get("mlx90393")
+        deps = ("compat", "mlx90393")  # what config.py imports, in dependency order
+        saved = {n: sys.modules.get(n) for n in deps}
         try:
-            spec = importlib.util.spec_from_file_location("mlx90393", fw / "mlx90393.py")
-            mlx = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(mlx)
-            sys.modules["mlx90393"] = mlx  # config.py does `from mlx90393 import ...`
+            for n in deps:
+                spec = importlib.util.spec_from_file_location(n, fw / f"{n}.py")
+                m = importlib.util.module_from_spec(spec)
+                sys.modules[n] = m  # config.py does `from mlx90393 import ...`
+                spec.loader.exec_module(m)
             spec = importlib.util.spec_from_file_location("_magloc_fw_config", fw / "config.py")
             mod = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(mod)
         finally:
-            if saved is None:
-                sys.modules.pop("mlx90393", None)
-            else:
-                sys.modules["mlx90393"] = saved
+            for n, m in saved.items():
+                if m is None:
+                    sys.modules.pop(n, None)
+                else:
+                    sys.modules[n] = m
         _FW_CONFIG = mod
     return _FW_CONFIG.validate(json.loads(json.dumps(cfg)))
 
