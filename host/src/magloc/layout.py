@@ -40,6 +40,7 @@ values (m, T, A·m²)::
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -65,6 +66,32 @@ _ARRAY_DEFAULTS: dict[str, Any] = {
     "i2c": {"id": 0, "scl": None, "sda": None, "freq": 400000},
     "mlx": {"gain_sel": 7, "res": 0, "osr": 0, "dig_filt": 7, "osr2": 0, "burst": 0},
 }
+# [array] keys that `magloc flash` passes to config.json as they are (firmware/config.py checks them).
+FIRMWARE_PASS_THROUGH = ("retry_every", "retries", "watchdog_ms", "tconv_margin_us", "reset_wait_us", "muxes")
+
+# The known keys of every table of a layout file, in one place: any other key is an error naming it
+# and the nearest known one (a typo such as `noize` silently became the default before). A change
+# that adds a key to the format adds it here.
+KNOWN_KEYS: dict[str, set] = {
+    "top level": {"units", "magnet", "array", "sensor"},
+    "[magnet]": {"moment", "remanence", "diameter", "length", "model", "dimensions"},
+    "[[sensor]]": {"id", "position", "noise", "rotation", "channel", "address", "mux"},
+    "[array]": {"board", "filter", "period_us", "i2c", "mlx", *FIRMWARE_PASS_THROUGH},
+    "[array.i2c]": {"id", "scl", "sda", "freq"},
+    "[array.mlx]": {"gain_sel", "res", "osr", "dig_filt", "osr2", "burst"},
+}
+
+
+def check_keys(src, table: str, d: dict, where: str | None = None) -> None:
+    """InputError for the first key of ``d`` not in ``KNOWN_KEYS[table]``, with the nearest known key."""
+    known = KNOWN_KEYS[table]
+    for key in d:
+        if key not in known:
+            near = difflib.get_close_matches(str(key), sorted(known), n=1, cutoff=0.6)
+            hint = f"; did you mean {near[0]}?" if near else f"; known keys: {', '.join(sorted(known))}"
+            raise InputError(f"{src}: unknown key {key} in {where or table}{hint}")
+
+
 # (min, max) for the MLX90393 register fields (datasheet widths).
 _MLX_RANGES = {"gain_sel": (0, 7), "res": (0, 3), "osr": (0, 3), "dig_filt": (0, 7), "osr2": (0, 3), "burst": (0, 63)}
 
@@ -234,9 +261,16 @@ def _fail(src, key, what, value):
     raise InputError(f"{src}: input {key} must be {what}; instead received {value!r}.")
 
 
+# Largest magnitude of any number in a layout (mm, µT, mm for the magnet, A·m²): far beyond a real
+# array, small enough that squares of SI values stay finite (1e300 ended in a LinAlgError).
+_LIMIT = 1e6
+
+
 def _number(src, key, value, *, positive=False):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         _fail(src, key, "a finite number", value)
+    if abs(value) > _LIMIT:
+        _fail(src, key, f"a number of magnitude at most {_LIMIT:g}", value)
     if positive and value <= 0:
         _fail(src, key, "a positive number", value)
     return float(value)
@@ -259,9 +293,7 @@ def _fill_array(table, src):
             sub = table.get(key, {})
             if not isinstance(sub, dict):
                 _fail(src, f"array.{key}", "a table", sub)
-            unknown = set(sub) - set(default)
-            if unknown:
-                _fail(src, f"array.{key}", f"a table with keys from {sorted(default)}", sorted(unknown))
+            check_keys(src, f"[array.{key}]", sub)
             filled = {}
             for k, d in default.items():
                 v = sub.get(k, d)
@@ -277,8 +309,8 @@ def _fill_array(table, src):
             if key in ("filter", "period_us"):
                 v = _integer(src, f"array.{key}", v, 0 if key == "period_us" else 1)
             out[key] = v
-    unknown = set(table) - set(_ARRAY_DEFAULTS)
-    for k in unknown:  # keep extra keys for the firmware configurator, untouched
+    check_keys(src, "[array]", table)
+    for k in set(table) - set(_ARRAY_DEFAULTS):  # firmware keys for `magloc flash`, untouched
         out[k] = table[k]
     return out
 
@@ -287,6 +319,7 @@ def _parse_magnet(doc, src):
     mag = doc.get("magnet")
     if not isinstance(mag, dict):
         _fail(src, "[magnet]", "a table with moment (A·m²) or remanence (T), diameter and length (mm)", mag)
+    check_keys(src, "[magnet]", mag)
     dia = _number(src, "magnet.diameter", mag["diameter"], positive=True) * 1e-3 if "diameter" in mag else None
     length = _number(src, "magnet.length", mag["length"], positive=True) * 1e-3 if "length" in mag else None
     if "moment" in mag:
@@ -331,6 +364,7 @@ def _parse_magnet_model(mag, src, dia, length):
 def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
     """Build a :class:`Layout` from an already parsed TOML document (see the module docstring)."""
     src = source
+    check_keys(src, "top level", doc)
     units = doc.get("units")
     if units != "mm":
         _fail(src, "units", '"mm"', units)
@@ -348,6 +382,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         where = f"sensor[{n}]"
         if not isinstance(s, dict):
             _fail(src, where, "a table", s)
+        check_keys(src, "[[sensor]]", s, f"[[sensor]] number {n + 1}")
         if "id" not in s:
             _fail(src, f"{where}.id", "an integer", None)
         sid = _integer(src, f"{where}.id", s["id"], 0)
@@ -403,7 +438,11 @@ def load_layout(path) -> Layout:
         Unreadable file, TOML syntax error, or a key with a bad value; the message names the file,
         the key and the value.
     """
-    return parse_layout(toml.load(path, "layout"), str(path))
+    layout = parse_layout(toml.load(path, "layout"), str(path))
+    from magloc.localize.acceptance import check_layout  # here: acceptance needs Layout (import cycle)
+
+    check_layout(layout, str(path))
+    return layout
 
 
 # ----------------------------------------------------------------------------------------------

@@ -135,8 +135,15 @@ def _read_table(path):
     return header[1], rows
 
 
-def _floats(path, header, rows, cols, *, allow_nan):
-    """Float matrix (rows, len(cols)) of the named columns, with precise errors."""
+# Largest magnitude accepted per kind of column: far beyond any real value, small enough that the
+# fit's squares stay finite (1e30 µT would overflow the chi-square to inf and then to NaN).
+FIELD_LIMIT_UT = 1e6  # 1 T; the MLX90393 saturates near 0.05 T
+LENGTH_LIMIT_MM = 1e6  # 1 km
+TIME_LIMIT_S = 1e12
+
+
+def _floats(path, header, rows, cols, *, allow_nan, limit=None, unit=""):
+    """Float matrix (rows, len(cols)) of the named columns, with precise errors; ``|v| <= limit``."""
     idx = [header.index(c) for c in cols]
     out = np.empty((len(rows), len(cols)))
     for r, (line, fields) in enumerate(rows):
@@ -151,6 +158,11 @@ def _floats(path, header, rows, cols, *, allow_nan):
             if not math.isfinite(v) and not (allow_nan and math.isnan(v)):
                 what = "missing value" if not text else f"non-finite value {text!r}"
                 raise InputError(f"{path}: line {line}, column {j + 1} ({header[j]}): {what}.")
+            if limit is not None and abs(v) > limit:
+                raise InputError(
+                    f"{path}: line {line}, column {j + 1} ({header[j]}): {text} is out of range "
+                    f"(at most {limit:g} {unit} in magnitude)."
+                )
             out[r, k] = v
     return out
 
@@ -192,8 +204,8 @@ def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
             )
     cols = [f"s{int(i)}_b{c}" for i in layout.ids for c in "xyz"]
     _require(path, header, cols)
-    t = _floats(path, header, rows, ["t"], allow_nan=False)[:, 0]
-    vals = _floats(path, header, rows, cols, allow_nan=nan_policy == "mask")
+    t = _floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
+    vals = _floats(path, header, rows, cols, allow_nan=nan_policy == "mask", limit=FIELD_LIMIT_UT, unit="µT")
     field = vals.reshape(len(rows), layout.n_sensors, 3) * 1e-6
     valid = np.isfinite(field).all(axis=-1)
     field[~valid] = np.nan
@@ -205,7 +217,7 @@ def read_truth(path) -> Truth:
     header, rows = _read_table(path)
     cols = ["t", "x", "y", "z", "mx", "my", "mz"]
     _require(path, header, cols)
-    v = _floats(path, header, rows, cols, allow_nan=False)
+    v = _floats(path, header, rows, cols, allow_nan=False, limit=LENGTH_LIMIT_MM, unit="mm or s")
     axis = v[:, 4:7]
     n = np.linalg.norm(axis, axis=1)
     bad = np.flatnonzero(n < 1e-9)

@@ -19,9 +19,16 @@ def load(path, kind: str) -> dict:
     """The TOML document in ``path``; an InputError naming the file and the ``kind`` of file otherwise."""
     try:
         with open(path, "rb") as fh:
-            return tomllib.load(fh)
+            raw = fh.read()
     except OSError as exc:
         raise InputError(f"{path}: cannot read {kind} file ({exc.strerror}).") from exc
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:  # tomllib would raise it bare (a traceback for random bytes)
+        line = raw.count(b"\n", 0, exc.start) + 1
+        raise InputError(f"{path}: line {line}: not a text file (byte 0x{raw[exc.start]:02x} is not UTF-8).") from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{path}: not valid TOML ({exc}).") from exc
 

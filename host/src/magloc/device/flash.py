@@ -36,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from magloc.errors import DeviceError, InputError, ProtocolError
+from magloc.layout import FIRMWARE_PASS_THROUGH
 from magloc.wire import protocol as P
 
 __all__ = [
@@ -58,7 +59,7 @@ DEFAULT_LAYOUT = Path(__file__).resolve().parents[1] / "data" / "grid4x5.toml"
 _NOT_ON_BOARD = {"manifest.py"}
 _ENTRY = {"main.py", "boot.py"}  # stay .py: the board runs them by name
 # config.json keys a layout's [array] table may carry through untouched (firmware/README.md)
-_PASS_THROUGH = ("retry_every", "retries", "watchdog_ms", "tconv_margin_us", "reset_wait_us", "muxes")
+_PASS_THROUGH = FIRMWARE_PASS_THROUGH
 _RAW_BANNER = b"raw REPL; CTRL-B to exit\r\n"
 
 

@@ -20,6 +20,7 @@ import numpy as np
 
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
+from magloc.localize.acceptance import accept
 from magloc.localize.coldstart import ColdStart
 from magloc.localize.lm_single import lm_single
 from magloc.localize.pose import Unknowns, exp_axis, predict_and_jacobian
@@ -27,6 +28,10 @@ from magloc.localize.pose import Unknowns, exp_axis, predict_and_jacobian
 __all__ = ["TERMINATION_MESSAGES", "FrameResult", "Solution", "Tracker", "cold_solve", "levenberg_marquardt", "solve"]
 
 TERMINATION_MESSAGES = {
+    # -4..-6: the fit stopped but is not a pose (magloc.localize.acceptance, must match its codes).
+    -6: "chi2/dof is implausible: the field is not that of one dipole with the stated noise.",
+    -5: "The pose lies outside the volume the layout can see.",
+    -4: "No magnet: the field is not above the noise.",
     -3: "The measurements or the model are not finite.",
     -2: "Too few valid measurements for the number of unknowns.",
     0: "The maximum number of iterations is exceeded.",
@@ -482,6 +487,7 @@ def solve(
     lost_factor: float = 3.0,
     chunk: int = 2000,
     progress=None,
+    acceptance: bool = True,
     **lm,
 ) -> Solution:
     """Fit the magnet pose in every frame of a recording.
@@ -509,6 +515,10 @@ def solve(
         Frames per vectorized pass in batch mode (bounds memory).
     progress : callable(done, total), optional
         Called after each chunk (batch) or every 100 frames (track).
+    acceptance : bool
+        Apply :func:`magloc.localize.acceptance.classify` (default): a fit is converged only with a
+        magnet above the noise, inside the visible volume, at a plausible chi2/dof. ``False`` keeps
+        the bare termination status (statistics of the estimator itself, e.g. against the bound).
     **lm
         ``max_iter``, ``ftol``, ``xtol`` for :func:`levenberg_marquardt`.
 
@@ -544,13 +554,13 @@ def solve(
         parts = []
         for a in range(0, F, chunk):
             sl = slice(a, min(F, a + chunk))
-            parts.append(
-                cold_solve(layout, field[sl], None if valid is None else valid[sl], unknowns, cold_start, **lm)
-            )
+            vs = None if valid is None else valid[sl]
+            part = cold_solve(layout, field[sl], vs, unknowns, cold_start, **lm)
+            parts.append(accept(part, layout, field[sl], vs, fit_background) if acceptance else part)
             if progress is not None:
                 progress(sl.stop, F)
         return Solution.concatenate(parts) if parts else _empty(unknowns)
-    return _track(layout, field, valid, unknowns, cold_start, lost_factor, progress, **lm)
+    return _track(layout, field, valid, unknowns, cold_start, lost_factor, progress, acceptance, **lm)
 
 
 def _empty(unknowns):
@@ -589,9 +599,11 @@ class Tracker:
         fit_background: bool = False,
         cold_start: ColdStart | None = None,
         lost_factor: float = 3.0,
+        acceptance: bool = True,
         **lm,
     ):
         self.layout = layout
+        self.acceptance = acceptance
         self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
         self.cold = cold_start if cold_start is not None else ColdStart(layout, fit_background=fit_background)
         self.lost_factor = lost_factor
@@ -628,6 +640,8 @@ class Tracker:
             best = cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm)
             if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
                 best = warm
+        if self.acceptance:
+            best = accept(best, self.layout, fr, vf, unk.fit_background)
         if best.status[0] > 0:
             self._prev = best
             red = best.chi2[0] / max(int(best.dof[0]), 1)
@@ -641,7 +655,7 @@ class Tracker:
         return self.update_solution(field, valid)[0]
 
 
-def _track(layout, field, valid, unknowns, cold, lost_factor, progress, **lm):
+def _track(layout, field, valid, unknowns, cold, lost_factor, progress, acceptance=True, **lm):
     F = field.shape[0]
     tracker = Tracker(
         layout,
@@ -649,6 +663,7 @@ def _track(layout, field, valid, unknowns, cold, lost_factor, progress, **lm):
         fit_background=unknowns.fit_background,
         cold_start=cold,
         lost_factor=lost_factor,
+        acceptance=acceptance,
         **lm,
     )
     out = []

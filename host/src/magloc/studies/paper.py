@@ -270,7 +270,9 @@ def run_case(task) -> CaseResult:
     sim = simulate(layout, path, src, config=SENSOR, window=case.window, seed=seed)
     frames = sim.field_ut[case.window - 1 :: case.window] * 1e-6  # independent averages
     cold = ColdStart(layout, heights=SEARCH_HEIGHTS)
-    sol = solver.solve(layout, frames, cold_start=cold)
+    # The bare termination status: the study measures the estimator against the bound, also where a
+    # live run would call the magnet out of sight (magloc.localize.acceptance).
+    sol = solver.solve(layout, frames, cold_start=cold, acceptance=False)
     truth_p = np.broadcast_to(np.array(case.position), (len(frames), 3))
     truth_a = np.broadcast_to(np.array(AXIS), (len(frames), 3))
     pos = metrics.position_error(sol.position, truth_p) / MM
