@@ -10,6 +10,7 @@ import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -312,3 +313,41 @@ def test_cli_vboard_prints_the_port_and_streams(tmp_path, serial_io):
     assert p.returncode == 0, err
     assert "truth in" in err and "stopped" in err
     assert not os.path.exists(d / "ttyVB0")
+
+
+def test_the_vboard_mpremote_hint_works_as_printed(tmp_path):
+    """The two commands `magloc vboard` suggests, run literally (real mpremote): the first leaves the
+    board at the REPL, the second executes code there (it printed a binary dump and failed before)."""
+    import re
+    import shlex
+
+    d = tmp_path / "hint"
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
+    p = subprocess.Popen(
+        [sys.executable, "-m", "magloc", "vboard", "--dir", str(d), "--seconds", "60", "--noise", "0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+    try:
+        port = p.stdout.readline().strip()
+        hint = ""
+        while "mpremote connect" not in hint:
+            hint = p.stderr.readline()
+            assert hint, "vboard exited without its hint"
+        commands = re.findall(r"`([^`]+)`", hint)
+        flash_cmd = next(c for c in commands if c.startswith("magloc flash"))
+        mp_cmd = next(c for c in commands if c.startswith("mpremote"))
+        assert port in flash_cmd and port in mp_cmd
+        r1 = subprocess.run(shlex.split(flash_cmd), capture_output=True, text=True, timeout=120, env=env)
+        assert r1.returncode == 0, r1.stderr
+        r2 = subprocess.run(shlex.split(mp_cmd), capture_output=True, text=True, timeout=60, env=env)
+        assert r2.returncode == 0 and r2.stdout.strip() == "1", (r2.stdout[-300:], r2.stderr[-300:])
+    finally:
+        p.send_signal(2)
+        try:
+            p.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.communicate()

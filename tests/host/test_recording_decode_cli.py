@@ -1,6 +1,7 @@
 """Recording files (SPEC §8) and the `magloc decode` command."""
 
 import json
+import random
 from pathlib import Path
 
 import pytest
@@ -91,4 +92,30 @@ def test_decode_corrupt_recording_header(tmp_path, capsys):
     code, _, err = run_cli(["decode", str(path)], capsys)
     assert code == 1 and "format version 7" in err
     with pytest.raises(InputError):
+        list(iter_chunks(path))
+
+
+@pytest.mark.parametrize("content", [b"", random.Random(3).randbytes(200_000)])
+@pytest.mark.parametrize("summary", [False, True])
+def test_decode_of_garbage_or_nothing_says_no_frame(tmp_path, capsys, content, summary):
+    f = tmp_path / "g.bin"
+    f.write_bytes(content)
+    assert main(["decode", str(f), *(["--summary"] if summary else [])]) == 1
+    err = capsys.readouterr().err
+    assert f"no frame found in {len(content)} bytes" in err and "rejected:" in err and "{" not in err
+    if content:
+        assert "cobs" in err
+
+
+@pytest.mark.parametrize("bit", [0, 13, 79])
+def test_recording_with_a_flipped_header_bit_is_an_error(tmp_path, capsys, bit):
+    path = tmp_path / "r.mlrec"
+    with RecordingWriter(path) as w:
+        w.write(b"\x00" * 10)
+    data = bytearray(path.read_bytes())
+    data[bit // 8] ^= 1 << (bit % 8)
+    path.write_bytes(bytes(data))
+    assert main(["decode", str(path)]) == 1
+    assert "damaged recording header" in capsys.readouterr().err
+    with pytest.raises(InputError, match="damaged"):
         list(iter_chunks(path))

@@ -6,7 +6,8 @@ FILE is either a raw byte capture of the serial line or a recording made by `mag
 Each accepted frame is printed as one JSON object (DATA raw counts as integers; add --cycles to
 print the aligned cycles instead, with the field in µT in sensor-id order). --summary prints only
 the counts: frames by type, rejections by cause (SPEC §2.3) and the alignment counters (SPEC §6:
-gaps, duplicates, restarts, ...).
+gaps, duplicates, restarts, ...). A file in which no frame is found is an error (exit 1) that gives
+the rejection counts.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import json
 import sys
 
 from magloc.errors import InputError
+from magloc.live.loop import counts_text
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder, frame_to_dict
@@ -93,4 +95,11 @@ def run(args) -> int:
         warn(aligner.mismatch)
     if dec.last_version is not None:
         warn(f"device speaks protocol major version {dec.last_version}; this host knows {P.PROTO_MAJOR}")
+    if not dec.accepted:
+        # Empty or garbage: say so (it printed nothing and exited 0 before).
+        rej = {k: v for k, v in dec.rejections.items() if v}
+        raise InputError(
+            f"{args.file}: no frame found in {dec.bytes_in} bytes ({fmt}); rejected: {counts_text(rej)}"
+            + (" (a host-to-device capture? add --to-device)" if not args.to_device and rej.get("type") else "")
+        )
     return 0

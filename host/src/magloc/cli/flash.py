@@ -11,6 +11,9 @@ MLX90393 settings, filter, period). Progress goes to stderr, the summary to stdo
 Works on real boards and on `magloc vboard`'s port. Exit status 1 with `magloc: <reason>` on a missing
 port, a board that does not answer, a port that is not a MicroPython board or not running magloc
 firmware after the reset, an mpy version mismatch, or a HELLO that does not match the layout.
+
+With --stay the firmware is stopped again after the check and the board is left at the REPL, so
+that `mpremote connect P resume ...` works (while the firmware streams, mpremote cannot get a raw REPL).
 """
 
 from __future__ import annotations
@@ -49,6 +52,11 @@ def add_arguments(parser) -> None:
         help="copy nothing: only ask the running board for its HELLO (INFO) and compare it with the layout",
     )
     parser.add_argument(
+        "--stay",
+        action="store_true",
+        help="after the HELLO check, stop the firmware again and leave the board at the REPL (for mpremote)",
+    )
+    parser.add_argument(
         "--firmware",
         default=None,
         metavar="DIR",
@@ -82,4 +90,10 @@ def run(args) -> int:
         f"tconv_us {h.get('tconv_us')}: matches the layout"
     )
     sys.stdout.flush()
+    if args.stay:
+        flashing.take_repl(args.port, args.timeout)
+        print(
+            f'the board is at the REPL: `mpremote connect {args.port} resume exec "print(1)"` talks to it; '
+            f"reset it (or `magloc flash --port {args.port}`) to start the firmware"
+        )
     return 0

@@ -106,8 +106,8 @@ def run(args) -> int:
                 f"truth in {vb.truth_path}"
             )
         log(
-            f"vboard: try `mpremote connect {vb.port} resume exec ...` after `magloc flash`, "
-            f"or `magloc run --port {vb.port}`"
+            f"vboard: try `magloc run --port {vb.port}`, or `magloc flash --port {vb.port} --stay` and then "
+            f'`mpremote connect {vb.port} resume exec "print(1)"` (the firmware streams until --stay stops it)'
         )
         t_end = None if args.seconds is None else time.monotonic() + args.seconds
         while t_end is None or time.monotonic() < t_end:

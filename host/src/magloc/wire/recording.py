@@ -25,10 +25,24 @@ _REC = struct.Struct("<QI")  # t_ns, n
 MAX_CHUNK = 1 << 20
 
 
+def _check_magic(head: bytes, path) -> bool:
+    """True for the magic; InputError for a damaged one (a few bits off); False for a raw capture."""
+    if head == MAGIC:
+        return True
+    if len(head) == len(MAGIC):
+        flipped = sum(bin(a ^ b).count("1") for a, b in zip(head, MAGIC))
+        if flipped <= 8:  # random bytes differ in ~40 of the 80 bits: this was a recording
+            raise InputError(
+                f"{path}: damaged recording header ({flipped} bit(s) of the magic differ); not decoded as a raw capture"
+            )
+    return False
+
+
 def is_recording(path) -> bool:
-    """True if ``path`` starts with the recording magic (else it is a raw byte capture)."""
+    """True if ``path`` starts with the recording magic (else it is a raw byte capture); an
+    InputError if the magic is damaged (a flipped bit must not turn a recording into "raw")."""
     with open(path, "rb") as f:
-        return f.read(len(MAGIC)) == MAGIC
+        return _check_magic(f.read(len(MAGIC)), path)
 
 
 class RecordingWriter:
@@ -111,7 +125,7 @@ def iter_chunks(path, report=None):
     except OSError as exc:
         raise InputError(f"cannot open {path}: {exc.strerror}") from exc
     with f:
-        if f.read(len(MAGIC)) != MAGIC:
+        if not _check_magic(f.read(len(MAGIC)), path):
             f.seek(0)
             while chunk := f.read(65536):
                 yield None, chunk
