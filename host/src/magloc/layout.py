@@ -1,6 +1,6 @@
 """Sensor-array layouts: the :class:`Layout` object and its TOML file format.
 
-A layout file (``*.toml``) describes one array and the magnet it tracks. Lengths in the file are in
+A layout file (``*.toml``) describes one array and the magnet(s) it tracks. Lengths in the file are in
 mm (``units = "mm"`` is the only accepted value), noise in µT; the :class:`Layout` object holds SI
 values (m, T, A·m²)::
 
@@ -11,6 +11,17 @@ values (m, T, A·m²)::
     length = 2.0             # mm, optional with moment
     model = "dipole"         # optional: "dipole" (default), "cylinder" or "cuboid" (exact finite-magnet field)
     dimensions = [2.0, 2.0]  # mm, optional: cylinder [diameter, length], cuboid [x, y, z] (z along the axis)
+    # Several magnets: one [[magnet]] table each (same keys) instead of the single [magnet] table,
+    # each with an optional name (unique; the `magnet` column of the CSV files holds it, or the
+    # magnet's index from 0 when it has none):
+    #   [[magnet]]
+    #   name = "thumb"
+    #   moment = 6.5e-3
+    #   [[magnet]]
+    #   name = "index"
+    #   remanence = 1.3
+    #   diameter = 2.0
+    #   length = 2.0
     [array]                  # optional: firmware wiring and MLX90393 settings (magloc flash / run)
     board = "rp2040"
     filter = 1
@@ -74,7 +85,7 @@ FIRMWARE_PASS_THROUGH = ("retry_every", "retries", "watchdog_ms", "tconv_margin_
 # that adds a key to the format adds it here.
 KNOWN_KEYS: dict[str, set] = {
     "top level": {"units", "magnet", "array", "sensor"},
-    "[magnet]": {"moment", "remanence", "diameter", "length", "model", "dimensions"},
+    "[magnet]": {"name", "moment", "remanence", "diameter", "length", "model", "dimensions"},
     "[[sensor]]": {"id", "position", "noise", "rotation", "channel", "address", "mux"},
     "[array]": {"board", "filter", "period_us", "i2c", "mlx", *FIRMWARE_PASS_THROUGH},
     "[array.i2c]": {"id", "scl", "sda", "freq"},
@@ -94,6 +105,30 @@ def check_keys(src, table: str, d: dict, where: str | None = None) -> None:
 
 # (min, max) for the MLX90393 register fields (datasheet widths).
 _MLX_RANGES = {"gain_sel": (0, 7), "res": (0, 3), "osr": (0, 3), "dig_filt": (0, 7), "osr2": (0, 3), "burst": (0, 63)}
+
+
+_BAD_NAME_CHARS = frozenset(",\"'\\")  # a name goes into CSV cells and JSON strings unquoted
+
+
+def _name_ok(name) -> bool:
+    return isinstance(name, str) and bool(name) and not any(c in _BAD_NAME_CHARS or c.isspace() for c in name)
+
+
+def _check_magnets(magnets) -> tuple:
+    mags = tuple(magnets)
+    if not mags:
+        raise InputError("Input layout must have at least one magnet; instead received none (K = 0).")
+    for m in mags:
+        if m.name is not None and not _name_ok(m.name):
+            raise InputError(
+                "Input magnet name must be a non-empty string without commas, quotes or spaces; "
+                f"instead received {m.name!r}."
+            )
+    labels = [m.name if m.name is not None else str(k) for k, m in enumerate(mags)]
+    dup = sorted({x for x in labels if labels.count(x) > 1})
+    if dup:
+        raise InputError(f"Input magnet names must be unique (index labels included); instead received {dup!r}.")
+    return mags
 
 
 def _frozen(a):
@@ -126,6 +161,10 @@ class Layout:
     magnet_dimensions : tuple of float
         m: the cylinder's ``(diameter, length)`` or the cuboid's ``(x, y, z)`` sides; empty for a dipole
         without a size.
+    magnets : tuple of MagnetSpec
+        The K ≥ 1 magnets. Default: one, from ``moment`` and the ``magnet_*`` attributes, which
+        otherwise describe the first magnet (the single-magnet API). With one magnet, ``moment``
+        wins over ``magnets[0].moment`` (so ``replace(moment=...)`` works).
     channel, address, mux : tuple of (int or None), length S, or None
         Firmware wiring per sensor.
     array : dict
@@ -148,6 +187,7 @@ class Layout:
     mux: tuple | None = None
     array: dict = field(default_factory=lambda: _fill_array({}, "<default>"))
     source: str | None = None
+    magnets: tuple | None = None
 
     def __post_init__(self):
         ids = np.asarray(self.ids, dtype=int).reshape(-1)
@@ -170,13 +210,44 @@ class Layout:
         if not dims and self.magnet_model == "cylinder" and self.magnet_diameter and self.magnet_length:
             dims = (self.magnet_diameter, self.magnet_length)
         object.__setattr__(self, "magnet_dimensions", tuple(float(d) for d in dims))
-        self.magnet  # noqa: B018 (validates model and dimensions)
+        mags = self.magnets
+        if mags is None:
+            dims = self.magnet_dimensions if self.magnet_model != "dipole" else ()
+            mags = (MagnetSpec(moment=self.moment, model=self.magnet_model, dimensions=dims),)
+        mags = _check_magnets(mags)
+        if len(mags) == 1 and mags[0].moment != self.moment:
+            mags = (dataclasses.replace(mags[0], moment=self.moment),)
+        object.__setattr__(self, "magnets", mags)
+        object.__setattr__(self, "moment", mags[0].moment)
+        object.__setattr__(self, "magnet_model", mags[0].model)
+        if mags[0].model != "dipole":
+            object.__setattr__(self, "magnet_dimensions", mags[0].dimensions)
 
     @property
     def magnet(self) -> MagnetSpec:
-        """The magnet's spec (moment, field model, size) for :mod:`magloc.localize.fields`."""
-        dims = self.magnet_dimensions if self.magnet_model != "dipole" else ()
-        return MagnetSpec(moment=self.moment, model=self.magnet_model, dimensions=dims)
+        """The (first) magnet's spec (moment, field model, size) for :mod:`magloc.localize.fields`."""
+        return self.magnets[0]
+
+    @property
+    def n_magnets(self) -> int:
+        """Number of magnets K."""
+        return len(self.magnets)
+
+    @property
+    def moments(self) -> np.ndarray:
+        """(K,) moments, A·m²."""
+        return np.array([m.moment for m in self.magnets])
+
+    @property
+    def magnet_labels(self) -> tuple[str, ...]:
+        """Per magnet: its name, or its index from 0 when it has none (the CSV ``magnet`` column)."""
+        return tuple(m.name if m.name is not None else str(k) for k, m in enumerate(self.magnets))
+
+    def single(self, k: int = 0) -> Layout:
+        """The layout with only magnet ``k`` (for the single-magnet code paths)."""
+        m = self.magnets[k]
+        dims = m.dimensions if m.model != "dipole" else self.magnet_dimensions
+        return self.replace(moment=m.moment, magnet_model=m.model, magnet_dimensions=dims, magnets=(m,))
 
     @property
     def n_sensors(self) -> int:
@@ -315,50 +386,80 @@ def _fill_array(table, src):
     return out
 
 
-def _parse_magnet(doc, src):
-    mag = doc.get("magnet")
+def _parse_magnet(mag, src, where="[magnet]", key="magnet"):
     if not isinstance(mag, dict):
-        _fail(src, "[magnet]", "a table with moment (A·m²) or remanence (T), diameter and length (mm)", mag)
-    check_keys(src, "[magnet]", mag)
-    dia = _number(src, "magnet.diameter", mag["diameter"], positive=True) * 1e-3 if "diameter" in mag else None
-    length = _number(src, "magnet.length", mag["length"], positive=True) * 1e-3 if "length" in mag else None
+        _fail(src, where, "a table with moment (A·m²) or remanence (T), diameter and length (mm)", mag)
+    check_keys(src, "[magnet]", mag, where)
+    dia = _number(src, f"{key}.diameter", mag["diameter"], positive=True) * 1e-3 if "diameter" in mag else None
+    length = _number(src, f"{key}.length", mag["length"], positive=True) * 1e-3 if "length" in mag else None
     if "moment" in mag:
         if "remanence" in mag:
-            _fail(src, "[magnet]", "either moment or remanence, not both", sorted(mag))
-        moment = _number(src, "magnet.moment", mag["moment"], positive=True)
+            _fail(src, where, "either moment or remanence, not both", sorted(mag))
+        moment = _number(src, f"{key}.moment", mag["moment"], positive=True)
     elif "remanence" in mag:
-        br = _number(src, "magnet.remanence", mag["remanence"], positive=True)
+        br = _number(src, f"{key}.remanence", mag["remanence"], positive=True)
         if "dimensions" in mag:
             moment = None  # from the volume of the model's dimensions, see parse_layout
         elif dia is None or length is None:
-            _fail(src, "[magnet]", "diameter and length (mm), or dimensions, together with remanence", sorted(mag))
+            _fail(src, where, "diameter and length (mm), or dimensions, together with remanence", sorted(mag))
         else:
             moment = moment_from_cylinder(br, dia, length)
     else:
-        _fail(src, "[magnet]", "a table with moment (A·m²) or remanence (T), diameter and length (mm)", sorted(mag))
+        _fail(src, where, "a table with moment (A·m²) or remanence (T), diameter and length (mm)", sorted(mag))
     return moment, dia, length
 
 
-def _parse_magnet_model(mag, src, dia, length):
+def _parse_magnet_model(mag, src, dia, length, key="magnet"):
     """``model`` and ``dimensions`` (m) of the [magnet] table; checked against the model."""
     model = mag.get("model", "dipole")
     if model not in MODELS:
-        _fail(src, "magnet.model", f"one of {list(MODELS)}", model)
+        _fail(src, f"{key}.model", f"one of {list(MODELS)}", model)
     dims = mag.get("dimensions")
     if dims is None:
         dims = (dia, length) if model == "cylinder" and dia and length else ()
         if model != "dipole" and not dims:
             need = "[diameter, length]" if model == "cylinder" else "[x, y, z]"
-            _fail(src, "magnet.dimensions", f"given for model {model!r}: {need} in mm", None)
+            _fail(src, f"{key}.dimensions", f"given for model {model!r}: {need} in mm", None)
         return model, tuple(dims)
     n = {"cylinder": 2, "cuboid": 3}.get(model)
     if not (isinstance(dims, list) and (n is None or len(dims) == n) and len(dims) in (2, 3)):
         what = {2: "[diameter, length]", 3: "[x, y, z]"}.get(n, "[diameter, length] or [x, y, z]")
-        _fail(src, "magnet.dimensions", f"a list {what} in mm for model {model!r}", dims)
-    vals = [_number(src, "magnet.dimensions", v) for v in dims]
+        _fail(src, f"{key}.dimensions", f"a list {what} in mm for model {model!r}", dims)
+    vals = [_number(src, f"{key}.dimensions", v) for v in dims]
     if any(v <= 0 for v in vals):
-        _fail(src, "magnet.dimensions", "positive lengths in mm (a magnet with a zero side has no field)", dims)
+        _fail(src, f"{key}.dimensions", "positive lengths in mm (a magnet with a zero side has no field)", dims)
     return model, tuple(v * 1e-3 for v in vals)
+
+
+def _parse_magnet_table(mag, src, where, key):
+    """One magnet table: ``(MagnetSpec, diameter, length)`` (m; None when not given)."""
+    moment, dia, length = _parse_magnet(mag, src, where, key)
+    model, dims = _parse_magnet_model(mag, src, dia, length, key)
+    if moment is None:
+        if model == "dipole":
+            _fail(src, f"{key}.model", '"cylinder" or "cuboid" to take the volume of dimensions with remanence', model)
+        moment = float(mag["remanence"]) * magnet_volume(model, dims) / MU0
+    name = mag.get("name")
+    if name is not None and not _name_ok(name):
+        _fail(src, f"{key}.name", "a non-empty string without commas, quotes or spaces", name)
+    return MagnetSpec(moment=moment, model=model, dimensions=dims if model != "dipole" else (), name=name), dia, length
+
+
+def _parse_magnets(doc, src):
+    """``(specs, first magnet's table, its diameter, its length)`` from ``[magnet]`` or ``[[magnet]]``."""
+    mag = doc.get("magnet")
+    if isinstance(mag, list):
+        if not mag:
+            _fail(src, "[[magnet]]", "at least one magnet table (K = 0 is not a layout)", mag)
+        parsed = [_parse_magnet_table(m, src, f"magnet[{k}]", f"magnet[{k}]") for k, m in enumerate(mag)]
+        specs = [p[0] for p in parsed]
+        labels = [m.name if m.name is not None else str(k) for k, m in enumerate(specs)]
+        dup = sorted({x for x in labels if labels.count(x) > 1})
+        if dup:
+            _fail(src, "[[magnet]] name", "unique across the magnets (index labels included)", dup)
+        return specs, parsed[0][1], parsed[0][2]
+    spec, dia, length = _parse_magnet_table(mag, src, "[magnet]", "magnet")
+    return [spec], dia, length
 
 
 def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
@@ -368,12 +469,8 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
     units = doc.get("units")
     if units != "mm":
         _fail(src, "units", '"mm"', units)
-    moment, dia, length = _parse_magnet(doc, src)
-    model, dims = _parse_magnet_model(doc["magnet"], src, dia, length)
-    if moment is None:
-        if model == "dipole":
-            _fail(src, "magnet.model", '"cylinder" or "cuboid" to take the volume of dimensions with remanence', model)
-        moment = float(doc["magnet"]["remanence"]) * magnet_volume(model, dims) / MU0
+    specs, dia, length = _parse_magnets(doc, src)
+    moment, model, dims = specs[0].moment, specs[0].model, specs[0].dimensions
     sensors = doc.get("sensor")
     if not isinstance(sensors, list) or not sensors:
         _fail(src, "[[sensor]]", "a non-empty array of tables", sensors)
@@ -426,6 +523,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         mux=opt(mux),
         array=_fill_array(doc.get("array", {}), src),
         source=src,
+        magnets=tuple(specs),
     )
 
 
@@ -451,15 +549,22 @@ def load_layout(path) -> Layout:
 
 def dump_layout(layout: Layout, path) -> None:
     """Write ``layout`` as a TOML file that :func:`load_layout` reads back to an equal layout."""
-    lines = ['units = "mm"', "", "[magnet]", f"moment = {toml.format_value(layout.moment)}  # A·m²"]
-    if layout.magnet_diameter is not None:
-        lines.append(f"diameter = {toml.format_value(layout.magnet_diameter * 1e3)}  # mm")
-    if layout.magnet_length is not None:
-        lines.append(f"length = {toml.format_value(layout.magnet_length * 1e3)}  # mm")
-    if layout.magnet_model != "dipole":
-        lines.append(f"model = {toml.format_value(layout.magnet_model)}")
-    if layout.magnet_dimensions:
-        lines.append(f"dimensions = {toml.format_value([d * 1e3 for d in layout.magnet_dimensions])}  # mm")
+    lines = ['units = "mm"']
+    single = layout.n_magnets == 1 and layout.magnets[0].name is None
+    for k, mag in enumerate(layout.magnets):
+        lines += ["", "[magnet]" if single else "[[magnet]]"]
+        if mag.name is not None:
+            lines.append(f"name = {toml.format_value(mag.name)}")
+        lines.append(f"moment = {toml.format_value(mag.moment)}  # A·m²")
+        if k == 0 and layout.magnet_diameter is not None:
+            lines.append(f"diameter = {toml.format_value(layout.magnet_diameter * 1e3)}  # mm")
+        if k == 0 and layout.magnet_length is not None:
+            lines.append(f"length = {toml.format_value(layout.magnet_length * 1e3)}  # mm")
+        if mag.model != "dipole":
+            lines.append(f"model = {toml.format_value(mag.model)}")
+        dims = layout.magnet_dimensions if k == 0 else mag.dimensions
+        if dims:
+            lines.append(f"dimensions = {toml.format_value([d * 1e3 for d in dims])}  # mm")
     arr = layout.array or {}
     scalars = {k: v for k, v in arr.items() if not isinstance(v, dict) and v is not None}
     tables = {k: v for k, v in arr.items() if isinstance(v, dict)}

@@ -9,6 +9,11 @@
   (:data:`magloc.localize.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
   ``nan`` pose and uncertainties.
 * **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading).
+* **Several magnets** (a layout with K > 1 magnets, or a named magnet): poses and truth are in
+  *long* format, one row per frame and magnet, with a ``magnet`` column after ``t`` that holds the
+  magnet's name from the layout, or its index from 0 when it has none. A joint fit's rows also
+  carry ``inflation`` (how much the other magnets inflate this one's position uncertainty; status
+  -4 when the magnets are too close to separate).
 
 Lines starting with ``#`` are comments; the writers put one stating the units first. Every reading
 error names the file, the line and the column.
@@ -31,12 +36,14 @@ from magloc.errors import InputError
 from magloc.layout import Layout
 
 __all__ = [
+    "MULTI_POSE_COLUMNS",
     "POSE_COLUMNS",
     "Samples",
     "Truth",
     "read_poses",
     "read_samples",
     "read_truth",
+    "read_truth_multi",
     "write_poses",
     "write_samples",
     "write_truth",
@@ -60,6 +67,7 @@ POSE_COLUMNS = (
     "chi2",
     "status",
 )
+MULTI_POSE_COLUMNS = ("t", "magnet", *POSE_COLUMNS[1:], "inflation")
 _POSE_UNITS = (
     "# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
     "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
@@ -213,8 +221,42 @@ def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
 
 
 def read_truth(path) -> Truth:
-    """Read a truth (or poses) CSV: ``t,x,y,z,mx,my,mz`` in s, mm and a (normalized) axis."""
+    """Read a truth (or poses) CSV: ``t,x,y,z,mx,my,mz`` in s, mm and a (normalized) axis.
+
+    A long-format file (``magnet`` column) is an error here: use :func:`read_truth_multi`."""
     header, rows = _read_table(path)
+    if "magnet" in header:
+        labels = sorted({r[1][header.index("magnet")] for r in rows})
+        if len(labels) > 1:
+            raise InputError(
+                f"{path}: holds {len(labels)} magnets ({', '.join(labels)}); a single-magnet truth was expected."
+            )
+    return _truth_rows(path, header, rows)
+
+
+def read_truth_multi(path, labels=None) -> dict:
+    """Read a truth CSV with a ``magnet`` column: ``{label: Truth}`` in file order of first appearance.
+
+    ``labels`` (the layout's magnet labels) must match the file's set when given; a file without
+    the column is one magnet labelled ``"0"``.
+    """
+    header, rows = _read_table(path)
+    if "magnet" not in header:
+        out = {"0": _truth_rows(path, header, rows)}
+    else:
+        j = header.index("magnet")
+        groups: dict = {}
+        for r in rows:
+            groups.setdefault(r[1][j], []).append(r)
+        out = {k: _truth_rows(path, header, v) for k, v in groups.items()}
+    if labels is not None and set(out) != set(labels):
+        raise InputError(
+            f"{path}: magnets {sorted(out)} do not match the layout's {list(labels)} (solved with the wrong K?)."
+        )
+    return out if labels is None else {k: out[k] for k in labels}
+
+
+def _truth_rows(path, header, rows) -> Truth:
     cols = ["t", "x", "y", "z", "mx", "my", "mz"]
     _require(path, header, cols)
     v = _floats(path, header, rows, cols, allow_nan=False, limit=LENGTH_LIMIT_MM, unit="mm or s")
@@ -230,9 +272,12 @@ def read_poses(path) -> dict:
     """Read a poses CSV into a dict of arrays (columns of :data:`POSE_COLUMNS` present; units as in the file)."""
     header, rows = _read_table(path)
     _require(path, header, ["t", "x", "y", "z", "mx", "my", "mz", "converged"])
-    cols = [c for c in POSE_COLUMNS if c in header]
+    cols = [c for c in MULTI_POSE_COLUMNS if c in header and c != "magnet"]
     v = _floats(path, header, rows, cols, allow_nan=True)
-    return {c: v[:, k] for k, c in enumerate(cols)}
+    out = {c: v[:, k] for k, c in enumerate(cols)}
+    if "magnet" in header:
+        out["magnet"] = np.array([r[1][header.index("magnet")] for r in rows])
+    return out
 
 
 @contextlib.contextmanager
@@ -258,19 +303,27 @@ def write_samples(dest, t, field, ids) -> None:
             fh.write(f"{float(t[k]):.6f}," + ",".join(cells) + "\n")
 
 
-def write_truth(dest, t, position, axis) -> None:
-    """Write a truth CSV from ``position`` (F, 3) m and ``axis`` (F, 3)."""
+def write_truth(dest, t, position, axis, labels=None) -> None:
+    """Write a truth CSV from ``position`` (F, 3) m and ``axis`` (F, 3); with ``labels`` (K magnet
+    labels) ``position``/``axis`` are (F, K, 3) and the file is in long format (``magnet`` column)."""
     with _sink(dest) as fh:
         fh.write("# magloc truth: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north\n")
-        fh.write("t,x,y,z,mx,my,mz\n")
+        fh.write("t,x,y,z,mx,my,mz\n" if labels is None else "t,magnet,x,y,z,mx,my,mz\n")
         for k in range(len(t)):
-            p = np.asarray(position[k]) * 1e3
-            a = np.asarray(axis[k])
-            fh.write(f"{float(t[k]):.6f},{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
+            for j, label in enumerate([None] if labels is None else labels):
+                p = np.asarray(position[k] if label is None else position[k][j]) * 1e3
+                a = np.asarray(axis[k] if label is None else axis[k][j])
+                lab = "" if label is None else f"{label},"
+                fh.write(f"{float(t[k]):.6f},{lab}{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
 
 
 def write_poses(dest, t, solution) -> None:
-    """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame)."""
+    """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame), or for a
+    :class:`magloc.localize.joint.JointSolution` in long format (one row per frame and magnet)."""
+    if hasattr(solution, "labels"):
+        if solution.labels != ("0",):
+            return _write_joint_poses(dest, t, solution)
+        solution = solution.magnet_solution(0)  # one unnamed magnet: today's format
     with _sink(dest) as fh:
         fh.write(_POSE_UNITS + "\n")
         fh.write(",".join(POSE_COLUMNS) + "\n")
@@ -279,12 +332,36 @@ def write_poses(dest, t, solution) -> None:
         sa = np.degrees(solution.sigma_angle)
         for k in range(len(t)):
             if ok[k]:
-                p = solution.position[k] * 1e3
-                a = solution.axis[k]
-                pose = f"{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f},{sp[k]:.5f},{sa[k]:.5f}"
+                pose = _pose_cells(solution.position[k], solution.axis[k], sp[k], sa[k])
             else:
                 pose = ",".join(["nan"] * 8)
             fh.write(
                 f"{float(t[k]):.6f},{pose},{solution.residual_rms[k] * 1e6:.5f},{int(solution.iterations[k])},"
                 f"{int(ok[k])},{solution.moment[k]:.6e},{solution.chi2[k]:.4f},{int(solution.status[k])}\n"
             )
+
+
+def _pose_cells(position, axis, sigma_pos_mm, sigma_angle_deg) -> str:
+    """``x,y,z,mx,my,mz,sigma_pos,sigma_angle`` cells: position m -> mm, axis, 1σ mm and deg."""
+    p, a = np.asarray(position) * 1e3, axis
+    return f"{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f},{sigma_pos_mm:.5f},{sigma_angle_deg:.5f}"
+
+
+def _write_joint_poses(dest, t, sol) -> None:
+    with _sink(dest) as fh:
+        fh.write(_POSE_UNITS + "; long format: one row per frame and magnet; inflation >= 1 (status -4: too close)\n")
+        fh.write(",".join(MULTI_POSE_COLUMNS) + "\n")
+        sp = sol.sigma_position * 1e3
+        sa = np.degrees(sol.sigma_angle)
+        for f in range(len(t)):
+            ok = bool(sol.status[f] > 0)
+            tail = f"{sol.residual_rms[f] * 1e6:.5f},{int(sol.iterations[f])},{int(ok)}"
+            for k, label in enumerate(sol.labels):
+                if ok:
+                    pose = _pose_cells(sol.position[f, k], sol.axis[f, k], sp[f, k], sa[f, k])
+                else:
+                    pose = ",".join(["nan"] * 8)
+                fh.write(
+                    f"{float(t[f]):.6f},{label},{pose},{tail},{sol.moment[f, k]:.6e},{sol.chi2[f]:.4f},"
+                    f"{int(sol.status[f])},{sol.inflation[f, k]:.4f}\n"
+                )

@@ -4,7 +4,9 @@
   magloc simulate --layout L --path circle:0,0,40:30 --axis tangent --steps 500 --filter 4 --magnet cylinder
 
 Path forms (mm): static:X,Y,Z | line:X0,Y0,Z0:X1,Y1,Z1 | circle:CX,CY,CZ:R | grid:X0,X1,NX:Y0,Y1,NY:Z0,Z1,NZ |
-random:X0,Y0,Z0:X1,Y1,Z1 | csv:TRUTH.csv. The MLX90393 settings come from the layout's [array.mlx]
+random:X0,Y0,Z0:X1,Y1,Z1 | csv:TRUTH.csv. A layout with K magnets takes K --path options (and one
+--axis for all, or K), in the order of its [[magnet]] tables; the truth CSV is then in long format
+(`magnet` column). The MLX90393 settings come from the layout's [array.mlx]
 table unless given; the noise table is an assumption (UNVERIFIED, see magloc.sim.sensor). The same
 --seed gives the same files.
 """
@@ -27,11 +29,18 @@ def _vec3(text: str, name: str) -> np.ndarray:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--layout", required=True, type=Path, help="layout TOML")
-    parser.add_argument("--path", required=True, help="magnet path (forms above; mm)")
+    parser.add_argument(
+        "--path", required=True, action="append", help="magnet path (forms above; mm); once per magnet of the layout"
+    )
     parser.add_argument("--steps", type=int, default=100, help="samples (static, line, circle, random)")
     parser.add_argument("--rate", type=float, default=50.0, help="sample rate, Hz (default 50)")
     parser.add_argument("--repeat", type=int, default=1, help="hold each pose for this many samples")
-    parser.add_argument("--axis", default="0,0,1", help="magnet axis MX,MY,MZ, 'random' or 'tangent' (circle)")
+    parser.add_argument(
+        "--axis",
+        action="append",
+        default=None,
+        help="magnet axis MX,MY,MZ, 'random' or 'tangent' (circle); once, or once per --path (default 0,0,1)",
+    )
     parser.add_argument(
         "--magnet",
         choices=("layout", "dipole", "cylinder"),
@@ -76,10 +85,25 @@ def run(args) -> int:
             f"Input --steps and --repeat must be positive; instead received {args.steps!r}, {args.repeat!r}."
         )
     rng = np.random.default_rng(np.random.SeedSequence([args.seed, 1]))
-    axis = args.axis if args.axis in ("random", "tangent") else _vec3(args.axis, "axis")
-    path = parse_path(args.path, args.steps, args.rate, axis, rng)
-    if args.repeat > 1:
-        path = path.repeat(args.repeat, args.rate)
+    K = layout.n_magnets
+    if len(args.path) != K:
+        raise InputError(
+            f"Input --path must be given once per magnet of the layout ({K}); instead received {len(args.path)}."
+        )
+    axes = args.axis or ["0,0,1"]
+    if len(axes) not in (1, K):
+        raise InputError(f"Input --axis must be given once or {K} times; instead received {len(axes)}.")
+    axes = axes * K if len(axes) == 1 else axes
+    paths = []
+    for spec, ax in zip(args.path, axes, strict=True):
+        axis = ax if ax in ("random", "tangent") else _vec3(ax, "axis")
+        p = parse_path(spec, args.steps, args.rate, axis, rng)
+        paths.append(p.repeat(args.repeat, args.rate) if args.repeat > 1 else p)
+    if len({len(p) for p in paths}) != 1:
+        raise InputError(
+            f"Input --path options must give paths of one length; instead received {[len(p) for p in paths]}."
+        )
+    path = paths[0] if K == 1 else paths
     noise = None if args.noise is None else NoiseTable.constant(args.noise)
     base = sensor_config(layout, noise)
     overrides = {k: getattr(args, k) for k in ("gain_sel", "res", "osr", "dig_filt") if getattr(args, k) is not None}
@@ -107,7 +131,7 @@ def run(args) -> int:
     write_simulation(sim, layout, args.out, args.truth)
     n_sat = int(sim.saturated.sum())
     print(
-        f"simulate: {len(path)} samples × {layout.n_sensors} sensors, W = {window}, "
+        f"simulate: {len(paths[0])} samples × {layout.n_sensors} sensors × {K} magnet(s), W = {window}, "
         f"lsb {sim.config.sensitivity[0]:.3g}/{sim.config.sensitivity[2]:.3g} µT, noise "
         f"{sim.config.sigma_ut[0]:.3g} µT; {n_sat} saturated sensor-samples",
         file=sys.stderr,

@@ -4,20 +4,32 @@ Reads a layout (TOML) and samples (CSV, µT), optionally subtracts a background 
 a calibration (CAL.toml), fits the 5-DOF pose per frame and writes
 t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,iterations,converged,moment,chi2,status
 (mm, unit axis, mm, deg, µT) to --out or stdout. A frame whose fit fails gets converged=0 and nan pose.
+
+A layout with several magnets ([[magnet]] tables) is fitted jointly and written in long format (one
+row per frame and magnet, `magnet` column; see magloc.samples). With --mode track, --motion cv runs the
+constant-velocity filter (process noise --accel-noise, --angular-noise) and reports filtered poses.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 
+import numpy as np
+
+from magloc.errors import InputError
 from magloc.layout import load_layout
 from magloc.localize.background import load_background
 from magloc.localize.calibration import apply_calibration, load_calibration
 from magloc.localize.coldstart import ColdStart
+from magloc.localize.joint import ILL_CONDITIONED, solve_joint
+from magloc.localize.motion import MOTIONS, MotionModel
+from magloc.localize.multitrack import track
 from magloc.localize.solver import solve
 from magloc.samples import read_samples, write_poses
 
 _PROGRESS_MIN_FRAMES = 2000
+_POOR_CHI2 = 3.0  # chi²/dof above this: the model (or the number of magnets) does not fit the data
 
 
 def add_arguments(parser) -> None:
@@ -48,7 +60,35 @@ def add_arguments(parser) -> None:
         default="raise",
         help="missing/NaN sample values: raise an error, or exclude that sensor in that frame",
     )
+    add_motion_arguments(parser)
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+
+
+def add_motion_arguments(parser) -> None:
+    """--motion, --accel-noise, --angular-noise (shared by solve, run, replay)."""
+    parser.add_argument(
+        "--motion",
+        choices=MOTIONS,
+        default="none",
+        help="tracking motion model: none (frame by frame) or cv (constant-velocity filter) (default: none)",
+    )
+    parser.add_argument(
+        "--accel-noise",
+        type=float,
+        default=MotionModel.accel,
+        help="cv process noise: white-acceleration spectral density, m/s²/√Hz (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--angular-noise",
+        type=float,
+        default=math.degrees(MotionModel.angular),
+        help="cv process noise of the axis: angular-acceleration spectral density, deg/s²/√Hz (default: %(default).0f)",
+    )
+
+
+def motion_model(args) -> MotionModel:
+    """The --accel-noise / --angular-noise options as a MotionModel (SI)."""
+    return MotionModel(accel=args.accel_noise, angular=math.radians(args.angular_noise))
 
 
 def _progress_bar(done: int, total: int) -> None:
@@ -66,7 +106,12 @@ def run(args) -> int:
     field, layout = apply_calibration(layout, samples.field, cal, bg)
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
-    cold = ColdStart(layout, fit_background=args.fit_background, side=args.side)
+    cold = ColdStart(layout.single(0), fit_background=args.fit_background, side=args.side)
+    if args.motion != "none" and args.mode != "track":
+        raise InputError(f"Input --motion {args.motion} needs --mode track; instead received --mode {args.mode}.")
+    joint = layout.magnet_labels != ("0",) or args.motion != "none"  # K > 1 or named: long format
+    if joint:
+        return _run_joint(args, layout, samples, field, cold, progress)
     sol = solve(
         layout,
         field,
@@ -78,7 +123,52 @@ def run(args) -> int:
         progress=progress,
     )
     write_poses(args.out, samples.t, sol)
-    failed = int((~sol.converged).sum())
-    if failed:
-        print(f"magloc solve: {failed} of {F} frames did not converge (converged=0 rows)", file=sys.stderr)
+    report(F, sol, None)
     return 0
+
+
+def _run_joint(args, layout, samples, field, cold, progress) -> int:
+    """K magnets (or the motion filter): joint batch fit or tracking, long-format poses."""
+    kw = {"fit_moment": args.fit_moment, "fit_background": args.fit_background}
+    if args.mode == "batch":
+        sol = solve_joint(layout, field, valid=samples.valid, cold_start=cold, progress=progress, **kw)
+        stats = None
+    else:
+        dt = float(np.median(np.diff(samples.t))) if len(samples.t) > 1 else 0.02
+        sol, stats = track(
+            layout,
+            field,
+            t=samples.t,
+            valid=samples.valid,
+            progress=progress,
+            motion=args.motion,
+            model=motion_model(args),
+            dt=dt if dt > 0 else 0.02,
+            cold_start=cold,
+            **kw,
+        )
+    write_poses(args.out, samples.t, sol)
+    F = len(sol)
+    report(F, sol, stats)
+    return 0
+
+
+def report(F, sol, stats) -> None:
+    """Counts on stderr: failed and too-close frames, frames the model does not explain, tracking counts."""
+    failed = int(np.count_nonzero(sol.status <= 0))
+    close = int(np.count_nonzero(sol.status == ILL_CONDITIONED))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        poor = int(np.count_nonzero((sol.status > 0) & ~(sol.chi2 / np.maximum(sol.dof, 1) <= _POOR_CHI2)))
+    if failed:
+        print(
+            f"magloc solve: {failed} of {F} frames without a pose ({close} with magnets too close to separate)",
+            file=sys.stderr,
+        )
+    if poor:
+        print(
+            f"magloc solve: {poor} of {F} frames have chi²/dof > {_POOR_CHI2:g}: the model does not explain the data "
+            f"(is the number of magnets in the layout, {getattr(sol, 'n_magnets', 1)}, right?)",
+            file=sys.stderr,
+        )
+    if stats is not None:
+        print(f"magloc solve: tracking: {stats.summary()}", file=sys.stderr)

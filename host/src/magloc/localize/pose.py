@@ -28,7 +28,7 @@ import numpy as np
 from magloc.localize.fields import MagnetSpec, magnet_field, magnet_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 
-__all__ = ["Unknowns", "exp_axis", "predict", "predict_and_jacobian", "tangent_basis"]
+__all__ = ["Unknowns", "exp_axis", "pose_columns", "predict", "predict_and_jacobian", "tangent_basis"]
 
 
 @dataclass(frozen=True)
@@ -141,13 +141,28 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
         B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
     else:
         B, dp, du, dm = magnet_jacobian(magnet, sensor_pos, position, axis, moment, exact=exact)
-    e1, e2 = tangent_basis(axis)
-    cols = [dp, np.einsum("fsij,fj->fsi", du, e1)[..., None], np.einsum("fsij,fj->fsi", du, e2)[..., None]]
-    if unknowns.fit_moment:
-        cols.append(dm[..., None])
+    cols = [pose_columns(dp, du, dm, axis, unknowns.fit_moment)]
     if background is not None:
         B = B + background[:, None, :]
     if unknowns.fit_background:
         cols.append(np.broadcast_to(np.eye(3), B.shape + (3,)))
     jac = np.concatenate(cols, axis=-1)
     return to_sensor_frame(B, rotations), jacobian_to_sensor_frame(jac, rotations)
+
+
+def pose_columns(dB_dpos, dB_daxis, dB_dmoment, axis, fit_moment: bool):
+    """Jacobian columns ``(..., S, 3, 5 or 6)`` of one magnet's pose block from the model's derivatives.
+
+    ``dB_dpos``, ``dB_daxis`` (..., S, 3, 3) and ``dB_dmoment`` (..., S, 3) as
+    :func:`magloc.localize.model.dipole_jacobian`; ``axis`` (..., 3). The axis columns are the
+    derivatives along the tangent basis ``(e1, e2)`` of :func:`tangent_basis`.
+    """
+    e1, e2 = tangent_basis(axis)
+    cols = [
+        dB_dpos,
+        np.einsum("...sij,...j->...si", dB_daxis, e1)[..., None],
+        np.einsum("...sij,...j->...si", dB_daxis, e2)[..., None],
+    ]
+    if fit_moment:
+        cols.append(dB_dmoment[..., None])
+    return np.concatenate(cols, axis=-1)

@@ -17,6 +17,7 @@ gives the same output, bit for bit.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -112,8 +113,8 @@ class SensorErrors:
 
 def sensor_fields(
     layout,
-    path: MagnetPath,
-    source: Source | None = None,
+    path: MagnetPath | Sequence[MagnetPath],
+    source: Source | Sequence[Source] | None = None,
     *,
     errors: SensorErrors | None = None,
     earth: np.ndarray | None = None,
@@ -126,10 +127,10 @@ def sensor_fields(
     ----------
     layout : magloc.layout.Layout
         The array (positions, rotations, moment).
-    path : MagnetPath
-        T poses (m, unit axis).
-    source : PointDipole or Cylinder, optional
-        Default: a point dipole with the layout's moment.
+    path : MagnetPath, or a sequence of K of them
+        T poses (m, unit axis); with K paths (one per magnet, same T) the fields are summed.
+    source : PointDipole, Cylinder or FiniteMagnet, or a sequence of K of them, optional
+        Default: each magnet of the layout with its own model.
     errors : SensorErrors, optional
         Placement, mounting, gain and offset errors (default none).
     earth : ndarray, shape (3,), optional
@@ -148,12 +149,19 @@ def sensor_fields(
     >>> B.shape
     (2, 20, 3)
     """
-    source = source_from_layout(layout, "layout") if source is None else source
+    paths = [path] if isinstance(path, MagnetPath) else list(path)
+    if source is None:
+        sources = [source_from_layout(layout.single(k), "layout") for k in range(min(len(paths), layout.n_magnets))]
+    else:
+        sources = list(source) if isinstance(source, (list, tuple)) else [source]
+    if len(sources) != len(paths) or len({p.position.shape for p in paths}) != 1:
+        msg = f"Input paths and sources must pair up with equal lengths; instead received {len(paths)} paths, "
+        raise InputError(msg + f"{len(sources)} sources.")
     S = layout.n_sensors
     pos = np.asarray(layout.positions, float)
     if errors is not None:
         pos = pos + errors.position
-    B = source.field(pos, path.position, path.axis)  # (T, S, 3) array frame
+    B = sum(src.field(pos, p.position, p.axis) for src, p in zip(sources, paths, strict=True))  # (T, S, 3)
     if earth is not None:
         B = B + np.asarray(earth, float).reshape(3)
     B = to_sensor_frame(B, layout.rotations)
@@ -188,8 +196,8 @@ class Simulation:
         The host's samples: ``counts × lsb``, µT, sensor axes.
     saturated : ndarray, shape (T, S), bool
         An axis of the latest conversion sat at its rail (status SATURATED).
-    truth : MagnetPath
-        The poses.
+    truth : MagnetPath, or a list of K
+        The poses (as ``path`` was given).
     config : SensorConfig
     window : int
         Moving-average window W.
@@ -206,7 +214,7 @@ class Simulation:
 
 def simulate(
     layout,
-    path: MagnetPath,
+    path: MagnetPath | Sequence[MagnetPath],
     source: Source | str = "layout",
     *,
     config: SensorConfig | None = None,
@@ -220,10 +228,10 @@ def simulate(
     Parameters
     ----------
     layout : magloc.layout.Layout
-    path : MagnetPath
+    path : MagnetPath, or a sequence of K (one per magnet of the layout, in its order)
         One pose per sample period.
-    source : PointDipole, Cylinder, FiniteMagnet, or {'dipole', 'cylinder', 'layout'}
-        The magnet (strings build it from the layout's magnet table; 'layout' takes its model).
+    source : PointDipole, Cylinder, FiniteMagnet, a sequence of K of them, or {'dipole', 'cylinder', 'layout'}
+        The magnet(s) (strings build them from the layout's magnet tables; 'layout' takes each one's model).
     config : SensorConfig, optional
         Default: the layout's ``[array.mlx]`` settings with the default noise table.
     window : int
@@ -238,7 +246,10 @@ def simulate(
     Simulation
     """
     if isinstance(source, str):
-        source = source_from_layout(layout, source)
+        if isinstance(path, MagnetPath):
+            source = source_from_layout(layout, source)
+        else:
+            source = [source_from_layout(layout.single(k), source) for k in range(len(path))]
     config = sensor_config(layout) if config is None else config
     B = sensor_fields(layout, path, source, errors=errors, earth=earth)
     rng = None if seed is None else np.random.default_rng(seed)
@@ -246,7 +257,9 @@ def simulate(
     lo, hi = count_limits(config.res)
     saturated = np.any((raw <= lo) | (raw >= hi), axis=-1)
     counts = moving_average(raw, window)
-    return Simulation(path.t, counts, to_field_ut(counts, config), saturated, path, config, window)
+    t = path.t if isinstance(path, MagnetPath) else path[0].t
+    truth = path if isinstance(path, MagnetPath) else list(path)
+    return Simulation(t, counts, to_field_ut(counts, config), saturated, truth, config, window)
 
 
 def write_simulation(sim: Simulation, layout, samples_path, truth_path=None) -> None:
@@ -255,4 +268,13 @@ def write_simulation(sim: Simulation, layout, samples_path, truth_path=None) -> 
 
     samples.write_samples(samples_path, sim.t, sim.field_ut * 1e-6, layout.ids)
     if truth_path is not None:
-        samples.write_truth(truth_path, sim.t, sim.truth.position, sim.truth.axis)
+        if isinstance(sim.truth, MagnetPath):
+            labels = None if layout.magnet_labels == ("0",) else layout.magnet_labels[:1]
+            pos, ax = sim.truth.position, sim.truth.axis
+            if labels is not None:
+                pos, ax = pos[:, None], ax[:, None]
+        else:
+            labels = layout.magnet_labels[: len(sim.truth)]
+            pos = np.stack([p.position for p in sim.truth], axis=1)
+            ax = np.stack([p.axis for p in sim.truth], axis=1)
+        samples.write_truth(truth_path, sim.t, pos, ax, labels)

@@ -1,0 +1,616 @@
+"""Joint fit of K magnets: one batched Levenberg-Marquardt over all K poses, and a K-magnet cold start.
+
+The unknowns of a frame are the K pose blocks of :mod:`magloc.localize.magnets` (5 each, 6 with the
+moment) and, when asked, one uniform background: ``N = 5K (+K) (+3)``. The cost is the noise-
+weighted residual of the *summed* field, as in :mod:`magloc.localize.solver` for one magnet, and the
+covariance ``(JᵀJ)⁻¹`` of the whitened joint Jacobian holds each magnet's block and the blocks
+between magnets.
+
+**Too close to separate.** When two magnets come close, their fields become nearly
+interchangeable and the joint covariance ill-conditioned: each magnet's position uncertainty in
+the joint fit grows far beyond what it would be with the other magnet's pose known. The ratio of
+the two (``inflation``, ≥ 1 per magnet) is reported per frame, and a converged frame whose largest
+inflation exceeds ``max_inflation`` gets status :data:`ILL_CONDITIONED` instead of a silent pose.
+
+**Cold start without a prior** (:func:`cold_joint`): find the strongest magnet with the
+single-magnet cold start (grid search + linear moment, then LM with the moment free), subtract its
+fitted field, find the next, and so on until K are found; this is done from each of the first
+magnet's ``n_starts`` grid candidates, and every resulting set is refined jointly; the lowest chi²
+is kept. Magnets found this way are matched to the layout's magnets by moment (closest first), as
+nothing else tells them apart without a prior (equal moments: by increasing x). SI units throughout (m, T, A·m², rad).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from magloc.errors import InputError, LocalizationError
+from magloc.layout import Layout
+from magloc.localize.coldstart import ColdStart
+from magloc.localize.magnets import block_size, joint_names, predict_joint, predict_joint_and_jacobian
+from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame
+from magloc.localize.pose import Unknowns, exp_axis
+from magloc.localize.solver import TERMINATION_MESSAGES, cold_solve, levenberg_marquardt
+
+__all__ = ["ILL_CONDITIONED", "JOINT_MESSAGES", "JointSolution", "check_unknowns", "cold_joint", "joint_lm"]
+
+ILL_CONDITIONED = -4
+JOINT_MESSAGES = dict(TERMINATION_MESSAGES)
+JOINT_MESSAGES[ILL_CONDITIONED] = "Magnets too close to separate: the joint covariance is ill-conditioned."
+_LAMBDA0, _LAMBDA_MAX = 1e-3, 1e10  # as in magloc.localize.solver
+
+
+@dataclass(frozen=True, eq=False)
+class JointSolution:
+    """Joint fits of F frames with K magnets. SI units (m, A·m², T, rad).
+
+    Attributes
+    ----------
+    position, axis : ndarray, shape (F, K, 3)
+    moment : ndarray, shape (F, K)
+    background : ndarray, shape (F, 3)
+        Zeros when not estimated.
+    covariance : ndarray, shape (F, N, N)
+        Joint, in the order of ``names``; NaN when the fit failed.
+    inflation : ndarray, shape (F, K)
+        Joint position RMS uncertainty of each magnet over its value with the other magnets' poses
+        known (1 when K = 1); large means the magnets are too close to tell apart.
+    residual_rms, chi2 : ndarray, shape (F,)
+        T; weighted residual sum of squares.
+    dof, iterations, status : ndarray of int, shape (F,)
+        Valid components − N; LM iterations; key of :data:`JOINT_MESSAGES` (> 0 converged).
+    names : tuple of str
+    labels : tuple of str
+        The magnets' labels (``Layout.magnet_labels``).
+    """
+
+    position: np.ndarray
+    axis: np.ndarray
+    moment: np.ndarray
+    background: np.ndarray
+    covariance: np.ndarray
+    inflation: np.ndarray
+    residual_rms: np.ndarray
+    chi2: np.ndarray
+    dof: np.ndarray
+    iterations: np.ndarray
+    status: np.ndarray
+    names: tuple
+    labels: tuple
+
+    _FIELDS = (
+        "position",
+        "axis",
+        "moment",
+        "background",
+        "covariance",
+        "inflation",
+        "residual_rms",
+        "chi2",
+        "dof",
+        "iterations",
+        "status",
+    )
+
+    def __len__(self) -> int:
+        return int(self.status.shape[0])
+
+    @property
+    def n_magnets(self) -> int:
+        return int(self.position.shape[1])
+
+    @property
+    def converged(self) -> np.ndarray:
+        """(F,) bool: converged and separable."""
+        return self.status > 0
+
+    def block(self, k: int) -> np.ndarray:
+        """(F, b, b) covariance of magnet ``k``'s pose block."""
+        b = (len(self.names) - (3 if self.names[-1] == "bz" else 0)) // self.n_magnets
+        return self.covariance[:, k * b : (k + 1) * b, k * b : (k + 1) * b]
+
+    def cross(self, j: int, k: int) -> np.ndarray:
+        """(F, 3, 3) position covariance between magnets ``j`` and ``k``, m²."""
+        b = (len(self.names) - (3 if self.names[-1] == "bz" else 0)) // self.n_magnets
+        return self.covariance[:, j * b : j * b + 3, k * b : k * b + 3]
+
+    @property
+    def sigma_position(self) -> np.ndarray:
+        """(F, K) 1σ RMS position uncertainty per magnet, m."""
+        return np.stack([np.sqrt(np.einsum("fii->f", self.block(k)[:, :3, :3])) for k in range(self.n_magnets)], 1)
+
+    @property
+    def sigma_angle(self) -> np.ndarray:
+        """(F, K) 1σ RMS axis-angle uncertainty per magnet, rad."""
+        return np.stack([np.sqrt(self.block(k)[:, 3, 3] + self.block(k)[:, 4, 4]) for k in range(self.n_magnets)], 1)
+
+    def take(self, idx) -> JointSolution:
+        """Frames ``idx`` (array index)."""
+        return JointSolution(names=self.names, labels=self.labels, **{f: getattr(self, f)[idx] for f in self._FIELDS})
+
+    def permuted(self, perm) -> JointSolution:
+        """Magnets reordered per frame: new magnet k of frame f is old ``perm[f, k]`` (F, K)."""
+        perm = np.asarray(perm, int)
+        F, K = perm.shape
+        rows = np.arange(F)[:, None]
+        b = (len(self.names) - (3 if self.names[-1] == "bz" else 0)) // K
+        cols = (perm[:, :, None] * b + np.arange(b)).reshape(F, -1)
+        cols = np.concatenate(
+            [cols, np.broadcast_to(np.arange(K * b, len(self.names)), (F, len(self.names) - K * b))], 1
+        )
+        cov = self.covariance[rows[:, :, None], cols[:, :, None], cols[:, None, :]]
+        kw = {f: getattr(self, f) for f in self._FIELDS}
+        kw.update(
+            position=self.position[rows, perm],
+            axis=self.axis[rows, perm],
+            moment=self.moment[rows, perm],
+            inflation=self.inflation[rows, perm],
+            covariance=cov,
+        )
+        return JointSolution(names=self.names, labels=self.labels, **kw)
+
+    def message(self, i: int) -> str:
+        return JOINT_MESSAGES[int(self.status[i])]
+
+    def magnet_solution(self, k: int):
+        """Magnet ``k`` as a single-magnet :class:`magloc.localize.solver.Solution` (its covariance block;
+        the frame's chi², residual and status are the joint fit's)."""
+        from magloc.localize.solver import Solution
+
+        per = self.block(k).shape[-1]
+        return Solution(
+            position=self.position[:, k],
+            axis=self.axis[:, k],
+            moment=self.moment[:, k],
+            background=self.background,
+            covariance=self.block(k),
+            residual_rms=self.residual_rms,
+            chi2=self.chi2,
+            dof=self.dof,
+            iterations=self.iterations,
+            status=self.status,
+            names=tuple(n.split(".", 1)[1] for n in self.names[:per]),
+        )
+
+    @staticmethod
+    def concatenate(parts) -> JointSolution:
+        parts = list(parts)
+        kw = {f: np.concatenate([getattr(p, f) for p in parts]) for f in JointSolution._FIELDS}
+        return JointSolution(names=parts[0].names, labels=parts[0].labels, **kw)
+
+
+def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = None) -> int:
+    """Number of joint unknowns N; LocalizationError when N exceeds the ``3S`` (or ``n_valid``) components."""
+    K = layout.n_magnets
+    N = K * block_size(unknowns) + 3 * int(unknowns.fit_background)
+    have = 3 * layout.n_sensors if n_valid is None else n_valid
+    if N > have:
+        raise LocalizationError(
+            f"The fit has {N} unknowns ({K} magnets × {block_size(unknowns)}"
+            f"{' + 3 background' if unknowns.fit_background else ''}) but the layout gives only {have} "
+            "sensor components; add sensors, track fewer magnets or fit fewer unknowns."
+        )
+    return N
+
+
+def _whiten(layout, field, valid):
+    F, S = field.shape[:2]
+    w = np.broadcast_to(1.0 / layout.noise[:, None], (F, S, 3)).copy()
+    if valid is not None:
+        w *= np.asarray(valid, bool).reshape(F, S)[..., None]
+    finite = np.isfinite(field)
+    w[~finite] = 0.0
+    w = w.reshape(F, -1)
+    return w, np.where(finite, field, 0.0).reshape(F, -1) * w
+
+
+def _inflation(A, K, b):
+    """(F, K): sqrt(trace joint pos cov / trace pos cov with the other magnets known)."""
+    F = A.shape[0]
+    with np.errstate(all="ignore"):
+        cov = np.linalg.pinv(A, hermitian=True)
+        out = np.ones((F, K))
+        if K == 1:
+            return cov, out
+        for k in range(K):
+            sl = slice(k * b, (k + 1) * b)
+            alone = np.linalg.pinv(A[:, sl, sl], hermitian=True)
+            out[:, k] = np.sqrt(np.einsum("fii->f", cov[:, sl, sl][:, :3, :3]) / np.einsum("fii->f", alone[:, :3, :3]))
+    return cov, out
+
+
+def joint_lm(
+    layout: Layout,
+    field,
+    position,
+    axis,
+    *,
+    moment=None,
+    background=None,
+    valid=None,
+    unknowns: Unknowns = Unknowns(),  # noqa: B008 (frozen dataclass)
+    max_iter: int = 100,
+    ftol: float = 1e-9,
+    xtol: float = 1e-3,
+    max_inflation: float = 4.0,
+) -> JointSolution:
+    """Batched joint Levenberg-Marquardt from given starts.
+
+    Parameters
+    ----------
+    layout : Layout
+        With K magnets.
+    field : ndarray, shape (F, S, 3)
+        T, sensor axes.
+    position, axis : ndarray, shape (F, K, 3)
+        Starts (m, unit).
+    moment : ndarray, shape (F, K), optional
+        Start (or fixed) moments; default the layout's.
+    background : ndarray, shape (F, 3), optional
+        Start (or fixed) background, T.
+    valid : ndarray of bool, shape (F, S), optional
+    unknowns : Unknowns
+    max_iter, ftol, xtol
+        As :func:`magloc.localize.solver.levenberg_marquardt`.
+    max_inflation : float
+        A converged frame with ``inflation.max() > max_inflation`` gets status :data:`ILL_CONDITIONED`.
+
+    Returns
+    -------
+    JointSolution
+    """
+    field = np.asarray(field, float)
+    F, S = field.shape[:2]
+    K = layout.n_magnets
+    b = block_size(unknowns)
+    N = check_unknowns(layout, unknowns)
+    pos = np.array(position, float).reshape(F, K, 3)
+    ax = np.array(axis, float).reshape(F, K, 3)
+    ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
+    mom = np.broadcast_to(layout.moments if moment is None else np.asarray(moment, float), (F, K)).copy()
+    fit_bg = unknowns.fit_background
+    bg = None
+    if fit_bg or background is not None:
+        bg = np.zeros((F, 3)) if background is None else np.array(background, float).reshape(F, 3)
+    w, meas_w = _whiten(layout, field, valid)
+    n_valid = np.count_nonzero(w, axis=1)
+    status = np.zeros(F, int)
+    status[n_valid < N] = -2
+
+    def evaluate(idx, p, a, m, g):
+        pred, jac = predict_joint_and_jacobian(layout, p, a, m, g, unknowns)
+        r = meas_w[idx] - pred.reshape(len(idx), -1) * w[idx]
+        return r, jac.reshape(len(idx), r.shape[1], N) * w[idx, :, None]
+
+    every = np.arange(F)
+    with np.errstate(all="ignore"):
+        r, J = evaluate(every, pos, ax, mom, bg)
+    cost = 0.5 * np.einsum("fm,fm->f", r, r)
+    status[~np.isfinite(cost) & (status == 0)] = -3
+    lam = np.full(F, _LAMBDA0)
+    iters = np.zeros(F, int)
+    fresh = np.ones(F, bool)
+    active = np.flatnonzero(status == 0)
+    eye = np.eye(N)
+    for _ in range(max_iter):
+        if active.size == 0:
+            break
+        A = np.einsum("fmi,fmj->fij", J[active], J[active])
+        g = np.einsum("fmi,fm->fi", J[active], r[active])
+        d = np.einsum("fii->fi", A)
+        d = np.maximum(d, 1e-12 * d.max(axis=1, keepdims=True) + 1e-300)
+        with np.errstate(all="ignore"):
+            step = np.linalg.solve(A + (lam[active, None] * d)[..., None] * eye, g[..., None])[..., 0]
+        mstep = np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step)))
+        done = fresh[active] & (mstep < xtol)
+        status[active[done]] = 2
+        active, step = active[~done], step[~done]
+        if active.size == 0:
+            break
+        blk = step[:, : K * b].reshape(-1, K, b)
+        t_pos = pos[active] + blk[..., :3]
+        t_ax = exp_axis(ax[active], blk[..., 3:5])
+        t_mom = mom[active] + blk[..., 5] if unknowns.fit_moment else mom[active]
+        t_bg = None if bg is None else (bg[active] + step[:, K * b :] if fit_bg else bg[active])
+        with np.errstate(all="ignore"):
+            r_t, J_t = evaluate(active, t_pos, t_ax, t_mom, t_bg)
+            cost_t = 0.5 * np.einsum("fm,fm->f", r_t, r_t)
+        iters[active] += 1
+        old = cost[active]
+        ok = np.isfinite(cost_t) & (cost_t <= old)
+        acc, rej = active[ok], active[~ok]
+        pos[acc], ax[acc], mom[acc] = t_pos[ok], t_ax[ok], t_mom[ok]
+        if fit_bg:
+            bg[acc] = t_bg[ok]
+        r[acc], J[acc], cost[acc] = r_t[ok], J_t[ok], cost_t[ok]
+        lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
+        lam[rej] *= 4.0
+        fresh[acc], fresh[rej] = True, False
+        status[acc[(old[ok] - cost_t[ok]) <= ftol * old[ok]]] = 1
+        status[rej[lam[rej] > _LAMBDA_MAX]] = 3
+        active = active[status[active] == 0]
+    if unknowns.fit_moment:
+        neg = mom < 0
+        mom[neg] *= -1
+        ax[neg] *= -1
+    A = np.einsum("fmi,fmj->fij", J, J)
+    cov, infl = _inflation(A, K, b)
+    cov[status < 0] = np.nan
+    status[(status > 0) & ~(infl.max(axis=1) <= max_inflation)] = ILL_CONDITIONED
+    resid = r / np.where(w > 0, w, 1.0)
+    with np.errstate(all="ignore"):
+        rms = np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
+    return JointSolution(
+        position=pos,
+        axis=ax,
+        moment=mom,
+        background=np.zeros((F, 3)) if bg is None else bg,
+        covariance=cov,
+        inflation=infl,
+        residual_rms=rms,
+        chi2=2 * cost,
+        dof=n_valid - N,
+        iterations=iters,
+        status=status,
+        names=joint_names(K, unknowns, layout.magnet_labels),
+        labels=layout.magnet_labels,
+    )
+
+
+def _best_of(sol: JointSolution, F: int, C: int) -> JointSolution:
+    """Per frame, the lowest chi² of C candidates (converged ones first)."""
+    chi = np.where(np.isfinite(sol.chi2), sol.chi2, np.inf).reshape(F, C)
+    good = (sol.status > 0).reshape(F, C) | (sol.status == ILL_CONDITIONED).reshape(F, C)
+    key = np.where(good, chi, np.inf)
+    key = np.where(np.isinf(key).all(axis=1, keepdims=True), chi, key)
+    return sol.take(np.arange(F) * C + np.argmin(key, axis=1))
+
+
+def _combo_starts(layout, field, w, cold_many, n_best):
+    """Joint starts from sets of K single-magnet grid candidates (variable projection over combos).
+
+    The ``N`` best distinct grid points of the single-magnet search are taken per frame; for every
+    set of K of them the field is linear in the K moment vectors (and the background), so the best
+    vectors and the residual follow from one small normal-equation solve. The ``n_best`` sets with the
+    lowest residual become starts. Returns position, axis (F, n_best, K, 3), moment (F, n_best, K).
+    """
+    K = layout.n_magnets
+    F = field.shape[0]
+    P, _, _, _ = cold_many.search(field, w)  # (F, N, 3)
+    N = P.shape[1]
+    _, _, unit, _ = dipole_jacobian(layout.positions, P, np.broadcast_to([0.0, 0.0, 1.0], P.shape), 1.0)
+    D = jacobian_to_sensor_frame(unit, layout.rotations)  # (F, N, S, 3, 3): field per unit moment vector
+    D = D.reshape(F, N, -1, 3) * w[:, None, :, None]
+    cols = [D]
+    if cold_many.fit_background:
+        E = np.broadcast_to(np.eye(3), (layout.n_sensors, 3, 3))
+        E = jacobian_to_sensor_frame(E, layout.rotations).reshape(-1, 3)
+        cols.append((E * w[:, :, None])[:, None])
+    D = np.concatenate(cols, axis=1)  # (F, N(+1), M, 3)
+    bw = field.reshape(F, -1) * w
+    gram = np.einsum("fami,fbmj->fabij", D, D)
+    rhs = np.einsum("fami,fm->fai", D, bw)
+    combos = np.array(list(itertools.combinations(range(N), K)))
+    if cold_many.fit_background:
+        combos = np.concatenate([combos, np.full((len(combos), 1), N)], axis=1)
+    n = combos.shape[1]
+    G = gram[:, combos[:, :, None], combos[:, None, :]]  # (F, C, n, n, 3, 3)
+    G = G.transpose(0, 1, 2, 4, 3, 5).reshape(F, len(combos), 3 * n, 3 * n)
+    r = rhs[:, combos].reshape(F, len(combos), 3 * n)
+    with np.errstate(all="ignore"):
+        d = np.einsum("fcii->fci", G).max(axis=-1)[..., None, None]
+        coef = np.linalg.solve(G + 1e-12 * d * np.eye(3 * n), r[..., None])[..., 0]
+    explained = np.where(np.isfinite(coef).all(-1), np.einsum("fci,fci->fc", coef, r), -np.inf)
+    pick = np.argsort(-explained, axis=1)[:, :n_best]  # (F, n_best)
+    rows = np.arange(F)[:, None]
+    chosen = combos[pick][..., :K]  # (F, n_best, K)
+    pos = P[rows[:, :, None], chosen]
+    mvec = coef[rows, pick][..., : 3 * K].reshape(F, pick.shape[1], K, 3)
+    mom = np.linalg.norm(mvec, axis=-1)
+    axis = np.where(mom[..., None] > 0, mvec / np.where(mom > 0, mom, 1)[..., None], [0.0, 0.0, 1.0])
+    return pos, axis, mom
+
+
+def _label_by_moment(layout, pos, axis, mom):
+    """Reorder found magnets (..., K) so the layout's magnets sorted by moment get them sorted likewise.
+
+    Magnets whose moments agree within 20 % (the fit's moment is free here, and noisy) are not told
+    apart by moment: among those, the layout's order goes by increasing x of the found position, a
+    fixed convention, so the labels of a batch fit do not flicker from frame to frame.
+    """
+    lm = layout.moments
+    cls = _moment_classes(layout)
+    order = np.argsort(-lm, kind="stable")
+    # found magnets: class by moment rank, then x within the class
+    rank = np.argsort(np.argsort(-mom, axis=-1, kind="stable"), axis=-1, kind="stable")
+    found_cls = cls[order][rank]
+    key = found_cls * 1e3 + pos[..., 0]  # x in m, |x| << 1e3
+    order_found = np.argsort(key, axis=-1, kind="stable")
+    layout_key = cls * 1e3 + np.arange(len(lm)) * 1e-6
+    perm = np.empty_like(order_found)
+    perm[..., np.argsort(layout_key, kind="stable")] = order_found
+    take = lambda x: np.take_along_axis(x, perm[..., None] if x.ndim > perm.ndim else perm, axis=perm.ndim - 1)  # noqa: E731
+    return take(pos), take(axis), take(mom)
+
+
+def _moment_classes(layout) -> np.ndarray:
+    """(K,) class per magnet: magnets whose moments agree within 20 % share one (strongest first)."""
+    lm = layout.moments
+    cls = np.zeros(len(lm), int)
+    order = np.argsort(-lm, kind="stable")
+    for a, b in zip(order[:-1], order[1:], strict=True):
+        cls[b] = cls[a] + int(lm[b] < 0.8 * lm[a])
+    return cls
+
+
+def _x_convention(layout, sol: JointSolution) -> JointSolution:
+    """Within each class of equal moments, labels in the layout's order get the fits by increasing x."""
+    cls = _moment_classes(layout)
+    K = len(cls)
+    key = cls[None] * 1e3 + np.nan_to_num(sol.position[..., 0])  # (F, K); x in m, |x| << 1e3
+    order_found = np.argsort(key, axis=1, kind="stable")
+    perm = np.empty_like(order_found)
+    perm[:, np.argsort(cls * 1e3 + np.arange(K) * 1e-6, kind="stable")] = order_found
+    return sol.permuted(perm)
+
+
+def _sequential(layout, clean, w, valid, unknowns, cold, backfit, lm):
+    """Strongest magnet first, its fitted field subtracted, then the next; then ``backfit`` rounds
+    refitting each on the field minus the others. Returns position, axis (F, K, 3), moment (F, K)."""
+    F, K = clean.shape[0], layout.n_magnets
+    lay1 = layout.single(0)
+    one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
+    fp, fa, fm = np.zeros((F, K, 3)), np.tile([0.0, 0.0, 1.0], (F, K, 1)), np.zeros((F, K))
+
+    def others_field(k):
+        rest = np.zeros_like(clean)
+        for j in range(K):
+            if j != k and np.any(fm[:, j] > 0):
+                rest = rest + predict_joint(lay1, fp[:, j : j + 1], fa[:, j : j + 1], fm[:, j : j + 1])
+        return rest
+
+    for k in range(K):
+        s1 = cold_solve(lay1, clean - others_field(k), valid, one, cold, **lm)
+        fp[:, k], fa[:, k], fm[:, k] = s1.position, s1.axis, s1.moment
+    for _ in range(backfit):
+        for k in range(K):
+            s1 = levenberg_marquardt(
+                lay1, clean - others_field(k), fp[:, k], fa[:, k], moment=fm[:, k], valid=valid, unknowns=one, **lm
+            )
+            ok = s1.status > 0
+            fp[ok, k], fa[ok, k], fm[ok, k] = s1.position[ok], s1.axis[ok], s1.moment[ok]
+    return fp, fa, fm
+
+
+def cold_joint(
+    layout: Layout,
+    field,
+    valid=None,
+    unknowns: Unknowns = Unknowns(),  # noqa: B008
+    cold=None,
+    *,
+    cold_many=None,
+    n_combos: int = 3,
+    backfit: int = 2,
+    reseed: int = 2,
+    gate: float = 2.0,
+    **lm,
+) -> JointSolution:
+    """K-magnet cold start (module docstring), batched over the F frames of ``field`` (F, S, 3).
+
+    Starts: the ``n_combos`` best sets of K grid candidates (:func:`_combo_starts`, with ``cold_many``,
+    a :class:`ColdStart` with many ``n_starts``), and the sequential search (:func:`_sequential` with
+    ``cold`` and ``backfit`` rounds). Each start is refined jointly and the lowest chi² kept; frames
+    whose ``chi2 > gate · dof`` afterwards get up to ``reseed`` rounds of :func:`_reseed`.
+    """
+    field = np.asarray(field, float)
+    F, S = field.shape[:2]
+    K = layout.n_magnets
+    check_unknowns(layout, unknowns)
+    fb = unknowns.fit_background
+    cold = ColdStart(layout.single(0), fit_background=fb) if cold is None else cold
+    if cold_many is None:
+        cold_many = ColdStart(layout.single(0), fit_background=fb, n_starts=_n_candidates(K))
+    w, _ = _whiten(layout, field, valid)
+    clean = np.nan_to_num(field)
+    starts = []
+    if K > 1:
+        cp, ca, cm = _combo_starts(layout, clean, w, cold_many, n_combos)
+        starts += [(cp[:, c], ca[:, c], cm[:, c]) for c in range(cp.shape[1])]
+    starts.append(_sequential(layout, clean, w, valid, unknowns, cold, backfit if K > 1 else 0, lm))
+    C = len(starts)
+    p0, a0, m0 = (
+        np.stack([st[i] for st in starts], axis=1).reshape((F * C,) + starts[0][i].shape[1:]) for i in range(3)
+    )
+    p0, a0, m0 = _label_by_moment(layout, p0, a0, m0)
+    rep = lambda x: None if x is None else np.repeat(x, C, axis=0)  # noqa: E731
+    sol = joint_lm(
+        layout,
+        rep(field),
+        p0,
+        a0,
+        moment=m0 if unknowns.fit_moment else None,
+        valid=rep(valid),
+        unknowns=unknowns,
+        **lm,
+    )
+    best = _best_of(sol, F, C)
+    for _ in range(reseed):
+        bad = np.flatnonzero(~(best.chi2 <= gate * np.maximum(best.dof, 1)))
+        if bad.size == 0 or K == 1:
+            break
+        best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
+    return _x_convention(layout, best) if K > 1 else best
+
+
+def _n_candidates(K: int) -> int:
+    """Grid candidates combined by :func:`_combo_starts` (C(N, K) sets: 120 for K = 2, 220 for K = 3)."""
+    return {1: 1, 2: 16, 3: 12}.get(K, 8)
+
+
+def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
+    """For frames ``bad``: each magnet in turn re-found by the single-magnet cold start on the field
+    minus the other magnets' current fits, then a joint refit; kept where chi² drops."""
+    K = layout.n_magnets
+    lay1 = layout.single(0)
+    one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
+    fb = np.nan_to_num(field[bad])
+    vb = None if valid is None else valid[bad]
+    cur = best.take(bad)
+    for k in range(K):
+        others = [j for j in range(K) if j != k]
+        rest = predict_joint(
+            layout.replace(magnets=tuple(layout.magnets[j] for j in others)),
+            cur.position[:, others],
+            cur.axis[:, others],
+            cur.moment[:, others],
+        )
+        s1 = cold_solve(lay1, fb - rest, vb, one, cold, **lm)
+        p, a = cur.position.copy(), cur.axis.copy()
+        p[:, k], a[:, k] = s1.position, s1.axis
+        m = None
+        if unknowns.fit_moment:
+            m = cur.moment.copy()
+            m[:, k] = s1.moment
+        bg = cur.background if unknowns.fit_background else None
+        trial = joint_lm(layout, field[bad], p, a, moment=m, background=bg, valid=vb, unknowns=unknowns, **lm)
+        better = np.isfinite(trial.chi2) & ~(trial.chi2 >= cur.chi2) & (trial.status != 0)
+        idx = np.where(better, len(cur) + np.arange(len(cur)), np.arange(len(cur)))
+        cur = JointSolution.concatenate([cur, trial]).take(idx)
+    idx = np.arange(len(best))
+    pos_in_bad = np.full(len(best), -1)
+    pos_in_bad[bad] = np.arange(bad.size)
+    merged = JointSolution.concatenate([best, cur])
+    return merged.take(np.where(pos_in_bad >= 0, len(best) + pos_in_bad, idx))
+
+
+def solve_joint(
+    layout: Layout,
+    field,
+    *,
+    valid=None,
+    fit_moment: bool = False,
+    fit_background: bool = False,
+    cold_start: ColdStart | None = None,
+    chunk: int = 1000,
+    progress=None,
+    **lm,
+) -> JointSolution:
+    """Cold-start joint fit of every frame of ``field`` (F, S, 3) T (batch mode for K magnets)."""
+    unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+    check_unknowns(layout, unknowns)
+    field = np.asarray(field, float)
+    if field.ndim != 3 or field.shape[1:] != (layout.n_sensors, 3):
+        raise InputError(f"Input field must have shape (F, {layout.n_sensors}, 3); instead received {field.shape!r}.")
+    cold = cold_start or ColdStart(layout.single(0), fit_background=fit_background)
+    parts = []
+    F = field.shape[0]
+    for a in range(0, F, chunk):
+        sl = slice(a, min(F, a + chunk))
+        parts.append(cold_joint(layout, field[sl], None if valid is None else valid[sl], unknowns, cold, **lm))
+        if progress is not None:
+            progress(sl.stop, F)
+    return JointSolution.concatenate(parts)

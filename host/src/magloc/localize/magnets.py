@@ -1,0 +1,98 @@
+"""Forward model for K magnets at once: the sum of each magnet's field, computed by its own model.
+
+The joint parameter vector of one frame is magnet-major: for each magnet ``k`` the block
+``x, y, z, t1, t2`` (m, rad; the tangent-plane axis step of :mod:`magloc.localize.pose`), then its
+``moment`` (A·m²) when moments are fitted, and after all K blocks the uniform background
+``bx, by, bz`` (T, array frame) when that is fitted. :func:`joint_names` gives the names.
+
+Each magnet's field comes from its :class:`magloc.localize.fields.MagnetSpec` ``model``
+(:func:`magloc.localize.fields.magnet_jacobian`); when all K are point dipoles they are evaluated for
+all F frames in one vectorized call.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from magloc.localize.fields import magnet_jacobian
+from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.pose import Unknowns, pose_columns
+
+__all__ = ["block_size", "joint_names", "magnet_fields", "predict_joint", "predict_joint_and_jacobian"]
+
+
+def block_size(unknowns: Unknowns) -> int:
+    """Parameters per magnet block: 5, or 6 with the moment."""
+    return 5 + int(unknowns.fit_moment)
+
+
+def joint_names(K: int, unknowns: Unknowns, labels=None) -> tuple[str, ...]:
+    """Names of the joint parameters, ``'<label>.x'`` ... then ``'bx', 'by', 'bz'``."""
+    labels = [str(k) for k in range(K)] if labels is None else list(labels)
+    per = ("x", "y", "z", "t1", "t2") + (("moment",) if unknowns.fit_moment else ())
+    out = tuple(f"{labels[k]}.{p}" for k in range(K) for p in per)
+    return out + (("bx", "by", "bz") if unknowns.fit_background else ())
+
+
+def magnet_fields(layout, position, axis, moment):
+    """Each magnet's field and derivatives, array frame.
+
+    Parameters
+    ----------
+    layout : Layout
+        Its ``magnets`` (K) choose the model per magnet (finite magnets: exact field, dipole derivatives).
+    position, axis : ndarray, shape (F, K, 3)
+        m, unit.
+    moment : ndarray, shape (F, K)
+        A·m².
+
+    Returns
+    -------
+    B : (F, K, S, 3) T; dB_dpos, dB_daxis : (F, K, S, 3, 3); dB_dmoment : (F, K, S, 3)
+        As :func:`magloc.localize.model.dipole_jacobian`, one entry per magnet.
+    """
+    if all(m.model == "dipole" for m in layout.magnets):  # one vectorized call for all K
+        return dipole_jacobian(layout.positions, position, axis, moment)
+    parts = [
+        magnet_jacobian(spec, layout.positions, position[:, k], axis[:, k], moment[:, k])
+        for k, spec in enumerate(layout.magnets)
+    ]
+    return tuple(np.stack([p[i] for p in parts], axis=1) for i in range(4))
+
+
+def predict_joint(layout, position, axis, moment, background=None):
+    """Summed readings ``(F, S, 3)`` T in sensor axes for magnets at ``position``/``axis`` (F, K, 3)."""
+    B = magnet_fields(layout, position, axis, moment)[0].sum(axis=1)
+    if background is not None:
+        B = B + np.asarray(background)[:, None, :]
+    return to_sensor_frame(B, layout.rotations)
+
+
+def predict_joint_and_jacobian(layout, position, axis, moment, background, unknowns: Unknowns):
+    """Summed readings and their Jacobian with respect to the joint parameter vector.
+
+    Parameters
+    ----------
+    position, axis : ndarray, shape (F, K, 3)
+    moment : ndarray, shape (F, K)
+    background : ndarray, shape (F, 3) or None
+    unknowns : Unknowns
+
+    Returns
+    -------
+    pred : ndarray, shape (F, S, 3)
+        T, sensor axes.
+    jac : ndarray, shape (F, S, 3, N)
+        ``N = K · block_size + 3 · fit_background`` columns in the order of :func:`joint_names`.
+    """
+    B, dp, du, dm = magnet_fields(layout, position, axis, moment)
+    F, K = position.shape[:2]
+    blocks = pose_columns(dp, du, dm, axis, unknowns.fit_moment)  # (F, K, S, 3, b)
+    S = B.shape[2]
+    jac = blocks.transpose(0, 2, 3, 1, 4).reshape(F, S, 3, -1)  # magnet-major columns
+    Bsum = B.sum(axis=1)
+    if background is not None:
+        Bsum = Bsum + background[:, None, :]
+    if unknowns.fit_background:
+        jac = np.concatenate([jac, np.broadcast_to(np.eye(3), (F, S, 3, 3))], axis=-1)
+    return to_sensor_frame(Bsum, layout.rotations), jacobian_to_sensor_frame(jac, layout.rotations)

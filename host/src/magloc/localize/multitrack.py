@@ -1,0 +1,227 @@
+"""Frame-by-frame tracking of K magnets with identities kept, optionally through the motion filter.
+
+Each :meth:`MultiTracker.update` predicts every magnet's position (the last pose, or the filter's
+prediction with ``motion='cv'``), fits the frame warm from there with the joint LM, and falls back to
+the K-magnet cold start when the warm fit does not converge or its ``chi2/dof`` exceeds
+``lost_factor · max(1, typical)`` (as :class:`magloc.localize.solver.Tracker`). The magnets of a fit
+are then matched to the predicted positions by minimum total distance
+(:func:`scipy.optimize.linear_sum_assignment`), so a label follows its magnet. Counted in
+:class:`TrackStats`: ``reacquisitions`` (cold starts after the track was lost) and ``swaps`` (frames
+where the match reordered the fit's magnets, i.e. labels that would otherwise have changed hands).
+
+With ``motion='cv'`` the pose reported is the filter's (:class:`magloc.localize.motion.CVFilter`)
+and its covariance the filter's posterior; a frame whose filtered residual fails the same
+``lost_factor`` test restarts the filter from the single-frame fit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from magloc.errors import InputError
+from magloc.localize.coldstart import ColdStart
+from magloc.localize.joint import JointSolution, check_unknowns, cold_joint, joint_lm
+from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
+from magloc.localize.pose import Unknowns
+
+__all__ = ["MultiTracker", "TrackStats", "track"]
+
+
+@dataclass
+class TrackStats:
+    """Counts over a run: frames, cold starts, re-acquisitions, identity swaps, filter restarts."""
+
+    frames: int = 0
+    cold_starts: int = 0
+    reacquisitions: int = 0
+    swaps: int = 0
+    filter_restarts: int = 0
+
+    def summary(self) -> str:
+        return (
+            f"{self.frames} frames, {self.cold_starts} cold starts ({self.reacquisitions} re-acquisitions), "
+            f"{self.swaps} identity swaps corrected, {self.filter_restarts} filter restarts"
+        )
+
+
+class MultiTracker:
+    """Track the K magnets of ``layout`` frame by frame (module docstring).
+
+    Parameters
+    ----------
+    layout : Layout
+    motion : {'none', 'cv'}
+    model : MotionModel
+        Process noise for ``motion='cv'``.
+    dt : float
+        Default frame period (s) when :meth:`update` gets no time.
+    fit_moment, fit_background : bool
+        Not with ``motion='cv'`` (the filter keeps the layout's moments and no background).
+    lost_factor : float
+    """
+
+    def __init__(
+        self,
+        layout,
+        *,
+        motion: str = "none",
+        model: MotionModel | None = None,
+        dt: float = 0.02,
+        fit_moment: bool = False,
+        fit_background: bool = False,
+        lost_factor: float = 3.0,
+        cold_start: ColdStart | None = None,
+        **lm,
+    ):
+        if motion not in MOTIONS:
+            raise InputError(f"Input motion must be one of {MOTIONS}; instead received {motion!r}.")
+        if motion == "cv" and (fit_moment or fit_background):
+            raise InputError(
+                "Input motion 'cv' tracks the pose only; it cannot be combined with fitting moments or background."
+            )
+        self.layout = layout
+        self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+        check_unknowns(layout, self.unknowns)
+        self.cold = cold_start or ColdStart(layout.single(0), fit_background=fit_background)
+        self.cold_many = (
+            ColdStart(
+                layout.single(0), fit_background=fit_background, n_starts={1: 1, 2: 16, 3: 12}.get(layout.n_magnets, 8)
+            )
+            if layout.n_magnets > 1
+            else None
+        )
+        self.motion = motion
+        self.filter = CVFilter(layout, model or MotionModel()) if motion == "cv" else None
+        self.dt = float(dt)
+        self.lost_factor = float(lost_factor)
+        self.lm = lm
+        self.stats = TrackStats()
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the track (the next frame is a cold start)."""
+        self._prev: JointSolution | None = None
+        self._typical = None
+        self._t = None
+        if self.filter is not None:
+            self.filter.initialized = False
+
+    def _gate(self, chi2, dof) -> bool:
+        red = chi2 / max(int(dof), 1)
+        return bool(np.isfinite(red) and red <= self.lost_factor * max(1.0, self._typical or 1.0))
+
+    def _fit(self, fr, vf, predicted):
+        """Single-frame joint fit warm from ``predicted`` (K, 3) positions; cold start when lost."""
+        prev, unk = self._prev, self.unknowns
+        warm = best = None
+        if prev is not None:
+            warm = joint_lm(
+                self.layout,
+                fr,
+                predicted[None],
+                prev.axis,
+                moment=prev.moment,
+                background=prev.background if unk.fit_background else None,
+                valid=vf,
+                unknowns=unk,
+                **self.lm,
+            )
+            if warm.status[0] > 0 and self._gate(warm.chi2[0], warm.dof[0]):
+                best = warm
+        if best is None:
+            self.stats.cold_starts += 1
+            if prev is not None:
+                self.stats.reacquisitions += 1
+            best = cold_joint(self.layout, fr, vf, unk, self.cold, cold_many=self.cold_many, **self.lm)
+            if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
+                best = warm
+        return best
+
+    def _assign(self, sol: JointSolution, predicted) -> JointSolution:
+        if self.layout.n_magnets == 1 or predicted is None:
+            return sol
+        cost = np.linalg.norm(predicted[:, None, :] - sol.position[0][None, :, :], axis=-1)
+        # magnets of different moment must not trade labels: make that expensive
+        mom = self.layout.moments
+        cost = cost + 1.0 * (np.abs(mom[:, None] - mom[None, :]) > 1e-3 * mom.max())
+        rows, cols = linear_sum_assignment(cost)
+        perm = cols[np.argsort(rows)]
+        if np.any(perm != np.arange(len(perm))):
+            self.stats.swaps += 1
+            sol = sol.permuted(perm[None])
+        return sol
+
+    def update(self, field, valid=None, t: float | None = None) -> JointSolution:
+        """Track one frame ``field`` (S, 3) T (``t`` in s, for the filter's step); a one-frame JointSolution."""
+        S = self.layout.n_sensors
+        fr = np.asarray(field, float).reshape(1, S, 3)
+        vf = None if valid is None else np.asarray(valid, bool).reshape(1, S)
+        dt = self.dt if t is None or self._t is None else max(float(t) - self._t, 1e-6)
+        self._t = None if t is None else float(t)
+        self.stats.frames += 1
+        filt = self.filter
+        if filt is not None and filt.initialized:
+            filt.predict(dt)
+            chi2, n_valid = filt.update(fr[0], None if vf is None else vf[0])
+            dof = n_valid - 5 * self.layout.n_magnets
+            if self._gate(chi2, dof):
+                out = self._filtered(chi2, dof)
+                self._remember(out)
+                return out
+            self.stats.filter_restarts += 1
+            filt.initialized = False
+        predicted = None if self._prev is None else self._prev.position[0]
+        sol = self._assign(
+            self._fit(fr, vf, predicted) if predicted is not None else self._fit(fr, vf, None), predicted
+        )
+        if sol.status[0] > 0:
+            self._remember(sol)
+            if filt is not None:
+                filt.start(sol.position[0], sol.axis[0], sol.covariance[0])
+        else:
+            self.reset()
+        return sol
+
+    def _remember(self, sol):
+        self._prev = sol
+        red = sol.chi2[0] / max(int(sol.dof[0]), 1)
+        self._typical = red if self._typical is None else 0.9 * self._typical + 0.1 * red
+
+    def _filtered(self, chi2, dof) -> JointSolution:
+        f, K = self.filter, self.layout.n_magnets
+        prev = self._prev
+        cov = f.pose_covariance()[None]
+        return JointSolution(
+            position=f.p[None].copy(),
+            axis=f.u[None].copy(),
+            moment=self.layout.moments[None].copy(),
+            background=np.zeros((1, 3)),
+            covariance=cov,
+            inflation=prev.inflation.copy() if prev is not None else np.ones((1, K)),
+            residual_rms=np.array([np.sqrt(chi2 / max(dof + 5 * K, 1)) * float(np.median(self.layout.noise))]),
+            chi2=np.array([chi2]),
+            dof=np.array([dof]),
+            iterations=np.array([f.iterations]),
+            status=np.array([1]),
+            names=prev.names,
+            labels=prev.labels,
+        )
+
+
+def track(layout, field, *, t=None, valid=None, progress=None, **kw) -> tuple[JointSolution, TrackStats]:
+    """Track every frame of ``field`` (F, S, 3) T with a :class:`MultiTracker` (keywords); ``t`` (F,) s."""
+    tr = MultiTracker(layout, **kw)
+    F = field.shape[0]
+    out = []
+    for f in range(F):
+        out.append(tr.update(field[f], None if valid is None else valid[f], None if t is None else float(t[f])))
+        if progress is not None and (f + 1) % 100 == 0:
+            progress(f + 1, F)
+    if progress is not None:
+        progress(F, F)
+    if not out:
+        raise InputError("Input field must have at least one frame; instead received none.")
+    return JointSolution.concatenate(out), tr.stats

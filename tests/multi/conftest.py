@@ -1,0 +1,1 @@
+"""Fixtures for tests/multi (several magnets at once)."""

@@ -1,0 +1,113 @@
+"""Joint K-magnet fit: cold start, covariance, refusals and the too-close status."""
+
+import numpy as np
+import pytest
+
+from magloc.errors import LocalizationError
+from magloc.layout import Layout, MagnetSpec
+from magloc.localize.joint import ILL_CONDITIONED, joint_lm, solve_joint
+from magloc.localize.magnets import predict_joint
+from magloc.localize.pose import Unknowns
+
+M = 6.5e-3
+NOISE = 0.2e-6
+
+
+def layout_k(K, moments=None):
+    moments = [M] * K if moments is None else moments
+    return Layout.grid(4, 5, 0.03, noise=NOISE, magnets=tuple(MagnetSpec(m) for m in moments))
+
+
+def draw(rng, F, K, sep=0.04):
+    out = []
+    while len(out) < F:
+        p = np.column_stack([rng.uniform(-0.045, 0.045, K), rng.uniform(-0.06, 0.06, K), rng.uniform(0.02, 0.05, K)])
+        if all(np.linalg.norm(p[i] - p[j]) >= sep for i in range(K) for j in range(i)):
+            out.append(p)
+    ax = rng.normal(size=(F, K, 3))
+    return np.array(out), ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+
+
+def matched_error(est, pos):
+    """Per-frame position errors (F, K) under the best magnet permutation (equal moments: no labels)."""
+    import itertools
+
+    K = pos.shape[1]
+    best = None
+    for perm in itertools.permutations(range(K)):
+        e = np.linalg.norm(est[:, list(perm)] - pos, axis=-1)
+        best = e if best is None else np.where(e.sum(1, keepdims=True) < best.sum(1, keepdims=True), e, best)
+    return best
+
+
+@pytest.mark.parametrize("K", [2, 3])
+def test_cold_start_finds_all_magnets(K):
+    rng = np.random.default_rng(K)
+    lay = layout_k(K)
+    pos, ax = draw(rng, 30, K)
+    b = predict_joint(lay, pos, ax, np.full((30, K), M)) + rng.normal(size=(30, 20, 3)) * NOISE
+    sol = solve_joint(lay, b)
+    err = matched_error(sol.position, pos)
+    assert sol.converged.all()
+    assert err.max() < 0.010
+    # the reported covariance is the CRLB at the estimate: errors are of its size
+    z = np.sqrt(np.mean(err**2) / np.mean(sol.sigma_position**2))
+    assert 0.6 < z < 1.5
+    assert sol.covariance.shape == (30, 5 * K, 5 * K) and sol.cross(0, 1).shape == (30, 3, 3)
+
+
+def test_different_moments_are_labelled_by_moment():
+    rng = np.random.default_rng(5)
+    lay = layout_k(2, [M, M / 3])
+    pos, ax = draw(rng, 10, 2)
+    b = predict_joint(lay, pos, ax, np.broadcast_to(lay.moments, (10, 2))) + rng.normal(size=(10, 20, 3)) * NOISE
+    sol = solve_joint(lay, b)
+    assert np.linalg.norm(sol.position - pos, axis=-1).max() < 0.010  # labels right without permuting
+
+
+def test_fit_moments_and_background():
+    rng = np.random.default_rng(6)
+    lay = layout_k(2)
+    pos, ax = draw(rng, 8, 2)
+    bg = np.array([0.0, 20e-6, -44e-6])
+    b = predict_joint(lay, pos, ax, np.full((8, 2), M * 1.1), np.tile(bg, (8, 1))) + rng.normal(size=(8, 20, 3)) * NOISE
+    sol = solve_joint(lay, b, fit_moment=True, fit_background=True)
+    assert sol.converged.all() and matched_error(sol.position, pos).max() < 0.010
+    sig_m = np.stack([np.sqrt(sol.block(k)[:, 5, 5]) for k in range(2)], 1)
+    assert np.all(np.abs(sol.moment - M * 1.1) < 4 * sig_m)
+    np.testing.assert_allclose(sol.background, np.tile(bg, (8, 1)), atol=2e-6)
+    assert sol.names[-3:] == ("bx", "by", "bz") and len(sol.names) == 15
+
+
+def test_more_unknowns_than_data_is_refused():
+    lay = Layout.grid(2, 2, 0.03, magnets=tuple(MagnetSpec(M) for _ in range(3)))  # 12 components, 15 unknowns
+    with pytest.raises(LocalizationError, match="15 unknowns"):
+        solve_joint(lay, np.zeros((1, 4, 3)))
+    with pytest.raises(LocalizationError, match="unknowns"):
+        joint_lm(lay, np.zeros((1, 4, 3)), np.zeros((1, 3, 3)), np.ones((1, 3, 3)), unknowns=Unknowns())
+
+
+def test_too_close_is_a_status_not_a_pose():
+    lay = layout_k(2)
+    pos = np.array([[[0.0, 0.0, 0.05], [0.002, 0.0, 0.05]]])
+    ax = np.array([[[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]])
+    b = predict_joint(lay, pos, ax, np.full((1, 2), M))
+    sol = joint_lm(lay, b, pos, ax)  # started at the truth: the fit itself is fine, the separation is not
+    assert sol.status[0] == ILL_CONDITIONED and not sol.converged[0]
+    assert sol.inflation[0].max() > 4
+    pos_far = pos + [[[0, 0, 0], [0.05, 0, 0]]]
+    far = joint_lm(lay, predict_joint(lay, pos_far, ax, np.full((1, 2), M)), pos_far, ax)
+    assert far.status[0] > 0 and far.inflation.max() < 2
+
+
+def test_k1_matches_single_magnet_solver():
+    from magloc.localize.solver import solve
+
+    rng = np.random.default_rng(9)
+    lay = layout_k(1)
+    pos, ax = draw(rng, 10, 1)
+    b = predict_joint(lay, pos, ax, np.full((10, 1), M)) + rng.normal(size=(10, 20, 3)) * NOISE
+    joint = solve_joint(lay, b)
+    single = solve(lay, b)
+    np.testing.assert_allclose(joint.position[:, 0], single.position, atol=1e-6)
+    np.testing.assert_allclose(joint.covariance, single.covariance, rtol=1e-3, atol=1e-14)
