@@ -99,7 +99,9 @@ def test_wrong_k_is_reported(tmp_path, capsys):
         == 0
     )
     err = capsys.readouterr().err
-    assert "5 of 5 frames have chi²/dof > 3" in err and "number of magnets" in err
+    assert (
+        "5 of 5 frames without a pose (5 implausible chi²/dof" in err and "number of magnets in the layout (1)" in err
+    )
     with pytest.raises(Exception, match="wrong K"):
         read_truth_multi(tmp_path / "t.csv", ("thumb",))
     with pytest.raises(Exception, match="2 magnets"):
@@ -124,3 +126,17 @@ def test_bad_k_options(tmp_path, capsys):
     )
     assert main(["solve", "--layout", str(tmp_path / "k0.toml"), "--samples", str(tmp_path / "s2.csv")]) != 0
     assert "K = 0" in capsys.readouterr().err
+
+
+def test_too_many_magnets_is_reported(tmp_path, capsys):
+    lay1 = _layout(tmp_path, 1, "one.toml")
+    _simulate(tmp_path, lay1, 1, steps=5)
+    lay2 = _layout(tmp_path, 2)
+    assert (
+        main(["solve", "--layout", str(lay2), "--samples", str(tmp_path / "s.csv"), "--out", str(tmp_path / "p.csv")])
+        == 0
+    )
+    err = capsys.readouterr().err
+    poses = read_poses(tmp_path / "p.csv")
+    assert not poses["converged"].any()  # no silent second magnet
+    assert "5 of 5 frames without a pose" in err and "number of magnets in the layout (2)" in err

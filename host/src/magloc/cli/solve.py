@@ -19,6 +19,7 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.layout import load_layout
+from magloc.localize.acceptance import BAD_FIT, NO_MAGNET
 from magloc.localize.background import load_background
 from magloc.localize.calibration import apply_calibration, load_calibration
 from magloc.localize.coldstart import ColdStart
@@ -154,20 +155,33 @@ def _run_joint(args, layout, samples, field, cold, progress) -> int:
 
 
 def report(F, sol, stats) -> None:
-    """Counts on stderr: failed and too-close frames, frames the model does not explain, tracking counts."""
-    failed = int(np.count_nonzero(sol.status <= 0))
-    close = int(np.count_nonzero(sol.status == ILL_CONDITIONED))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        poor = int(np.count_nonzero((sol.status > 0) & ~(sol.chi2 / np.maximum(sol.dof, 1) <= _POOR_CHI2)))
+    """Counts on stderr: frames without a pose by cause, frames the model explains poorly, tracking counts."""
+    st = np.asarray(sol.status)
+    failed = int(np.count_nonzero(st <= 0))
     if failed:
+        causes = {
+            ILL_CONDITIONED: "magnets too close to separate",
+            BAD_FIT: "implausible chi²/dof",
+            NO_MAGNET: "no magnet",
+        }
+        parts = [f"{int(np.count_nonzero(st == c))} {what}" for c, what in causes.items() if np.any(st == c)]
+        other = failed - sum(int(np.count_nonzero(st == c)) for c in causes)
+        parts += [f"{other} not converged"] if other else []
         print(
-            f"magloc solve: {failed} of {F} frames without a pose ({close} with magnets too close to separate)",
+            f"magloc solve: {failed} of {F} frames without a pose ({', '.join(parts)}; converged=0 rows)",
             file=sys.stderr,
         )
+        if np.any(st == BAD_FIT) or (getattr(sol, "n_magnets", 1) > 1 and np.any(st == NO_MAGNET)):
+            print(
+                f"magloc solve: is the number of magnets in the layout ({getattr(sol, 'n_magnets', 1)}) right? Too few "
+                "leave implausible chi²/dof, too many leave a magnet that explains nothing ('no magnet')",
+                file=sys.stderr,
+            )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        poor = int(np.count_nonzero((st > 0) & ~(sol.chi2 / np.maximum(sol.dof, 1) <= _POOR_CHI2)))
     if poor:
         print(
-            f"magloc solve: {poor} of {F} frames have chi²/dof > {_POOR_CHI2:g}: the model does not explain the data "
-            f"(is the number of magnets in the layout, {getattr(sol, 'n_magnets', 1)}, right?)",
+            f"magloc solve: {poor} of {F} frames have chi²/dof > {_POOR_CHI2:g} (the model fits poorly)",
             file=sys.stderr,
         )
     if stats is not None:

@@ -29,17 +29,28 @@ import numpy as np
 
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
+from magloc.localize.acceptance import BAD_FIT, MAX_REDUCED_CHI2, MIN_SIGNAL_CHI2, NO_MAGNET, OUTSIDE, visible_distance
 from magloc.localize.coldstart import ColdStart
 from magloc.localize.magnets import block_size, joint_names, predict_joint, predict_joint_and_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame
 from magloc.localize.pose import Unknowns, exp_axis
 from magloc.localize.solver import TERMINATION_MESSAGES, cold_solve, levenberg_marquardt
 
-__all__ = ["ILL_CONDITIONED", "JOINT_MESSAGES", "JointSolution", "check_unknowns", "cold_joint", "joint_lm"]
+__all__ = [
+    "ILL_CONDITIONED",
+    "JOINT_MESSAGES",
+    "JointSolution",
+    "accept_joint",
+    "check_unknowns",
+    "cold_joint",
+    "joint_lm",
+    "solve_joint",
+]
 
-ILL_CONDITIONED = -4
+ILL_CONDITIONED = -7  # -4..-6 are magloc.localize.acceptance's (must not collide)
 JOINT_MESSAGES = dict(TERMINATION_MESSAGES)
 JOINT_MESSAGES[ILL_CONDITIONED] = "Magnets too close to separate: the joint covariance is ill-conditioned."
+JOINT_MESSAGES[NO_MAGNET] = "No magnet: a magnet of the fit explains nothing above the noise (wrong K?)."
 _LAMBDA0, _LAMBDA_MAX = 1e-3, 1e10  # as in magloc.localize.solver
 
 
@@ -597,9 +608,11 @@ def solve_joint(
     cold_start: ColdStart | None = None,
     chunk: int = 1000,
     progress=None,
+    acceptance: bool = True,
     **lm,
 ) -> JointSolution:
-    """Cold-start joint fit of every frame of ``field`` (F, S, 3) T (batch mode for K magnets)."""
+    """Cold-start joint fit of every frame of ``field`` (F, S, 3) T (batch mode for K magnets);
+    ``acceptance`` applies :func:`accept_joint`."""
     unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
     check_unknowns(layout, unknowns)
     field = np.asarray(field, float)
@@ -610,7 +623,49 @@ def solve_joint(
     F = field.shape[0]
     for a in range(0, F, chunk):
         sl = slice(a, min(F, a + chunk))
-        parts.append(cold_joint(layout, field[sl], None if valid is None else valid[sl], unknowns, cold, **lm))
+        vs = None if valid is None else valid[sl]
+        part = cold_joint(layout, field[sl], vs, unknowns, cold, **lm)
+        parts.append(accept_joint(part, layout, field[sl], vs) if acceptance else part)
         if progress is not None:
             progress(sl.stop, F)
     return JointSolution.concatenate(parts)
+
+
+def accept_joint(sol: JointSolution, layout: Layout, field, valid=None) -> JointSolution:
+    """:mod:`magloc.localize.acceptance` for K magnets: a converged frame keeps its status only if
+    **every** magnet is needed (removing it raises chi² by at least ``MIN_SIGNAL_CHI2``: else
+    ``NO_MAGNET``, the sign of a layout with more magnets than the field holds), every magnet lies
+    within the visible volume (``OUTSIDE``), and ``chi2/dof ≤ MAX_REDUCED_CHI2`` (``BAD_FIT``, the
+    sign of fewer magnets than the field holds, among others)."""
+    field = np.asarray(field, float)
+    F, K = sol.position.shape[:2]
+    status = np.array(sol.status, int, copy=True)
+    ok = status > 0
+    if not ok.any():
+        return sol
+    w, bw = _whiten(layout, field, valid)
+    lay1 = layout.single(0)
+    with np.errstate(all="ignore"):
+        full = predict_joint(layout, sol.position, sol.axis, sol.moment, sol.background).reshape(F, -1) * w
+        r = bw - full
+        gains = np.empty((F, K))
+        for k in range(K):
+            pk = predict_joint(
+                lay1.replace(magnets=(layout.magnets[k],)),
+                sol.position[:, k : k + 1],
+                sol.axis[:, k : k + 1],
+                sol.moment[:, k : k + 1],
+            )
+            rk = r + pk.reshape(F, -1) * w
+            gains[:, k] = np.einsum("fm,fm->f", rk, rk) - sol.chi2
+        d = np.linalg.norm(sol.position[:, :, None, :] - layout.positions[None, None], axis=-1).min(axis=2)
+        red = sol.chi2 / np.maximum(sol.dof, 1)
+    no_magnet = ok & ~(gains.min(axis=1) >= MIN_SIGNAL_CHI2)
+    outside = ok & ~no_magnet & ~(d.max(axis=1) <= visible_distance(layout))
+    bad = ok & ~no_magnet & ~outside & ~(red <= MAX_REDUCED_CHI2)
+    status[no_magnet], status[outside], status[bad] = NO_MAGNET, OUTSIDE, BAD_FIT
+    if np.array_equal(status, sol.status):
+        return sol
+    kw = {f: getattr(sol, f) for f in JointSolution._FIELDS}
+    kw["status"] = status
+    return JointSolution(names=sol.names, labels=sol.labels, **kw)

@@ -23,7 +23,7 @@ from scipy.optimize import linear_sum_assignment
 
 from magloc.errors import InputError
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.joint import JointSolution, check_unknowns, cold_joint, joint_lm
+from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, cold_joint, joint_lm
 from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
 from magloc.localize.pose import Unknowns
 
@@ -174,9 +174,7 @@ class MultiTracker:
             self.stats.filter_restarts += 1
             filt.initialized = False
         predicted = None if self._prev is None else self._prev.position[0]
-        sol = self._assign(
-            self._fit(fr, vf, predicted) if predicted is not None else self._fit(fr, vf, None), predicted
-        )
+        sol = accept_joint(self._assign(self._fit(fr, vf, predicted), predicted), self.layout, fr, vf)
         if sol.status[0] > 0:
             self._remember(sol)
             if filt is not None:
