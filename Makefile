@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed-stamp
 # The 32-bit MicroPython (WebAssembly port, npm) that tests/firmware/test_mp32.py runs under node.
 NODE_STAMP := node_modules/.installed-stamp
 
-.PHONY: demo test lint bench clean vectors
+.PHONY: demo test lint bench clean vectors browser view-bundle
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,14 +18,28 @@ $(NODE_STAMP): package.json package-lock.json
 	npm ci --no-audit --no-fund
 	touch $(NODE_STAMP)
 
+# `make demo VIEW=1`: also serve the live browser view and open it.
 demo: $(STAMP)
-	$(VENV)/bin/magloc demo
+	$(VENV)/bin/magloc demo $(if $(VIEW),--view --open --seconds 60)
+
+# The view tests drive Debian's Chromium (no browser download): installed here when missing (CI runs
+# as root); elsewhere those tests skip with a message.
+browser:
+	@if [ ! -x /usr/bin/chromium ]; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	  else echo "make: /usr/bin/chromium missing (apt-get install chromium): the browser tests will skip"; fi; \
+	fi
+
+# Rebuild the committed three.js bundle from host/web/package-lock.json (needs node + npm).
+view-bundle:
+	cd host/web && npm ci --no-audit --no-fund && npm run build
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
 
-test: $(STAMP) $(NODE_STAMP) lint
+test: $(STAMP) $(NODE_STAMP) lint browser
 	$(PY) -m pytest -q
 
 bench: $(STAMP) $(NODE_STAMP)

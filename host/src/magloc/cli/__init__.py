@@ -31,6 +31,7 @@ _COMMANDS = {
     "record": "magloc.cli.record",
     "replay": "magloc.cli.replay",
     "demo": "magloc.cli.demo",
+    "view": "magloc.cli.view",
 }
 
 

@@ -20,6 +20,7 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live
+from magloc.view.attach import add_view_arguments, start_view
 
 DEFAULT_PATH = "circle:0,0,40:30"  # mm: centre (0, 0, 40), radius 30
 
@@ -38,6 +39,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
+    add_view_arguments(parser, truth=False)
 
 
 def run(args) -> int:
@@ -81,6 +83,9 @@ def run(args) -> int:
             pipeline = Pipeline(
                 Localizer(layout), newest_only=True, on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}")
             )
+            from magloc.view.model import TruthTrack
+
+            view = start_view(args, pipeline, layout, truth=TruthTrack.from_board(vb), title="magloc demo", log=log)
             sink = PoseSink(str(out / "poses.csv"), "csv", live=True, force=True)
             track = {"t": [], "est": [], "truth": [], "err": [], "ang": []}
             last_print = [0.0]
@@ -121,6 +126,8 @@ def run(args) -> int:
                 )
             finally:
                 sink.close()
+                if view is not None:
+                    view.stop()
     err = np.array(track["err"])
     ang = np.array(track["ang"])
     print(format_summary(counts, counts["elapsed"], stats))

@@ -15,16 +15,19 @@ from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary
 from magloc.live.pipeline import Pipeline
 from magloc.live.replay import replay
+from magloc.view.attach import hold, start_view, truth_from_args
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", help="recording (.mlrec) or raw serial capture")
     add_pipeline_arguments(parser)
-    parser.add_argument("--realtime", action="store_true", help="pace by the recorded timestamps")
+    parser.add_argument(
+        "--realtime", action="store_true", help="pace by the recorded timestamps (always so with --view)"
+    )
 
 
 def run(args) -> int:
-    _, localizer = build_localizer(args)
+    layout, localizer = build_localizer(args)
     sinks = build_sinks(args)
     pipeline = Pipeline(localizer, newest_only=False)
     stats = None if args.quiet else LiveStats()
@@ -32,13 +35,22 @@ def run(args) -> int:
     def warn(msg):
         print(f"magloc: warning: {msg}", file=sys.stderr)
 
+    view = start_view(args, pipeline, layout, truth=truth_from_args(args), title=f"magloc replay {args.file}")
     ok = False
     try:
-        n, elapsed = replay(args.file, pipeline, sinks, args.realtime, stats, warn)
+        if view is not None:
+            # Start when a page is there to watch (a replay can be over in a few seconds).
+            print("magloc: view: the replay starts (in real time) when a page connects", file=sys.stderr)
+            while not view.connected.wait(0.2):
+                pass
+        n, elapsed = replay(args.file, pipeline, sinks, args.realtime or view is not None, stats, warn)
         ok = pipeline.counts()["alignment"]["cycles"] > 0 and pipeline.version_problem() is None
+        hold(view)
     finally:
         # The poses file replaces an existing one only if the replay worked (atomic rename).
         close_sinks(sinks, ok=ok)
+        if view is not None:
+            view.stop()
     if stats is not None:
         stats.end_line()
     counts = pipeline.counts()

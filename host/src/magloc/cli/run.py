@@ -20,6 +20,7 @@ from magloc.checks import positive_int, positive_seconds
 from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live, sigterm_as_interrupt
 from magloc.live.sinks import PoseSink, UdpSink
+from magloc.view.attach import add_view_arguments, start_view, truth_from_args
 from magloc.wire.recording import RecordingWriter
 
 
@@ -43,6 +44,7 @@ def add_pipeline_arguments(parser) -> None:
         "--udp", metavar="HOST:PORT", help="also send each pose as a JSON datagram (host 127.0.0.1 if omitted)"
     )
     parser.add_argument("--quiet", action="store_true", help="no status line")
+    add_view_arguments(parser)
 
 
 def add_arguments(parser) -> None:
@@ -81,7 +83,10 @@ def build_localizer(args):
 
 def build_sinks(args, live: bool = False):
     """The pose outputs: ``live`` (run: never blocks, drops and counts) or whole-file (replay)."""
-    sinks = [PoseSink(args.out, args.format, live=live, force=getattr(args, "force", False))]
+    # out None: no poses file (`magloc view` without --out).
+    sinks = (
+        [] if args.out is None else [PoseSink(args.out, args.format, live=live, force=getattr(args, "force", False))]
+    )
     if args.udp:
         sinks.append(UdpSink(args.udp))
     return sinks
@@ -123,6 +128,7 @@ def run(args) -> int:
         return opened["sinks"], opened["recorder"]
 
     counts = None
+    view = start_view(args, pipeline, layout, truth=truth_from_args(args, args.port), title=f"magloc run {args.port}")
     try:
         with sigterm_as_interrupt():
             counts = run_live(
@@ -138,6 +144,8 @@ def run(args) -> int:
         close_sinks(opened["sinks"], counts)
         if opened["recorder"] is not None:
             opened["recorder"].close()
+        if view is not None:
+            view.stop()
     problem = counts["stopped_by"]
     if problem is not None:
         print(f"magloc: {problem}", file=sys.stderr)

@@ -113,11 +113,15 @@ class Pipeline:
         newest and count the others in ``skipped``. Replays solve every cycle.
     on_event : callable(code, arg, text), optional
         Called for each EVENT frame (SPEC §3.3).
+    tap : magloc.view.tap.LatestSlot, optional
+        Gets ``(record, batch, row)`` of every solved cycle with one non-blocking ``put`` (the live view
+        reads it from its own thread; nothing is copied here).
     """
 
     localizer: Localizer
     newest_only: bool = False
     on_event: object = None
+    tap: object = None
     decoder: FrameDecoder = field(default_factory=FrameDecoder)
     skipped: int = 0
     solved: int = 0
@@ -166,6 +170,8 @@ class Pipeline:
             )
             if t_arrival is not None:
                 rec.latency = time.perf_counter() - t_arrival
+            if self.tap is not None:
+                self.tap.put((rec, batch, i))
             out.append(rec)
         return out
 

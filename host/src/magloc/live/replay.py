@@ -18,11 +18,13 @@ __all__ = ["replay"]
 def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=None) -> tuple[int, float]:
     """Feed a recording through ``pipeline``; return (poses written, elapsed s).
 
-    ``realtime`` paces the chunks by their recorded host timestamps; ``stats`` (a
+    ``realtime`` paces the chunks by their recorded host timestamps; a raw capture has none, so it is
+    fed in small pieces paced by the firmware time of its cycles instead. ``stats`` (a
     :class:`magloc.live.loop.LiveStats`) gets the status line; ``warn(msg)`` hears of a damaged file.
     """
     t0 = time.monotonic()
     first = None
+    fw0 = None
     n = 0
     for t_ns, chunk in iter_chunks(path, report=warn):
         if realtime and t_ns is not None:
@@ -31,11 +33,20 @@ def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=
             delay = (t_ns - first[0]) * 1e-9 - (time.monotonic() - first[1])
             if delay > 0:
                 time.sleep(delay)
-        for rec in pipeline.feed(chunk, float("nan") if t_ns is None else t_ns * 1e-9):
-            d = pose_dict(rec)
-            for s in sinks:
-                s.write(d)
-            n += 1
+        step = _RAW_PIECE if realtime and t_ns is None else max(len(chunk), 1)
+        for k in range(0, len(chunk), step):
+            for rec in pipeline.feed(chunk[k : k + step], float("nan") if t_ns is None else t_ns * 1e-9):
+                d = pose_dict(rec)
+                for s in sinks:
+                    s.write(d)
+                n += 1
+                if step == _RAW_PIECE:
+                    fw0 = fw0 or (rec.t, time.monotonic())
+                    time.sleep(max(0.0, (rec.t - fw0[0]) - (time.monotonic() - fw0[1])))
         if stats is not None:
             stats.maybe_print(pipeline.counts())
     return n, time.monotonic() - t0
+
+
+# Bytes fed at a time when pacing a raw capture: about one DATA frame of a 20-sensor array.
+_RAW_PIECE = 256

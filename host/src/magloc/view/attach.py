@@ -1,0 +1,127 @@
+"""``--view`` for run, replay and demo: the command-line options and starting the server beside a pipeline."""
+
+from __future__ import annotations
+
+import sys
+import time
+import webbrowser
+from pathlib import Path
+
+from magloc.errors import InputError
+from magloc.view.model import TruthTrack
+from magloc.view.tap import LatestSlot
+
+__all__ = ["add_view_arguments", "board_truth", "hold", "start_view", "truth_from_args"]
+
+_LOOPBACK = {"127.0.0.1", "localhost", "::1"}
+
+
+def add_view_arguments(parser, *, flag: bool = True, truth: bool = True) -> None:
+    """The view options; ``flag=False`` for `magloc view` itself (always on), ``truth=False`` where the
+    command knows its truth (the demo)."""
+    if flag:
+        parser.add_argument(
+            "--view", action="store_true", help="serve a live 3D view of the array and the magnet; prints its URL"
+        )
+    parser.add_argument("--open", action="store_true", help="with the view: open it in the default browser")
+    parser.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="with the view: interface to serve on (default 127.0.0.1; any other is reachable by others: a warning)",
+    )
+    parser.add_argument(
+        "--http-port", type=int, default=0, metavar="N", help="with the view: TCP port (default: any free port)"
+    )
+    parser.add_argument(
+        "--view-rate", type=float, default=30.0, metavar="HZ", help="with the view: display rate, 1-60 Hz (default 30)"
+    )
+    if not truth:
+        return
+    parser.add_argument(
+        "--truth",
+        metavar="CSV",
+        help="with the view: the magnet's true path (t [s, firmware time], x,y,z [mm], mx,my,mz), drawn beside the "
+        "estimate with a rolling error plot (a virtual board's own truth is found by itself)",
+    )
+
+
+def board_truth(port: str) -> TruthTrack | None:
+    """The truth of a virtual board from its port path (DIR/ttyVB0 next to DIR/truth.csv and DIR/fields.mlxf)."""
+    from magloc.samples import read_truth
+    from magloc.vboard.board import FIELD_MAGIC, LINK_NAME
+
+    p = Path(port)
+    if p.name != LINK_NAME or not (p.parent / "truth.csv").is_file():
+        return None
+    tr = read_truth(p.parent / "truth.csv")
+    period = None
+    head = (p.parent / "fields.mlxf").read_bytes()[:24] if (p.parent / "fields.mlxf").is_file() else b""
+    if head[:4] == FIELD_MAGIC and head[5]:  # loop flag (vboard.board.write_fields' header): the path repeats
+        dt = float(tr.t[1] - tr.t[0]) if len(tr.t) > 1 else 1.0
+        period = len(tr.t) * dt
+    return TruthTrack(tr.t, tr.position, tr.axis, period)
+
+
+def truth_from_args(args, port: str | None = None) -> TruthTrack | None:
+    """``--truth CSV`` if given, else a virtual board's own truth when ``port`` is one."""
+    if getattr(args, "truth", None):
+        from magloc.samples import read_truth
+
+        tr = read_truth(args.truth)
+        return TruthTrack(tr.t, tr.position, tr.axis)
+    return board_truth(port) if port else None
+
+
+def _log(msg: str) -> None:
+    print(f"magloc: {msg}", file=sys.stderr, flush=True)
+
+
+def start_view(args, pipeline, layout, *, truth=None, title="magloc", log=_log):
+    """Start the view server for ``pipeline`` if ``args.view``; return it (or None).
+
+    Sets ``pipeline.tap``: the pipeline puts each solved cycle there and goes on; the server's own
+    thread reads it at the display rate.
+    """
+    if not getattr(args, "view", True):
+        return None
+    from magloc.view.server import ViewServer
+
+    try:
+        import aiohttp  # noqa: F401
+    except ModuleNotFoundError:
+        raise InputError("the view needs aiohttp: pip install 'magloc[view]'") from None
+    if args.host not in _LOOPBACK:
+        log(
+            f"warning: serving the view on {args.host}: anyone who can reach this machine can watch it "
+            "(read-only). Use an SSH tunnel to 127.0.0.1 instead where you can."
+        )
+    tap = LatestSlot()
+    server = ViewServer(
+        tap,
+        layout,
+        counts=pipeline.counts,
+        truth=truth,
+        host=args.host,
+        port=args.http_port,
+        rate_hz=args.view_rate,
+        title=title,
+    )
+    url = server.start()
+    pipeline.tap = tap
+    log(f"view: {url} (read-only; Ctrl-C stops)")
+    if args.open:
+        webbrowser.open(url)
+    return server
+
+
+def hold(server, seconds: float | None = None, log=_log) -> None:
+    """Keep serving the last frame after the source ended, until Ctrl-C or ``seconds``."""
+    if server is None:
+        return
+    log("view: the source ended; the page keeps its last frame until Ctrl-C")
+    t_end = None if seconds is None else time.monotonic() + seconds
+    try:
+        while t_end is None or time.monotonic() < t_end:
+            time.sleep(0.1)
+    except KeyboardInterrupt:
+        pass

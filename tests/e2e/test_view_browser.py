@@ -1,0 +1,291 @@
+"""The live view in a real browser: Debian's Chromium, headless, driven by Playwright.
+
+`make test` installs /usr/bin/chromium (apt) and playwright (pip, test extras); no browser is
+downloaded. The page's own CSP forbids eval, so the tests read the DOM (text and data attributes)
+rather than evaluating scripts in it. Virtual boards as in tests/e2e/conftest.py.
+"""
+
+from __future__ import annotations
+
+import http.server
+import json
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from magloc.layout import load_layout
+from magloc.view.server import ViewServer
+from magloc.view.tap import LatestSlot
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
+CHROMIUM = "/usr/bin/chromium"
+ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+
+@pytest.fixture
+def browser(tmp_path):
+    """browser() -> a new page in a fresh headless Chromium profile; its requests in page.requests."""
+    if not Path(CHROMIUM).exists():
+        pytest.skip("no /usr/bin/chromium (make test installs it with apt-get)")
+    sync_playwright = pytest.importorskip("playwright.sync_api").sync_playwright
+    with sync_playwright() as p:
+        # A fresh --user-data-dir: Playwright passes it for a persistent context.
+        ctx = p.chromium.launch_persistent_context(
+            str(tmp_path / "chromium-profile"),
+            executable_path=CHROMIUM,
+            headless=True,
+            args=ARGS,
+            viewport={"width": 1280, "height": 760},
+        )
+
+        def new_page():
+            pg = ctx.new_page()
+            pg.requests, pg.errors = [], []
+            pg.on("request", lambda r: pg.requests.append(r.url))
+            pg.on("pageerror", lambda e: pg.errors.append(str(e)))
+            return pg
+
+        try:
+            yield new_page
+        finally:
+            ctx.close()
+
+
+def wait_for(pred, timeout=30.0, what="condition"):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        v = pred()
+        if v:
+            return v
+        time.sleep(0.1)
+    raise AssertionError(f"timeout after {timeout} s waiting for {what}")
+
+
+def attr(pg, sel, name):
+    loc = pg.locator(sel)
+    return loc.first.get_attribute(name) if loc.count() else None
+
+
+def frames_shown(pg) -> int:
+    return int(attr(pg, "#frames", "data-count") or 0)
+
+
+class Cli:
+    """`python -m magloc ...` in a subprocess; stderr collected by a thread; the view URL parsed."""
+
+    def __init__(self, *args):
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "magloc", *map(str, args)],
+            cwd=ROOT,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        self.lines: list[str] = []
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self):
+        for line in self.proc.stderr:
+            self.lines.append(line)
+
+    def url(self, timeout=30.0) -> str:
+        def find():
+            for ln in self.lines:
+                m = re.search(r"view: (http://\S+)", ln)
+                if m:
+                    return m.group(1)
+            if self.proc.poll() is not None:
+                raise AssertionError("magloc exited: " + "".join(self.lines))
+            return None
+
+        return wait_for(find, timeout, "the view URL on stderr")
+
+    def stop(self, timeout=20.0) -> int:
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+        try:
+            return self.proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait(5)
+            raise
+        finally:
+            self._reader.join(5)
+            self.proc.stderr.close()
+
+    @property
+    def log(self) -> str:
+        return "".join(self.lines)
+
+
+def read_poses(path: Path) -> dict:
+    rows = [json.loads(x) for x in path.read_text().splitlines() if x.strip()]
+    return {r["seq"]: r for r in rows}
+
+
+def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor(
+    make_vboard, layout_file, tmp_path, browser
+):
+    # Sensor 7 is not on the bus (the emulated chip NACKs): the board reports it MISSING every cycle.
+    vb = make_vboard("vb", layout_file, "circle:0,0,40:30", realtime=True, world={"absent": [7]})
+    poses = tmp_path / "poses.jsonl"
+    cli = Cli(
+        "run", "--port", vb.port, "--layout", layout_file, "--view", "--quiet", "--seconds", 60,
+        "--format", "jsonl", "--out", poses,
+    )  # fmt: skip
+    try:
+        url = cli.url()
+        assert url.startswith("http://127.0.0.1:")
+        pg = browser()
+        pg.goto(url)
+        wait_for(lambda: frames_shown(pg) > 30, 30, "live frames on the page")
+        n1 = frames_shown(pg)
+        time.sleep(1.0)
+        assert frames_shown(pg) > n1 + 5  # still updating: live
+        assert attr(pg, "body", "data-state") == "live"
+        lock = json.loads((ROOT / "host" / "web" / "package-lock.json").read_text())
+        assert attr(pg, "#help", "data-three") == lock["packages"]["node_modules/three"]["version"].split(".")[1]
+        # The unplugged sensor shows as missing; every other one is fine.
+        wait_for(lambda: attr(pg, '.sensor[data-sensor="7"]', "data-flags") == "missing", 10, "sensor 7 missing")
+        flags = {
+            int(el.get_attribute("data-sensor")): el.get_attribute("data-flags")
+            for el in pg.locator(".sensor").all()
+        }
+        assert len(flags) == 20 and all(f == "" for sid, f in flags.items() if sid != 7), flags
+        assert "1 missing" in pg.locator("#sensor-summary").inner_text()
+        assert "19 / 20" in pg.locator("#status").inner_text()
+        # The virtual board's own truth came along: truth beside the estimate and the error plot.
+        wait_for(lambda: int(attr(pg, "#errplot", "data-points") or 0) > 10, 10, "the error plot")
+        assert "truth (" in pg.locator("#pose-m1").inner_text()
+        # Pause: the page stops changing while frames keep arriving; resume: it goes on.
+        pg.click("#pause")
+        held = frames_shown(pg)
+        time.sleep(1.0)
+        assert frames_shown(pg) == held and attr(pg, "body", "data-state") == "paused"
+        assert int(attr(pg, "#pause", "data-held")) > 5  # ... they arrive, held back
+        assert pg.locator("#pause").inner_text().startswith("Resume")
+        pg.click("#pause")
+        wait_for(lambda: frames_shown(pg) > held + 5, 10, "frames after resume")
+        shot = tmp_path / "view.png"
+        pg.screenshot(path=str(shot))
+        # The pose the page shows is the pipeline's pose of the same cycle (its --out file).
+        pose = json.loads(attr(pg, "#pose-m1", "data-pose"))  # one attribute: one frame's values
+        seq, shown = pose["seq"], [pose[k] for k in "xyz"]
+        newest = max(read_poses(poses))  # what the pipeline has written by now
+        requests = list(pg.requests)
+        errors = list(pg.errors)
+    finally:
+        code = cli.stop()
+    assert code == 0, cli.log
+    solved = read_poses(poses)
+    _check_same_pose(shown, solved[seq])
+    assert newest - seq < 300, (newest, seq)  # the page is at most a moment (~2 s of cycles) behind
+    assert not errors, errors
+    # Nothing was loaded from anywhere but this server.
+    assert requests and all(u.startswith(url) or u.startswith(url.replace("http", "ws")) for u in requests), requests
+    # The screenshot shows a rendered scene (WebGL on the CPU), not a blank canvas.
+    import matplotlib.image as mpimg
+
+    img = mpimg.imread(str(shot))[:, :900, :3]
+    assert len(np.unique((img * 255).astype(np.uint8).reshape(-1, 3), axis=0)) > 200
+
+
+def _check_same_pose(shown, row):
+    assert max(abs(shown[i] - row[k]) for i, k in enumerate("xyz")) < 1e-3, (shown, row)
+
+
+def test_replay_with_truth_draws_the_error_plot(tmp_path, browser):
+    poses = tmp_path / "poses.jsonl"
+    cli = Cli(
+        "replay", DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", "--view", "--quiet",
+        "--truth", DATA / "circle_4x5_truth.csv", "--format", "jsonl", "--out", poses,
+    )  # fmt: skip
+    try:
+        url = cli.url()
+        pg = browser()
+        pg.goto(url)  # the replay starts when the page connects, in real time (~3 s of cycles)
+        wait_for(lambda: "source ended" in cli.log, 30, "the end of the replay")
+        points = int(attr(pg, "#errplot", "data-points") or 0)
+        assert pg.locator("#err-section").is_visible()
+        text = pg.locator("#pose-m1").inner_text()
+        shot = tmp_path / "replay.png"
+        pg.screenshot(path=str(shot))
+        errors = list(pg.errors)
+    finally:
+        code = cli.stop()
+    assert code == 0, cli.log
+    assert not errors, errors
+    n = len(read_poses(poses))
+    # The page saw the replay go by at the display rate (30 Hz over ~3 s), not just its last frame.
+    assert 400 < n and 40 <= points <= n, (points, n)
+    err = [float(x) for x in re.findall(r"error ([\d.]+) mm", text)]
+    assert len(err) == 1 and err[0] < 1.5, text  # quantization-only recording: sub-mm errors
+
+
+def test_a_page_from_another_origin_cannot_open_the_websocket(browser):
+    layout = load_layout(DATA / "grid4x5.toml")
+    srv = ViewServer(LatestSlot(), layout)
+    url = srv.start()
+    try:
+        ws_url = url.replace("http://", "ws://") + "ws"
+        probe = (
+            "<!doctype html><p id=r>pending</p><script>"
+            f"const w = new WebSocket('{ws_url}');"
+            "w.onopen = () => { document.getElementById('r').textContent = 'open'; };"
+            "w.onerror = () => { document.getElementById('r').textContent = 'refused'; };"
+            "</script>"
+        )
+        # Another site on this machine (another port is another origin): a plain HTTP server with the probe.
+        # (A public origin would be stopped by Chromium's own local-network rules before reaching the server.)
+        other = http.server.ThreadingHTTPServer(("127.0.0.1", 0), _probe_handler(probe))
+        threading.Thread(target=other.serve_forever, daemon=True).start()
+        pg = browser()
+        try:
+            pg.goto(f"http://127.0.0.1:{other.server_address[1]}/")
+            wait_for(lambda: pg.locator("#r").inner_text() != "pending", 15, "the WebSocket outcome")
+        finally:
+            other.shutdown()
+            other.server_close()
+        assert pg.locator("#r").inner_text() == "refused"
+        assert srv.refused["origin"] == 1 and not srv.clients
+        # The same page served from the view's own origin connects (so the refusal is the Origin check).
+        same = browser()
+        same.goto(url)
+        wait_for(lambda: attr(same, "body", "data-state") == "live", 15, "the same-origin page to connect")
+        assert srv.refused["origin"] == 1
+    finally:
+        srv.stop()
+
+
+def _probe_handler(body: str):
+    class Handler(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):
+            data = body.encode()
+            self.send_response(200)
+            self.send_header("Content-Type", "text/html")
+            self.send_header("Content-Length", str(len(data)))
+            self.end_headers()
+            self.wfile.write(data)
+
+        def log_message(self, *a):
+            pass
+
+    return Handler
