@@ -166,8 +166,7 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
         # The unplugged sensor shows as missing; every other one is fine.
         wait_for(lambda: attr(pg, '.sensor[data-sensor="7"]', "data-flags") == "missing", 10, "sensor 7 missing")
         flags = {
-            int(el.get_attribute("data-sensor")): el.get_attribute("data-flags")
-            for el in pg.locator(".sensor").all()
+            int(el.get_attribute("data-sensor")): el.get_attribute("data-flags") for el in pg.locator(".sensor").all()
         }
         assert len(flags) == 20 and all(f == "" for sid, f in flags.items() if sid != 7), flags
         assert "1 missing" in pg.locator("#sensor-summary").inner_text()
