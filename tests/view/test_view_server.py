@@ -127,13 +127,15 @@ def test_unknown_host_header_is_refused_and_nothing_is_writable(server):
     assert js == (200, "text/javascript")
 
 
-def test_a_client_that_keeps_talking_is_cut_off(server):
+def close_code_after(server, messages) -> int:
+    """Connect, send ``messages``, and return the close code the server answers with."""
+
     async def go():
         s, ws = await ws_open(server, server.url.rstrip("/"))
         try:
             await ws.receive()
-            for _ in range(10):
-                await ws.send_str("hi")
+            for m in messages:
+                await ws.send_str(m)
             while True:
                 msg = await ws.receive(timeout=5)
                 if msg.type in (aiohttp.WSMsgType.CLOSE, aiohttp.WSMsgType.CLOSED, aiohttp.WSMsgType.CLOSING):
@@ -141,24 +143,16 @@ def test_a_client_that_keeps_talking_is_cut_off(server):
         finally:
             await s.close()
 
-    assert run(go()) == 1008
+    return run(go())
+
+
+def test_a_client_that_keeps_talking_is_cut_off(server):
+    assert close_code_after(server, ["hi"] * 10) == 1008  # over max_msgs (5 here)
     assert server.refused["inbound"] == 1
 
 
 def test_an_oversized_message_closes_the_client(server):
-    async def go():
-        s, ws = await ws_open(server, server.url.rstrip("/"))
-        try:
-            await ws.receive()
-            await ws.send_str("x" * 5000)  # over max_in_bytes (1024)
-            while True:
-                msg = await ws.receive(timeout=5)
-                if msg.type in (aiohttp.WSMsgType.CLOSE, aiohttp.WSMsgType.CLOSED, aiohttp.WSMsgType.CLOSING):
-                    return ws.close_code
-        finally:
-            await s.close()
-
-    assert run(go()) == 1009  # message too big
+    assert close_code_after(server, ["x" * 5000]) == 1009  # over max_in_bytes (1024): message too big
 
 
 def test_put_never_waits_for_a_stalled_client(server):
