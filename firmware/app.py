@@ -100,9 +100,11 @@ class App:
                 ("lsb_ut", [wire.F32(lsb_pt(g, res[0], False) / 1e6), wire.F32(lsb_pt(g, res[2], True) / 1e6)]),
                 ("filter", c["filter"]),
                 ("period_us", c["period_us"]),
-                ("tconv_us", tconv_us(m["osr"], m["dig_filt"])),
+                ("tconv_us", tconv_us(m["osr"], m["dig_filt"], burst=m["burst"])),
                 ("ticks_bits", wire.TICKS_BITS),
                 ("tconv_meas_us", self.scanner.tconv_meas if self.scanner else -1),
+                ("tconv_wait_us", self.scanner.wait_us if self.scanner else -1),
+                ("found", self.scanner.found if self.scanner else []),
             ]
         )
 
@@ -136,6 +138,7 @@ class App:
                 self.event(wire.EV_MUX_ERROR, m.addr, "mux 0x%02x: no answer or bad mask" % m.addr)
         self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event)
         self.frame = wire.DataFrame(self.scanner.n)
+        self.scanner.scan()
         self.scanner.init_all()
         if cfg["watchdog_ms"] and self.wdt_factory:
             self.wdt = self.wdt_factory(cfg["watchdog_ms"])

@@ -21,6 +21,7 @@ _DEFAULTS = {
     "board": None,
     "tconv_margin_us": 0,
     "reset_wait_us": 2000,
+    "remeasure_every": 1000,
 }
 
 
@@ -153,6 +154,7 @@ def validate(d):
     _int(c, "watchdog_ms", 0, 8388)  # RP2040 WDT maximum is 8.3 s
     _int(c, "tconv_margin_us", 0, 100000)
     _int(c, "reset_wait_us", 0, 100000)
+    _int(c, "remeasure_every", 0, 1000000)
     b = c["board"]
     if b is not None and (not isinstance(b, str) or len(b) > 32):
         _bad("board", b)

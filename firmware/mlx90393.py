@@ -36,28 +36,28 @@ ST_D = const(0x03)
 _REG0 = const(0x00)  # HALLCONF 3:0, GAIN_SEL 6:4, Z_SERIES 7, BIST 8, reserved 15:9
 _REG1 = const(0x01)  # BURST_DATA_RATE 5:0, BURST_SEL 9:6, ...
 _REG2 = const(0x02)  # OSR 1:0, DIG_FILT 4:2, RES_X 6:5, RES_Y 8:7, RES_Z 10:9, OSR2 12:11
-_REG0_MASK = const(0x007F)  # bits we own in reg 0: GAIN_SEL and HALLCONF; 15:7 kept as read
-_REG1_MASK = const(0x03FF)  # BURST_SEL and BURST_DATA_RATE; TCMP_EN etc. kept as read
-_REG2_MASK = const(0x1FFF)  # bits 15:13 unused, kept as read
-HALLCONF = const(0x0C)  # the only supported HALLCONF (0x0 sensitivity is disputed, hardware-facts §3)
+_REG0_KEEP = const(0xFE00)  # reg 0 bits 15:9 (ANA_RESERVED_LOW, trimming): kept as read; 8:0 are ours
+HALLCONF = const(0x0C)  # the only supported HALLCONF (0x0 sensitivity is disputed)
 
-# Conversion-time overheads, µs (hardware-facts §3: RIOT citing datasheet table 8):
-# T_STBY + T_ACTIVE + T_CONV_END. The AFCP table implies only ~490 µs; we use the larger,
-# datasheet-cited figure so an RM never comes early.
-_T_OVERHEAD = const(264 + 432 + 120)
+# Conversion time (MLX90393 datasheet Rev003, Table 7), µs: T_STBY (400 / 500 / 600 min / typ / max)
+# + T_ACTIVE (8) + per magnetic axis (2 + 2**DIG_FILT) * 2**OSR * 64 (+ 2**OSR2 * 192 with T). Burst
+# mode has no T_STBY. The oscillator is +-5 % trim and +-5 % drift: a chip may be 10 % slow, so the
+# scanner waits a proportional margin on top (scanner.py).
+_T_STBY_MAX = const(600)
+_T_ACTIVE = const(8)
 
 # Gain factors x1000 for GAIN_SEL 0..7, and the base sensitivity in pT/LSB at gain 1x, RES 0,
 # HALLCONF 0xC. One formula for all table entries: sens = base * gain * 2**RES
-# (hardware-facts §3; the table's 4.840 at GAIN 1 / RES 3 is taken to be a typo for 4.808).
+# (the datasheet table's 4.840 at GAIN 1 / RES 3 is taken to be a typo for 4.808).
 GAIN_MILLI = (5000, 4000, 3000, 2500, 2000, 1667, 1333, 1000)
 BASE_PT_XY = const(150)
 BASE_PT_Z = const(242)
 
-# Decoded-count rails per RES, used for the SATURATED flag (SPEC §3.2.1). RES 0..2 span the
-# int16 range. RES 3 is offset by 16384; we take its raw word to span 0..0x7FFF, so the rails
-# are -16384..16383. That range is UNVERIFIED (no source gives it), so it is a table here.
-RAIL_LO = (-32768, -32768, -32768, -16384)
-RAIL_HI = (32767, 32767, 32767, 16383)
+# Decoded-count rails per RES for the SATURATED flag (SPEC §3.2.1), from the datasheet's output range
+# (Rev003 Table 18): RES 0/1 span int16; RES 2 is unsigned around 0x8000 with a usable range of
+# +-22000 LSB, RES 3 around 0x4000 with +-11000. A saturated chip reads about those values.
+RAIL_LO = (-32768, -32768, -22000, -11000)
+RAIL_HI = (32767, 32767, 22000, 11000)
 
 
 def lsb_pt(gain_sel, res, z):
@@ -66,16 +66,17 @@ def lsb_pt(gain_sel, res, z):
 
 
 def osr_df_allowed(osr, dig_filt):
-    """The datasheet forbids (OSR, DIG_FILT) = (0, 0), (0, 1), (1, 0) (hardware-facts §3, RIOT)."""
+    """The datasheet forbids (OSR, DIG_FILT) = (0, 0), (0, 1), (1, 0)."""
     return osr + dig_filt >= 2 or (osr == 1 and dig_filt == 1)
 
 
-def tconv_us(osr, dig_filt, n_axes=3, with_t=False, osr2=0):
-    """Conversion time of one SM→data-ready, µs, from the datasheet formula (hardware-facts §3)."""
-    t = _T_OVERHEAD + n_axes * (67 + 64 * (1 << osr) * (2 + (1 << dig_filt)))
+def tconv_us(osr, dig_filt, n_axes=3, with_t=False, osr2=0, burst=False):
+    """Datasheet conversion time of one measurement at the nominal oscillator, µs (Rev003 Table 7),
+    with the maximum T_STBY (none in burst mode)."""
+    t = _T_ACTIVE + n_axes * (2 + (1 << dig_filt)) * (1 << osr) * 64
     if with_t:
-        t += 67 + 192 * (1 << osr2)
-    return t
+        t += (1 << osr2) * 192
+    return t if burst else t + _T_STBY_MAX
 
 
 class MLXError(OSError):
@@ -102,6 +103,7 @@ class MLX90393:
         self.res_x = self.res_y = self.res_z = 0
         self.x = self.y = self.z = 0
         self.saturated = False
+        self.regs = (0, 0, 0)  # reg 0-2 as read back by configure()
 
     def _xfer(self, memaddr, buf, addrsize):
         # Bounded retry (the Adafruit driver's unbounded `while True` is what to avoid).
@@ -147,20 +149,23 @@ class MLX90393:
         st = self._xfer(_CMD_RM | _ZYX, b, 8)
         if st & ST_ERROR or (st & ST_D) != 2:
             return st
-        sat = False
-        v = self._decode((b[1] << 8) | b[2], self.res_x)
-        if v <= RAIL_LO[self.res_x] or v >= RAIL_HI[self.res_x]:
-            sat = True
-        self.x = v
-        v = self._decode((b[3] << 8) | b[4], self.res_y)
-        if v <= RAIL_LO[self.res_y] or v >= RAIL_HI[self.res_y]:
-            sat = True
-        self.y = v
-        v = self._decode((b[5] << 8) | b[6], self.res_z)
-        if v <= RAIL_LO[self.res_z] or v >= RAIL_HI[self.res_z]:
-            sat = True
-        self.z = v
-        self.saturated = sat
+        rx = self.res_x
+        ry = self.res_y
+        rz = self.res_z
+        x = self._decode((b[1] << 8) | b[2], rx)
+        y = self._decode((b[3] << 8) | b[4], ry)
+        z = self._decode((b[5] << 8) | b[6], rz)
+        self.saturated = (
+            x <= RAIL_LO[rx]
+            or x >= RAIL_HI[rx]
+            or y <= RAIL_LO[ry]
+            or y >= RAIL_HI[ry]
+            or z <= RAIL_LO[rz]
+            or z >= RAIL_HI[rz]
+        )
+        self.x = x
+        self.y = y
+        self.z = z
         return st
 
     @staticmethod
@@ -208,18 +213,15 @@ class MLX90393:
             raise MLXError(5, "WR error, addr 0x%02x reg %d" % (self.addr, reg))
         return st
 
-    def _rmw(self, reg, mask, bits):
-        # Read-modify-write so reserved bits (reg 0 bits 15:9, reg 2 bits 15:13) and fields we
-        # do not own (Z_SERIES, BIST, TCMP_EN, COMM_MODE ...) keep what the chip holds.
-        old = self.read_reg(reg)
-        new = (old & ~mask & 0xFFFF) | (bits & mask)
-        if new != old:
-            self.write_reg(reg, new)
-        if self.read_reg(reg) & mask != bits & mask:
-            raise MLXError(5, "readback mismatch, addr 0x%02x reg %d" % (self.addr, reg))
-
     def configure(self, gain_sel, res, osr, dig_filt, osr2=0, burst=False):
-        """Program GAIN_SEL, HALLCONF=0xC, RES_X/Y/Z, OSR, DIG_FILT, OSR2 (and BURST_SEL)."""
+        """Write all of reg 0-2 and read them back (every bit is ours except reg 0's reserved 15:9).
+
+        Forced to 0 whatever the chip held (power-on values are not trusted): Z_SERIES, BIST (reg 0),
+        TCMP_EN (with 1, RES 0/1 read unsigned around 0x8000 and a temperature conversion is added),
+        EXT_TRG, WOC_DIFF, COMM_MODE, TRIG_INT_SEL (reg 1), bits 15:13 (reg 2). BURST_SEL = zyx and
+        BURST_DATA_RATE = 0 (back to back) in burst mode. Returns the (reg0, reg1, reg2) the chip held
+        before; ``regs`` keeps the read-back. Raises MLXError if a read-back differs.
+        """
         if not 0 <= gain_sel <= 7 or not 0 <= osr <= 3 or not 0 <= dig_filt <= 7 or not 0 <= osr2 <= 3:
             raise ValueError("setting out of range")
         for r in res:
@@ -227,12 +229,18 @@ class MLX90393:
                 raise ValueError("res out of range")
         if not osr_df_allowed(osr, dig_filt):
             raise ValueError("OSR=%d with DIG_FILT=%d is not permitted" % (osr, dig_filt))
-        self._rmw(_REG0, _REG0_MASK, (gain_sel << 4) | HALLCONF)
-        # BURST_SEL = zyx (bits 9:7), BURST_DATA_RATE = 0 (back to back); only matters for SB.
-        self._rmw(_REG1, _REG1_MASK, (_ZYX << 6) if burst else 0)
-        self._rmw(
-            _REG2,
-            _REG2_MASK,
+        before = (self.read_reg(_REG0), self.read_reg(_REG1), self.read_reg(_REG2))
+        want = (
+            (before[0] & _REG0_KEEP) | (gain_sel << 4) | HALLCONF,
+            (_ZYX << 6) if burst else 0,
             osr | (dig_filt << 2) | (res[0] << 5) | (res[1] << 7) | (res[2] << 9) | (osr2 << 11),
         )
+        for reg in (_REG0, _REG1, _REG2):
+            if want[reg] != before[reg]:
+                self.write_reg(reg, want[reg])
+        got = (self.read_reg(_REG0), self.read_reg(_REG1), self.read_reg(_REG2))
+        self.regs = got
+        if got != want:
+            raise MLXError(5, "readback mismatch, addr 0x%02x" % self.addr)
         self.res_x, self.res_y, self.res_z = res[0], res[1], res[2]
+        return before

@@ -2,8 +2,15 @@
 
 All sensors of a cycle start converting within one SM pass, so they sample in the same
 window. Because the RM pass visits the sensors in the same order and each RM transaction is
-longer on the bus than each SM (93 vs 39 clocks), waiting until ``tconv`` after the first SM
+longer on the bus than each SM (93 vs 39 clocks), waiting until ``wait_us`` after the first SM
 guarantees every sensor had its full conversion time.
+
+The wait is measured, not assumed: every sensor's conversion time is timed at start-up (SM, then
+NOP until SM_MODE clears) and one sensor is re-timed every ``remeasure_every`` cycles inside the
+wait; the scanner waits max(1.10 x the datasheet time, 1.05 x the slowest measured). The chip's
+oscillator is +-5 % trim and +-5 % drift (MLX90393 datasheet Rev003), so a fixed margin is not
+enough. An RM that still finds no data (ERROR) is retried once after a short extra wait before it
+counts; in burst mode ERROR means "no new sample yet" (STALE), never a chip fault.
 
 Faults never stall the other sensors: a sensor that NACKs is marked MISSING and probed again
 only every ``retry_every`` cycles; its re-initialisation (EX, RT, then configure one cycle
@@ -98,9 +105,12 @@ class Sensor:
         self.state = _LOST
         self.retry_in = 0  # cycles until the next probe while LOST (a countdown: no wrap)
         self.t_reset = 0  # ticks_us of the RT while RESETTING
+        self.t_sm = 0  # ticks_us when this cycle's SM was acknowledged
         self.measuring = False  # an SM was accepted this cycle
         self.errs = 0  # consecutive cycles with ERROR
         self.fresh = False  # (re-)initialised: flag RESET on the next cycle
+        self.before = None  # reg 0-2 as found before configure(): reported with the first RM
+        self.tconv = -1  # measured conversion time, µs (-1: not measured)
 
 
 def _put16(buf, off, v):
@@ -108,11 +118,16 @@ def _put16(buf, off, v):
     buf[off + 1] = (v >> 8) & 0xFF
 
 
+# Where a scan looks: the four ordering codes' address bases 0x0C, 0x10, 0x14, 0x18, + A1 A0.
+_SCAN_LO = const(0x0C)
+_SCAN_HI = const(0x1B)
+
+
 class Scanner:
     """Scans the sensors of a validated config in its scan order.
 
-    ``emit(code, arg, text)`` reports SENSOR_LOST / SENSOR_RECOVERED / MUX_ERROR events; it
-    is called only on changes, so it may allocate.
+    ``emit(code, arg, text)`` reports SENSOR_LOST / SENSOR_RECOVERED / MUX_ERROR / CHIP / SCAN events;
+    it is called only on changes, so it may allocate.
     """
 
     def __init__(self, i2c, muxset, cfg, clock, emit):
@@ -124,6 +139,8 @@ class Scanner:
         self.n = len(self.sensors)
         self.mux_bad = 0  # address of a mux whose last select failed (one event per failure run)
         self.all_reset = True  # next cycle flags RESET on every sensor (SPEC §6 rule 4)
+        self.found = []  # [mux, channel, address] of the scan at start-up
+        self.late = 0  # RMs that found no data at the wait's end (retried); wraps at 2**30
         self.apply(cfg)
 
     def apply(self, cfg):
@@ -133,12 +150,29 @@ class Scanner:
         self.burst = m["burst"]
         self.retry_every = cfg["retry_every"]
         self.reset_wait_us = cfg["reset_wait_us"]
-        self.tconv = tconv_us(m["osr"], m["dig_filt"]) + cfg["tconv_margin_us"]
+        self.margin_us = cfg["tconv_margin_us"]
+        self.remeasure_every = cfg["remeasure_every"]
+        self.remeasure_in = self.remeasure_every
+        self.remeasure_next = 0
+        # Datasheet time + 10 %: the oscillator may run 10 % slow (Rev003: +-5 % trim, +-5 % drift).
+        self.tconv = tconv_us(m["osr"], m["dig_filt"], burst=self.burst)
+        self.tconv_meas = -1
+        self._set_wait()
         # The RM pass may start this long before its first command reaches the chip: address and
-        # command byte, 9 clocks each plus start (hardware-facts §8). Used in the SM -> RM wait.
+        # command byte, 9 clocks each plus start. Used in the SM -> RM wait.
         self.rm_lead = 19 * 1000000 // cfg["i2c"]["freq"]
         self.filter = MovingAverage(self.n, cfg["filter"])
         self.t_last = None  # burst mode: start of the previous RM pass
+
+    def _set_wait(self):
+        w = self.tconv * 11 // 10
+        m = self.tconv_meas
+        if m > 0 and m * 21 // 20 > w:
+            w = m * 21 // 20
+        self.wait_us = w + self.margin_us
+        # An RM that found no data is retried once after this much more (a twentieth, >= 100 µs).
+        x = w // 20
+        self.retry_us = x if x > 100 else 100
 
     # --- sensor lifecycle ---------------------------------------------------------------
     def _select(self, s):
@@ -156,11 +190,22 @@ class Scanner:
 
     def _configure(self, s):
         m = self.mlx
-        s.drv.configure(m["gain_sel"], m["res"], m["osr"], m["dig_filt"], m["osr2"], m["burst"])
+        s.before = s.drv.configure(m["gain_sel"], m["res"], m["osr"], m["dig_filt"], m["osr2"], m["burst"])
         if m["burst"]:
             st = s.drv.start_burst()
             if st & ST_ERROR:
                 raise OSError(5, "SB rejected")
+
+    def _report(self, s, rm_status):
+        """CHIP event: the registers found, the read-back after writing, the first RM's raw status."""
+        b = s.before
+        r = s.drv.regs
+        s.before = None
+        self.emit(
+            wire.EV_CHIP,
+            s.id,
+            "%04x %04x %04x -> %04x %04x %04x rm %02x" % (b[0], b[1], b[2], r[0], r[1], r[2], rm_status),
+        )
 
     def _lose(self, s, why):
         was_ok = s.state != _LOST
@@ -171,8 +216,36 @@ class Scanner:
         if was_ok:
             self.emit(wire.EV_SENSOR_LOST, s.id, "sensor %d 0x%02x: %s" % (s.id, s.addr, why))
 
+    def scan(self):
+        """Start-up: every channel of every mux (and the bare bus) scanned for 0x0C-0x1B; the result
+        goes to ``found`` (HELLO) and one SCAN event says what differs from the config."""
+        i2c = self.i2c
+        found = []
+        routes = [(0, 0)]
+        for m in self.muxes.muxes():
+            for ch in range(8):
+                routes.append((m.addr, ch))
+        for mux, ch in routes:
+            try:
+                self.muxes.select(mux, ch)
+                addrs = i2c.scan()
+            except OSError:
+                continue
+            for a in addrs:
+                if _SCAN_LO <= a <= _SCAN_HI and (mux == 0 or [0, 0, a] not in found):
+                    found.append([mux, ch, a])
+        self.muxes.select(0, 0)
+        want = [[s.mux, s.ch, s.addr] for s in self.sensors]
+        missing = [w for w in want if w not in found]
+        extra = [f for f in found if f not in want]
+        self.found = found
+        text = "%d of %d found" % (len(want) - len(missing), len(want))
+        for f in extra:
+            text += "; extra %02x/%d/%02x" % (f[0], f[1], f[2])
+        self.emit(wire.EV_SCAN, len(extra), text)
+
     def init_all(self):
-        """Blocking start-up of every sensor (not steady state): EX, RT, wait, configure."""
+        """Blocking start-up of every sensor (not steady state): EX, RT, wait, configure, time."""
         clock = self.clock
         for s in self.sensors:
             s.state = _OK
@@ -181,7 +254,7 @@ class Scanner:
                 self._lose(s, "mux")
                 continue
             try:
-                # EX first: RT does not leave burst mode (hardware-facts §1, TY PR #36).
+                # EX first: RT does not leave burst mode.
                 s.drv.exit_mode()
             except OSError:
                 self._lose(s, "no answer")
@@ -192,7 +265,7 @@ class Scanner:
                     s.drv.reset()
                 except OSError:
                     self._lose(s, "no answer to RT")
-        # POR/reset takes up to 1.6 ms (TY); reset_wait_us is configurable (default 2000).
+        # Power-on reset completes in 1.5 ms at most (datasheet Rev003); reset_wait_us defaults to 2000.
         clock.sleep_us(self.reset_wait_us)
         for i, s in enumerate(self.sensors):
             if s.state != _OK:
@@ -207,41 +280,43 @@ class Scanner:
             except OSError:
                 self._lose(s, "configure failed")
         self.t_last = None
-        self.tconv_meas = self.measure_tconv()
+        self.measure_all()
 
-    def measure_tconv(self):
-        """Time one conversion on the last healthy sensor: SM, then NOP until SM_MODE clears (µs).
-
-        The datasheet overheads in the computed tconv are UNVERIFIED; this figure, sent in HELLO
-        (SPEC §3.1 tconv_meas_us), shows a host the real one. Its resolution is one NOP transaction
-        (~0.1 ms at 400 kHz). -1 in burst mode or when no sensor answers. Start-up only. The last
-        sensor in scan order, so the mux stays on the channel the configuration pass ended on.
-        """
-        if self.burst:
-            return -1
+    def _time_one(self, s, t_sm, limit):
+        """NOP until SM_MODE clears; µs since t_sm (the SM's acknowledge), or -1 past limit.
+        The poll interval is 1/200 of the datasheet time (>= 50 µs): a 0.5 % resolution."""
         clock = self.clock
-        for s in reversed(self.sensors):
-            if s.state == _OK and self._select(s):
-                break
-        else:
-            return -1
-        limit = 4 * self.tconv + 20000
-        try:
-            if s.drv.start_measurement() & ST_ERROR:
+        step = self.tconv // 200
+        if step < 50:
+            step = 50
+        while True:
+            st = s.drv.nop()
+            dt = clock.ticks_diff(clock.ticks_us(), t_sm)
+            if not st & ST_SM:
+                return dt
+            if dt > limit:
                 return -1
-            t0 = clock.ticks_us()
-            while True:
-                st = s.drv.nop()
-                dt = clock.ticks_diff(clock.ticks_us(), t0)
-                if not st & ST_SM:
-                    break
-                if dt > limit:
-                    return -1
-                clock.sleep_us(50)
-            s.drv.read_measurement()  # take the sample, so the first cycle starts from idle
-        except OSError:
-            return -1
-        return dt
+            clock.sleep_us(step)
+
+    def measure_all(self):
+        """Time every healthy sensor's conversion, one at a time (start-up and after SET). Sets
+        ``tconv_meas`` (the slowest, µs; -1 in burst mode or when none answered) and the wait."""
+        self.tconv_meas = -1
+        if not self.burst:
+            limit = 4 * self.tconv + 20000
+            for s in self.sensors:
+                if s.state != _OK or not self._select(s):
+                    continue
+                try:
+                    if s.drv.start_measurement() & ST_ERROR:
+                        continue
+                    s.tconv = self._time_one(s, self.clock.ticks_us(), limit)
+                    s.drv.read_measurement()  # take the sample, so the first cycle starts from idle
+                except OSError:
+                    s.tconv = -1
+                if s.tconv > self.tconv_meas:
+                    self.tconv_meas = s.tconv
+        self._set_wait()
 
     def _recover_step(self, i, s):
         """One non-blocking step of bringing a sensor back (SM phase). Returns True if it
@@ -284,18 +359,24 @@ class Scanner:
 
     # --- the cycle ------------------------------------------------------------------------
     def cycle(self, frame):
-        """One scan cycle into frame (a wire.DataFrame). Returns t0 (ticks_us of the first SM);
-        the duration is in self.dur_us."""
+        """One scan cycle into frame (a wire.DataFrame): SM pass, wait, RM pass. Returns t0
+        (ticks_us of the cycle start); the duration is in self.dur_us."""
         clock = self.clock
-        status = frame.status
-        raw = frame.raw
-        sensors = self.sensors
-        burst = self.burst
         t0 = clock.ticks_us()
-        t_sm = -1  # when the first SM of this cycle was acknowledged
-        # Phase 1: SM (skipped in burst mode: the chips convert continuously).
+        t_sm = self._sm_pass(frame.status)
+        t0 = self._wait(t0, t_sm)
+        self._rm_pass(frame.status, frame.raw)
+        self.dur_us = clock.ticks_diff(clock.ticks_us(), t0)
+        return t0
+
+    def _sm_pass(self, status):
+        """SM every healthy sensor (burst: none, the chips convert continuously); recovery steps for
+        the others. Returns the ticks_us of the first acknowledged SM, or -1."""
+        clock = self.clock
+        burst = self.burst
+        t_sm = -1
         i = 0
-        for s in sensors:
+        for s in self.sensors:
             st = 0
             s.measuring = False
             if s.state != _OK:
@@ -316,8 +397,9 @@ class Scanner:
                         st = wire.ST_CHIP_ERROR | wire.ST_STALE
                     else:
                         s.measuring = True
+                        s.t_sm = clock.ticks_us()
                         if t_sm < 0:
-                            t_sm = clock.ticks_us()
+                            t_sm = s.t_sm
                 except OSError:
                     self._lose(s, "NACK on SM")
                     st = wire.ST_MISSING
@@ -325,28 +407,70 @@ class Scanner:
                 st = wire.ST_MISSING
             status[i] = st
             i += 1
-        # Wait for the conversion. In burst mode: since the previous pass (a new sample each tconv).
-        if burst:
+        return t_sm
+
+    def _wait(self, t0, t_sm):
+        """Wait for the conversion; returns the cycle start (burst mode may move it)."""
+        clock = self.clock
+        if self.burst:
+            # A new sample each burst period: wait since the previous RM pass.
             tl = self.t_last
             if tl is not None:
                 d = clock.ticks_diff(t0, tl)
-                if d < self.tconv:
-                    clock.sleep_us(self.tconv - d)
+                if d < self.wait_us:
+                    clock.sleep_us(self.wait_us - d)
                     t0 = clock.ticks_us()
             self.t_last = t0
-        elif t_sm >= 0:
-            # Count from the acknowledged first SM, not from the cycle start (timing from t0 left no
-            # margin: an early RM reads ERROR). The chip got SM before its status byte came back, and
-            # RM reaches it rm_lead after the pass starts, so this never reads before tconv.
-            d = clock.ticks_diff(clock.ticks_us(), t_sm)
-            w = self.tconv - self.rm_lead
-            if d < w:
-                clock.sleep_us(w - d)
-        # Phase 2: RM.
+            return t0
+        if t_sm < 0:
+            return t0
+        if self.remeasure_every:
+            self.remeasure_in -= 1
+            if self.remeasure_in <= 0:
+                self.remeasure_in = self.remeasure_every
+                self._remeasure()
+        # Count from the acknowledged first SM, not from the cycle start. The chip got SM before its
+        # status byte came back, and RM reaches it rm_lead after the pass starts.
+        d = clock.ticks_diff(clock.ticks_us(), t_sm)
+        w = self.wait_us - self.rm_lead
+        if d < w:
+            clock.sleep_us(w - d)
+        return t0
+
+    def _remeasure(self):
+        """Inside the wait: time one sensor's running conversion (round robin) and update the wait.
+        The sensor is polled with NOP until SM_MODE clears, then read as usual by the RM pass."""
+        n = self.n
+        k = self.remeasure_next
+        for _ in range(n):
+            s = self.sensors[k]
+            k = k + 1 if k + 1 < n else 0
+            if s.measuring:
+                break
+        else:
+            return
+        self.remeasure_next = k
+        if not self._select(s):
+            return
+        try:
+            t = self._time_one(s, s.t_sm, 4 * self.tconv + 20000)
+        except OSError:
+            return
+        if t > 0:
+            s.tconv = t
+            m = -1
+            for x in self.sensors:
+                if x.tconv > m:
+                    m = x.tconv
+            self.tconv_meas = m
+            self._set_wait()
+
+    def _rm_pass(self, status, raw):
+        """RM every sensor that converts; decode, filter, flag (SPEC §3.2.1)."""
         flt = self.filter
-        drv = None
+        burst = self.burst
         i = 0
-        for s in sensors:
+        for s in self.sensors:
             st = status[i]
             off = 6 * i
             if s.measuring:
@@ -354,11 +478,19 @@ class Scanner:
                     drv = s.drv
                     try:
                         r = drv.read_measurement()
+                        if r & ST_ERROR and not burst and not r & ST_RS:
+                            # No data yet: a slow chip. Retry once after a short extra wait.
+                            self.late = (self.late + 1) & 0x3FFFFFFF
+                            self.clock.sleep_us(self.retry_us)
+                            r = drv.read_measurement()
+                        if s.before is not None:
+                            self._report(s, r)
                         if r & ST_RS:
                             s.state = _NEEDCFG
                             st |= wire.ST_STALE | wire.ST_RESET
                         elif r & ST_ERROR:
-                            st |= wire.ST_CHIP_ERROR | wire.ST_STALE
+                            # burst: no new sample since the last read, never a fault
+                            st |= wire.ST_STALE if burst else wire.ST_CHIP_ERROR | wire.ST_STALE
                         elif (r & 3) != 2:
                             st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
                         elif drv.saturated:
@@ -396,5 +528,3 @@ class Scanner:
             status[i] = st
             i += 1
         self.all_reset = False
-        self.dur_us = clock.ticks_diff(clock.ticks_us(), t0)
-        return t0

@@ -17,7 +17,7 @@ from crc import crc32_into
 
 # §3, §5: protocol version. Must match protocol/SPEC.md §3.
 PROTO_MAJOR = const(1)
-PROTO_MINOR = const(1)
+PROTO_MINOR = const(2)
 # §2.1 size limits.
 MAX_BODY = const(4096)
 MAX_ENCODED = const(4117)
@@ -47,6 +47,8 @@ EV_BAD_COMMAND = const(5)
 EV_SET_REJECTED = const(6)
 EV_BOOT = const(7)
 EV_MUX_ERROR = const(8)
+EV_CHIP = const(9)  # 1.2: registers found / read back, first RM status
+EV_SCAN = const(10)  # 1.2: start-up bus scan against the config
 # §3.2: DATA timestamps wrap at 2**30 (MicroPython ticks_us period on 32-bit ports).
 TICKS_BITS = const(30)
 TICKS_MASK = const(0x3FFFFFFF)

@@ -84,9 +84,11 @@ def hello_info(sensors, filt=1):
         "lsb_ut": list(LSB),
         "filter": filt,
         "period_us": PERIOD_US,
-        "tconv_us": 1839,
+        "tconv_us": 1760,
         "ticks_bits": 30,
-        "tconv_meas_us": 1901,
+        "tconv_meas_us": 1707,
+        "tconv_wait_us": 1936,
+        "found": [s[1:] for s in sensors],
     }
 
 

@@ -18,7 +18,9 @@ VB = ROOT / "host" / "src" / "magloc" / "vboard"
 BIN = Path(sys.executable).parent
 MICROPYTHON = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
 MPY_CROSS = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
-HEAP = "160k"  # about an RP2040's free heap
+# The unix port's objects are about twice a 32-bit port's, and the emulator shares the heap: the Pico-sized
+# heap is checked on the 32-bit port (test_mp32.py).
+HEAP = "320k"
 _NOT_MODULES = ("__init__", "main", "boot", "manifest")
 
 from magloc.device.flash import compile_mpy, uses_native_code  # noqa: E402
@@ -32,9 +34,15 @@ def base_config(**over):
     return c
 
 
+# MLX90393 datasheet Rev003 Table 14 (HALLCONF 0xC, RES 0), nT/LSB per GAIN_SEL: what the emulated chip
+# converts with (the firmware's HELLO lsb_ut is the closed form, within the table's rounding).
+TABLE14_XY = (751, 601, 451, 376, 300, 250, 200, 150)
+TABLE14_Z = (1210, 968, 726, 605, 484, 403, 323, 242)
+
+
 def expected_counts(n_t, gain=7, res=0, z=False):
-    lsb_pt = (242 if z else 150) * (5000, 4000, 3000, 2500, 2000, 1667, 1333, 1000)[gain] << res
-    return round(n_t * 1000 / lsb_pt)
+    q = (TABLE14_Z if z else TABLE14_XY)[gain] << res
+    return (2 * n_t + q) // (2 * q)  # nearest, halves up
 
 
 @pytest.fixture(scope="session")

@@ -48,8 +48,12 @@ def test_no_allocation_in_steady_state(mpy_dir, tmp_path):
     cfg["vboard"] = {"fields": {str(i): [100 * i, -50 * i, 30000] for i in range(20)}}
     r = bench(mpy_dir, cfg, tmp_path)
     assert r["alloc_bytes"] == 0
-    # bus: exactly the topology minimum (mux write per channel per phase, one SM + one RM each)
-    assert r["clocks_per_cycle"] == 2 * 5 * 20 + 20 * 39 + 20 * 93
+    # bus: the topology minimum (mux write per channel per phase, one SM + one RM each), plus the one
+    # sensor re-timed every 1,000 cycles (remeasure_every): a mux write and NOP polls
+    least = 2 * 5 * 20 + 20 * 39 + 20 * 93
+    assert least < r["clocks_per_cycle"] <= least * 1.001
+    r = bench(mpy_dir, dict(cfg, remeasure_every=0), tmp_path)
+    assert r["alloc_bytes"] == 0 and r["clocks_per_cycle"] == least
 
 
 def test_no_allocation_with_a_missing_sensor(mpy_dir, tmp_path):

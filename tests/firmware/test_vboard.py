@@ -7,9 +7,12 @@ import pytest
 from fwhelpers import P, base_config, command, expected_counts
 
 FIELDS = {str(i): [1000 * i - 7000, -450 * i + 3000, 20000 + 731 * i] for i in range(20)}
-# 20 sensors, 5 channels, 400 kHz: the bus time (7,100 µs) plus the SM -> RM wait that the SM pass
-# does not quite hide (tconv 2,169 µs, counted from the first acknowledged SM).
-CYCLE_US = 7169
+# 20 sensors, 5 channels, 400 kHz: the bus time (7,100 µs); the SM -> RM wait (1.10 x 1,760 µs from the
+# first acknowledged SM) is hidden by the 2,200 µs SM pass.
+CYCLE_US = 7100
+# Start-up before the first cycle: EX, RT, configuration, the bus scan of 0x0C-0x1B on every channel and
+# the timing of every sensor's conversion: about 100 ms of virtual time. Event times below are after it.
+S = 100_000
 
 
 def write_field_file(path, steps, dt_us, flags=0):
@@ -42,16 +45,19 @@ def check_fields(res, frame, ids=range(20)):
 
 @pytest.mark.parametrize("cpython", [False, True], ids=["micropython", "cpython"])
 def test_static_fields_streamed(vboard, cpython):
-    res = vboard(cfg_with(), 30 * CYCLE_US, cpython=cpython)
+    res = vboard(cfg_with(), S + 30 * CYCLE_US, cpython=cpython)
     assert res.events[0][0] == P.EV_BOOT
     assert sum(res.dec.rejections.values()) == 0
     (h,) = res.hellos
     assert h["sensors"] == [[i, 112, i // 4, 12 + i % 4] for i in range(20)]
     assert h["lsb_ut"] == pytest.approx([0.150, 0.242], rel=1e-6)
-    assert h["tconv_us"] == 816 + 3 * (67 + 64 * 6)
-    # Measured at start-up (SM, then NOP polls until SM_MODE clears): the emulated chip converts in
-    # the datasheet time, and each poll is one ~0.1 ms transaction plus a 50 µs pause.
-    assert h["tconv_us"] <= h["tconv_meas_us"] <= h["tconv_us"] + 300
+    # Rev003 Table 7 with the longest T_STBY: 600 + 8 + 3 x (2 + 2^2) x 64 µs
+    assert h["tconv_us"] == 1760
+    # Measured at start-up (SM, then NOP polls until SM_MODE clears): the emulated chip converts in the
+    # typical time, 500 + 8 + 1,152 µs; each poll is one ~0.1 ms transaction plus a 50 µs pause.
+    assert 1660 <= h["tconv_meas_us"] <= 1660 + 160
+    assert h["tconv_wait_us"] == 1760 * 11 // 10  # the datasheet time + 10 % is the larger
+    assert h["proto"] == [1, 2] and sorted(map(tuple, h["found"])) == [(112, i // 4, 12 + i % 4) for i in range(20)]
     assert 25 <= len(res.data) <= 31
     check_aligned(res)
     assert res.data[0][2] == 0
@@ -66,10 +72,10 @@ def test_static_fields_streamed(vboard, cpython):
 
 def test_unplug_and_replug(vboard):
     cfg = cfg_with(
-        faults=[{"t_us": 50_000, "op": "unplug", "sensor": 6}, {"t_us": 120_000, "op": "replug", "sensor": 6}]
+        faults=[{"t_us": S + 50_000, "op": "unplug", "sensor": 6}, {"t_us": S + 120_000, "op": "replug", "sensor": 6}]
     )
     cfg["retry_every"] = 3
-    res = vboard(cfg, 220_000)
+    res = vboard(cfg, S + 220_000)
     check_aligned(res)
     lost = res.events_of(P.EV_SENSOR_LOST)
     rec = res.events_of(P.EV_SENSOR_RECOVERED)
@@ -89,16 +95,19 @@ def test_unplug_and_replug(vboard):
         check_fields(res, f)
     # the missing window matches the unplugged window (within retry_every cycles)
     t_missing = [res.data[k][3] for k in missing]
-    assert 50_000 - CYCLE_US <= t_missing[0] <= 50_000 + CYCLE_US
-    assert 120_000 - CYCLE_US <= t_missing[-1] <= 120_000 + 4 * CYCLE_US
+    assert S + 50_000 - CYCLE_US <= t_missing[0] <= S + 50_000 + CYCLE_US
+    assert S + 120_000 - CYCLE_US <= t_missing[-1] <= S + 120_000 + 4 * CYCLE_US
 
 
 def test_saturated_sensor(vboard):
     cfg = cfg_with(
-        faults=[{"t_us": 40_000, "op": "saturate", "sensor": 3}, {"t_us": 80_000, "op": "unsaturate", "sensor": 3}]
+        faults=[
+            {"t_us": S + 40_000, "op": "saturate", "sensor": 3},
+            {"t_us": S + 80_000, "op": "unsaturate", "sensor": 3},
+        ]
     )
     cfg["filter"] = 2
-    res = vboard(cfg, 130_000)
+    res = vboard(cfg, S + 130_000)
     check_aligned(res)
     st3 = [f[6][3] for f in res.data]
     sat = [k for k, s in enumerate(st3) if s & P.ST_SATURATED]
@@ -113,8 +122,8 @@ def test_saturated_sensor(vboard):
 
 def test_host_stops_reading(vboard):
     # The stall starts well after the first DATA frame (start-up takes ~33 ms of virtual time).
-    cfg = cfg_with(faults=[{"t_us": 60_000, "op": "stall_out"}, {"t_us": 120_000, "op": "resume_out"}])
-    res = vboard(cfg, 170_000)
+    cfg = cfg_with(faults=[{"t_us": S + 60_000, "op": "stall_out"}, {"t_us": S + 120_000, "op": "resume_out"}])
+    res = vboard(cfg, S + 170_000)
     assert sum(res.dec.rejections.values()) == 0
     seqs = [f[2] for f in res.data]
     gaps = [(a, b, f[5]) for a, b, f in zip(seqs, seqs[1:], res.data[1:]) if b - a != 1]
@@ -138,7 +147,7 @@ def test_garbage_and_malformed_commands(vboard):
         + b"\x00"  # oversize
         + command(P.INFO, 12)
     )
-    res = vboard(cfg_with(), 40 * CYCLE_US, stdin=junk, hold_input_us=10 * CYCLE_US)
+    res = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=junk, hold_input_us=S + 10 * CYCLE_US)
     check_aligned(res)
     bad = res.events_of(P.EV_BAD_COMMAND)
     assert [e[1] for e in bad] == [-1, -1, 7, -1, -1, 11, -1]
@@ -153,11 +162,11 @@ def test_set_filter_window(vboard, tmp_path):
     steps = [[(300 * ((k * 7 + i) % 11) - 1500, 40 * k, -25 * k + 90 * i) for i in range(20)] for k in range(60)]
     ff = tmp_path / "ramp.mlxf"
     write_field_file(ff, steps, CYCLE_US)
-    hold = 10 * CYCLE_US + 100
+    hold = S + 10 * CYCLE_US + 100
     set_cmd = command(P.SET, 33, {"filter": 4})
     info = command(P.INFO, 34)  # same bus traffic and answer length in the reference run
-    ref = vboard(cfg_with(), 40 * CYCLE_US, stdin=info, fields=ff, hold_input_us=hold)
-    res = vboard(cfg_with(), 40 * CYCLE_US, stdin=set_cmd, fields=ff, hold_input_us=hold)
+    ref = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=info, fields=ff, hold_input_us=hold)
+    res = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=set_cmd, fields=ff, hold_input_us=hold)
     assert (P.SET, 33) in res.acks and [h["filter"] for h in res.hellos] == [1, 4]
     check_aligned(res)
     k0 = next(k for k, f in enumerate(res.data) if f[6][0] & P.ST_FILLING)
@@ -188,35 +197,38 @@ def test_bad_config_idles_and_answers(vboard):
 
 
 def test_stop_start_repl(vboard):
-    res = vboard(cfg_with(), 30 * CYCLE_US, stdin=command(P.STOP, 1) + command(P.START, 2), hold_input_us=10 * CYCLE_US)
+    res = vboard(
+        cfg_with(), S + 30 * CYCLE_US, stdin=command(P.STOP, 1) + command(P.START, 2), hold_input_us=S + 10 * CYCLE_US
+    )
     assert res.acks == [(P.STOP, 1), (P.START, 2)]
     # START restarted seq at 0 with RESET on every sensor (SPEC §6 rule 4)
     restart = [k for k, f in enumerate(res.data) if f[2] == 0]
     assert len(restart) == 2 and all(list(res.data[k][6]) == [P.ST_RESET] * 20 for k in restart)
     assert list(res.data[restart[1] + 1][6]) == [0] * 20
-    rep = vboard(cfg_with(), 10_000_000, stdin=command(P.REPL, 3), hold_input_us=10 * CYCLE_US)
+    rep = vboard(cfg_with(), 10_000_000, stdin=command(P.REPL, 3), hold_input_us=S + 10 * CYCLE_US)
     assert rep.acks == [(P.REPL, 3)]
-    assert 5 <= len(rep.data) <= 7  # left the loop at once (input seen at 71 ms), not at the 10 s limit
+    assert 9 <= len(rep.data) <= 11  # left the loop at once (input seen at 171 ms), not at the 10 s limit
 
 
 def test_inprocess_faults_and_log(inproc):
     cfg = cfg_with(
         faults=[
-            {"t_us": 100_000, "op": "glitch", "sensor": 2},
-            {"t_us": 130_000, "op": "mux_off", "sensor": 112},
-            {"t_us": 145_000, "op": "mux_on", "sensor": 112},
+            {"t_us": S + 115_000, "op": "glitch", "sensor": 2},
+            {"t_us": S + 130_000, "op": "mux_off", "sensor": 112},
+            {"t_us": S + 165_000, "op": "mux_on", "sensor": 112},
         ]
     )
     cfg["retry_every"] = 2
     res, holder = inproc(
-        cfg, 250_000, script=[(50_000, command(P.SET, 5, {"gain_sel": 5, "res": 1}))], log_limit=100000
+        cfg, S + 250_000, script=[(S + 50_000, command(P.SET, 5, {"gain_sel": 5, "res": 1}))], log_limit=100000
     )
     assert (P.SET, 5) in res.acks and res.hellos[-1]["mlx"]["res"] == [1, 1, 1]
     assert res.hellos[-1]["lsb_ut"] == pytest.approx([0.150 * 1.667 * 2, 0.242 * 1.667 * 2], rel=1e-6)
     st2 = [f[6][2] for f in res.data]
     assert any(s & P.ST_RESET and s & P.ST_STALE for s in st2)  # the chip reset itself
     assert res.events_of(P.EV_MUX_ERROR)
-    assert any(all(s & P.ST_MISSING for s in f[6]) for f in res.data)
+    # the mux is off: every sensor missing (sensor 2, reset by its glitch, waits STALE to be reconfigured)
+    assert any(all(s & P.ST_MISSING for i, s in enumerate(f[6]) if i != 2) for f in res.data)
     last = res.data[-1]
     assert list(last[6]) == [0] * 20
     assert res.raw(last, 1) == (

@@ -151,3 +151,16 @@ def test_golden_vector_data_frames():
         k = wire_bytes.find(enc, pos)
         assert k >= 0, "firmware DATA frame seq %d not in the golden stream (in order)" % f["seq"]
         pos = k + len(enc) - 1
+
+
+def test_host_accepts_the_1_2_hello_and_the_older_minors():
+    from magloc.wire.framing import FrameDecoder
+
+    doc = json.loads((VECTORS / "hello_50_data.json").read_text())
+    info = {k: v for k, v in doc["frames"][0].items() if k != "type"}
+    assert info["proto"] == [1, 2] and info["found"][0] == [112, 0, 12]
+    for minor, drop in ((2, ()), (1, ("tconv_wait_us", "found"))):
+        old = {k: v for k, v in info.items() if k not in drop}
+        old["proto"] = [1, minor]
+        (got,) = FrameDecoder().feed(P.frame(P.encode_hello(old)))
+        assert got[1] == P.HELLO and all(k not in got[2] for k in drop)

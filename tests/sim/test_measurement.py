@@ -29,7 +29,7 @@ def test_quantize_rounds_to_nearest_count():
 
 
 @pytest.mark.parametrize(
-    ("res", "lo", "hi"), [(0, -32768, 32767), (1, -32768, 32767), (2, -32768, 32767), (3, -16384, 16383)]
+    ("res", "lo", "hi"), [(0, -32768, 32767), (1, -32768, 32767), (2, -22000, 22000), (3, -11000, 11000)]
 )
 def test_saturation_rails_by_res(res, lo, hi):
     cfg = mlx.SensorConfig(gain_sel=0, res=res)
@@ -43,10 +43,12 @@ def test_saturation_rails_by_res(res, lo, hi):
 
 def test_word_encoding_round_trip():
     counts = np.array([[-32768, 0, 32767], [-5, 7, 1234]])
-    for res in range(3):
+    for res in range(2):
         w = mlx.encode_word(counts, res)
         assert np.all((w >= 0) & (w <= 65535))
         assert mlx.decode_word(w, res).tolist() == counts.tolist()
+    inside = np.array([[-22000, 0, 22000], [-5, 7, 1234]])
+    assert mlx.decode_word(mlx.encode_word(inside, 2), 2).tolist() == inside.tolist()
     assert mlx.encode_word(np.array([[0, -1, 1]]), 2).tolist() == [[32768, 32767, 32769]]
     assert mlx.encode_word(np.array([[0, -1, 1]]), 3).tolist() == [[16384, 16383, 16385]]
 
@@ -98,9 +100,9 @@ def test_same_sensitivity_rails_and_rounding_as_the_virtual_board():
     emu = pytest.importorskip("magloc.vboard.emu")
     for g in range(8):
         for r in range(4):
-            want = [emu.lsb_pt(g, r, False) * 1e-6] * 2 + [emu.lsb_pt(g, r, True) * 1e-6]
-            # the emulator keeps gain factors in thousandths (1.667, 1.333), as the closed form does
-            assert mlx.sensitivity_ut(g, r).tolist() == pytest.approx(want, rel=1e-9)
+            # the emulator converts with the datasheet's Table 14 (3 digits); the closed form agrees within them
+            want = [emu.SENS_XY_NT[g] * 2**r * 1e-3] * 2 + [emu.SENS_Z_NT[g] * 2**r * 1e-3]
+            assert mlx.sensitivity_ut(g, r).tolist() == pytest.approx(want, rel=3e-3)
     for r in range(4):
         lo, hi = mlx.count_limits(r)
-        assert (lo[0], hi[0]) == (emu._RAIL_LO[r], emu._RAIL_HI[r])
+        assert hi[0] == emu._USABLE[r] and lo[0] == -emu._USABLE[r] - (1 if r <= 1 else 0)

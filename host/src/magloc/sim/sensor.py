@@ -11,9 +11,10 @@ Only HALLCONF = 0xC is modelled.
 
 Output encoding and saturation (hardware-facts §3, protocol/SPEC.md §3.2.2): the chip's 16-bit word is
 two's complement for RES 0 and 1, ``count + 32768`` for RES 2 and ``count + 16384`` for RES 3. The
-count saturates at the rails [-32768, 32767] for RES 0..2 and [-16384, 16383] for RES 3 (the RES 3
-range is UNVERIFIED; these rails MUST match firmware/mlx90393.py ``RAIL_*`` and the virtual board's
-emulator, magloc/vboard/emu.py). Rounding is to the nearest count, halves up, as the emulator does.
+count saturates at the rails [-32768, 32767] for RES 0 and 1, and at the usable range of the datasheet
+(Rev003 Table 18) for RES 2 (+-22000) and RES 3 (+-11000); these rails MUST match firmware/mlx90393.py
+``RAIL_*`` and the virtual board's emulator, magloc/vboard/emu.py. Rounding is to the nearest count,
+halves up, as the emulator does.
 
 Noise: :class:`NoiseTable`, indexed by (OSR, DIG_FILT), X/Y and Z separately. Its default is
 :meth:`NoiseTable.datasheet`, the one table of :mod:`magloc.noise` (MLX90393 datasheet Rev003,
@@ -167,8 +168,8 @@ def sensitivity_ut(gain_sel: int, res) -> np.ndarray:
 def count_limits(res) -> tuple[np.ndarray, np.ndarray]:
     """Lowest and highest decoded count per axis for the RES setting(s); each shape (3,)."""
     res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
-    lo = np.where(res == 3, -16384, -32768)
-    hi = np.where(res == 3, 16383, 32767)
+    lo = np.select([res == 2, res == 3], [-22000, -11000], -32768)
+    hi = np.select([res == 2, res == 3], [22000, 11000], 32767)
     return lo, hi
 
 
@@ -178,8 +179,9 @@ def encode_word(counts: np.ndarray, res) -> np.ndarray:
     c = np.asarray(counts, dtype=np.int64)
     signed = res <= 1
     offset = np.where(res == 2, 32768, np.where(res == 3, 16384, 0))
+    lo, hi = count_limits(res)
     word_signed = np.clip(c, -32768, 32767) & 0xFFFF
-    word_offset = np.clip(c + offset, 0, 65535)
+    word_offset = np.clip(c, lo, hi) + offset
     return np.where(signed, word_signed, word_offset)
 
 

@@ -52,11 +52,12 @@ def main(cfg_path, cycles):
     m0 = gc.mem_alloc()
     c0 = bus.clocks
     x0 = bus.xfers
-    v0 = clock.t_ns
+    v0 = clock.ticks_us()
     w0 = time.ticks_us()
     for _ in range(cycles):
         a.step()
     w1 = time.ticks_us()
+    v1 = clock.ticks_us()
     m1 = gc.mem_alloc()
     gc.enable()
     # Reference workload in the same interpreter and run (integer arithmetic and buffer writes, like
@@ -73,7 +74,7 @@ def main(cfg_path, cycles):
         "alloc_bytes": m1 - m0,
         "clocks_per_cycle": (bus.clocks - c0) / cycles,
         "xfers_per_cycle": (bus.xfers - x0) / cycles,
-        "virtual_us_per_cycle": (clock.t_ns - v0) / 1000 / cycles,
+        "virtual_us_per_cycle": clock.ticks_diff(v1, v0) / cycles,
         "wall_us_per_cycle": time.ticks_diff(w1, w0) / cycles,
         "reference_us": time.ticks_diff(r1, r0),
         "freq": cfg["i2c"]["freq"],

@@ -1,90 +1,124 @@
-"""Register-level emulators of the MLX90393 and TCA9548A on a virtual I2C bus.
+"""Register-level MLX90393 and TCA9548A emulators on a virtual I2C bus, written from the datasheets.
 
-The bus object has the ``machine.I2C`` methods the firmware uses and is injected as its bus.
-Time is virtual: every transaction advances the clock by its bus time at the configured
-frequency (9 clocks a byte plus one each for START, repeated START and STOP), and
-``sleep_us`` advances it too. Chip facts (commands, status bits, registers, sensitivity,
-encodings, conversion time) follow ../shared/reference/hardware-facts.md §1-§5.
+Sources: the MLX90393 datasheet Rev003 (Melexis, 14 Sep 2017; "DS" below, with its table, figure or
+page) and the TCA9548A datasheet SCPS207F (TI). This module shares no constant or formula with
+firmware/: it is the stand-in for a real chip, so it must be able to catch the firmware's own
+assumptions. Where the datasheet gives a range (oscillator, T_STBY), each emulated chip draws or is
+given its own value; the fault knobs (``Board``) push a chip to the corners.
 
-The steady-state path (SM/RM/mux writes with static or file fields, noise off, log off)
-allocates nothing, so the firmware's allocation benchmark can run on top of it.
+Time is virtual: every transaction advances the clock by its bus time (9 clocks a byte plus one each
+for START, repeated START and STOP), and ``sleep_us`` advances it too. 32-bit clean: every clock,
+timestamp and counter on the steady-state path stays below 2**30 (chip times are µs ticks compared
+modulo 2**30, the sub-µs remainder of bus time is kept apart), and no float is made per transaction,
+so on a 32-bit MicroPython the emulator allocates nothing and a benchmark's count is the firmware's.
 MicroPython ∩ CPython subset; imported flatly (this directory on sys.path).
 """
 
 import time
 
-_MASK30 = 0x3FFFFFFF
-_ENODEV = 19  # what SoftI2C raises on an address NACK (extmod/machine_i2c.c)
+_M30 = 0x3FFFFFFF
+_HALF30 = 0x20000000
+_ENODEV = 19  # address NACK (MicroPython SoftI2C / esp32)
+_EIO = 5  # data NACK or bus error (MicroPython rp2)
+_ETIMEDOUT = 110  # SCL held low: clock-stretch timeout
 
-# MLX90393 status bits (DS-p13)
-_ST_BURST = 0x80
-_ST_SM = 0x20
-_ST_ERROR = 0x10
-_ST_RS = 0x04
+# Status byte (DS p.13, "Status byte"): BURST_MODE, WOC_MODE, SM_MODE, ERROR, SED, RS, D1:D0.
+_BURST = 0x80
+_WOC = 0x40
+_SMM = 0x20
+_ERR = 0x10
+_RS = 0x04
 
-_GAIN_MILLI = (5000, 4000, 3000, 2500, 2000, 1667, 1333, 1000)
-# Decoded rails per RES (RES 3's range is UNVERIFIED; must match firmware/mlx90393.py RAIL_*).
-_RAIL_LO = (-32768, -32768, -32768, -16384)
-_RAIL_HI = (32767, 32767, 32767, 16383)
+# Sensitivity, HALLCONF = 0xC, RES = 0 (DS Table 14), in nT/LSB for GAIN_SEL 0..7: X/Y and Z.
+# Each RES step doubles it (the table's other columns; its GAIN 1 / RES 3 cell, 4.840, is a typo
+# for 8 x 0.601 and is not used).
+SENS_XY_NT = (751, 601, 451, 376, 300, 250, 200, 150)
+SENS_Z_NT = (1210, 968, 726, 605, 484, 403, 323, 242)
 
-# Power-on register values. HALLCONF 0xC, GAIN_SEL 7 (hardware-facts §2 defaults). The
-# reserved bits 15:9 of reg 0 and 15:13 of reg 2 get a non-zero pattern so tests can see
-# that the driver's read-modify-write keeps them (the real values are UNVERIFIED).
-REG_DEFAULTS = {0: 0x607C, 1: 0x0000, 2: 0xA000, 0x24: 0xB668}
+# Output range (DS Table 18): RES 0/1 two's complement; RES 2 unsigned, zero 0x8000, usable +-22000;
+# RES 3 unsigned, zero 0x4000, usable +-11000. The ADC spans about 17.4 bits (DS p.11), i.e. about
+# +-88000 counts at RES 0: RES 0/1 hit the 16-bit limit before the ADC does.
+_ADC_RES0 = 88000
+_ZERO = (0, 0, 0x8000, 0x4000)
+_USABLE = (32767, 32767, 22000, 11000)
+
+# Timing (DS Table 7, p.10), µs at the nominal oscillator: T_STBY 400/500/600 (min/typ/max) on the
+# IDLE -> STBY transition of single-measurement mode, T_ACTIVE 8, per magnetic axis
+# T_CONVM = (2 + 2**DIG_FILT) * 2**OSR * 64, temperature T_CONVT = 2**OSR2 * 192. Burst mode has no
+# T_STBY; its interval is BURST_DATA_RATE * 20 ms on the low-power oscillator (DS p.10 note 5).
+_T_STBY_TYP = 500
+_T_STBY_MIN = 400
+_T_STBY_MAX = 600
+_T_ACTIVE = 8
+_T_UNIT = 64
+_T_TEMP = 192
+_T_INTERVAL = 20000
+
+# Power-on register values: reg 0 HALLCONF 0xC, GAIN_SEL 7 (DS p.26 defaults); reserved bits 15:9
+# of reg 0 get a pattern so tests see that a driver keeps them. reg 1 and reg 2 are 0 (reg 2 = 0 is
+# OSR 0 / DIG_FILT 0, a forbidden pair). TREF at 0x24.
+_POR = ((0, 0x607C), (1, 0x0000), (2, 0x0000), (0x24, 0xB668))
+_TCMP_EN = 0x0400  # reg 1 bit 10 (DS p.26)
+ORDER_BASE = (0x0C, 0x10, 0x14, 0x18)  # address base per ordering code (DS p.21), + A1 A0
 
 
-def lsb_pt(gain_sel, res, z):
-    """pT per LSB: base (150 / 242 nT) x gain factor (thousandths) x 2**RES. Same formula as the firmware."""
-    return (242 if z else 150) * _GAIN_MILLI[gain_sel] << res
-
-
-def tconv_ns(osr, dig_filt, n_axes):
-    """Datasheet conversion time (hardware-facts §3, RIOT): 816 µs + n·TCONVM, as ns."""
-    return 1000 * (816 + n_axes * (67 + 64 * (1 << osr) * (2 + (1 << dig_filt))))
+def _tdiff(a, b):
+    """a - b for µs ticks modulo 2**30 (spans under 2**29)."""
+    d = (a - b) & _M30
+    return d - 0x40000000 if d >= _HALF30 else d
 
 
 class VirtualClock:
     """Virtual µs clock with the MicroPython ``time`` API subset the firmware uses.
 
-    ``realtime=True`` paces virtual time to wall time (live demos); otherwise it runs as fast
-    as the interpreter allows (deterministic tests). ``limit_us`` ends the run (SystemExit)
-    once virtual time passes it.
+    ``us`` is µs since boot modulo 2**30 and ``frac_ns`` the sub-µs rest, so no value reaches 2**30.
+    ``realtime=True`` paces virtual time to wall time; ``limit_us`` ends the run (SystemExit) once
+    virtual time passes it.
     """
 
     def __init__(self, realtime=False, limit_us=0):
-        self.t_ns = 0
+        self.us = 0
+        self.frac_ns = 0
+        self.wraps = 0
         self.realtime = realtime
-        self.limit_ns = limit_us * 1000
+        self.limit_us = limit_us
         self._wall0 = None
-        self.on_advance = None  # callback(now_ns), e.g. the fault schedule
+        self.on_advance = None  # callback(ticks_us), e.g. the fault schedule
 
     def now_us(self):
-        return self.t_ns // 1000
+        """µs since boot (a long int after 2**30 µs, 17.9 min: not on the steady-state path)."""
+        return self.us if not self.wraps else (self.wraps << 30) + self.us
 
     def ticks_us(self):
-        return (self.t_ns // 1000) & _MASK30
+        return self.us
 
     def ticks_diff(self, a, b):
-        d = (a - b) & _MASK30
-        if d > 0x1FFFFFFF:
-            d -= 0x40000000
-        return d
+        return _tdiff(a, b)
 
     def ticks_add(self, a, b):
-        return (a + b) & _MASK30
+        return (a + b) & _M30
 
     def sleep_us(self, us):
         if us > 0:
-            self.advance(us * 1000)
+            self.advance(us, 0)
 
     def sleep_ms(self, ms):
         self.sleep_us(ms * 1000)
 
-    def advance(self, ns):
-        self.t_ns += ns
+    def advance(self, us, ns):
+        f = self.frac_ns + ns
+        if f >= 1000:
+            us += f // 1000
+            f %= 1000
+        self.frac_ns = f
+        u = self.us + us
+        if u > _M30:
+            u &= _M30
+            self.wraps += 1
+        self.us = u
         if self.on_advance is not None:
-            self.on_advance(self.t_ns)
-        if self.limit_ns and self.t_ns > self.limit_ns:
+            self.on_advance(u)
+        if self.limit_us and (u > self.limit_us or self.wraps) and self.now_us() > self.limit_us:
             raise SystemExit(0)
         if self.realtime:
             self._pace()
@@ -93,15 +127,16 @@ class VirtualClock:
         if hasattr(time, "ticks_us"):
             now = time.ticks_us()
             if self._wall0 is None:
-                self._wall0 = now - self.t_ns // 1000
-            ahead = (self.t_ns // 1000) - time.ticks_diff(now, self._wall0)
+                self._wall0 = time.ticks_add(now, -self.us)
+            ahead = time.ticks_diff(self.us, time.ticks_diff(now, self._wall0))
             if ahead > 2000:
                 time.sleep_us(ahead)
         else:
             now = time.perf_counter()
+            t = self.now_us() / 1e6
             if self._wall0 is None:
-                self._wall0 = now - self.t_ns / 1e9
-            ahead = self.t_ns / 1e9 - (now - self._wall0)
+                self._wall0 = now - t
+            ahead = t - (now - self._wall0)
             if ahead > 0.002:
                 time.sleep(ahead)
 
@@ -117,7 +152,7 @@ class StaticFields:
         self.f[3 * i + 1] = by
         self.f[3 * i + 2] = bz
 
-    def field(self, i, axis, t_ns):
+    def field(self, i, axis, t_us):
         return self.f[3 * i + axis]
 
 
@@ -128,11 +163,10 @@ FIELD_HEADER = 24
 class FileFields:
     """Per-time-step fields from a binary file (format in firmware/README.md, "Field file").
 
-    Header (24 bytes, little-endian): magic "MLXF", u8 version = 1, u8 flags (bit 0: loop
-    instead of clamping at the last step), u16 reserved = 0, u32 n_steps, u32 n_sensors,
-    u32 dt_us, u32 reserved = 0. Then n_steps x n_sensors x 3 int32 nT (X, Y, Z in each
-    sensor's own axes, sensors in scan order). The field at virtual time t is step
-    floor(t / dt). Only one step's row is held in memory (the file may exceed the heap).
+    Header (24 bytes, little-endian): magic "MLXF", u8 version = 1, u8 flags (bit 0: loop instead of
+    clamping at the last step), u16 reserved = 0, u32 n_steps, u32 n_sensors, u32 dt_us, u32 reserved.
+    Then n_steps x n_sensors x 3 int32 nT (X, Y, Z in each sensor's own axes, scan order). The field
+    at virtual time t is step floor(t / dt). Only one step's row is held in memory.
     """
 
     def __init__(self, path, loop=None):
@@ -142,34 +176,34 @@ class FileFields:
             self.fh.close()
             raise ValueError("not a version-1 MLXF field file")
         self.loop = bool(h[5] & 1) if loop is None else loop
-        self.n_steps = self._u32(h, 8)
-        self.n_sensors = self._u32(h, 12)
-        self.dt_ns = self._u32(h, 16) * 1000
-        if self.n_steps < 1 or self.n_sensors < 1 or self.dt_ns < 1000:
+        self.n_steps = self._i32(h, 8)
+        self.n_sensors = self._i32(h, 12)
+        self.dt_us = self._i32(h, 16)
+        if self.n_steps < 1 or self.n_sensors < 1 or self.dt_us < 1:
             raise ValueError("empty field file")
         self.row = bytearray(12 * self.n_sensors)
         self.step = -1
 
     @staticmethod
-    def _u32(b, o):
-        return b[o] | (b[o + 1] << 8) | (b[o + 2] << 16) | (b[o + 3] << 24)
+    def _i32(b, o):
+        # Signed, and a small int for |v| < 2**30 (1 T in nT): the top byte goes in signed.
+        t = b[o + 3]
+        return b[o] | (b[o + 1] << 8) | (b[o + 2] << 16) | ((t - 256 if t & 0x80 else t) << 24)
 
     def close(self):
         self.fh.close()
 
-    def field(self, i, axis, t_ns):
+    def field(self, i, axis, t_us):
         if i >= self.n_sensors:
             return 0
-        k = t_ns // self.dt_ns
+        k = t_us // self.dt_us
         if k >= self.n_steps:
             k = k % self.n_steps if self.loop else self.n_steps - 1
         if k != self.step:
             self.fh.seek(FIELD_HEADER + k * len(self.row))
             self.fh.readinto(self.row)
             self.step = k
-        o = 12 * i + 4 * axis
-        v = self._u32(self.row, o)
-        return v - 0x100000000 if v & 0x80000000 else v
+        return self._i32(self.row, 12 * i + 4 * axis)
 
 
 def write_field_file(path, steps, dt_us, loop=False):
@@ -184,201 +218,297 @@ def write_field_file(path, steps, dt_us, loop=False):
                 f.write(struct.pack("<iii", int(b[0]), int(b[1]), int(b[2])))
 
 
-class MLX90393Emu:
-    """One MLX90393: command decoding, status rules, registers, conversion timing, encoding."""
+class Rng:
+    """Two 16-bit xorshift generators combined (all values < 2**16: no long int on 32-bit ports)."""
 
-    def __init__(self, addr, index, fields, noise_nt=0, seed=1):
+    def __init__(self, seed):
+        self.a = (seed * 40503 + 1) & 0xFFFF or 1
+        self.b = (seed * 10007 + 7) & 0xFFFF or 3
+
+    def byte(self):
+        a = self.a
+        a ^= (a << 7) & 0xFFFF
+        a ^= a >> 9
+        a ^= (a << 8) & 0xFFFF
+        self.a = a
+        b = self.b
+        b ^= (b << 4) & 0xFFFF
+        b ^= b >> 3
+        b ^= (b << 7) & 0xFFFF
+        self.b = b
+        return (a ^ (b >> 3)) & 0xFF
+
+    def uniform(self, lo, hi):
+        """An int in [lo, hi] (start-up only)."""
+        v = (self.byte() << 8) | self.byte()
+        return lo + v * (hi - lo + 1) // 65536
+
+    def gauss(self, sigma):
+        """N(0, sigma) as an int: 12 uniform bytes (Irwin-Hall), sum*2 - 12*255 has RMS ~ 512."""
+        s = 0
+        for _ in range(12):
+            s += self.byte()
+        return (2 * s - 3060) * sigma // 512
+
+
+class ChipSpec:
+    """One chip's part-to-part values and fault knobs (the ``Board`` fills them from the world map).
+
+    ``osc_permille`` main oscillator against nominal (DS: +-5 % trim, +-5 % drift: 900..1100; 1100 is
+    a chip 10 % slow); ``lp_osc_permille`` the low-power oscillator of the burst interval;
+    ``t_stby_us`` 400..600; ``offset_nt`` and ``gain_permille`` per axis; ``noise_nt`` a 4 x 8 x 3
+    table of RMS noise per (OSR, DIG_FILT, axis) or None; ``code`` the ordering code 0..3 (address
+    base 0x0C/0x10/0x14/0x18); ``tcmp_on`` TCMP_EN = 1 at power-up; ``res0_wrap`` RES 0/1 wrap
+    beyond the 16-bit range instead of clipping; ``nack`` the chip answers its address but NACKs the
+    data (EIO); ``self_reset_us`` the chip resets itself (power-on) every this many µs (0: never).
+    """
+
+    def __init__(self):
+        self.osc_permille = 1000
+        self.lp_osc_permille = 1000
+        self.t_stby_us = _T_STBY_TYP
+        self.offset_nt = (0, 0, 0)
+        self.gain_permille = (1000, 1000, 1000)
+        self.noise_nt = None
+        self.code = 0
+        self.tcmp_on = False
+        self.res0_wrap = False
+        self.nack = False
+        self.self_reset_us = 0
+
+
+class MLX90393Emu:
+    """One MLX90393: command decoding, status rules, registers, conversion timing, output encoding."""
+
+    def __init__(self, addr, index, fields, spec=None, seed=1):
         self.addr = addr
         self.index = index  # scan index into the field source
         self.fields = fields
-        self.noise_nt = noise_nt
-        self.rng = (seed * 2654435761 + index * 40503 + 1) & 0xFFFFFFFF or 1
+        self.spec = spec or ChipSpec()
+        self.rng = Rng(seed)
         self.present = True
-        self.force_sat = 0  # 0 off, +1 / -1: the field is driven beyond the positive / negative rail
+        self.force_sat = 0  # +1 / -1: the field is driven far beyond the positive / negative range
         self.regs = [0] * 64
         self.resp = bytearray(9)
         self.resp_n = 0
         self.n_sm = self.n_rm = self.n_other = 0
-        self.power_on()
+        self.n_reset = 0  # power-on resets so far (self-resets included)
+        self.power_on(0)
 
-    def power_on(self):
+    def power_on(self, now):
         r = self.regs
         for k in range(64):
             r[k] = 0
-        for k in REG_DEFAULTS:
-            r[k] = REG_DEFAULTS[k]
-        # 0 idle, 1 single measurement converting, 2 burst, 3 idle with an unread measurement
-        self.mode = 0
-        self.rs = True  # RS is reported in the first status byte read after a reset
-        self.conv_done = 0
-        self.conv_t = 0  # when the measurement sampled the field
+        for k, v in _POR:
+            r[k] = v
+        if self.spec.tcmp_on:
+            r[1] |= _TCMP_EN
+        self.mode = 0  # 0 idle, 1 single measurement, 2 burst / WOC
+        self.rs = True  # RS in the first status byte read after a reset (DS p.13)
+        self.t_start = now  # SM: when it started; burst: when the first conversion started
+        self.ready = False  # SM: a measurement is ready and unread
+        self.t_sample = 0  # when the ready measurement sampled the field
         self.axes = 0
-        self.burst_t0 = 0
-        self.burst_read = -1
+        self.burst_read = 0  # burst: conversions read so far
+        self.t_power = now
+        self.n_reset += 1
 
-    # --- helpers -----------------------------------------------------------------------
+    # --- timing (DS Table 7) -------------------------------------------------------------
+    def _scale(self, us, permille):
+        return us * permille // 1000
+
+    def _tconv_core(self, axes):
+        """T_ACTIVE + m * T_CONVM (+ T_CONVT) at this chip's oscillator, µs."""
+        r2 = self.regs[2]
+        osr = r2 & 3
+        df = (r2 >> 2) & 7
+        m = ((axes >> 1) & 1) + ((axes >> 2) & 1) + ((axes >> 3) & 1)
+        t = _T_ACTIVE + m * (2 + (1 << df)) * (1 << osr) * _T_UNIT
+        if axes & 1 or self.regs[1] & _TCMP_EN:  # TCMP_EN forces a temperature conversion (DS p.26)
+            t += (1 << ((r2 >> 11) & 3)) * _T_TEMP
+        return self._scale(t, self.spec.osc_permille)
+
+    def _tconv_sm(self, axes):
+        s = self.spec
+        stby = self._scale(s.t_stby_us, s.osc_permille)
+        stby = _T_STBY_MIN if stby < _T_STBY_MIN else _T_STBY_MAX if stby > _T_STBY_MAX else stby
+        return stby + self._tconv_core(axes)
+
+    def _burst_period(self):
+        # ODR = 1 / (T_CONV_BURST + T_INTERVAL) (DS p.10 note 5)
+        bdr = self.regs[1] & 0x3F
+        return self._tconv_core(self.axes) + self._scale(bdr * _T_INTERVAL, self.spec.lp_osc_permille)
+
+    def _settle(self, now):
+        """Bring the state up to now: an SM conversion that finished; a self-reset that was due."""
+        s = self.spec
+        if s.self_reset_us and _tdiff(now, self.t_power) >= s.self_reset_us:
+            self.power_on(now)
+        if self.mode == 1 and _tdiff(now, self.t_start) >= self._tconv_sm(self.axes):
+            self.mode = 0  # conversion done: back to IDLE, data held until read
+            self.ready = True
+            self.t_sample = self.t_start
+
+    # --- status and output ---------------------------------------------------------------
     def _status(self, err, d):
-        st = (_ST_BURST if self.mode == 2 else 0) | (_ST_SM if self.mode == 1 else 0) | (d & 3)
+        m = self.mode
+        st = (_BURST if m == 2 else 0) | (_SMM if m == 1 else 0) | (d & 3)
         if err:
-            st |= _ST_ERROR
+            st |= _ERR
         if self.rs:
-            st |= _ST_RS
+            st |= _RS
             self.rs = False
         return st
 
-    def _tconv(self, axes):
+    def _word(self, axis, t_us):
+        """Output word of one axis (0 X, 1 Y, 2 Z) for a measurement that sampled the field at t_us."""
         r2 = self.regs[2]
-        n = ((axes >> 1) & 1) + ((axes >> 2) & 1) + ((axes >> 3) & 1)
-        t = tconv_ns(r2 & 3, (r2 >> 2) & 7, n)
-        if axes & 1:
-            t += 1000 * (67 + 192 * (1 << ((r2 >> 11) & 3)))
-        return t
-
-    def _noise(self):
-        # Sum of 12 uniforms - 6 ~ N(0, 1) (Irwin-Hall), in integers: no float allocation.
-        s = 0
-        x = self.rng
-        for _ in range(12):
-            x ^= (x << 13) & 0xFFFFFFFF
-            x ^= x >> 17
-            x ^= (x << 5) & 0xFFFFFFFF
-            s += x & 0xFFFF
-        self.rng = x
-        return ((s - 6 * 0x10000) * self.noise_nt) >> 16  # 12 uniforms on [0, 2^16): mean 6 * 2^16
-
-    def _word(self, axis, t_ns):
-        """Output word of one axis (0 X, 1 Y, 2 Z) for a measurement sampled at t_ns."""
-        r0 = self.regs[0]
-        r2 = self.regs[2]
-        gain = (r0 >> 4) & 7
+        gain = (self.regs[0] >> 4) & 7
         res = (r2 >> (5 + 2 * axis)) & 3
-        lsb = lsb_pt(gain, res, axis == 2)
+        s = self.spec
         if self.force_sat:
-            c = 1 << 20 if self.force_sat > 0 else -(1 << 20)
+            c = (_ADC_RES0 if self.force_sat > 0 else -_ADC_RES0) >> res
         else:
-            b = self.fields.field(self.index, axis, t_ns)
-            if self.noise_nt:
-                b += self._noise()
-            # counts = round(b[nT] * 1000 / lsb[pT]), integer arithmetic
-            num = b * 1000
-            c = (2 * num + lsb) // (2 * lsb)
-        if c < _RAIL_LO[res]:
-            c = _RAIL_LO[res]
-        elif c > _RAIL_HI[res]:
-            c = _RAIL_HI[res]
-        # Encoding (hardware-facts §3, TCMP_EN = 0): RES 0/1 two's complement, RES 2 offset
-        # 32768, RES 3 offset 16384.
-        if res <= 1:
-            return c & 0xFFFF
-        if res == 2:
-            return c + 32768
-        return c + 16384
+            b = self.fields.field(self.index, axis, t_us) + s.offset_nt[axis]
+            nt = s.noise_nt
+            if nt is not None:
+                b += self.rng.gauss(nt[r2 & 3][(r2 >> 2) & 7][axis])
+            g = s.gain_permille[axis]
+            if g != 1000:
+                b += b * (g - 1000) // 1000
+            # counts = round(b / (sens * 2**RES)), halves up; the ADC clips first (DS p.11)
+            q = (SENS_Z_NT if axis == 2 else SENS_XY_NT)[gain] << res
+            c = (2 * b + q) // (2 * q)
+            lim = _ADC_RES0 >> res
+            if c > lim:
+                c = lim
+            elif c < -lim:
+                c = -lim
+        if res <= 1 and self.regs[1] & _TCMP_EN:
+            zero = 0x8000  # TCMP_EN = 1: RES 0/1 unsigned around 0x8000 (DS p.26, Table 18)
+        else:
+            zero = _ZERO[res]
+        u = _USABLE[res]
+        if res <= 1 and s.res0_wrap:
+            return (zero + c) & 0xFFFF
+        if c > u:
+            c = u
+        elif c < -u - (1 if res <= 1 else 0):
+            c = -u - (1 if res <= 1 else 0)
+        return (zero + c) & 0xFFFF
 
-    # --- the command interpreter -----------------------------------------------------
+    # --- commands (DS Table 11) ----------------------------------------------------------
     def command(self, now, c0, arg, nargs):
-        """Execute command byte c0 (with up to 3 argument bytes packed in arg) at time now;
-        the response (status + data) lands in self.resp[0:resp_n]."""
-        hi = c0 & 0xF0
+        """Execute command byte c0 (argument bytes packed in arg) at µs tick now; the response
+        (status + data) lands in self.resp[0:resp_n]."""
+        self._settle(now)
+        _OPS[c0 >> 4](self, now, c0, arg, nargs)
+
+    def _one(self, err):
+        self.resp[0] = self._status(err, 0)
+        self.resp_n = 1
+
+    def _nop(self, now, c0, arg, nargs):
+        self.n_other += 1
+        self._one(c0 & 0x0F != 0)
+
+    def _unknown(self, now, c0, arg, nargs):
+        self.n_other += 1
+        self._one(True)  # ACKed (the chip ACKs any command byte) but rejected
+
+    def _start(self, now, c0, arg, nargs):
+        self.n_sm += 1
         z = c0 & 0x0F
+        if z == 0:
+            z = (self.regs[1] >> 6) & 0x0F  # BURST_SEL when the nibble is 0 (DS p.13)
+        if self.mode != 0 or z == 0:
+            self._one(True)  # a mode change is rejected while another mode runs
+            return
+        self.axes = z
+        self.t_start = now
+        if c0 >> 4 == 3:
+            self.mode = 1
+            self.ready = False
+        else:
+            self.mode = 2
+            self.burst_read = 0
+        self._one(False)
+
+    def _rm(self, now, c0, arg, nargs):
+        self.n_rm += 1
         resp = self.resp
-        if self.mode == 1 and now >= self.conv_done:
-            self.mode = 3  # conversion finished: back to idle, data held until read
-        if hi == 0x30 or hi == 0x10:  # SM / SB
-            self.n_sm += 1
-            if z == 0:
-                z = (self.regs[1] >> 6) & 0x0F  # BURST_SEL when the nibble is 0 (DS-p13)
-            if self.mode == 1 or self.mode == 2 or z == 0:
-                resp[0] = self._status(True, 0)  # mode change rejected
-            else:
-                self.axes = z
-                if hi == 0x30:
-                    self.mode = 1
-                    self.conv_t = now
-                    self.conv_done = now + self._tconv(z)
-                else:
-                    self.mode = 2
-                    self.burst_t0 = now
-                    self.burst_read = 0
-                resp[0] = self._status(False, 0)
-            self.resp_n = 1
-        elif hi == 0x40:  # RM
-            self.n_rm += 1
-            if z == 0:
-                z = self.axes
-            nw = (z & 1) + ((z >> 1) & 1) + ((z >> 2) & 1) + ((z >> 3) & 1)
-            t_meas = -1
-            if self.mode == 3:
-                t_meas = self.conv_t
-                self.mode = 0
-            elif self.mode == 2:
-                period = self._tconv(self.axes) + 20000000 * (self.regs[1] & 0x3F)
-                k = (now - self.burst_t0) // period  # measurements completed so far
+        z = c0 & 0x0F
+        if z == 0:
+            z = self.axes
+        nw = (z & 1) + ((z >> 1) & 1) + ((z >> 2) & 1) + ((z >> 3) & 1)
+        t = -1
+        if self.mode == 0 and self.ready:
+            self.ready = False
+            t = self.t_sample
+        elif self.mode == 2:
+            core = self._tconv_core(self.axes)
+            el = _tdiff(now, self.t_start)
+            if el >= core:
+                p = self._burst_period()
+                k = (el - core) // p + 1  # conversions completed so far
                 if k > self.burst_read:
                     self.burst_read = k
-                    t_meas = self.burst_t0 + (k - 1) * period
-            # (mode 1: not ready yet; mode 0: nothing measured, or read already)
-            # ERROR: data not ready, or the same measurement read twice (DS-p13, MJD).
-            ok = t_meas >= 0 and (z & ~self.axes & 0x0F) == 0 and nw > 0
-            resp[0] = self._status(not ok, nw - 1 if ok else 0)
-            j = 1
-            if ok:
-                if z & 1:
-                    resp[j] = 0xB6  # about 35 °C (TREF 0xB668)
-                    resp[j + 1] = 0x68
+                    t = (self.t_start + (k - 1) * p) & _M30
+        # RM with no new data (not ready, or read already) sets ERROR (DS p.19)
+        ok = t >= 0 and (z & ~self.axes & 0x0F) == 0 and nw > 0
+        resp[0] = self._status(not ok, nw - 1 if ok else 0)
+        j = 1
+        if ok:
+            if z & 1:
+                resp[1] = 0xB6  # about 35 degC (TREF)
+                resp[2] = 0x68
+                j = 3
+            for axis in range(3):
+                if z & (2 << axis):
+                    w = self._word(axis, t)
+                    resp[j] = w >> 8
+                    resp[j + 1] = w & 0xFF
                     j += 2
-                for axis in range(3):
-                    if z & (2 << axis):
-                        w = self._word(axis, t_meas)
-                        resp[j] = w >> 8
-                        resp[j + 1] = w & 0xFF
-                        j += 2
-            else:
-                for k in range(1, 9):
-                    resp[k] = 0
-                j = 1 + 2 * nw
-            self.resp_n = j
-        elif c0 == 0x50:  # RR: argument byte = reg << 2
-            self.n_other += 1
-            reg = (arg >> 2) & 0x3F
-            v = self.regs[reg]
-            resp[0] = self._status(nargs < 1, 0)
-            resp[1] = v >> 8
-            resp[2] = v & 0xFF
-            self.resp_n = 3
-        elif c0 == 0x60:  # WR: data_hi, data_lo, reg << 2
-            self.n_other += 1
-            reg = (arg >> 2) & 0x3F
-            bad = nargs < 3 or reg >= 0x20 or self.mode == 2
-            if not bad:
-                self.regs[reg] = (arg >> 8) & 0xFFFF
-            resp[0] = self._status(bad, 0)
-            self.resp_n = 1
-        elif c0 == 0x80:  # EX
-            self.n_other += 1
-            self.mode = 0
-            resp[0] = self._status(False, 0)
-            self.resp_n = 1
-        elif c0 == 0xF0:  # RT: registers back to power-on values; RS in the status
-            self.n_other += 1
-            burst = self.mode == 2
-            self.power_on()
-            if burst:
-                self.mode = 2  # "reset will NOT reset the burst mode flag" (TY PR #36)
-            resp[0] = self._status(False, 0)
-            self.resp_n = 1
-        elif c0 == 0x00 or c0 == 0xD0 or c0 == 0xE0:  # NOP, HR, HS
-            self.n_other += 1
-            resp[0] = self._status(False, 0)
-            self.resp_n = 1
-        else:  # ACKed (DS-p15) but rejected
-            self.n_other += 1
-            resp[0] = self._status(True, 0)
-            self.resp_n = 1
+        else:
+            for k in range(1, 9):
+                resp[k] = 0
+            j = 1 + 2 * nw
+        self.resp_n = j
 
-    def mem_read(self, now, memaddr, nbytes, buf):
-        c0 = (memaddr >> (8 * (nbytes - 1))) & 0xFF
-        arg = memaddr & ((1 << (8 * (nbytes - 1))) - 1)
-        self.command(now, c0, arg, nbytes - 1)
+    def _rr(self, now, c0, arg, nargs):
+        self.n_other += 1
+        v = self.regs[(arg >> 2) & 0x3F]
+        resp = self.resp
+        resp[0] = self._status(nargs < 1 or self.mode == 2, 0)  # RR is refused while burst runs
+        resp[1] = v >> 8
+        resp[2] = v & 0xFF
+        self.resp_n = 3
+
+    def _wr(self, now, c0, arg, nargs):
+        self.n_other += 1
+        reg = arg & 0xFC
+        reg >>= 2
+        bad = nargs < 3 or reg >= 0x20 or self.mode == 2  # 0x20..0x3F: the Melexis area
+        if not bad:
+            self.regs[reg] = (arg >> 8) & 0xFFFF
+        self._one(bad)
+
+    def _ex(self, now, c0, arg, nargs):
+        self.n_other += 1
+        self.mode = 0
+        self._one(False)
+
+    def _rt(self, now, c0, arg, nargs):
+        self.n_other += 1
+        burst = self.mode == 2
+        self.power_on(now)
+        if burst:
+            self.mode = 2  # "reset will NOT reset the burst mode flag" (only EX leaves it)
+        self._one(False)
+
+    # --- bus side ------------------------------------------------------------------------
+    def mem_read(self, now, mbytes, nbytes, buf):
+        self.command(now, mbytes[0], mbytes[1], nbytes - 1)
         self.read(now, buf)
 
     def write(self, now, buf):
@@ -386,9 +516,12 @@ class MLX90393Emu:
         if n == 0:
             return
         arg = 0
-        for k in range(1, n):
+        for k in range(1, n if n < 4 else 4):  # at most three argument bytes (WR): < 2**24
             arg = (arg << 8) | buf[k]
         self.command(now, buf[0], arg, n - 1)
+
+    def spec_nack(self):
+        return self.spec.nack
 
     def read(self, now, buf):
         r = self.resp
@@ -397,13 +530,31 @@ class MLX90393Emu:
             buf[k] = r[k] if k < n else 0xFF  # past the response the bus floats high
 
 
+# Command table by the high nibble of the command byte (DS Table 11), shared by all chips.
+_OPS = [MLX90393Emu._unknown] * 16
+_OPS[0x0] = MLX90393Emu._nop
+_OPS[0x1] = MLX90393Emu._start  # SB
+_OPS[0x2] = MLX90393Emu._start  # SW (wake-up on change): accepted as a mode, converts like burst
+_OPS[0x3] = MLX90393Emu._start  # SM
+_OPS[0x4] = MLX90393Emu._rm
+_OPS[0x5] = MLX90393Emu._rr
+_OPS[0x6] = MLX90393Emu._wr
+_OPS[0x8] = MLX90393Emu._ex
+_OPS[0xD] = MLX90393Emu._nop  # HR (memory recall): nothing to recall here
+_OPS[0xE] = MLX90393Emu._nop  # HS (memory store)
+_OPS[0xF] = MLX90393Emu._rt
+_OPS = tuple(_OPS)
+
+
 class TCA9548AEmu:
-    """The mux control register: the last byte written enables channels (bit n = channel n)."""
+    """The mux control register (SCPS207F): the last byte written enables channels, bit n = channel n;
+    a read returns it; power-up value 0 (all off)."""
 
     def __init__(self, addr):
         self.addr = addr
-        self.mask = 0  # power-up default: all channels off
+        self.mask = 0
         self.present = True
+        self.nack = False
         self.chan = [{} for _ in range(8)]  # channel -> {address: device}
         self.n_writes = 0
 
@@ -416,25 +567,35 @@ class TCA9548AEmu:
         for k in range(len(buf)):
             buf[k] = self.mask
 
-    def mem_read(self, now, memaddr, nbytes, buf):
-        self.mask = memaddr & 0xFF
+    def spec_nack(self):
+        return self.nack
+
+    def mem_read(self, now, mbytes, nbytes, buf):
+        self.mask = mbytes[1] & 0xFF if nbytes > 1 else mbytes[0]
         self.n_writes += 1
         self.read(now, buf)
 
 
 class VirtualI2C:
-    """machine.I2C look-alike over emulated devices, advancing a VirtualClock."""
+    """machine.I2C look-alike over emulated devices, advancing a VirtualClock.
+
+    ``stuck``: SDA/SCL held low (a stuck line): every transaction times out with ETIMEDOUT after the
+    port's timeout (here 1 ms of virtual time), as rp2/esp32 report a clock-stretch timeout.
+    """
 
     def __init__(self, clock, freq=400000, log_limit=0):
         self.clock = clock
         self.freq = freq
+        self.ns_per_clock = 1000000000 // freq  # 2500 at 400 kHz: a small int
         self.direct = {}  # devices on the main bus (muxes, sensors without mux)
         self.muxes = []
-        self.clocks = 0  # total SCL clocks so far (for the bus-time benchmark)
+        self.clocks = 0  # SCL clocks so far (bus-time benchmark); wraps at 2**30
         self.xfers = 0
         self.nacks = 0
+        self.stuck = False
         self.log = []
         self.log_limit = log_limit  # 0: no log (allocation-free)
+        self._mb = bytearray(2)  # command byte + packed arguments of readfrom_mem_into
 
     def add(self, dev, mux=None, channel=0):
         if mux is None:
@@ -444,7 +605,6 @@ class VirtualI2C:
         else:
             mux.chan[channel][dev.addr] = dev
 
-    # --- address resolution with mux isolation ------------------------------------------------
     def _find(self, addr):
         found = None
         extra = None
@@ -469,59 +629,78 @@ class VirtualI2C:
     def _time(self, nbytes, starts):
         # 9 clocks per byte (8 data + ACK), plus START/repeated START and STOP.
         c = 9 * nbytes + starts + 1
-        self.clocks += c
-        self.xfers += 1
-        self.clock.advance(c * 1000000000 // self.freq)
+        self.clocks = (self.clocks + c) & _M30
+        self.xfers = (self.xfers + 1) & _M30
+        ns = c * self.ns_per_clock
+        self.clock.advance(ns // 1000, ns % 1000)
 
-    def _nack(self, addr):
-        self.nacks += 1
-        self._time(1, 1)
-        self._log(addr, -1, 0)
-        raise OSError(_ENODEV)
+    def _begin(self, addr):
+        if self.stuck:
+            self.clock.advance(1000, 0)
+            raise OSError(_ETIMEDOUT)
+        dev = self._find(addr)
+        if dev is None:
+            self.nacks += 1
+            self._time(1, 1)
+            self._log(addr, -1, 0)
+            raise OSError(_ENODEV)
+        if not isinstance(dev, list) and dev.spec_nack():
+            self.nacks += 1
+            self._time(2, 1)
+            raise OSError(_EIO)
+        return dev
 
     def _log(self, addr, kind, n):
         if self.log_limit and len(self.log) < self.log_limit:
             self.log.append((self.clock.now_us(), addr, kind, n))
 
-    # --- machine.I2C API ----------------------------------------------------------------------
+    def _t_after(self, nbytes):
+        # µs tick at which the chip has received nbytes after START (the command executes then)
+        c = (9 * nbytes + 1) * self.ns_per_clock + self.clock.frac_ns
+        return (self.clock.us + c // 1000) & _M30
+
+    # --- machine.I2C API ---------------------------------------------------------------
     def readfrom_mem_into(self, addr, memaddr, buf, addrsize=8):
-        dev = self._find(addr)
-        if dev is None:
-            self._nack(addr)
+        """addrsize 8 (a command byte) or 16 (command + one argument byte, RR)."""
+        dev = self._begin(addr)
         nb = addrsize // 8
-        t_cmd = self.clock.t_ns + (9 * (1 + nb) + 1) * 1000000000 // self.freq
+        mb = self._mb
+        if nb == 1:
+            mb[0] = memaddr & 0xFF
+            arg = 0
+        else:  # RR: 0x50, reg << 2 (the firmware sends no longer memaddr)
+            mb[0] = (memaddr >> 8) & 0xFF
+            arg = memaddr & 0xFF
+        mb[1] = arg
+        t = self._t_after(1 + nb)
         if isinstance(dev, list):  # several devices answer: reads are wired-AND
             tmp = bytearray(len(buf))
             for k in range(len(buf)):
                 buf[k] = 0xFF
             for d in dev:
-                d.mem_read(t_cmd, memaddr, nb, tmp)
+                d.mem_read(t, mb, nb, tmp)
                 for k in range(len(buf)):
                     buf[k] &= tmp[k]
         else:
-            dev.mem_read(t_cmd, memaddr, nb, buf)
+            dev.mem_read(t, mb, nb, buf)
         self._time(2 + nb + len(buf), 2)
-        self._log(addr, (memaddr >> (addrsize - 8)) & 0xFF, len(buf))
+        self._log(addr, mb[0], len(buf))
 
     def writeto(self, addr, buf, stop=True):
-        dev = self._find(addr)
-        if dev is None:
-            self._nack(addr)
-        t_cmd = self.clock.t_ns + (9 * len(buf) + 10) * 1000000000 // self.freq
+        dev = self._begin(addr)
+        t = self._t_after(1 + len(buf))
         if isinstance(dev, list):
             for d in dev:
-                d.write(t_cmd, buf)
+                d.write(t, buf)
         else:
-            dev.write(t_cmd, buf)
+            dev.write(t, buf)
         self._time(1 + len(buf), 1)
         self._log(addr, 0x100 | (buf[0] if len(buf) else 0), len(buf))
         return len(buf) + 1
 
     def readfrom_into(self, addr, buf, stop=True):
-        dev = self._find(addr)
-        if dev is None:
-            self._nack(addr)
-        t = self.clock.t_ns
+        dev = self._begin(addr)
+        t = self.clock.us
         if isinstance(dev, list):
             tmp = bytearray(len(buf))
             for k in range(len(buf)):
@@ -540,22 +719,13 @@ class VirtualI2C:
         self.readfrom_into(addr, b, stop)
         return bytes(b)
 
-    def readfrom_mem(self, addr, memaddr, n, addrsize=8):
-        b = bytearray(n)
-        self.readfrom_mem_into(addr, memaddr, b, addrsize=addrsize)
-        return bytes(b)
-
-    def writeto_mem(self, addr, memaddr, buf, addrsize=8):
-        nb = addrsize // 8
-        b = bytearray(nb + len(buf))
-        for k in range(nb):
-            b[k] = (memaddr >> (8 * (nb - 1 - k))) & 0xFF
-        b[nb:] = buf
-        self.writeto(addr, b)
-
     def scan(self):
+        """Addresses 0x08..0x77 that ACK a zero-length write (as machine.I2C.scan)."""
         out = []
         for a in range(0x08, 0x78):
+            if self.stuck:
+                raise OSError(_ETIMEDOUT)
+            self._time(1, 1)
             if self._find(a) is not None:
                 out.append(a)
         return out
@@ -564,17 +734,24 @@ class VirtualI2C:
 class Board:
     """The emulated hardware of one validated firmware config, plus the fault schedule.
 
-    ``vb`` is the config's optional "vboard" map: {"fields": {id: [bx, by, bz] nT}, "noise_nt": int,
-    "seed": int, "absent": [ids], "faults": [{"t_us": int, "op": str, "sensor": id}]}.
-    Fault ops: unplug, replug, saturate (+rail), saturate_neg, unsaturate, glitch (chip reset
-    itself: RS and default registers), stall_out / resume_out (host stops / resumes reading;
-    needs on_fault), mux_off / mux_on (the mux stops answering).
+    ``vb`` is the config's optional "vboard" map (the knobs are documented in firmware/README.md):
+    "fields" {id: [bx, by, bz] nT}, "seed", "absent" [ids], "noise_nt" (one Gaussian sigma for every
+    axis and setting) or "noise_table_nt" (4 x 8 x 3, per OSR, DIG_FILT, axis: the datasheet table the
+    host writes, magloc.vboard.world), "chip" {knobs for every chip}, "chips" {id: {knobs}}, "stuck"
+    (the I2C line stuck from boot) and "faults" [{"t_us", "op", "sensor"}]. Chip knobs: "clock" (the
+    oscillator, permille of nominal, or "random" for a draw in 900..1100), "t_stby_us", "tcmp_on",
+    "code" (ordering code 0..3), "res0_wrap", "nack", "self_reset_us", "offset_nt" [x, y, z],
+    "gain_permille" [x, y, z]. Fault ops: unplug, replug (power-on: RS, default registers),
+    saturate, saturate_neg, unsaturate, glitch (the chip resets itself), nack / ack (the chip NACKs
+    its data from now / stops), stuck / unstuck (the bus), mux_off / mux_on (sensor = mux address),
+    stall_out / resume_out (the host stops / resumes reading; needs on_fault).
     """
 
     def __init__(self, cfg, clock, fields_path=None, loop=None, log_limit=0, on_fault=None):
         vb = cfg.get("vboard") or {}
         self.clock = clock
         self.bus = VirtualI2C(clock, cfg["i2c"]["freq"], log_limit)
+        self.bus.stuck = bool(vb.get("stuck", False))
         sensors = cfg["sensors"]
         n = len(sensors)
         if fields_path:
@@ -593,35 +770,66 @@ class Board:
             self.bus.add(m)
         self.chips = {}
         absent = vb.get("absent") or []
+        seed = vb.get("seed", 1)
+        rng = Rng(seed)
+        common = vb.get("chip") or {}
+        per = vb.get("chips") or {}
         for i in range(n):
             sid, mux, ch, addr = sensors[i][0], sensors[i][1], sensors[i][2], sensors[i][3]
-            chip = MLX90393Emu(addr, i, self.fields, vb.get("noise_nt", 0), vb.get("seed", 1) + i)
+            knobs = dict(common)
+            knobs.update(per.get(str(sid)) or {})
+            spec = self._spec(knobs, vb, rng)
+            # The chip's own address: its ordering code's base plus the A1/A0 the config implies.
+            a = ORDER_BASE[spec.code] + (addr & 3) if "code" in knobs else addr
+            chip = MLX90393Emu(a, i, self.fields, spec, seed * 131 + i)
             chip.present = sid not in absent
             self.chips[sid] = chip
             self.bus.add(chip, self.mux[mux] if mux else None, ch)
         self.on_fault = on_fault
         self.faults = sorted(vb.get("faults") or [], key=lambda f: f["t_us"])
         self.next_fault = 0
-        self._next_ns = self.faults[0]["t_us"] * 1000 if self.faults else -1
+        self._next_us = self.faults[0]["t_us"] if self.faults else -1
         if self.faults:
             clock.on_advance = self._tick
 
-    def _tick(self, now_ns):
+    @staticmethod
+    def _spec(k, vb, rng):
+        s = ChipSpec()
+        c = k.get("clock", 1000)
+        s.osc_permille = rng.uniform(900, 1100) if c == "random" else int(c)
+        s.lp_osc_permille = int(k.get("lp_clock", s.osc_permille))
+        s.t_stby_us = int(k.get("t_stby_us", _T_STBY_TYP))
+        s.offset_nt = tuple(int(v) for v in k.get("offset_nt", (0, 0, 0)))
+        s.gain_permille = tuple(int(v) for v in k.get("gain_permille", (1000, 1000, 1000)))
+        s.code = int(k.get("code", 0))
+        s.tcmp_on = bool(k.get("tcmp_on", False))
+        s.res0_wrap = bool(k.get("res0_wrap", False))
+        s.nack = bool(k.get("nack", False))
+        s.self_reset_us = int(k.get("self_reset_us", 0))
+        if vb.get("noise_nt"):
+            v = int(vb["noise_nt"])
+            s.noise_nt = [[[v, v, v]] * 8] * 4
+        elif vb.get("noise_table_nt"):
+            s.noise_nt = vb["noise_table_nt"]
+        return s
+
+    def _tick(self, now):
         # Fault schedule: one integer compare per clock advance when nothing is due.
-        while self._next_ns >= 0 and now_ns >= self._next_ns:
+        while self._next_us >= 0 and now >= self._next_us:
             f = self.faults[self.next_fault]
             self.next_fault += 1
-            self._next_ns = self.faults[self.next_fault]["t_us"] * 1000 if self.next_fault < len(self.faults) else -1
+            self._next_us = self.faults[self.next_fault]["t_us"] if self.next_fault < len(self.faults) else -1
             self.apply(f["op"], f.get("sensor"))
 
     def apply(self, op, sid=None):
         """Run one fault op now (also callable directly from in-process tests)."""
         chip = self.chips.get(sid)
+        now = self.clock.us
         if op == "unplug":
             chip.present = False
         elif op == "replug":
             chip.present = True
-            chip.power_on()
+            chip.power_on(now)
         elif op == "saturate":
             chip.force_sat = 1
         elif op == "saturate_neg":
@@ -629,7 +837,15 @@ class Board:
         elif op == "unsaturate":
             chip.force_sat = 0
         elif op == "glitch":
-            chip.power_on()
+            chip.power_on(now)
+        elif op == "nack":
+            chip.spec.nack = True
+        elif op == "ack":
+            chip.spec.nack = False
+        elif op == "stuck":
+            self.bus.stuck = True
+        elif op == "unstuck":
+            self.bus.stuck = False
         elif op == "mux_off":
             self.mux[sid].present = False
         elif op == "mux_on":

@@ -15,7 +15,7 @@ from cobs import cobs
 
 # §3, §5: protocol version.
 PROTO_MAJOR = 1
-PROTO_MINOR = 1
+PROTO_MINOR = 2
 
 # §2.1: size limits.
 MAX_BODY = 4096
@@ -62,6 +62,8 @@ EV_BAD_COMMAND = 5
 EV_SET_REJECTED = 6
 EV_BOOT = 7
 EV_MUX_ERROR = 8
+EV_CHIP = 9  # 1.2
+EV_SCAN = 10  # 1.2
 EVENT_NAMES = {
     EV_SENSOR_LOST: "SENSOR_LOST",
     EV_SENSOR_RECOVERED: "SENSOR_RECOVERED",
@@ -71,6 +73,8 @@ EVENT_NAMES = {
     EV_SET_REJECTED: "SET_REJECTED",
     EV_BOOT: "BOOT",
     EV_MUX_ERROR: "MUX_ERROR",
+    EV_CHIP: "CHIP",
+    EV_SCAN: "SCAN",
 }
 
 # §3.1: the HELLO keys, in canonical order: those of 1.0 (required), then those minor versions added.
@@ -86,7 +90,7 @@ HELLO_KEYS = (
     "tconv_us",
     "ticks_bits",
 )
-HELLO_KEYS_ADDED = ("tconv_meas_us",)  # 1.1
+HELLO_KEYS_ADDED = ("tconv_meas_us", "tconv_wait_us", "found")  # 1.1, then 1.2
 MLX_KEYS = ("gain_sel", "res", "osr", "dig_filt", "hallconf", "osr2", "burst")
 
 # §6: sequence arithmetic.
