@@ -59,8 +59,9 @@ def test_stream_boot_hello_cycles_and_fields_match_the_path(vboard, serial_io, l
     frames = io.read_until(lambda fr: _hello_and_cycles(fr, 12), 15)
     accepted = [f for f in frames if f[1] in (P.EVENT, P.HELLO, P.DATA)]
     assert accepted[0][1] == P.EVENT and accepted[0][2] == BOOT
-    assert accepted[1][1] == P.HELLO
-    hello = accepted[1][2]
+    k = next(i for i, f in enumerate(accepted) if f[1] == P.HELLO)
+    assert all(f[1] == P.EVENT for f in accepted[:k])  # BOOT, then the start-up SCAN
+    hello = accepted[k][2]
     cfg = flashing.firmware_config(layout)
     assert hello["sensors"] == [[s["id"], s["mux"], s["channel"], s["address"]] for s in cfg["sensors"]]
     assert flashing.hello_differences(hello, cfg) == []
