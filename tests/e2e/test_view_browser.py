@@ -211,10 +211,11 @@ def _check_same_pose(shown, row):
     assert max(abs(shown[i] - row[k]) for i, k in enumerate("xyz")) < 1e-3, (shown, row)
 
 
-def test_replay_with_truth_draws_the_error_plot(tmp_path, browser):
+@pytest.mark.parametrize("command", [("replay", "--view"), ("view",)])
+def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command):
     poses = tmp_path / "poses.jsonl"
     cli = Cli(
-        "replay", DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", "--view", "--quiet",
+        command[0], DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", *command[1:], "--quiet",
         "--truth", DATA / "circle_4x5_truth.csv", "--format", "jsonl", "--out", poses,
     )  # fmt: skip
     try:

@@ -36,7 +36,7 @@ def test_the_bundle_carries_the_locked_three_revision():
 
 def test_the_page_references_only_its_own_files():
     html = (STATIC / "index.html").read_text(encoding="utf-8")
-    refs = re.findall(r'(?:src|href)="([^"]+)"', html)
+    refs = [r for r in re.findall(r'(?:src|href)="([^"]+)"', html) if r != "data:,"]  # data:, = no favicon
     assert refs and all(r.startswith("/static/") for r in refs), refs
     for r in refs:
         assert (STATIC / r.removeprefix("/static/")).is_file(), r
