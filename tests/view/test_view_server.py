@@ -220,3 +220,24 @@ def test_a_virtual_boards_truth_is_found_from_its_port(tmp_path):
     write_fields(tmp_path / "fields.mlxf", np.zeros((5, 3, 3), int), 10_000, loop=False)
     assert board_truth(str(tmp_path / "ttyVB0")).period is None
     assert board_truth(str(tmp_path / "ttyACM0")) is None  # not a virtual board's port
+
+
+def test_no_page_no_work(server):
+    """Without a page the server builds nothing, however many cycles the pipeline puts."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 0.3:
+        server.tap.put(item(server.tap.latest()[0] + 1))
+        time.sleep(0.001)
+    assert server.frames_built == 0
+
+    async def go():
+        s, ws = await ws_open(server, server.url.rstrip("/"))
+        try:
+            await ws.receive()  # layout
+            return json.loads((await ws.receive(timeout=5)).data)  # the newest frame, at once
+        finally:
+            await ws.close()
+            await s.close()
+
+    assert run(go())["seq"] == server.tap.latest()[0]
+    assert server.frames_built >= 1
