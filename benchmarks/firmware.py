@@ -10,18 +10,18 @@ modeled cycle rate, (3) interpreter time per cycle on this host (a relative figu
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
+from magloc.device.firmware import compile_mpy, find_tool, unix_port_sources
+
 ROOT = Path(__file__).resolve().parents[1]
 FW = ROOT / "firmware"
 VB = ROOT / "host" / "src" / "magloc" / "vboard"
-BIN = Path(sys.executable).parent
-MP = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
-MPYC = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
+MP = find_tool("micropython")
+MPYC = find_tool("mpy-cross")
 CYCLES = 1000
 # Interpreter time is given relative to a fixed reference loop run in the same interpreter and the
 # same run (bench_mp.py), so the ratio is comparable across machines and loads: it catches regressions.
@@ -32,10 +32,7 @@ def main():
         print("micropython / mpy-cross not found; install the test extras")
         return 1
     with tempfile.TemporaryDirectory() as d:
-        for src in list(FW.glob("*.py")) + list(VB.glob("*.py")):
-            if src.stem in ("__init__", "main", "boot", "manifest"):
-                continue
-            subprocess.run([MPYC, "-o", os.path.join(d, src.stem + ".mpy"), str(src)], check=True)
+        compile_mpy(unix_port_sources(), Path(d), MPYC)
         cfg = json.loads((FW / "config.json").read_text())
         cfg["vboard"] = {"fields": {str(i): [1000 * i, -700 * i, 30000] for i in range(20)}}
         cp = os.path.join(d, "cfg.json")

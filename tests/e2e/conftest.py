@@ -12,8 +12,9 @@ from pathlib import Path
 
 import pytest
 
+from magloc.device.firmware import find_tool
 from magloc.device.flash import DEFAULT_LAYOUT
-from magloc.vboard.board import VirtualBoard, _tool
+from magloc.vboard.board import VirtualBoard
 from magloc.wire import protocol as P
 from magloc.wire.framing import FrameDecoder
 
@@ -22,7 +23,7 @@ DEFAULT_PATH = "circle:0,0,40:30"
 
 
 def _need_tools():
-    if _tool("micropython") is None or _tool("mpy-cross") is None:
+    if find_tool("micropython") is None or find_tool("mpy-cross") is None:
         pytest.skip("micropython / mpy-cross not installed")
 
 

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from magloc.device import flash as flashing
+from magloc.device.firmware import find_tool, firmware_dir
 from magloc.errors import DeviceError, InputError
 from magloc.layout import load_layout
 from magloc.wire import protocol as P
@@ -243,11 +244,9 @@ def test_generated_config_passes_the_firmware_schema(layout_file, tmp_path):
     (tmp_path / "config.json").write_text(flashing.config_json(cfg))
     code = (
         "import sys; sys.path.insert(0, %r); import config; c = config.load('config.json'); "
-        "print(len(c['sensors']), c['mlx']['dig_filt'])" % str(flashing.firmware_dir())
+        "print(len(c['sensors']), c['mlx']['dig_filt'])" % str(firmware_dir())
     )
-    from magloc.vboard.board import _tool
-
-    mp = _tool("micropython")
+    mp = find_tool("micropython")
     if mp:
         r = subprocess.run(
             [mp, "-X", "heapsize=320k", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=30

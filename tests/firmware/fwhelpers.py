@@ -12,20 +12,18 @@ from pathlib import Path
 
 import pytest
 
+from magloc.device.firmware import compile_mpy, find_tool, unix_port_sources, uses_native_code
+from magloc.wire import protocol as P
+from magloc.wire.framing import FrameDecoder
+
 ROOT = Path(__file__).resolve().parents[2]
 FW = ROOT / "firmware"
 VB = ROOT / "host" / "src" / "magloc" / "vboard"
-BIN = Path(sys.executable).parent
-MICROPYTHON = shutil.which("micropython", path=str(BIN)) or shutil.which("micropython")
-MPY_CROSS = shutil.which("mpy-cross", path=str(BIN)) or shutil.which("mpy-cross")
+MICROPYTHON = find_tool("micropython")
+MPY_CROSS = find_tool("mpy-cross")
 # The unix port's objects are about twice a 32-bit port's, and the emulator shares the heap: the Pico-sized
 # heap is checked on the 32-bit port (test_mp32.py).
 HEAP = "320k"
-_NOT_MODULES = ("__init__", "main", "boot", "manifest")
-
-from magloc.device.flash import compile_mpy, uses_native_code  # noqa: E402
-from magloc.wire import protocol as P  # noqa: E402
-from magloc.wire.framing import FrameDecoder  # noqa: E402
 
 
 def base_config(**over):
@@ -56,10 +54,10 @@ def mpy_dir(tmp_path_factory):
 
 def build_mpy(d, march="host"):
     """Firmware + virtual-board modules as .mpy in ``d`` (viper code for ``march``; None: left out)."""
-    srcs = [p for p in list(FW.glob("*.py")) + list(VB.glob("*.py")) if p.stem not in _NOT_MODULES]
+    srcs = unix_port_sources()
     if march is None:
         srcs = [p for p in srcs if not uses_native_code(p)]
-    compile_mpy(srcs, Path(d), MPY_CROSS, march)
+    compile_mpy(srcs, Path(d), MPY_CROSS, march=march)
 
 
 NODE = shutil.which("node")

@@ -6,6 +6,7 @@ every frame the corruption did not touch, in order, whatever the chunk boundarie
 
 import struct
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -82,6 +83,7 @@ def corrupted_streams(draw):
     return sent, bytes(stream), touched, cuts
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(corrupted_streams())
 def test_decoder_under_corruption(case):

@@ -26,6 +26,7 @@ def synthetic(grid_layout):
     return raw, pos, axis, off, gain, d, moment
 
 
+@pytest.mark.slow
 def test_recovers_offsets_gains_moment_positions(grid_layout, synthetic):
     raw, pos, axis, off, gain, d, moment = synthetic
     cal = fit_calibration(grid_layout, raw, pos, axis, fit_gain=True, fit_moment=True, fit_position=True)
@@ -37,6 +38,7 @@ def test_recovers_offsets_gains_moment_positions(grid_layout, synthetic):
     assert cal.moment == pytest.approx(moment, rel=0.005)
 
 
+@pytest.mark.slow
 def test_offsets_only_and_apply_round_trip(grid_layout, tmp_path):
     rng = np.random.default_rng(4)
     F = 60

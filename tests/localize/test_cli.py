@@ -126,6 +126,7 @@ def test_calibrate_writes_cal_and_solve_uses_it(files, capsys):
     assert read_poses(d / "p.csv")["converged"].all()
 
 
+@pytest.mark.slow
 def test_calibrate_refuses_undetermined(files, capsys):
     d, _ = files
     rc = main(

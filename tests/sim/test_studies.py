@@ -31,6 +31,7 @@ def _table_header(report: str, first: str) -> list[str]:
     raise AssertionError(f"no table starting with {first!r}")
 
 
+@pytest.mark.slow
 def test_study_paper_quick(tmp_path):
     out = tmp_path / "paper"
     assert main(["study", "paper", "--out", str(out), "--quick", "--workers", "2", "--no-progress"]) == 0

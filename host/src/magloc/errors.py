@@ -27,3 +27,7 @@ class LocalizationError(MaglocError, RuntimeError):
 
 class OutputError(MaglocError, OSError):
     """An output file cannot be written (disk full, no permission, folder missing)."""
+
+
+class MissingExtraError(MaglocError, ModuleNotFoundError):
+    """An optional dependency is not installed; the message names the extra that brings it."""

@@ -18,8 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from magloc.errors import InputError
+from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
+from magloc.localize.metrics import angle_error, position_error
 from magloc.view.attach import add_view_arguments, start_view
 
 DEFAULT_PATH = "circle:0,0,40:30"  # mm: centre (0, 0, 40), radius 30
@@ -95,8 +96,7 @@ def run(args) -> int:
                     return
                 p_true, a_true = vb.truth_at(rec.t_us)
                 est = np.array([d["x"], d["y"], d["z"]]) * 1e-3
-                err = float(np.linalg.norm(est - p_true) * 1e3)
-                ang = math.degrees(math.acos(min(1.0, abs(float(np.dot([d["mx"], d["my"], d["mz"]], a_true))))))
+                err, ang = pose_error(d, p_true, a_true)
                 track["t"].append(rec.t)
                 track["est"].append(est)
                 track["truth"].append(p_true)
@@ -137,19 +137,29 @@ def run(args) -> int:
             f"axis mean {ang.mean():.2f}°, p95 {np.percentile(ang, 95):.2f}° over {len(err)} converged poses"
         )
         png = out / "demo_track.png"
-        _plot(track, png)
-        print(f"  wrote {png} and {out / 'poses.csv'}")
+        try:
+            _plot(track, png)
+            print(f"  wrote {png} and {out / 'poses.csv'}")
+        except MissingExtraError as exc:  # the tracking is the demo; the figure is a bonus
+            print(f"  wrote {out / 'poses.csv'}; no figure: {exc}")
     else:
         print("  no converged pose: nothing to compare")
         return 1
     return 0
 
 
-def _plot(track, png: Path) -> None:
-    import matplotlib
+def pose_error(d: dict, position, axis) -> tuple[float, float]:
+    """Position error (mm) and axis error (degrees, in [0, 180]: a flipped axis is 180°, not 0°) of a
+    pose record ``d`` (:func:`magloc.live.sinks.pose_dict`: mm, unit axis) against the truth (m, unit)."""
+    est = np.array([d["x"], d["y"], d["z"]]) * 1e-3
+    axis_est = [d["mx"], d["my"], d["mz"]]
+    return float(position_error(est, position) * 1e3), math.degrees(float(angle_error(axis_est, axis)))
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+
+def _plot(track, png: Path) -> None:
+    from magloc.studies.common import pyplot
+
+    plt = pyplot()
 
     est = np.array(track["est"]) * 1e3
     tru = np.array(track["truth"]) * 1e3

@@ -60,7 +60,7 @@ def add_arguments(parser) -> None:
         "--firmware",
         default=None,
         metavar="DIR",
-        help="firmware sources (default: the repository's firmware/ or $MAGLOC_FIRMWARE)",
+        help="firmware sources (default: $MAGLOC_FIRMWARE, else the copy installed with magloc, else the checkout's)",
     )
 
 

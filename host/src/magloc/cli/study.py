@@ -193,4 +193,7 @@ def _run_design(args) -> int:
 
 
 def run(args) -> int:
+    from magloc.studies.common import pyplot
+
+    pyplot()  # every study writes figures: fail before the computation, not after it
     return {"paper": _run_paper, "layout": _run_layout, "design": _run_design}[args.study](args)

@@ -25,7 +25,6 @@ import json
 import math
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -35,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from magloc.device.firmware import ENTRY, compile_mpy, find_tool, firmware_dir, firmware_files
 from magloc.errors import DeviceError, InputError, ProtocolError
 from magloc.layout import FIRMWARE_PASS_THROUGH
 from magloc.wire import protocol as P
@@ -44,8 +44,6 @@ __all__ = [
     "FlashResult",
     "firmware_config",
     "config_json",
-    "firmware_dir",
-    "firmware_files",
     "flash",
     "hello_differences",
     "mpy_cross_version",
@@ -56,8 +54,6 @@ __all__ = [
 ]
 
 DEFAULT_LAYOUT = Path(__file__).resolve().parents[1] / "data" / "grid4x5.toml"
-_NOT_ON_BOARD = {"manifest.py"}
-_ENTRY = {"main.py", "boot.py"}  # stay .py: the board runs them by name
 # config.json keys a layout's [array] table may carry through untouched (firmware/README.md)
 _PASS_THROUGH = FIRMWARE_PASS_THROUGH
 _RAW_BANNER = b"raw REPL; CTRL-B to exit\r\n"
@@ -69,24 +65,6 @@ def _say(msg: str) -> None:
 
 # ---------------------------------------------------------------------------------------------
 # files and config
-
-
-def firmware_dir() -> Path:
-    """The firmware sources: ``$MAGLOC_FIRMWARE`` or the repository's firmware/ directory."""
-    env = os.environ.get("MAGLOC_FIRMWARE")
-    d = Path(env) if env else Path(__file__).resolve().parents[4] / "firmware"
-    if not (d / "app.py").is_file():
-        raise InputError(
-            f"Input firmware directory must hold the magloc firmware (app.py, ...); instead received {str(d)!r} "
-            "(set MAGLOC_FIRMWARE)."
-        )
-    return d
-
-
-def firmware_files(fw: Path | None = None) -> list[Path]:
-    """The firmware's .py files that go on a board (not manifest.py; config.json is generated)."""
-    fw = fw or firmware_dir()
-    return sorted(p for p in fw.glob("*.py") if p.name not in _NOT_ON_BOARD)
 
 
 def resolve_layout(layout):
@@ -367,33 +345,6 @@ def check_mpy(info: BoardInfo, cross: tuple[int, int], port: str) -> None:
         )
 
 
-def _find_tool(name: str) -> str | None:
-    return shutil.which(name, path=str(Path(sys.executable).parent)) or shutil.which(name)
-
-
-def uses_native_code(src: Path) -> bool:
-    """Whether a firmware file has ``@micropython.viper``/``native`` code (mpy-cross then needs ``-march``)."""
-    return "@micropython.viper" in src.read_text() or "@micropython.native" in src.read_text()
-
-
-def compile_mpy(files: list[Path], out_dir: Path, mpy_cross: str, march: str | None = None) -> list[Path]:
-    """Compile ``files`` into ``out_dir`` (main.py/boot.py stay .py). A file with native code is compiled
-    for ``march`` (an mpy-cross ``-march`` name, "host" for the unix port); with no ``march`` (a board
-    without a native emitter) it stays .py, and the firmware falls back to its pure-Python path."""
-    out = []
-    for f in files:
-        if f.name in _ENTRY or (uses_native_code(f) and not march):
-            out.append(f)
-            continue
-        dst = out_dir / (f.stem + ".mpy")
-        arch = [f"-march={march}"] if uses_native_code(f) else []
-        r = subprocess.run([mpy_cross, *arch, "-o", str(dst), str(f)], capture_output=True, text=True, timeout=60)
-        if r.returncode:
-            raise DeviceError(f"mpy-cross failed on {f}: {r.stderr.strip()}")
-        out.append(dst)
-    return out
-
-
 _RESET = "try:\n import machine\n machine.reset()\nexcept (ImportError, AttributeError):\n import sys\n sys.exit()\n"
 
 
@@ -569,7 +520,7 @@ def flash(
     with tempfile.TemporaryDirectory(prefix="magloc-flash-") as tmp:
         tmpd = Path(tmp)
         if mpy:
-            cross = _find_tool("mpy-cross")
+            cross = find_tool("mpy-cross")
             if cross is None:
                 raise DeviceError("--mpy needs mpy-cross (pip install mpy-cross matching the board's MicroPython)")
             check_mpy(info, mpy_cross_version(cross), port)
@@ -579,7 +530,7 @@ def flash(
         send = files + [tmpd / "config.json"]
         remove = []
         for f in files:
-            if f.name in _ENTRY:
+            if f.name in ENTRY:
                 continue
             remove.append(f.stem + (".py" if f.suffix == ".mpy" else ".mpy"))
         mpremote_copy(port, send, remove, copy_timeout)

@@ -6,12 +6,22 @@ import math
 
 import numpy as np
 
+from magloc.errors import MissingExtraError
+
 __all__ = ["bound_mean_norm", "mean_ci", "pyplot", "small_value_probability"]
 
 
 def pyplot():
-    """matplotlib.pyplot on the non-interactive Agg backend (no display needed)."""
-    import matplotlib
+    """matplotlib.pyplot on the non-interactive Agg backend (no display needed).
+
+    Raises MissingExtraError when matplotlib is not installed (it comes with ``magloc[plot]``).
+    """
+    try:
+        import matplotlib
+    except ModuleNotFoundError as exc:
+        raise MissingExtraError(
+            "the figures need matplotlib, which is not installed: pip install 'magloc[plot]'"
+        ) from exc
 
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
