@@ -46,6 +46,7 @@ values (m, T, A·m²)::
     channel = 0                      # optional: TCA9548A channel
     address = 0x0C                   # optional: I2C address
     mux = 0x70                       # optional: multiplexer address
+    group = "mmc"                    # optional: sensor kind; a drift shared by a kind is fitted per group
 """
 
 from __future__ import annotations
@@ -167,6 +168,9 @@ class Layout:
         wins over ``magnets[0].moment`` (so ``replace(moment=...)`` works).
     channel, address, mux : tuple of (int or None), length S, or None
         Firmware wiring per sensor.
+    groups : tuple of str, length S, or None
+        Sensor kind per sensor (``group`` key); a background shared by each kind can be fitted.
+        Every named group has at least two sensors. ``None``: one group.
     array : dict
         The ``[array]`` table with defaults filled in (see module docstring).
     source : str or None
@@ -185,6 +189,7 @@ class Layout:
     channel: tuple | None = None
     address: tuple | None = None
     mux: tuple | None = None
+    groups: tuple | None = None
     array: dict = field(default_factory=lambda: _fill_array({}, "<default>"))
     source: str | None = None
     magnets: tuple | None = None
@@ -206,6 +211,17 @@ class Layout:
         object.__setattr__(self, "moment", float(self.moment))
         if self.rotations is not None:
             object.__setattr__(self, "rotations", _frozen(np.asarray(self.rotations, float).reshape(S, 3, 3)))
+        if self.groups is not None:
+            if len(self.groups) != S:
+                raise InputError(f"Input layout groups must name {S} sensors; instead received {len(self.groups)}.")
+            names, counts = np.unique(np.asarray(self.groups, dtype=str), return_counts=True)
+            lonely = names[counts < 2].tolist()
+            if lonely and len(names) > 1:
+                raise InputError(
+                    f"Input layout sensor group {lonely[0]!r} has only one sensor; a group's shared background "
+                    "would be one sensor's offset. Give it at least two sensors or drop the group key."
+                )
+            object.__setattr__(self, "groups", tuple(str(g) for g in self.groups))
         dims = tuple(self.magnet_dimensions)
         if not dims and self.magnet_model == "cylinder" and self.magnet_diameter and self.magnet_length:
             dims = (self.magnet_diameter, self.magnet_length)
@@ -222,6 +238,21 @@ class Layout:
         object.__setattr__(self, "magnet_model", mags[0].model)
         if mags[0].model != "dipole":
             object.__setattr__(self, "magnet_dimensions", mags[0].dimensions)
+
+    @property
+    def group_names(self) -> tuple:
+        """Distinct sensor groups in first-appearance order (``("all",)`` without groups)."""
+        if self.groups is None:
+            return ("all",)
+        return tuple(dict.fromkeys(self.groups))
+
+    @property
+    def group_index(self) -> np.ndarray:
+        """(S,) int: each sensor's row in :attr:`group_names`."""
+        if self.groups is None:
+            return np.zeros(self.n_sensors, dtype=int)
+        names = self.group_names
+        return np.array([names.index(g) for g in self.groups])
 
     @property
     def magnet(self) -> MagnetSpec:
@@ -279,6 +310,7 @@ class Layout:
             channel=pick(self.channel),
             address=pick(self.address),
             mux=pick(self.mux),
+            groups=pick(self.groups),
         )
 
     @classmethod
@@ -474,7 +506,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
     sensors = doc.get("sensor")
     if not isinstance(sensors, list) or not sensors:
         _fail(src, "[[sensor]]", "a non-empty array of tables", sensors)
-    ids, pos, noise, rots, chan, addr, mux = [], [], [], [], [], [], []
+    ids, pos, noise, rots, chan, addr, mux, groups = [], [], [], [], [], [], [], []
     for n, s in enumerate(sensors):
         where = f"sensor[{n}]"
         if not isinstance(s, dict):
@@ -503,7 +535,13 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         chan.append(None if "channel" not in s else _integer(src, f"{where} channel", s["channel"], 0, 7))
         addr.append(None if "address" not in s else _integer(src, f"{where} address", s["address"], 0, 127))
         mux.append(None if "mux" not in s else _integer(src, f"{where} mux", s["mux"], 0, 127))
+        grp = s.get("group")
+        if grp is not None and not (isinstance(grp, str) and grp):
+            _fail(src, f"{where} group", "a non-empty string", grp)
+        groups.append(grp)
         ids.append(sid)
+    if any(g is not None for g in groups) and not all(g is not None for g in groups):
+        _fail(src, "[[sensor]] group", "given for every sensor or for none", groups)
     rotations = None
     if any(r is not None for r in rots):
         rotations = np.stack([np.eye(3) if r is None else r for r in rots])
@@ -521,6 +559,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         channel=opt(chan),
         address=opt(addr),
         mux=opt(mux),
+        groups=opt(groups),
         array=_fill_array(doc.get("array", {}), src),
         source=src,
         magnets=tuple(specs),
@@ -585,4 +624,6 @@ def dump_layout(layout: Layout, path) -> None:
             vals = getattr(layout, key)
             if vals is not None and vals[n] is not None:
                 lines.append(f"{key} = {int(vals[n])}")
+        if layout.groups is not None:
+            lines.append(f"group = {toml.format_value(layout.groups[n])}")
     write_text_atomic(path, "\n".join(lines) + "\n")

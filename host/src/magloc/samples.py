@@ -8,7 +8,9 @@
   angle (deg) uncertainty, residual RMS (µT), moment (A·m²), weighted chi², status code
   (:data:`magloc.localize.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
   ``nan`` pose and uncertainties.
-* **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading).
+* **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading), optionally ``qw,qx,qy,qz``: the
+  tracked tool's orientation (body → reference; for a calibration's across-axis tool offset). With a
+  calibration against a reference, x,y,z is the reference's tracked point and mx,my,mz its tracked axis.
 * **Several magnets** (a layout with K > 1 magnets, or a named magnet): poses and truth are in
   *long* format, one row per frame and magnet, with a ``magnet`` column after ``t`` that holds the
   magnet's name from the layout, or its index from 0 when it has none. A joint fit's rows also
@@ -68,6 +70,7 @@ POSE_COLUMNS = (
     "status",
 )
 MULTI_POSE_COLUMNS = ("t", "magnet", *POSE_COLUMNS[1:], "inflation")
+POSE_FRAME_DEFAULT = "array frame, magnet centre"
 _POSE_UNITS = (
     "# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
     "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
@@ -99,11 +102,12 @@ class Samples:
 
 @dataclass(frozen=True, eq=False)
 class Truth:
-    """Known poses: ``t`` (F,) s, ``position`` (F, 3) m, ``axis`` (F, 3) unit."""
+    """Known poses: ``t`` (F,) s, ``position`` (F, 3) m, ``axis`` (F, 3) unit, ``quaternion`` (F, 4) or None."""
 
     t: np.ndarray
     position: np.ndarray
     axis: np.ndarray
+    quaternion: np.ndarray | None = None
 
 
 def _open_text(path):
@@ -258,14 +262,32 @@ def read_truth_multi(path, labels=None) -> dict:
 
 def _truth_rows(path, header, rows) -> Truth:
     cols = ["t", "x", "y", "z", "mx", "my", "mz"]
+    quat = ["qw", "qx", "qy", "qz"]
+    has_q = [c for c in quat if c in header]
+    if has_q and any(c not in header for c in ("x", "y", "z")):
+        raise InputError(
+            f"{path}: a tool orientation ({','.join(has_q)}) without a position: add the x,y,z columns (mm)."
+        )
+    if has_q and len(has_q) != 4:
+        raise InputError(f"{path}: the tool orientation needs all of qw,qx,qy,qz; instead received {has_q}.")
     _require(path, header, cols)
-    v = _floats(path, header, rows, cols, allow_nan=False, limit=LENGTH_LIMIT_MM, unit="mm or s")
+    v = _floats(
+        path, header, rows, cols + (quat if has_q else []), allow_nan=False, limit=LENGTH_LIMIT_MM, unit="mm or s"
+    )
     axis = v[:, 4:7]
     n = np.linalg.norm(axis, axis=1)
     bad = np.flatnonzero(n < 1e-9)
     if bad.size:
         raise InputError(f"{path}: line {rows[bad[0]][0]}: axis (mx,my,mz) is zero.")
-    return Truth(t=v[:, 0], position=v[:, 1:4] * 1e-3, axis=axis / n[:, None])
+    q = None
+    if has_q:
+        q = v[:, 7:11]
+        qn = np.linalg.norm(q, axis=1)
+        bad = np.flatnonzero(qn < 1e-9)
+        if bad.size:
+            raise InputError(f"{path}: line {rows[bad[0]][0]}: orientation (qw,qx,qy,qz) is zero.")
+        q = q / qn[:, None]
+    return Truth(t=v[:, 0], position=v[:, 1:4] * 1e-3, axis=axis / n[:, None], quaternion=q)
 
 
 def read_poses(path) -> dict:
@@ -317,15 +339,20 @@ def write_truth(dest, t, position, axis, labels=None) -> None:
                 fh.write(f"{float(t[k]):.6f},{lab}{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
 
 
-def write_poses(dest, t, solution) -> None:
+def write_poses(dest, t, solution, frame: str | None = None) -> None:
     """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame), or for a
-    :class:`magloc.localize.joint.JointSolution` in long format (one row per frame and magnet)."""
+    :class:`magloc.localize.joint.JointSolution` in long format (one row per frame and magnet).
+
+    ``frame`` describes the poses' frame and point for the header comment (default: the array frame, the
+    magnet centre).
+    """
     if hasattr(solution, "labels"):
         if solution.labels != ("0",):
             return _write_joint_poses(dest, t, solution)
         solution = solution.magnet_solution(0)  # one unnamed magnet: today's format
     with _sink(dest) as fh:
         fh.write(_POSE_UNITS + "\n")
+        fh.write(f"# frame: {frame or POSE_FRAME_DEFAULT}\n")
         fh.write(",".join(POSE_COLUMNS) + "\n")
         ok = solution.converged
         sp = solution.sigma_position * 1e3

@@ -1,9 +1,15 @@
 """Fit a calibration (CAL.toml) from frames with known poses, or average a background (BG.toml).
 
-  magloc calibrate --layout L --samples S --truth T --out CAL.toml [--gain] [--moment] [--positions]
-      fits per-sensor offsets (always), gains, position corrections and the magnet moment from a
-      samples CSV whose rows match the truth CSV row by row; reports the residual; refuses to fit what
-      the frames cannot determine.
+  magloc calibrate --layout L --samples S --truth T --out CAL.toml --fit auto
+      chooses the terms by cross-validation (a table on stderr: term set, held-out residual in µT,
+      held-out position error in mm and angle in degrees), then fits them on every frame with each
+      sensor's noise estimated from the residual.
+  magloc calibrate --layout L --samples S --truth T --out CAL.toml --fit offset,affine,registration,tool
+      fits the listed terms: offset, gain, affine, positions, moment, tilt, registration, tool,
+      background (offsets always). --gain, --moment, --positions are shorthands for those terms.
+      The truth's x,y,z / mx,my,mz are the reference's tracked point and axis (optional qw,qx,qy,qz:
+      the tool's orientation); without registration and tool terms, the magnet's pose in the array frame.
+      Refuses to fit what the frames cannot determine, naming it; reports every parameter's 1σ.
   magloc calibrate background --layout L (--samples S | --recording R | --port P) --out BG.toml [--cycles N]
       averages a no-magnet recording per sensor: a samples CSV, a .mlrec recording (or raw capture)
       of the board, or N cycles read live from the board (default 500).
@@ -37,6 +43,21 @@ def add_arguments(parser) -> None:
     parser.add_argument("--cycles", type=int, default=500, help="background only: cycles to average (default 500)")
     parser.add_argument("--truth", help="truth CSV (t,x,y,z,mx,my,mz; mm), one row per samples row")
     parser.add_argument("--out", required=True, help="TOML file to write")
+    parser.add_argument(
+        "--fit",
+        default=None,
+        help="terms to fit, comma-separated (offset,gain,affine,positions,moment,tilt,registration,tool,background), "
+        "or 'auto' (cross-validated choice)",
+    )
+    parser.add_argument(
+        "--noise",
+        choices=("layout", "residual"),
+        default=None,
+        help="sensor noise for the weights: the layout's, or estimated from the residual (default: residual with "
+        "--fit auto, else layout)",
+    )
+    parser.add_argument("--static", help="background TOML of a static recording: its row-to-row std is the noise")
+    parser.add_argument("--folds", type=int, default=3, help="--fit auto: cross-validation folds (default 3)")
     parser.add_argument("--gain", action="store_true", help="also fit per-sensor gains (3 per sensor)")
     parser.add_argument("--moment", action="store_true", help="also fit the magnet moment")
     parser.add_argument("--positions", action="store_true", help="also fit per-sensor position corrections")
@@ -87,22 +108,112 @@ def run(args) -> int:
             f"{args.truth}: row {off[0] + 1} has t = {truth.t[off[0]]!r} but {args.samples} has "
             f"{samples.t[off[0]]!r}; truth and samples must match row by row."
         )
+    _fit(args, layout, samples, truth)
+    return 0
+
+
+def _terms(args) -> tuple | None:
+    """The requested terms (None for auto)."""
+    from magloc.localize.calfit import check_terms
+
+    if args.fit == "auto":
+        return None
+    terms = tuple(t.strip() for t in args.fit.split(",") if t.strip()) if args.fit else ()
+    terms = check_terms(terms)
+    return terms + ("gain",) * args.gain + ("moment",) * args.moment + ("positions",) * args.positions
+
+
+def _fit(args, layout, samples, truth) -> None:
+    import time
+
+    from magloc.localize.background import load_background
+    from magloc.localize.calcv import HEADER, cross_validate
+    from magloc.localize.calfit import Known, progress_log
+
+    if args.folds < 2:
+        raise InputError(f"Input --folds must be at least 2; instead received {args.folds!r}.")
+    terms = _terms(args)
+    start = time.monotonic()
+    known = Known(truth.position, truth.axis, truth.quaternion)
+    noise = args.noise or ("residual" if terms is None else "layout")
+    if args.static:
+        static = load_background(args.static, layout)
+        if np.any(static.std <= 0):
+            raise InputError(f"{args.static}: the static recording's std must be positive for every sensor axis.")
+        layout = layout.replace(noise=np.sqrt(np.mean(static.std**2, axis=1)))
+        noise = "layout"
+    if terms is None:
+        progress_log(f"cross-validating {args.folds} folds over {samples.t.size} frames")
+        print(HEADER, file=sys.stderr)
+        rows, terms, _ = cross_validate(layout, samples.field, samples.valid, known, folds=args.folds, log=progress_log)
+        progress_log(f"chose {'+'.join(terms)} (smallest held-out median position error)")
     cal = fit_calibration(
         layout,
         samples.field,
         truth.position,
         truth.axis,
-        fit_gain=args.gain,
-        fit_moment=args.moment,
-        fit_position=args.positions,
+        terms=terms,
+        quaternion=truth.quaternion,
         valid=samples.valid,
+        estimate_noise_from_residual=noise == "residual",
+        log=progress_log,
     )
     dump_calibration(cal, args.out)
-    msg = (
+    print(describe(cal), file=sys.stderr)
+    progress_log(f"{time.monotonic() - start:.1f} s -> {args.out}")
+
+
+def describe(cal) -> str:
+    """The calibration's headline values with their 1σ (for stderr)."""
+    sig = cal.sigma
+    out = [
         f"calibration ({', '.join(cal.fitted)}) from {cal.frames} frames: residual RMS "
         f"{cal.residual_rms * 1e6:.3f} µT (before {cal.residual_rms_before * 1e6:.3f} µT)"
-    )
+    ]
     if cal.moment is not None:
-        msg += f", moment {cal.moment:.5e} A·m²"
-    print(msg + f" -> {args.out}", file=sys.stderr)
-    return 0
+        out.append(f"  moment {cal.moment:.5e} ± {sig.get('moment', np.nan):.1e} A·m²")
+    f = cal.frame
+    if "registration" in cal.fitted:
+        from magloc.localize.frames import matrix_rotvec
+
+        ang = np.degrees(np.linalg.norm(matrix_rotvec(f.rotation)))
+        t = f.translation * 1e3
+        st = sig.get("translation", np.full(3, np.nan)) * 1e3
+        out.append(
+            f"  registration {ang:.3f}° ± {np.degrees(sig.get('rotation', np.nan)):.3f}°, translation "
+            + ", ".join(f"{a:.3f}±{b:.3f}" for a, b in zip(t, st))
+            + " mm"
+        )
+    if "tool" in cal.fitted:
+        out.append(f"  tool point {f.along * 1e3:.3f} ± {sig.get('along', np.nan) * 1e3:.3f} mm ahead of the magnet")
+        if "across" in sig:
+            out.append(f"  across {f.across[0] * 1e3:.3f}, {f.across[1] * 1e3:.3f} mm (± {sig['across'][0] * 1e3:.3f})")
+    if "tilt" in cal.fitted:
+        out.append(
+            f"  magnetic axis tilted {np.degrees(np.linalg.norm(f.tilt)):.3f}° ± {np.degrees(sig['tilt'].max()):.3f}° "
+            "from the tracked axis"
+        )
+    if "matrix" in sig:
+        dev = np.abs(cal.matrix - np.eye(3)).max()
+        out.append(
+            f"  sensor matrices: largest deviation from identity {dev:.4f} (median 1σ {np.median(sig['matrix']):.4f})"
+        )
+    if "offset" in sig:
+        out.append(
+            f"  offsets: RMS {np.sqrt(np.mean(cal.offset**2)) * 1e6:.3f} µT "
+            f"(median 1σ {np.median(sig['offset']) * 1e6:.4f} µT)"
+        )
+    if "position_correction" in sig:
+        out.append(
+            f"  position corrections: RMS {np.sqrt(np.mean(cal.position_correction**2)) * 1e3:.3f} mm "
+            f"(median 1σ {np.median(sig['position_correction']) * 1e3:.3f} mm)"
+        )
+    if cal.background_rms is not None:
+        out.append(
+            "  per-frame background RMS " + ", ".join(f"{b * 1e6:.3f}" for b in cal.background_rms) + " µT by group"
+        )
+    if cal.noise is not None:
+        out.append(
+            f"  noise estimated from the residual: {np.min(cal.noise) * 1e6:.3f}–{np.max(cal.noise) * 1e6:.3f} µT"
+        )
+    return "\n".join(out)

@@ -61,6 +61,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--gain-error", type=float, default=0.0, help="per-sensor gain errors, relative RMS")
     parser.add_argument("--placement", type=float, default=0.0, help="per-sensor placement errors, mm RMS")
     parser.add_argument("--tilt", type=float, default=0.0, help="per-sensor mounting errors, degrees RMS")
+    g = parser.add_argument_group(
+        "a tracked set-up (any of these: each sensor's layout noise, Gaussian, no MLX90393 model; the truth is the "
+        "reference's tracked point and axis in its frame)"
+    )
+    g.add_argument("--registration", default=None, metavar="DEG,MM", help="array → reference rotation and shift")
+    g.add_argument("--tool-offset", type=float, default=0.0, help="tracked point ahead of the magnet centre, mm")
+    g.add_argument("--tool-across", type=float, default=0.0, help="tracked point off the axis, mm")
+    g.add_argument("--tool-tilt", type=float, default=0.0, help="magnetic axis tilted from the tracked axis, degrees")
+    g.add_argument("--cross-axis", type=float, default=0.0, help="per-sensor cross-axis sensitivity, relative RMS")
+    g.add_argument("--drift", type=float, default=0.0, help="slow drift shared by each sensor group, µT RMS")
+    g.add_argument("--moment-error", type=float, default=0.0, help="true moment / layout moment − 1")
+    g.add_argument("--layout-noise", action="store_true", help="only this: each sensor's noise from the layout")
     parser.add_argument("--seed", type=int, default=0, help="random seed (noise, errors, random paths)")
     parser.add_argument("--noiseless", action="store_true", help="no noise (quantization and saturation remain)")
     parser.add_argument("--out", default="-", help="samples CSV (default stdout)")
@@ -104,6 +116,10 @@ def run(args) -> int:
             f"Input --path options must give paths of one length; instead received {[len(p) for p in paths]}."
         )
     path = paths[0] if K == 1 else paths
+    if _tracked(args):
+        if K != 1:
+            raise InputError(f"Input layout for a tracked set-up must have one magnet; instead received {K}.")
+        return _run_tracked(args, layout, path)
     noise = None if args.noise is None else NoiseTable.constant(args.noise)
     base = sensor_config(layout, noise)
     overrides = {k: getattr(args, k) for k in ("gain_sel", "res", "osr", "dig_filt") if getattr(args, k) is not None}
@@ -134,6 +150,48 @@ def run(args) -> int:
         f"simulate: {len(paths[0])} samples × {layout.n_sensors} sensors × {K} magnet(s), W = {window}, "
         f"lsb {sim.config.sensitivity[0]:.3g}/{sim.config.sensitivity[2]:.3g} µT, noise "
         f"{sim.config.sigma_ut[0]:.3g} µT; {n_sat} saturated sensor-samples",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _tracked(args) -> bool:
+    keys = ("registration", "tool_offset", "tool_across", "tool_tilt", "cross_axis", "drift", "moment_error")
+    return args.layout_noise or any(getattr(args, k) for k in keys)
+
+
+def _run_tracked(args, layout, path) -> int:
+    """The tracked set-up of :mod:`magloc.sim.tracked`: samples and the reference's truth."""
+    from magloc import samples
+    from magloc.sim.tracked import SetupErrors, simulate_tracked
+
+    reg = (0.0, 0.0) if args.registration is None else floats(args.registration, 2, "--registration", "DEG,MM")
+    rng = np.random.default_rng(np.random.SeedSequence([args.seed, 2]))
+    errors = SetupErrors.random(
+        layout.n_sensors,
+        rng,
+        registration_deg=reg[0],
+        registration_mm=reg[1],
+        along_mm=args.tool_offset,
+        across_mm=args.tool_across,
+        tilt_deg=args.tool_tilt,
+        misalignment_deg=args.tilt,
+        gain=args.gain_error,
+        cross_axis=args.cross_axis,
+        offset_ut=args.offset,
+        position_mm=args.placement,
+        moment=args.moment_error,
+        drift_ut=args.drift,
+    )
+    noise_rng = np.random.default_rng(np.random.SeedSequence([args.seed, 3]))
+    rec = simulate_tracked(layout, path.position, path.axis, errors, noise_rng, noiseless=args.noiseless)
+    t = path.t
+    samples.write_samples(args.out, t, rec.field, layout.ids)
+    if args.truth is not None:
+        samples.write_truth(args.truth, t, rec.point, rec.axis)
+    print(
+        f"simulate: {len(t)} samples × {layout.n_sensors} sensors, tracked set-up (layout noise "
+        f"{layout.noise.min() * 1e6:.3g}–{layout.noise.max() * 1e6:.3g} µT)",
         file=sys.stderr,
     )
     return 0

@@ -21,7 +21,7 @@ from magloc.errors import InputError
 from magloc.layout import load_layout
 from magloc.localize.acceptance import BAD_FIT, NO_MAGNET
 from magloc.localize.background import load_background
-from magloc.localize.calibration import apply_calibration, load_calibration
+from magloc.localize.calibration import apply_calibration, load_calibration, user_frame
 from magloc.localize.coldstart import ColdStart
 from magloc.localize.joint import ILL_CONDITIONED, solve_joint
 from magloc.localize.motion import MOTIONS, MotionModel
@@ -63,6 +63,24 @@ def add_arguments(parser) -> None:
     )
     add_motion_arguments(parser)
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    add_frame_arguments(parser)
+
+
+def add_frame_arguments(parser) -> None:
+    """--frame and --point (solve, run, replay)."""
+    parser.add_argument(
+        "--frame",
+        choices=("reference", "array"),
+        default=None,
+        help="frame of the poses: the reference's (default when the calibration has a registration or tool) "
+        "or the array's",
+    )
+    parser.add_argument(
+        "--point",
+        choices=("tracked", "magnet"),
+        default=None,
+        help="the reference's tracked point and axis (default with a calibrated tool) or the magnet's centre and axis",
+    )
 
 
 def add_motion_arguments(parser) -> None:
@@ -107,7 +125,9 @@ def run(args) -> int:
     field, layout = apply_calibration(layout, samples.field, cal, bg)
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
-    cold = ColdStart(layout.single(0), fit_background=args.fit_background, side=args.side)
+    # a calibration that fitted a per-frame drift says the field has one: fit it here too
+    fit_bg = args.fit_background or (cal is not None and "background" in cal.fitted)
+    cold = ColdStart(layout.single(0), fit_background=fit_bg, side=args.side)
     if args.motion != "none" and args.mode != "track":
         raise InputError(f"Input --motion {args.motion} needs --mode track; instead received --mode {args.mode}.")
     joint = layout.magnet_labels != ("0",) or args.motion != "none"  # K > 1 or named: long format
@@ -119,11 +139,12 @@ def run(args) -> int:
         valid=samples.valid,
         mode=args.mode,
         fit_moment=args.fit_moment,
-        fit_background=args.fit_background,
+        fit_background=fit_bg,
         cold_start=cold,
         progress=progress,
     )
-    write_poses(args.out, samples.t, sol)
+    sol, frame = user_frame(sol, cal, args.frame, args.point)
+    write_poses(args.out, samples.t, sol, frame)
     report(F, sol, None)
     return 0
 

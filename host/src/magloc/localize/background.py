@@ -66,23 +66,23 @@ def dump_background(bg: Background, path) -> None:
     write_text_atomic(path, "\n".join(lines) + "\n")
 
 
-def sensor_vectors(path, doc, layout: Layout, key: str, default=None, scale=1.0):
-    """(S, 3) array of ``[[sensor]] key`` in layout order; sensors absent from the file get ``default``."""
-    out = np.full((layout.n_sensors, 3), np.nan if default is None else default, dtype=float)
+def sensor_vectors(path, doc, layout: Layout, key: str, default=None, scale=1.0, size=3):
+    """(S, size) array of ``[[sensor]] key`` in layout order; sensors absent from the file get ``default``."""
+    out = np.full((layout.n_sensors, size), np.nan if default is None else default, dtype=float)
     seen = set()
     for n, s in enumerate(doc.get("sensor", [])):
         sid = s.get("id")
         if sid not in set(layout.ids.tolist()):
             raise InputError(f"{path}: sensor[{n}].id {sid!r} is not in the layout (ids {layout.ids.tolist()}).")
-        v = s.get(key, default if default is None else [default] * 3)
+        v = s.get(key, default if default is None else list(np.broadcast_to(default, size)))
         ok = (
             isinstance(v, list)
-            and len(v) == 3
+            and len(v) == size
             and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)
         )
         if not ok or not np.all(np.isfinite(v)):
             raise InputError(
-                f"{path}: input sensor id {sid} {key} must be a list of 3 finite numbers; instead received {v!r}."
+                f"{path}: input sensor id {sid} {key} must be a list of {size} finite numbers; instead received {v!r}."
             )
         out[layout.index_of(sid)] = np.asarray(v, float) * scale
         seen.add(sid)

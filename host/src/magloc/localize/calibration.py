@@ -1,99 +1,178 @@
-"""Calibration from frames with known magnet poses: per-sensor offset, gain, position; the moment.
+"""Calibration against an external reference: the result, applying it, its file; the fit is in calfit.
 
-Measurement model, sensor ``s`` (sensor axes, component-wise product ``∘``)::
+Terms (``magloc calibrate --fit ...``; the measurement model is in :mod:`magloc.localize.calfit`):
 
-    raw_s = g_s ∘ (R_s B(p_s + d_s; pose, m)) + o_s
-
-with offset ``o_s`` (3, T), gain ``g_s`` (3), position correction ``d_s`` (3, m) and moment ``m``.
-Offsets are always fitted; gains, positions and the moment on request. Gains and the moment are
-not separable (scaling every gain by c and the moment by 1/c changes nothing), so when both are
-fitted the gains are normalized to a mean of exactly 1 and the moment carries the common scale.
-Before fitting, the Jacobian's rank and condition are checked and a problem the frames cannot
-determine is refused, naming the worst-determined parameters.
+==============  =========================================================================
+offset          per sensor, 3 (always fitted)
+gain            per sensor, 3: ``A_s = diag(gain)``
+affine          per sensor, 3×3 ``A_s``: misalignment, gains and cross-axis (replaces gain)
+positions       per sensor, 3: position correction
+moment          the magnet's moment
+tilt            the magnetic axis's tilt from the tracked axis, 2
+tool            the tracked point's offset from the magnet centre: along the axis (1), and across
+                it (2 more) when the truth gives the tool's orientation (qw,qx,qy,qz columns)
+registration    rigid transform array → reference frame, 6
+background      a uniform field per frame and sensor group (the layout's ``group`` key), 3 each
+==============  =========================================================================
 
 Calibration file (``CAL.toml``)::
 
     format = "magloc-calibration"
     version = 1
-    frames = 200                     # frames used
-    fitted = ["offset", "gain", "moment", "position"]
-    residual_rms = 0.201             # µT, RMS of the residual after the fit
-    moment = 6.52e-3                 # A·m², only when fitted: replaces the layout's
+    frames = 324
+    fitted = ["offset", "affine", "moment", "registration", "tool", "background"]
+    residual_rms = 0.101             # µT, after the fit
+    moment = 6.52e-3                 # A·m², when fitted; ±moment_sigma
+    moment_sigma = 1.1e-6
+    [frame]                          # when registration, tool or tilt is fitted (x_ref = R x_array + t)
+    rotation = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    rotation_sigma = 0.004           # deg, RMS over the three axes
+    translation = [0.1, -0.2, -7.0]  # mm
+    translation_sigma = [0.01, 0.01, 0.02]
+    along = 7.7                      # mm, tracked point ahead of the magnet centre
+    across = [0.0, 0.0]              # mm
+    tilt = [0.6, -0.3]               # deg
     [[sensor]]
     id = 0
-    offset = [1.2, -0.4, 3.0]        # µT
-    gain = [1.01, 0.99, 1.00]        # dimensionless (default 1)
-    position_correction = [0.1, 0.0, -0.2]   # mm, added to the layout position (default 0)
+    offset = [1.2, -0.4, 3.0]        # µT (and offset_sigma)
+    matrix = [1.01, 0.0, 0.0, 0.0, 0.99, 0.0, 0.0, 0.0, 1.0]   # row-major A_s (files with gain only: gain = [..])
+    position_correction = [0.1, 0.0, -0.2]   # mm (and position_sigma)
+    noise = [0.04, 0.04, 0.05]       # µT, estimated from the residual (when estimated)
 
-:func:`apply_calibration` inverts the model: ``field = (raw − offset) / gain`` (with a background,
-its per-sensor field replaces the offsets, as a no-magnet recording measures offset and ambient
-field together), and returns the layout with corrected positions and moment.
+:func:`apply_calibration` inverts the model: ``field = A_s⁻¹ (raw − offset)`` (with a background file,
+its per-sensor field replaces the offsets), and returns the layout with corrected positions, moment
+and noise. :meth:`Calibration.frame` maps a fitted pose to the reference frame.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.background import Background, sensor_vectors
-from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.calfit import Known, estimate_noise, fit_terms
+from magloc.localize.frames import ToolFrame
 
-__all__ = ["Calibration", "apply_calibration", "dump_calibration", "fit_calibration", "load_calibration"]
-
-_MAX_CONDITION = 1e6
+__all__ = [
+    "Calibration",
+    "apply_calibration",
+    "calibration_from_fit",
+    "dump_calibration",
+    "fit_calibration",
+    "load_calibration",
+    "user_frame",
+]
 
 
 @dataclass(frozen=True, eq=False)
 class Calibration:
-    """Per-sensor corrections in layout order (SI) and the fitted moment.
+    """Fitted corrections in layout order (SI) and their 1σ uncertainties.
 
     Attributes
     ----------
     ids : ndarray, shape (S,)
     offset : ndarray, shape (S, 3)
         T.
-    gain : ndarray, shape (S, 3)
+    matrix : ndarray, shape (S, 3, 3)
+        ``A_s`` (identity when neither gain nor affine was fitted).
     position_correction : ndarray, shape (S, 3)
         m.
     moment : float or None
         A·m² (None: keep the layout's).
-    residual_rms : float
-        T, after the fit (``nan`` for a file without it).
-    residual_rms_before : float
-        T, with offsets only at their starting value (zero) — for the report.
+    frame : ToolFrame
+        Registration and tool (identity when not fitted).
+    noise : ndarray, shape (S, 3) or None
+        Estimated noise, T (None: keep the layout's).
+    residual_rms, residual_rms_before : float
+        T, after the fit and at the starting values.
     frames : int
     fitted : tuple of str
+    sigma : dict
+        1σ of the fitted values, same units and shapes as the attributes: keys ``offset``,
+        ``matrix``, ``position_correction``, ``moment``, ``rotation`` (rad, RMS of the three axes),
+        ``translation``, ``along``, ``across``, ``tilt``.
+    background_rms : ndarray, shape (G,) or None
+        RMS of the fitted per-frame background per sensor group, T.
     """
 
     ids: np.ndarray
     offset: np.ndarray
-    gain: np.ndarray
+    matrix: np.ndarray
     position_correction: np.ndarray
     moment: float | None
-    residual_rms: float
-    residual_rms_before: float
-    frames: int
-    fitted: tuple
+    frame: ToolFrame = field(default_factory=ToolFrame)
+    noise: np.ndarray | None = None
+    residual_rms: float = np.nan
+    residual_rms_before: float = np.nan
+    frames: int = 0
+    fitted: tuple = ()
+    sigma: dict = field(default_factory=dict)
+    background_rms: np.ndarray | None = None
+
+    @property
+    def gain(self) -> np.ndarray:
+        """(S, 3) the diagonal of ``matrix``."""
+        return np.einsum("sii->si", self.matrix)
+
+    @property
+    def has_frame(self) -> bool:
+        """A registration or tool geometry was fitted: poses can be given in the reference frame."""
+        return any(t in self.fitted for t in ("registration", "tool", "tilt"))
 
 
-def _model(layout, pos, axis, params, unpack, with_jac):
-    o, g, d, m = unpack(params)
-    sensors = layout.positions + d
-    B, dp, _, dm = dipole_jacobian(sensors, pos, axis, np.full(pos.shape[0], m))
-    Bs = to_sensor_frame(B, layout.rotations)
-    pred = g * Bs + o
-    if not with_jac:
-        return pred, None
-    # ∂B/∂(sensor position) = −∂B/∂(magnet position)
-    dd = -jacobian_to_sensor_frame(dp, layout.rotations) * g[..., None]
-    dmm = g * to_sensor_frame(dm, layout.rotations)
-    return pred, (Bs, dd, dmm)
+def calibration_from_fit(res, layout: Layout, before: float) -> Calibration:
+    """Package a :class:`magloc.localize.calfit.FitResult` (with its covariance) as a Calibration."""
+    st, plan = res.state, res.plan
+    S = layout.n_sensors
+    sig = {}
+    if res.covariance is not None:
+        std = np.sqrt(np.clip(np.diag(res.covariance), 0, None))
+        blk = lambda t: std[plan.blocks[t][0] : plan.blocks[t][1]]  # noqa: E731
+        if "offset" in plan.blocks:
+            sig["offset"] = blk("offset").reshape(S, 3) * res.sigma
+        if "gain" in plan.blocks:
+            sig["matrix"] = np.einsum("si,ij->sij", blk("gain").reshape(S, 3), np.eye(3))
+        if "affine" in plan.blocks:
+            sig["matrix"] = blk("affine").reshape(S, 3, 3)
+        if "positions" in plan.blocks:
+            sig["position_correction"] = blk("positions").reshape(S, 3) * 1e-3
+        if "moment" in plan.blocks:
+            sig["moment"] = float(blk("moment")[0]) * layout.moment
+        if "tilt" in plan.blocks:
+            sig["tilt"] = blk("tilt") * 1e-3
+        if "tool" in plan.blocks:
+            t = blk("tool") * 1e-3
+            sig["along"] = float(t[0])
+            if t.size == 3:
+                sig["across"] = t[1:]
+        if "registration" in plan.blocks:
+            r = blk("registration")
+            sig["rotation"] = float(np.sqrt(np.mean((r[:3] * 1e-3) ** 2)))
+            sig["translation"] = r[3:] * 1e-3
+    r = res.residual[res.valid]
+    bg_rms = None
+    if "background" in plan.blocks:
+        bg_rms = np.sqrt((st.background**2).mean(axis=(0, 2)))
+    return Calibration(
+        ids=layout.ids.copy(),
+        offset=st.offset,
+        matrix=st.matrix,
+        position_correction=st.position_correction,
+        moment=st.moment if "moment" in plan.blocks else None,
+        frame=st.frame,
+        noise=res.sigma if res.noise_estimated else None,
+        residual_rms=float(np.sqrt(np.mean(r**2))),
+        residual_rms_before=before,
+        frames=int(res.residual.shape[0]),
+        fitted=plan.terms,
+        sigma=sig,
+        background_rms=bg_rms,
+    )
 
 
 def fit_calibration(
@@ -102,12 +181,16 @@ def fit_calibration(
     position,
     axis,
     *,
+    terms=None,
     fit_gain: bool = False,
     fit_moment: bool = False,
     fit_position: bool = False,
+    quaternion=None,
     valid=None,
+    estimate_noise_from_residual: bool = False,
+    log=None,
 ) -> Calibration:
-    """Fit the calibration from frames with known poses.
+    """Fit a calibration from frames with known poses.
 
     Parameters
     ----------
@@ -115,150 +198,101 @@ def fit_calibration(
     field : ndarray, shape (F, S, 3)
         Raw readings, T, sensor axes, layout order.
     position, axis : ndarray, shape (F, 3)
-        True magnet poses (m, unit axis).
-    fit_gain, fit_moment, fit_position : bool
-        Quantities to fit besides the offsets.
-    valid : ndarray of bool, shape (F, S), optional
+        The reference's tracked point (m) and axis; without registration or tool terms these are the
+        magnet's centre and axis in the array frame.
+    terms : sequence of str, optional
+        Terms of :data:`magloc.localize.calfit.TERMS`; default from the ``fit_*`` flags (offsets always).
+    quaternion : ndarray, shape (F, 4), optional
+        The tool's orientation (w, x, y, z), for the across-axis tool offset.
+    estimate_noise_from_residual : bool
+        Refit with each sensor's noise estimated from the first fit's residual (honest weights and σ).
 
     Raises
     ------
     LocalizationError
-        The frames cannot determine the requested quantities (fewer equations than unknowns, or a
-        rank-deficient / ill-conditioned Jacobian).
+        The frames cannot determine the requested terms (fewer equations than unknowns, a rank-deficient
+        or ill-conditioned problem, or a parameter with a too large uncertainty); the message names them.
     """
+    if terms is None:
+        terms = ("offset",) + ("gain",) * fit_gain + ("moment",) * fit_moment + ("positions",) * fit_position
     field = np.asarray(field, float)
-    F, S = field.shape[:2]
-    pos = np.asarray(position, float).reshape(F, 3)
-    ax = np.asarray(axis, float).reshape(F, 3)
-    ax = ax / np.linalg.norm(ax, axis=1, keepdims=True)
-    ok = np.isfinite(field).all(axis=-1)
-    if valid is not None:
-        ok &= np.asarray(valid, bool)
-    w = (ok[..., None] / layout.noise[None, :, None]) * np.ones(3)
-    meas = np.where(ok[..., None], field, 0.0)
-    both = fit_gain and fit_moment
-
-    names = [f"offset s{i} {c}" for i in layout.ids for c in "xyz"]
-    if fit_gain:
-        names += [f"gain s{i} {c}" for i in layout.ids for c in "xyz"]
-    if fit_position:
-        names += [f"position s{i} {c}" for i in layout.ids for c in "xyz"]
-    if fit_moment:
-        names += ["moment"]
-    n = len(names)
-    n_eq = int(np.count_nonzero(w)) + int(both)
-    fitted = ("offset",) + ("gain",) * fit_gain + ("moment",) * fit_moment + ("position",) * fit_position
-    if n_eq < n:
-        raise LocalizationError(
-            f"Calibration of {', '.join(fitted)} has {n} unknowns but the {F} frame(s) give only {n_eq} "
-            "equations; record more frames with the magnet at varied poses, or fit fewer quantities."
-        )
-    # parameters are scaled to be O(1): offset in units of noise, gain as g - 1, d in mm, m relative
-    sig = layout.noise[:, None] * np.ones(3)
-
-    def unpack(x):
-        k = 0
-        o = x[k : k + 3 * S].reshape(S, 3) * sig
-        k += 3 * S
-        g = np.ones((S, 3))
-        if fit_gain:
-            g = 1.0 + x[k : k + 3 * S].reshape(S, 3)
-            k += 3 * S
-        d = np.zeros((S, 3))
-        if fit_position:
-            d = x[k : k + 3 * S].reshape(S, 3) * 1e-3
-            k += 3 * S
-        m = layout.moment * (x[k] if fit_moment else 1.0)
-        return o, g, d, m
-
-    def residual(x):
-        pred, _ = _model(layout, pos, ax, x, unpack, False)
-        r = ((meas - pred) * w).ravel()
-        if both:
-            r = np.append(r, 1e3 * x[3 * S : 6 * S].mean())
-        return r
-
-    def jacobian(x):
-        o, g, d, m = unpack(x)
-        _, (Bs, dd, dmm) = _model(layout, pos, ax, x, unpack, True)
-        cols = []
-        eye = np.eye(3 * S).reshape(S, 3, S * 3)
-        cols.append(np.broadcast_to(eye * sig.reshape(S, 3, 1), (F, S, 3, 3 * S)))
-        if fit_gain:
-            cols.append(Bs[..., None] * eye[None])
-        if fit_position:
-            blk = np.zeros((F, S, 3, S, 3))
-            idx = np.arange(S)
-            blk[:, idx, :, idx, :] = np.moveaxis(dd, 1, 0) * 1e-3
-            cols.append(blk.reshape(F, S, 3, 3 * S))
-        if fit_moment:
-            cols.append((dmm * layout.moment)[..., None])
-        J = -np.concatenate(cols, axis=-1) * w[..., None]
-        J = J.reshape(F * S * 3, n)
-        if both:
-            row = np.zeros((1, n))
-            row[0, 3 * S : 6 * S] = 1e3 / (3 * S)
-            J = np.vstack([J, row])
-        return J
-
-    x0 = np.zeros(n)
-    if fit_moment:
-        x0[-1] = 1.0
-    J0 = jacobian(x0)
-    _check_determined(J0, names, fitted)
-    r0 = residual(x0)
-    fit = least_squares(residual, x0, jac=jacobian, method="trf", x_scale="jac", xtol=1e-10, ftol=1e-10, max_nfev=100)
-    o, g, d, m = unpack(fit.x)
-    n_valid = np.count_nonzero(w)
-    res_after = fit.fun[: F * S * 3] / np.where(w.ravel() > 0, w.ravel(), 1.0)
-    res_before = r0[: F * S * 3] / np.where(w.ravel() > 0, w.ravel(), 1.0)
-    return Calibration(
-        ids=layout.ids.copy(),
-        offset=o,
-        gain=g,
-        position_correction=d,
-        moment=float(m) if fit_moment else None,
-        residual_rms=float(np.sqrt(np.sum(res_after**2) / n_valid)),
-        residual_rms_before=float(np.sqrt(np.sum(res_before**2) / n_valid)),
-        frames=F,
-        fitted=fitted,
+    F = field.shape[0]
+    known = Known(np.asarray(position, float).reshape(F, 3), _unit(np.asarray(axis, float).reshape(F, 3)), quaternion)
+    base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame()
+    res = fit_terms(
+        layout, field, known, terms, valid=valid, base=base, covariance=not estimate_noise_from_residual, log=log
     )
-
-
-# Largest acceptable 1σ uncertainty per parameter kind, in the scaled units of the fit
-# (offset in units of the sensor noise, gain absolute, position in mm, moment relative).
-_MAX_STD = {"offset": 5.0, "gain": 0.05, "position": 1.0, "moment": 0.05}
-
-
-def _check_determined(J, names, fitted):
-    """Refuse rank-deficient or ill-conditioned problems and parameters with too large an uncertainty."""
-    norms = np.linalg.norm(J, axis=0)
-    dead = np.flatnonzero(norms == 0)
-    if dead.size:
-        raise LocalizationError(
-            f"The frames carry no information on {', '.join(names[i] for i in dead[:6])}"
-            f"{' …' if dead.size > 6 else ''}; cannot fit {', '.join(fitted)}."
+    if estimate_noise_from_residual:
+        sigma = estimate_noise(res.residual, res.valid, res.plan)
+        res = fit_terms(
+            layout,
+            field,
+            known,
+            terms,
+            valid=valid,
+            base=res.state.frame if base is None else base,
+            sigma=sigma,
+            x_start=_rescale_offsets(res, sigma),
+            covariance=True,
+            log=log,
         )
-    s, vt = np.linalg.svd(J / norms, full_matrices=False)[1:]
-    cond = s[0] / s[-1] if s[-1] > 0 else np.inf
-    if cond > _MAX_CONDITION:
-        worst = np.argsort(np.abs(vt[-1]))[::-1][:4]
-        raise LocalizationError(
-            f"The frames cannot determine {', '.join(fitted)} (condition number {cond:.1e} > {_MAX_CONDITION:.0e}); "
-            f"worst-determined: {', '.join(names[i] for i in worst)}. Record frames with more varied magnet "
-            "poses, or fit fewer quantities."
-        )
-    std = np.sqrt(np.sum((vt / s[:, None]) ** 2, axis=0)) / norms
-    limit = np.array([_MAX_STD[n.split()[0]] for n in names])
+        res = res.with_noise_estimated()
+    check_uncertainty(res)
+    before = res.residual_before
+    return calibration_from_fit(res, layout, before)
+
+
+def _rescale_offsets(res, sigma):
+    """The first fit's vector with its offsets (stored in units of the old noise) in units of ``sigma``."""
+    x = res.x.copy()
+    if "offset" in res.plan.blocks:
+        a, b, _ = res.plan.blocks["offset"]
+        x[a:b] = (x[a:b].reshape(-1, 3) * res.sigma / sigma).ravel()
+    # the registration and tool start over from the first fit's values, held in the new base frame
+    for t in ("registration", "tool", "tilt"):
+        if t in res.plan.blocks:
+            a, b, _ = res.plan.blocks[t]
+            x[a:b] = 0.0
+    return x
+
+
+def _unit(a):
+    n = np.linalg.norm(a, axis=1, keepdims=True)
+    if np.any(~np.isfinite(n)) or np.any(n < 1e-12):
+        raise InputError("Input truth axis must be finite and non-zero in every frame.")
+    return a / n
+
+
+# Largest acceptable 1σ per parameter kind, in the fit's scaled units (offset in noise units, gain and
+# matrix absolute, positions/tool/translation in mm, moment relative, angles in mrad, background µT).
+_MAX_STD = {
+    "offset": 5.0,
+    "gain": 0.05,
+    "affine": 0.05,
+    "positions": 1.0,
+    "moment": 0.05,
+    "tilt": 20.0,
+    "tool": 5.0,
+    "registration": 20.0,
+    "background": 5.0,
+}
+
+
+def check_uncertainty(res) -> None:
+    """Refuse a fit whose parameters are too poorly determined, naming the worst ones."""
+    if res.covariance is None:
+        return
+    std = np.sqrt(np.clip(np.diag(res.covariance), 0, None))
+    kinds = [n.split()[0] for n in res.names]
+    limit = np.array([_MAX_STD[k] for k in kinds])
     bad = np.flatnonzero(std > limit)
     if bad.size:
         worst = bad[np.argsort(std[bad] / limit[bad])[::-1][:4]]
-        unit = {"offset": " noise units", "gain": "", "position": " mm", "moment": " (relative)"}
-        detail = ", ".join(f"{names[i]} ±{std[i]:.3g}{unit[names[i].split()[0]]}" for i in worst)
+        detail = ", ".join(f"{res.names[i]} ±{std[i]:.3g}" for i in worst)
         raise LocalizationError(
-            f"The frames determine {bad.size} of the {len(names)} calibration parameters too poorly to fit "
-            f"{', '.join(fitted)} (1σ: {detail}). Record frames with the magnet closer to those sensors or "
-            "at more varied poses, or fit fewer quantities."
+            f"The frames determine {bad.size} of the {len(res.names)} calibration parameters too poorly to fit "
+            f"{', '.join(res.plan.terms)} (1σ in fit units: {detail}). Record frames with the magnet closer to "
+            "those sensors or at more varied poses, or fit fewer terms."
         )
 
 
@@ -267,26 +301,65 @@ def apply_calibration(
 ):
     """Corrected field ``(F, S, 3)`` T and the corrected layout.
 
-    ``field = (raw − offset) / gain`` where ``offset`` is the background's field when one is given
+    ``field = A_s⁻¹ (raw − offset)`` where ``offset`` is the background's field when one is given
     (it already contains the sensor offsets), else the calibration's offset.
     """
     field = np.asarray(field, float)
     offset = np.zeros((layout.n_sensors, 3))
-    gain = np.ones((layout.n_sensors, 3))
+    inv = None
     if calibration is not None:
         offset = calibration.offset
-        gain = calibration.gain
+        if not np.allclose(calibration.matrix, np.eye(3)):
+            inv = np.linalg.inv(calibration.matrix)
         changes = {"positions": layout.positions + calibration.position_correction}
         if calibration.moment is not None:
             changes["moment"] = calibration.moment
+        if calibration.noise is not None:  # the solver weighs each sensor by one σ: the RMS over its axes
+            changes["noise"] = np.sqrt(np.mean(calibration.noise**2, axis=1))
         layout = layout.replace(**changes)
     if background is not None:
         offset = background.field
-    return (field - offset) / gain, layout
+    out = field - offset
+    return (out if inv is None else np.einsum("sij,fsj->fsi", inv, out)), layout
+
+
+def user_frame(solution, cal: Calibration | None, frame: str | None = None, point: str | None = None):
+    """The poses of ``solution`` in the frame the user asked for: the one transform step of solve, run, replay.
+
+    ``frame`` ``"reference"`` (default with a fitted registration or tool) applies the registration,
+    ``"array"`` keeps the array frame; ``point`` ``"tracked"`` (default likewise) reports the tracked
+    point and axis, ``"magnet"`` the magnet's centre and magnetic axis. Returns the solution with
+    position and axis replaced (uncertainties are rotation invariant) and a description for headers.
+    """
+    import dataclasses
+
+    has = cal is not None and cal.has_frame
+    frame = frame or ("reference" if has else "array")
+    point = point or ("tracked" if has else "magnet")
+    desc = f"{frame} frame, {'tracked point and axis' if point == 'tracked' else 'magnet centre and axis'}"
+    if not has or (frame, point) == ("array", "magnet"):
+        return solution, desc
+    f = cal.frame
+    if frame == "array":  # the tool geometry only
+        f = ToolFrame(along=f.along, across=f.across, tilt=f.tilt)
+    if point == "magnet":
+        f = ToolFrame(rotation=f.rotation, translation=f.translation)
+    with np.errstate(invalid="ignore"):
+        pos, axis = f.to_reference(solution.position, solution.axis)
+    return dataclasses.replace(solution, position=pos, axis=axis), desc
+
+
+# ----------------------------------------------------------------------------------------------
+# the file
+
+
+def _fmt(v, digits=8):
+    return toml.format_value(np.round(np.asarray(v, float), digits))
 
 
 def dump_calibration(cal: Calibration, path) -> None:
-    """Write ``cal`` in the CAL.toml format of the module docstring."""
+    """Write ``cal`` in the CAL.toml format of the module docstring (atomically)."""
+    sig = cal.sigma
     lines = [
         'format = "magloc-calibration"',
         "version = 1",
@@ -296,37 +369,120 @@ def dump_calibration(cal: Calibration, path) -> None:
     ]
     if cal.moment is not None:
         lines.append(f"moment = {toml.format_value(cal.moment)}  # A m^2")
+        if "moment" in sig:
+            lines.append(f"moment_sigma = {toml.format_value(sig['moment'])}  # A m^2, 1 sigma")
+    if cal.background_rms is not None:
+        lines.append(f"background_rms = {_fmt(cal.background_rms * 1e6, 5)}  # uT per sensor group, fitted per frame")
+    if cal.has_frame:
+        f = cal.frame
+        lines += ["", "[frame]", f"rotation = {toml.format_value([list(np.round(r, 12)) for r in f.rotation])}"]
+        lines.append(f"translation = {_fmt(f.translation * 1e3, 6)}  # mm")
+        lines += [
+            f"along = {toml.format_value(round(f.along * 1e3, 6))}  # mm",
+            f"across = {_fmt(f.across * 1e3, 6)}  # mm",
+        ]
+        lines.append(f"tilt = {_fmt(np.degrees(f.tilt), 6)}  # deg")
+        for key, scale, unit in (
+            ("rotation", np.degrees(1), "deg"),
+            ("translation", 1e3, "mm"),
+            ("along", 1e3, "mm"),
+            ("across", 1e3, "mm"),
+            ("tilt", np.degrees(1), "deg"),
+        ):
+            if key in sig:
+                lines.append(f"{key}_sigma = {_fmt(np.asarray(sig[key]) * scale, 6)}  # {unit}, 1 sigma")
     for k, sid in enumerate(cal.ids):
         lines += [
             "",
             "[[sensor]]",
             f"id = {int(sid)}",
-            f"offset = {toml.format_value(np.round(cal.offset[k] * 1e6, 6))}  # uT",
-            f"gain = {toml.format_value(np.round(cal.gain[k], 8))}",
-            f"position_correction = {toml.format_value(np.round(cal.position_correction[k] * 1e3, 6))}  # mm",
+            f"offset = {_fmt(cal.offset[k] * 1e6, 6)}  # uT",
+            f"matrix = {_fmt(cal.matrix[k].ravel(), 8)}",
+            f"position_correction = {_fmt(cal.position_correction[k] * 1e3, 6)}  # mm",
         ]
+        for key, scale, unit in (("offset", 1e6, "uT"), ("position_correction", 1e3, "mm")):
+            if key in sig:
+                lines.append(f"{key}_sigma = {_fmt(sig[key][k] * scale, 6)}  # {unit}")
+        if "matrix" in sig:
+            lines.append(f"matrix_sigma = {_fmt(sig['matrix'][k].ravel(), 8)}")
+        if cal.noise is not None:
+            lines.append(f"noise = {_fmt(cal.noise[k] * 1e6, 6)}  # uT, estimated")
     write_text_atomic(path, "\n".join(lines) + "\n")
+
+
+def _number(path, doc, key, positive=False):
+    v = doc.get(key)
+    if v is None:
+        return None
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or (positive and v <= 0):
+        raise InputError(
+            f"{path}: input {key} must be a {'positive ' if positive else ''}number; instead received {v!r}."
+        )
+    return float(v)
+
+
+def _array(path, doc, key, shape, default):
+    v = doc.get(key)
+    if v is None:
+        return np.asarray(default, float)
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.shape != shape or not np.all(np.isfinite(a)):
+        raise InputError(f"{path}: input frame.{key} must be an array of shape {shape}; instead received {v!r}.")
+    return a
+
+
+def _load_frame(path, doc):
+    tab = doc.get("frame")
+    if tab is None:
+        return ToolFrame()
+    if not isinstance(tab, dict):
+        raise InputError(f"{path}: input [frame] must be a table; instead received {tab!r}.")
+    R = _array(path, tab, "rotation", (3, 3), np.eye(3))
+    if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
+        raise InputError(
+            f"{path}: input frame.rotation must be a proper rotation matrix; instead received {R.tolist()!r}."
+        )
+    return ToolFrame(
+        rotation=R,
+        translation=_array(path, tab, "translation", (3,), np.zeros(3)) * 1e-3,
+        along=(_number(path, tab, "along") or 0.0) * 1e-3,
+        across=_array(path, tab, "across", (2,), np.zeros(2)) * 1e-3,
+        tilt=np.radians(_array(path, tab, "tilt", (2,), np.zeros(2))),
+    )
 
 
 def load_calibration(path, layout: Layout) -> Calibration:
     """Read a CAL.toml for ``layout`` (sensors absent from the file: no correction)."""
     doc = toml.load_versioned(path, "calibration")
     offset = sensor_vectors(path, doc, layout, "offset", default=0.0, scale=1e-6)
-    gain = sensor_vectors(path, doc, layout, "gain", default=1.0)
-    if np.any(gain <= 0):
-        raise InputError(f"{path}: input gain must be positive; instead received {gain[gain <= 0].tolist()!r}.")
+    has_matrix = any("matrix" in s for s in doc.get("sensor", []) if isinstance(s, dict))
+    if has_matrix:
+        matrix = sensor_vectors(path, doc, layout, "matrix", default=np.eye(3).ravel(), size=9).reshape(-1, 3, 3)
+        if np.any(np.linalg.det(matrix) <= 0):
+            raise InputError(f"{path}: input sensor matrix must have a positive determinant.")
+    else:
+        gain = sensor_vectors(path, doc, layout, "gain", default=1.0)
+        if np.any(gain <= 0):
+            raise InputError(f"{path}: input gain must be positive; instead received {gain[gain <= 0].tolist()!r}.")
+        matrix = np.einsum("si,ij->sij", gain, np.eye(3))
     corr = sensor_vectors(path, doc, layout, "position_correction", default=0.0, scale=1e-3)
-    moment = doc.get("moment")
-    if moment is not None and (isinstance(moment, bool) or not isinstance(moment, (int, float)) or moment <= 0):
-        raise InputError(f"{path}: input moment must be a positive number (A m^2); instead received {moment!r}.")
+    has_noise = any("noise" in s for s in doc.get("sensor", []) if isinstance(s, dict))
+    noise = sensor_vectors(path, doc, layout, "noise", scale=1e-6) if has_noise else None
+    if noise is not None and np.any(noise <= 0):
+        raise InputError(f"{path}: input sensor noise must be positive.")
+    moment = _number(path, doc, "moment", positive=True)
     return Calibration(
         ids=layout.ids.copy(),
         offset=offset,
-        gain=gain,
+        matrix=matrix,
         position_correction=corr,
-        moment=None if moment is None else float(moment),
+        moment=moment,
+        frame=_load_frame(path, doc),
+        noise=noise,
         residual_rms=float(doc.get("residual_rms", np.nan)) * 1e-6,
-        residual_rms_before=np.nan,
         frames=int(doc.get("frames", 0)),
         fitted=tuple(doc.get("fitted", ())),
     )

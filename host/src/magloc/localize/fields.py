@@ -146,7 +146,11 @@ def cel(kc, p, c, s, iterations: int = 12):
         cc = cc + ss / pp
         ss = 2.0 * (ss + f * k_term / pp)
         pp = k_term / pp + pp
+        g = em
         em = k + em
+        # Bulirsch's stopping test: the AGM terms agree to sqrt(eps), so the next round is exact
+        if n and np.all(np.abs(g - k) <= 1.5e-8 * g):
+            break
     return 0.5 * np.pi * (ss + cc * em) / (em * (em + pp))
 
 
@@ -276,7 +280,7 @@ def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, *, e
     (``exact=False``: the solver's step, cheap, and the residual it drives to its minimum is exact, so
     the fit converges to the exact model's solution; the derivatives differ by the multipole
     correction, a few % at two magnet lengths) or central differences of the exact field
-    (``exact=True``: for bounds and the final covariance; 12 more field evaluations).
+    (``exact=True``: for bounds and the final covariance; 5 more field evaluations).
     """
     from magloc.localize.model import dipole_jacobian
 
@@ -287,17 +291,28 @@ def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, *, e
     B = magnet_field(spec, sensor_pos, magnet_pos, axis, moment)
     dm = B / moment[..., None, None]
     if not exact:
-        return B, dp, du, dm
+        # the dipole's derivatives, scaled per sensor by the exact-to-dipole field ratio: the multipole
+        # correction changes the field's size more than its direction, and the scaled step converges faster
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ratio = np.sqrt(np.einsum("...i,...i->...", B, B) / np.einsum("...i,...i->...", B_dip, B_dip))
+        ratio = np.where(np.isfinite(ratio), ratio, 1.0)[..., None, None]
+        return B, dp * ratio, du * ratio, dm
     p = np.asarray(magnet_pos, dtype=float)
     u = np.asarray(axis, dtype=float)
     field = lambda pp, uu: magnet_field(spec, sensor_pos, pp, uu, moment)  # noqa: E731
-    h = 1e-6 * max(spec.dimensions)  # relative accuracy ~1e-9 of the derivative at sensor distances
+    # forward differences from the field already computed: 5 more evaluations, ~1e-5 relative at
+    # sensor distances (h / r), ample for covariances and bounds
+    h = 1e-6 * max(spec.dimensions)
     eye = np.eye(3)
-    dp = np.stack([(field(p + h * e, u) - field(p - h * e, u)) / (2 * h) for e in eye], axis=-1)
-    # ∂B/∂u_j on the unit sphere: the tangent-plane parametrization only uses directions ⊥ u, where
-    # the normalization changes nothing to first order.
+    dp = np.stack([(field(p + h * e, u) - B) / h for e in eye], axis=-1)
+    # ∂B/∂u on the unit sphere: only the two tangent directions enter a fit (the parametrization of
+    # magloc.localize.pose), so differentiate along those and express them as a 3×3 block (du @ e = dB/dt).
+    from magloc.localize.pose import tangent_basis
+
     eps = 1e-6
-    du = np.stack([(field(p, _unit(u + eps * e)) - field(p, _unit(u - eps * e))) / (2 * eps) for e in eye], axis=-1)
+    e1, e2 = tangent_basis(u)
+    d1, d2 = ((field(p, _unit(u + eps * e)) - B) / eps for e in (e1, e2))
+    du = d1[..., :, None] * e1[..., None, None, :] + d2[..., :, None] * e2[..., None, None, :]
     return B, dp, du, dm
 
 

@@ -1,0 +1,135 @@
+"""``--fit auto``: choose the calibration terms by K-fold cross-validation over the known-pose frames.
+
+A ladder of term sets, each adding what real set-ups get wrong, is fitted on K−1 folds of contiguous
+frames and scored on the held-out fold: the residual at the known pose (µT) and the error of a pose
+fitted with that calibration against the reference's tracked point and axis (mm, °). The set with the
+smallest median held-out position error wins and is refitted on every frame, with each sensor's noise
+estimated from the residual. A set whose terms the frames cannot determine is refused with the reason.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from magloc.errors import LocalizationError
+from magloc.layout import Layout
+from magloc.localize.calfit import Known, Plan, fit_terms, initial_frame, normalize_terms, transfer
+from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty
+from magloc.localize.pose import predict
+
+__all__ = ["CVRow", "cross_validate", "ladder"]
+
+
+def ladder() -> list[tuple]:
+    """Candidate term sets, simplest first (the tool term has its across-axis part when the truth has
+    orientations; the background is one per sensor group)."""
+    base = ("offset", "registration", "tool")
+    return [
+        base,
+        base + ("moment", "gain"),
+        base + ("moment", "gain", "tilt", "background"),
+        base + ("moment", "affine", "tilt", "background"),
+        base + ("moment", "affine", "tilt", "positions", "background"),
+    ]
+
+
+@dataclass(frozen=True)
+class CVRow:
+    """One term set's held-out figures (SI), or the reason it was refused."""
+
+    terms: tuple
+    residual: float = np.nan  # T RMS at the known poses
+    position_median: float = np.nan  # m
+    position_p90: float = np.nan  # m
+    angle_median: float = np.nan  # rad
+    gross: int = 0  # held-out frames > 10 mm or > 20°
+    refused: str | None = None
+
+    def line(self) -> str:
+        name = "+".join(t for t in self.terms)
+        if self.refused:
+            return f"{name:<62} refused: {self.refused}"
+        return (
+            f"{name:<62} {self.residual * 1e6:8.3f} µT {self.position_median * 1e3:8.3f} "
+            f"{self.position_p90 * 1e3:8.3f} mm {np.degrees(self.angle_median):7.3f}° {self.gross:5d}"
+        )
+
+
+HEADER = f"{'term set':<62} {'held-out residual':>11} {'median':>8} {'p90':>8}    {'angle':>7}  gross"
+
+
+def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
+    """Residual at the known pose and the pose error of fits with ``cal``, on held-out frames."""
+    from magloc.localize.solver import levenberg_marquardt
+
+    field, lay = apply_calibration(layout, raw, cal)
+    c, u = cal.frame.to_array(known.point, known.axis, known.quaternion)
+    B = predict(lay.positions, lay.rotations, c, u, np.full(len(c), lay.moment), magnet=lay.magnet)
+    ok = valid[..., None] & np.isfinite(field)
+    res = np.where(ok, field - B, 0.0)
+    bg = "background" in cal.fitted
+    if bg:  # the per-frame drift is unknown on a held-out frame: remove the frame's mean residual
+        res = res - np.einsum("fs,fsi->fi", ok[..., 0], res)[:, None] / np.maximum(ok[..., 0].sum(1), 1)[:, None, None]
+    resid = float(np.sqrt(np.mean(res[ok] ** 2)))
+    from magloc.localize.pose import Unknowns
+
+    sol = levenberg_marquardt(lay, field, c, u, valid=valid, unknowns=Unknowns(fit_background=bg), max_iter=50)
+    point, axis = cal.frame.to_reference(sol.position, sol.axis)
+    perr = np.linalg.norm(point - known.point, axis=1)
+    aerr = np.arccos(np.clip(np.einsum("fi,fi->f", axis, known.axis), -1, 1))
+    perr = np.where(sol.converged, perr, np.inf)
+    return resid, perr, aerr
+
+
+def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds: int = 3, log=None):
+    """Score each term set by ``folds``-fold cross-validation; returns the rows and the best set."""
+    F = raw.shape[0]
+    sets = ladder() if sets is None else sets
+    edges = np.linspace(0, F, folds + 1).astype(int)
+    S, G, across = raw.shape[1], len(layout.group_names), known.quaternion is not None
+    plan_for = lambda terms, n: Plan.make(normalize_terms(terms), S, n, G, across)  # noqa: E731
+    base = initial_frame(layout, raw, valid, known, ("registration", "tool"), log)
+    rows, prev = [], None
+    for terms in sets:
+        start = None if prev is None else transfer(prev, plan_for(terms, F))
+        try:
+            full = fit_terms(layout, raw, known, terms, valid=valid, base=base, covariance=True, x_start=start)
+            check_uncertainty(full)
+        except LocalizationError as exc:
+            rows.append(CVRow(terms, refused=str(exc).split(";")[0]))
+            if log:
+                log(f"{'+'.join(terms)}: refused")
+            continue
+        prev = full
+        perr, aerr, resid = [], [], []
+        for k in range(folds):
+            test = np.arange(edges[k], edges[k + 1])
+            train = np.setdiff1d(np.arange(F), test)
+            x0 = transfer(full, plan_for(terms, len(train)), train)
+            fit = fit_terms(
+                layout, raw[train], known.take(train), terms, valid=valid[train], base=base, x_start=x0, max_iter=20
+            )
+            cal = calibration_from_fit(fit, layout, np.nan)
+            r, p, a = held_out_errors(layout, cal, raw[test], valid[test], known.take(test))
+            resid.append(r**2 * len(test))
+            perr.append(p)
+            aerr.append(a)
+        p, a = np.concatenate(perr), np.concatenate(aerr)
+        row = CVRow(
+            terms,
+            residual=float(np.sqrt(np.sum(resid) / F)),
+            position_median=float(np.median(p)),
+            position_p90=float(np.percentile(p, 90)),
+            angle_median=float(np.median(a)),
+            gross=int(np.sum((p > 0.010) | (a > np.radians(20)))),
+        )
+        rows.append(row)
+        if log:
+            log(row.line())
+    scored = [r for r in rows if r.refused is None]
+    if not scored:
+        raise LocalizationError("Every candidate term set was refused: " + "; ".join(r.refused for r in rows))
+    best = min(scored, key=lambda r: r.position_median)
+    return rows, best.terms, base

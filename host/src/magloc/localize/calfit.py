@@ -1,0 +1,624 @@
+"""Fit a calibration from frames with known poses: the measurement model, its sparse Jacobian, the fit.
+
+Measurement model, frame ``f``, sensor ``s`` in group ``g(s)`` (sensor axes)::
+
+    raw_fs = A_s R_s (B(p_s + d_s; c_f, u_f, m) + b_{f,g(s)}) + o_s
+
+``R_s`` the layout's sensor rotation, ``A_s`` a 3×3 matrix (identity; ``diag(gain)`` with *gain*; any
+matrix with *affine*: misalignment, gains and cross-axis), ``o_s`` the offset, ``d_s`` the position
+correction, ``b`` a uniform background per frame and sensor group (*background*: the drift a group of
+sensors shares), and the magnet pose ``(c_f, u_f)`` in the array frame from the reference's tracked
+point and axis through the registration, the tool offset and the tilt (:mod:`magloc.localize.frames`).
+
+Gauges the data cannot fix are pinned by constraint rows: the background has zero mean over the
+frames (the offsets carry its mean), the mean diagonal of ``A`` is 1 when the moment is fitted (the
+moment carries the common scale), and with the registration the position corrections have no net
+translation or rotation (the registration carries those). The fit is ``scipy.optimize.least_squares``
+(trust-region reflective, a soft-L1 robust loss on the noise-whitened residual, an analytic sparse
+Jacobian: per-sensor and per-frame blocks exactly, the ≤ 12 global pose terms through central
+differences of the pose map only).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from magloc.errors import InputError, LocalizationError
+from magloc.layout import Layout
+from magloc.localize.fields import magnet_jacobian
+from magloc.localize.frames import ToolFrame, kabsch, rotvec_matrix
+from magloc.localize.model import to_sensor_frame
+
+__all__ = ["TERMS", "Known", "Plan", "fit_terms"]
+
+TERMS = ("offset", "gain", "affine", "positions", "moment", "tilt", "registration", "tool", "background")
+_PER_SENSOR = {"offset": 3, "gain": 3, "affine": 9, "positions": 3}
+_GAUGE = 1e3  # weight of a gauge constraint row (whitened units)
+_MAX_CONDITION = 1e10  # of the column-normalized normal matrix
+
+
+@dataclass(frozen=True, eq=False)
+class Known:
+    """The reference's truth: tracked point ``point`` (F, 3) m, tracked unit ``axis`` (F, 3), optional
+    ``quaternion`` (F, 4) w, x, y, z of the tool (body → reference)."""
+
+    point: np.ndarray
+    axis: np.ndarray
+    quaternion: np.ndarray | None = None
+
+    def take(self, rows) -> Known:
+        q = None if self.quaternion is None else self.quaternion[rows]
+        return Known(self.point[rows], self.axis[rows], q)
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The parameter vector's layout: ``blocks[term] = (start, stop, shape)``; scaled units (see _SCALE)."""
+
+    terms: tuple
+    blocks: dict
+    n: int
+    n_global: int
+    frames: int
+    groups: int
+
+    @classmethod
+    def make(cls, terms, S, F, G, across: bool) -> Plan:
+        blocks, k = {}, 0
+        for t in ("offset", "gain", "affine", "positions"):
+            if t in terms:
+                blocks[t] = (k, k + S * _PER_SENSOR[t], (S, _PER_SENSOR[t]))
+                k += S * _PER_SENSOR[t]
+        g0 = k
+        sizes = {"moment": 1, "tilt": 2, "tool": 3 if across else 1, "registration": 6}
+        for t in ("moment", "tilt", "tool", "registration"):
+            if t in terms:
+                blocks[t] = (k, k + sizes[t], (sizes[t],))
+                k += sizes[t]
+        n_global = k - g0
+        if "background" in terms:
+            blocks["background"] = (k, k + F * G * 3, (F, G, 3))
+            k += F * G * 3
+        return cls(tuple(terms), blocks, k, n_global, F, G)
+
+    def get(self, x, term):
+        a, b, shape = self.blocks[term]
+        return x[a:b].reshape(shape)
+
+    def names(self, ids):
+        out = []
+        for t, (a, b, shape) in self.blocks.items():
+            if t in _PER_SENSOR:
+                comp = ["xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"] if t == "affine" else list("xyz")
+                out += [f"{t} s{i} {c}" for i in ids for c in comp]
+            elif t == "background":
+                out += [
+                    f"background frame {f} group {g} {c}"
+                    for f in range(shape[0])
+                    for g in range(shape[1])
+                    for c in "xyz"
+                ]
+            else:
+                sub = {"moment": ["relative"], "tilt": ["1", "2"], "registration": ["rx", "ry", "rz", "tx", "ty", "tz"]}
+                out += [f"{t} {c}" for c in sub.get(t, ["along", "across1", "across2"][: b - a])]
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class State:
+    """Physical values (SI) of a parameter vector; see the module docstring."""
+
+    offset: np.ndarray  # (S, 3) T
+    matrix: np.ndarray  # (S, 3, 3)
+    position_correction: np.ndarray  # (S, 3) m
+    moment: float
+    frame: ToolFrame
+    background: np.ndarray  # (F, G, 3) T
+
+
+def _unpack(x, plan: Plan, layout: Layout, base: ToolFrame, sigma) -> State:
+    S = layout.n_sensors
+    has = plan.blocks.__contains__
+    off = plan.get(x, "offset") * sigma if has("offset") else np.zeros((S, 3))
+    A = np.broadcast_to(np.eye(3), (S, 3, 3)).copy()
+    if has("gain"):
+        A[:, [0, 1, 2], [0, 1, 2]] += plan.get(x, "gain")
+    if has("affine"):
+        A += plan.get(x, "affine").reshape(S, 3, 3)
+    d = plan.get(x, "positions") * 1e-3 if has("positions") else np.zeros((S, 3))
+    m = layout.moment * (1.0 + plan.get(x, "moment")[0]) if has("moment") else layout.moment
+    R, t, along, across, tilt = base.rotation, base.translation, base.along, base.across, base.tilt
+    if has("registration"):
+        reg = plan.get(x, "registration")
+        R = R @ rotvec_matrix(reg[:3] * 1e-3)
+        t = t + reg[3:] * 1e-3
+    if has("tool"):
+        tool = plan.get(x, "tool") * 1e-3
+        along = base.along + tool[0]
+        if tool.size == 3:
+            across = base.across + tool[1:]
+    if has("tilt"):
+        tilt = base.tilt + plan.get(x, "tilt") * 1e-3
+    bg = plan.get(x, "background") * 1e-6 if has("background") else np.zeros((plan.frames, plan.groups, 3))
+    frame = ToolFrame(R, t, float(along), np.asarray(across, float), np.asarray(tilt, float))
+    return State(off, A, d, float(m), frame, bg)
+
+
+def _global_pose(xg, x, plan, layout, base, sigma, known):
+    """Magnet pose (F, 3), (F, 3) in the array frame for the global block ``xg`` put into ``x``."""
+    x = x.copy()
+    a = min(plan.blocks[t][0] for t in plan.blocks if t in ("moment", "tilt", "tool", "registration"))
+    x[a : a + xg.size] = xg
+    st = _unpack(x, plan, layout, base, sigma)
+    return st.frame.to_array(known.point, known.axis, known.quaternion)
+
+
+class Problem:
+    """Residual and sparse Jacobian of one calibration fit (the callables ``least_squares`` needs)."""
+
+    def __init__(self, layout, raw, valid, known, plan, base, sigma):
+        self.layout, self.known, self.plan, self.base = layout, known, plan, base
+        self.sigma = sigma  # (S, 3) T: weights 1/σ
+        F, S = raw.shape[:2]
+        ok = valid[..., None] & np.isfinite(raw)
+        self.w = np.where(ok, 1.0 / sigma, 0.0)  # (F, S, 3)
+        self.raw = np.where(ok, raw, 0.0)
+        self.gidx = layout.group_index
+        self.rows = np.arange(F * S * 3).reshape(F, S, 3)
+        self._penalty = self._penalty_matrix()
+
+    # -- model ------------------------------------------------------------------------------
+    def _parts(self, x, with_jac):
+        st = _unpack(x, self.plan, self.layout, self.base, self.sigma)
+        c, u = st.frame.to_array(self.known.point, self.known.axis, self.known.quaternion)
+        sensors = self.layout.positions + st.position_correction
+        F = c.shape[0]
+        B, dp, du, dm = magnet_jacobian(self.layout.magnet, sensors, c, u, np.full(F, st.moment))
+        Btot = B + st.background[:, self.gidx, :]
+        Bs = to_sensor_frame(Btot, self.layout.rotations)  # (F, S, 3) R_s B
+        pred = np.einsum("sij,fsj->fsi", st.matrix, Bs) + st.offset
+        return st, pred, (Bs, dp, du, dm, c, u) if with_jac else None
+
+    def residual(self, x):
+        _, pred, _ = self._parts(x, False)
+        r = ((self.raw - pred) * self.w).ravel()
+        return np.concatenate([r, self._penalty @ x]) if self._penalty is not None else r
+
+    def jacobian(self, x):
+        plan, layout = self.plan, self.layout
+        st, _, (Bs, dp, du, dm, c, u) = self._parts(x, True)
+        F, S = Bs.shape[:2]
+        AR = st.matrix if layout.rotations is None else np.einsum("sij,sjk->sik", st.matrix, layout.rotations)
+        rows, cols, vals = [], [], []
+
+        def add(r, cidx, v):
+            r, cidx, v = np.broadcast_arrays(r, cidx, v)
+            rows.append(r.ravel())
+            cols.append(cidx.ravel())
+            vals.append(v.ravel())
+
+        w = self.w
+        sidx = np.arange(S)
+        for term, (a, _, shape) in plan.blocks.items():
+            if term == "offset":
+                add(self.rows, a + sidx[:, None] * 3 + np.arange(3), self.sigma * w)
+            elif term == "gain":
+                add(self.rows, a + sidx[:, None] * 3 + np.arange(3), Bs * w)
+            elif term == "affine":  # ∂pred_i / ∂A_ij = (R_s B)_j
+                col = a + sidx[:, None, None] * 9 + np.arange(3)[:, None] * 3 + np.arange(3)
+                add(self.rows[..., None], col, Bs[:, :, None, :] * w[..., None])
+            elif term == "positions":  # ∂B/∂(sensor position) = −∂B/∂(magnet position)
+                v = -np.einsum("sij,fsjk->fsik", AR, dp) * 1e-3
+                add(self.rows[..., None], a + sidx[:, None, None] * 3 + np.arange(3), v * w[..., None])
+            elif term == "background":
+                G = shape[1]
+                col = a + np.arange(F)[:, None, None, None] * G * 3 + self.gidx[None, :, None, None] * 3 + np.arange(3)
+                add(self.rows[..., None], col, (AR * 1e-6)[None] * w[..., None])
+        if plan.n_global:
+            add(self.rows[..., None], self._global_columns(), self._global_block(x, st, AR, dp, du, dm) * w[..., None])
+        J = sp.csr_matrix(
+            (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(F * S * 3, plan.n)
+        )
+        J = -J
+        return sp.vstack([J, self._penalty]).tocsr() if self._penalty is not None else J
+
+    def _global_columns(self):
+        a = min(self.plan.blocks[t][0] for t in self.plan.blocks if t in ("moment", "tilt", "tool", "registration"))
+        return a + np.arange(self.plan.n_global)
+
+    def _global_block(self, x, st, AR, dp, du, dm):
+        """∂pred/∂(global terms) ``(F, S, 3, n_global)``: the pose map by central differences, chained."""
+        plan = self.plan
+        a = self._global_columns()[0]
+        xg = x[a : a + plan.n_global]
+        F = dp.shape[0]
+        dc = np.zeros((F, 3, plan.n_global))
+        duu = np.zeros((F, 3, plan.n_global))
+        for k in range(plan.n_global):
+            h = np.zeros(plan.n_global)
+            h[k] = 1e-3
+            c1, u1 = _global_pose(xg + h, x, plan, self.layout, self.base, self.sigma, self.known)
+            c0, u0 = _global_pose(xg - h, x, plan, self.layout, self.base, self.sigma, self.known)
+            dc[..., k], duu[..., k] = (c1 - c0) / 2e-3, (u1 - u0) / 2e-3
+        dB = np.einsum("fsij,fjk->fsik", dp, dc) + np.einsum("fsij,fjk->fsik", du, duu)
+        if "moment" in plan.blocks:  # the moment is the first global term
+            dB[..., 0] += dm * self.layout.moment
+        return np.einsum("sij,fsjk->fsik", AR, dB)
+
+    def _penalty_matrix(self):
+        """Gauge rows (see the module docstring) as a sparse matrix acting on the parameter vector."""
+        plan, S = self.plan, self.layout.n_sensors
+        rows = []
+
+        def row(entries):
+            r = np.zeros(plan.n)
+            for idx, v in entries:
+                r[idx] += v
+            rows.append(r)
+
+        if "moment" in plan.blocks and ("gain" in plan.blocks or "affine" in plan.blocks):
+            entries = []
+            if "gain" in plan.blocks:
+                entries.append((plan.blocks["gain"][0] + np.arange(3 * S), _GAUGE / (3 * S)))
+            if "affine" in plan.blocks:
+                entries.append(
+                    (plan.blocks["affine"][0] + (np.arange(S)[:, None] * 9 + [0, 4, 8]).ravel(), _GAUGE / (3 * S))
+                )
+            row(entries)
+        if "positions" in plan.blocks and "registration" in plan.blocks:
+            a = plan.blocks["positions"][0]
+            idx = a + np.arange(3 * S).reshape(S, 3)
+            for c in range(3):
+                row([(idx[:, c], _GAUGE / S)])
+            p = (self.layout.positions - self.layout.positions.mean(axis=0)) / np.ptp(self.layout.positions).max()
+            for c in range(3):  # (p × d)_c = p_{c+1} d_{c+2} − p_{c+2} d_{c+1}
+                i1, i2 = (c + 1) % 3, (c + 2) % 3
+                row([(idx[:, i2], _GAUGE * p[:, i1] / S), (idx[:, i1], -_GAUGE * p[:, i2] / S)])
+        return sp.csr_matrix(np.array(rows)) if rows else None
+
+
+# ----------------------------------------------------------------------------------------------
+# starting values
+
+
+def initial_frame(layout, raw, valid, known, terms, log=None) -> ToolFrame:
+    """Registration and tool offset from the data: poses fitted in the array frame, then Kabsch.
+
+    Each frame is localized with the nominal layout (and a uniform background); the rotation maps the
+    fitted to the tracked axes and (centred) positions, then ``q − R c = t + L a`` is solved for the
+    translation and the along-axis offset. Frames whose fit disagrees by more than 3× the median
+    are dropped and the estimate repeated.
+    """
+    from magloc.localize.coldstart import ColdStart
+    from magloc.localize.solver import solve
+
+    if "registration" not in terms and "tool" not in terms:
+        return ToolFrame()
+    sol = solve(layout, raw, valid=valid, fit_background=True, cold_start=ColdStart(layout, fit_background=True))
+    good = sol.converged & np.isfinite(sol.position).all(axis=1)
+    if good.sum() < 6:
+        raise LocalizationError(
+            f"Only {int(good.sum())} of {len(good)} frames could be localized with the nominal layout; cannot "
+            "estimate the registration. Check the layout, or start from a registration close to the truth."
+        )
+    c, u, q, a = sol.position[good], sol.axis[good], known.point[good], known.axis[good]
+    keep = np.ones(len(c), bool)
+    R, t, L = np.eye(3), np.zeros(3), 0.0
+    for _ in range(4):
+        if "registration" in terms:
+            p_ref = q - L * a
+            pc, qc = c[keep] - c[keep].mean(0), p_ref[keep] - p_ref[keep].mean(0)
+            scale = np.sqrt((pc**2).sum(1).mean()) + 1e-9
+            R = kabsch(np.vstack([pc / scale, u[keep]]), np.vstack([qc / scale, a[keep]]))
+        # q − R c = t + L a: least squares for t (3) and L (1)
+        M = np.concatenate([np.broadcast_to(np.eye(3), (keep.sum(), 3, 3)), a[keep][:, :, None]], axis=2)
+        y = q[keep] - c[keep] @ R.T
+        if "registration" in terms and "tool" in terms:
+            sol_tl = np.linalg.lstsq(M.reshape(-1, 4), y.ravel(), rcond=None)[0]
+            t, L = sol_tl[:3], float(sol_tl[3])
+        elif "registration" in terms:
+            t = y.mean(0)
+        else:
+            L = float(np.linalg.lstsq(a[keep].reshape(-1, 1), (y - 0).ravel(), rcond=None)[0][0])
+        err = np.linalg.norm(q - (c @ R.T + t + L * a), axis=1)
+        keep = err <= 3 * np.median(err) + 1e-6
+    if log:
+        ang = np.degrees(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+        log(
+            f"start: registration {ang:.2f}° and ({', '.join(f'{v * 1e3:.1f}' for v in t)}) mm, tool {L * 1e3:.2f} mm "
+            f"ahead, from {int(keep.sum())} of {len(good)} frames (median misfit {np.median(err) * 1e3:.2f} mm)"
+        )
+    return ToolFrame(rotation=R, translation=t, along=L)
+
+
+def _initial_offsets(layout, raw, valid, known, base):
+    c, u = base.to_array(known.point, known.axis, known.quaternion)
+    from magloc.localize.pose import predict
+
+    B = predict(layout.positions, layout.rotations, c, u, np.full(len(c), layout.moment), magnet=layout.magnet)
+    d = np.where(valid[..., None], raw - B, np.nan)
+    return np.nan_to_num(np.nanmedian(d, axis=0))
+
+
+# ----------------------------------------------------------------------------------------------
+# the fit
+
+
+@dataclass(frozen=True, eq=False)
+class FitResult:
+    """One fit: the physical state, the plan, the vector, residuals, covariance (scaled units)."""
+
+    state: State
+    plan: Plan
+    x: np.ndarray
+    residual: np.ndarray  # (F, S, 3) T, raw − prediction
+    valid: np.ndarray  # (F, S, 3) bool
+    sigma: np.ndarray  # (S, 3) T: the noise the weights used
+    covariance: np.ndarray | None
+    names: list
+    nfev: int
+    residual_before: float  # T RMS without corrections (at the starting registration)
+    noise_estimated: bool = False
+
+    def with_noise_estimated(self) -> FitResult:
+        """The same fit, marked as weighted by noise estimated from a residual."""
+        return dataclasses.replace(self, noise_estimated=True)
+
+
+def normalize_terms(terms) -> tuple:
+    """Terms in :data:`TERMS` order with the offset always in, and the gain dropped when the matrix is fitted."""
+    terms = tuple(t for t in TERMS if t in set(terms) | {"offset"})
+    if "gain" in terms and "affine" in terms:
+        terms = tuple(t for t in terms if t != "gain")  # the matrix contains the gains
+    return terms
+
+
+def fit_terms(
+    layout: Layout,
+    raw,
+    known: Known,
+    terms,
+    *,
+    valid=None,
+    sigma=None,
+    base: ToolFrame | None = None,
+    loss: str = "soft_l1",
+    covariance: bool = False,
+    x_start=None,
+    max_iter: int = 60,
+    log=None,
+) -> FitResult:
+    """Fit the calibration ``terms`` (a subset of :data:`TERMS`; offsets always) to frames with known poses.
+
+    Parameters
+    ----------
+    raw : ndarray, shape (F, S, 3)
+        Readings, T, sensor axes.
+    known : Known
+    sigma : ndarray, shape (S, 3), optional
+        Noise for the weights, T (default: the layout's).
+    base : ToolFrame, optional
+        Starting registration and tool (default: :func:`initial_frame` from the data).
+    loss : str
+        ``least_squares`` loss on the whitened residual (``soft_l1`` with scale 3σ; ``linear`` for none).
+    covariance : bool
+        Also compute the parameter covariance (and check that every parameter is determined).
+    """
+    terms = normalize_terms(terms)
+    raw = np.asarray(raw, float)
+    F, S = raw.shape[:2]
+    valid = np.isfinite(raw).all(-1) if valid is None else np.asarray(valid, bool) & np.isfinite(raw).all(-1)
+    if sigma is None:
+        sigma = np.broadcast_to(np.asarray(layout.noise, float).reshape(S, -1), (S, 3)).copy()
+    across = known.quaternion is not None
+    plan = Plan.make(terms, S, F, len(layout.group_names), across)
+    n_eq = int(valid.sum()) * 3
+    if n_eq < plan.n:
+        raise LocalizationError(
+            f"Calibration of {', '.join(terms)} has {plan.n} unknowns but the {F} frame(s) give only {n_eq} "
+            "equations; record more frames with the magnet at varied poses, or fit fewer terms."
+        )
+    if base is None:
+        base = initial_frame(layout, raw, valid, known, terms, log)
+    prob = Problem(layout, raw, valid, known, plan, base, sigma)
+    x0 = np.zeros(plan.n)
+    if "offset" in plan.blocks:
+        a, b, _ = plan.blocks["offset"]
+        x0[a:b] = (_initial_offsets(layout, raw, valid, known, base) / sigma).ravel()
+    if x_start is not None:
+        x0 = x_start
+    r0 = prob.residual(np.zeros(plan.n))[: prob.w.size].reshape(prob.w.shape)  # no corrections at all
+    before = float(np.sqrt(np.mean((r0 / np.where(prob.w > 0, prob.w, 1.0))[prob.w > 0] ** 2)))
+    x, nfev = levenberg_marquardt(prob, x0, robust=loss != "linear", max_iter=max_iter, log=log)
+    x = _regauge_background(prob, x)
+    st, pred, _ = prob._parts(x, False)
+    names = plan.names(layout.ids)
+    cov = _covariance(prob, x, names, terms) if covariance else None
+    ok = prob.w > 0
+    return FitResult(st, plan, x, np.where(ok, raw - pred, np.nan), ok, sigma, cov, names, nfev, before)
+
+
+_F_SCALE = 3.0  # soft-L1 scale, in noise standard deviations
+
+
+def _robust(r, robust):
+    """Soft-L1 cost ``Σ 2 f² (sqrt(1 + (r/f)²) − 1)`` and the IRLS weights ``1/sqrt(1 + (r/f)²)``."""
+    if not robust:
+        return 0.5 * float(r @ r), np.ones_like(r)
+    z = 1.0 + (r / _F_SCALE) ** 2
+    return float(np.sum(_F_SCALE**2 * (np.sqrt(z) - 1.0))), 1.0 / np.sqrt(z)
+
+
+def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-9, log=None):
+    """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement).
+
+    The normal matrix's background block is block-diagonal (one 3×3 block per frame and sensor group),
+    so each step solves a dense system in the per-sensor and global terms only.
+    """
+    plan = prob.plan
+    nb = plan.blocks.get("background", (plan.n, plan.n, None))
+    b0, b1 = nb[0], nb[1]
+    r = prob.residual(x)
+    cost, wts = _robust(r, robust)
+    lam, nfev = 1e-3, 1
+    for it in range(max_iter):
+        J = prob.jacobian(x)
+        sw = np.sqrt(wts)
+        Jw = sp.diags(sw) @ J
+        N = (Jw.T @ Jw).tocsr()
+        g = Jw.T @ (sw * r)
+        while True:
+            step = _schur_step(N, g, lam, b0, b1)
+            x_t = x + step
+            r_t = prob.residual(x_t)
+            nfev += 1
+            cost_t, wts_t = _robust(r_t, robust)
+            if np.isfinite(cost_t) and cost_t <= cost:
+                break
+            lam *= 4.0
+            if lam > 1e10:
+                return x, nfev
+        done = cost - cost_t <= ftol * cost
+        x, r, cost, wts = x_t, r_t, cost_t, wts_t
+        lam = max(lam / 3.0, 1e-9)
+        if log and it % 5 == 4:
+            log(f"iteration {it + 1}: cost {cost:.6g}")
+        if done:
+            break
+    return x, nfev
+
+
+def _schur_step(N, g, lam, b0, b1):
+    """Solve ``(N + λ diag N) δ = −g`` eliminating the columns ``b0:b1`` (3×3 diagonal blocks)."""
+    n = N.shape[0]
+    d = N.diagonal()
+    d = np.maximum(d, 1e-12 * d.max() + 1e-300)
+    Nd = N + sp.diags(lam * d)
+    ridx = np.r_[0:b0, b1:n]
+    if b1 == b0:
+        return np.linalg.solve(Nd.toarray(), -g)
+    Nrr = Nd[ridx][:, ridx].toarray()
+    Nrb = Nd[ridx][:, b0:b1].toarray()
+    nblk = (b1 - b0) // 3
+    coo = Nd[b0:b1][:, b0:b1].tocoo()  # only 3×3 diagonal blocks are non-zero
+    blocks = np.zeros((nblk, 3, 3))
+    blocks[coo.row // 3, coo.row % 3, coo.col % 3] = coo.data
+    Binv = np.linalg.inv(blocks)
+    gr, gb = g[ridx], g[b0:b1]
+    K = np.einsum("rjk,jki->rji", Nrb.reshape(len(ridx), nblk, 3), Binv).reshape(len(ridx), b1 - b0)
+    schur = Nrr - K @ Nrb.T
+    dr = np.linalg.solve(schur, -gr + K @ gb)
+    db = np.einsum("jik,jk->ji", Binv, (-gb - Nrb.T @ dr).reshape(nblk, 3)).ravel()
+    step = np.zeros(n)
+    step[ridx] = dr
+    step[b0:b1] = db
+    return step
+
+
+def _regauge_background(prob: Problem, x):
+    """Move the background's mean over the frames into the offsets (the model is unchanged)."""
+    plan = prob.plan
+    if "background" not in plan.blocks or "offset" not in plan.blocks:
+        return x
+    x = x.copy()
+    st = _unpack(x, plan, prob.layout, prob.base, prob.sigma)
+    a, b, shape = plan.blocks["background"]
+    bg = x[a:b].reshape(shape)
+    mean = bg.mean(axis=0)  # (G, 3) µT
+    bg -= mean
+    AR = st.matrix if prob.layout.rotations is None else np.einsum("sij,sjk->sik", st.matrix, prob.layout.rotations)
+    shift = np.einsum("sij,sj->si", AR, mean[prob.gidx] * 1e-6)
+    oa, ob, _ = plan.blocks["offset"]
+    x[oa:ob] += (shift / prob.sigma).ravel()
+    return x
+
+
+def transfer(res: FitResult, plan: Plan, rows=None) -> np.ndarray:
+    """A start for ``plan`` from an earlier fit ``res``: shared terms copied (the background of frames
+    ``rows``; a fitted gain into the matrix's diagonal), the rest zero. Both must share the base frame."""
+    x = np.zeros(plan.n)
+    for term, (a, b, shape) in plan.blocks.items():
+        src = term if term in res.plan.blocks else ("gain" if term == "affine" and "gain" in res.plan.blocks else None)
+        if src is None:
+            continue
+        old = res.plan.get(res.x, src)
+        if term == "background":
+            old = old if rows is None else old[rows]
+            if old.shape != shape:
+                continue
+        if term == "affine" and src == "gain":
+            m = np.zeros((shape[0], 3, 3))
+            m[:, [0, 1, 2], [0, 1, 2]] = old
+            old = m.reshape(shape)
+        x[a:b] = old.ravel()
+    return x
+
+
+def _covariance(prob: Problem, x, names, terms):
+    """``(JᵀJ)⁻¹`` in scaled units, the background's zero-mean gauge included; refuses an undetermined
+    problem naming the worst-determined parameters."""
+    J = prob.jacobian(x)
+    plan = prob.plan
+    if "background" in plan.blocks:
+        a, _, (F, G, _) = plan.blocks["background"]
+        idx = a + np.arange(F * G * 3).reshape(F, G, 3)
+        gauge = np.zeros((G * 3, plan.n))
+        for g in range(G):
+            for c in range(3):
+                gauge[g * 3 + c, idx[:, g, c]] = _GAUGE / F
+        J = sp.vstack([J, sp.csr_matrix(gauge)]).tocsr()
+    N = (J.T @ J).toarray()
+    d = np.sqrt(np.diag(N))
+    dead = np.flatnonzero(d == 0)
+    if dead.size:
+        raise LocalizationError(
+            f"The frames carry no information on {', '.join(names[i] for i in dead[:6])}"
+            f"{' …' if dead.size > 6 else ''}; cannot fit {', '.join(terms)}."
+        )
+    Nn = N / d[:, None] / d[None, :]
+    try:
+        L = np.linalg.cholesky(Nn)
+        cond_ok = np.min(np.diag(L)) ** 2 > 1 / _MAX_CONDITION
+    except np.linalg.LinAlgError:
+        cond_ok = False
+    if not cond_ok:
+        s, V = np.linalg.eigh(Nn)
+        worst = np.argsort(np.abs(V[:, 0]))[::-1][:4]
+        raise LocalizationError(
+            f"The frames cannot determine {', '.join(terms)} (condition number {s[-1] / max(s[0], 1e-300):.1e}); "
+            f"worst-determined: {', '.join(names[i] for i in worst)}. Record frames with more varied magnet poses, "
+            "or fit fewer terms."
+        )
+    Linv = np.linalg.inv(L)
+    return (Linv.T @ Linv) / d[:, None] / d[None, :]
+
+
+def estimate_noise(residual, valid, plan: Plan):
+    """Per-sensor, per-axis noise (S, 3) T from fit residuals: a robust RMS (1.4826·MAD), corrected for
+    the parameters each sensor spends (its own terms and its share of the per-frame ones)."""
+    F = residual.shape[0]
+    r = np.where(valid, residual, np.nan)
+    mad = 1.4826 * np.nanmedian(np.abs(r - np.nanmedian(r, axis=0)), axis=0)
+    per_sensor = sum(_PER_SENSOR[t] // 3 for t in plan.blocks if t in _PER_SENSOR)
+    n = valid.sum(axis=0)
+    share = plan.groups * 3 * F / max(valid[..., 0].sum(), 1) if "background" in plan.blocks else 0.0
+    dof = np.maximum(n - per_sensor - share * n / max(F, 1), 1)
+    return mad * np.sqrt(n / dof)
+
+
+def progress_log(msg: str) -> None:
+    """Progress line on stderr."""
+    print(f"magloc calibrate: {msg}", file=sys.stderr, flush=True)
+
+
+def check_terms(terms) -> tuple:
+    """Validated term names (``InputError`` naming an unknown one)."""
+    bad = [t for t in terms if t not in TERMS]
+    if bad:
+        raise InputError(f"Input --fit term must be one of {', '.join(TERMS)} or auto; instead received {bad[0]!r}.")
+    return tuple(terms)
