@@ -87,7 +87,7 @@ FIRMWARE_PASS_THROUGH = ("retry_every", "retries", "watchdog_ms", "tconv_margin_
 KNOWN_KEYS: dict[str, set] = {
     "top level": {"units", "magnet", "array", "sensor"},
     "[magnet]": {"name", "moment", "remanence", "diameter", "length", "model", "dimensions"},
-    "[[sensor]]": {"id", "position", "noise", "rotation", "channel", "address", "mux"},
+    "[[sensor]]": {"id", "position", "noise", "rotation", "channel", "address", "mux", "group"},
     "[array]": {"board", "filter", "period_us", "i2c", "mlx", *FIRMWARE_PASS_THROUGH},
     "[array.i2c]": {"id", "scl", "sda", "freq"},
     "[array.mlx]": {"gain_sel", "res", "osr", "dig_filt", "osr2", "burst"},

@@ -142,10 +142,13 @@ def _fit(args, layout, samples, truth) -> None:
             raise InputError(f"{args.static}: the static recording's std must be positive for every sensor axis.")
         layout = layout.replace(noise=np.sqrt(np.mean(static.std**2, axis=1)))
         noise = "layout"
+    first = None
     if terms is None:
         progress_log(f"cross-validating {args.folds} folds over {samples.t.size} frames")
         print(HEADER, file=sys.stderr)
-        rows, terms, _ = cross_validate(layout, samples.field, samples.valid, known, folds=args.folds, log=progress_log)
+        rows, terms, first = cross_validate(
+            layout, samples.field, samples.valid, known, folds=args.folds, log=progress_log
+        )
         progress_log(f"chose {'+'.join(terms)} (smallest held-out median position error)")
     cal = fit_calibration(
         layout,
@@ -156,6 +159,7 @@ def _fit(args, layout, samples, truth) -> None:
         quaternion=truth.quaternion,
         valid=samples.valid,
         estimate_noise_from_residual=noise == "residual",
+        first=first if noise == "residual" else None,
         log=progress_log,
     )
     dump_calibration(cal, args.out)

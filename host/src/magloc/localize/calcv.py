@@ -84,14 +84,17 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
 
 
 def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds: int = 3, log=None):
-    """Score each term set by ``folds``-fold cross-validation; returns the rows and the best set."""
+    """Score each term set by ``folds``-fold cross-validation.
+
+    Returns the table's rows, the best term set and its fit on every frame (the start of the final fit).
+    """
     F = raw.shape[0]
     sets = ladder() if sets is None else sets
     edges = np.linspace(0, F, folds + 1).astype(int)
-    S, G, across = raw.shape[1], len(layout.group_names), known.quaternion is not None
-    plan_for = lambda terms, n: Plan.make(normalize_terms(terms), S, n, G, across)  # noqa: E731
+    S, G = raw.shape[1], len(layout.group_names)
+    plan_for = lambda terms, n: Plan.make(normalize_terms(terms), S, n, G, True)  # noqa: E731
     base = initial_frame(layout, raw, valid, known, ("registration", "tool"), log)
-    rows, prev = [], None
+    rows, prev, fits = [], None, {}
     for terms in sets:
         start = None if prev is None else transfer(prev, plan_for(terms, F))
         try:
@@ -102,14 +105,14 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
             if log:
                 log(f"{'+'.join(terms)}: refused")
             continue
-        prev = full
+        prev = fits[terms] = full
         perr, aerr, resid = [], [], []
         for k in range(folds):
             test = np.arange(edges[k], edges[k + 1])
             train = np.setdiff1d(np.arange(F), test)
             x0 = transfer(full, plan_for(terms, len(train)), train)
             fit = fit_terms(
-                layout, raw[train], known.take(train), terms, valid=valid[train], base=base, x_start=x0, max_iter=20
+                layout, raw[train], known.take(train), terms, valid=valid[train], base=base, x_start=x0, max_iter=10
             )
             cal = calibration_from_fit(fit, layout, np.nan)
             r, p, a = held_out_errors(layout, cal, raw[test], valid[test], known.take(test))
@@ -132,4 +135,4 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
     if not scored:
         raise LocalizationError("Every candidate term set was refused: " + "; ".join(r.refused for r in rows))
     best = min(scored, key=lambda r: r.position_median)
-    return rows, best.terms, base
+    return rows, best.terms, fits[best.terms]

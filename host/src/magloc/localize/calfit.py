@@ -299,7 +299,15 @@ def initial_frame(layout, raw, valid, known, terms, log=None) -> ToolFrame:
 
     if "registration" not in terms and "tool" not in terms:
         return ToolFrame()
-    sol = solve(layout, raw, valid=valid, fit_background=True, cold_start=ColdStart(layout, fit_background=True))
+    # no acceptance test: an uncalibrated set-up's χ² is far above its noise, yet its poses are the start
+    sol = solve(
+        layout,
+        raw,
+        valid=valid,
+        fit_background=True,
+        cold_start=ColdStart(layout, fit_background=True),
+        acceptance=False,
+    )
     good = sol.converged & np.isfinite(sol.position).all(axis=1)
     if good.sum() < 6:
         raise LocalizationError(
@@ -415,8 +423,7 @@ def fit_terms(
     valid = np.isfinite(raw).all(-1) if valid is None else np.asarray(valid, bool) & np.isfinite(raw).all(-1)
     if sigma is None:
         sigma = np.broadcast_to(np.asarray(layout.noise, float).reshape(S, -1), (S, 3)).copy()
-    across = known.quaternion is not None
-    plan = Plan.make(terms, S, F, len(layout.group_names), across)
+    plan = Plan.make(terms, S, F, len(layout.group_names), True)
     n_eq = int(valid.sum()) * 3
     if n_eq < plan.n:
         raise LocalizationError(
@@ -454,7 +461,7 @@ def _robust(r, robust):
     return float(np.sum(_F_SCALE**2 * (np.sqrt(z) - 1.0))), 1.0 / np.sqrt(z)
 
 
-def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-9, log=None):
+def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7, log=None):
     """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement).
 
     The normal matrix's background block is block-diagonal (one 3×3 block per frame and sensor group),

@@ -188,6 +188,7 @@ def fit_calibration(
     quaternion=None,
     valid=None,
     estimate_noise_from_residual: bool = False,
+    first=None,
     log=None,
 ) -> Calibration:
     """Fit a calibration from frames with known poses.
@@ -206,6 +207,8 @@ def fit_calibration(
         The tool's orientation (w, x, y, z), for the across-axis tool offset.
     estimate_noise_from_residual : bool
         Refit with each sensor's noise estimated from the first fit's residual (honest weights and σ).
+    first : FitResult, optional
+        That first fit, when already done (``--fit auto`` has it from the cross-validation).
 
     Raises
     ------
@@ -219,9 +222,11 @@ def fit_calibration(
     F = field.shape[0]
     known = Known(np.asarray(position, float).reshape(F, 3), _unit(np.asarray(axis, float).reshape(F, 3)), quaternion)
     base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame()
-    res = fit_terms(
-        layout, field, known, terms, valid=valid, base=base, covariance=not estimate_noise_from_residual, log=log
-    )
+    res = first
+    if res is None:
+        res = fit_terms(
+            layout, field, known, terms, valid=valid, base=base, covariance=not estimate_noise_from_residual, log=log
+        )
     if estimate_noise_from_residual:
         sigma = estimate_noise(res.residual, res.valid, res.plan)
         res = fit_terms(
