@@ -229,7 +229,7 @@ def test_cli_calibrate_then_solve_in_the_reference_frame(files, tracked, capsys)
         == 0
     )
     text = (d / "poses.csv").read_text()
-    assert "# frame: reference frame, tracked point and axis" in text
+    assert "frame: reference frame, tracked point and axis" in text.splitlines()[0]
     p = read_poses(d / "poses.csv")
     e = np.linalg.norm(np.column_stack([p["x"], p["y"], p["z"]]) * 1e-3 - rec.point[1::2], axis=1)
     assert np.median(e) < 1e-3 and np.sum(e > 0.01) == 0
@@ -253,7 +253,7 @@ def test_cli_calibrate_then_solve_in_the_reference_frame(files, tracked, capsys)
         )
         == 0
     )
-    assert "# frame: array frame, magnet centre and axis" in (d / "raw.csv").read_text()
+    assert "frame: array frame, magnet centre and axis" in (d / "raw.csv").read_text().splitlines()[0]
 
 
 def _err(capsys, argv):

@@ -70,7 +70,7 @@ POSE_COLUMNS = (
     "status",
 )
 MULTI_POSE_COLUMNS = ("t", "magnet", *POSE_COLUMNS[1:], "inflation")
-POSE_FRAME_DEFAULT = "array frame, magnet centre"
+POSE_FRAME_DEFAULT = "array frame, magnet centre and axis"
 _POSE_UNITS = (
     "# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
     "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
@@ -351,8 +351,7 @@ def write_poses(dest, t, solution, frame: str | None = None) -> None:
             return _write_joint_poses(dest, t, solution)
         solution = solution.magnet_solution(0)  # one unnamed magnet: today's format
     with _sink(dest) as fh:
-        fh.write(_POSE_UNITS + "\n")
-        fh.write(f"# frame: {frame or POSE_FRAME_DEFAULT}\n")
+        fh.write(f"{_POSE_UNITS}; frame: {frame or POSE_FRAME_DEFAULT}\n")
         fh.write(",".join(POSE_COLUMNS) + "\n")
         ok = solution.converged
         sp = solution.sigma_position * 1e3

@@ -451,6 +451,7 @@ def fit_terms(
 
 
 _F_SCALE = 3.0  # soft-L1 scale, in noise standard deviations
+_PROGRESS_MIN_SIZE = 15000  # readings (F·S·3) from which a fit reports its iterations (a few seconds)
 
 
 def _robust(r, robust):
@@ -493,7 +494,7 @@ def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7
         done = cost - cost_t <= ftol * cost
         x, r, cost, wts = x_t, r_t, cost_t, wts_t
         lam = max(lam / 3.0, 1e-9)
-        if log and it % 5 == 4:
+        if log and it % 5 == 4 and prob.raw.size >= _PROGRESS_MIN_SIZE:
             log(f"iteration {it + 1}: cost {cost:.6g}")
         if done:
             break
