@@ -205,6 +205,11 @@ def files(tmp_path_factory, tracked):
     return d
 
 
+def _solve(d, out, *extra):
+    argv = ["solve", "--layout", str(d / "lay.toml"), "--samples", str(d / "odd.csv"), "--calibration"]
+    return main([*argv, str(d / "cal.toml"), "--out", str(d / out), *extra])
+
+
 def test_cli_calibrate_then_solve_in_the_reference_frame(files, tracked, capsys):
     d = files
     lay, rec, _ = tracked
@@ -212,47 +217,13 @@ def test_cli_calibrate_then_solve_in_the_reference_frame(files, tracked, capsys)
     assert main(["calibrate", *args, "--out", str(d / "cal.toml"), "--fit", ",".join(TERMS)]) == 0
     err = capsys.readouterr().err
     assert "registration" in err and "tool point" in err and "±" in err
-    assert (
-        main(
-            [
-                "solve",
-                "--layout",
-                str(d / "lay.toml"),
-                "--samples",
-                str(d / "odd.csv"),
-                "--calibration",
-                str(d / "cal.toml"),
-                "--out",
-                str(d / "poses.csv"),
-            ]
-        )
-        == 0
-    )
+    assert _solve(d, "poses.csv") == 0
     text = (d / "poses.csv").read_text()
     assert "frame: reference frame, tracked point and axis" in text.splitlines()[0]
     p = read_poses(d / "poses.csv")
     e = np.linalg.norm(np.column_stack([p["x"], p["y"], p["z"]]) * 1e-3 - rec.point[1::2], axis=1)
     assert np.median(e) < 1e-3 and np.sum(e > 0.01) == 0
-    assert (
-        main(
-            [
-                "solve",
-                "--layout",
-                str(d / "lay.toml"),
-                "--samples",
-                str(d / "odd.csv"),
-                "--calibration",
-                str(d / "cal.toml"),
-                "--out",
-                str(d / "raw.csv"),
-                "--frame",
-                "array",
-                "--point",
-                "magnet",
-            ]
-        )
-        == 0
-    )
+    assert _solve(d, "raw.csv", "--frame", "array", "--point", "magnet") == 0
     assert "frame: array frame, magnet centre and axis" in (d / "raw.csv").read_text().splitlines()[0]
 
 
