@@ -283,17 +283,20 @@ class Scanner:
         self.measure_all()
 
     def _time_one(self, s, t_sm, limit):
-        """NOP until SM_MODE clears; µs since t_sm (the SM's acknowledge), or -1 past limit.
+        """NOP until SM_MODE clears; µs since t_sm (the SM's acknowledge), or -1 past limit or when
+        the first poll finds it done already (then the time is only an upper bound: no figure).
         The poll interval is 1/200 of the datasheet time (>= 50 µs): a 0.5 % resolution."""
         clock = self.clock
         step = self.tconv // 200
         if step < 50:
             step = 50
+        first = True
         while True:
             st = s.drv.nop()
             dt = clock.ticks_diff(clock.ticks_us(), t_sm)
             if not st & ST_SM:
-                return dt
+                return -1 if first else dt
+            first = False
             if dt > limit:
                 return -1
             clock.sleep_us(step)
@@ -439,7 +442,9 @@ class Scanner:
 
     def _remeasure(self):
         """Inside the wait: time one sensor's running conversion (round robin) and update the wait.
-        The sensor is polled with NOP until SM_MODE clears, then read as usual by the RM pass."""
+        The sensor is polled with NOP until SM_MODE clears, then read as usual by the RM pass. At fast
+        settings the sensors early in the SM pass are done before the poll starts: they give no figure
+        (only the late ones are re-timed); at slow settings every sensor is."""
         n = self.n
         k = self.remeasure_next
         for _ in range(n):

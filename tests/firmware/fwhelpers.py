@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from magloc.device.firmware import compile_mpy, find_tool, unix_port_sources, uses_native_code
+from magloc.vboard import mp32 as mp32mod
 from magloc.wire import protocol as P
 from magloc.wire.framing import FrameDecoder
 
@@ -60,36 +61,11 @@ def build_mpy(d, march="host"):
     compile_mpy(srcs, Path(d), MPY_CROSS, march=march)
 
 
-NODE = shutil.which("node")
-MP32 = ROOT / "tools" / "mp32.mjs"
-MP32_PKG = ROOT / "node_modules" / "@micropython" / "micropython-webassembly-pyscript"
-
-
-class Mp32Run:
-    def __init__(self, p):
-        self.out = p.stdout
-        self.err = p.stderr.decode(errors="replace")
-        tail = [ln for ln in self.err.splitlines() if ln.startswith("mp32: heap_total=")][-1].split()
-        self.heap_total = int(tail[1].split("=")[1])
-        self.heap_used = int(tail[2].split("=")[1])
-
-    def json(self):
-        return json.loads(self.out.decode().strip().splitlines()[-1])
-
-
-def mp32(script, *args, dirs=(), heap="1m", cwd=None, timeout=300, extra=()):
+def mp32(script, *args, dirs=(), heap="1m", timeout=300, extra=()):
     """Run ``script`` on the 32-bit MicroPython (WebAssembly port under node, tools/mp32.mjs)."""
-    if NODE is None or not MP32_PKG.exists():
+    if not mp32mod.available():
         pytest.skip("32-bit MicroPython not installed (make test runs npm ci)")
-    cmd = [NODE, str(MP32), "--heap", heap]
-    for d in dirs:
-        cmd += ["--dir", str(d)]
-    if cwd is not None:
-        cmd += ["--cwd", str(cwd)]
-    cmd += list(extra)
-    p = subprocess.run(cmd + [str(script)] + [str(a) for a in args], capture_output=True, timeout=timeout)
-    assert p.returncode == 0, p.stderr.decode(errors="replace")[-3000:]
-    return Mp32Run(p)
+    return mp32mod.run(script, *args, dirs=dirs, heap=heap, extra=extra, timeout=timeout)
 
 
 class Result:

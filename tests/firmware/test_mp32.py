@@ -3,7 +3,7 @@ holds 31 bits there, as on an RP2040 or ESP32-S3, so a value >= 2**30 is a heap 
 
 import pytest
 
-from fwhelpers import FW, MICROPYTHON, ROOT, build_mpy, mp32
+from fwhelpers import FW, MICROPYTHON, ROOT, VB, build_mpy, mp32
 
 pytestmark = pytest.mark.firmware
 HERE = ROOT / "tests" / "firmware"
@@ -44,6 +44,34 @@ def test_viper_crc_on_the_unix_port():
     good = r["frames"] - 1
     assert r["impl"] == "viper" and r["ok"] == {"viper": good, "binascii": good, "table": good}
     assert r["alloc_100"]["viper"] == 0
+
+
+def bench32(tmp_path, cfg, cycles):
+    import json
+
+    build_mpy(tmp_path, march=None)
+    (tmp_path / "cfg.json").write_text(json.dumps(cfg))
+    return mp32(VB / "bench_mp.py", tmp_path / "cfg.json", cycles, dirs=[tmp_path]).json()
+
+
+@pytest.mark.parametrize("burst", [False, True])
+def test_no_allocation_per_cycle_on_32_bits(tmp_path, burst):
+    import json
+
+    cfg = json.loads((FW / "config.json").read_text())
+    cfg["filter"] = 8
+    cfg["mlx"]["burst"] = burst
+    # fields past 2**15 nT and noise on: the conversions and the CRC (3 in 4 >= 2**30) take every path
+    cfg["vboard"] = {
+        "fields": {str(i): [40000 - 3000 * i, -2500 * i, 45000] for i in range(20)},
+        "noise_nt": 900,
+    }
+    r = bench32(tmp_path, cfg, 300)
+    assert r["maxsize_31"] and r["crc"] == "table"
+    assert r["emu_alloc_bytes"] == 0  # the emulator alone, same traffic: so the count below is the firmware's
+    assert r["alloc_bytes"] == 0
+    assert r["late_rms"] == 0
+    assert r["bytes_out"] > 300 * 170
 
 
 FIRMWARE_MODULES = "compat,crc,wire,mlx90393,tca9548a,config,scanner,port,app,mp_import_heap"

@@ -1,8 +1,14 @@
-"""Firmware benchmark body, run under the micropython unix port (benchmarks/firmware.py,
-tests/firmware/test_alloc.py): heap bytes per steady-state cycle, bus clocks per cycle,
-interpreter time per cycle. Prints one JSON line.
+"""Firmware benchmark body, run under MicroPython: the unix port (64-bit) or the WebAssembly port
+(32-bit, tools/mp32.mjs); benchmarks/firmware.py, tests/firmware/test_build.py and test_mp32.py.
+Heap bytes per steady-state cycle, bus clocks per cycle, virtual and interpreter time per cycle, RMs
+that found no data (retried). Prints one JSON line.
 
-    MICROPYPATH=<dir with firmware + vboard .mpy> micropython -X heapsize=160k -m bench_mp CFG.json CYCLES
+    MICROPYPATH=<dir with firmware + vboard .mpy> micropython -X heapsize=320k -m bench_mp CFG.json CYCLES
+    node tools/mp32.mjs --dir <that dir> <that dir>/bench_mp.py CFG.json CYCLES
+
+The count is the firmware's own: the emulator allocates nothing on the steady-state path, and
+``emu_alloc_bytes`` proves it in the same run by driving the same emulated bus with the same
+transactions (mux select per channel, SM, wait, RM per sensor) from preallocated buffers, no firmware.
 """
 
 import gc
@@ -11,6 +17,7 @@ import sys
 import time
 
 import app as appmod
+import crc
 import emu
 
 
@@ -28,6 +35,33 @@ class NullPort:
 
     def read_byte(self):
         return -1
+
+
+def emulator_alone(bus, clock, sensors, cycles, wait_us):
+    """Heap bytes of ``cycles`` firmware-like cycles of bus traffic with no firmware code."""
+    b1 = bytearray(1)
+    b7 = bytearray(7)
+    masks = [bytes((1 << c,)) for c in range(8)]
+    gc.collect()
+    gc.disable()
+    m0 = gc.mem_alloc()
+    for _ in range(cycles):
+        ch = -1
+        for s in sensors:
+            if s[2] != ch:
+                ch = s[2]
+                bus.writeto(s[1], masks[ch])
+            bus.readfrom_mem_into(s[3], 0x3E, b1)
+        clock.sleep_us(wait_us)
+        ch = -1
+        for s in sensors:
+            if s[2] != ch:
+                ch = s[2]
+                bus.writeto(s[1], masks[ch])
+            bus.readfrom_mem_into(s[3], 0x4E, b7)
+    m1 = gc.mem_alloc()
+    gc.enable()
+    return m1 - m0
 
 
 def main(cfg_path, cycles):
@@ -54,12 +88,23 @@ def main(cfg_path, cycles):
     x0 = bus.xfers
     v0 = clock.ticks_us()
     w0 = time.ticks_us()
+    late0 = a.scanner.late
+    dmin = dmax = -1
     for _ in range(cycles):
         a.step()
+        d = a.scanner.dur_us
+        if dmin < 0 or d < dmin:
+            dmin = d
+        if d > dmax:
+            dmax = d
     w1 = time.ticks_us()
     v1 = clock.ticks_us()
     m1 = gc.mem_alloc()
+    c1 = bus.clocks
+    x1 = bus.xfers
     gc.enable()
+    healthy = [s for s in a.cfg["sensors"] if holder["b"].chips[s[0]].present]
+    emu_alloc = emulator_alone(bus, clock, healthy, cycles // 10, a.scanner.wait_us)
     # Reference workload in the same interpreter and run (integer arithmetic and buffer writes, like
     # the scan loop's), so the cycle time can be given relative to this machine's speed right now.
     buf = bytearray(256)
@@ -72,8 +117,18 @@ def main(cfg_path, cycles):
     out = {
         "cycles": cycles,
         "alloc_bytes": m1 - m0,
-        "clocks_per_cycle": (bus.clocks - c0) / cycles,
-        "xfers_per_cycle": (bus.xfers - x0) / cycles,
+        "emu_alloc_bytes": emu_alloc,
+        "emu_cycles": cycles // 10,
+        "late_rms": a.scanner.late - late0,
+        "dur_us_min": dmin,
+        "dur_us_max": dmax,
+        "wait_us": a.scanner.wait_us,
+        "tconv_meas_us": a.scanner.tconv_meas,
+        "burst": a.scanner.burst,
+        "maxsize_31": sys.maxsize == 2**31 - 1,
+        "crc": crc.IMPL,
+        "clocks_per_cycle": ((c1 - c0) & 0x3FFFFFFF) / cycles,
+        "xfers_per_cycle": ((x1 - x0) & 0x3FFFFFFF) / cycles,
         "virtual_us_per_cycle": clock.ticks_diff(v1, v0) / cycles,
         "wall_us_per_cycle": time.ticks_diff(w1, w0) / cycles,
         "reference_us": time.ticks_diff(r1, r0),
