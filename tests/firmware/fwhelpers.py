@@ -5,7 +5,6 @@ decode its output with the host decoder (magloc.wire.framing.FrameDecoder)."""
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path

@@ -37,6 +37,15 @@ class NullPort:
         return -1
 
 
+def _pass(bus, sensors, masks, cmd, buf):
+    ch = -1
+    for s in sensors:
+        if s[2] != ch:
+            ch = s[2]
+            bus.writeto(s[1], masks[ch])
+        bus.readfrom_mem_into(s[3], cmd, buf)
+
+
 def emulator_alone(bus, clock, sensors, cycles, wait_us):
     """Heap bytes of ``cycles`` firmware-like cycles of bus traffic with no firmware code."""
     b1 = bytearray(1)
@@ -46,19 +55,9 @@ def emulator_alone(bus, clock, sensors, cycles, wait_us):
     gc.disable()
     m0 = gc.mem_alloc()
     for _ in range(cycles):
-        ch = -1
-        for s in sensors:
-            if s[2] != ch:
-                ch = s[2]
-                bus.writeto(s[1], masks[ch])
-            bus.readfrom_mem_into(s[3], 0x3E, b1)
+        _pass(bus, sensors, masks, 0x3E, b1)  # SM pass
         clock.sleep_us(wait_us)
-        ch = -1
-        for s in sensors:
-            if s[2] != ch:
-                ch = s[2]
-                bus.writeto(s[1], masks[ch])
-            bus.readfrom_mem_into(s[3], 0x4E, b7)
+        _pass(bus, sensors, masks, 0x4E, b7)  # RM pass
     m1 = gc.mem_alloc()
     gc.enable()
     return m1 - m0
