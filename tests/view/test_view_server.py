@@ -241,3 +241,15 @@ def test_no_page_no_work(server):
 
     assert run(go())["seq"] == server.tap.latest()[0]
     assert server.frames_built >= 1
+
+
+def test_without_aiohttp_the_view_names_its_extra(monkeypatch):
+    from argparse import Namespace
+
+    from magloc.errors import MissingExtraError
+    from magloc.view.attach import start_view
+
+    monkeypatch.setitem(__import__("sys").modules, "aiohttp", None)  # as if not installed
+    args = Namespace(view=True, host="127.0.0.1", http_port=0, view_rate=30.0, open=False)
+    with pytest.raises(MissingExtraError, match=r"magloc\[view\]"):
+        start_view(args, SimpleNamespace(counts=counts, tap=None), LAYOUT)

@@ -7,7 +7,7 @@ import time
 import webbrowser
 from pathlib import Path
 
-from magloc.errors import InputError
+from magloc.errors import MissingExtraError
 from magloc.view.model import TruthTrack
 from magloc.view.tap import LatestSlot
 
@@ -89,7 +89,9 @@ def start_view(args, pipeline, layout, *, truth=None, title="magloc", log=_log):
     try:
         import aiohttp  # noqa: F401
     except ModuleNotFoundError:
-        raise InputError("the view needs aiohttp: pip install 'magloc[view]'") from None
+        raise MissingExtraError(
+            "the view needs aiohttp, which comes with magloc[view]: pip install 'magloc[view]'"
+        ) from None
     if args.host not in _LOOPBACK:
         log(
             f"warning: serving the view on {args.host}: anyone who can reach this machine can watch it "
