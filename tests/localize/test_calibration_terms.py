@@ -292,3 +292,36 @@ def test_group_used_by_one_sensor_refused():
     lay = Layout.grid(2, 2, 0.03)
     with pytest.raises(InputError, match="group 'x' has only one sensor"):
         lay.replace(groups=("x", "y", "y", "y"))
+
+
+def test_replay_reports_the_reference_frame_with_a_registration(tmp_path):
+    """One transform step on the live path: replay's poses = registration ∘ tool of the array-frame poses."""
+    from pathlib import Path
+
+    from magloc.layout import load_layout
+    from magloc.localize.calibration import Calibration
+
+    data = Path(__file__).resolve().parents[1] / "data"
+    lay = load_layout(data / "grid4x5.toml")
+    S = lay.n_sensors
+    frame = ToolFrame(rotvec_matrix([0.0, 0.0, 0.02]), np.array([0.001, -0.002, -0.007]), 0.005)
+    cal = Calibration(
+        ids=lay.ids,
+        offset=np.zeros((S, 3)),
+        matrix=np.broadcast_to(np.eye(3), (S, 3, 3)).copy(),
+        position_correction=np.zeros((S, 3)),
+        moment=None,
+        frame=frame,
+        fitted=("offset", "registration", "tool"),
+    )
+    dump_calibration(cal, tmp_path / "cal.toml")
+    base = ["replay", str(data / "circle_4x5.bin"), "--layout", str(data / "grid4x5.toml"), "--quiet"]
+    assert main([*base, "--out", str(tmp_path / "raw.csv"), "--frame", "array", "--point", "magnet"]) == 0
+    assert main([*base, "--out", str(tmp_path / "ref.csv"), "--calibration", str(tmp_path / "cal.toml")]) == 0
+    assert "frame: reference frame, tracked point and axis" in (tmp_path / "ref.csv").read_text().splitlines()[0]
+    raw, ref = read_poses(tmp_path / "raw.csv"), read_poses(tmp_path / "ref.csv")
+    p = np.column_stack([raw["x"], raw["y"], raw["z"]]) * 1e-3
+    a = np.column_stack([raw["mx"], raw["my"], raw["mz"]])
+    q, b = frame.to_reference(p, a)
+    np.testing.assert_allclose(np.column_stack([ref["x"], ref["y"], ref["z"]]) * 1e-3, q, atol=2e-8)
+    np.testing.assert_allclose(np.column_stack([ref["mx"], ref["my"], ref["mz"]]), b, atol=2e-7)

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from magloc.atomicio import check_new
 from magloc.checks import positive_int, positive_seconds
+from magloc.cli.solve import add_frame_arguments
 from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live, sigterm_as_interrupt
 from magloc.live.sinks import PoseSink, UdpSink
@@ -44,6 +45,7 @@ def add_pipeline_arguments(parser) -> None:
         "--udp", metavar="HOST:PORT", help="also send each pose as a JSON datagram (host 127.0.0.1 if omitted)"
     )
     parser.add_argument("--quiet", action="store_true", help="no status line")
+    add_frame_arguments(parser)
     add_view_arguments(parser)
 
 
@@ -78,14 +80,33 @@ def build_localizer(args):
     layout = resolve_layout(args.layout)
     bg = load_background(args.background, layout) if args.background else None
     cal = load_calibration(args.calibration, layout) if args.calibration else None
-    return layout, Localizer(layout, background=bg, calibration=cal, fit_background=args.fit_background)
+    loc = Localizer(
+        layout,
+        background=bg,
+        calibration=cal,
+        fit_background=args.fit_background,
+        frame=getattr(args, "frame", None),
+        point=getattr(args, "point", None),
+    )
+    args.frame_description = loc.frame_description  # for the poses header (build_sinks)
+    return layout, loc
 
 
 def build_sinks(args, live: bool = False):
     """The pose outputs: ``live`` (run: never blocks, drops and counts) or whole-file (replay)."""
     # out None: no poses file (`magloc view` without --out).
     sinks = (
-        [] if args.out is None else [PoseSink(args.out, args.format, live=live, force=getattr(args, "force", False))]
+        []
+        if args.out is None
+        else [
+            PoseSink(
+                args.out,
+                args.format,
+                live=live,
+                force=getattr(args, "force", False),
+                frame=getattr(args, "frame_description", None),
+            )
+        ]
     )
     if args.udp:
         sinks.append(UdpSink(args.udp))

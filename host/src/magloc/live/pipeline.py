@@ -16,7 +16,7 @@ import numpy as np
 from magloc.errors import ProtocolError
 from magloc.layout import Layout
 from magloc.localize.background import Background
-from magloc.localize.calibration import Calibration, apply_calibration
+from magloc.localize.calibration import Calibration, apply_calibration, user_frame
 from magloc.localize.solver import Solution, Tracker
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner, SensorMap
@@ -39,6 +39,9 @@ class Localizer:
         Estimate a uniform background per frame as well (3 more unknowns).
     lost_factor : float
         Track-loss threshold, see :class:`magloc.localize.solver.Tracker`.
+    frame, point : str, optional
+        Frame and point of the poses returned (see :func:`magloc.localize.calibration.user_frame`;
+        default: the reference frame's tracked point when the calibration has a registration or tool).
     """
 
     def __init__(
@@ -49,8 +52,12 @@ class Localizer:
         calibration: Calibration | None = None,
         fit_background: bool = False,
         lost_factor: float = 3.0,
+        frame: str | None = None,
+        point: str | None = None,
     ):
         self.layout = layout
+        self.frame, self.point = frame, point
+        self.frame_description = user_frame(None, calibration, frame, point)[1]
         self.background = background
         self.calibration = calibration
         _, corrected = apply_calibration(layout, np.zeros((1, layout.n_sensors, 3)), calibration, background)
@@ -83,7 +90,8 @@ class Localizer:
         f = field_ut[idx] * 1e-6
         if self.calibration is not None or self.background is not None:
             f = apply_calibration(self.layout, f[None], self.calibration, self.background)[0][0]
-        return self.tracker.update_solution(f, valid[idx])
+        # the tracker keeps its own (array-frame) state; only the reported pose is transformed
+        return user_frame(self.tracker.update_solution(f, valid[idx]), self.calibration, self.frame, self.point)[0]
 
 
 @dataclass

@@ -16,7 +16,7 @@ import threading
 
 from magloc.atomicio import AtomicFile, WholeRecords, open_stream, os_problem
 from magloc.errors import InputError, OutputError
-from magloc.samples import POSE_COLUMNS
+from magloc.samples import POSE_COLUMNS, POSE_FRAME_DEFAULT
 
 __all__ = ["LIVE_COLUMNS", "PoseSink", "UdpSink", "parse_udp", "pose_dict"]
 
@@ -136,7 +136,10 @@ class PoseSink:
     only at :meth:`close` with ``ok=True``. Write errors raise :class:`magloc.errors.OutputError`.
     """
 
-    def __init__(self, dest: str = "-", fmt: str = "csv", *, live: bool = False, force: bool = False):
+    def __init__(
+        self, dest: str = "-", fmt: str = "csv", *, live: bool = False, force: bool = False, frame: str | None = None
+    ):
+        self.frame = frame  # the poses' frame and point, for the CSV header (default: array frame, magnet)
         if fmt not in ("csv", "jsonl"):
             raise InputError(f"Input format must be csv or jsonl; instead received {fmt}.")
         self.fmt = fmt
@@ -170,7 +173,7 @@ class PoseSink:
         out = ""
         if self.rows == 0 and self.fmt == "csv":
             # The header comes with the first pose, so a run that fails at start writes nothing.
-            out = _HEADER + "\n" + ",".join(LIVE_COLUMNS) + "\n"
+            out = f"{_HEADER}; frame: {self.frame or POSE_FRAME_DEFAULT}\n" + ",".join(LIVE_COLUMNS) + "\n"
         if self.fmt == "csv":
             return out + ",".join("nan" if d[c] is None else str(d[c]) for c in LIVE_COLUMNS) + "\n"
         return out + json.dumps(d) + "\n"

@@ -334,7 +334,8 @@ def user_frame(solution, cal: Calibration | None, frame: str | None = None, poin
     ``frame`` ``"reference"`` (default with a fitted registration or tool) applies the registration,
     ``"array"`` keeps the array frame; ``point`` ``"tracked"`` (default likewise) reports the tracked
     point and axis, ``"magnet"`` the magnet's centre and magnetic axis. Returns the solution with
-    position and axis replaced (uncertainties are rotation invariant) and a description for headers.
+    position and axis replaced (uncertainties are rotation invariant) and a description for headers
+    (``solution=None``: the description only).
     """
     import dataclasses
 
@@ -342,7 +343,7 @@ def user_frame(solution, cal: Calibration | None, frame: str | None = None, poin
     frame = frame or ("reference" if has else "array")
     point = point or ("tracked" if has else "magnet")
     desc = f"{frame} frame, {'tracked point and axis' if point == 'tracked' else 'magnet centre and axis'}"
-    if not has or (frame, point) == ("array", "magnet"):
+    if solution is None or not has or (frame, point) == ("array", "magnet"):
         return solution, desc
     f = cal.frame
     if frame == "array":  # the tool geometry only
