@@ -184,6 +184,26 @@ def case_a(tmp, seed):
         drift_ut=0.2,
     )
     s = tracked_case(tmp, "a", layout, P, A, errors, rng, "auto", "median ≤ 1.0 mm, p90 ≤ 5 mm, ≤ 5 gross of 324")
+    everything = "offset,affine,positions,moment,tilt,registration,tool,background"
+    rows = [str(tmp / "a_s_even.csv"), str(tmp / "a_t_even.csv")]
+    _, secs = run_cli(
+        [
+            "calibrate",
+            "--layout",
+            str(tmp / "a.toml"),
+            "--samples",
+            rows[0],
+            "--truth",
+            rows[1],
+            "--out",
+            str(tmp / "a_all.toml"),
+            "--fit",
+            everything,
+            "--noise",
+            "layout",
+        ]
+    )
+    print(f"  everything on, one fit (--fit {everything}), 324 frames × 41 sensors: {secs:.1f} s (goal < 60 s)")
     print(
         f"  verdict: median {'OK' if s['median'] <= 1.0 else 'MISSED'}, p90 {'OK' if s['p90'] <= 5 else 'MISSED'}, "
         f"gross {'OK' if s['gross'] <= 5 else 'MISSED'}"

@@ -325,3 +325,44 @@ def test_replay_reports_the_reference_frame_with_a_registration(tmp_path):
     q, b = frame.to_reference(p, a)
     np.testing.assert_allclose(np.column_stack([ref["x"], ref["y"], ref["z"]]) * 1e-3, q, atol=2e-8)
     np.testing.assert_allclose(np.column_stack([ref["mx"], ref["my"], ref["mz"]]), b, atol=2e-7)
+
+
+def test_simulate_cli_tracked_setup(tmp_path):
+    """`magloc simulate` with a registration and a tool: the truth is the tracker's, 15 mm from the magnet's."""
+    from pathlib import Path
+
+    from magloc.samples import read_truth
+
+    data = Path(__file__).resolve().parents[1] / "data"
+    argv = [
+        "simulate",
+        "--layout",
+        str(data / "grid4x5.toml"),
+        "--path",
+        "random:-30,-30,20:30,30,50",
+        "--axis",
+        "random",
+    ]
+    extra = ["--steps", "50", "--registration", "1.5,15", "--tool-offset", "6", "--drift", "0.3", "--seed", "4"]
+    out = [*argv, *extra, "--out", str(tmp_path / "s.csv")]
+    assert main([*out, "--truth", str(tmp_path / "t.csv")]) == 0
+    assert (
+        main(
+            [
+                *argv,
+                "--steps",
+                "50",
+                "--seed",
+                "4",
+                "--layout-noise",
+                "--out",
+                str(tmp_path / "s0.csv"),
+                "--truth",
+                str(tmp_path / "t0.csv"),
+            ]
+        )
+        == 0
+    )
+    shifted, plain = read_truth(tmp_path / "t.csv"), read_truth(tmp_path / "t0.csv")
+    d = np.linalg.norm(shifted.position - plain.position, axis=1)
+    assert np.all((d > 0.005) & (d < 0.025))  # 15 mm shift, 1.5° turn over ≤ 60 mm, 6 mm tool
