@@ -31,8 +31,9 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.acceptance import BAD_FIT, MAX_REDUCED_CHI2, MIN_SIGNAL_CHI2, NO_MAGNET, OUTSIDE, visible_distance
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.magnets import block_size, joint_names, predict_joint, predict_joint_and_jacobian
-from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame
+from magloc.localize.lm_single import lm_single_joint
+from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
+from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 from magloc.localize.pose import Unknowns, exp_axis
 from magloc.localize.solver import TERMINATION_MESSAGES, cold_solve, levenberg_marquardt
 
@@ -278,6 +279,18 @@ def joint_lm(
     K = layout.n_magnets
     b = block_size(unknowns)
     N = check_unknowns(layout, unknowns)
+    if F == 1 and unknowns.n == 5 and background is None and all(m.model == "dipole" for m in layout.magnets):
+        return _joint_single(
+            layout,
+            field[0],
+            position,
+            axis,
+            moment,
+            valid,
+            max_inflation,
+            unknowns,
+            lm_kw={"max_iter": max_iter, "ftol": ftol, "xtol": xtol},
+        )
     pos = np.array(position, float).reshape(F, K, 3)
     ax = np.array(axis, float).reshape(F, K, 3)
     ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
@@ -365,6 +378,48 @@ def joint_lm(
         chi2=2 * cost,
         dof=n_valid - N,
         iterations=iters,
+        status=status,
+        names=joint_names(K, unknowns, layout.magnet_labels),
+        labels=layout.magnet_labels,
+    )
+
+
+def _joint_single(layout, field, position, axis, moment, valid, max_inflation, unknowns, lm_kw) -> JointSolution:
+    """One frame, poses only, point dipoles: :func:`magloc.localize.lm_single.lm_single_joint`."""
+    K = layout.n_magnets
+    mom = layout.moments if moment is None else np.asarray(moment, float).reshape(K)
+    out = lm_single_joint(
+        layout,
+        field,
+        np.asarray(position, float).reshape(K, 3),
+        np.asarray(axis, float).reshape(K, 3),
+        mom,
+        None if valid is None else np.asarray(valid, bool).reshape(-1),
+        **lm_kw,
+    )
+    cov = out["covariance"]
+    infl = np.ones((1, K))
+    if K > 1 and np.all(np.isfinite(cov)):
+        with np.errstate(all="ignore"):
+            A = np.linalg.inv(cov[0])
+            for k in range(K):
+                sl = slice(5 * k, 5 * k + 5)
+                alone = np.linalg.inv(A[sl, sl])
+                infl[0, k] = np.sqrt(np.trace(cov[0, sl, sl][:3, :3]) / np.trace(alone[:3, :3]))
+    status = out["status"].copy()
+    if status[0] > 0 and not infl.max() <= max_inflation:
+        status[0] = ILL_CONDITIONED
+    return JointSolution(
+        position=out["position"].reshape(1, K, 3),
+        axis=out["axis"].reshape(1, K, 3),
+        moment=mom.reshape(1, K).copy(),
+        background=np.zeros((1, 3)),
+        covariance=cov,
+        inflation=infl,
+        residual_rms=out["residual_rms"],
+        chi2=out["chi2"],
+        dof=out["dof"],
+        iterations=out["iterations"],
         status=status,
         names=joint_names(K, unknowns, layout.magnet_labels),
         labels=layout.magnet_labels,
@@ -631,12 +686,13 @@ def solve_joint(
     return JointSolution.concatenate(parts)
 
 
-def accept_joint(sol: JointSolution, layout: Layout, field, valid=None) -> JointSolution:
+def accept_joint(sol: JointSolution, layout: Layout, field, valid=None, *, visible=None) -> JointSolution:
     """:mod:`magloc.localize.acceptance` for K magnets: a converged frame keeps its status only if
     **every** magnet is needed (removing it raises chi² by at least ``MIN_SIGNAL_CHI2``: else
     ``NO_MAGNET``, the sign of a layout with more magnets than the field holds), every magnet lies
-    within the visible volume (``OUTSIDE``), and ``chi2/dof ≤ MAX_REDUCED_CHI2`` (``BAD_FIT``, the
-    sign of fewer magnets than the field holds, among others)."""
+    within the visible volume (``OUTSIDE``; ``visible`` m, default
+    :func:`magloc.localize.acceptance.visible_distance`), and ``chi2/dof ≤ MAX_REDUCED_CHI2``
+    (``BAD_FIT``, the sign of fewer magnets than the field holds, among others)."""
     field = np.asarray(field, float)
     F, K = sol.position.shape[:2]
     status = np.array(sol.status, int, copy=True)
@@ -644,24 +700,17 @@ def accept_joint(sol: JointSolution, layout: Layout, field, valid=None) -> Joint
     if not ok.any():
         return sol
     w, bw = _whiten(layout, field, valid)
-    lay1 = layout.single(0)
     with np.errstate(all="ignore"):
-        full = predict_joint(layout, sol.position, sol.axis, sol.moment, sol.background).reshape(F, -1) * w
-        r = bw - full
-        gains = np.empty((F, K))
-        for k in range(K):
-            pk = predict_joint(
-                lay1.replace(magnets=(layout.magnets[k],)),
-                sol.position[:, k : k + 1],
-                sol.axis[:, k : k + 1],
-                sol.moment[:, k : k + 1],
-            )
-            rk = r + pk.reshape(F, -1) * w
-            gains[:, k] = np.einsum("fm,fm->f", rk, rk) - sol.chi2
+        each = each_field(layout, sol.position, sol.axis, sol.moment).reshape(F, K, -1) * w[:, None, :]
+        bg = to_sensor_frame(np.broadcast_to(sol.background[:, None, :], (F, layout.n_sensors, 3)), layout.rotations)
+        r = bw - each.sum(axis=1) - bg.reshape(F, -1) * w
+        rk = r[:, None, :] + each
+        gains = np.einsum("fkm,fkm->fk", rk, rk) - sol.chi2[:, None]
         d = np.linalg.norm(sol.position[:, :, None, :] - layout.positions[None, None], axis=-1).min(axis=2)
         red = sol.chi2 / np.maximum(sol.dof, 1)
+    visible = visible_distance(layout) if visible is None else visible
     no_magnet = ok & ~(gains.min(axis=1) >= MIN_SIGNAL_CHI2)
-    outside = ok & ~no_magnet & ~(d.max(axis=1) <= visible_distance(layout))
+    outside = ok & ~no_magnet & ~(d.max(axis=1) <= visible)
     bad = ok & ~no_magnet & ~outside & ~(red <= MAX_REDUCED_CHI2)
     status[no_magnet], status[outside], status[bad] = NO_MAGNET, OUTSIDE, BAD_FIT
     if np.array_equal(status, sol.status):

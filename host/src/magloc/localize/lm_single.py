@@ -14,7 +14,7 @@ import numpy as np
 
 from magloc.localize.model import _K
 
-__all__ = ["lm_single"]
+__all__ = ["lm_single", "lm_single_joint", "weighted_dipoles"]
 
 _LAMBDA0 = 1e-3  # must match magloc.localize.solver
 _LAMBDA_MAX = 1e10
@@ -91,8 +91,32 @@ def lm_single(
         return _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol)
 
 
+def lm_single_joint(
+    layout, field, position, axis, moments, valid=None, *, max_iter: int = 100, ftol: float = 1e-9, xtol: float = 1e-3
+):
+    """:func:`lm_single` for K point dipoles at once (the joint tracker's fast path).
+
+    ``position``, ``axis`` (K, 3), ``moments`` (K,) A·m² fixed. Returns the arrays of a one-frame
+    joint fit: ``position (1,K,3), axis (1,K,3), covariance (1,5K,5K), residual_rms, chi2, dof,
+    iterations, status (1,)``, the parameters magnet-major as :mod:`magloc.localize.magnets`.
+    """
+    with np.errstate(all="ignore"):
+        return _lm_single(layout, field, position, axis, moments, valid, max_iter, ftol, xtol)
+
+
+def weighted_dipoles(s, rot, P, U, KM, w):
+    """Summed weighted prediction (3S,), Jacobian (3S, 5K) and the K tangent bases."""
+    pred, cols, bases = 0.0, [], []
+    for k in range(len(KM)):
+        b, j, e = _model(s, rot, P[k], U[k], KM[k], w)
+        pred = pred + b
+        cols.append(j)
+        bases.append(e)
+    return pred, (cols[0] if len(cols) == 1 else np.concatenate(cols, axis=1)), bases
+
+
 def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol):
-    """The body of :func:`lm_single`."""
+    """The body of :func:`lm_single` and :func:`lm_single_joint` (K magnets; K = 1 for the former)."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
     field = np.asarray(field, float)
@@ -104,13 +128,16 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
     meas_w = (np.where(finite, field, 0.0) * w).reshape(-1)
     wf = w.reshape(-1)
     n_valid = int(np.count_nonzero(wf))
-    p = np.array(position, float).reshape(3)
-    u = np.array(axis, float).reshape(3)
-    u /= np.sqrt(u @ u)
-    km = _K * float(moment)
-    status = -2 if n_valid < 5 else 0
+    mom = np.asarray(moment, float).reshape(-1)
+    K = mom.size
+    p = np.array(position, float).reshape(K, 3)
+    u = np.array(axis, float).reshape(K, 3)
+    u /= np.sqrt((u * u).sum(axis=1))[:, None]
+    km = [_K * float(m) for m in mom]
+    n = 5 * K
+    status = -2 if n_valid < n else 0
     iters = 0
-    pred, J, basis = _model(s, rot, p, u, km, w)
+    pred, J, basis = weighted_dipoles(s, rot, p, u, km, w)
     r = meas_w - pred
     cost = 0.5 * (r @ r)
     if status == 0 and not np.isfinite(cost):
@@ -129,12 +156,15 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
         if fresh and np.sqrt(abs(step @ A @ step)) < xtol:
             status = 2  # converged: the remaining step is below xtol standard deviations
             break
-        t_p = p + step[:3]
-        v = step[3] * basis[0] + step[4] * basis[1]
-        ang = np.sqrt(v @ v)
-        t_u = np.cos(ang) * u + (np.sin(ang) / ang if ang > 0 else 1.0) * v
-        t_u /= np.sqrt(t_u @ t_u)
-        pred_t, J_t, basis_t = _model(s, rot, t_p, t_u, km, w)
+        st = step.reshape(K, 5)
+        t_p = p + st[:, :3]
+        t_u = np.empty_like(u)
+        for k in range(K):
+            v = st[k, 3] * basis[k][0] + st[k, 4] * basis[k][1]
+            ang = np.sqrt(v @ v)
+            t = np.cos(ang) * u[k] + (np.sin(ang) / ang if ang > 0 else 1.0) * v
+            t_u[k] = t / np.sqrt(t @ t)
+        pred_t, J_t, basis_t = weighted_dipoles(s, rot, t_p, t_u, km, w)
         r_t = meas_w - pred_t
         cost_t = 0.5 * (r_t @ r_t)
         iters += 1
@@ -162,13 +192,13 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
     resid = r / np.where(wf > 0, wf, 1.0)
     rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan
     return {
-        "position": p[None],
-        "axis": u[None],
-        "moment": np.array([float(moment)]),
+        "position": p if K == 1 else p[None],
+        "axis": u if K == 1 else u[None],
+        "moment": mom.copy() if K == 1 else mom[None].copy(),
         "covariance": cov[None],
         "residual_rms": np.array([rms]),
         "chi2": np.array([2 * cost]),
-        "dof": np.array([n_valid - 5]),
+        "dof": np.array([n_valid - n]),
         "iterations": np.array([iters]),
         "status": np.array([status]),
     }

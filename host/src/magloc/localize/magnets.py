@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.localize.fields import magnet_jacobian
-from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.fields import magnet_field, magnet_jacobian
+from magloc.localize.model import dipole_field, dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 from magloc.localize.pose import Unknowns, pose_columns
 
-__all__ = ["block_size", "joint_names", "magnet_fields", "predict_joint", "predict_joint_and_jacobian"]
+__all__ = ["block_size", "each_field", "joint_names", "magnet_fields", "predict_joint", "predict_joint_and_jacobian"]
 
 
 def block_size(unknowns: Unknowns) -> int:
@@ -58,6 +58,22 @@ def magnet_fields(layout, position, axis, moment):
         for k, spec in enumerate(layout.magnets)
     ]
     return tuple(np.stack([p[i] for p in parts], axis=1) for i in range(4))
+
+
+def each_field(layout, position, axis, moment):
+    """Each magnet's field alone ``(F, K, S, 3)`` T in sensor axes (no background), for ``position``,
+    ``axis`` (F, K, 3) and ``moment`` (F, K)."""
+    if all(m.model == "dipole" for m in layout.magnets):
+        B = dipole_field(layout.positions, position, axis, moment)
+    else:
+        B = np.stack(
+            [
+                magnet_field(spec, layout.positions, position[:, k], axis[:, k], moment[:, k])
+                for k, spec in enumerate(layout.magnets)
+            ],
+            axis=1,
+        )
+    return to_sensor_frame(B, layout.rotations)
 
 
 def predict_joint(layout, position, axis, moment, background=None):

@@ -30,7 +30,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
+from magloc.localize.lm_single import weighted_dipoles
 from magloc.localize.magnets import predict_joint_and_jacobian
+from magloc.localize.model import _K
 from magloc.localize.pose import Unknowns, exp_axis, tangent_basis
 
 __all__ = ["MOTIONS", "MotionModel", "CVFilter", "posterior_bound"]
@@ -102,6 +104,9 @@ class CVFilter:
         self._w = np.broadcast_to(1.0 / layout.noise[:, None], (layout.n_sensors, 3)).reshape(-1)
         self._pi = _pose_index(self.K)
         self._unk = Unknowns()
+        self._fast = all(m.model == "dipole" for m in layout.magnets)  # the tracker's single-frame model
+        self._km = [_K * m.moment for m in layout.magnets]
+        self._cache: dict = {}
         self.initialized = False
 
     def start(self, position, axis, pose_cov, *, sigma_v: float = 0.5, sigma_w: float = 10.0) -> None:
@@ -132,7 +137,12 @@ class CVFilter:
         new_u /= np.linalg.norm(new_u, axis=-1, keepdims=True)
         self.w = rate * (np.cos(ang) * dirn - np.sin(ang) * self.u)  # parallel transport along the circle
         self.u = new_u
-        F, Q = self.model.transition(dt, K)
+        key = round(dt, 9)
+        if key not in self._cache:
+            if len(self._cache) > 16:
+                self._cache.clear()
+            self._cache[key] = self.model.transition(dt, K)
+        F, Q = self._cache[key]
         # express the axis blocks in the new tangent basis (projection of the old basis onto the new)
         n1, n2 = tangent_basis(self.u)
         T = np.eye(_NS * K)
@@ -147,25 +157,25 @@ class CVFilter:
         """MAP update with one frame ``field`` (S, 3) T. Returns ``(chi2_meas, n_valid)``: the weighted
         measurement residual at the updated pose and the number of valid components."""
         K = self.K
-        w = self._w if valid is None else self._w * np.repeat(np.asarray(valid, bool), 3)
-        b = np.asarray(field, float).reshape(-1)
-        finite = np.isfinite(b)
+        field = np.asarray(field, float).reshape(-1, 3)
+        w = np.broadcast_to(self._w.reshape(-1, 3), field.shape)
+        if valid is not None:
+            w = w * np.asarray(valid, bool)[:, None]
+        finite = np.isfinite(field)
         w = np.where(finite, w, 0.0)
-        bw = np.where(finite, b, 0.0) * w
+        bw = (np.where(finite, field, 0.0) * w).reshape(-1)
         p0, u0, v0, w0 = self.p, self.u, self.v, self.w
         e1, e2 = tangent_basis(u0)
         Pinv = np.linalg.inv(self.P)
         delta = np.zeros(_NS * K)
         pi = self._pi
-        mom = self.layout.moments[None]
-        for _ in range(self.iterations):
+        for it in range(self.iterations):
             d = delta.reshape(K, _NS)
             p = p0 + d[:, 0:3]
-            u = exp_axis(u0, d[:, 6:8], (e1, e2))
-            pred, jac = predict_joint_and_jacobian(self.layout, p[None], u[None], mom, None, self._unk)
-            r = bw - pred.reshape(-1) * w
-            H = jac.reshape(-1, 5 * K) * w[:, None]
-            # the Jacobian is in the tangent basis at u, the state's in the basis at u0: equal to first order
+            u = u0 if it == 0 else exp_axis(u0, d[:, 6:8], (e1, e2))
+            # the Jacobian's axis columns are in the tangent basis at u, the state's at u0: equal to first order
+            pred, H, _ = self._model(p, u, w)
+            r = bw - pred
             A = Pinv.copy()
             A[np.ix_(pi, pi)] += H.T @ H
             g = np.zeros(_NS * K)
@@ -176,11 +186,21 @@ class CVFilter:
         self.v = v0 + d[:, 3:6]
         self.u = exp_axis(u0, d[:, 6:8], (e1, e2))
         self.w = w0 + d[:, 8:9] * e1 + d[:, 9:10] * e2
-        self.P = np.linalg.inv(A)
-        self.P = 0.5 * (self.P + self.P.T)
-        pred, _ = predict_joint_and_jacobian(self.layout, self.p[None], self.u[None], mom, None, self._unk)
-        r = bw - pred.reshape(-1) * w
+        P = np.linalg.inv(A)
+        self.P = 0.5 * (P + P.T)
+        pred, _, _ = self._model(self.p, self.u, w)
+        r = bw - pred
         return float(r @ r), int(np.count_nonzero(w))
+
+    def _model(self, p, u, w):
+        """Weighted summed prediction (3S,) and Jacobian (3S, 5K) at poses ``p``, ``u`` (K, 3)."""
+        if self._fast:
+            return weighted_dipoles(self.layout.positions, self.layout.rotations, p, u, self._km, w)
+        pred, jac = predict_joint_and_jacobian(
+            self.layout, p[None], u[None], self.layout.moments[None], None, self._unk
+        )
+        wf = w.reshape(-1)
+        return pred.reshape(-1) * wf, jac.reshape(wf.size, -1) * wf[:, None], None
 
     def pose_covariance(self) -> np.ndarray:
         """(5K, 5K) covariance of the pose entries (the fit's parameter order)."""

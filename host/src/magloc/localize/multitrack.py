@@ -22,6 +22,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from magloc.errors import InputError
+from magloc.localize.acceptance import visible_distance
 from magloc.localize.coldstart import ColdStart
 from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, cold_joint, joint_lm
 from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
@@ -93,6 +94,7 @@ class MultiTracker:
             if layout.n_magnets > 1
             else None
         )
+        self._visible = visible_distance(layout)
         self.motion = motion
         self.filter = CVFilter(layout, model or MotionModel()) if motion == "cv" else None
         self.dt = float(dt)
@@ -174,7 +176,9 @@ class MultiTracker:
             self.stats.filter_restarts += 1
             filt.initialized = False
         predicted = None if self._prev is None else self._prev.position[0]
-        sol = accept_joint(self._assign(self._fit(fr, vf, predicted), predicted), self.layout, fr, vf)
+        sol = accept_joint(
+            self._assign(self._fit(fr, vf, predicted), predicted), self.layout, fr, vf, visible=self._visible
+        )
         if sol.status[0] > 0:
             self._remember(sol)
             if filt is not None:
