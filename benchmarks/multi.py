@@ -1,0 +1,266 @@
+"""Several magnets and the motion filter: accuracy against the Cramér-Rao bounds, identity, cost.
+
+Every figure is printed beside its goal (issue 13), measured in this one run. Simulated data: the
+4×5 grid (30 mm pitch), 2 mm × 2 mm cylinders with Br = 1.3 T as point dipoles, 0.2 µT noise/axis.
+
+    .venv/bin/python benchmarks/multi.py                 # default sizes (several minutes on 2 cores)
+    .venv/bin/python benchmarks/multi.py --frames 10000  # the issue's 10,000 cold-start frames per K
+    .venv/bin/python benchmarks/multi.py --quick         # a smoke run
+
+Sections: (1) K = 2, 3 cold starts, magnets 20–60 mm up and ≥ 40 mm apart: RMS error per magnet
+against the joint CRLB, gross errors; (2) tracking on paths that do not cross: identity swaps;
+(3) crossing paths: swaps without and with the filter; (4) the constant-velocity filter on the
+demo's circle and on a random-acceleration path: RMS error against the single-frame CRLB and the
+filter's posterior bound; (5) cost per frame: K = 2 tracking and one filtered step against today's
+single-magnet tracker.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import time
+
+import numpy as np
+
+from magloc.layout import Layout, MagnetSpec
+from magloc.localize.crlb import crlb
+from magloc.localize.joint import solve_joint
+from magloc.localize.magnets import predict_joint, predict_joint_and_jacobian
+from magloc.localize.metrics import angle_error
+from magloc.localize.model import moment_from_cylinder
+from magloc.localize.motion import MotionModel, posterior_bound
+from magloc.localize.multitrack import MultiTracker
+from magloc.localize.pose import Unknowns
+from magloc.localize.solver import Tracker
+from magloc.sim.paths import circle, line
+
+NOISE = 0.2e-6
+M = moment_from_cylinder(1.3, 2e-3, 2e-3)
+RATE = 50.0  # Hz
+
+
+def layout_k(K: int) -> Layout:
+    return Layout.grid(4, 5, 0.030, noise=NOISE, moment=M, magnets=tuple(MagnetSpec(M) for _ in range(K)))
+
+
+def draw(rng, F, K, sep=0.040):
+    """F frames of K magnets over the board, 20–60 mm up, pairwise ≥ sep apart, random axes."""
+    out = np.empty((F, K, 3))
+    n = 0
+    while n < F:
+        p = np.column_stack([rng.uniform(-0.045, 0.045, K), rng.uniform(-0.060, 0.060, K), rng.uniform(0.02, 0.06, K)])
+        if all(np.linalg.norm(p[i] - p[j]) >= sep for i, j in itertools.combinations(range(K), 2)):
+            out[n] = p
+            n += 1
+    ax = rng.normal(size=(F, K, 3))
+    return out, ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+
+
+def measure(lay, pos, ax, rng):
+    F, K = pos.shape[:2]
+    return predict_joint(lay, pos, ax, np.full((F, K), M)) + rng.normal(size=(F, lay.n_sensors, 3)) * NOISE
+
+
+def joint_crlb(lay, pos, ax):
+    """(F, K) joint-CRLB position RMS per magnet, m."""
+    F, K = pos.shape[:2]
+    _, jac = predict_joint_and_jacobian(lay, pos, ax, np.full((F, K), M), None, Unknowns())
+    J = jac.reshape(F, -1, 5 * K) / NOISE
+    C = np.linalg.inv(np.einsum("fmi,fmj->fij", J, J))
+    return np.stack([np.sqrt(np.einsum("fii->f", C[:, 5 * k : 5 * k + 3, 5 * k : 5 * k + 3])) for k in range(K)], 1)
+
+
+def match(est, pos):
+    """Best permutation per frame (equal moments: a cold start's labels are a convention): (F, K) index."""
+    F, K = pos.shape[:2]
+    perms = np.array(list(itertools.permutations(range(K))))
+    cost = np.stack([np.linalg.norm(est[:, p] - pos, axis=-1).sum(1) for p in perms], 1)
+    return perms[np.argmin(np.nan_to_num(cost, nan=np.inf), axis=1)]
+
+
+def cold_section(K, F, rng):
+    lay = layout_k(K)
+    pos, ax = draw(rng, F, K)
+    b = measure(lay, pos, ax, rng)
+    t0 = time.perf_counter()
+    sol = solve_joint(lay, b, chunk=250)
+    dt = time.perf_counter() - t0
+    perm = match(sol.position, pos)
+    rows = np.arange(F)[:, None]
+    est_p, est_a = sol.position[rows, perm], sol.axis[rows, perm]
+    err = np.linalg.norm(est_p - pos, axis=-1)
+    ang = np.degrees(angle_error(est_a.reshape(-1, 3), ax.reshape(-1, 3))).reshape(F, K)
+    bound = joint_crlb(lay, pos, ax)
+    gross = int(np.count_nonzero(~((err <= 0.010) & (ang <= 20)).all(axis=1)))
+    print(f"\nK = {K}: {F} cold-start frames ({F / dt:.1f} frames/s on this machine, {dt:.0f} s)")
+    for k in range(K):
+        rms, crb = np.sqrt(np.mean(err[:, k] ** 2)), np.sqrt(np.mean(bound[:, k] ** 2))
+        print(
+            f"  magnet {k}: RMS error {rms * 1e3:6.3f} mm, joint CRLB RMS {crb * 1e3:6.3f} mm, "
+            f"ratio {rms / crb:5.3f}  (goal <= 1.1)"
+        )
+    print(f"  gross errors (> 10 mm or > 20 deg): {gross} of {F} frames  (goal 0)")
+    print(f"  frames without a pose: {int(np.count_nonzero(sol.status <= 0))}")
+
+
+def truth_swaps(est, pos):
+    """Identity swaps against the truth: frames where the best match of labels to magnets changes."""
+    perm = match(est, pos)
+    return int(np.count_nonzero(np.any(perm[1:] != perm[:-1], axis=1)))
+
+
+def run_tracker(lay, b, t, **kw):
+    tr = MultiTracker(lay, dt=1 / RATE, **kw)
+    est = np.array([tr.update(b[f], t=t[f]).position[0] for f in range(len(b))])
+    return est, tr.stats
+
+
+def identity_section(rng, n):
+    print(f"\ntracking, paths that do not cross ({n} frames at {RATE:g} Hz)")
+    paths = {
+        2: [circle([0, -0.030, 0.035], 0.015, n), circle([0, 0.030, 0.045], 0.015, n)],
+        3: [
+            circle([-0.02, -0.035, 0.030], 0.012, n),
+            circle([0.02, 0.0, 0.045], 0.012, n),
+            circle([-0.02, 0.040, 0.035], 0.012, n),
+        ],
+    }
+    for K, ps in paths.items():
+        lay = layout_k(K)
+        pos = np.stack([p.position for p in ps], 1)
+        ax = np.stack([p.axis for p in ps], 1)
+        b = measure(lay, pos, ax, rng)
+        est, st = run_tracker(lay, b, ps[0].t)
+        print(f"  K = {K}: identity swaps against the truth {truth_swaps(est, pos)} (goal 0); tracker: {st.summary()}")
+
+
+def crossing_section(rng, n):
+    print(f"\ncrossing paths (K = 2, {n} frames): two magnets cross at the same height, 1 s apart in x")
+    lay = layout_k(2)
+    a = line([-0.045, -0.040, 0.035], [0.045, 0.040, 0.035], n)
+    b_ = line([0.045, -0.040, 0.035], [-0.045, 0.040, 0.035], n, axis=(1.0, 0.0, 0.0))
+    pos = np.stack([a.position, b_.position], 1)
+    ax = np.stack([a.axis, b_.axis], 1)
+    b = measure(lay, pos, ax, rng)
+    for motion in ("none", "cv"):
+        est, st = run_tracker(lay, b, a.t, motion=motion, model=MotionModel(accel=0.05, angular=0.5))
+        print(
+            f"  --motion {motion:4s}: identity swaps against the truth {truth_swaps(est, pos)}; tracker: {st.summary()}"
+        )
+
+
+def random_accel_path(rng, n, accel, z=0.040):
+    """A path driven by white acceleration of spectral density accel² (the cv model holds), kept over the board."""
+    dt = 1 / RATE
+    p = np.array([0.0, 0.0, z])
+    v = np.zeros(3)
+    out = np.empty((n, 3))
+    for k in range(n):
+        a = rng.normal(size=3) * accel / np.sqrt(dt) - 2.0 * v - 4.0 * (p - [0, 0, z])  # weak pull to the centre
+        v = v + a * dt
+        p = p + v * dt
+        out[k] = p
+    ax = np.gradient(out, axis=0)
+    ax /= np.linalg.norm(ax, axis=1, keepdims=True)
+    return out, ax
+
+
+def filter_section(rng, n, accel, angular):
+    print(f"\nthe constant-velocity filter (K = 1, {n} frames at {RATE:g} Hz, first 100 frames excluded)")
+    lay = layout_k(1)
+    model = MotionModel(accel=accel, angular=angular)
+    demo = circle([0, 0, 0.040], 0.030, int(10 * RATE))  # the demo's path: circle:0,0,40:30, 10 s per pass
+    reps = max(1, n // len(demo))
+    cases = {
+        "demo circle (0,0,40) r 30 mm, 10 s/pass": (np.tile(demo.position, (reps, 1)), np.tile(demo.axis, (reps, 1))),
+        f"random acceleration ({accel:g} m/s^2/sqrt(Hz))": random_accel_path(rng, n, accel),
+    }
+    print(f"  process noise: accel {accel:g} m/s^2/sqrt(Hz), angular {angular:g} rad/s^2/sqrt(Hz)")
+    for name, (pos, ax) in cases.items():
+        F = len(pos)
+        t = np.arange(F) / RATE
+        b = measure(lay, pos[:, None], ax[:, None], rng)
+        sl = slice(100, None)
+        single = np.sqrt(np.mean(crlb(lay, pos, ax).position_rms[sl] ** 2))
+        pcrb, _ = posterior_bound(lay, pos[:, None], ax[:, None], 1 / RATE, model)
+        pcrb = np.sqrt(np.mean(pcrb[sl, 0] ** 2))
+        res = {}
+        for motion in ("none", "cv"):
+            est, _ = run_tracker(lay, b, t, motion=motion, model=model)
+            res[motion] = np.sqrt(np.mean(np.sum((est[:, 0] - pos) ** 2, axis=1)[sl]))
+        print(f"  {name}:")
+        print(
+            f"    single-frame CRLB RMS {single * 1e3:6.3f} mm; filter posterior bound (PCRB) RMS {pcrb * 1e3:6.3f} mm"
+        )
+        print(
+            f"    --motion none: RMS error {res['none'] * 1e3:6.3f} mm = {res['none'] / single:5.3f} x single CRLB"
+        )
+        print(
+            f"    --motion cv:   RMS error {res['cv'] * 1e3:6.3f} mm = {res['cv'] / single:5.3f} x single-frame CRLB "
+            f"(goal <= 0.7), {res['cv'] / pcrb:5.3f} x PCRB"
+        )
+
+
+def timed(fn, frames):
+    lat = np.empty(len(frames))
+    for k, f in enumerate(frames):
+        t0 = time.perf_counter()
+        fn(f)
+        lat[k] = time.perf_counter() - t0
+    return lat[5:]  # the first frames include the cold start
+
+
+def cost_section(rng, n):
+    print(f"\ncost per frame ({n} frames each, measured interleaved in one loop on this machine)")
+    p1 = circle([0, -0.030, 0.035], 0.015, n)
+    p2 = circle([0, 0.030, 0.045], 0.015, n)
+    lay1, lay2 = layout_k(1), layout_k(2)
+    b1 = measure(lay1, p1.position[:, None], p1.axis[:, None], rng)
+    b2 = measure(lay2, np.stack([p1.position, p2.position], 1), np.stack([p1.axis, p2.axis], 1), rng)
+    # today's single-magnet tracker with the live pipeline's settings (xtol 0.05)
+    trackers = {
+        "single-magnet Tracker (today)": (Tracker(lay1, xtol=0.05), b1, lambda tr, f: tr.update(f)),
+        "K = 2 MultiTracker": (MultiTracker(lay2, xtol=0.05), b2, lambda tr, f: tr.update(f)),
+        "K = 1 filtered step (--motion cv)": (
+            MultiTracker(lay1, motion="cv", dt=1 / RATE),
+            b1,
+            lambda tr, f: tr.update(f),
+        ),
+    }
+    lat = {k: np.empty(n) for k in trackers}
+    for i in range(n):  # interleaved, so load changes hit all three alike
+        for name, (tr, b, fn) in trackers.items():
+            t0 = time.perf_counter()
+            fn(tr, b[i])
+            lat[name][i] = time.perf_counter() - t0
+    stats = {k: (np.median(v[5:]), np.percentile(v[5:], 99)) for k, v in lat.items()}
+    base = stats["single-magnet Tracker (today)"]
+    for name, (med, p99) in stats.items():
+        print(f"  {name:34s} median {med * 1e3:6.3f} ms  p99 {p99 * 1e3:7.3f} ms  (p99 {p99 / base[1]:5.2f} x today's)")
+    print("  goals: K = 2 p99 <= 2 x the single-magnet figure; one filtered step p99 <= today's tracking p99")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=2000, help="cold-start frames per K (the issue asks 10,000)")
+    ap.add_argument("--track-frames", type=int, default=1500, help="frames per tracking case")
+    ap.add_argument("--accel", type=float, default=0.02, help="filter process noise, m/s^2/sqrt(Hz)")
+    ap.add_argument("--angular", type=float, default=0.3, help="filter axis process noise, rad/s^2/sqrt(Hz)")
+    ap.add_argument("--quick", action="store_true", help="small sizes (a smoke run)")
+    ap.add_argument("--seed", type=int, default=13)
+    args = ap.parse_args(argv)
+    if args.quick:
+        args.frames, args.track_frames = 100, 300
+    rng = np.random.default_rng(args.seed)
+    print(f"layout 4x5 grid, 30 mm pitch; moment {M:.4e} A m^2 each; noise {NOISE * 1e6:g} uT; seed {args.seed}")
+    for K in (2, 3):
+        cold_section(K, args.frames, rng)
+    identity_section(rng, args.track_frames)
+    crossing_section(rng, min(args.track_frames, 500))
+    filter_section(rng, args.track_frames, args.accel, args.angular)
+    cost_section(rng, args.track_frames)
+
+
+if __name__ == "__main__":
+    main()
