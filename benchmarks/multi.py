@@ -193,9 +193,7 @@ def filter_section(rng, n, accel, angular):
         print(
             f"    single-frame CRLB RMS {single * 1e3:6.3f} mm; filter posterior bound (PCRB) RMS {pcrb * 1e3:6.3f} mm"
         )
-        print(
-            f"    --motion none: RMS error {res['none'] * 1e3:6.3f} mm = {res['none'] / single:5.3f} x single CRLB"
-        )
+        print(f"    --motion none: RMS error {res['none'] * 1e3:6.3f} mm = {res['none'] / single:5.3f} x single CRLB")
         print(
             f"    --motion cv:   RMS error {res['cv'] * 1e3:6.3f} mm = {res['cv'] / single:5.3f} x single-frame CRLB "
             f"(goal <= 0.7), {res['cv'] / pcrb:5.3f} x PCRB"
