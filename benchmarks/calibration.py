@@ -33,7 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 from magloc.cli import main as magloc  # noqa: E402
 from magloc.layout import Layout, dump_layout, load_layout  # noqa: E402
 from magloc.localize.crlb import crlb  # noqa: E402
-from magloc.localize.fields import magnet_field  # noqa: E402
+from magloc.localize.fields import MagnetSpec, magnet_field  # noqa: E402
 from magloc.localize.solver import levenberg_marquardt  # noqa: E402
 from magloc.samples import read_poses, read_truth  # noqa: E402
 from magloc.sim.tracked import SetupErrors, simulate_tracked  # noqa: E402
@@ -244,10 +244,10 @@ def case_b(tmp, seed):
 def case_c(tmp, seed):
     rng = np.random.default_rng(seed + 2)
     base = load_layout(GRID)
-    cyl = base.replace(
-        moment=0.1, magnet_model="cylinder", magnet_dimensions=(5e-3, 5e-3), magnet_diameter=5e-3, magnet_length=5e-3
-    )
-    dip = base.replace(moment=0.1)
+    spec = MagnetSpec(moment=0.1, model="cylinder", dimensions=(5e-3, 5e-3))
+    cyl = base.replace(magnets=(spec,), moment=0.1)
+    dip = base.replace(magnets=(MagnetSpec(moment=0.1),), moment=0.1)
+    assert cyl.magnet.model == "cylinder" and dip.magnet.model == "dipole"
     F = 400
     P, A = poses(rng, F, 0.04, (0.012, 0.025), tilt_max_deg=90)
     B = magnet_field(cyl.magnet, cyl.positions, P, A)

@@ -1,6 +1,9 @@
 """Cramér-Rao bound of the pose fit for a layout at given magnet positions (mm, degrees).
 
-Without --axis the bound is the worst case over magnet axes (sampled on a hemisphere).
+Without --axis the bound is the worst case over magnet axes (sampled on a hemisphere). With a finite
+magnet (``[magnet] model = "cylinder"`` or ``"cuboid"``) the bound is the exact model's, and the column
+dipole_bias is the error a point-dipole fit would make there on noise-free data (mm): where it exceeds
+the bound, the finite model is needed.
 """
 
 from __future__ import annotations
@@ -10,7 +13,7 @@ import numpy as np
 from magloc.checks import floats
 from magloc.errors import InputError
 from magloc.layout import load_layout
-from magloc.localize.crlb import crlb, worst_case_crlb
+from magloc.localize.crlb import crlb, dipole_bias, worst_case_crlb
 
 
 def _vec3(text: str, name: str) -> np.ndarray:
@@ -36,8 +39,12 @@ def run(args) -> int:
         if np.linalg.norm(axis) == 0:
             raise InputError(f"Input --axis must be a non-zero vector; instead received {args.axis!r}.")
         axis = axis / np.linalg.norm(axis)
-    print("# x,y,z [mm]; axis (given or worst case); position_rms [mm]; sigma_x,sigma_y,sigma_z [mm]; angle_rms [deg]")
-    print("x,y,z,mx,my,mz,position_rms,sigma_x,sigma_y,sigma_z,angle_rms")
+    finite = layout.magnet.model != "dipole"
+    print(
+        "# x,y,z [mm]; axis (given or worst case); position_rms [mm]; sigma_x,sigma_y,sigma_z [mm]; angle_rms [deg]"
+        + ("; dipole_bias [mm]: a point-dipole fit's error on the exact field" if finite else "")
+    )
+    print("x,y,z,mx,my,mz,position_rms,sigma_x,sigma_y,sigma_z,angle_rms" + (",dipole_bias" if finite else ""))
     for text in args.at:
         p = _vec3(text, "--at") * 1e-3
         if np.min(np.linalg.norm(layout.positions - p, axis=1)) < 1e-4:
@@ -54,5 +61,6 @@ def run(args) -> int:
         print(
             f"{p[0] * 1e3:.3f},{p[1] * 1e3:.3f},{p[2] * 1e3:.3f},{ax[0]:.5f},{ax[1]:.5f},{ax[2]:.5f},"
             f"{float(b.position_rms) * 1e3:.5f},{s[0]:.5f},{s[1]:.5f},{s[2]:.5f},{float(ang_deg):.5f}"
+            + (f",{float(dipole_bias(layout, p, ax)) * 1e3:.5f}" if finite else "")
         )
     return 0

@@ -21,7 +21,7 @@ import numpy as np
 from magloc.layout import Layout
 from magloc.localize.pose import Unknowns, predict_and_jacobian
 
-__all__ = ["Bound", "crlb", "fibonacci_hemisphere", "fisher_information", "worst_case_crlb"]
+__all__ = ["Bound", "crlb", "dipole_bias", "fibonacci_hemisphere", "fisher_information", "worst_case_crlb"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -114,3 +114,29 @@ def worst_case_crlb(layout: Layout, position, *, n_axes: int = 64, **kw):
     b = crlb(layout, P, np.broadcast_to(axes, P.shape), **kw)
     i = np.argmax(b.position_rms, axis=-1)
     return b.position_rms.max(axis=-1), b.angle_rms.max(axis=-1), axes[i]
+
+
+def dipole_bias(layout: Layout, position, axis) -> np.ndarray:
+    """Position error (...) m of a point-dipole fit to the exact, noise-free field of ``layout``'s finite magnet.
+
+    The model error a dipole fit makes where the magnet's size matters: compare it with the bound
+    (:func:`crlb`) to see where ``[magnet] model`` must be the finite one. Zero for a dipole layout.
+    """
+    import dataclasses
+
+    from magloc.localize.fields import magnet_field
+    from magloc.localize.model import to_sensor_frame
+    from magloc.localize.solver import levenberg_marquardt
+
+    position = np.asarray(position, float)
+    shape = position.shape[:-1]
+    pos = position.reshape(-1, 3)
+    ax = np.broadcast_to(np.asarray(axis, float), position.shape).reshape(-1, 3)
+    ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+    spec = layout.magnet
+    if spec.model == "dipole":
+        return np.zeros(shape)
+    field = to_sensor_frame(magnet_field(spec, layout.positions, pos, ax), layout.rotations)
+    dip = layout.replace(magnets=(dataclasses.replace(spec, model="dipole", dimensions=()),))
+    sol = levenberg_marquardt(dip, field, pos, ax, xtol=1e-6, max_iter=100)
+    return np.linalg.norm(sol.position - pos, axis=1).reshape(shape)
