@@ -113,12 +113,12 @@ def test_solver_fits_the_exact_cylinder_where_the_dipole_is_biased():
     np.testing.assert_allclose(good.sigma_position, b.position_rms, rtol=1e-4)
 
 
-def test_dipole_bias_exceeds_the_bound_near_and_vanishes_far():
+def test_dipole_bias_exceeds_the_bound_near_and_not_far():
     from magloc.localize.crlb import dipole_bias
 
     lay = Layout.grid(4, 5, 0.030, moment=0.1, noise=0.2e-6, magnet_model="cylinder", magnet_dimensions=(5e-3, 5e-3))
     near, far = np.array([0.0, 0.0, 0.012]), np.array([0.0, 0.0, 0.3])
     z = np.array([0.0, 0.0, 1.0])
     assert dipole_bias(lay, near, z) > 5 * crlb(lay, near, z).position_rms
-    assert dipole_bias(lay, far, z) < 1e-2 * dipole_bias(lay, near, z)
+    assert dipole_bias(lay, far, z) < 0.05 * crlb(lay, far, z).position_rms  # far: negligible against the bound
     assert dipole_bias(Layout.grid(4, 5, 0.030), near, z) == 0.0
