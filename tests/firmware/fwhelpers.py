@@ -5,6 +5,7 @@ decode its output with the host decoder (magloc.wire.framing.FrameDecoder)."""
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -91,12 +92,40 @@ def command(cmd_type, token, changes=None):
     return P.frame(P.encode_command(cmd_type, token, changes))
 
 
-@pytest.fixture
-def vboard(mpy_dir, tmp_path):
-    """run(cfg, until_us, stdin=b"", fields=None, hold_input_us=0, cpython=False) -> Result"""
+@pytest.fixture(scope="session")
+def mpy32_dir(tmp_path_factory):
+    """The firmware and the virtual board as bytecode .mpy for the 32-bit port (no native emitter there)."""
+    if MPY_CROSS is None:
+        pytest.skip("mpy-cross not installed")
+    d = tmp_path_factory.mktemp("mpy32")
+    build_mpy(d, march=None)
+    shutil.copy(Path(__file__).parent / "mp_vboard_run.py", d)
+    return d
 
-    def run(cfg, until_us, stdin=b"", fields=None, hold_input_us=0, cpython=False, extra=()):
+
+def run_mp32(mpy32_dir, tmp_path, until_us, stdin, fields, hold_input_us):
+    """The virtual board on the 32-bit port (no pty, no stdin: mp_vboard_run.py); its output bytes."""
+    inp = "-"
+    if stdin:
+        (tmp_path / "stdin.bin").write_bytes(stdin)
+        inp = tmp_path / "stdin.bin"
+    dirs = [mpy32_dir, tmp_path] + ([Path(fields).parent] if fields else [])
+    r = mp32(
+        mpy32_dir / "mp_vboard_run.py", tmp_path / "config.json", until_us, inp, hold_input_us, fields or "-", dirs=dirs
+    )
+    return bytes.fromhex(r.out.decode().strip().splitlines()[-1])
+
+
+@pytest.fixture
+def vboard(mpy_dir, tmp_path, request):
+    """run(cfg, until_us, stdin=b"", fields=None, hold_input_us=0, cpython=False, mp32=False) -> Result:
+    the unix port by default; CPython, or the 32-bit WebAssembly port (without a pty or stdin pipe)."""
+
+    def run(cfg, until_us, stdin=b"", fields=None, hold_input_us=0, cpython=False, extra=(), mp32=False):
         (tmp_path / "config.json").write_text(json.dumps(cfg) if isinstance(cfg, dict) else cfg)
+        if mp32:
+            d = request.getfixturevalue("mpy32_dir")
+            return Result(run_mp32(d, tmp_path, until_us, stdin, fields, hold_input_us))
         args = ["--until-us", str(until_us)]
         if fields:
             args += ["--fields", str(fields)]

@@ -37,9 +37,13 @@ def streams_clean(res, min_frames, allow_stale=0.0):
     assert fresh >= (1 - allow_stale) * 20 * (len(res.data) - 1)
 
 
-@pytest.mark.parametrize(("osr", "df", "until_us"), [(3, 7, 7_000_000), (0, 2, 300_000)])
-def test_every_chip_10_percent_slow(vboard, osr, df, until_us):
-    res = vboard(cfg_with(osr, df, chip={"clock": 1100}), until_us)
+@pytest.mark.parametrize(
+    ("osr", "df", "until_us", "mp32"),
+    [(3, 7, 7_000_000, False), (0, 2, 300_000, False), pytest.param(0, 2, 300_000, True, marks=pytest.mark.firmware)],
+    ids=["osr3-df7", "osr0-df2", "osr0-df2-mp32"],
+)
+def test_every_chip_10_percent_slow(vboard, osr, df, until_us, mp32):
+    res = vboard(cfg_with(osr, df, chip={"clock": 1100}), until_us, mp32=mp32)
     streams_clean(res, 8)
     (h,) = res.hellos
     # measured about 10 % above the typical time (+ the poll resolution: 0.5 %, at least ~150 µs)
@@ -61,8 +65,9 @@ def test_fast_clock_keeps_the_datasheet_wait(vboard):
     assert h["tconv_wait_us"] == h["tconv_us"] * 11 // 10  # 1.05 x a fast chip is below the floor
 
 
-def test_burst_mode_with_a_slow_clock(vboard):
-    res = vboard(cfg_with(1, 4, burst=True, chip={"clock": 1100}), 600_000)
+@pytest.mark.parametrize("mp32", [False, pytest.param(True, marks=pytest.mark.firmware)], ids=["unix", "mp32"])
+def test_burst_mode_with_a_slow_clock(vboard, mp32):
+    res = vboard(cfg_with(1, 4, burst=True, chip={"clock": 1100}), 600_000, mp32=mp32)
     streams_clean(res, 20, allow_stale=0.2)  # a read that finds no new sample is STALE, never a fault
 
 

@@ -43,9 +43,9 @@ def check_fields(res, frame, ids=range(20)):
         assert res.raw(frame, i) == (expected_counts(bx), expected_counts(by), expected_counts(bz, z=True))
 
 
-@pytest.mark.parametrize("cpython", [False, True], ids=["micropython", "cpython"])
-def test_static_fields_streamed(vboard, cpython):
-    res = vboard(cfg_with(), S + 30 * CYCLE_US, cpython=cpython)
+@pytest.mark.parametrize("interp", ["micropython", "cpython", pytest.param("mp32", marks=pytest.mark.firmware)])
+def test_static_fields_streamed(vboard, interp):
+    res = vboard(cfg_with(), S + 30 * CYCLE_US, cpython=interp == "cpython", mp32=interp == "mp32")
     assert res.events[0][0] == P.EV_BOOT
     assert sum(res.dec.rejections.values()) == 0
     (h,) = res.hellos
@@ -70,12 +70,13 @@ def test_static_fields_streamed(vboard, cpython):
     assert all(b - a == CYCLE_US for a, b in zip(ts, ts[1:]))
 
 
-def test_unplug_and_replug(vboard):
+@pytest.mark.parametrize("interp", ["micropython", pytest.param("mp32", marks=pytest.mark.firmware)])
+def test_unplug_and_replug(vboard, interp):
     cfg = cfg_with(
         faults=[{"t_us": S + 50_000, "op": "unplug", "sensor": 6}, {"t_us": S + 120_000, "op": "replug", "sensor": 6}]
     )
     cfg["retry_every"] = 3
-    res = vboard(cfg, S + 220_000)
+    res = vboard(cfg, S + 220_000, mp32=interp == "mp32")
     check_aligned(res)
     lost = res.events_of(P.EV_SENSOR_LOST)
     rec = res.events_of(P.EV_SENSOR_RECOVERED)
