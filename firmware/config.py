@@ -101,7 +101,7 @@ def validate(d):
     i2c = tmp
     for k in ("id", "scl", "sda"):
         _int(i2c, k, 0, 63, "i2c." + k)
-    # The MLX90393 and TCA9548A are Fast-mode parts: 400 kHz at most (hardware-facts §3, §5).
+    # The MLX90393 and TCA9548A are Fast-mode parts: 400 kHz at most (docs/hardware.md §9, §10).
     _int(i2c, "freq", 10000, 400000, "i2c.freq")
     c["i2c"] = i2c
     muxes = c["muxes"]

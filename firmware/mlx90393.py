@@ -5,14 +5,14 @@ sent as ``readfrom_mem_into(addr, memaddr, buf, addrsize=...)``: the command (an
 arguments) go out as the "memory address", then a repeated start reads the status byte
 and any data. That is the one call that gives a repeated start on every port (on ESP32
 with the IDF >= 5.5 driver a separate ``writeto`` always ends with STOP) and it needs no
-heap buffer for the command bytes (hardware-facts §6).
+heap buffer for the command bytes (docs/hardware.md §11).
 
-Chip facts are from hardware-facts §1-§3 (MLX90393 datasheet Rev002/Rev003).
+Chip facts are in docs/hardware.md §2-§9 (MLX90393 datasheet Rev003, Rev002 where it is silent).
 """
 
 from compat import const
 
-# Command bytes (hardware-facts §1). The low nibble is zyxt: Z=8, Y=4, X=2, T=1.
+# Command bytes (docs/hardware.md §2). The low nibble is zyxt: Z=8, Y=4, X=2, T=1.
 _CMD_NOP = const(0x00)
 _CMD_SB = const(0x10)
 _CMD_SM = const(0x30)
@@ -23,7 +23,7 @@ _CMD_EX = const(0x80)
 _CMD_RT = const(0xF0)
 _ZYX = const(0x0E)  # X, Y and Z, no temperature
 
-# Status byte bits (DS-p13).
+# Status byte bits (docs/hardware.md §3).
 ST_BURST = const(0x80)
 ST_WOC = const(0x40)
 ST_SM = const(0x20)
@@ -32,7 +32,7 @@ ST_SED = const(0x08)
 ST_RS = const(0x04)
 ST_D = const(0x03)
 
-# Registers and fields (hardware-facts §2).
+# Registers and fields (docs/hardware.md §4).
 _REG0 = const(0x00)  # HALLCONF 3:0, GAIN_SEL 6:4, Z_SERIES 7, BIST 8, reserved 15:9
 _REG1 = const(0x01)  # BURST_DATA_RATE 5:0, BURST_SEL 9:6, ...
 _REG2 = const(0x02)  # OSR 1:0, DIG_FILT 4:2, RES_X 6:5, RES_Y 8:7, RES_Z 10:9, OSR2 12:11
@@ -106,7 +106,7 @@ class MLX90393:
         self.regs = (0, 0, 0)  # reg 0-2 as read back by configure()
 
     def _xfer(self, memaddr, buf, addrsize):
-        # Bounded retry (the Adafruit driver's unbounded `while True` is what to avoid).
+        # Bounded retry: an unbounded `while True` on a dead chip would stall the whole scan.
         n = self.retries
         while True:
             try:
@@ -124,7 +124,7 @@ class MLX90393:
         return self._xfer(_CMD_EX, self._b1, 8)
 
     def reset(self):
-        """RT: soft reset. Send EX first (RT does not clear burst mode, TY PR #36), wait >= 1.6 ms after."""
+        """RT: soft reset. Send EX first (RT does not clear burst mode, docs/hardware.md §2), wait >= 1.6 ms after."""
         return self._xfer(_CMD_RT, self._b1, 8)
 
     def nop(self):
@@ -170,7 +170,7 @@ class MLX90393:
 
     @staticmethod
     def _decode(word, res):
-        # hardware-facts §3 (TCMP_EN = 0): RES 0/1 two's complement, RES 2 offset 32768,
+        # docs/hardware.md §6 (TCMP_EN = 0): RES 0/1 two's complement, RES 2 offset 32768,
         # RES 3 offset 16384. Must match protocol/SPEC.md §3.2.2.
         if res <= 1:
             return word - 65536 if word >= 32768 else word
@@ -181,7 +181,7 @@ class MLX90393:
 
     # --- registers --------------------------------------------------------------------------
     def read_reg(self, reg):
-        """RR: the register address goes out as reg << 2 (hardware-facts §1)."""
+        """RR: the register address goes out as reg << 2 (docs/hardware.md §2)."""
         b = self._b3
         st = self._xfer((_CMD_RR << 8) | ((reg & 0x3F) << 2), b, 16)
         if st & ST_ERROR:

@@ -3,7 +3,7 @@
 Output is raw (``sys.stdout.buffer.write``; ``sys.stdout.write`` would turn LF into CRLF).
 ``writable()`` asks ``select.poll`` for POLLOUT first: on rp2/ESP32-S3 a write to a connected
 host that is not reading blocks up to 500 ms and then drops the rest of the frame
-(hardware-facts §6), so the firmware drops whole frames instead and counts them.
+(docs/hardware.md §12), so the firmware drops whole frames instead and counts them.
 Input is read one byte at a time and only while POLLIN says a byte is there
 (``sys.stdin.buffer.read(n)`` blocks until n bytes arrive).
 

@@ -1,7 +1,7 @@
 """TCA9548A 1-to-8 I2C multiplexer driver, and a set of several muxes (0x70..0x77).
 
 One channel is enabled at a time: several enabled channels are electrically joined, so the
-same address on two of them would collide (TI SCPS207F; hardware-facts §5). The control
+same address on two of them would collide (TI SCPS207F; docs/hardware.md §10). The control
 register is written only when the channel changes; each write is one preallocated byte.
 """
 

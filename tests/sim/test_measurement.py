@@ -16,7 +16,7 @@ def test_sensitivity_closed_form(gain_sel, res):
 
 
 def test_sensitivity_table_spot_values():
-    # hardware-facts §3 table: GAIN_SEL 0, RES 3 = 6.009 / 9.680; GAIN_SEL 5, RES 2 = 1.001 / 1.613
+    # docs/hardware.md §5 table: GAIN_SEL 0, RES 3 = 6.009 / 9.680; GAIN_SEL 5, RES 2 = 1.001 / 1.613
     assert mlx.sensitivity_ut(0, 3)[[0, 2]] == pytest.approx([6.0, 9.68], abs=0.01)
     assert mlx.sensitivity_ut(5, 2)[[0, 2]] == pytest.approx([1.0002, 1.6137], abs=1e-3)
 

@@ -2,14 +2,14 @@
 
 Everything here works on fields in µT in each sensor's own axes and on integer counts.
 
-Sensitivity (hardware-facts §3, closed form shared by the driver and the emulator)::
+Sensitivity (docs/hardware.md §5, closed form shared by the driver and the emulator)::
 
     sens = base × gain_factor[GAIN_SEL] × 2**RES      µT/LSB
     base = 0.150 (X, Y), 0.242 (Z); gain_factor = 5, 4, 3, 2.5, 2, 1.667, 1.333, 1
 
 Only HALLCONF = 0xC is modelled.
 
-Output encoding and saturation (hardware-facts §3, protocol/SPEC.md §3.2.2): the chip's 16-bit word is
+Output encoding and saturation (docs/hardware.md §6, protocol/SPEC.md §3.2.2): the chip's 16-bit word is
 two's complement for RES 0 and 1, ``count + 32768`` for RES 2 and ``count + 16384`` for RES 3. The
 count saturates at the rails [-32768, 32767] for RES 0 and 1, and at the usable range of the datasheet
 (Rev003 Table 18) for RES 2 (+-22000) and RES 3 (+-11000); these rails MUST match firmware/mlx90393.py
@@ -52,11 +52,11 @@ __all__ = [
     "to_field_ut",
 ]
 
-# MUST match hardware-facts §3 and the virtual board's emulator (magloc.vboard).
+# MUST match docs/hardware.md §5 and the virtual board's emulator (magloc.vboard).
 BASE_SENS_UT = (0.150, 0.242)  # µT/LSB at GAIN_SEL 7 (1×), RES 0: (X and Y, Z)
 GAIN_FACTOR = (5.0, 4.0, 3.0, 2.5, 2.0, 1.667, 1.333, 1.0)
 
-# (OSR, DIG_FILT) pairs the chip refuses (hardware-facts §3, from RIOT only).
+# (OSR, DIG_FILT) pairs refused by driver practice, not listed in the datasheet (docs/hardware.md §7).
 _FORBIDDEN = {(0, 0), (0, 1), (1, 0)}
 
 
