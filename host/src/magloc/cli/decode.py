@@ -93,8 +93,8 @@ def run(args) -> int:
         out.write(json.dumps(summarize(dec, aligner, fmt)) + "\n")
     if aligner.mismatch:
         warn(aligner.mismatch)
-    if dec.last_version is not None:
-        warn(f"device speaks protocol major version {dec.last_version}; this host knows {P.PROTO_MAJOR}")
+    if dec.version_problem():
+        warn(dec.version_problem())
     if not dec.accepted:
         # Empty or garbage: say so (it printed nothing and exited 0 before).
         rej = {k: v for k, v in dec.rejections.items() if v}

@@ -202,13 +202,10 @@ def _require_port(port: str) -> None:
 
 
 def _open(port: str, timeout: float = 0.05):
-    import serial
+    from magloc.live.serialport import open_port
 
     _require_port(port)
-    try:
-        return serial.Serial(port, 115200, timeout=timeout, write_timeout=2)
-    except (serial.SerialException, OSError) as exc:
-        raise DeviceError(f"cannot open serial port {port!r}: {exc}") from None
+    return open_port(port, timeout)
 
 
 def _token(n: int, cmd: int) -> int:
@@ -387,6 +384,7 @@ def wait_hello(port: str, timeout: float = 10.0) -> dict:
     """
     import serial
 
+    from magloc.live.serialport import open_port
     from magloc.wire.framing import FrameDecoder
 
     deadline = time.monotonic() + timeout
@@ -394,11 +392,7 @@ def wait_hello(port: str, timeout: float = 10.0) -> dict:
     last_err = None
     while ser is None:
         try:
-            ser = (
-                serial.Serial(port, 115200, timeout=0.05, write_timeout=2)
-                if os.path.exists(port) or not port.startswith("/")
-                else None
-            )
+            ser = open_port(port) if os.path.exists(port) or not port.startswith("/") else None
         except (serial.SerialException, OSError) as exc:
             last_err = exc
         if ser is None:
@@ -427,7 +421,7 @@ def wait_hello(port: str, timeout: float = 10.0) -> dict:
                 ser.close()
                 time.sleep(0.2)
                 try:
-                    ser = serial.Serial(port, 115200, timeout=0.05, write_timeout=2)
+                    ser = open_port(port)
                 except (serial.SerialException, OSError):
                     last_err = exc
                 continue
@@ -440,10 +434,8 @@ def wait_hello(port: str, timeout: float = 10.0) -> dict:
                     return f[2]
                 if f[1] == P.EVENT:
                     events.append((f[2], f[3], f[4]))
-            if dec.rejections.get("version") and dec.last_version is not None:
-                raise ProtocolError(
-                    f"device speaks protocol major version {dec.last_version}; this host knows {P.PROTO_MAJOR}"
-                )
+            if dec.rejections.get("version") and dec.version_problem():
+                raise ProtocolError(f"{port}: {dec.version_problem()}")
     finally:
         ser.close()
     ev = [e for e in events if e[0] == P.EV_CONFIG_REJECTED]

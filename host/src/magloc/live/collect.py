@@ -52,9 +52,7 @@ class _Collector:
 
     def samples(self, source: str) -> Samples:
         if not self.t:
-            extra = (
-                f"; the device speaks protocol major version {self.dec.last_version}" if self.dec.last_version else ""
-            )
+            extra = f"; {self.dec.version_problem()}" if self.dec.version_problem() else ""
             raise InputError(
                 f"{source}: no aligned cycle in it (frames rejected: "
                 f"{ {k: v for k, v in self.dec.rejections.items() if v} or 'none' }){extra}"

@@ -131,11 +131,8 @@ def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None)
 
 
 def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: float) -> Exception:
-    if dec.last_version is not None:
-        return ProtocolError(
-            f"device on {port} speaks protocol major version {dec.last_version}; "
-            f"this host knows {P.PROTO_MAJOR} (update magloc or reflash the board)"
-        )
+    if dec.version_problem():
+        return ProtocolError(f"{port}: {dec.version_problem()}")
     rej = {k: v for k, v in dec.rejections.items() if v}
     return DeviceError(
         f"no HELLO from {port} within {waited:.0f} s (received {reader.bytes} bytes, rejected frames "

@@ -206,7 +206,6 @@ class Pipeline:
 
     def version_problem(self) -> str | None:
         """A message if the device speaks a protocol major version this host does not know."""
-        v = self.decoder.last_version
-        if v is not None and self.aligner.sensor_map is None:
-            return f"device speaks protocol major version {v}; this host knows {P.PROTO_MAJOR}"
+        if self.aligner.sensor_map is None:
+            return self.decoder.version_problem()
         return None

@@ -184,69 +184,85 @@ class CycleAligner:
         t_acc = self._t_acc
         drops = 0
         c = self.counters
+        DATA, HELLO = P.DATA, P.HELLO  # locals: this loop runs for every frame
         for obj in frames:
             kind = obj[1]
-            if kind == 2 and smap is not None:
+            if kind == DATA and smap is not None:
                 status = obj[6]
                 if len(status) != n or len(obj[7]) != n6:
                     c["bad_size"] += 1
                     continue
                 seq = obj[2]
-                # Hot path: the next cycle, no sensor re-initialized in it.
                 if last is not None and ((seq - last) & 0xFFFFFFFF) == 1 and not status[0] & P.ST_RESET:
-                    t_acc += (obj[3] - last_tus) % mod
+                    t_acc += (obj[3] - last_tus) % mod  # the hot path: the next cycle, no sensor re-initialized
                 else:
-                    restart = last is None
-                    if not restart:
-                        d = (seq - last) & 0xFFFFFFFF
-                        if d == 0:
-                            c["duplicates"] += 1
-                            continue
-                        if d == 1:
-                            # RESET on the first sensor: a restart if every sensor was re-initialized.
-                            restart = _all_reset(status)
-                        elif d < P.SEQ_HALF:
-                            c["gaps"] += 1
-                            c["gap_cycles"] += d - 1
-                        elif _all_reset(status) or (
-                            seq < P.RESTART_WINDOW and (last - seq) & 0xFFFFFFFF >= P.RESTART_WINDOW
-                        ):
-                            c["restarts"] += 1
-                            restart = True
-                        else:
-                            c["out_of_order"] += 1
-                            continue
+                    restart = self._sequence(seq, last, status)
+                    if restart is None:
+                        continue
                     t_acc = 0 if restart else t_acc + (obj[3] - last_tus) % mod
                 last_tus = obj[3]
                 last = seq
                 drops += obj[5]
                 rows.append(obj)
                 times.append(t_acc)
-            elif kind == 2:
-                c["before_hello"] += 1
-            elif kind == 1:
-                c["hellos"] += 1
+            elif kind == HELLO:
                 if rows:
                     out.append(_build_batch(smap, rows, times, t_host))
                     rows, times = [], []
-                smap = self._accept_hello(obj[2])
-                n = smap.n if smap is not None else 0
+                smap = self._hello(obj[2])
+                n, mod = (smap.n, smap.ticks_mod) if smap is not None else (0, 1)
                 n6 = 6 * n
-                mod = smap.ticks_mod if smap is not None else 1
                 # A HELLO comes at boot, on INFO and after SET: sequence tracking starts anew.
                 last, last_tus, t_acc = None, 0, 0
-            elif kind == 3:
-                c["events"] += 1
-                self._bounded(self.events, (obj[2], obj[3], obj[4]))
-            elif kind == 4:
-                c["acks"] += 1
-                self._bounded(self.acks, (obj[2], obj[3]))
+            else:
+                self._other(kind, obj)
         self._last_seq, self._last_tus, self._t_acc = last, last_tus, t_acc
         if rows:
             out.append(_build_batch(smap, rows, times, t_host))
         c["device_drops"] += drops
         c["cycles"] += sum(len(b) for b in out)
         return out
+
+    def _sequence(self, seq: int, last: int | None, status: bytes) -> bool | None:
+        """A DATA frame off the hot path (the first after a HELLO, a gap, a repeat, a restart; SPEC §6).
+
+        Counts it and returns whether the firmware restarted (its time starts again at 0), or None
+        when the frame is dropped (a duplicate or out of order).
+        """
+        c = self.counters
+        if last is None:
+            return True
+        d = (seq - last) & 0xFFFFFFFF
+        if d == 0:
+            c["duplicates"] += 1
+            return None
+        if d == 1:  # RESET on the first sensor: a restart if every sensor was re-initialized
+            return _all_reset(status)
+        if d < P.SEQ_HALF:
+            c["gaps"] += 1
+            c["gap_cycles"] += d - 1
+            return False
+        if _all_reset(status) or (seq < P.RESTART_WINDOW and (last - seq) & 0xFFFFFFFF >= P.RESTART_WINDOW):
+            c["restarts"] += 1
+            return True
+        c["out_of_order"] += 1
+        return None
+
+    def _hello(self, info: dict) -> SensorMap | None:
+        self.counters["hellos"] += 1
+        return self._accept_hello(info)
+
+    def _other(self, kind: int, obj: list) -> None:
+        """DATA before any accepted HELLO, EVENT and ACK frames: counted (and kept, bounded)."""
+        c = self.counters
+        if kind == P.DATA:
+            c["before_hello"] += 1
+        elif kind == P.EVENT:
+            c["events"] += 1
+            self._bounded(self.events, (obj[2], obj[3], obj[4]))
+        elif kind == P.ACK:
+            c["acks"] += 1
+            self._bounded(self.acks, (obj[2], obj[3]))
 
     def _bounded(self, lst: list, item) -> None:
         lst.append(item)

@@ -196,6 +196,15 @@ class FrameDecoder:
         self.bytes_in = 0
         self.last_version: int | None = None
 
+    def version_problem(self) -> str | None:
+        """Why frames were refused as ``version`` (the one wording for every command), or None."""
+        if self.last_version is None:
+            return None
+        return (
+            f"device speaks protocol major version {self.last_version}; this host knows {P.PROTO_MAJOR} "
+            "(update magloc or reflash the board)"
+        )
+
     @property
     def buffered(self) -> int:
         """Bytes held while waiting for the next delimiter."""
@@ -262,6 +271,8 @@ class FrameDecoder:
             if _crc32(dec) != _CRC_RESIDUE:
                 rej["crc"] += 1
                 continue
+            # DATA in the canonical layout (what the firmware sends) is parsed without msgpack; any other
+            # encoding takes the general path below and the one schema check, _check_data.
             if data_ok and dec[:4] == _DATA_PREFIX:
                 obj = _parse_canonical_data(dec)
                 if obj is not None:
@@ -272,28 +283,6 @@ class FrameDecoder:
                 obj = _unpackb(dec[:-4], raw=False, strict_map_key=False)
             except Exception:  # noqa: BLE001 - any unpack failure is the 'msgpack' cause, by spec
                 rej["msgpack"] += 1
-                continue
-            # Fast path for the hot frame type; the full check otherwise.
-            if (
-                type(obj) is list
-                and len(obj) == 8
-                and obj[0] == 1
-                and obj[1] == 2
-                and data_ok
-                and type(obj[6]) is bytes
-                and type(obj[7]) is bytes
-                and len(obj[7]) == 6 * len(obj[6]) > 0
-                and type(obj[2]) is int
-                and 0 <= obj[2] <= 0xFFFFFFFF
-                and type(obj[3]) is int
-                and 0 <= obj[3] <= 0xFFFFFFFF
-                and type(obj[4]) is int
-                and 0 <= obj[4] <= 0xFFFFFFFF
-                and type(obj[5]) is int
-                and 0 <= obj[5] <= 0xFFFFFFFF
-            ):
-                accepted[2] = accepted.get(2, 0) + 1
-                out.append(obj)
                 continue
             cause = check_schema(obj)
             if cause is None and obj[1] not in accept:
