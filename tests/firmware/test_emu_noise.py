@@ -30,3 +30,13 @@ def test_noise_is_zero_mean_with_the_datasheet_sigma_per_axis(emu, osr, df):
     assert np.all(np.abs(x.mean(axis=0)) < want * 0.05)  # 3.9 standard errors
     assert x.std(axis=0) == pytest.approx(want, rel=0.05)
     assert want[2] > 1.4 * want[0]  # Z is the noisier axis (Figure 3 vs Figure 2)
+
+
+def test_virtual_board_with_datasheet_noise(tmp_path):
+    from magloc.noise import noise_table
+    from magloc.vboard.board import VirtualBoard
+
+    vb = VirtualBoard.create(tmp_path, noise_nt="datasheet", start=False)
+    t = np.array(vb.world["noise_table_nt"])
+    assert t.shape == (4, 8, 3) and np.allclose(t, noise_table() * 1e9, atol=0.5)
+    assert "noise_table_nt" in vb.boot_line() and "noise_nt'" not in vb.boot_line()

@@ -106,3 +106,16 @@ def test_a_chip_at_0x18_is_found_and_reported(vboard):
     res = vboard(c, 200_000)
     assert res.events_of(P.EV_SCAN) == [(P.EV_SCAN, 0, "20 of 20 found")]
     assert not any(f[6][7] & P.ST_MISSING for f in res.data)
+
+
+def test_datasheet_noise_per_axis_on_the_board(vboard):
+    import numpy as np
+
+    from magloc.noise import chip_noise
+    from magloc.vboard.world import noise_table_nt
+
+    res = vboard(cfg_with(seed=5, noise_table_nt=noise_table_nt()), 100_000 + 60 * 7100)
+    raw = np.array([[res.raw(f, i) for i in range(20)] for f in res.data[1:]], float)  # (T, 20, 3)
+    want = chip_noise(0, 2) * 1e9 / np.array([150, 150, 242])  # counts RMS: 20, 20, 19
+    got = raw.std(axis=0).mean(axis=0)
+    assert got == pytest.approx(want, rel=0.12)

@@ -179,7 +179,7 @@ class VirtualBoard:
         path=None,
         *,
         realtime: bool = True,
-        noise_nt: int = 0,
+        noise_nt: int | str = 0,
         seed: int = 1,
         steps: int = 2000,
         rate_hz: float = 100.0,
@@ -194,13 +194,18 @@ class VirtualBoard:
         4×5 grid). ``path``: a :class:`magloc.sim.paths.MagnetPath`, a spec string for
         :func:`magloc.sim.paths.parse_path` (mm; ``steps`` poses at ``rate_hz``; ``axis`` a vector,
         ``"tangent"`` or ``"random"``), or None (no magnet). ``noise_nt``, ``seed``: the emulator's
-        Gaussian noise (σ, nT) and its seed. ``start``: boot it now (and wait for the first BOOT).
+        Gaussian noise (σ, nT, one for every axis; or ``"datasheet"``: per axis and setting from
+        :mod:`magloc.noise`) and its seed. ``start``: boot it now (and wait for the first BOOT).
         """
         from magloc.device import flash as flashing
 
         lay = flashing.resolve_layout(layout)
         world = dict(kw.pop("world", None) or {})
-        if noise_nt:
+        if noise_nt == "datasheet":
+            from magloc.vboard.world import with_datasheet_noise
+
+            world = with_datasheet_noise(world)
+        elif noise_nt:
             world["noise_nt"] = int(noise_nt)
         world.setdefault("seed", int(seed))
         vb = cls(root, realtime=realtime, world=world, **kw)
