@@ -48,6 +48,7 @@ def tracked():
         registration_deg=1.5,
         registration_mm=15,
         along_mm=6,
+        across_mm=1.5,
         tilt_deg=1.0,
         misalignment_deg=1.5,
         gain=0.02,
@@ -86,6 +87,7 @@ def test_each_term_recovered_within_its_uncertainty(tracked, calibrated):
     scale = np.einsum("sii->", err.matrix) / (3 * lay.n_sensors)
     _within(cal.moment, lay.moment * err.moment_factor * scale, s["moment"])
     _within(cal.frame.along, err.frame.along, s["along"])
+    _within(cal.frame.across, err.frame.across, s["across"])
     _within(cal.frame.translation, err.frame.translation, s["translation"])
     dR = np.linalg.norm(matrix_rotvec(cal.frame.rotation.T @ err.frame.rotation))
     assert dR <= 4 * np.sqrt(3) * s["rotation"]
@@ -366,3 +368,20 @@ def test_simulate_cli_tracked_setup(tmp_path):
     shifted, plain = read_truth(tmp_path / "t.csv"), read_truth(tmp_path / "t0.csv")
     d = np.linalg.norm(shifted.position - plain.position, axis=1)
     assert np.all((d > 0.005) & (d < 0.025))  # 15 mm shift, 1.5° turn over ≤ 60 mm, 6 mm tool
+
+
+def test_quaternion_truth_gives_the_across_offset_in_the_tool_frame(tracked):
+    """With orientations whose x, y axes are the axis-following frame, the fit is the one without them."""
+    from scipy.spatial.transform import Rotation
+
+    from magloc.localize.pose import tangent_basis
+
+    lay, rec, err = tracked
+    sl = slice(0, 160)
+    e1, e2 = tangent_basis(rec.axis[sl])
+    xyzw = Rotation.from_matrix(np.stack([e1, e2, rec.axis[sl]], axis=-1)).as_quat()
+    quat = xyzw[:, [3, 0, 1, 2]]
+    plain = fit_calibration(lay, rec.field[sl], rec.point[sl], rec.axis[sl], terms=TERMS)
+    with_q = fit_calibration(lay, rec.field[sl], rec.point[sl], rec.axis[sl], terms=TERMS, quaternion=quat)
+    np.testing.assert_allclose(with_q.frame.across, plain.frame.across, atol=1e-7)
+    _within(with_q.frame.across, err.frame.across, with_q.sigma["across"])
