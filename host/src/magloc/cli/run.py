@@ -17,7 +17,7 @@ from pathlib import Path
 
 from magloc.atomicio import check_new
 from magloc.checks import positive_int, positive_seconds
-from magloc.cli.solve import add_frame_arguments
+from magloc.cli.solve import add_frame_arguments, add_motion_arguments, motion_model
 from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live, sigterm_as_interrupt
 from magloc.live.sinks import PoseSink, UdpSink
@@ -46,6 +46,7 @@ def add_pipeline_arguments(parser) -> None:
     )
     parser.add_argument("--quiet", action="store_true", help="no status line")
     add_frame_arguments(parser)
+    add_motion_arguments(parser)
     add_view_arguments(parser)
 
 
@@ -87,6 +88,8 @@ def build_localizer(args):
         fit_background=args.fit_background,
         frame=getattr(args, "frame", None),
         point=getattr(args, "point", None),
+        motion=getattr(args, "motion", "none"),
+        model=motion_model(args) if getattr(args, "motion", "none") != "none" else None,
     )
     args.frame_description = loc.frame_description  # for the poses header (build_sinks)
     return layout, loc

@@ -20,7 +20,7 @@ import numpy as np
 from magloc.errors import DeviceError, OutputError, ProtocolError
 from magloc.live.pipeline import Pipeline
 from magloc.live.serialport import PortReader, request_hello, resolve_port
-from magloc.live.sinks import pose_dict
+from magloc.live.sinks import pose_dicts
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
@@ -55,7 +55,8 @@ class LiveStats:
         self.last: dict | None = None
         self.rate = 0.0
 
-    def add(self, d: dict, latency: float) -> None:
+    def add(self, d, latency: float) -> None:
+        """``d``: the cycle's pose dict, or its list of dicts (one per magnet)."""
         self.last = d
         if np.isfinite(latency):
             self.latency.append(latency)
@@ -77,7 +78,15 @@ class LiveStats:
         al = counts["alignment"]
         p50, p99 = self.percentiles()
         pose = "pose: none yet"
-        if self.last is not None:
+        if isinstance(self.last, list):  # several magnets: label and position each
+            parts = [
+                f"{d['magnet']} ({d['x']:.1f}, {d['y']:.1f}, {d['z']:.1f}) ± {d['sigma_pos']:.2f}"
+                if d["converged"]
+                else f"{d['magnet']} none"
+                for d in self.last
+            ]
+            pose = "poses mm: " + ", ".join(parts)
+        elif self.last is not None:
             d = self.last
             if d["converged"]:
                 pose = (
@@ -123,6 +132,12 @@ def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None)
         lines.append(
             f"  not written: {counts.get('poses_dropped', 0)} poses (output read too slowly); "
             f"not decoded: {counts.get('queue_dropped', 0)} chunks (decoder behind; they are in the recording)"
+        )
+    if counts.get("tracking"):
+        tr = counts["tracking"]
+        lines.append(
+            f"  tracking: {tr['cold_starts']} cold starts, {tr['reacquisitions']} re-acquisitions, "
+            f"{tr['swaps']} identity swaps corrected, {tr['filter_restarts']} filter restarts"
         )
     if stats is not None and stats.latency:
         p50, p99 = stats.percentiles()
@@ -195,14 +210,16 @@ class _Run:
         if self.open_outputs is not None and self.pipeline.aligner.sensor_map is not None:
             self._open_outputs()
         for rec in records:
-            d = pose_dict(rec)
-            for s in self.sinks:
-                s.write(d)
+            ds = pose_dicts(rec)  # one per magnet
+            for d in ds:
+                for s in self.sinks:
+                    s.write(d)
             rec.latency = time.perf_counter() - t_perf
-            d["latency_ms"] = round(rec.latency * 1e3, 3)
-            self.stats.add(d, rec.latency)
+            for d in ds:
+                d["latency_ms"] = round(rec.latency * 1e3, 3)
+            self.stats.add(ds if "magnet" in ds[0] else ds[0], rec.latency)
             if self.on_pose is not None:
-                self.on_pose(rec, d)
+                self.on_pose(rec, ds[0])
         self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
 
     def _open_outputs(self) -> None:

@@ -8,6 +8,7 @@ live run had to skip cycles because the solver fell behind; those are counted).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 
@@ -17,6 +18,9 @@ from magloc.errors import ProtocolError
 from magloc.layout import Layout
 from magloc.localize.background import Background
 from magloc.localize.calibration import Calibration, apply_calibration, user_frame
+from magloc.localize.joint import JointSolution
+from magloc.localize.motion import MotionModel
+from magloc.localize.multitrack import MultiTracker
 from magloc.localize.solver import Solution, Tracker
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner, SensorMap
@@ -42,6 +46,10 @@ class Localizer:
     frame, point : str, optional
         Frame and point of the poses returned (see :func:`magloc.localize.calibration.user_frame`;
         default: the reference frame's tracked point when the calibration has a registration or tool).
+    motion : {'none', 'cv'}
+        ``'cv'``: the constant-velocity filter (:mod:`magloc.localize.motion`) with process noise ``model``.
+        A layout with several (or named) magnets, or ``'cv'``, tracks with
+        :class:`magloc.localize.multitrack.MultiTracker` and returns joint solutions.
     """
 
     def __init__(
@@ -54,6 +62,8 @@ class Localizer:
         lost_factor: float = 3.0,
         frame: str | None = None,
         point: str | None = None,
+        motion: str = "none",
+        model: MotionModel | None = None,
     ):
         self.layout = layout
         self.frame, self.point = frame, point
@@ -64,7 +74,13 @@ class Localizer:
         # xtol: stop once a step is below 0.05 standard deviations of the pose. From a warm start that
         # takes 2-3 iterations instead of 4 (the solver's default 1e-3 is for certified fits) and
         # changes the pose by a negligible fraction of its own uncertainty.
-        self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05)
+        self.joint = layout.magnet_labels != ("0",) or motion != "none"
+        if self.joint:
+            self.tracker = MultiTracker(
+                corrected, motion=motion, model=model, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05
+            )
+        else:
+            self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05)
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
 
@@ -84,14 +100,26 @@ class Localizer:
         self._ids = ids
         self.tracker.reset()
 
-    def solve(self, field_ut: np.ndarray, valid: np.ndarray) -> Solution:
-        """Fit one cycle: ``field_ut`` (N, 3) µT and ``valid`` (N,) in the bound sensor order."""
+    def solve(self, field_ut: np.ndarray, valid: np.ndarray, t: float | None = None) -> Solution | JointSolution:
+        """Fit one cycle: ``field_ut`` (N, 3) µT and ``valid`` (N,) in the bound sensor order; ``t`` (s,
+        the firmware time) paces the motion filter."""
         idx = self._index
         f = field_ut[idx] * 1e-6
         if self.calibration is not None or self.background is not None:
             f = apply_calibration(self.layout, f[None], self.calibration, self.background)[0][0]
         # the tracker keeps its own (array-frame) state; only the reported pose is transformed
-        return user_frame(self.tracker.update_solution(f, valid[idx]), self.calibration, self.frame, self.point)[0]
+        if not self.joint:
+            return user_frame(self.tracker.update_solution(f, valid[idx]), self.calibration, self.frame, self.point)[0]
+        sol = self.tracker.update(f, valid[idx], t)
+        if self.calibration is None or not self.calibration.has_frame:
+            return sol
+        per = [
+            user_frame(sol.magnet_solution(k), self.calibration, self.frame, self.point)[0]
+            for k in range(sol.n_magnets)
+        ]
+        return dataclasses.replace(
+            sol, position=np.stack([p.position for p in per], 1), axis=np.stack([p.axis for p in per], 1)
+        )
 
 
 @dataclass
@@ -165,7 +193,7 @@ class Pipeline:
             if batch.sensor_map is not self.sensor_map:
                 self.sensor_map = batch.sensor_map
                 self.localizer.bind(batch.ids)
-            sol = self.localizer.solve(batch.field_ut[i], batch.valid[i])
+            sol = self.localizer.solve(batch.field_ut[i], batch.valid[i], float(batch.t[i]))
             self.solved += 1
             self.converged += int(sol.status[0] > 0)
             rec = PoseRecord(
@@ -201,6 +229,7 @@ class Pipeline:
             "skipped": self.skipped,
             "solved": self.solved,
             "converged": self.converged,
+            "tracking": dataclasses.asdict(self.localizer.tracker.stats) if self.localizer.joint else None,
             "decoder_bytes": self.decoder.bytes_in,
         }
 

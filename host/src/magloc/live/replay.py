@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 
 from magloc.live.pipeline import Pipeline
-from magloc.live.sinks import pose_dict
+from magloc.live.sinks import pose_dicts
 from magloc.wire.recording import iter_chunks
 
 __all__ = ["replay"]
@@ -36,9 +36,9 @@ def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=
         step = _RAW_PIECE if realtime and t_ns is None else max(len(chunk), 1)
         for k in range(0, len(chunk), step):
             for rec in pipeline.feed(chunk[k : k + step], float("nan") if t_ns is None else t_ns * 1e-9):
-                d = pose_dict(rec)
-                for s in sinks:
-                    s.write(d)
+                for d in pose_dicts(rec):  # one per magnet
+                    for s in sinks:
+                        s.write(d)
                 n += 1
                 if step == _RAW_PIECE:
                     fw0 = fw0 or (rec.t, time.monotonic())

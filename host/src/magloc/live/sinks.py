@@ -18,9 +18,11 @@ from magloc.atomicio import AtomicFile, WholeRecords, open_stream, os_problem
 from magloc.errors import InputError, OutputError
 from magloc.samples import POSE_COLUMNS, POSE_FRAME_DEFAULT
 
-__all__ = ["LIVE_COLUMNS", "PoseSink", "UdpSink", "parse_udp", "pose_dict"]
+__all__ = ["LIVE_COLUMNS", "LIVE_MULTI_COLUMNS", "PoseSink", "UdpSink", "parse_udp", "pose_dict", "pose_dicts"]
 
 LIVE_COLUMNS = ("seq", *POSE_COLUMNS, "t_us", "n_valid", "latency_ms")
+# several magnets: one row per cycle and magnet, the magnet's label after t (long format, see magloc.samples)
+LIVE_MULTI_COLUMNS = ("seq", "t", "magnet", *POSE_COLUMNS[1:], "inflation", "t_us", "n_valid", "latency_ms")
 _HEADER = (
     "# magloc live poses: seq cycle number; t [s] firmware time since restart; x,y,z [mm]; "
     "mx,my,mz unit axis south->north; sigma_pos [mm], sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; "
@@ -33,9 +35,24 @@ def _f(v, nd):
     return None if v is None or not math.isfinite(v) else round(float(v), nd)
 
 
-def pose_dict(rec) -> dict:
-    """A :class:`magloc.live.pipeline.PoseRecord` in edge units, keyed as ``LIVE_COLUMNS``."""
+def pose_dicts(rec) -> list[dict]:
+    """The record's poses in edge units: one dict (``LIVE_COLUMNS``) for a single-magnet solution, one
+    per magnet (``LIVE_MULTI_COLUMNS``, ``magnet`` = its label) for a joint solution."""
     sol = rec.solution
+    if not hasattr(sol, "labels"):
+        return [pose_dict(rec)]
+    out = []
+    for k, label in enumerate(sol.labels):
+        d = pose_dict(rec, sol.magnet_solution(k))
+        d = {"seq": d.pop("seq"), "t": d.pop("t"), "magnet": label, **d}
+        d["inflation"] = _f(sol.inflation[0, k], 4)
+        out.append({c: d[c] for c in LIVE_MULTI_COLUMNS})
+    return out
+
+
+def pose_dict(rec, solution=None) -> dict:
+    """A :class:`magloc.live.pipeline.PoseRecord` (or ``solution`` of it) in edge units, keyed as ``LIVE_COLUMNS``."""
+    sol = rec.solution if solution is None else solution
     ok = bool(sol.status[0] > 0)
     p = sol.position[0] * 1e3
     a = sol.axis[0]
@@ -173,9 +190,11 @@ class PoseSink:
         out = ""
         if self.rows == 0 and self.fmt == "csv":
             # The header comes with the first pose, so a run that fails at start writes nothing.
-            out = f"{_HEADER}; frame: {self.frame or POSE_FRAME_DEFAULT}\n" + ",".join(LIVE_COLUMNS) + "\n"
+            cols = LIVE_MULTI_COLUMNS if "magnet" in d else LIVE_COLUMNS
+            out = f"{_HEADER}; frame: {self.frame or POSE_FRAME_DEFAULT}\n" + ",".join(cols) + "\n"
         if self.fmt == "csv":
-            return out + ",".join("nan" if d[c] is None else str(d[c]) for c in LIVE_COLUMNS) + "\n"
+            cols = LIVE_MULTI_COLUMNS if "magnet" in d else LIVE_COLUMNS
+            return out + ",".join("nan" if d[c] is None else str(d[c]) for c in cols) + "\n"
         return out + json.dumps(d) + "\n"
 
     def write(self, d: dict) -> None:

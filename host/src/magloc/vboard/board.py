@@ -247,16 +247,26 @@ class VirtualBoard:
         """Write the field file and truth CSV of a magnet path (used from the next boot on).
 
         Sensors are in the scan order of ``config`` (default: the order :mod:`magloc.device.flash`
-        generates for ``layout``), each in its own axes; fields are rounded to int nT.
+        generates for ``layout``), each in its own axes; fields are rounded to int nT. ``path`` may be
+        a list of K paths (or spec strings), one per magnet of ``layout``: their fields are summed
+        and the truth CSV is in long format (``magnet`` column); ``truth_at`` then gives (K, 3) arrays.
         """
         from magloc.device import flash as flashing
         from magloc.sim.paths import MagnetPath, parse_path
         from magloc.sim.simulate import sensor_fields
 
-        if isinstance(path, str):
-            path = parse_path(path, int(steps), float(rate_hz), axis, np.random.default_rng(seed))
-        if not isinstance(path, MagnetPath):
+        many = isinstance(path, (list, tuple))
+        paths = list(path) if many else [path]
+        rng = np.random.default_rng(seed)
+        paths = [parse_path(p, int(steps), float(rate_hz), axis, rng) if isinstance(p, str) else p for p in paths]
+        if not all(isinstance(p, MagnetPath) for p in paths):
             raise InputError(f"Input path must be a MagnetPath or a path spec string; instead received {path!r}.")
+        if many and len(paths) != layout.n_magnets:
+            raise InputError(
+                f"Input path must give one path per magnet of the layout ({layout.n_magnets}); "
+                f"instead received {len(paths)}."
+            )
+        path = paths[0]
         t = np.asarray(path.t, float)
         if len(t) > 1:
             d = np.diff(t)
@@ -271,7 +281,7 @@ class VirtualBoard:
         dt_us = max(1, int(round(dt * 1e6)))
         cfg = config if config is not None else flashing.firmware_config(layout)
         order = [layout.index_of(int(s["id"])) for s in cfg["sensors"]]
-        B = sensor_fields(layout, path)[:, order, :]  # (T, S, 3) T, scan order, sensor axes
+        B = sensor_fields(layout, paths if many else path)[:, order, :]  # (T, S, 3) T, scan order, sensor axes
         nt = np.clip(np.rint(B * 1e9), -(2**31), 2**31 - 1).astype(np.int32)
         self.root.mkdir(parents=True, exist_ok=True)
         self.fields_path = self.root / "fields.mlxf"
@@ -280,9 +290,15 @@ class VirtualBoard:
         ts = np.arange(len(t)) * dt_us * 1e-6
         from magloc.samples import write_truth
 
-        write_truth(self.truth_path, ts, path.position, path.axis)
+        if many:
+            pos = np.stack([p.position for p in paths], axis=1)  # (T, K, 3)
+            ax = np.stack([p.axis for p in paths], axis=1)
+            write_truth(self.truth_path, ts, pos, ax, layout.magnet_labels)
+        else:
+            pos, ax = np.array(path.position), np.array(path.axis)
+            write_truth(self.truth_path, ts, pos, ax)
         self.dt_us, self.n_steps, self.loop = dt_us, len(t), bool(loop)
-        self.truth_t, self.truth_position, self.truth_axis = ts, np.array(path.position), np.array(path.axis)
+        self.truth_t, self.truth_position, self.truth_axis = ts, pos, ax
         self.scan_ids = [int(s["id"]) for s in cfg["sensors"]]
         self.fields_nt = nt
 

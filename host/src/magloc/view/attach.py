@@ -47,13 +47,13 @@ def add_view_arguments(parser, *, flag: bool = True, truth: bool = True) -> None
 
 def board_truth(port: str) -> TruthTrack | None:
     """The truth of a virtual board from its port path (DIR/ttyVB0 next to DIR/truth.csv and DIR/fields.mlxf)."""
-    from magloc.samples import read_truth
+    from magloc.samples import read_truth_multi
     from magloc.vboard.board import FIELD_MAGIC, LINK_NAME
 
     p = Path(port)
     if p.name != LINK_NAME or not (p.parent / "truth.csv").is_file():
         return None
-    tr = read_truth(p.parent / "truth.csv")
+    tr = next(iter(read_truth_multi(p.parent / "truth.csv").values()))  # several magnets: the view shows the first
     period = None
     head = (p.parent / "fields.mlxf").read_bytes()[:24] if (p.parent / "fields.mlxf").is_file() else b""
     if head[:4] == FIELD_MAGIC and head[5]:  # loop flag (vboard.board.write_fields' header): the path repeats
@@ -65,9 +65,9 @@ def board_truth(port: str) -> TruthTrack | None:
 def truth_from_args(args, port: str | None = None) -> TruthTrack | None:
     """``--truth CSV`` if given, else a virtual board's own truth when ``port`` is one."""
     if getattr(args, "truth", None):
-        from magloc.samples import read_truth
+        from magloc.samples import read_truth_multi
 
-        tr = read_truth(args.truth)
+        tr = next(iter(read_truth_multi(args.truth).values()))  # several magnets: the first
         return TruthTrack(tr.t, tr.position, tr.axis)
     return board_truth(port) if port else None
 
