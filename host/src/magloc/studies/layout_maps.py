@@ -17,7 +17,7 @@ import numpy as np
 from magloc.checks import floats
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.localize.crlb import worst_case_crlb
+from magloc.localize.crlb import dipole_bias, worst_case_crlb
 from magloc.studies.common import pyplot
 from magloc.studies.runner import run_tasks
 
@@ -83,8 +83,10 @@ def default_workspace(
 
 def _bound_chunk(task):
     layout, points, n_axes = task
-    pos, ang, _ = worst_case_crlb(layout, points, n_axes=n_axes)
-    return pos, ang
+    pos, ang, axis = worst_case_crlb(layout, points, n_axes=n_axes)
+    # a finite magnet: what a point-dipole fit would get wrong there, at the same (worst) axis
+    bias = dipole_bias(layout, points, axis) if layout.magnet.model != "dipole" else np.zeros(len(points))
+    return pos, ang, bias
 
 
 def bound_maps(
@@ -102,6 +104,9 @@ def bound_maps(
     -------
     pos, ang : ndarray, shape (nz, ny, nx)
         m and rad; ``inf`` where the pose is not determined.
+    bias : ndarray, shape (nz, ny, nx)
+        m: a point-dipole fit's error on the exact field of a finite magnet (zeros for a dipole layout),
+        at the worst axis (:func:`magloc.localize.crlb.dipole_bias`).
     """
     xs, ys, zs = ws.axes()
     Z, Y, X = np.meshgrid(zs, ys, xs, indexing="ij")
@@ -110,7 +115,8 @@ def bound_maps(
     res = run_tasks(_bound_chunk, [(layout, c, n_axes) for c in chunks], workers=workers, desc=desc, progress=progress)
     pos = np.concatenate([r[0] for r in res]).reshape(Z.shape)
     ang = np.concatenate([r[1] for r in res]).reshape(Z.shape)
-    return pos, ang
+    bias = np.concatenate([r[2] for r in res]).reshape(Z.shape)
+    return pos, ang, bias
 
 
 @dataclass
@@ -121,6 +127,7 @@ class LayoutMaps:
     layout: Layout
     pos: np.ndarray  # (nz, ny, nx), m
     ang: np.ndarray  # rad
+    bias: np.ndarray | None = None  # m, a dipole fit's error for a finite magnet
 
     def summary(self, ws: Workspace, thr_mm: float, thr_deg: float) -> dict:
         cell = ws.cell_volume * 1e6  # cm³
@@ -142,6 +149,9 @@ class LayoutMaps:
             "probe": [float(xs[ix] / MM), float(ys[iy] / MM), float(zs[iz] / MM)],
             "probe_pos_mm": float(self.pos[iz, iy, ix] / MM),
             "probe_ang_deg": float(np.degrees(self.ang[iz, iy, ix])),
+            "model": self.layout.magnet.model,
+            # where the dipole's model error exceeds the bound: there the finite model is needed
+            "vol_dipole_bias_cm3": float((self.bias > self.pos).sum() * cell) if self.bias is not None else 0.0,
         }
 
 
@@ -237,8 +247,10 @@ def run_layout_study(
         n_axes = min(n_axes, 8)
     maps = []
     for name, lay in layouts:
-        pos, ang = bound_maps(lay, workspace, n_axes=n_axes, workers=workers, progress=progress, desc=f"bound {name}")
-        maps.append(LayoutMaps(name, lay, pos, ang))
+        pos, ang, bias = bound_maps(
+            lay, workspace, n_axes=n_axes, workers=workers, progress=progress, desc=f"bound {name}"
+        )
+        maps.append(LayoutMaps(name, lay, pos, ang, bias))
     rows = [m.summary(workspace, thr_mm, thr_deg) for m in maps]
     figs = []
     for m in maps:
@@ -291,6 +303,13 @@ def run_layout_study(
             )
             + " |"
         )
+    for r in rows:
+        if r["model"] != "dipole":
+            lines += [
+                "",
+                f"{r['layout']}: {r['model']} magnet. A point-dipole fit's model error exceeds the position bound in "
+                f"{r['vol_dipole_bias_cm3']:.1f} cm³ of the workspace: there the layout's finite model is needed.",
+            ]
     lines += ["", "![volume](volume.png)", ""] + [f"![{f}]({f})" for f in figs]
     (out / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     (out / "summary.json").write_text(json.dumps(rows, indent=1), encoding="utf-8")
