@@ -134,7 +134,8 @@ def test_host_stops_reading(vboard):
     assert all(f[5] == 0 for f in res.data if f[2] != b)
 
 
-def test_garbage_and_malformed_commands(vboard):
+@pytest.mark.parametrize("interp", ["micropython", pytest.param("mp32", marks=pytest.mark.firmware)])
+def test_garbage_and_malformed_commands(vboard, interp):
     junk = (
         b"hello\r\n\x00"  # text: a bad COBS/CRC frame
         + b"\x00\x05\x01\x02\x03\x04\x00"  # bad CRC
@@ -148,7 +149,7 @@ def test_garbage_and_malformed_commands(vboard):
         + b"\x00"  # oversize
         + command(P.INFO, 12)
     )
-    res = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=junk, hold_input_us=S + 10 * CYCLE_US)
+    res = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=junk, hold_input_us=S + 10 * CYCLE_US, mp32=interp == "mp32")
     check_aligned(res)
     bad = res.events_of(P.EV_BAD_COMMAND)
     assert [e[1] for e in bad] == [-1, -1, 7, -1, -1, 11, -1]
@@ -157,7 +158,8 @@ def test_garbage_and_malformed_commands(vboard):
     assert len(res.data) >= 34  # the loop went on (start-up takes ~31 ms of the 284 ms)
 
 
-def test_set_filter_window(vboard, tmp_path):
+@pytest.mark.parametrize("interp", ["micropython", pytest.param("mp32", marks=pytest.mark.firmware)])
+def test_set_filter_window(vboard, tmp_path, interp):
     """SET filter=4 mid-run: ACK, new HELLO, FILLING, and each output is the rounded-half-up mean of the
     last 4 unfiltered samples (compared with an identical run without filter)."""
     steps = [[(300 * ((k * 7 + i) % 11) - 1500, 40 * k, -25 * k + 90 * i) for i in range(20)] for k in range(60)]
@@ -166,8 +168,9 @@ def test_set_filter_window(vboard, tmp_path):
     hold = S + 10 * CYCLE_US + 100
     set_cmd = command(P.SET, 33, {"filter": 4})
     info = command(P.INFO, 34)  # same bus traffic and answer length in the reference run
-    ref = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=info, fields=ff, hold_input_us=hold)
-    res = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=set_cmd, fields=ff, hold_input_us=hold)
+    m32 = interp == "mp32"
+    ref = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=info, fields=ff, hold_input_us=hold, mp32=m32)
+    res = vboard(cfg_with(), S + 40 * CYCLE_US, stdin=set_cmd, fields=ff, hold_input_us=hold, mp32=m32)
     assert (P.SET, 33) in res.acks and [h["filter"] for h in res.hellos] == [1, 4]
     check_aligned(res)
     k0 = next(k for k, f in enumerate(res.data) if f[6][0] & P.ST_FILLING)
