@@ -385,3 +385,20 @@ def test_quaternion_truth_gives_the_across_offset_in_the_tool_frame(tracked):
     with_q = fit_calibration(lay, rec.field[sl], rec.point[sl], rec.axis[sl], terms=TERMS, quaternion=quat)
     np.testing.assert_allclose(with_q.frame.across, plain.frame.across, atol=1e-7)
     _within(with_q.frame.across, err.frame.across, with_q.sigma["across"])
+
+
+def test_robust_loss_is_not_dragged_by_tracker_dropouts(tracked):
+    """10 of 160 truth frames 15 mm off (a tracker dropout): soft-L1 keeps the registration, least squares does not."""
+    from magloc.localize.calfit import fit_terms
+
+    lay, rec, err = tracked
+    sl = slice(0, 160)
+    point = rec.point[sl].copy()
+    point[::16] += np.array([0.015, 0.0, 0.0])
+    known = Known(point, rec.axis[sl])
+    terms = ("offset", "affine", "moment", "tilt", "registration", "tool", "background")
+    robust = fit_terms(lay, rec.field[sl], known, terms)
+    plain = fit_terms(lay, rec.field[sl], known, terms, loss="linear", base=robust.state.frame)
+    e_robust = np.linalg.norm(robust.state.frame.translation - err.frame.translation)
+    e_plain = np.linalg.norm(plain.state.frame.translation - err.frame.translation)
+    assert e_robust < 0.2e-3 and e_plain > 3 * e_robust
