@@ -74,6 +74,18 @@ def _check_positive(name, v):
         raise InputError(f"Input --{name} must be a positive number; instead received {v!r}.")
 
 
+def _report_options(args) -> dict:
+    """The options the layout and design studies pass on to their report, as given."""
+    return {
+        "thr_mm": args.threshold_mm,
+        "thr_deg": args.threshold_deg,
+        "quick": args.quick,
+        "workers": args.workers,
+        "progress": not args.no_progress,
+        "command": args.command_line,
+    }
+
+
 def _run_paper(args) -> int:
     from magloc.studies.paper import run_paper_study
 
@@ -117,13 +129,8 @@ def _run_layout(args) -> int:
         layouts,
         args.out,
         workspace=ws,
-        thr_mm=args.threshold_mm,
-        thr_deg=args.threshold_deg,
         n_axes=args.axes,
-        quick=args.quick,
-        workers=args.workers,
-        progress=not args.no_progress,
-        command=args.command_line,
+        **_report_options(args),
     )
     print(args.out / "report.md")
     return 0
@@ -176,12 +183,7 @@ def _run_design(args) -> int:
         criterion=args.criterion,
         aggregate=args.aggregate,
         compare=[(p.stem, load_layout(p)) for p in args.compare],
-        thr_mm=args.threshold_mm,
-        thr_deg=args.threshold_deg,
-        quick=args.quick,
-        workers=args.workers,
-        progress=not args.no_progress,
-        command=args.command_line,
+        **_report_options(args),
     )
     print(args.out / "layout.toml")
     print(

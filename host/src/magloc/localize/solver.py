@@ -98,6 +98,21 @@ class FrameResult:
         return TERMINATION_MESSAGES[self.status]
 
 
+# The per-frame array fields of Solution (leading axis F), for joining and indexing solutions.
+_PER_FRAME = (
+    "position",
+    "axis",
+    "moment",
+    "background",
+    "covariance",
+    "residual_rms",
+    "chi2",
+    "dof",
+    "iterations",
+    "status",
+)
+
+
 @dataclass(frozen=True, eq=False)
 class Solution:
     """Fits of a batch of F frames; index it (``sol[i]``) for a :class:`FrameResult`.
@@ -166,21 +181,7 @@ class Solution:
     def concatenate(parts) -> Solution:
         """Join solutions of consecutive frame ranges."""
         parts = list(parts)
-        kw = {
-            f: np.concatenate([getattr(p, f) for p in parts])
-            for f in (
-                "position",
-                "axis",
-                "moment",
-                "background",
-                "covariance",
-                "residual_rms",
-                "chi2",
-                "dof",
-                "iterations",
-                "status",
-            )
-        }
+        kw = {f: np.concatenate([getattr(p, f) for p in parts]) for f in _PER_FRAME}
         return Solution(names=parts[0].names, **kw)
 
 
@@ -432,21 +433,7 @@ def _select(sol: Solution, F: int, K: int) -> Solution:
 
 
 def _take(sol: Solution, idx) -> Solution:
-    kw = {
-        f: getattr(sol, f)[idx]
-        for f in (
-            "position",
-            "axis",
-            "moment",
-            "background",
-            "covariance",
-            "residual_rms",
-            "chi2",
-            "dof",
-            "iterations",
-            "status",
-        )
-    }
+    kw = {f: getattr(sol, f)[idx] for f in _PER_FRAME}
     return Solution(names=sol.names, **kw)
 
 
