@@ -9,7 +9,7 @@ import numpy as np
 
 from magloc.errors import InputError
 
-__all__ = ["floats", "positive_int", "positive_seconds"]
+__all__ = ["floats", "positive_int", "positive_seconds", "show"]
 
 
 def floats(text: str, n: int, name: str, form: str = "") -> np.ndarray:
@@ -47,3 +47,16 @@ def positive_int(text: str) -> int:
     if v < 1:
         raise argparse.ArgumentTypeError(f"must be a whole number ≥ 1; instead received {text}")
     return v
+
+
+def show(value) -> str:
+    """A value as the user wrote it (no Python or numpy reprs in messages)."""
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(show(v) for v in value) + "]"
+    if isinstance(value, str):
+        return f'"{value}"'
+    if isinstance(value, dict):
+        return "a table"
+    return "nothing" if value is None else str(value)

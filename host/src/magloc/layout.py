@@ -61,6 +61,7 @@ import numpy as np
 
 from magloc import toml
 from magloc.atomicio import write_text_atomic
+from magloc.checks import show
 from magloc.errors import InputError
 from magloc.localize.fields import MODELS, MagnetSpec, magnet_volume
 from magloc.localize.model import MU0, moment_from_cylinder
@@ -361,7 +362,7 @@ class Layout:
 
 
 def _fail(src, key, what, value):
-    raise InputError(f"{src}: input {key} must be {what}; instead received {value!r}.")
+    raise InputError(f"{src}: input {key} must be {what}; instead received {show(value)}.")
 
 
 # Largest magnitude of any number in a layout (mm, µT, mm for the magnet, A·m²): far beyond a real
@@ -383,7 +384,7 @@ def _integer(src, key, value, lo=None, hi=None):
     if isinstance(value, bool) or not isinstance(value, int):
         _fail(src, key, "an integer", value)
     if (lo is not None and value < lo) or (hi is not None and value > hi):
-        _fail(src, key, f"an integer in [{lo}, {hi}]", value)
+        _fail(src, key, f"an integer ≥ {lo}" if hi is None else f"an integer from {lo} to {hi}", value)
     return int(value)
 
 

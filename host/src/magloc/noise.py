@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from magloc.checks import show
 from magloc.errors import InputError
 
 __all__ = [
@@ -61,7 +62,7 @@ _MG = 1e-7  # T per mGauss
 
 def _check_int(name: str, value, lo: int, hi: int) -> int:
     if isinstance(value, bool) or not isinstance(value, int | np.integer) or not lo <= int(value) <= hi:
-        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {value!r}."
+        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {show(value)}."
         raise InputError(msg)
     return int(value)
 

@@ -22,6 +22,7 @@ from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live, sigterm_as_interrupt
 from magloc.live.sinks import PoseSink, UdpSink
 from magloc.view.attach import add_view_arguments, start_view, truth_from_args
+from magloc.wire import protocol as P
 from magloc.wire.recording import RecordingWriter
 
 
@@ -139,7 +140,7 @@ def run(args) -> int:
     pipeline = Pipeline(
         localizer,
         newest_only=True,
-        on_event=lambda c, a, t: print(f"magloc: board event {c} ({a}): {t}", file=sys.stderr),
+        on_event=lambda c, a, t: print(f"magloc: board event {P.EVENT_NAMES.get(c, c)} ({a}): {t}", file=sys.stderr),
     )
     stats = LiveStats(quiet=args.quiet)
     opened: dict = {"sinks": [], "recorder": None}

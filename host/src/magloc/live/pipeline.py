@@ -124,9 +124,9 @@ class Localizer:
 
 @dataclass
 class PoseRecord:
-    """One solved cycle. ``t`` firmware time (s since restart), ``t_us`` its raw timestamp (SPEC
-    §3.2), ``t_host`` host receive time (s, epoch), ``latency`` s from the frame's last byte arriving
-    to this record being made (``nan`` when unknown), ``solution`` of length 1."""
+    """One solved cycle. ``t`` firmware time (s, 0 at the first cycle received or the last restart),
+    ``t_us`` its raw timestamp (SPEC §3.2), ``t_host`` host receive time (s, epoch), ``latency`` s
+    from the frame's last byte arriving to this record being made (``nan`` when unknown), ``solution`` of length 1."""
 
     seq: int
     t: float

@@ -24,10 +24,11 @@ LIVE_COLUMNS = ("seq", *POSE_COLUMNS, "t_us", "n_valid", "latency_ms")
 # several magnets: one row per cycle and magnet, the magnet's label after t (long format, see magloc.samples)
 LIVE_MULTI_COLUMNS = ("seq", "t", "magnet", *POSE_COLUMNS[1:], "inflation", "t_us", "n_valid", "latency_ms")
 _HEADER = (
-    "# magloc live poses: seq cycle number; t [s] firmware time since restart; x,y,z [mm]; "
+    "# magloc live poses: seq cycle number; t [s] firmware time, 0 at the first cycle received or at a board "
+    "restart (t_us unwrapped); x,y,z [mm]; "
     "mx,my,mz unit axis south->north; sigma_pos [mm], sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; "
     "moment [A m^2]; t_us raw firmware timestamp [us]; latency_ms frame arrival to pose [ms]; "
-    "converged=0 rows have nan pose"
+    "converged=0 rows have nan pose; status -4 no magnet, -5 outside the visible volume, -6 implausible chi2"
 )
 
 
@@ -90,7 +91,7 @@ class _RowWriter(threading.Thread):
     disk fills. The first error (disk full, reader gone) is kept in ``error`` and ends the thread.
     """
 
-    def __init__(self, fh, name: str, maxsize: int = 2048):
+    def __init__(self, fh, name: str, maxsize: int = 512):
         super().__init__(name="magloc-poses", daemon=True)
         self._fh = fh
         self._out = WholeRecords(fh, name)
@@ -134,7 +135,7 @@ class _RowWriter(threading.Thread):
                 self.error = exc
                 return
 
-    def close(self, timeout: float = 1.0) -> None:
+    def close(self, timeout: float = 0.5) -> None:
         """Write what is queued for up to ``timeout`` s; what is left then is counted as dropped."""
         self._closing.set()
         self.join(timeout)

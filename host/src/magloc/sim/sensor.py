@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from magloc.checks import show
 from magloc.errors import InputError
 from magloc.noise import FIGURE_SOURCE, average_noise, noise_table
 
@@ -62,7 +63,7 @@ _FORBIDDEN = {(0, 0), (0, 1), (1, 0)}
 
 def _check_int(name: str, value, lo: int, hi: int) -> int:
     if isinstance(value, bool) or int(value) != value or not lo <= int(value) <= hi:
-        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {value!r}."
+        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {show(value)}."
         raise InputError(msg)
     return int(value)
 

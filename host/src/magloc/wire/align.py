@@ -71,7 +71,7 @@ class Cycle:
     """One aligned scan cycle (a view into a ``CycleBatch``)."""
 
     seq: int
-    t: float  # firmware time, s, unwrapped, since the last restart
+    t: float  # firmware time, s, unwrapped: 0 at the first cycle received or at the last restart
     t_host: float  # host receive time of the frame's chunk, s (time.time()), or nan
     field_ut: np.ndarray  # (N, 3) µT, sensor-id order, sensor axes
     valid: np.ndarray  # (N,) bool
