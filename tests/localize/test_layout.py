@@ -77,10 +77,15 @@ def test_grid():
         pytest.param("id = 7", "id = 3", r"sensor\[1\].id must be unique", id="dup-id"),
         pytest.param("[45.0, 60.0, 1.5]", "[45.0, 60.0]", r"sensor id 7 position must be a list of 3", id="pos"),
         pytest.param(
-            "noise = 0.3", 'noise = "x"', r"sensor id 3 noise must be a finite number; instead received 'x'", id="noise"
+            "noise = 0.3", 'noise = "x"', r'sensor id 3 noise must be a finite number; instead received "x"', id="noise"
         ),
         pytest.param("[[0, 1, 0]", "[[0, 2, 0]", r"sensor id 7 rotation must be a proper rotation", id="rotation"),
-        pytest.param("gain_sel = 5", "gain_sel = 9", r"array.mlx.gain_sel must be an integer in \[0, 7\]", id="gain"),
+        pytest.param(
+            "gain_sel = 5",
+            "gain_sel = 9",
+            r"array.mlx.gain_sel must be an integer from 0 to 7; instead received 9",
+            id="gain",
+        ),
         pytest.param("channel = 1", "channel = 8", r"sensor id 3 channel", id="channel"),
     ],
 )
