@@ -16,9 +16,9 @@ import faults  # noqa: E402
 
 @pytest.fixture(scope="module")
 def outcomes(tmp_path_factory):
-    from magloc.vboard.board import _tool
+    from magloc.device.firmware import find_tool
 
-    if _tool("micropython") is None or _tool("mpy-cross") is None:
+    if find_tool("micropython") is None or find_tool("mpy-cross") is None:
         pytest.skip("micropython / mpy-cross not installed")
     rows = faults.all_scenarios(3.0, 12.0)
     print("\n" + faults.table(rows))
