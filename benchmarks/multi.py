@@ -92,7 +92,9 @@ def cold_section(K, F, rng):
     err = np.linalg.norm(est_p - pos, axis=-1)
     ang = np.degrees(angle_error(est_a.reshape(-1, 3), ax.reshape(-1, 3))).reshape(F, K)
     bound = joint_crlb(lay, pos, ax)
-    gross = int(np.count_nonzero(~((err <= 0.010) & (ang <= 20)).all(axis=1)))
+    is_gross = ~((err <= 0.010) & (ang <= 20)).all(axis=1)
+    posed = sol.status > 0
+    gross = int(np.count_nonzero(is_gross & posed))
     print(f"\nK = {K}: {F} cold-start frames ({F / dt:.1f} frames/s on this machine, {dt:.0f} s)")
     for k in range(K):
         rms, crb = np.sqrt(np.mean(err[:, k] ** 2)), np.sqrt(np.mean(bound[:, k] ** 2))
@@ -100,8 +102,12 @@ def cold_section(K, F, rng):
             f"  magnet {k}: RMS error {rms * 1e3:6.3f} mm, joint CRLB RMS {crb * 1e3:6.3f} mm, "
             f"ratio {rms / crb:5.3f}  (goal <= 1.1)"
         )
-    print(f"  gross errors (> 10 mm or > 20 deg): {gross} of {F} frames  (goal 0)")
-    print(f"  frames without a pose: {int(np.count_nonzero(sol.status <= 0))}")
+    print(f"  gross errors (> 10 mm or > 20 deg) among the frames reported as poses: {gross} of {F}  (goal 0)")
+    flagged = ~posed
+    print(
+        f"  frames flagged instead (no pose; status -7 too close / -6 implausible chi2 ...): "
+        f"{int(np.count_nonzero(flagged))}, of which {int(np.count_nonzero(flagged & is_gross))} would have been gross"
+    )
 
 
 def truth_swaps(est, pos):
@@ -150,20 +156,26 @@ def crossing_section(rng, n):
         )
 
 
-def random_accel_path(rng, n, accel, z=0.040):
-    """A path driven by white acceleration of spectral density accel² (the cv model holds), kept over the board."""
+def random_accel_path(rng, n, accel, angular, z=0.040):
+    """A path the cv model describes: white acceleration of spectral density accel² for the position
+    (with a weak pull back over the board) and angular² for the axis on the sphere."""
     dt = 1 / RATE
-    p = np.array([0.0, 0.0, z])
-    v = np.zeros(3)
-    out = np.empty((n, 3))
+    p, v = np.array([0.0, 0.0, z]), np.zeros(3)
+    u, w = np.array([1.0, 0.0, 0.0]), np.zeros(3)
+    out_p, out_u = np.empty((n, 3)), np.empty((n, 3))
     for k in range(n):
-        a = rng.normal(size=3) * accel / np.sqrt(dt) - 2.0 * v - 4.0 * (p - [0, 0, z])  # weak pull to the centre
+        a = rng.normal(size=3) * accel / np.sqrt(dt) - 0.5 * v - 0.5 * (p - [0, 0, z])
         v = v + a * dt
         p = p + v * dt
-        out[k] = p
-    ax = np.gradient(out, axis=0)
-    ax /= np.linalg.norm(ax, axis=1, keepdims=True)
-    return out, ax
+        alpha = rng.normal(size=3) * angular / np.sqrt(dt)
+        w = w + (alpha - (alpha @ u) * u) * dt
+        rate = np.linalg.norm(w)
+        if rate > 0:
+            d = w / rate
+            u, w = np.cos(rate * dt) * u + np.sin(rate * dt) * d, rate * (np.cos(rate * dt) * d - np.sin(rate * dt) * u)
+        u /= np.linalg.norm(u)
+        out_p[k], out_u[k] = p, u
+    return out_p, out_u
 
 
 def filter_section(rng, n, accel, angular):
@@ -174,7 +186,9 @@ def filter_section(rng, n, accel, angular):
     reps = max(1, n // len(demo))
     cases = {
         "demo circle (0,0,40) r 30 mm, 10 s/pass": (np.tile(demo.position, (reps, 1)), np.tile(demo.axis, (reps, 1))),
-        f"random acceleration ({accel:g} m/s^2/sqrt(Hz))": random_accel_path(rng, n, accel),
+        f"random acceleration ({accel:g} m/s^2/sqrt(Hz), {angular:g} rad/s^2/sqrt(Hz))": random_accel_path(
+            rng, n, accel, angular
+        ),
     }
     print(f"  process noise: accel {accel:g} m/s^2/sqrt(Hz), angular {angular:g} rad/s^2/sqrt(Hz)")
     for name, (pos, ax) in cases.items():

@@ -132,6 +132,11 @@ def _run_layout(args) -> int:
         n_axes=args.axes,
         **_report_options(args),
     )
+    from magloc.studies.separation import write_separation
+
+    with open(args.out / "report.md", "a", encoding="utf-8") as fh:
+        for name, lay in layouts:
+            fh.write(write_separation(lay, args.out, ws, args.threshold_mm * MM, name))
     print(args.out / "report.md")
     return 0
 

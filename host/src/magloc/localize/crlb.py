@@ -21,7 +21,15 @@ import numpy as np
 from magloc.layout import Layout
 from magloc.localize.pose import Unknowns, predict_and_jacobian
 
-__all__ = ["Bound", "crlb", "dipole_bias", "fibonacci_hemisphere", "fisher_information", "worst_case_crlb"]
+__all__ = [
+    "Bound",
+    "crlb",
+    "joint_bound",
+    "dipole_bias",
+    "fibonacci_hemisphere",
+    "fisher_information",
+    "worst_case_crlb",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -140,3 +148,42 @@ def dipole_bias(layout: Layout, position, axis) -> np.ndarray:
     dip = layout.replace(magnets=(dataclasses.replace(spec, model="dipole", dimensions=()),))
     sol = levenberg_marquardt(dip, field, pos, ax, xtol=1e-6, max_iter=100)
     return np.linalg.norm(sol.position - pos, axis=1).reshape(shape)
+
+
+def joint_bound(layout: Layout, position, axis, *, valid=None):
+    """Joint Cramér-Rao bound of the K magnets of ``layout`` at ``position``/``axis`` (..., K, 3) (m, unit).
+
+    Returns
+    -------
+    position_rms, angle_rms : ndarray, shape (..., K)
+        Each magnet's bound in the joint fit (m, rad).
+    inflation : ndarray, shape (..., K)
+        ``position_rms`` over the bound with the other magnets' poses known (≥ 1): how much the
+        other magnets cost this one (:mod:`magloc.localize.joint` flags > 4 as too close).
+    """
+    from magloc.localize.magnets import predict_joint_and_jacobian
+
+    position = np.asarray(position, float)
+    shape = position.shape[:-2]
+    K = layout.n_magnets
+    pos = position.reshape(-1, K, 3)
+    ax = np.broadcast_to(np.asarray(axis, float), position.shape).reshape(-1, K, 3)
+    ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+    F = pos.shape[0]
+    _, jac = predict_joint_and_jacobian(layout, pos, ax, np.broadcast_to(layout.moments, (F, K)), None, Unknowns())
+    w = 1.0 / layout.noise
+    if valid is not None:
+        w = w * np.asarray(valid, bool)
+    J = (jac * w[None, :, None, None]).reshape(F, -1, 5 * K)
+    info = np.einsum("fmi,fmj->fij", J, J)
+    with np.errstate(all="ignore"):
+        cov = np.linalg.pinv(info, hermitian=True)
+        pr, ar, inf = (np.empty((F, K)) for _ in range(3))
+        for k in range(K):
+            sl = slice(5 * k, 5 * k + 5)
+            c = cov[:, sl, sl]
+            alone = np.linalg.pinv(info[:, sl, sl], hermitian=True)
+            pr[:, k] = np.sqrt(np.einsum("fii->f", c[:, :3, :3]))
+            ar[:, k] = np.sqrt(c[:, 3, 3] + c[:, 4, 4])
+            inf[:, k] = pr[:, k] / np.sqrt(np.einsum("fii->f", alone[:, :3, :3]))
+    return pr.reshape(shape + (K,)), ar.reshape(shape + (K,)), inf.reshape(shape + (K,))

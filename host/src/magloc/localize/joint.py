@@ -563,6 +563,7 @@ def cold_joint(
     backfit: int = 2,
     reseed: int = 2,
     gate: float = 2.0,
+    wide: bool = True,
     **lm,
 ) -> JointSolution:
     """K-magnet cold start (module docstring), batched over the F frames of ``field`` (F, S, 3).
@@ -570,7 +571,8 @@ def cold_joint(
     Starts: the ``n_combos`` best sets of K grid candidates (:func:`_combo_starts`, with ``cold_many``,
     a :class:`ColdStart` with many ``n_starts``), and the sequential search (:func:`_sequential` with
     ``cold`` and ``backfit`` rounds). Each start is refined jointly and the lowest chi² kept; frames
-    whose ``chi2 > gate · dof`` afterwards get up to ``reseed`` rounds of :func:`_reseed`.
+    whose ``chi2 > gate · dof`` afterwards get up to ``reseed`` rounds of :func:`_reseed`, and with
+    ``wide`` one more cold start from more grid candidates and combinations.
     """
     field = np.asarray(field, float)
     F, S = field.shape[:2]
@@ -609,6 +611,21 @@ def cold_joint(
         if bad.size == 0 or K == 1:
             break
         best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
+    bad = np.flatnonzero(~(best.chi2 <= gate * np.maximum(best.dof, 1)))
+    if wide and K > 1 and bad.size:
+        # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
+        cold_wide = getattr(cold_many, "wide", None)
+        if cold_wide is None:
+            cold_wide = ColdStart(layout.single(0), fit_background=fb, n_starts=_n_candidates(K) + 6)
+            cold_many.wide = cold_wide  # built once per cold start (the tracker reuses it)
+        vb = None if valid is None else valid[bad]
+        kw = dict(cold_many=cold_wide, n_combos=3 * n_combos, backfit=backfit, reseed=reseed, gate=gate, wide=False)
+        retry = cold_joint(layout, field[bad], vb, unknowns, cold, **kw, **lm)
+        cur = best.take(bad)
+        better = np.isfinite(retry.chi2) & ~(retry.chi2 >= cur.chi2)
+        idx = np.arange(len(best))
+        idx[bad[better]] = len(best) + np.flatnonzero(better)
+        best = JointSolution.concatenate([best, retry]).take(idx)
     return _x_convention(layout, best) if K > 1 else best
 
 
