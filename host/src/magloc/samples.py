@@ -40,8 +40,10 @@ from magloc.layout import Layout
 __all__ = [
     "MULTI_POSE_COLUMNS",
     "POSE_COLUMNS",
+    "POSE_DECIMALS",
     "Samples",
     "Truth",
+    "pose_edge",
     "read_poses",
     "read_samples",
     "read_truth",
@@ -70,6 +72,8 @@ POSE_COLUMNS = (
     "status",
 )
 MULTI_POSE_COLUMNS = ("t", "magnet", *POSE_COLUMNS[1:], "inflation")
+#: The pose cells of :func:`pose_edge` and their decimals (mm, unit axis, mm, degrees).
+POSE_DECIMALS = (("x", 5), ("y", 5), ("z", 5), ("mx", 7), ("my", 7), ("mz", 7), ("sigma_pos", 5), ("sigma_angle", 5))
 POSE_FRAME_DEFAULT = "array frame, magnet centre and axis"
 _POSE_UNITS = (
     "# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
@@ -367,10 +371,17 @@ def write_poses(dest, t, solution, frame: str | None = None) -> None:
             )
 
 
+def pose_edge(position, axis, sigma_pos_mm, sigma_angle_deg) -> tuple:
+    """A pose's edge values, in the order and with the decimals of :data:`POSE_DECIMALS`: position m -> mm,
+    unit axis, 1σ position (mm) and angle (degrees). Every pose writer (these CSVs, the live sinks) uses it."""
+    p = np.asarray(position, dtype=float) * 1e3
+    return (p[0], p[1], p[2], axis[0], axis[1], axis[2], sigma_pos_mm, sigma_angle_deg)
+
+
 def _pose_cells(position, axis, sigma_pos_mm, sigma_angle_deg) -> str:
-    """``x,y,z,mx,my,mz,sigma_pos,sigma_angle`` cells: position m -> mm, axis, 1σ mm and deg."""
-    p, a = np.asarray(position) * 1e3, axis
-    return f"{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f},{sigma_pos_mm:.5f},{sigma_angle_deg:.5f}"
+    """``x,y,z,mx,my,mz,sigma_pos,sigma_angle`` cells (see :func:`pose_edge`)."""
+    cells = pose_edge(position, axis, sigma_pos_mm, sigma_angle_deg)
+    return ",".join(f"{v:.{nd}f}" for (_, nd), v in zip(POSE_DECIMALS, cells, strict=True))
 
 
 def _write_joint_poses(dest, t, sol) -> None:

@@ -16,7 +16,7 @@ import threading
 
 from magloc.atomicio import AtomicFile, WholeRecords, open_stream, os_problem
 from magloc.errors import InputError, OutputError
-from magloc.samples import POSE_COLUMNS, POSE_FRAME_DEFAULT
+from magloc.samples import POSE_COLUMNS, POSE_DECIMALS, POSE_FRAME_DEFAULT, pose_edge
 
 __all__ = ["LIVE_COLUMNS", "LIVE_MULTI_COLUMNS", "PoseSink", "UdpSink", "parse_udp", "pose_dict", "pose_dicts"]
 
@@ -55,20 +55,11 @@ def pose_dict(rec, solution=None) -> dict:
     """A :class:`magloc.live.pipeline.PoseRecord` (or ``solution`` of it) in edge units, keyed as ``LIVE_COLUMNS``."""
     sol = rec.solution if solution is None else solution
     ok = bool(sol.status[0] > 0)
-    p = sol.position[0] * 1e3
-    a = sol.axis[0]
-    nan = float("nan")
+    cells = pose_edge(sol.position[0], sol.axis[0], sol.sigma_position[0] * 1e3, math.degrees(sol.sigma_angle[0]))
     return {
         "seq": rec.seq,
         "t": round(rec.t, 6),
-        "x": _f(p[0] if ok else nan, 5),
-        "y": _f(p[1] if ok else nan, 5),
-        "z": _f(p[2] if ok else nan, 5),
-        "mx": _f(a[0] if ok else nan, 7),
-        "my": _f(a[1] if ok else nan, 7),
-        "mz": _f(a[2] if ok else nan, 7),
-        "sigma_pos": _f(sol.sigma_position[0] * 1e3 if ok else nan, 5),
-        "sigma_angle": _f(math.degrees(sol.sigma_angle[0]) if ok else nan, 5),
+        **{name: _f(v, nd) if ok else None for (name, nd), v in zip(POSE_DECIMALS, cells, strict=True)},
         "residual_rms": _f(sol.residual_rms[0] * 1e6, 5),
         "iterations": int(sol.iterations[0]),
         "converged": int(ok),
