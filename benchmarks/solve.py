@@ -36,7 +36,7 @@ def make(layout, F, rng, xy=(0.045, 0.060), z=(0.020, 0.060)):
 
 
 def scipy_fit(layout, b, p0, a0):
-    w = 1.0 / layout.noise[:, None]
+    w = 1.0 / layout.noise
 
     def res(x):
         u = x[3:] / np.linalg.norm(x[3:])

@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 
 from magloc.errors import InputError
-from magloc.layout import DEFAULT_NOISE, Layout, dump_layout, load_layout
+from magloc.layout import DEFAULT_NOISE, Layout, default_noise, dump_layout, load_layout
+from magloc.noise import filtered_noise
+from magloc.sim.sensor import sensitivity_ut
 
 GOOD = """
 units = "mm"
@@ -38,7 +40,7 @@ def test_parse_good(tmp_path):
     lay = load_layout(p)
     assert lay.ids.tolist() == [3, 7]
     np.testing.assert_allclose(lay.positions[1], [0.045, 0.060, 0.0015])
-    np.testing.assert_allclose(lay.noise, [0.3e-6, DEFAULT_NOISE])
+    np.testing.assert_allclose(lay.noise, [[0.3e-6] * 3, default_noise(lay.array)])
     assert lay.moment == pytest.approx(6.5e-3, rel=1e-9)
     np.testing.assert_allclose(lay.rotations[0], np.eye(3))
     assert lay.channel == (1, None) and lay.address == (12, None) and lay.mux is None
@@ -79,6 +81,10 @@ def test_grid():
         pytest.param(
             "noise = 0.3", 'noise = "x"', r'sensor id 3 noise must be a finite number; instead received "x"', id="noise"
         ),
+        pytest.param(
+            "noise = 0.3", "noise = [0.3, 0.3]", r"sensor id 3 noise must be a number or a list of 3", id="noise-3"
+        ),
+        pytest.param("noise = 0.3", "noise = [0.3, 0.3, 0]", r"sensor id 3 noise must be a positive", id="noise-0"),
         pytest.param("[[0, 1, 0]", "[[0, 2, 0]", r"sensor id 7 rotation must be a proper rotation", id="rotation"),
         pytest.param(
             "gain_sel = 5",
@@ -105,3 +111,30 @@ def test_not_toml(tmp_path):
         load_layout(p)
     with pytest.raises(InputError, match="cannot read"):
         load_layout(tmp_path / "missing.toml")
+
+
+def test_noise_per_axis_and_default_from_array_settings(tmp_path):
+    doc = GOOD.replace("noise = 0.3", "noise = [0.3, 0.3, 0.45]").replace("gain_sel = 5", "dig_filt = 2")
+    doc = doc.replace('board = "rp2040"', 'board = "rp2040"\nfilter = 4')
+    p = tmp_path / "l.toml"
+    p.write_text(doc)
+    lay = load_layout(p)
+    assert lay.noise.shape == (2, 3)
+    np.testing.assert_allclose(lay.noise[0], [0.3e-6, 0.3e-6, 0.45e-6])
+    # no noise given: the datasheet table at OSR 0 / DIG_FILT 2, LSB of GAIN_SEL 7 / RES 0, filter 4
+    np.testing.assert_allclose(lay.noise[1], filtered_noise(0, 2, 4, sensitivity_ut(7, 0) * 1e-6))
+    np.testing.assert_allclose(lay.noise[1], [1.50e-6, 1.50e-6, 2.30e-6], rtol=2e-3)
+    q = tmp_path / "out.toml"
+    dump_layout(lay, q)
+    np.testing.assert_allclose(load_layout(q).noise, lay.noise, rtol=1e-12)
+    assert "noise = 0.3  #" not in q.read_text() and "noise = [0.3, 0.3, 0.45]" in q.read_text()
+
+
+def test_noise_shapes_and_defaults():
+    g = Layout.grid(2, 2, 0.03)
+    np.testing.assert_allclose(g.noise, np.broadcast_to(DEFAULT_NOISE, (4, 3)))
+    np.testing.assert_allclose(DEFAULT_NOISE, [0.6e-6, 0.6e-6, 0.9e-6], rtol=0.01)  # OSR 0 / DIG_FILT 7
+    np.testing.assert_allclose(Layout.grid(2, 2, 0.03, noise=[1e-6, 1e-6, 2e-6]).noise[3], [1e-6, 1e-6, 2e-6])
+    np.testing.assert_allclose(g.replace(noise=[1e-6, 2e-6, 3e-6, 4e-6]).noise[:, 2], [1e-6, 2e-6, 3e-6, 4e-6])
+    with pytest.raises(InputError, match=r"noise must be .* for 4 sensors; instead received shape \(3, 2\)"):
+        g.replace(noise=np.ones((3, 2)))

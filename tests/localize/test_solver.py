@@ -68,7 +68,7 @@ def test_cold_start_finds_global_minimum_over_visible_volume(grid_layout):
 
 
 def _scipy_fit(layout, b, pos0, ax0):
-    w = 1 / layout.noise[:, None]
+    w = 1 / layout.noise
 
     def res(x):
         u = x[3:] / np.linalg.norm(x[3:])

@@ -76,8 +76,9 @@ def test_study_paper_quick(tmp_path):
 
 def test_study_layout_quick_and_bound_volume(tmp_path):
     a, b = tmp_path / "g4x5.toml", tmp_path / "g2x3.toml"
-    dump_layout(Layout.grid(4, 5, 0.03), a)
-    dump_layout(Layout.grid(2, 3, 0.03), b)
+    # 0.2 µT: low enough for a volume under 1 mm at the quick study's coarse grid
+    dump_layout(Layout.grid(4, 5, 0.03, noise=0.2e-6), a)
+    dump_layout(Layout.grid(2, 3, 0.03, noise=0.2e-6), b)
     out = tmp_path / "lay"
     assert (
         main(
@@ -103,7 +104,7 @@ def test_study_layout_quick_and_bound_volume(tmp_path):
     assert head[:6] == [
         "layout",
         "sensors",
-        "noise (µT)",
+        "noise X/Y, Z (µT)",
         "volume pos < 1 mm (cm³)",
         "volume angle < 1° (cm³)",
         "volume both (cm³)",

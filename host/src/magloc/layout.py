@@ -2,7 +2,9 @@
 
 A layout file (``*.toml``) describes one array and the magnet(s) it tracks. Lengths in the file are in
 mm (``units = "mm"`` is the only accepted value), noise in µT; the :class:`Layout` object holds SI
-values (m, T, A·m²)::
+values (m, T, A·m²). A sensor's ``noise`` is that of the data the solver sees, per sensor axis: one
+number for all three axes or ``[x, y, z]``; without it, :func:`default_noise` of the ``[array]``
+settings (MLX90393 datasheet Rev003, Figures 2 and 3, through the firmware's moving average)::
 
     units = "mm"
     [magnet]
@@ -41,7 +43,7 @@ values (m, T, A·m²)::
     [[sensor]]
     id = 0
     position = [-45.0, -60.0, 0.0]   # mm, array frame
-    noise = 0.2                      # optional, µT RMS per axis (default 0.2)
+    noise = [1.5, 1.5, 2.3]          # optional, µT RMS (x, y, z), or one number (default: from [array])
     rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]  # optional: rows = sensor x, y, z axes in the array frame
     channel = 0                      # optional: TCA9548A channel
     address = 0x0C                   # optional: I2C address
@@ -65,10 +67,10 @@ from magloc.checks import show
 from magloc.errors import InputError
 from magloc.localize.fields import MODELS, MagnetSpec, magnet_volume
 from magloc.localize.model import MU0, moment_from_cylinder
+from magloc.noise import filtered_noise
+from magloc.sim.sensor import sensitivity_ut
 
-__all__ = ["DEFAULT_NOISE", "Layout", "dump_layout", "load_layout", "parse_layout"]
-
-DEFAULT_NOISE = 0.2e-6  # T RMS per axis; MLX90393 at gain_sel 7, res 0, osr 0, dig_filt 7 is ~0.2 µT
+__all__ = ["DEFAULT_NOISE", "Layout", "default_noise", "dump_layout", "load_layout", "parse_layout"]
 
 # [array] defaults. A key absent from a sub-table keeps the default; MUST match what
 # `magloc flash` expects (it reads Layout.array).
@@ -133,6 +135,23 @@ def _check_magnets(magnets) -> tuple:
     return mags
 
 
+def default_noise(array: dict) -> np.ndarray:
+    """Noise (x, y, z), T RMS, of one reading the solver sees for an ``[array]`` table; shape (3,).
+
+    The MLX90393 datasheet Rev003, Figures 2 and 3 noise at ``[array.mlx]`` OSR / DIG_FILT
+    (:func:`magloc.noise.chip_noise`, read off the plots), plus the rounding to the GAIN_SEL / RES
+    LSB, through the firmware's moving average over ``[array] filter`` readings
+    (:func:`magloc.noise.filtered_noise`). Missing keys take the ``[array]`` defaults.
+    """
+    mlx = {**_ARRAY_DEFAULTS["mlx"], **(array or {}).get("mlx", {})}
+    window = (array or {}).get("filter", _ARRAY_DEFAULTS["filter"])
+    lsb = sensitivity_ut(mlx["gain_sel"], mlx["res"]) * 1e-6
+    return filtered_noise(mlx["osr"], mlx["dig_filt"], window, lsb)
+
+
+DEFAULT_NOISE = default_noise(_ARRAY_DEFAULTS)  # (3,) T at the [array] defaults: OSR 0, DIG_FILT 7, no filter
+
+
 def _frozen(a):
     a = np.array(a)
     a.setflags(write=False)
@@ -149,8 +168,10 @@ class Layout:
         Sensor ids (the ``s<id>_`` prefix in samples CSV columns), unique.
     positions : ndarray, shape (S, 3)
         Sensor positions in the array frame, m.
-    noise : ndarray, shape (S,)
-        Measurement noise, T RMS per axis; weights the fit and sets the Cramér-Rao bound.
+    noise : ndarray, shape (S, 3)
+        Measurement noise, T RMS, per sensor and sensor axis (x, y, z of each sensor's own frame);
+        weights the fit and sets the Cramér-Rao bound. A scalar or a shape (S,) array given to the
+        constructor is the same on every axis; shape (1, 3) is the same for every sensor.
     moment : float
         Magnet moment, A·m².
     rotations : ndarray, shape (S, 3, 3) or None
@@ -199,7 +220,15 @@ class Layout:
         ids = np.asarray(self.ids, dtype=int).reshape(-1)
         S = ids.size
         pos = np.asarray(self.positions, dtype=float).reshape(S, 3)
-        noise = np.broadcast_to(np.asarray(self.noise, dtype=float), (S,))
+        noise = np.asarray(self.noise, dtype=float)
+        noise = noise.reshape(-1, 1) if noise.ndim <= 1 else noise  # scalar or (S,): the same on every axis
+        try:
+            noise = np.broadcast_to(noise, (S, 3))
+        except ValueError:
+            raise InputError(
+                f"Input layout noise must be a number, one per sensor or (x, y, z) per sensor for {S} sensors; "
+                f"instead received shape {noise.shape!r}."
+            ) from None
         if len(set(ids.tolist())) != S:
             raise InputError(f"Input layout ids must be unique; instead received {ids.tolist()!r}.")
         if not np.all(noise > 0):
@@ -323,7 +352,7 @@ class Layout:
         z: float = 0.0,
         *,
         moment: float = 6.5e-3,
-        noise: float = DEFAULT_NOISE,
+        noise=None,
         pitch_y: float | None = None,
         **kwargs,
     ) -> Layout:
@@ -339,8 +368,9 @@ class Layout:
             Height of the plane, m.
         moment : float
             Magnet moment, A·m² (default 6.5e-3: 2 mm × 2 mm cylinder, Br 1.3 T).
-        noise : float
-            Noise per axis, T RMS.
+        noise : float or array_like, shape (3,), optional
+            Noise, T RMS, for every axis or per axis (x, y, z); default :func:`default_noise` of
+            ``array`` (a keyword for the :class:`Layout`) or of the ``[array]`` defaults.
         **kwargs
             Further :class:`Layout` attributes.
 
@@ -354,7 +384,10 @@ class Layout:
         ys = (np.arange(ny) - (ny - 1) / 2) * py
         X, Y = np.meshgrid(xs, ys)  # x fastest in the flattened order
         pos = np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, float(z))])
-        return cls(ids=np.arange(nx * ny), positions=pos, noise=np.full(nx * ny, noise), moment=moment, **kwargs)
+        if noise is None:
+            noise = default_noise(kwargs.get("array", {}))
+        noise = np.broadcast_to(np.asarray(noise, float).reshape(1, -1), (nx * ny, 3))
+        return cls(ids=np.arange(nx * ny), positions=pos, noise=noise, moment=moment, **kwargs)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -378,6 +411,15 @@ def _number(src, key, value, *, positive=False):
     if positive and value <= 0:
         _fail(src, key, "a positive number", value)
     return float(value)
+
+
+def _noise(src, key, value):
+    """A sensor's ``noise``: one number (µT) for every axis or a list [x, y, z]; (3,) T."""
+    if isinstance(value, list):
+        if len(value) != 3:
+            _fail(src, key, "a number or a list of 3 numbers [x, y, z] (µT RMS)", value)
+        return [_number(src, key, v, positive=True) * 1e-6 for v in value]
+    return [_number(src, key, value, positive=True) * 1e-6] * 3
 
 
 def _integer(src, key, value, lo=None, hi=None):
@@ -504,6 +546,8 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         _fail(src, "units", '"mm"', units)
     specs, dia, length = _parse_magnets(doc, src)
     moment, model, dims = specs[0].moment, specs[0].model, specs[0].dimensions
+    array = _fill_array(doc.get("array", {}), src)
+    noise_default = (default_noise(array) * 1e6).tolist()
     sensors = doc.get("sensor")
     if not isinstance(sensors, list) or not sensors:
         _fail(src, "[[sensor]]", "a non-empty array of tables", sensors)
@@ -523,7 +567,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         if not (isinstance(p, list) and len(p) == 3):
             _fail(src, f"{where} position", "a list of 3 numbers (mm)", p)
         pos.append([_number(src, f"{where} position", v) * 1e-3 for v in p])
-        noise.append(_number(src, f"{where} noise", s.get("noise", DEFAULT_NOISE * 1e6), positive=True) * 1e-6)
+        noise.append(_noise(src, f"{where} noise", s.get("noise", noise_default)))
         r = s.get("rotation")
         if r is not None:
             ok = isinstance(r, list) and len(r) == 3 and all(isinstance(row, list) and len(row) == 3 for row in r)
@@ -561,7 +605,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         address=opt(addr),
         mux=opt(mux),
         groups=opt(groups),
-        array=_fill_array(doc.get("array", {}), src),
+        array=array,
         source=src,
         magnets=tuple(specs),
     )
@@ -585,6 +629,12 @@ def load_layout(path) -> Layout:
 
 # ----------------------------------------------------------------------------------------------
 # writing
+
+
+def _noise_value(noise):
+    """One sensor's noise (3,) T as written to a file: one number when the axes agree, else [x, y, z] µT."""
+    ut = noise * 1e6
+    return float(ut[0]) if np.all(ut == ut[0]) else ut
 
 
 def dump_layout(layout: Layout, path) -> None:
@@ -617,7 +667,7 @@ def dump_layout(layout: Layout, path) -> None:
             "[[sensor]]",
             f"id = {int(layout.ids[n])}",
             f"position = {toml.format_value(layout.positions[n] * 1e3)}  # mm",
-            f"noise = {toml.format_value(layout.noise[n] * 1e6)}  # µT RMS per axis",
+            f"noise = {toml.format_value(_noise_value(layout.noise[n]))}  # µT RMS (x, y, z)",
         ]
         if layout.rotations is not None:
             lines.append(f"rotation = {toml.format_value([list(r) for r in layout.rotations[n]])}")

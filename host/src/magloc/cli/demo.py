@@ -36,7 +36,7 @@ def add_arguments(parser) -> None:
     parser.add_argument(
         "--noise",
         type=float,
-        help="emulated chip noise, µT RMS per axis (default: the layout's noise × √filter window)",
+        help="emulated chip noise, µT RMS on every axis (default: the datasheet noise per axis, as magloc vboard)",
     )
     parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
@@ -55,7 +55,7 @@ def run(args) -> int:
             f"Input --seconds and --period must be positive; instead received {args.seconds!r}, {args.period!r}."
         )
     layout = load_layout(args.layout) if args.layout else flashing.resolve_layout(None)
-    noise_ut = flashing.chip_noise_ut(layout) if args.noise is None else args.noise
+    noise_ut = flashing.chip_noise_ut(layout) if args.noise is None else [args.noise] * 3
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     # Field steps of 1 ms: much finer than the ~7 ms cycle, so the magnet hardly moves between the
@@ -73,13 +73,13 @@ def run(args) -> int:
             steps=steps,
             rate_hz=rate,
             axis="tangent",
-            noise_nt=int(round(noise_ut * 1e3)),
+            noise_nt=[int(round(v * 1e3)) for v in noise_ut],
             log=None,
         )
         with vb:
             log(
                 f"virtual board on {vb.port}; magnet path {args.path} (mm), {args.period:g} s per pass; "
-                f"emulated noise {noise_ut:g} µT RMS"
+                f"emulated chip noise {noise_ut[0]:.2f} µT X/Y, {noise_ut[2]:.2f} µT Z RMS per reading"
             )
             pipeline = Pipeline(
                 Localizer(layout), newest_only=True, on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}")

@@ -64,7 +64,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p.add_argument("--aggregate", choices=("mean", "worst"), default="mean", help="over the target poses")
     p.add_argument("--layout", type=Path, default=None, help="take magnet moment and sensor noise from this layout")
     p.add_argument("--moment", type=float, default=6.5e-3, help="magnet moment, A·m² (default 6.5e-3)")
-    p.add_argument("--noise", type=float, default=0.2, help="sensor noise, µT RMS per axis (default 0.2)")
+    p.add_argument(
+        "--noise",
+        type=float,
+        default=None,
+        help="sensor noise, µT RMS on every axis (default: the MLX90393 datasheet noise at the layout defaults, "
+        "OSR 0 / DIG_FILT 7: 0.60 µT X/Y, 0.90 µT Z)",
+    )
     p.add_argument("--compare", nargs="*", type=Path, default=[], help="layouts to compare the design with")
     _workspace_args(p)
 
@@ -144,16 +150,17 @@ def _run_layout(args) -> int:
 def _run_design(args) -> int:
     import numpy as np
 
-    from magloc.layout import load_layout
+    from magloc.layout import DEFAULT_NOISE, load_layout
     from magloc.studies.design import candidates, run_design_study
     from magloc.studies.layout_maps import Workspace
 
     for name in ("extent", "pitch", "radius", "moment", "noise"):
         _check_positive(name, getattr(args, name))
-    moment, noise = args.moment, args.noise * 1e-6
+    moment = args.moment
+    noise = DEFAULT_NOISE if args.noise is None else np.full(3, args.noise * 1e-6)
     if args.layout is not None:
         ref = load_layout(args.layout)
-        moment, noise = ref.moment, float(np.median(ref.noise))
+        moment, noise = ref.moment, np.median(ref.noise, axis=0)
     try:
         planes = tuple(float(z) * MM for z in args.planes.split(","))
     except ValueError:

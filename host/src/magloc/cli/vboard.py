@@ -55,7 +55,8 @@ def add_arguments(parser) -> None:
         type=float,
         default=None,
         metavar="UT",
-        help="emulated chip noise, µT RMS per axis (default: the layout's noise × √filter window; 0 = off)",
+        help="emulated chip noise, µT RMS on every axis (default: the MLX90393 datasheet noise per axis at the "
+        "layout's OSR/DIG_FILT, e.g. 3.0 µT X/Y, 4.6 µT Z at OSR 0 / DIG_FILT 2; 0 = off)",
     )
     parser.add_argument("--seed", type=int, default=1, help="noise seed (default 1)")
 
@@ -74,7 +75,7 @@ def run(args) -> int:
 
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
     layout = flashing.resolve_layout(args.layout)
-    noise = flashing.chip_noise_ut(layout) if args.noise is None else args.noise
+    noise = flashing.chip_noise_ut(layout) if args.noise is None else [args.noise] * 3
     root = args.dir or tempfile.mkdtemp(prefix="magloc-vboard-")
     path = None if args.path == "none" else args.path
     vb = VirtualBoard.create(
@@ -82,7 +83,7 @@ def run(args) -> int:
         layout,
         path,
         realtime=not args.no_realtime,
-        noise_nt=int(round(noise * 1000)),
+        noise_nt=[int(round(v * 1000)) for v in noise],
         seed=args.seed,
         steps=args.steps,
         rate_hz=args.rate,

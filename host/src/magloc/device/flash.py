@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import math
 import os
 import re
 import subprocess
@@ -37,6 +36,7 @@ import numpy as np
 from magloc.device.firmware import ENTRY, compile_mpy, find_tool, firmware_dir, firmware_files
 from magloc.errors import DeviceError, InputError, ProtocolError
 from magloc.layout import FIRMWARE_PASS_THROUGH
+from magloc.noise import chip_noise
 from magloc.wire import protocol as P
 
 __all__ = [
@@ -76,14 +76,15 @@ def resolve_layout(layout):
     return load_layout(DEFAULT_LAYOUT if layout is None else layout)
 
 
-def chip_noise_ut(layout) -> float:
-    """Noise of one chip reading, µT RMS, for the virtual board's emulated chips.
+def chip_noise_ut(layout) -> np.ndarray:
+    """Noise (x, y, z) of one raw chip reading, µT RMS, for the virtual board's emulated chips; shape (3,).
 
-    A layout's ``noise`` is that of the data the solver sees, i.e. after the firmware's moving
-    average over ``[array] filter`` = W cycles, which divides white noise by √W.
+    The MLX90393 datasheet Rev003, Figures 2 and 3 noise (:func:`magloc.noise.chip_noise`) at the
+    layout's ``[array.mlx]`` OSR / DIG_FILT: the chip as the datasheet describes it, whatever the
+    layout's ``noise`` claims (``magloc run`` warns when the two disagree).
     """
-    w = int((layout.array or {}).get("filter", 1) or 1)
-    return float(np.median(layout.noise) * 1e6 * math.sqrt(w))
+    mlx = (layout.array or {}).get("mlx", {})
+    return chip_noise(mlx.get("osr", 0), mlx.get("dig_filt", 7)) * 1e6
 
 
 def firmware_config(layout) -> dict:

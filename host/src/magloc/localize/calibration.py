@@ -319,8 +319,8 @@ def apply_calibration(
         changes = {"positions": layout.positions + calibration.position_correction}
         if calibration.moment is not None:
             changes["moment"] = calibration.moment
-        if calibration.noise is not None:  # the solver weighs each sensor by one σ: the RMS over its axes
-            changes["noise"] = np.sqrt(np.mean(calibration.noise**2, axis=1))
+        if calibration.noise is not None:  # the solver weighs each sensor axis by its own σ
+            changes["noise"] = calibration.noise
         layout = layout.replace(**changes)
     if background is not None:
         offset = background.field

@@ -1,8 +1,8 @@
 """Cramér-Rao bound of the pose fit for a layout, a magnet pose and the sensor noise.
 
-With independent Gaussian noise σ_s per sensor axis, the Fisher information of the parameters is
-``I = Jᵀ J`` of the noise-whitened Jacobian (:func:`magloc.localize.pose.predict_and_jacobian`), and no
-unbiased estimator beats ``C = I⁻¹``. Reported figures:
+With independent Gaussian noise σ per sensor axis (``layout.noise``, (S, 3)), the Fisher information of
+the parameters is ``I = Jᵀ J`` of the noise-whitened Jacobian (:func:`magloc.localize.pose.predict_and_jacobian`),
+and no unbiased estimator beats ``C = I⁻¹``. Reported figures:
 
 * position RMS bound ``sqrt(trace C_pos)`` (m): the bound on ``sqrt(E|p̂ − p|²)``;
 * angle RMS bound ``sqrt(C_t1 + C_t2)`` (rad): the bound on the RMS angle between the estimated
@@ -71,10 +71,10 @@ def fisher_information(
     unk = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
     bg = np.zeros((F, 3)) if fit_background else None
     _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk, layout.magnet, exact=True)
-    w = 1.0 / layout.noise
+    w = 1.0 / layout.noise  # (S, 3): per sensor axis
     if valid is not None:
-        w = w * np.asarray(valid, bool)
-    J = (jac * w[None, :, None, None]).reshape(F, -1, unk.n)
+        w = w * np.asarray(valid, bool)[:, None]
+    J = (jac * w[None, :, :, None]).reshape(F, -1, unk.n)
     info = np.einsum("fmi,fmj->fij", J, J)
     return info.reshape(shape + (unk.n, unk.n))
 

@@ -120,7 +120,7 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
     field = np.asarray(field, float)
-    w = np.broadcast_to(1.0 / np.asarray(layout.noise, float)[:, None], field.shape).copy()
+    w = np.broadcast_to(1.0 / layout.noise, field.shape).copy()  # (S, 3): per sensor axis
     if valid is not None:
         w *= np.asarray(valid, bool)[:, None]
     finite = np.isfinite(field)

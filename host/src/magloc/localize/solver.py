@@ -189,8 +189,7 @@ class Solution:
 
 
 def _weights(layout, valid, F):
-    w = np.broadcast_to(1.0 / layout.noise[:, None], (layout.n_sensors, 3))
-    w = np.broadcast_to(w, (F, layout.n_sensors, 3)).copy()
+    w = np.broadcast_to(1.0 / layout.noise, (F, layout.n_sensors, 3)).copy()  # noise (S, 3): per sensor axis
     if valid is not None:
         w *= np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)[..., None]
     return w.reshape(F, -1)

@@ -104,7 +104,7 @@ def greedy_design(
     poses: tuple[np.ndarray, np.ndarray],
     *,
     moment: float,
-    noise: float,
+    noise,
     criterion: str = "A",
     aggregate: str = "mean",
     exchange: bool = True,
@@ -121,8 +121,8 @@ def greedy_design(
         Target poses.
     moment : float
         A·m².
-    noise : float
-        T RMS per axis (the same for every sensor).
+    noise : float or array_like, shape (3,)
+        T RMS, for every axis or per sensor axis (x, y, z); the same for every sensor.
     criterion : {'A', 'D'}
     aggregate : {'mean', 'worst'}
     """
@@ -137,7 +137,7 @@ def greedy_design(
     bar = Progress(N + n_sensors, "design", enabled=progress)
     per = np.empty((N, len(P), 5, 5))
     for i in range(N):  # one-sensor layouts: the engine computes each sensor's information
-        one = Layout(ids=[0], positions=candidate_pos[i : i + 1], noise=[noise], moment=moment)
+        one = Layout(ids=[0], positions=candidate_pos[i : i + 1], noise=np.reshape(noise, (1, -1)), moment=moment)
         per[i] = fisher_information(one, P, A)
         bar.update()
     info = np.broadcast_to(_PRIOR, (len(P), 5, 5)).copy()
@@ -185,7 +185,7 @@ def evaluate(
     return float(_criterion(info, criterion, aggregate))
 
 
-def _grid_baseline(n_sensors: int, ws, moment: float, noise: float):
+def _grid_baseline(n_sensors: int, ws, moment: float, noise):
     """The most nearly square regular grid with ``n_sensors`` spanning the workspace, or None (a line)."""
     nx = max(d for d in range(1, int(math.isqrt(n_sensors)) + 1) if n_sensors % d == 0)
     ny = n_sensors // nx
@@ -204,7 +204,7 @@ def run_design_study(
     candidate_kind: str,
     n_axes: int,
     moment: float,
-    noise: float,
+    noise,
     criterion: str = "A",
     aggregate: str = "mean",
     compare=(),
@@ -227,8 +227,10 @@ def run_design_study(
         Named in the report; ``'plane'`` also adds the regular grid with the same count to the comparison.
     compare : sequence of (name, Layout)
         Further layouts to compare the design with.
-    moment, noise : float
-        A·m², T RMS per axis.
+    moment : float
+        A·m².
+    noise : float or array_like, shape (3,)
+        T RMS, for every axis or per sensor axis (x, y, z).
 
     Returns
     -------
@@ -241,7 +243,7 @@ def run_design_study(
     poses = target_poses(ws, n_axes)
     kw = {"moment": moment, "noise": noise, "criterion": criterion, "aggregate": aggregate}
     res = greedy_design(candidate_pos, n_sensors, poses, progress=progress, **kw)
-    lay = Layout(ids=np.arange(n_sensors), positions=res.positions, noise=np.full(n_sensors, noise), moment=moment)
+    lay = Layout(ids=np.arange(n_sensors), positions=res.positions, noise=np.reshape(noise, (1, -1)), moment=moment)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     dump_layout(lay, out / "layout.toml")
@@ -274,6 +276,12 @@ def _criterion_shown(v: float, criterion: str) -> float:
     return math.sqrt(v) * 1e3 if criterion == "A" else v
 
 
+def _noise_text(noise) -> str:
+    """Noise (T, scalar or (3,) x, y, z) for the report, µT."""
+    n = np.broadcast_to(np.asarray(noise, float), (3,)) * 1e6
+    return f"{n[0]:.3g} µT X/Y, {n[2]:.3g} µT Z"
+
+
 def _design_notes(res, layouts, poses, ws, n_axes, n_cand, kind, *, moment, noise, criterion, aggregate) -> list[str]:
     unit = "mm RMS" if criterion == "A" else "−log det"
     hist = [_criterion_shown(h, criterion) for h in res.history]
@@ -283,7 +291,7 @@ def _design_notes(res, layouts, poses, ws, n_axes, n_cand, kind, *, moment, nois
         "## Design",
         "",
         f"Candidates: {n_cand} ({kind}); target: {ws.describe()} × {n_axes} axes "
-        f"({len(poses[0])} poses); moment {moment:.3g} A·m², noise {noise * 1e6:.3g} µT.",
+        f"({len(poses[0])} poses); moment {moment:.3g} A·m², noise {_noise_text(noise)}.",
         f"Criterion after each greedy addition ({unit}): " + ", ".join(f"{h:.3g}" for h in hist[:n]),
         f"Exchange pass: {res.exchange_swaps} swaps, final {hist[-1]:.3g}.",
         "",

@@ -139,7 +139,10 @@ class LayoutMaps:
         return {
             "layout": self.name,
             "sensors": int(self.layout.n_sensors),
-            "noise_ut": float(np.median(self.layout.noise) * 1e6),
+            "noise_ut": [
+                float(np.median(self.layout.noise[:, :2]) * 1e6),
+                float(np.median(self.layout.noise[:, 2]) * 1e6),
+            ],
             "moment": float(self.layout.moment),
             "vol_pos_cm3": float(ok_p.sum() * cell),
             "vol_ang_cm3": float(ok_a.sum() * cell),
@@ -261,7 +264,7 @@ def run_layout_study(
     head = [
         "layout",
         "sensors",
-        "noise (µT)",
+        "noise X/Y, Z (µT)",
         f"volume pos < {thr_mm:g} mm (cm³)",
         f"volume angle < {thr_deg:g}° (cm³)",
         "volume both (cm³)",
@@ -290,7 +293,7 @@ def run_layout_study(
                 [
                     r["layout"],
                     str(r["sensors"]),
-                    f"{r['noise_ut']:.3g}",
+                    "{:.3g}, {:.3g}".format(*r["noise_ut"]),
                     f"{r['vol_pos_cm3']:.1f}",
                     f"{r['vol_ang_cm3']:.1f}",
                     f"{r['vol_both_cm3']:.1f}",

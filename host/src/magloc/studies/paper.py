@@ -75,8 +75,10 @@ ASSUMPTIONS = [
     ),
     (
         "Sensor noise",
-        "not stated by the paper, and the datasheet table is UNVERIFIED: "
-        f"{SENSOR.noise.source}. Quantization comes on top. The bound scales linearly with the noise.",
+        "not stated by the paper; the MLX90393 datasheet's, per axis: "
+        f"{SENSOR.noise.source}: {SENSOR.sigma_ut[0]:.2f} µT X/Y, {SENSOR.sigma_ut[2]:.2f} µT Z RMS per reading "
+        f"at OSR {SENSOR.osr} / DIG_FILT {SENSOR.dig_filt}. Quantization comes on top. The bound scales linearly "
+        "with the noise.",
     ),
     (
         "Filter",
@@ -96,7 +98,7 @@ ASSUMPTIONS = [
         "Solver",
         "magloc.localize.solver.solve in batch mode: cold start (grid search + multi-start LM) on every reading, "
         f"search heights {SEARCH_HEIGHTS[0] / MM:g}-{SEARCH_HEIGHTS[1] / MM:g} mm; the noise weights are the "
-        "effective per-reading noise.",
+        "effective per-reading noise of each axis.",
     ),
     (
         "Metrics",
@@ -229,7 +231,7 @@ class CaseResult:
 
     case: Case
     n_trials: int
-    noise_ut: float  # effective per-reading noise used for the fit and the bound (RMS over axes)
+    noise_ut: float  # effective per-reading noise (RMS over the axes; fit and bound use each axis's own)
     pos: list  # per-trial position error, mm
     ang: list  # per-trial angle error (eq. 12), degrees
     estimates: list  # per-trial estimated position, mm
@@ -263,7 +265,7 @@ def run_case(task) -> CaseResult:
     layout = board(*case.board)
     noise = effective_noise_ut(SENSOR, case.window)
     sigma = float(np.sqrt(np.mean(noise**2)))
-    layout = layout.replace(noise=np.full(layout.n_sensors, sigma * 1e-6))
+    layout = layout.replace(noise=noise[None] * 1e-6)  # per axis: Z is noisier than X/Y
     steps = trials * case.window
     path = static(np.array(case.position), AXIS, n=steps)
     src = Cylinder(MAGNET_DIAMETER, MAGNET_LENGTH, REMANENCE)
