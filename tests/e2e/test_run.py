@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import pty
+import re
 import signal
 import socket
 import subprocess
@@ -360,3 +361,28 @@ def test_port_auto_finds_a_micropython_board_by_usb_id(monkeypatch):
     monkeypatch.setattr(serialport.list_ports, "comports", lambda: [port("/dev/ttyUSB0", 0x10C4, 0xEA60)])
     with pytest.raises(DeviceError, match=r"no MicroPython board.*ttyUSB0 \(10c4:ea60\)"):
         serialport.resolve_port("auto")
+
+
+@pytest.mark.parametrize(("noise_ut", "warned"), [(None, False), (9.0, True)])
+def test_run_warns_once_when_the_noise_disagrees_with_the_layout(
+    make_vboard, layout_file, tmp_path, capsys, noise_ut, warned
+):
+    # The board's chips emulate the datasheet noise of the layout's OSR 0 / DIG_FILT 2 (3.0 µT X/Y, 4.6 µT Z)
+    # or 9 µT on every axis; the layout claims the datasheet noise after its filter of 4 (1.5 / 2.3 µT).
+    from magloc.device.flash import chip_noise_ut
+
+    lay = load_layout(layout_file)
+    emulated = chip_noise_ut(lay) if noise_ut is None else np.full(3, noise_ut)
+    vb = make_vboard(f"n{int(warned)}", layout_file, "static:0,0,40", noise_nt=np.rint(emulated * 1e3).astype(int))
+    out = tmp_path / "p.csv"
+    code = main(
+        ["run", "--port", vb.port, "--layout", str(layout_file), "--cycles", "450", "--quiet", "--out", str(out)]
+    )
+    err = capsys.readouterr().err
+    assert code == 0, err
+    assert err.count("warning: the data's noise is") == int(warned), err
+    if warned:
+        # 9 µT raw, averaged over 4: 4.5 µT against the layout's 1.5 / 2.3 µT, a ratio of about 2.5
+        ratio = float(re.search(r"noise is ([0-9.]+) ×", err).group(1))
+        assert 2.0 < ratio < 3.2, err
+        assert "too low" in err and "magloc calibrate background" in err

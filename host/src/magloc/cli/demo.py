@@ -82,13 +82,16 @@ def run(args) -> int:
                 f"emulated chip noise {noise_ut[0]:.2f} µT X/Y, {noise_ut[2]:.2f} µT Z RMS per reading"
             )
             pipeline = Pipeline(
-                Localizer(layout), newest_only=True, on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}")
+                Localizer(layout),
+                newest_only=True,
+                on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}"),
+                on_warning=lambda m: log(f"warning: {m}"),
             )
             from magloc.view.model import TruthTrack
 
             view = start_view(args, pipeline, layout, truth=TruthTrack.from_board(vb), title="magloc demo", log=log)
             sink = PoseSink(str(out / "poses.csv"), "csv", live=True, force=True)
-            track = {"t": [], "est": [], "truth": [], "err": [], "ang": []}
+            track = {"t": [], "est": [], "truth": [], "err": [], "ang": [], "sig": []}
             last_print = [0.0]
 
             def on_pose(rec, d):
@@ -102,6 +105,7 @@ def run(args) -> int:
                 track["truth"].append(p_true)
                 track["err"].append(err)
                 track["ang"].append(ang)
+                track["sig"].append(d["sigma_pos"])
                 now = time.monotonic()
                 if now - last_print[0] >= args.every:
                     last_print[0] = now
@@ -136,6 +140,11 @@ def run(args) -> int:
             f"  error against the truth: position mean {err.mean():.2f} mm, p95 {np.percentile(err, 95):.2f} mm; "
             f"axis mean {ang.mean():.2f}°, p95 {np.percentile(ang, 95):.2f}° over {len(err)} converged poses"
         )
+        print(
+            f"  position RMS error {np.sqrt(np.mean(err**2)):.2f} mm; the solver's 1σ (RMS bound at the estimate): "
+            f"median {np.median(track['sig']):.2f} mm"
+        )
+        print("  " + pipeline.noise_check.summary())
         png = out / "demo_track.png"
         try:
             _plot(track, png)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sys
 
-from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks
+from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks, warn_noise
 from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary
 from magloc.live.pipeline import Pipeline
@@ -29,7 +29,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     layout, localizer = build_localizer(args)
     sinks = build_sinks(args)
-    pipeline = Pipeline(localizer, newest_only=False)
+    pipeline = Pipeline(localizer, newest_only=False, on_warning=warn_noise)
     stats = None if args.quiet else LiveStats()
 
     def warn(msg):

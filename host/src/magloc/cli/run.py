@@ -5,6 +5,10 @@ and fits the magnet pose of each cycle in tracking mode (warm start from the pre
 start when the track is lost). A status line on stderr shows the cycle rate, losses by cause, the
 latency and the last pose ± 1σ; Ctrl-C stops and prints a summary.
 
+Noise check: every 200 converged cycles, sqrt(median chi²/dof) of the fits estimates the data's noise
+over the layout's `noise`; if it is off by more than 30 % a warning says so once on stderr (the
+reported ± are then wrong; a high ratio can also mean model error, e.g. an unsubtracted background).
+
 Units: poses in mm, unit axis (south→north), 1σ in mm and degrees, residual in µT. If the solver
 falls behind, the newest cycle is solved and the skipped ones are counted; the recording
 (--record) still keeps every byte. A lost port is reopened with backoff.
@@ -96,6 +100,11 @@ def build_localizer(args):
     return layout, loc
 
 
+def warn_noise(text: str) -> None:
+    """The noise check's warning, on stderr (once per run; see magloc.live.noisecheck)."""
+    print(f"magloc: warning: {text}", file=sys.stderr, flush=True)
+
+
 def build_sinks(args, live: bool = False):
     """The pose outputs: ``live`` (run: never blocks, drops and counts) or whole-file (replay)."""
     # out None: no poses file (`magloc view` without --out).
@@ -141,6 +150,7 @@ def run(args) -> int:
         localizer,
         newest_only=True,
         on_event=lambda c, a, t: print(f"magloc: board event {P.EVENT_NAMES.get(c, c)} ({a}): {t}", file=sys.stderr),
+        on_warning=warn_noise,
     )
     stats = LiveStats(quiet=args.quiet)
     opened: dict = {"sinks": [], "recorder": None}
@@ -175,6 +185,7 @@ def run(args) -> int:
     if problem is not None:
         print(f"magloc: {problem}", file=sys.stderr)
     print("magloc: " + format_summary(counts, counts["elapsed"], stats), file=sys.stderr)
+    print("magloc: " + pipeline.noise_check.summary(), file=sys.stderr)
     rec = opened["recorder"]
     if rec is not None:
         print(f"magloc: recorded {rec.bytes} bytes to {args.record}", file=sys.stderr)

@@ -3,8 +3,11 @@
   magloc study paper  --out DIR [--quick] [--trials N] [--seed S]
   magloc study layout --layout L [--compare L2 ...] --out DIR [--workspace x0,x1,y0,y1,z0,z1]
   magloc study design --sensors N --out DIR [--candidates plane|planes|shell] [--criterion A|D]
+  magloc study settings [--layout L] [--at X,Y,Z] [--windows 1,2,4,8] [--all] [--out FILE.md]
 
-Each writes DIR/report.md and PNG figures; `design` also writes DIR/layout.toml. Independent trials
+paper/layout/design write DIR/report.md and PNG figures; `design` also writes DIR/layout.toml.
+`settings` prints (or writes) a Markdown table: OSR / DIG_FILT / filter window -> cycle rate, noise
+per axis (MLX90393 datasheet Rev003, Figures 2 and 3) and the Cramér-Rao bound at one point. Independent trials
 run on the local cores (--workers) with a progress bar on stderr; results depend only on --seed.
 Lengths on the command line are in mm, noise in µT.
 """
@@ -73,6 +76,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--compare", nargs="*", type=Path, default=[], help="layouts to compare the design with")
     _workspace_args(p)
+    _add_settings(sub)
+
+
+def _add_settings(sub) -> None:
+    p = sub.add_parser(
+        "settings",
+        help="OSR / DIG_FILT / filter window -> cycle rate, datasheet noise and Cramér-Rao bound; what to choose",
+    )
+    p.add_argument("--layout", type=Path, default=None, help="layout TOML (default: the built-in 4×5 grid)")
+    p.add_argument("--at", default="0,0,40", help="magnet position for the bound, mm (default 0,0,40)")
+    p.add_argument("--windows", default="1,2,4,8", help="filter windows W to tabulate (default 1,2,4,8)")
+    p.add_argument("--all", action="store_true", help="every setting, not only those worth choosing")
+    p.add_argument("--out", type=Path, default=None, help="write the Markdown here instead of stdout")
 
 
 def _check_positive(name, v):
@@ -207,7 +223,32 @@ def _run_design(args) -> int:
 
 
 def run(args) -> int:
+    if args.study == "settings":  # a table on stdout, no figures
+        return _run_settings(args)
     from magloc.studies.common import pyplot
 
     pyplot()  # every study writes figures: fail before the computation, not after it
     return {"paper": _run_paper, "layout": _run_layout, "design": _run_design}[args.study](args)
+
+
+def _run_settings(args) -> int:
+    from magloc.atomicio import write_text_atomic
+    from magloc.checks import floats
+    from magloc.device.flash import resolve_layout
+    from magloc.studies.settings import settings_markdown
+
+    layout = resolve_layout(args.layout)
+    at = floats(args.at, 3, "--at", "X,Y,Z in mm") * MM
+    try:
+        windows = tuple(int(w) for w in args.windows.split(","))
+    except ValueError:
+        windows = ()
+    if not windows or not all(1 <= w <= 64 for w in windows):
+        raise InputError(f"Input --windows must be comma-separated integers 1..64; instead received {args.windows!r}.")
+    text = settings_markdown(layout, at, windows, all_rows=args.all, command=args.command_line)
+    if args.out is None:
+        sys.stdout.write(text)
+    else:
+        write_text_atomic(args.out, text)
+        print(args.out)
+    return 0

@@ -16,6 +16,7 @@ import numpy as np
 
 from magloc.errors import ProtocolError
 from magloc.layout import Layout
+from magloc.live.noisecheck import NoiseCheck
 from magloc.localize.background import Background
 from magloc.localize.calibration import Calibration, apply_calibration, user_frame
 from magloc.localize.joint import JointSolution
@@ -152,12 +153,16 @@ class Pipeline:
     tap : magloc.view.tap.LatestSlot, optional
         Gets ``(record, batch, row)`` of every solved cycle with one non-blocking ``put`` (the live view
         reads it from its own thread; nothing is copied here).
+    on_warning : callable(text), optional
+        Called once if the data's noise disagrees with the layout's by more than 30 %
+        (:class:`magloc.live.noisecheck.NoiseCheck`, from the chi²/dof of converged fits).
     """
 
     localizer: Localizer
     newest_only: bool = False
     on_event: object = None
     tap: object = None
+    on_warning: object = None
     decoder: FrameDecoder = field(default_factory=FrameDecoder)
     skipped: int = 0
     solved: int = 0
@@ -167,6 +172,7 @@ class Pipeline:
         self.aligner = CycleAligner(expected_ids=[int(i) for i in self.localizer.layout.ids])
         self._events_seen = 0
         self.sensor_map: SensorMap | None = None
+        self.noise_check = NoiseCheck(self.localizer.layout)
 
     def feed(
         self, chunk: bytes, t_host: float = float("nan"), t_arrival: float | None = None, solve: bool = True
@@ -196,6 +202,9 @@ class Pipeline:
             sol = self.localizer.solve(batch.field_ut[i], batch.valid[i], float(batch.t[i]))
             self.solved += 1
             self.converged += int(sol.status[0] > 0)
+            msg = self.noise_check.add(float(sol.chi2[0]), float(sol.dof[0]), bool(sol.status[0] > 0))
+            if msg is not None and self.on_warning is not None:
+                self.on_warning(msg)
             rec = PoseRecord(
                 int(batch.seq[i]),
                 float(batch.t[i]),

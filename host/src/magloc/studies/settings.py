@@ -80,17 +80,21 @@ def settings_table(layout: Layout, at, windows=(1, 2, 4, 8), *, n_axes: int = 64
     return rows
 
 
-def pareto(rows: list[SettingRow]) -> list[SettingRow]:
-    """The rows no other row beats on both independent rate and bound, fastest first."""
+def pareto(rows: list[SettingRow], step: float = 0.0) -> list[SettingRow]:
+    """The rows no other row beats on both independent rate and bound, fastest first.
+
+    ``step`` > 0 thins them: a row is kept only if its bound is at least that fraction below the
+    bound of the row kept before it (0.1: each row at least 10 % better than the one above).
+    """
     out = []
     for r in sorted(rows, key=lambda r: (-r.independent_hz, r.crb_mm)):
-        if not out or r.crb_mm < out[-1].crb_mm:
+        if not out or r.crb_mm < out[-1].crb_mm * (1.0 - step):
             out.append(r)
     return out
 
 
 def recommend(rows: list[SettingRow], min_hz) -> list[tuple[float, SettingRow]]:
-    """For each required independent rate, the row with the lowest bound that reaches it."""
+    """For each required independent rate (Hz), the row with the lowest bound that reaches it."""
     out = []
     for hz in min_hz:
         ok = [r for r in rows if r.independent_hz >= hz]
@@ -102,7 +106,7 @@ def recommend(rows: list[SettingRow], min_hz) -> list[tuple[float, SettingRow]]:
 def _row_md(r: SettingRow, mark: str = "") -> str:
     return (
         f"| {r.osr} | {r.dig_filt} | {r.window} | {r.cycle_hz:.1f} | {r.independent_hz:.1f} | "
-        f"{r.noise_xy_ut:.2f} / {r.noise_z_ut:.2f} | {r.crb_mm:.3f} |{mark}"
+        f"{r.noise_xy_ut:.2f} / {r.noise_z_ut:.2f} | {r.crb_mm:.3f}{mark} |"
     )
 
 
@@ -111,10 +115,15 @@ def settings_markdown(layout: Layout, at, windows=(1, 2, 4, 8), *, all_rows: boo
     rows = settings_table(layout, at, windows)
     mlx = layout.array["mlx"]
     current = (mlx["osr"], mlx["dig_filt"], layout.array["filter"])
-    shown = sorted(rows, key=lambda r: -r.independent_hz) if all_rows else pareto(rows)
-    if not all_rows:
-        shown += [r for r in rows if (r.osr, r.dig_filt, r.window) == current and r not in shown]
+    shown = rows if all_rows else pareto(rows, 0.1) + [r for r in rows if (r.osr, r.dig_filt, r.window) == current]
+    shown = sorted(set(shown), key=lambda r: (-r.independent_hz, r.crb_mm))
     at_mm = ", ".join(f"{v / MM:g}" for v in np.asarray(at, float))
+    what = (
+        "every setting"
+        if all_rows
+        else "the settings no other beats on both independent rate and bound, fastest first, each at least 10 % "
+        "better than the row above (`--all` lists every setting), and the layout's own"
+    )
     head = [
         f"{layout.n_sensors} sensors on {n_channels(layout)} mux channels, I2C {layout.array['i2c']['freq'] // 1000} "
         f"kHz, GAIN_SEL {mlx['gain_sel']}, RES {mlx['res']}; bound at ({at_mm}) mm, worst magnet axis."
@@ -123,22 +132,19 @@ def settings_markdown(layout: Layout, at, windows=(1, 2, 4, 8), *, all_rows: boo
         "| OSR | DIG_FILT | filter W | cycles/s | independent poses/s | noise X/Y / Z (µT RMS) | CRB pos. (mm RMS) |",
         "|---|---|---|---|---|---|---|",
     ]
-    body = [_row_md(r, " ← layout's setting" if (r.osr, r.dig_filt, r.window) == current else "") for r in shown]
+    body = [_row_md(r, " (the layout's setting)" if (r.osr, r.dig_filt, r.window) == current else "") for r in shown]
     rec = [
         f"- ≥ {hz:g} independent poses/s: OSR {r.osr}, DIG_FILT {r.dig_filt}, filter {r.window} "
-        f"({r.cycle_hz:.0f} cycles/s, {r.crb_mm:.3f} mm)"
-        for hz, r in recommend(rows, (100, 50, 25, 10, 5, 2, 1))
+        f"({r.cycle_hz:.0f} cycles/s, {r.crb_mm:.2f} mm)"
+        for hz, r in recommend(pareto(rows, 0.1), (100, 50, 25, 10, 5, 2, 1))
     ]
-    note = (
-        "Rows: "
-        + (
-            "every setting"
-            if all_rows
-            else "the settings no other beats on both rate and bound (fastest first), and the layout's own"
-        )
-        + ". Noise: MLX90393 datasheet Rev003, Figures 2 and 3 (read off the "
-        "plots), after the firmware's moving average; rate: the firmware's SM/RM scan with 1.10 × the datasheet "
-        "conversion time. The bound scales with the noise: a measured noise other than the datasheet's moves every "
-        "CRB by the same factor."
-    )
-    return "\n".join(head + body + ["", "Choose by the independent rate you need:", ""] + rec + ["", note]) + "\n"
+    note = [
+        f"Rows: {what}. Independent poses/s = cycles/s ÷ W: the moving average gives a frame every cycle, "
+        "but its noise is correlated over W cycles.",
+        "Noise: MLX90393 datasheet Rev003, Figures 2 and 3 (read off the plots, about ±10 %; beyond DIG_FILT 7 "
+        "at OSR 0 extrapolated as white noise), after the firmware's moving average. Rate: the firmware's "
+        "SM / wait / RM scan with 1.10 × the datasheet conversion time. Settings whose bounds differ by less "
+        "than about 10 % are equivalent within the reading of the plots. The bound scales with the noise: "
+        "a measured noise other than the datasheet's moves every bound by the same factor.",
+    ]
+    return "\n".join(head + body + ["", "Choose by the independent rate you need:", ""] + rec + [""] + note) + "\n"
