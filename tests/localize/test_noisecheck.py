@@ -5,11 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from magloc.cli.replay import replay
 from magloc.errors import InputError
 from magloc.layout import Layout, load_layout
 from magloc.live.noisecheck import NoiseCheck
 from magloc.live.pipeline import Localizer, Pipeline
+from magloc.live.replay import replay
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 
