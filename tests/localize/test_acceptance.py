@@ -6,7 +6,7 @@ import pytest
 from lochelpers import NOISE, random_axes, simulate
 from magloc.cli import main
 from magloc.errors import InputError
-from magloc.layout import DEFAULT_NOISE, dump_layout, load_layout
+from magloc.layout import dump_layout, load_layout
 from magloc.localize import acceptance as A
 from magloc.localize.solver import TERMINATION_MESSAGES, Tracker, solve
 from magloc.samples import read_poses, write_samples
@@ -95,7 +95,7 @@ def test_solve_csv_status_column_says_no_magnet(tmp_path, grid_layout):
     lay = _layout_file(tmp_path, grid_layout, grid_layout.positions)
     s, out = tmp_path / "s.csv", tmp_path / "p.csv"
     rng = np.random.default_rng(5)
-    write_samples(s, np.arange(10) * 0.01, rng.normal(size=(10, 20, 3)) * DEFAULT_NOISE, grid_layout.ids)
+    write_samples(s, np.arange(10) * 0.01, rng.normal(size=(10, 20, 3)) * NOISE, grid_layout.ids)
     assert main(["solve", "--layout", str(lay), "--samples", str(s), "--out", str(out)]) == 0
     p = read_poses(out)
     assert (p["converged"] == 0).all() and (p["status"] == A.NO_MAGNET).all() and np.isnan(p["x"]).all()

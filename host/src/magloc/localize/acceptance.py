@@ -65,16 +65,21 @@ def _null_chi2(layout, field, valid, fit_background: bool) -> np.ndarray:
     ok = np.isfinite(f).all(axis=-1)
     if valid is not None:
         ok &= np.asarray(valid, bool).reshape(ok.shape)
-    w = np.where(ok, 1.0 / np.asarray(layout.noise) ** 2, 0.0)  # (F, S)
+    w = np.where(ok[..., None], 1.0 / np.asarray(layout.noise) ** 2, 0.0)  # (F, S, 3): noise per sensor axis
     f = np.where(ok[..., None], f, 0.0)
     if fit_background:
+        # weighted least squares of one uniform field b (array frame): f_s ≈ R_s b in sensor axes
         R = layout.rotations
-        arr = f if R is None else np.einsum("sji,fsj->fsi", R, f)  # to the array frame
-        bg = (w[..., None] * arr).sum(axis=1) / np.maximum(w.sum(axis=1), 1e-300)[:, None]
-        pred = np.broadcast_to(bg[:, None, :], f.shape) if R is None else np.einsum("sij,fj->fsi", R, bg)
+        if R is None:
+            bg = (w * f).sum(axis=1) / np.maximum(w.sum(axis=1), 1e-300)
+            pred = np.broadcast_to(bg[:, None, :], f.shape)
+        else:
+            A = np.einsum("sji,fsj,sjk->fik", R, w, R) + np.eye(3) * 1e-300
+            bg = np.linalg.solve(A, np.einsum("sji,fsj->fi", R, w * f)[..., None])[..., 0]
+            pred = np.einsum("sij,fj->fsi", R, bg)
         f = np.where(ok[..., None], f - pred, 0.0)
     with np.errstate(over="ignore", invalid="ignore"):
-        return np.einsum("fs,fsk,fsk->f", w, f, f)
+        return np.einsum("fsk,fsk,fsk->f", w, f, f)
 
 
 def classify(solution, layout, field, valid=None, fit_background: bool = False) -> np.ndarray:
