@@ -209,7 +209,7 @@ def test_no_magnet_on_the_board_is_no_magnet_in_the_poses(make_vboard, layout_fi
     from magloc.samples import read_poses
 
     noise = chip_noise_ut(load_layout(layout_file))
-    vb = make_vboard("none", layout_file, None, realtime=True, noise_nt=int(round(noise * 1000)))
+    vb = make_vboard("none", layout_file, None, realtime=True, noise_nt=[round(v * 1000) for v in noise])
     out = tmp_path / "p.csv"
     assert main(["run", "--port", vb.port, "--seconds", "2", "--quiet", "--out", str(out)]) == 0
     err = capsys.readouterr().err
