@@ -203,13 +203,10 @@ def test_sigterm_prints_the_same_summary_as_ctrl_c(vboard, tmp_path):
 def test_no_magnet_on_the_board_is_no_magnet_in_the_poses(make_vboard, layout_file, tmp_path, capsys):
     """`magloc vboard --path none` then `run`: every cycle said converged before; now none does, and
     the status column says why (no magnet)."""
-    from magloc.device.flash import chip_noise_ut
-    from magloc.layout import load_layout
     from magloc.localize.acceptance import NO_MAGNET
     from magloc.samples import read_poses
 
-    noise = chip_noise_ut(load_layout(layout_file))
-    vb = make_vboard("none", layout_file, None, realtime=True, noise_nt=[round(v * 1000) for v in noise])
+    vb = make_vboard("none", layout_file, None, realtime=True, noise_nt="datasheet")
     out = tmp_path / "p.csv"
     assert main(["run", "--port", vb.port, "--seconds", "2", "--quiet", "--out", str(out)]) == 0
     err = capsys.readouterr().err

@@ -369,11 +369,8 @@ def test_run_warns_once_when_the_noise_disagrees_with_the_layout(
 ):
     # The board's chips emulate the datasheet noise of the layout's OSR 0 / DIG_FILT 2 (3.0 µT X/Y, 4.6 µT Z)
     # or 9 µT on every axis; the layout claims the datasheet noise after its filter of 4 (1.5 / 2.3 µT).
-    from magloc.device.flash import chip_noise_ut
-
-    lay = load_layout(layout_file)
-    emulated = chip_noise_ut(lay) if noise_ut is None else np.full(3, noise_ut)
-    vb = make_vboard(f"n{int(warned)}", layout_file, "static:0,0,40", noise_nt=np.rint(emulated * 1e3).astype(int))
+    noise_nt = "datasheet" if noise_ut is None else int(noise_ut * 1000)
+    vb = make_vboard(f"n{int(warned)}", layout_file, "static:0,0,40", noise_nt=noise_nt)
     out = tmp_path / "p.csv"
     code = main(
         ["run", "--port", vb.port, "--layout", str(layout_file), "--cycles", "450", "--quiet", "--out", str(out)]

@@ -73,7 +73,7 @@ def run(args) -> int:
             steps=steps,
             rate_hz=rate,
             axis="tangent",
-            noise_nt=[int(round(v * 1e3)) for v in noise_ut],
+            noise_nt="datasheet" if args.noise is None else int(round(args.noise * 1e3)),
             log=None,
         )
         with vb:

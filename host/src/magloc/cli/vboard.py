@@ -56,7 +56,7 @@ def add_arguments(parser) -> None:
         default=None,
         metavar="UT",
         help="emulated chip noise, µT RMS on every axis (default: the MLX90393 datasheet noise per axis at the "
-        "layout's OSR/DIG_FILT, e.g. 3.0 µT X/Y, 4.6 µT Z at OSR 0 / DIG_FILT 2; 0 = off)",
+        "chip's OSR/DIG_FILT, e.g. 3.0 µT X/Y, 4.6 µT Z at OSR 0 / DIG_FILT 2; 0 = off)",
     )
     parser.add_argument("--seed", type=int, default=1, help="noise seed (default 1)")
 
@@ -75,7 +75,6 @@ def run(args) -> int:
 
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
     layout = flashing.resolve_layout(args.layout)
-    noise = flashing.chip_noise_ut(layout) if args.noise is None else [args.noise] * 3
     root = args.dir or tempfile.mkdtemp(prefix="magloc-vboard-")
     path = None if args.path == "none" else args.path
     vb = VirtualBoard.create(
@@ -83,7 +82,7 @@ def run(args) -> int:
         layout,
         path,
         realtime=not args.no_realtime,
-        noise_nt=[int(round(v * 1000)) for v in noise],
+        noise_nt="datasheet" if args.noise is None else int(round(args.noise * 1000)),
         seed=args.seed,
         steps=args.steps,
         rate_hz=args.rate,

@@ -77,11 +77,12 @@ def resolve_layout(layout):
 
 
 def chip_noise_ut(layout) -> np.ndarray:
-    """Noise (x, y, z) of one raw chip reading, µT RMS, for the virtual board's emulated chips; shape (3,).
+    """Noise (x, y, z) of one raw chip reading at the layout's settings, µT RMS; shape (3,).
 
     The MLX90393 datasheet Rev003, Figures 2 and 3 noise (:func:`magloc.noise.chip_noise`) at the
-    layout's ``[array.mlx]`` OSR / DIG_FILT: the chip as the datasheet describes it, whatever the
-    layout's ``noise`` claims (``magloc run`` warns when the two disagree).
+    layout's ``[array.mlx]`` OSR / DIG_FILT: what the virtual board's chips emulate by default
+    (``noise_nt="datasheet"``, whatever the layout's ``noise`` claims; ``magloc run`` warns when
+    the two disagree).
     """
     mlx = (layout.array or {}).get("mlx", {})
     return chip_noise(mlx.get("osr", 0), mlx.get("dig_filt", 7)) * 1e6
