@@ -373,7 +373,7 @@ def test_run_warns_once_when_the_noise_disagrees_with_the_layout(
     vb = make_vboard(f"n{int(warned)}", layout_file, "static:0,0,40", noise_nt=noise_nt)
     out = tmp_path / "p.csv"
     code = main(
-        ["run", "--port", vb.port, "--layout", str(layout_file), "--cycles", "450", "--quiet", "--out", str(out)]
+        ["run", "--port", vb.port, "--layout", str(layout_file), "--cycles", "1000", "--quiet", "--out", str(out)]
     )
     err = capsys.readouterr().err
     assert code == 0, err

@@ -5,7 +5,7 @@ and fits the magnet pose of each cycle in tracking mode (warm start from the pre
 start when the track is lost). A status line on stderr shows the cycle rate, losses by cause, the
 latency and the last pose ± 1σ; Ctrl-C stops and prints a summary.
 
-Noise check: every 200 converged cycles, sqrt(median chi²/dof) of the fits estimates the data's noise
+Noise check: every 100 converged cycles, sqrt(median chi²/dof) of the fits estimates the data's noise
 over the layout's `noise`; if it is off by more than 30 % a warning says so once on stderr (the
 reported ± are then wrong; a high ratio can also mean model error, e.g. an unsubtracted background).
 

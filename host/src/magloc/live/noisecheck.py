@@ -39,7 +39,7 @@ class NoiseCheck:
         Relative disagreement that triggers the warning (0.30 = 30 %).
     """
 
-    def __init__(self, layout: Layout, window: int = 200, tolerance: float = 0.30):
+    def __init__(self, layout: Layout, window: int = 100, tolerance: float = 0.30):
         if window < 10:
             raise InputError(f"Input window must be at least 10 cycles; instead received {window!r}.")
         self.layout = layout
