@@ -210,7 +210,7 @@ def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = Non
 
 def _whiten(layout, field, valid):
     F, S = field.shape[:2]
-    w = np.broadcast_to(1.0 / layout.noise[:, None], (F, S, 3)).copy()
+    w = np.broadcast_to(1.0 / layout.noise, (F, S, 3)).copy()  # noise (S, 3): per sensor axis
     if valid is not None:
         w *= np.asarray(valid, bool).reshape(F, S)[..., None]
     finite = np.isfinite(field)

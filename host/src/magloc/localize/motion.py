@@ -101,7 +101,7 @@ class CVFilter:
         self.model = model
         self.iterations = int(iterations)
         self.K = layout.n_magnets
-        self._w = np.broadcast_to(1.0 / layout.noise[:, None], (layout.n_sensors, 3)).reshape(-1)
+        self._w = (1.0 / layout.noise).reshape(-1)  # noise (S, 3): per sensor axis
         self._pi = _pose_index(self.K)
         self._unk = Unknowns()
         self._fast = all(m.model == "dipole" for m in layout.magnets)  # the tracker's single-frame model
@@ -234,7 +234,7 @@ def posterior_bound(layout, position, axis, dt: float, model: MotionModel, prior
     _, jac = predict_joint_and_jacobian(
         layout, position, axis, np.broadcast_to(layout.moments, (T, K)), None, Unknowns()
     )
-    w = np.broadcast_to(1.0 / layout.noise[:, None], (layout.n_sensors, 3)).reshape(-1)
+    w = (1.0 / layout.noise).reshape(-1)  # noise (S, 3): per sensor axis
     H = jac.reshape(T, -1, 5 * K) * w[None, :, None]
     info = np.einsum("tmi,tmj->tij", H, H)
     pi = _pose_index(K)
