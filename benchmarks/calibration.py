@@ -251,7 +251,7 @@ def case_c(tmp, seed):
     F = 400
     P, A = poses(rng, F, 0.04, (0.012, 0.025), tilt_max_deg=90)
     B = magnet_field(cyl.magnet, cyl.positions, P, A)
-    field = B + rng.normal(size=B.shape) * cyl.noise[None, :, None]
+    field = B + rng.normal(size=B.shape) * cyl.noise[None]
     bound = crlb(cyl, P, A).position_rms
     start = P + rng.normal(size=P.shape) * 1e-3
     rows = []

@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 from magloc.cli import main
-from magloc.layout import load_layout
+from magloc.layout import dump_layout, load_layout
 from magloc.live.loop import LiveStats, run_live
 from magloc.live.pipeline import Localizer, Pipeline
 from magloc.wire import protocol as P
@@ -50,6 +50,12 @@ def pose_errors(vb, rows):
 
 def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     assert main(["flash", "--port", vboard.port, "--layout", str(layout_file)]) == 0
+    # This board emulates no noise: the layout states 0.2 µT, the order of its rounding and of the
+    # magnet's motion within a cycle, not the datasheet's 1.5 µT (with which every fit's xtol, 0.05 σ,
+    # would be wide enough to leave live and replay apart for many cycles after each skipped one).
+    stated = tmp_path / "stated.toml"
+    dump_layout(load_layout(layout_file).replace(noise=0.2e-6), stated)
+    layout_file = stated
     poses, rec = tmp_path / "poses.jsonl", tmp_path / "run.mlrec"
     udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     udp.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 21)  # read only after the run: hold them all
