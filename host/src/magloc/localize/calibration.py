@@ -319,8 +319,11 @@ def apply_calibration(
         changes = {"positions": layout.positions + calibration.position_correction}
         if calibration.moment is not None:
             changes["moment"] = calibration.moment
-        if calibration.noise is not None:  # the solver weighs each sensor axis by its own σ
-            changes["noise"] = calibration.noise
+        if calibration.noise is not None:
+            # One σ per sensor, the RMS over its axes: the layout could hold one per axis, but weighting
+            # each axis by its own residual estimate did worse in test_calibration_terms (1.30 × the
+            # bound against 1.2), the per-axis estimates absorbing model error.
+            changes["noise"] = np.sqrt(np.mean(calibration.noise**2, axis=1))
         layout = layout.replace(**changes)
     if background is not None:
         offset = background.field
