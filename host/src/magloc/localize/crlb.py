@@ -171,10 +171,10 @@ def joint_bound(layout: Layout, position, axis, *, valid=None):
     ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
     F = pos.shape[0]
     _, jac = predict_joint_and_jacobian(layout, pos, ax, np.broadcast_to(layout.moments, (F, K)), None, Unknowns())
-    w = 1.0 / layout.noise
+    w = 1.0 / layout.noise  # (S, 3): per sensor axis
     if valid is not None:
-        w = w * np.asarray(valid, bool)
-    J = (jac * w[None, :, None, None]).reshape(F, -1, 5 * K)
+        w = w * np.asarray(valid, bool)[:, None]
+    J = (jac * w[None, :, :, None]).reshape(F, -1, 5 * K)
     info = np.einsum("fmi,fmj->fij", J, J)
     with np.errstate(all="ignore"):
         cov = np.linalg.pinv(info, hermitian=True)
