@@ -663,6 +663,28 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
         better = np.isfinite(trial.chi2) & ~(trial.chi2 >= cur.chi2) & (trial.status != 0)
         idx = np.where(better, len(cur) + np.arange(len(cur)), np.arange(len(cur)))
         cur = JointSolution.concatenate([cur, trial]).take(idx)
+    if K >= 3:
+        # two or more wrong at once: keep one magnet, find the other K-1 jointly in the rest of the field
+        for k in range(K):
+            others = [j for j in range(K) if j != k]
+            sub = layout.replace(magnets=tuple(layout.magnets[j] for j in others))
+            own = predict_joint(
+                layout.replace(magnets=(layout.magnets[k],)),
+                cur.position[:, k : k + 1],
+                cur.axis[:, k : k + 1],
+                cur.moment[:, k : k + 1],
+            )
+            s2 = cold_joint(
+                sub, fb - own, vb, Unknowns(fit_background=unknowns.fit_background), cold, reseed=1, wide=False, **lm
+            )
+            p, a = cur.position.copy(), cur.axis.copy()
+            p[:, others], a[:, others] = s2.position, s2.axis
+            bg = cur.background if unknowns.fit_background else None
+            m = cur.moment if unknowns.fit_moment else None
+            trial = joint_lm(layout, field[bad], p, a, moment=m, background=bg, valid=vb, unknowns=unknowns, **lm)
+            better = np.isfinite(trial.chi2) & ~(trial.chi2 >= cur.chi2) & (trial.status != 0)
+            idx = np.where(better, len(cur) + np.arange(len(cur)), np.arange(len(cur)))
+            cur = JointSolution.concatenate([cur, trial]).take(idx)
     idx = np.arange(len(best))
     pos_in_bad = np.full(len(best), -1)
     pos_in_bad[bad] = np.arange(bad.size)
