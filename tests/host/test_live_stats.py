@@ -47,3 +47,16 @@ def test_quiet_writes_nothing(monkeypatch):
     stats.maybe_print(_counts(), force=True)
     stats.end_line()
     assert term.getvalue() == "" and not stats.tty
+
+
+def test_no_latency_shown_where_none_was_measured_and_why_no_pose():
+    """A replay measures no latency: its line shows cycles and the last pose, not `latency nan`."""
+    pipe = io.StringIO()
+    stats = LiveStats(stream=pipe)
+    stats.add({"converged": 0, "status": -4}, float("nan"))
+    stats.maybe_print(_counts(), force=True)
+    line = pipe.getvalue()
+    assert "latency" not in line and "nan" not in line and line.endswith("| pose: none (no magnet)\n")
+    stats.add({"converged": 0, "status": -4}, 0.002)
+    stats.maybe_print(_counts(), force=True)
+    assert "latency p50 2.0 ms" in pipe.getvalue().splitlines()[-1]

@@ -26,7 +26,7 @@ import numpy as np
 from magloc.errors import InputError
 from magloc.layout import load_layout
 from magloc.live.collect import samples_from_live, samples_from_recording
-from magloc.localize.background import dump_background, mean_background
+from magloc.localize.background import background_moving, dump_background, mean_background
 from magloc.localize.calibration import dump_calibration, fit_calibration
 from magloc.samples import read_samples, read_truth
 
@@ -72,7 +72,7 @@ def run(args) -> int:
             "`magloc calibrate background`)."
         )
     if args.cycles < 1:
-        raise InputError(f"Input --cycles must be at least 1; instead received {args.cycles!r}.")
+        raise InputError(f"Input --cycles must be at least 1; instead received {args.cycles}.")
     if args.samples is not None:
         source = args.samples
         samples = read_samples(args.samples, layout, nan_policy=args.nan)
@@ -93,6 +93,9 @@ def run(args) -> int:
             f"row-to-row std {bg.std.mean() * 1e6:.3f} µT (mean over axes) -> {args.out}",
             file=sys.stderr,
         )
+        moving = background_moving(bg, layout)
+        if moving:
+            print(f"magloc: warning: {moving}", file=sys.stderr)
         return 0
     if args.truth is None:
         raise InputError("Input --truth is required to fit a calibration (or use `magloc calibrate background`).")

@@ -40,6 +40,10 @@ class _Discard:
         pass
 
 
+# Why a cycle has no pose, for the status line (codes of magloc.localize.acceptance).
+_NO_POSE = {-4: "no magnet", -5: "outside the visible volume", -6: "implausible fit"}
+
+
 class LiveStats:
     """Rates, latencies and the status line (``quiet=True``: the figures without the line)."""
 
@@ -94,11 +98,12 @@ class LiveStats:
                     f"axis ({d['mx']:+.2f}, {d['my']:+.2f}, {d['mz']:+.2f}) ± {d['sigma_angle']:.2f}°"
                 )
             else:
-                pose = "pose: not converged"
+                pose = f"pose: none ({_NO_POSE.get(d.get('status'), 'not converged')})"
+        # Latency only where it is measured (live): a replay has none, and its line shows progress.
+        lat = f" | latency p50 {p50 * 1e3:.1f} ms p99 {p99 * 1e3:.1f} ms" if self.latency else ""
         line = (
             f"{cycles} cycles @ {self.rate:5.1f} Hz | lost: {al['gap_cycles']} gap, {al['device_drops']} dev, "
-            f"{rej} bad frames, {counts['skipped']} skipped | latency p50 {p50 * 1e3:.1f} ms p99 {p99 * 1e3:.1f} ms "
-            f"| {pose}"
+            f"{rej} bad frames, {counts['skipped']} skipped{lat} | {pose}"
         )
         if self.tty:
             self.stream.write("\r\x1b[2K" + line[:200])

@@ -36,9 +36,12 @@ def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=
         step = _RAW_PIECE if realtime and t_ns is None else max(len(chunk), 1)
         for k in range(0, len(chunk), step):
             for rec in pipeline.feed(chunk[k : k + step], float("nan") if t_ns is None else t_ns * 1e-9):
-                for d in pose_dicts(rec):  # one per magnet
+                ds = pose_dicts(rec)
+                for d in ds:  # one per magnet
                     for s in sinks:
                         s.write(d)
+                if stats is not None:  # the status line shows the last pose, not "none yet"
+                    stats.add(ds if len(ds) > 1 else ds[0], float("nan"))
                 n += 1
                 if step == _RAW_PIECE:
                     fw0 = fw0 or (rec.t, time.monotonic())

@@ -52,6 +52,25 @@ def mean_background(samples: Samples, *, source: str = "samples") -> Background:
     return Background(ids=samples.ids.copy(), field=mean, std=std, frames=int(samples.field.shape[0]))
 
 
+# A background row-to-row std this many times the layout's noise means the field changed while it
+# was recorded (a magnet moving near the array), not noise.
+MOVING_FACTOR = 5.0
+
+
+def background_moving(bg: Background, layout: Layout) -> str | None:
+    """A warning if the field varied far beyond the layout's noise during the recording, else None."""
+    ratio = bg.std.max(axis=1) / np.asarray(layout.noise)  # (S,) worst axis per sensor / noise
+    bad = np.flatnonzero(ratio > MOVING_FACTOR)
+    if bad.size == 0:
+        return None
+    worst = int(bad[np.argmax(ratio[bad])])
+    return (
+        f"the field changed while the background was recorded: {bad.size} of {layout.n_sensors} sensors vary "
+        f"by up to {bg.std[worst].max() * 1e6:.1f} µT RMS ({ratio[worst]:.0f}x the layout's noise, sensor id "
+        f"{int(layout.ids[worst])}); was a magnet moving near the array? The background includes it."
+    )
+
+
 def dump_background(bg: Background, path) -> None:
     """Write ``bg`` in the format of the module docstring."""
     lines = ['format = "magloc-background"', "version = 1", f"frames = {bg.frames}"]
