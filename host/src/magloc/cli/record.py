@@ -11,7 +11,7 @@ import sys
 
 from magloc.atomicio import check_new
 from magloc.checks import positive_seconds
-from magloc.live.loop import record_live, sigterm_as_interrupt
+from magloc.live.loop import record_live, stop_on_signals
 from magloc.wire.recording import RecordingWriter
 
 
@@ -48,13 +48,14 @@ def run(args) -> int:
         return opened[0]
 
     try:
-        with sigterm_as_interrupt():
+        with stop_on_signals() as stop:
             res = record_live(
                 args.port,
                 open_recorder=open_recorder,
                 seconds=args.seconds,
                 expected_ids=ids,
                 hello_timeout=args.hello_timeout,
+                stop=stop,
             )
     finally:
         for rec in opened:

@@ -23,7 +23,7 @@ from magloc.atomicio import check_new
 from magloc.checks import positive_int, positive_seconds
 from magloc.cli.solve import add_frame_arguments, add_motion_arguments, motion_model
 from magloc.errors import InputError
-from magloc.live.loop import LiveStats, format_summary, run_live, sigterm_as_interrupt
+from magloc.live.loop import LiveStats, format_summary, run_live, stop_on_signals
 from magloc.live.sinks import PoseSink, UdpSink
 from magloc.view.attach import add_view_arguments, start_view, truth_from_args
 from magloc.wire import protocol as P
@@ -165,7 +165,7 @@ def run(args) -> int:
     counts = None
     view = start_view(args, pipeline, layout, truth=truth_from_args(args, args.port), title=f"magloc run {args.port}")
     try:
-        with sigterm_as_interrupt():
+        with stop_on_signals() as stop:
             counts = run_live(
                 args.port,
                 pipeline,
@@ -174,6 +174,7 @@ def run(args) -> int:
                 cycles=args.cycles,
                 hello_timeout=args.hello_timeout,
                 stats=stats,
+                stop=stop,
             )
     finally:
         close_sinks(opened["sinks"], counts)

@@ -12,6 +12,7 @@ import contextlib
 import queue
 import signal
 import sys
+import threading
 import time
 from collections import deque
 
@@ -25,7 +26,7 @@ from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
 
-__all__ = ["LiveStats", "counts_text", "format_summary", "record_live", "run_live", "sigterm_as_interrupt"]
+__all__ = ["LiveStats", "counts_text", "format_summary", "record_live", "run_live", "stop_on_signals"]
 
 
 def _log(msg: str) -> None:
@@ -259,21 +260,27 @@ class _Run:
 
 
 @contextlib.contextmanager
-def sigterm_as_interrupt():
-    """SIGTERM (``kill``, a service manager) stops like Ctrl-C: same clean stop, same summary."""
+def stop_on_signals():
+    """Ctrl-C and SIGTERM end a live loop at a clean point, between two reads: ``with stop_on_signals()
+    as stop: run_live(..., stop=stop)``. A KeyboardInterrupt raised anywhere (inside a decode) could
+    leave the counters one cycle behind the recording; a second Ctrl-C still interrupts at once."""
+    stop = threading.Event()
 
     def handler(signum, frame):
-        raise KeyboardInterrupt
+        if stop.is_set():
+            raise KeyboardInterrupt
+        stop.set()
 
     try:
-        old = signal.signal(signal.SIGTERM, handler)
-    except ValueError:  # not the main thread (tests): leave SIGTERM alone
-        yield
+        old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    except ValueError:  # not the main thread (tests): signals stay as they are
+        yield stop
         return
     try:
-        yield
+        yield stop
     finally:
-        signal.signal(signal.SIGTERM, old)
+        for s, h in old.items():
+            signal.signal(s, h)
 
 
 def run_live(
@@ -320,11 +327,19 @@ def run_live(
         finally:
             stats.end_line()
     run.count_backlog()
-    return run.counts(interrupted)
+    return run.counts(interrupted or (stop is not None and stop.is_set()))
 
 
 def record_live(
-    port: str, recorder=None, *, open_recorder=None, seconds=None, expected_ids=None, log=_log, hello_timeout=5.0
+    port: str,
+    recorder=None,
+    *,
+    open_recorder=None,
+    seconds=None,
+    expected_ids=None,
+    log=_log,
+    hello_timeout=5.0,
+    stop=None,
 ) -> dict:
     """Record a port until Ctrl-C or ``seconds``, decoding only to show progress (no solving).
 
@@ -340,7 +355,11 @@ def record_live(
     with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
         t0 = last = time.monotonic()
         try:
-            while (seconds is None or time.monotonic() - t0 < seconds) and reader.error is None:
+            while (
+                (seconds is None or time.monotonic() - t0 < seconds)
+                and reader.error is None
+                and not (stop is not None and stop.is_set())
+            ):
                 for _, _, data in _take_all(reader.queue, timeout=0.2):
                     al.push(dec.feed(data))
                 if al.sensor_map is None:
@@ -364,7 +383,7 @@ def record_live(
         "alignment": dict(al.counters),
         "rejections": dict(dec.rejections),
         "elapsed": time.monotonic() - t0,
-        "interrupted": interrupted,
+        "interrupted": interrupted or (stop is not None and stop.is_set()),
         "stopped_by": problem if problem is not None else reader.error,
         "queue_dropped": reader.queue_dropped,
     }
