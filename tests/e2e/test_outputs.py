@@ -118,9 +118,9 @@ def test_slow_consumer_neither_blocks_nor_grows(vboard, tmp_path):
     the recording complete."""
     rec = tmp_path / "s.mlrec"
     t0 = time.monotonic()
-    p = _cli("run", "--port", vboard.port, "--record", rec, "--seconds", "4", stdout=subprocess.PIPE)
+    p = _cli("run", "--port", vboard.port, "--record", rec, "--seconds", "9", stdout=subprocess.PIPE)
     try:
-        # Read nothing from stdout until the process has exited (a pipe holds 64 kB: ~300 rows).
+        # Read nothing until the process has exited: a pipe holds 64 kB (~300 rows), the queue 512 rows.
         while p.poll() is None and time.monotonic() - t0 < 30:
             time.sleep(0.1)
         elapsed = time.monotonic() - t0
@@ -131,7 +131,7 @@ def test_slow_consumer_neither_blocks_nor_grows(vboard, tmp_path):
         p.stdout.close()
         p.stderr.close()
     assert p.returncode == 0, err
-    assert elapsed < 4 + 6, f"ran {elapsed:.1f} s for --seconds 4"
+    assert elapsed < 9 + 8, f"ran {elapsed:.1f} s for --seconds 9"  # start-up and exit on top
     assert "summary:" in err and "not written:" in err
     dropped = int(err.split("not written: ")[1].split(" poses")[0])
     solved = int(err.split("; solved ")[1].split(" ")[0])
