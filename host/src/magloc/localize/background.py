@@ -59,7 +59,9 @@ MOVING_FACTOR = 5.0
 
 def background_moving(bg: Background, layout: Layout) -> str | None:
     """A warning if the field varied far beyond the layout's noise during the recording, else None."""
-    ratio = bg.std.max(axis=1) / np.asarray(layout.noise)  # (S,) worst axis per sensor / noise
+    noise = np.asarray(layout.noise, float)
+    noise = noise[:, None] if noise.ndim == 1 else noise  # (S,) or per axis (S, 3)
+    ratio = (bg.std / noise).max(axis=1)  # (S,) worst axis per sensor, in units of its noise
     bad = np.flatnonzero(ratio > MOVING_FACTOR)
     if bad.size == 0:
         return None
