@@ -343,6 +343,21 @@ def _need(buf, i, k):
         raise ValueError("truncated")
 
 
+def _uint(buf, i, k):
+    # A k-byte big-endian length (str8/16/32, bin8/16/32, array16/32, map16/32) and the index after it.
+    _need(buf, i, k)
+    return int.from_bytes(bytes(buf[i : i + k]), "big"), i + k
+
+
+def _count(buf, i, b, fixmax, c16, most, too_long):
+    # Element count of an array or map from its type byte b (already read at i - 1): a fix type
+    # (b <= fixmax, count in the low nibble) or c16 / c16 + 1 (16- / 32-bit count).
+    n, i = (b & 0x0F, i) if b <= fixmax else _uint(buf, i, 2 if b == c16 else 4)
+    if n > most:
+        raise ValueError(too_long)
+    return n, i
+
+
 def _unpack(buf, i, depth):
     if depth > 8:
         raise ValueError("too deep")
@@ -354,40 +369,18 @@ def _unpack(buf, i, depth):
     if b >= 0xE0:
         return b - 256, i
     if 0xA0 <= b <= 0xBF or b in (0xD9, 0xDA, 0xDB):
-        if b <= 0xBF:
-            n = b & 0x1F
-        else:
-            k = 1 << (b - 0xD9)
-            _need(buf, i, k)
-            n = int.from_bytes(bytes(buf[i : i + k]), "big")
-            i += k
+        n, i = (b & 0x1F, i) if b <= 0xBF else _uint(buf, i, 1 << (b - 0xD9))
         _need(buf, i, n)
         return str(bytes(buf[i : i + n]), "utf-8"), i + n
     if 0x90 <= b <= 0x9F or b in (0xDC, 0xDD):
-        if b <= 0x9F:
-            n = b & 0x0F
-        else:
-            k = 2 if b == 0xDC else 4
-            _need(buf, i, k)
-            n = int.from_bytes(bytes(buf[i : i + k]), "big")
-            i += k
-        if n > 64:
-            raise ValueError("array too long")
+        n, i = _count(buf, i, b, 0x9F, 0xDC, 64, "array too long")
         out = []
         for _ in range(n):
             v, i = _unpack(buf, i, depth + 1)
             out.append(v)
         return out, i
     if 0x80 <= b <= 0x8F or b in (0xDE, 0xDF):
-        if b <= 0x8F:
-            n = b & 0x0F
-        else:
-            k = 2 if b == 0xDE else 4
-            _need(buf, i, k)
-            n = int.from_bytes(bytes(buf[i : i + k]), "big")
-            i += k
-        if n > 32:
-            raise ValueError("map too long")
+        n, i = _count(buf, i, b, 0x8F, 0xDE, 32, "map too long")
         out = {}
         for _ in range(n):
             k_, i = _unpack(buf, i, depth + 1)
@@ -412,10 +405,7 @@ def _unpack(buf, i, depth):
         _need(buf, i, k)
         return struct.unpack(">f" if k == 4 else ">d", bytes(buf[i : i + k]))[0], i + k
     if b in (0xC4, 0xC5, 0xC6):
-        k = 1 << (b - 0xC4)
-        _need(buf, i, k)
-        n = int.from_bytes(bytes(buf[i : i + k]), "big")
-        i += k
+        n, i = _uint(buf, i, 1 << (b - 0xC4))
         _need(buf, i, n)
         return bytes(buf[i : i + n]), i + n
     raise ValueError("bad type byte")

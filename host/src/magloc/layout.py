@@ -662,13 +662,11 @@ def dump_layout(layout: Layout, path) -> None:
     for name, tab in tables.items():
         lines += ["", f"[array.{name}]"] + [f"{k} = {toml.format_value(v)}" for k, v in tab.items() if v is not None]
     for n in range(layout.n_sensors):
-        lines += [
-            "",
-            "[[sensor]]",
-            f"id = {int(layout.ids[n])}",
+        lines += toml.sensor_table(
+            layout.ids[n],
             f"position = {toml.format_value(layout.positions[n] * 1e3)}  # mm",
             f"noise = {toml.format_value(_noise_value(layout.noise[n]))}  # µT RMS (x, y, z)",
-        ]
+        )
         if layout.rotations is not None:
             lines.append(f"rotation = {toml.format_value([list(r) for r in layout.rotations[n]])}")
         for key in ("channel", "address", "mux"):

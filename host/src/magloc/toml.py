@@ -12,7 +12,7 @@ import numpy as np
 
 from magloc.errors import InputError
 
-__all__ = ["format_value", "load", "load_versioned"]
+__all__ = ["format_value", "load", "load_versioned", "sensor_table"]
 
 
 def load(path, kind: str) -> dict:
@@ -57,3 +57,11 @@ def format_value(v) -> str:
     if isinstance(v, (list, tuple, np.ndarray)):
         return "[" + ", ".join(format_value(x) for x in v) + "]"
     raise TypeError(f"cannot write {v!r} to TOML")
+
+
+def sensor_table(sensor_id, *entries: str) -> list[str]:
+    """The lines of one ``[[sensor]]`` table (after a blank line): its ``id``, then ``entries`` as given.
+
+    The layout, background and calibration files all key their per-sensor tables by ``id`` this way.
+    """
+    return ["", "[[sensor]]", f"id = {int(sensor_id)}", *entries]

@@ -77,13 +77,11 @@ def dump_background(bg: Background, path) -> None:
     """Write ``bg`` in the format of the module docstring."""
     lines = ['format = "magloc-background"', "version = 1", f"frames = {bg.frames}"]
     for k, sid in enumerate(bg.ids):
-        lines += [
-            "",
-            "[[sensor]]",
-            f"id = {int(sid)}",
+        lines += toml.sensor_table(
+            sid,
             f"field = {toml.format_value(np.round(bg.field[k] * 1e6, 5))}  # uT",
             f"std = {toml.format_value(np.round(bg.std[k] * 1e6, 5))}  # uT",
-        ]
+        )
     write_text_atomic(path, "\n".join(lines) + "\n")
 
 

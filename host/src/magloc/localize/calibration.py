@@ -401,14 +401,12 @@ def dump_calibration(cal: Calibration, path) -> None:
             if key in sig:
                 lines.append(f"{key}_sigma = {_fmt(np.asarray(sig[key]) * scale, 6)}  # {unit}, 1 sigma")
     for k, sid in enumerate(cal.ids):
-        lines += [
-            "",
-            "[[sensor]]",
-            f"id = {int(sid)}",
+        lines += toml.sensor_table(
+            sid,
             f"offset = {_fmt(cal.offset[k] * 1e6, 6)}  # uT",
             f"matrix = {_fmt(cal.matrix[k].ravel(), 8)}",
             f"position_correction = {_fmt(cal.position_correction[k] * 1e3, 6)}  # mm",
-        ]
+        )
         for key, scale, unit in (("offset", 1e6, "uT"), ("position_correction", 1e3, "mm")):
             if key in sig:
                 lines.append(f"{key}_sigma = {_fmt(sig[key][k] * scale, 6)}  # {unit}")

@@ -97,14 +97,9 @@ def dipole_jacobian(sensor_pos, magnet_pos, axis, moment):
 
     Parameters
     ----------
-    sensor_pos : ndarray, shape (S, 3)
-        Sensor positions in m.
-    magnet_pos : ndarray, shape (..., 3)
-        Magnet centre in m.
-    axis : ndarray, shape (..., 3)
-        Unit axis (south to north).
-    moment : float or ndarray, shape (...)
-        Moment in A·m².
+    sensor_pos, magnet_pos, axis, moment
+        As :func:`dipole_field`: sensors (S, 3) and magnet centre (..., 3) in m, unit axis (..., 3) from
+        the south to the north pole, moment (...) in A·m².
 
     Returns
     -------

@@ -208,12 +208,9 @@ def run_design_study(
     criterion: str = "A",
     aggregate: str = "mean",
     compare=(),
-    thr_mm: float = 1.0,
-    thr_deg: float = 1.0,
-    quick: bool = False,
-    workers: int | None = None,
     progress: bool = True,
     command: str = "magloc study design",
+    **report,
 ) -> tuple[Layout, list[dict]]:
     """Design a layout, write ``out/layout.toml`` and a report comparing it with ``compare``.
 
@@ -231,6 +228,11 @@ def run_design_study(
         A·m².
     noise : float or array_like, shape (3,)
         T RMS, for every axis or per sensor axis (x, y, z).
+    progress, command
+        Progress bars (of the design and of the report); the command line the report records.
+    **report
+        Further options of the report, passed on to :func:`magloc.studies.layout_maps.run_layout_study`
+        with its defaults (``thr_mm``, ``thr_deg``, ``quick``, ``workers``).
 
     Returns
     -------
@@ -255,15 +257,12 @@ def run_design_study(
         layouts,
         out,
         workspace=Workspace(ws.lo, ws.hi, ws.step),
-        thr_mm=thr_mm,
-        thr_deg=thr_deg,
         n_axes=n_axes,
-        quick=quick,
-        workers=workers,
         progress=progress,
         title=f"Designed layout: {n_sensors} sensors, {criterion}-optimal "
         f"({aggregate} over the target), candidates: {candidate_kind}",
         command=command,
+        **report,
     )
     with open(out / "report.md", "a", encoding="utf-8") as fh:
         notes = _design_notes(res, layouts, poses, ws, n_axes, len(candidate_pos), candidate_kind, **kw)

@@ -133,6 +133,18 @@ class Case:
     paper: dict = field(default_factory=dict)  # keys pos_mean, pos_max, pos_min, ang_mean, ang_max, ang_min
 
 
+def _experiment(name: str, keep, rows) -> list[Case]:
+    """A case (moving-average filter on) per ``(key, label, board, position, paper keys, paper values)`` row.
+
+    ``keep``: the keys of the quick subset, or a false value for all rows.
+    """
+    return [
+        Case(name, label, brd, pos, FILTER_WINDOW, dict(zip(names, vals, strict=True)))
+        for key, label, brd, pos, names, vals in rows
+        if not keep or key in keep
+    ]
+
+
 def cases(quick: bool = False) -> list[Case]:
     """All cases of the study (a subset with ``quick``)."""
     c = (0.0, 0.0, HEIGHT)
@@ -152,33 +164,22 @@ def cases(quick: bool = False) -> list[Case]:
         ("4xm", 4): (4.74, 5.75),
         ("4xm", 5): (0.72, 1.35),
     }
-    for (kind, n), (p, a) in e1.items():
-        if quick and n not in (3, 8, 2, 5):
-            continue
-        out.append(
-            Case(
-                "exp1",
-                f"{kind[0]}×{n} ({2 * n if kind == '2xn' else 4 * n} sensors)",
-                (kind, n),
-                c,
-                FILTER_WINDOW,
-                {"pos_mean": p, "ang_mean": a},
-            )
-        )
+    means = ("pos_mean", "ang_mean")
+    out += _experiment(
+        "exp1",
+        quick and (3, 8, 2, 5),
+        (
+            (n, f"{kind[0]}×{n} ({2 * n if kind == '2xn' else 4 * n} sensors)", (kind, n), c, means, v)
+            for (kind, n), v in e1.items()
+        ),
+    )
     # Experiment 2 (Figures 8 and 9).
-    for h, (p, a) in {50: (0.762, 2.1), 100: (2.1, 4.57), 150: (4.13, 4.7), 200: (4.77, 4.8)}.items():
-        if quick and h not in (50, 200):
-            continue
-        out.append(
-            Case(
-                "exp2_height",
-                f"height {h} mm",
-                ("4xm", 5),
-                (0.0, 0.0, h * MM),
-                FILTER_WINDOW,
-                {"pos_mean": p, "ang_mean": a},
-            )
-        )
+    heights = {50: (0.762, 2.1), 100: (2.1, 4.57), 150: (4.13, 4.7), 200: (4.77, 4.8)}
+    out += _experiment(
+        "exp2_height",
+        quick and (50, 200),
+        ((h, f"height {h} mm", ("4xm", 5), (0.0, 0.0, h * MM), means, v) for h, v in heights.items()),
+    )
     horiz = {
         50: (2.46, 5.16, 1.65, 4.56, 7.52, 2.16),
         100: (4.0, 7.68, 2.48, 5.12, 11.5, 2.17),
@@ -186,33 +187,19 @@ def cases(quick: bool = False) -> list[Case]:
         200: (4.32, 9.87, 2.16, 5.45, 12.4, 2.58),
     }
     keys = ("pos_mean", "pos_max", "pos_min", "ang_mean", "ang_max", "ang_min")
-    for d, vals in horiz.items():
-        if quick and d not in (50, 200):
-            continue
-        out.append(
-            Case(
-                "exp2_horizontal",
-                f"horizontal {d} mm",
-                ("4xm", 5),
-                (0.0, d * MM, 50 * MM),
-                FILTER_WINDOW,
-                dict(zip(keys, vals, strict=True)),
-            )
-        )
+    out += _experiment(
+        "exp2_horizontal",
+        quick and (50, 200),
+        ((d, f"horizontal {d} mm", ("4xm", 5), (0.0, d * MM, 50 * MM), keys, v) for d, v in horiz.items()),
+    )
     # Experiment 3 (Tables 1 and 2, Figure 10).
     t1 = {1: (3.17, 4.68, 1.65), 2: (2.9, 4.01, 1.5), 3: (0.47, 2.21, 0.0), 4: (2.99, 4.18, 0.0), 5: (3.06, 4.35, 1.2)}
     t2 = {1: (3.7, 7.8, 0.0), 2: (3.89, 9.65, 0.0), 3: (0.92, 2.6, 0.0), 4: (3.83, 9.27, 0.0), 5: (3.87, 7.64, 0.0)}
-    for k, xy in EXP3_POSITIONS.items():
-        out.append(
-            Case(
-                "exp3",
-                f"No.{k}",
-                ("4xm", 5),
-                (xy[0], xy[1], HEIGHT),
-                FILTER_WINDOW,
-                dict(zip(keys, t1[k] + t2[k], strict=True)),
-            )
-        )
+    out += _experiment(
+        "exp3",
+        (),
+        ((k, f"No.{k}", ("4xm", 5), (x, y, HEIGHT), keys, t1[k] + t2[k]) for k, (x, y) in EXP3_POSITIONS.items()),
+    )
     return out
 
 
