@@ -7,7 +7,9 @@ is a real 64 kB tmpfs (root only: skipped with the reason otherwise).
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -21,6 +23,7 @@ from magloc.live.sinks import LIVE_COLUMNS
 from magloc.wire.recording import iter_chunks
 
 ROOT = Path(__file__).resolve().parents[2]
+PIPE_PAGE = 4096  # the smallest pipe Linux makes (one page)
 KEEP = b"MAGLOCREC\x00 an old recording that must survive\n" * 20
 
 
@@ -117,26 +120,44 @@ def test_slow_consumer_neither_blocks_nor_grows(vboard, tmp_path):
     """`run | (never read)`: --seconds is kept, the summary printed, poses dropped and counted,
     the recording complete."""
     rec = tmp_path / "s.mlrec"
+    # A one-page pipe that is never read: after ~25 rows every further pose must be dropped. (With
+    # the default 64 kB pipe a machine under load solves fewer poses than the pipe holds, and then
+    # nothing is dropped and the test would not test the slow consumer at all.)
+    r_fd, w_fd = os.pipe()
+    fcntl.fcntl(w_fd, fcntl.F_SETPIPE_SZ, PIPE_PAGE)
     t0 = time.monotonic()
-    p = _cli("run", "--port", vboard.port, "--record", rec, "--seconds", "9", stdout=subprocess.PIPE)
     try:
-        # Read nothing until the process has exited: a pipe holds 64 kB (~300 rows), the queue 512 rows.
-        while p.poll() is None and time.monotonic() - t0 < 30:
-            time.sleep(0.1)
-        elapsed = time.monotonic() - t0
+        p = _cli("run", "--port", vboard.port, "--record", rec, "--seconds", "4", stdout=w_fd)
+    finally:
+        os.close(w_fd)
+    started = None  # the recording is created once the board's HELLO passed: the run is on
+    try:
+        # Read nothing from stdout until the process has exited; 60 s = it hung.
+        while p.poll() is None and time.monotonic() - t0 < 60:
+            if started is None and rec.exists():
+                started = time.monotonic()
+            time.sleep(0.05)
+        ended = time.monotonic()
         err = p.stderr.read()
-        got = p.stdout.read()
+        with os.fdopen(r_fd, "rb") as fh:
+            got = fh.read().decode()
     finally:
         p.kill()
-        p.stdout.close()
         p.stderr.close()
     assert p.returncode == 0, err
-    assert elapsed < 9 + 8, f"ran {elapsed:.1f} s for --seconds 9"  # start-up and exit on top
-    assert "summary:" in err and "not written:" in err
-    dropped = int(err.split("not written: ")[1].split(" poses")[0])
-    solved = int(err.split("; solved ")[1].split(" ")[0])
+    assert started is not None, err
+    # --seconds is wall clock from the port's opening; the start of the interpreter (imports, seconds
+    # under load) is before it and not counted. The exit waits at most ~1.5 s for the pose writer.
+    assert ended - started < 4 + 6, f"exited {ended - started:.1f} s after the HELLO for --seconds 4"
+    m = re.search(r"summary: (\d+) cycles in ([\d.]+) s .*; solved (\d+) ", err)
+    assert m, err
+    ran, solved = float(m.group(2)), int(m.group(3))
+    assert 4 <= ran < 4 + 2, err  # the blocked stdout did not stretch the run
     rows = [r for r in got.splitlines() if not r.startswith("#")][1:]
-    assert dropped > 0 and len(rows) + dropped == solved  # every pose written or counted
+    assert len(got) <= PIPE_PAGE and solved > len(rows) + 10, err  # more poses than the pipe takes
+    assert "not written:" in err, err
+    dropped = int(err.split("not written: ")[1].split(" poses")[0])
+    assert len(rows) + dropped == solved  # every pose written or counted
     assert got.endswith("\n") and all(len(r.split(",")) == len(LIVE_COLUMNS) for r in rows)  # whole rows
     recorded = sum(len(c) for _, c in iter_chunks(rec))
     assert f"recorded {recorded} bytes" in err

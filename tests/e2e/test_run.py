@@ -91,9 +91,16 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
         pass
     udp.close()
     rows = read_jsonl(poses)
+    # The live solver tracks the newest cycle: under load it skips some, so how many poses there are
+    # depends on the machine. What must hold on any machine is what the run itself reports.
+    m = re.search(r"summary: (\d+) cycles in .*; solved (\d+) \((\d+) converged\), skipped (\d+)", err)
+    assert m, err
+    cycles, solved, converged, skipped = map(int, m.groups())
+    assert cycles >= 400 and solved + skipped == cycles and converged == solved, m.group(0)
+    assert solved > 0 and len(rows) == solved  # every solved cycle is a row of the file...
     by_seq = {r["seq"]: r for r in rows}
-    assert len(datagrams) > 300 and all(d == by_seq[d["seq"]] for d in datagrams)  # same content as the file
-    assert len(rows) >= 300 and "summary:" in err
+    assert sorted(d["seq"] for d in datagrams) == sorted(by_seq)  # ...and a datagram with the same content
+    assert all(d == by_seq[d["seq"]] for d in datagrams)
     seqs = [r["seq"] for r in rows]
     assert all(b > a for a, b in zip(seqs, seqs[1:]))  # ordered; gaps only where the solver skipped
     assert all(r["converged"] and r["n_valid"] == 20 for r in rows)
@@ -105,17 +112,19 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
         main(["replay", str(rec), "--layout", str(layout_file), "--quiet", "--format", "jsonl", "--out", str(out2)])
         == 0
     )
-    replayed = {r["seq"]: r for r in read_jsonl(out2)}
+    replay_rows = read_jsonl(out2)
+    replayed = {r["seq"]: r for r in replay_rows}
     assert set(seqs) <= set(replayed)
-    # Same bytes, same pipeline: the same poses. Where the live run skipped a cycle (solver behind) its
-    # next warm start differed, so the fit stopped elsewhere within its xtol (0.05 sigma) of the minimum.
-    same = 0
-    for r in rows:
+    # Same bytes, same pipeline: the same poses while the two solved the same cycles in the same order
+    # (each fit starts from the previous pose). From the first cycle the live run skipped (solver
+    # behind) its warm start differs, so a fit may stop elsewhere within its xtol (0.05 sigma).
+    rseqs = [r["seq"] for r in replay_rows]
+    chain = next((i for i, (a, b) in enumerate(zip(seqs, rseqs)) if a != b), len(seqs))
+    assert skipped > 0 or chain == len(seqs)  # nothing skipped: every pose identical
+    for i, r in enumerate(rows):
         q = replayed[r["seq"]]
         d = max(abs(q[k] - r[k]) for k in ("x", "y", "z"))
-        assert d < 0.1 * r["sigma_pos"], (r["seq"], d)
-        same += d < 1e-4
-    assert same >= 0.9 * len(rows)
+        assert d < (1e-4 if i < chain else 0.1 * r["sigma_pos"]), (i, chain, r["seq"], d)
 
 
 def test_board_unplugged_and_rebooted_mid_run_reconnects(vboard, layout_file):

@@ -33,6 +33,12 @@ def _hello_and_cycles(frames, n):
     return any(f[1] == P.HELLO for f in frames) and sum(f[1] == P.DATA for f in frames) >= n
 
 
+def _after_boot(frames):
+    """The frames from the last BOOT event on (empty if there is none)."""
+    starts = [i for i, f in enumerate(frames) if f[1] == P.EVENT and f[2] == BOOT]
+    return frames[starts[-1] :] if starts else []
+
+
 def _repl(io):
     """Stop the firmware (SPEC §4 REPL) and wait for its ACK."""
     io.send(P.REPL, 0x0101)
@@ -120,10 +126,13 @@ def test_reboot_and_unplug_keep_the_port_path(vboard, serial_io):
     boots = vboard.boots
     vboard.reboot()
     assert vboard.boots == boots + 1 and vboard.port == port
-    fr = io.read_until(lambda fr: _hello_and_cycles(fr, 2), 10)
-    assert any(f[1] == P.EVENT and f[2] == BOOT for f in fr)
-    data = [f for f in fr if f[1] == P.DATA]
-    assert data[0][2] == 0  # seq restarts
+    fr = io.read_until(lambda fr: _hello_and_cycles(_after_boot(fr), 2), 10)
+    # What the old boot had sent before it was killed may still be in the port's buffers and comes
+    # first (a real CDC port delivers it too); the new boot's stream starts at its BOOT event.
+    new = _after_boot(fr)
+    assert new and _types(new).index(P.HELLO) < _types(new).index(P.DATA)
+    data = [f for f in new if f[1] == P.DATA]
+    assert [f[2] for f in data[:2]] == [0, 1]  # seq restarts, and no frame of the new boot was lost
     # unplug: the link disappears, the open client fails like on a pulled cable, then it comes back
     old_target = os.readlink(port)
     vboard.unplug(1.0)
