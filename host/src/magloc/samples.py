@@ -43,6 +43,7 @@ __all__ = [
     "POSE_DECIMALS",
     "Samples",
     "Truth",
+    "iter_samples",
     "pose_edge",
     "read_poses",
     "read_samples",
@@ -123,8 +124,14 @@ def _open_text(path):
 
 def _read_table(path):
     """Header and rows (list of (line number, fields)) of a CSV with ``#`` comments."""
+    rows = _iter_table(path)
+    header = next(rows)
+    return header, list(rows)
+
+
+def _iter_table(path):
+    """Generator: the header (list of names) first, then each row as (line number, fields), read lazily."""
     header = None
-    rows = []
     with _open_text(path) as fh:
         reader = csv.reader(fh)
         try:
@@ -134,21 +141,21 @@ def _read_table(path):
                     continue
                 fields = [f.strip() for f in fields]
                 if header is None:
-                    header = (line, fields)
+                    header = fields
                     if len(set(fields)) != len(fields):
                         dup = sorted({f for f in fields if fields.count(f) > 1})
                         raise InputError(f"{path}: line {line}: duplicate column(s) {', '.join(dup)}.")
+                    yield header
                     continue
-                if len(fields) != len(header[1]):
+                if len(fields) != len(header):
                     raise InputError(
-                        f"{path}: line {line}: expected {len(header[1])} columns as in the header, found {len(fields)}."
+                        f"{path}: line {line}: expected {len(header)} columns as in the header, found {len(fields)}."
                     )
-                rows.append((line, fields))
+                yield (line, fields)
         except (csv.Error, UnicodeDecodeError) as exc:
             raise InputError(f"{path}: line {reader.line_num}: not valid CSV ({exc}).") from exc
     if header is None:
         raise InputError(f"{path}: no header line (expected column names such as 't').")
-    return header[1], rows
 
 
 # Largest magnitude accepted per kind of column: far beyond any real value, small enough that the
@@ -206,9 +213,36 @@ def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
         Missing ``t`` or sensor columns, a sensor id not in the layout, a cell that is not a number,
         a NaN under ``nan_policy='raise'``, non-increasing... (times may repeat but not be NaN).
     """
+    header, rows = _read_table(path)
+    return _samples_block(path, header, rows, _samples_columns(path, header, layout, nan_policy), layout, nan_policy)
+
+
+def iter_samples(path, layout: Layout, *, nan_policy: str = "raise", chunk_rows: int = 5000):
+    """Read a samples CSV in blocks of at most ``chunk_rows`` rows: a generator of :class:`Samples`.
+
+    Same parsing, checks and errors as :func:`read_samples` (which is the concatenation of the blocks);
+    memory is bounded by ``chunk_rows``. The header is checked before the first block is yielded; a bad
+    row raises when its block is reached.
+    """
+    if not (isinstance(chunk_rows, int) and chunk_rows >= 1):
+        raise InputError(f"Input chunk_rows must be an integer >= 1; instead received {chunk_rows}.")
+    rows = _iter_table(path)
+    header = next(rows)
+    cols = _samples_columns(path, header, layout, nan_policy)
+    block = []
+    for row in rows:
+        block.append(row)
+        if len(block) == chunk_rows:
+            yield _samples_block(path, header, block, cols, layout, nan_policy)
+            block = []
+    if block:
+        yield _samples_block(path, header, block, cols, layout, nan_policy)
+
+
+def _samples_columns(path, header, layout, nan_policy):
+    """The sensor columns of ``layout`` in a samples header, checked (see :func:`read_samples`)."""
     if nan_policy not in _NAN_POLICIES:
         raise InputError(f"Input nan_policy must be one of {_NAN_POLICIES}; instead received {nan_policy!r}.")
-    header, rows = _read_table(path)
     _require(path, header, ["t"])
     known = set(layout.ids.tolist())
     for j, name in enumerate(header):
@@ -220,6 +254,11 @@ def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
             )
     cols = [f"s{int(i)}_b{c}" for i in layout.ids for c in "xyz"]
     _require(path, header, cols)
+    return cols
+
+
+def _samples_block(path, header, rows, cols, layout, nan_policy) -> Samples:
+    """:class:`Samples` of parsed ``rows`` (list of (line, fields))."""
     t = _floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
     vals = _floats(path, header, rows, cols, allow_nan=nan_policy == "mask", limit=FIELD_LIMIT_UT, unit="µT")
     field = vals.reshape(len(rows), layout.n_sensors, 3) * 1e-6
@@ -343,20 +382,21 @@ def write_truth(dest, t, position, axis, labels=None) -> None:
                 fh.write(f"{float(t[k]):.6f},{lab}{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
 
 
-def write_poses(dest, t, solution, frame: str | None = None) -> None:
+def write_poses(dest, t, solution, frame: str | None = None, *, header: bool = True) -> None:
     """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame), or for a
     :class:`magloc.localize.joint.JointSolution` in long format (one row per frame and magnet).
 
     ``frame`` describes the poses' frame and point for the header comment (default: the array frame, the
-    magnet centre).
+    magnet centre). ``header=False`` writes the rows only (to append a block to an open stream).
     """
     if hasattr(solution, "labels"):
         if solution.labels != ("0",):
             return _write_joint_poses(dest, t, solution)
         solution = solution.magnet_solution(0)  # one unnamed magnet: today's format
     with _sink(dest) as fh:
-        fh.write(f"{_POSE_UNITS}; frame: {frame or POSE_FRAME_DEFAULT}\n")
-        fh.write(",".join(POSE_COLUMNS) + "\n")
+        if header:
+            fh.write(f"{_POSE_UNITS}; frame: {frame or POSE_FRAME_DEFAULT}\n")
+            fh.write(",".join(POSE_COLUMNS) + "\n")
         ok = solution.converged
         sp = solution.sigma_position * 1e3
         sa = np.degrees(solution.sigma_angle)

@@ -12,11 +12,15 @@ constant-velocity filter (process noise --accel-noise, --angular-noise) and repo
 
 from __future__ import annotations
 
+import contextlib
 import math
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 
+from magloc.atomicio import atomic_output
+from magloc.checks import positive_int
 from magloc.errors import InputError
 from magloc.layout import load_layout
 from magloc.localize.acceptance import BAD_FIT, NO_MAGNET
@@ -26,8 +30,8 @@ from magloc.localize.coldstart import ColdStart
 from magloc.localize.joint import ILL_CONDITIONED, solve_joint
 from magloc.localize.motion import MOTIONS, MotionModel
 from magloc.localize.multitrack import track
-from magloc.localize.solver import solve
-from magloc.samples import read_samples, write_poses
+from magloc.localize.solver import Tracker, solve
+from magloc.samples import iter_samples, read_samples, write_poses
 
 _PROGRESS_MIN_FRAMES = 2000
 _POOR_CHI2 = 3.0  # chi²/dof above this: the model (or the number of magnets) does not fit the data
@@ -62,6 +66,13 @@ def add_arguments(parser) -> None:
         help="missing/NaN sample values: raise an error, or exclude that sensor in that frame",
     )
     add_motion_arguments(parser)
+    parser.add_argument(
+        "--chunk-rows",
+        type=positive_int,
+        default=5000,
+        help="--mode track: rows of samples read and solved at a time, poses written as they come "
+        "(bounds memory; the poses do not depend on it) (default: %(default)s)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     add_frame_arguments(parser)
 
@@ -119,9 +130,11 @@ def _progress_bar(done: int, total: int) -> None:
 
 def run(args) -> int:
     layout = load_layout(args.layout)
-    samples = read_samples(args.samples, layout, nan_policy=args.nan)
     cal = load_calibration(args.calibration, layout) if args.calibration else None
     bg = load_background(args.background, layout) if args.background else None
+    if args.mode == "track" and args.motion == "none" and layout.magnet_labels == ("0",):
+        return _run_stream(args, layout, cal, bg)
+    samples = read_samples(args.samples, layout, nan_policy=args.nan)
     field, layout = apply_calibration(layout, samples.field, cal, bg)
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
@@ -146,6 +159,46 @@ def run(args) -> int:
     sol, frame = user_frame(sol, cal, args.frame, args.point)
     write_poses(args.out, samples.t, sol, frame)
     report(F, sol, None)
+    return 0
+
+
+def _run_stream(args, layout, cal, bg) -> int:
+    """One magnet, --mode track: read --chunk-rows rows at a time, track on (the tracker's state carries
+    over, so the poses are those of the whole file), write each block's poses as it is done. --out is a
+    temporary file renamed over the old one at the end: a failure part-way leaves the old file as it was."""
+    chunks = iter_samples(args.samples, layout, nan_policy=args.nan, chunk_rows=args.chunk_rows)
+    first = next(chunks, None)  # the header is checked before any output is created
+    no_frames, clayout = apply_calibration(layout, np.zeros((0, layout.n_sensors, 3)), cal, bg)
+    fit_bg = args.fit_background or (cal is not None and "background" in cal.fitted)
+    tracker = Tracker(
+        clayout,
+        fit_moment=args.fit_moment,
+        fit_background=fit_bg,
+        cold_start=ColdStart(clayout.single(0), fit_background=fit_bg, side=args.side),
+    )
+    done, tally = 0, []
+    show = not args.no_progress
+
+    def progress(k):
+        if show and done + k >= _PROGRESS_MIN_FRAMES:
+            print(f"\rsolving: {done + k} frames", end="", file=sys.stderr, flush=True)
+
+    with contextlib.ExitStack() as stack:
+        fh = sys.stdout if args.out in (None, "-") else stack.enter_context(atomic_output(args.out))
+        empty, frame = user_frame(tracker.run(no_frames), cal, args.frame, args.point)
+        write_poses(fh, np.zeros(0), empty, frame)  # the header
+        block = first
+        while block is not None:
+            field, _ = apply_calibration(layout, block.field, cal, bg)
+            sol, _ = user_frame(tracker.run(field, block.valid, progress), cal, args.frame, args.point)
+            write_poses(fh, block.t, sol, header=False)
+            done += len(block.t)
+            tally.append((sol.status, sol.chi2, sol.dof))  # 24 bytes a frame, for the summary only
+            block = next(chunks, None)
+    if show and done >= _PROGRESS_MIN_FRAMES:
+        print(file=sys.stderr)
+    cols = [np.concatenate(c) for c in zip(*tally, strict=True)] if tally else [np.zeros(0, int)] * 3
+    report(done, SimpleNamespace(status=cols[0], chi2=cols[1], dof=cols[2]), None)
     return 0
 
 

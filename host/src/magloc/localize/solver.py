@@ -640,6 +640,19 @@ class Tracker:
         """Fit one frame ``(S, 3)`` (T); see the class docstring."""
         return self.update_solution(field, valid)[0]
 
+    def run(self, field, valid=None, progress=None) -> Solution:
+        """Track the frames ``field`` (F, S, 3) T in order, continuing from the current state (so blocks of
+        one recording give the same poses as the whole). ``progress(done)`` every 100 frames and at the end."""
+        F = field.shape[0]
+        out = []
+        for f in range(F):
+            out.append(self.update_solution(field[f], None if valid is None else valid[f]))
+            if progress is not None and (f + 1) % 100 == 0:
+                progress(f + 1)
+        if progress is not None:
+            progress(F)
+        return Solution.concatenate(out) if out else _empty(self.unknowns)
+
 
 def _track(layout, field, valid, unknowns, cold, lost_factor, progress, acceptance=True, **lm):
     F = field.shape[0]
@@ -652,11 +665,4 @@ def _track(layout, field, valid, unknowns, cold, lost_factor, progress, acceptan
         acceptance=acceptance,
         **lm,
     )
-    out = []
-    for f in range(F):
-        out.append(tracker.update_solution(field[f], None if valid is None else valid[f]))
-        if progress is not None and (f + 1) % 100 == 0:
-            progress(f + 1, F)
-    if progress is not None:
-        progress(F, F)
-    return Solution.concatenate(out) if out else _empty(unknowns)
+    return tracker.run(field, valid, None if progress is None else lambda done: progress(done, F))
