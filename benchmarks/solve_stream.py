@@ -8,7 +8,7 @@ file (--rows) and, side by side with the whole-file path, on a smaller one (--sm
 the same file); the ratios compare the two paths on the same rows. The samples come from `magloc
 simulate` (a 30 mm circle 40 mm above the 4×5 grid).
 
-Usage: python benchmarks/solve_stream.py [--rows 20000] [--small 5000] [--chunk-rows 5000]
+Usage: python benchmarks/solve_stream.py [--rows 20000] [--small 10000] [--chunk-rows 1000]
 (200k rows, the size in the issue, takes ~8 min on this loaded 2-core machine: --rows 200000.)
 """
 
@@ -40,8 +40,8 @@ def _measure(cmd) -> tuple[float, float]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rows", type=int, default=20000, help="rows of the large file (streaming only)")
-    ap.add_argument("--small", type=int, default=5000, help="rows solved by both paths, side by side")
-    ap.add_argument("--chunk-rows", type=int, default=5000)
+    ap.add_argument("--small", type=int, default=10000, help="rows solved by both paths, side by side")
+    ap.add_argument("--chunk-rows", type=int, default=1000)
     a = ap.parse_args()
     py = sys.executable
     with tempfile.TemporaryDirectory(prefix="magloc-stream-") as d:

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import queue
 import select
 import socket
 import sys
 import threading
+import time
 
 from magloc.atomicio import AtomicFile, WholeRecords, open_stream, os_problem
 from magloc.errors import InputError, OutputError
@@ -30,6 +32,8 @@ _HEADER = (
     "moment [A m^2]; t_us raw firmware timestamp [us]; latency_ms frame arrival to pose [ms]; "
     "converged=0 rows have nan pose; status -4 no magnet, -5 outside the visible volume, -6 implausible chi2"
 )
+#: Poses a second shown when stdout is a terminal: more (a board gives ~140) would bury the status line.
+TERMINAL_RATE = 10.0
 
 
 def _f(v, nd):
@@ -143,7 +147,12 @@ class PoseSink:
     ``force``), and ``dropped`` counts poses a slow consumer missed. ``live=False`` (``replay``):
     every row is written; a file is written whole through a temporary file and replaces ``dest``
     only at :meth:`close` with ``ok=True``. Write errors raise :class:`magloc.errors.OutputError`.
+
+    When ``dest`` is ``-`` and stdout is a terminal, at most :data:`TERMINAL_RATE` poses a second are
+    shown (a one-time note on stderr says so; ``thinned`` counts the others); a file or pipe gets every pose.
     """
+
+    clock = staticmethod(time.monotonic)
 
     def __init__(
         self, dest: str = "-", fmt: str = "csv", *, live: bool = False, force: bool = False, frame: str | None = None
@@ -157,6 +166,16 @@ class PoseSink:
         self._atomic: AtomicFile | None = None
         self._writer: _RowWriter | None = None
         self._fh = None
+        self.thinned = 0
+        self._shown_at = -math.inf
+        self._thin = self.dest == "-" and _is_terminal(sys.stdout)
+        if self._thin:
+            print(
+                f"magloc: standard output is a terminal: showing at most {TERMINAL_RATE:g} poses a second; "
+                "for every pose give --out FILE or pipe the output (| cat)",
+                file=sys.stderr,
+                flush=True,
+            )
         if live:
             fh = sys.stdout if self.dest == "-" else open_stream(self.dest, force)
             if fh is sys.stdout:
@@ -190,6 +209,12 @@ class PoseSink:
         return out + json.dumps(d) + "\n"
 
     def write(self, d: dict) -> None:
+        if self._thin:
+            now = self.clock()
+            if now - self._shown_at < 1.0 / TERMINAL_RATE:
+                self.thinned += 1
+                return
+            self._shown_at = now
         text = self._lines(d)
         self.rows += 1
         if self._writer is not None:
@@ -215,6 +240,13 @@ class PoseSink:
                 self._atomic.commit()
             else:
                 self._atomic.discard()
+
+
+def _is_terminal(fh) -> bool:
+    try:
+        return os.isatty(fh.fileno())
+    except (AttributeError, OSError, ValueError):  # a replaced stdout (tests, notebooks) has no descriptor
+        return False
 
 
 def parse_udp(spec: str) -> tuple[str, int]:
