@@ -43,3 +43,11 @@ def test_every_host_message_type_status_bit_and_event_is_in_the_firmware():
     host |= {"HELLO", "DATA", "EVENT", "ACK", "START", "STOP", "INFO", "SET", "REPL"}
     host -= HOST_ONLY
     assert host <= fw.keys(), sorted(host - fw.keys())
+
+
+def test_board_events_are_shown_by_name():
+    # run and demo print events through this one function (demo printed bare codes: "board event 9").
+    assert P.event_text(P.EV_CHIP, 3, "607c 0000 0000 -> 607c 0000 0008") == (
+        "board event CHIP (3): 607c 0000 0000 -> 607c 0000 0008"
+    )
+    assert P.event_text(99, 0, "x") == "board event 99 (0): x"

@@ -22,6 +22,7 @@ from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
 from magloc.localize.metrics import angle_error, position_error
 from magloc.view.attach import add_view_arguments, start_view
+from magloc.wire import protocol as P
 
 DEFAULT_PATH = "circle:0,0,40:30"  # mm: centre (0, 0, 40), radius 30
 
@@ -84,7 +85,7 @@ def run(args) -> int:
             pipeline = Pipeline(
                 Localizer(layout),
                 newest_only=True,
-                on_event=lambda c, a, t: log(f"board event {c} ({a}): {t}"),
+                on_event=lambda c, a, t: log(P.event_text(c, a, t)),
                 on_warning=lambda m: log(f"warning: {m}"),
             )
             from magloc.view.model import TruthTrack

@@ -149,7 +149,7 @@ def run(args) -> int:
     pipeline = Pipeline(
         localizer,
         newest_only=True,
-        on_event=lambda c, a, t: print(f"magloc: board event {P.EVENT_NAMES.get(c, c)} ({a}): {t}", file=sys.stderr),
+        on_event=lambda c, a, t: print(f"magloc: {P.event_text(c, a, t)}", file=sys.stderr),
         on_warning=warn_noise,
     )
     stats = LiveStats(quiet=args.quiet)

@@ -77,6 +77,12 @@ EVENT_NAMES = {
     EV_SCAN: "SCAN",
 }
 
+
+def event_text(code: int, arg: int, text: str) -> str:
+    """One line for a board EVENT (SPEC §3.3): its name, its argument (a sensor id for most) and text."""
+    return f"board event {EVENT_NAMES.get(code, code)} ({arg}): {text}"
+
+
 # §3.1: the HELLO keys, in canonical order: those of 1.0 (required), then those minor versions added.
 HELLO_KEYS = (
     "proto",
