@@ -164,3 +164,10 @@ def test_too_few_sensors_for_unknowns():
     lay = Layout.grid(1, 2, 0.03)
     with pytest.raises(LocalizationError, match=r"2 sensors \(6 measurements\) but the fit has 9 unknowns"):
         solve(lay, np.zeros((1, 2, 3)), fit_moment=True, fit_background=True)
+
+
+def test_sigma_of_a_covariance_with_a_negative_diagonal_is_nan_not_a_warning():
+    from magloc.localize.solver import _sqrt_variance
+
+    out = _sqrt_variance(np.array([4.0, -1e-12, np.nan]))
+    assert out[0] == 2.0 and np.isnan(out[1]) and np.isnan(out[2])

@@ -113,6 +113,14 @@ _PER_FRAME = (
 )
 
 
+def _sqrt_variance(var) -> np.ndarray:
+    """√ of summed variances; NaN where they are negative: the inverse of a nearly singular JᵀJ can
+    come out with a negative diagonal in floating point (seen with noise 9× the stated), and that is
+    no uncertainty at all rather than a warning or a complex number."""
+    var = np.asarray(var, float)
+    return np.sqrt(np.where(var >= 0, var, np.nan))
+
+
 @dataclass(frozen=True, eq=False)
 class Solution:
     """Fits of a batch of F frames; index it (``sol[i]``) for a :class:`FrameResult`.
@@ -143,13 +151,13 @@ class Solution:
 
     @property
     def sigma_position(self) -> np.ndarray:
-        """(F,) 1σ RMS position uncertainty, m."""
-        return np.sqrt(np.einsum("fii->f", self.covariance[:, :3, :3]))
+        """(F,) 1σ RMS position uncertainty, m (NaN where the covariance is not positive)."""
+        return _sqrt_variance(np.einsum("fii->f", self.covariance[:, :3, :3]))
 
     @property
     def sigma_angle(self) -> np.ndarray:
-        """(F,) 1σ RMS axis-angle uncertainty, rad."""
-        return np.sqrt(self.covariance[:, 3, 3] + self.covariance[:, 4, 4])
+        """(F,) 1σ RMS axis-angle uncertainty, rad (NaN where the covariance is not positive)."""
+        return _sqrt_variance(self.covariance[:, 3, 3] + self.covariance[:, 4, 4])
 
     @property
     def reduced_chi2(self) -> np.ndarray:
