@@ -21,7 +21,7 @@ from pathlib import Path
 
 from magloc.atomicio import check_new
 from magloc.checks import positive_int, positive_seconds
-from magloc.cli.solve import add_frame_arguments, add_motion_arguments, motion_model
+from magloc.cli.solve import add_frame_arguments, add_motion_arguments, background_on, motion_model
 from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live, stop_on_signals
 from magloc.live.sinks import PoseSink, UdpSink
@@ -42,7 +42,8 @@ def add_pipeline_arguments(parser) -> None:
     parser.add_argument(
         "--fit-background",
         action="store_true",
-        help="also estimate a uniform background field per cycle (3 more unknowns)",
+        help="also estimate a uniform background field per cycle (3 more unknowns; 3 per sensor group when the layout "
+        "names groups; on by default when the calibration fitted a background)",
     )
     parser.add_argument("--out", default="-", help="poses file, or - for stdout (default)")
     parser.add_argument("--format", choices=("csv", "jsonl"), default="csv", help="poses format (default csv)")
@@ -90,7 +91,7 @@ def build_localizer(args):
         layout,
         background=bg,
         calibration=cal,
-        fit_background=args.fit_background,
+        fit_background=background_on(args, cal),
         frame=getattr(args, "frame", None),
         point=getattr(args, "point", None),
         motion=getattr(args, "motion", "none"),

@@ -51,7 +51,10 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--fit-moment", action="store_true", help="also estimate the moment magnitude")
     parser.add_argument(
-        "--fit-background", action="store_true", help="also estimate a uniform background field per frame"
+        "--fit-background",
+        action="store_true",
+        help="also estimate a uniform background field per frame (one per sensor group when the layout names "
+        "groups; on by default when the calibration fitted a background)",
     )
     parser.add_argument(
         "--side",
@@ -121,6 +124,14 @@ def motion_model(args) -> MotionModel:
     return MotionModel(accel=args.accel_noise, angular=math.radians(args.angular_noise))
 
 
+def background_on(args, cal) -> bool:
+    """Fit a background per frame (one per sensor group when the layout names groups): with
+    --fit-background, or when the calibration fitted a drift (the field has one: fit it here too;
+    not under the motion filter, which tracks the pose only)."""
+    drift = cal is not None and "background" in cal.fitted and getattr(args, "motion", "none") == "none"
+    return bool(args.fit_background) or drift
+
+
 def _progress_bar(done: int, total: int) -> None:
     width = 30
     k = int(width * done / max(total, 1))
@@ -138,9 +149,8 @@ def run(args) -> int:
     field, layout = apply_calibration(layout, samples.field, cal, bg)
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
-    # a calibration that fitted a per-frame drift says the field has one: fit it here too
-    fit_bg = args.fit_background or (cal is not None and "background" in cal.fitted)
-    cold = ColdStart(layout.single(0), fit_background=fit_bg, side=args.side)
+    fit_bg = background_on(args, cal)
+    cold = ColdStart(layout.single(0), fit_background=fit_bg, group_background=True, side=args.side)
     if args.motion != "none" and args.mode != "track":
         raise InputError(f"Input --motion {args.motion} needs --mode track; instead received --mode {args.mode}.")
     joint = layout.magnet_labels != ("0",) or args.motion != "none"  # K > 1 or named: long format
@@ -153,6 +163,7 @@ def run(args) -> int:
         mode=args.mode,
         fit_moment=args.fit_moment,
         fit_background=fit_bg,
+        group_background=True,
         cold_start=cold,
         progress=progress,
     )
@@ -169,12 +180,13 @@ def _run_stream(args, layout, cal, bg) -> int:
     chunks = iter_samples(args.samples, layout, nan_policy=args.nan, chunk_rows=args.chunk_rows)
     first = next(chunks, None)  # the header is checked before any output is created
     no_frames, clayout = apply_calibration(layout, np.zeros((0, layout.n_sensors, 3)), cal, bg)
-    fit_bg = args.fit_background or (cal is not None and "background" in cal.fitted)
+    fit_bg = background_on(args, cal)
     tracker = Tracker(
         clayout,
         fit_moment=args.fit_moment,
         fit_background=fit_bg,
-        cold_start=ColdStart(clayout.single(0), fit_background=fit_bg, side=args.side),
+        group_background=True,
+        cold_start=ColdStart(clayout.single(0), fit_background=fit_bg, group_background=True, side=args.side),
     )
     done, tally = 0, []
     show = not args.no_progress

@@ -41,7 +41,8 @@ class Localizer:
     calibration : Calibration, optional
         Offsets, gains, position corrections and moment (see :mod:`magloc.localize.calibration`).
     fit_background : bool
-        Estimate a uniform background per frame as well (3 more unknowns).
+        Estimate a uniform background per frame as well (3 more unknowns; 3 per sensor group when the
+        layout names groups and the motion filter is off).
     lost_factor : float
         Track-loss threshold, see :class:`magloc.localize.solver.Tracker`.
     frame, point : str, optional
@@ -81,7 +82,9 @@ class Localizer:
                 corrected, motion=motion, model=model, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05
             )
         else:
-            self.tracker = Tracker(corrected, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05)
+            self.tracker = Tracker(
+                corrected, fit_background=fit_background, group_background=True, lost_factor=lost_factor, xtol=0.05
+            )
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
 

@@ -59,8 +59,9 @@ def visible_distance(layout) -> float:
     return reach(layout, snr=VISIBLE_SNR)
 
 
-def _null_chi2(layout, field, valid, fit_background: bool) -> np.ndarray:
-    """(F,) weighted sum of squares of ``field`` (F, S, 3) T with no magnet (background removed if fitted)."""
+def _null_chi2(layout, field, valid, fit_background: bool, groups=()) -> np.ndarray:
+    """(F,) weighted sum of squares of ``field`` (F, S, 3) T with no magnet (background removed if fitted,
+    one per sensor group with ``groups``, the per-sensor group index)."""
     f = np.asarray(field, float)
     ok = np.isfinite(f).all(axis=-1)
     if valid is not None:
@@ -68,21 +69,26 @@ def _null_chi2(layout, field, valid, fit_background: bool) -> np.ndarray:
     w = np.where(ok[..., None], 1.0 / np.asarray(layout.noise) ** 2, 0.0)  # (F, S, 3): noise per sensor axis
     f = np.where(ok[..., None], f, 0.0)
     if fit_background:
-        # weighted least squares of one uniform field b (array frame): f_s ≈ R_s b in sensor axes
+        # weighted least squares of one uniform field b (array frame) per group: f_s ≈ R_s b in sensor axes
         R = layout.rotations
-        if R is None:
-            bg = (w * f).sum(axis=1) / np.maximum(w.sum(axis=1), 1e-300)
-            pred = np.broadcast_to(bg[:, None, :], f.shape)
-        else:
-            A = np.einsum("sji,fsj,sjk->fik", R, w, R) + np.eye(3) * 1e-300
-            bg = np.linalg.solve(A, np.einsum("sji,fsj->fi", R, w * f)[..., None])[..., 0]
-            pred = np.einsum("sij,fj->fsi", R, bg)
+        gidx = np.asarray(groups, int) if len(groups) else np.zeros(f.shape[1], int)
+        pred = np.zeros_like(f)
+        for g in np.unique(gidx):
+            wg = np.where((gidx == g)[None, :, None], w, 0.0)
+            if R is None:
+                bg = (wg * f).sum(axis=1) / np.maximum(wg.sum(axis=1), 1e-300)
+                pg = np.broadcast_to(bg[:, None, :], f.shape)
+            else:
+                A = np.einsum("sji,fsj,sjk->fik", R, wg, R) + np.eye(3) * 1e-300
+                bg = np.linalg.solve(A, np.einsum("sji,fsj->fi", R, wg * f)[..., None])[..., 0]
+                pg = np.einsum("sij,fj->fsi", R, bg)
+            pred = np.where((gidx == g)[None, :, None], pg, pred)
         f = np.where(ok[..., None], f - pred, 0.0)
     with np.errstate(over="ignore", invalid="ignore"):
         return np.einsum("fsk,fsk,fsk->f", w, f, f)
 
 
-def classify(solution, layout, field, valid=None, fit_background: bool = False) -> np.ndarray:
+def classify(solution, layout, field, valid=None, fit_background: bool = False, groups=()) -> np.ndarray:
     """Status (F,) for a finished ``solution`` of ``field`` (F, S, 3) T: the solver's status where it
     failed (a fit stopped by the iteration limit on a field that is noise alone: :data:`NO_MAGNET`),
     else :data:`NO_MAGNET`, :data:`OUTSIDE`, :data:`BAD_FIT` or the solver's (> 0)."""
@@ -92,7 +98,7 @@ def classify(solution, layout, field, valid=None, fit_background: bool = False) 
     if not (ok | stopped).any():
         return status
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        null = _null_chi2(layout, field, valid, fit_background)
+        null = _null_chi2(layout, field, valid, fit_background, groups)
         gain = null - solution.chi2
         # Not converged: is there any field above the noise at all (chi2_null above its mean, n)?
         excess = null - (solution.dof + len(solution.names))
@@ -108,9 +114,10 @@ def classify(solution, layout, field, valid=None, fit_background: bool = False) 
     return status
 
 
-def accept(solution, layout, field, valid=None, fit_background: bool = False):
-    """``solution`` with its status replaced by :func:`classify` (rejected fits keep their numbers)."""
-    status = classify(solution, layout, field, valid, fit_background)
+def accept(solution, layout, field, valid=None, fit_background: bool = False, groups=()):
+    """``solution`` with its status replaced by :func:`classify` (rejected fits keep their numbers);
+    ``groups`` (per-sensor group index) when the background was fitted per sensor group."""
+    status = classify(solution, layout, field, valid, fit_background, groups)
     if np.array_equal(status, solution.status):
         return solution
     return dataclasses.replace(solution, status=status)

@@ -70,12 +70,16 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
     ok = valid[..., None] & np.isfinite(field)
     res = np.where(ok, field - B, 0.0)
     bg = "background" in cal.fitted
-    if bg:  # the per-frame drift is unknown on a held-out frame: remove the frame's mean residual
-        res = res - np.einsum("fs,fsi->fi", ok[..., 0], res)[:, None] / np.maximum(ok[..., 0].sum(1), 1)[:, None, None]
+    if bg:  # the per-frame drift is unknown on a held-out frame: remove each group's mean residual
+        for g in range(len(layout.group_names)):
+            m = ok[..., 0] & (layout.group_index == g)[None]
+            mean = np.einsum("fs,fsi->fi", m, res) / np.maximum(m.sum(1), 1)[:, None]
+            res = res - m[..., None] * mean[:, None, :]
     resid = float(np.sqrt(np.mean(res[ok] ** 2)))
     from magloc.localize.pose import Unknowns
 
-    sol = levenberg_marquardt(lay, field, c, u, valid=valid, unknowns=Unknowns(fit_background=bg), max_iter=50)
+    unknowns = Unknowns.for_layout(lay, fit_background=bg)  # as solve fits it: per sensor group
+    sol = levenberg_marquardt(lay, field, c, u, valid=valid, unknowns=unknowns, max_iter=50)
     point, axis = cal.frame.to_reference(sol.position, sol.axis)
     perr = np.linalg.norm(point - known.point, axis=1)
     aerr = np.arccos(np.clip(np.einsum("fi,fi->f", axis, known.axis), -1, 1))

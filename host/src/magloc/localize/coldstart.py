@@ -22,6 +22,7 @@ import numpy as np
 from magloc.errors import InputError
 from magloc.layout import Layout
 from magloc.localize.model import _K
+from magloc.localize.pose import Unknowns
 
 __all__ = ["ColdStart", "default_region"]
 
@@ -53,6 +54,9 @@ class ColdStart:
     layout : Layout
     fit_background : bool
         Also project out a uniform background field (array frame).
+    group_background : bool
+        With ``fit_background``: one background per sensor group when the layout names groups (as
+        :meth:`magloc.localize.pose.Unknowns.for_layout`).
     side : {'above', 'below', 'both'}
         For planar layouts: search over +z, −z or both sides of the sensor plane.
     heights : (float, float) or None
@@ -70,6 +74,7 @@ class ColdStart:
         layout: Layout,
         *,
         fit_background: bool = False,
+        group_background: bool = False,
         side: str = "above",
         heights=None,
         spacing: float = 0.5,
@@ -82,6 +87,8 @@ class ColdStart:
             raise InputError(f"Input n_starts must be a positive integer; instead received {n_starts!r}.")
         self.layout = layout
         self.fit_background = fit_background
+        unknowns = Unknowns.for_layout(layout, fit_background=fit_background, per_group=group_background)
+        self.groups = unknowns.groups
         self.n_starts = int(n_starts)
         self.grid = _build_grid(layout, side, heights, spacing, min_spacing)
         d = np.linalg.norm(self.grid[:, None, :] - layout.positions[None], axis=-1)
@@ -94,7 +101,8 @@ class ColdStart:
         rr = r[..., :, None] * r[..., None, :]
         unit = _K * (3 * rr * inv[..., None, None] ** 5 - np.eye(3) * inv[..., None, None] ** 3)
         if fit_background:
-            unit = np.concatenate([unit, np.broadcast_to(np.eye(3), unit.shape)], axis=-1)
+            bcols = unknowns.background_columns(layout.n_sensors)
+            unit = np.concatenate([unit, np.broadcast_to(bcols, unit.shape[:-1] + bcols.shape[-1:])], axis=-1)
         if layout.rotations is not None:
             unit = np.einsum("sij,gsjk->gsik", layout.rotations, unit)
         self._design = unit.reshape(len(self.grid), 3 * layout.n_sensors, unit.shape[-1])
@@ -129,8 +137,8 @@ class ColdStart:
             m.
         moment_vector : ndarray, shape (F, K, 3)
             Linear estimate of ``m·u`` in A·m² (its direction is the axis estimate).
-        background : ndarray, shape (F, K, 3) or None
-            T, array frame (only with ``fit_background``).
+        background : ndarray, shape (F, K, 3G) or None
+            T, array frame (only with ``fit_background``; one triple per sensor group with ``group_background``).
         cost : ndarray, shape (F, K)
             Half the weighted residual sum of squares at the candidate.
         """

@@ -55,11 +55,20 @@ class Bound:
 
 
 def fisher_information(
-    layout: Layout, position, axis, *, moment=None, fit_moment=False, fit_background=False, valid=None
+    layout: Layout,
+    position,
+    axis,
+    *,
+    moment=None,
+    fit_moment=False,
+    fit_background=False,
+    group_background=False,
+    valid=None,
 ):
     """Fisher information ``(..., n, n)`` of the fit at poses ``position``, ``axis`` (..., 3) (m, unit).
 
-    ``valid`` (S,) bool restricts the sensors used.
+    ``valid`` (S,) bool restricts the sensors used; ``group_background``: the background is one per
+    sensor group (:meth:`magloc.localize.pose.Unknowns.for_layout`).
     """
     position = np.asarray(position, float)
     shape = position.shape[:-1]
@@ -68,8 +77,8 @@ def fisher_information(
     ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
     F = pos.shape[0]
     mom = np.full(F, layout.moment if moment is None else float(moment))
-    unk = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
-    bg = np.zeros((F, 3)) if fit_background else None
+    unk = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
+    bg = np.zeros((F, 3 * unk.n_groups)) if fit_background else None
     _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk, layout.magnet, exact=True)
     w = 1.0 / layout.noise  # (S, 3): per sensor axis
     if valid is not None:

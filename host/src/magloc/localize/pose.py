@@ -8,7 +8,8 @@ name        unit   meaning
 x, y, z     m      magnet centre in the array frame
 t1, t2      rad    axis step in the tangent plane of the current axis (see below)
 moment      A·m²   magnitude of the moment — only with ``fit_moment=True``
-bx, by, bz  T      uniform background field in the array frame — only with ``fit_background=True``
+bx, by, bz  T      uniform background field in the array frame — only with ``fit_background=True``;
+                   with ``groups``, one such triple per sensor group (``bx.0, by.0, bz.0, bx.1, …``)
 ==========  =====  ================================================================
 
 The axis lives on the unit sphere. Rather than spherical angles (singular at the poles), each
@@ -41,15 +42,33 @@ class Unknowns:
         Estimate the moment magnitude (otherwise the layout's value is used).
     fit_background : bool
         Estimate a uniform background field (3 components, array frame) per frame.
+    groups : tuple of int
+        With ``fit_background``: each sensor's group (layout order, ``Layout.group_index``), one uniform
+        background per group and frame (a drift shared by a kind of sensor); empty: one for all sensors.
     """
 
     fit_moment: bool = False
     fit_background: bool = False
+    groups: tuple = ()
+
+    @classmethod
+    def for_layout(cls, layout, fit_moment: bool = False, fit_background: bool = False, per_group: bool = True):
+        """The unknowns for ``layout``: with ``fit_background`` and ``per_group``, one background per
+        sensor group when the layout names more than one (its ``group`` keys)."""
+        groups = ()
+        if fit_background and per_group and len(layout.group_names) > 1:
+            groups = tuple(int(g) for g in layout.group_index)
+        return cls(fit_moment=fit_moment, fit_background=fit_background, groups=groups)
+
+    @property
+    def n_groups(self) -> int:
+        """Background triples per frame (0 without a background)."""
+        return (max(self.groups) + 1 if self.groups else 1) if self.fit_background else 0
 
     @property
     def n(self) -> int:
-        """Number of parameters per frame (5, 6, 8 or 9)."""
-        return 5 + int(self.fit_moment) + 3 * int(self.fit_background)
+        """Number of parameters per frame: 5, + 1 with the moment, + 3 per background group."""
+        return 5 + int(self.fit_moment) + 3 * self.n_groups
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -57,9 +76,26 @@ class Unknowns:
         out = ("x", "y", "z", "t1", "t2")
         if self.fit_moment:
             out += ("moment",)
-        if self.fit_background:
+        if self.fit_background and not self.groups:
             out += ("bx", "by", "bz")
+        elif self.fit_background:
+            out += tuple(f"b{c}.{g}" for g in range(self.n_groups) for c in "xyz")
         return out
+
+    def background_columns(self, n_sensors: int) -> np.ndarray:
+        """``∂B_s/∂b`` (S, 3, 3G): the background's Jacobian columns in the array frame."""
+        idx = np.asarray(self.groups, int) if self.groups else np.zeros(n_sensors, int)
+        cols = np.zeros((n_sensors, 3, 3 * self.n_groups))
+        for c in range(3):
+            cols[np.arange(n_sensors), c, 3 * idx + c] = 1.0
+        return cols
+
+    def background_field(self, background, n_sensors: int):
+        """Per-sensor background ``(F, S, 3)`` T from the parameters ``(F, 3G)`` (array frame)."""
+        b = np.asarray(background, float)
+        if not self.groups:
+            return np.broadcast_to(b.reshape(-1, 1, 3), (b.shape[0], n_sensors, 3))
+        return b.reshape(b.shape[0], -1, 3)[:, np.asarray(self.groups, int), :]
 
 
 _DIPOLE = MagnetSpec(moment=1.0)  # the point dipole; its field takes the moment passed in
@@ -121,8 +157,8 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
         m, unit.
     moment : ndarray, shape (F,)
         A·m².
-    background : ndarray, shape (F, 3) or None
-        T, array frame.
+    background : ndarray, shape (F, 3) or (F, 3G) or None
+        T, array frame (one triple per group with ``unknowns.groups``).
     unknowns : Unknowns
     magnet : MagnetSpec or None
         Field model (``None``: point dipole).
@@ -143,9 +179,9 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
         B, dp, du, dm = magnet_jacobian(magnet, sensor_pos, position, axis, moment, exact=exact)
     cols = [pose_columns(dp, du, dm, axis, unknowns.fit_moment)]
     if background is not None:
-        B = B + background[:, None, :]
+        B = B + (unknowns.background_field(background, B.shape[-2]) if unknowns.groups else background[:, None, :])
     if unknowns.fit_background:
-        cols.append(np.broadcast_to(np.eye(3), B.shape + (3,)))
+        cols.append(np.broadcast_to(unknowns.background_columns(B.shape[-2]), B.shape + (3 * unknowns.n_groups,)))
     jac = np.concatenate(cols, axis=-1)
     return to_sensor_frame(B, rotations), jacobian_to_sensor_frame(jac, rotations)
 

@@ -55,8 +55,9 @@ class FrameResult:
     axis : ndarray, shape (3,)
         Unit vector, south to north pole.
     moment : float
-    background : ndarray, shape (3,)
-        Estimated uniform background (array frame), zeros when not estimated.
+    background : ndarray, shape (3,) or (3G,)
+        Estimated uniform background (array frame), zeros when not estimated; one triple per sensor
+        group when fitted per group (:attr:`magloc.localize.pose.Unknowns.groups`).
     covariance : ndarray, shape (n, n)
         In the parameter order of :class:`magloc.localize.pose.Unknowns`; NaN when the fit failed.
     sigma_position : float
@@ -213,7 +214,7 @@ class _Params:
     position: np.ndarray  # (F, 3) m
     axis: np.ndarray  # (F, 3) unit vector
     moment: np.ndarray  # (F,) A·m²
-    background: np.ndarray | None  # (F, 3) T, array frame
+    background: np.ndarray | None  # (F, 3G) T, array frame (G = 1 without groups)
 
     @classmethod
     def start(cls, layout, F, position, axis, moment, background, unknowns) -> _Params:
@@ -223,7 +224,8 @@ class _Params:
         mom = np.broadcast_to(np.asarray(layout.moment if moment is None else moment, dtype=float), (F,)).copy()
         bg = None
         if unknowns.fit_background or background is not None:
-            bg = np.zeros((F, 3)) if background is None else np.array(background, float).reshape(F, 3)
+            nb = 3 * max(unknowns.n_groups, 1)
+            bg = np.zeros((F, nb)) if background is None else np.array(background, float).reshape(F, nb)
         return cls(np.array(position, dtype=float).reshape(F, 3), ax, mom, bg)
 
     def stepped(self, idx, step, unknowns: Unknowns) -> _Params:
@@ -231,7 +233,7 @@ class _Params:
         mom = self.moment[idx] + step[:, 5] if unknowns.fit_moment else self.moment[idx]
         bg = None if self.background is None else self.background[idx]
         if unknowns.fit_background:
-            bg = bg + step[:, unknowns.n - 3 :]
+            bg = bg + step[:, unknowns.n - 3 * unknowns.n_groups :]
         return _Params(self.position[idx] + step[:, :3], exp_axis(self.axis[idx], step[:, 3:5]), mom, bg)
 
     def assign(self, idx, other: _Params, sel) -> None:
@@ -387,8 +389,9 @@ def levenberg_marquardt(
         Starting pose (m, unit vector).
     moment : ndarray, shape (F,) or float, optional
         Starting (or, without ``fit_moment``, fixed) moment; default ``layout.moment``.
-    background : ndarray, shape (F, 3), optional
-        Starting (or fixed) uniform background in T, array frame; default zero.
+    background : ndarray, shape (F, 3) or (F, 3G), optional
+        Starting (or fixed) uniform background in T, array frame (per group with ``unknowns.groups``);
+        default zero.
     valid : ndarray of bool, shape (F, S), optional
         Sensors to use per frame.
     unknowns : Unknowns
@@ -461,7 +464,7 @@ def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solutio
         pos.reshape(-1, 3),
         axis.reshape(-1, 3),
         moment=mom,
-        background=None if bg is None else bg.reshape(-1, 3),
+        background=None if bg is None else bg.reshape(F * K, -1),
         valid=rep(valid),
         unknowns=unknowns,
         **lm,
@@ -477,6 +480,7 @@ def solve(
     mode: str = "batch",
     fit_moment: bool = False,
     fit_background: bool = False,
+    group_background: bool = False,
     cold_start: ColdStart | None = None,
     lost_factor: float = 3.0,
     chunk: int = 2000,
@@ -501,8 +505,11 @@ def solve(
         ``max(1, typical chi2/dof of the track)``, and the better of the two fits is kept.
     fit_moment, fit_background : bool
         Estimate the moment magnitude / a uniform background too (see :class:`magloc.localize.pose.Unknowns`).
+    group_background : bool
+        With ``fit_background``: one background per sensor group when the layout names groups (the
+        drift each kind of sensor shares; 3 unknowns per group and frame).
     cold_start : ColdStart, optional
-        Reuse a prepared cold start (its ``fit_background`` must match).
+        Reuse a prepared cold start (its ``fit_background`` and ``group_background`` must match).
     lost_factor : float
         Track-loss threshold for ``mode='track'``.
     chunk : int
@@ -528,7 +535,7 @@ def solve(
     """
     if mode not in _MODES:
         raise InputError(f"Input mode must be one of {_MODES}; instead received {mode!r}.")
-    unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+    unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
     if 3 * layout.n_sensors < unknowns.n:
         raise LocalizationError(
             f"The layout has {layout.n_sensors} sensors ({3 * layout.n_sensors} measurements) but the fit "
@@ -541,16 +548,16 @@ def solve(
     if valid is not None:
         valid = np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)
     if cold_start is None:
-        cold_start = ColdStart(layout, fit_background=fit_background)
-    elif cold_start.fit_background != fit_background:
-        raise InputError("Input cold_start must be built with the same fit_background as the fit.")
+        cold_start = ColdStart(layout, fit_background=fit_background, group_background=group_background)
+    elif cold_start.fit_background != fit_background or cold_start.groups != unknowns.groups:
+        raise InputError("Input cold_start must be built with the same fit_background and group_background as the fit.")
     if mode == "batch":
         parts = []
         for a in range(0, F, chunk):
             sl = slice(a, min(F, a + chunk))
             vs = None if valid is None else valid[sl]
             part = cold_solve(layout, field[sl], vs, unknowns, cold_start, **lm)
-            parts.append(accept(part, layout, field[sl], vs, fit_background) if acceptance else part)
+            parts.append(accept(part, layout, field[sl], vs, fit_background, unknowns.groups) if acceptance else part)
             if progress is not None:
                 progress(sl.stop, F)
         return Solution.concatenate(parts) if parts else _empty(unknowns)
@@ -591,6 +598,7 @@ class Tracker:
         *,
         fit_moment: bool = False,
         fit_background: bool = False,
+        group_background: bool = False,
         cold_start: ColdStart | None = None,
         lost_factor: float = 3.0,
         acceptance: bool = True,
@@ -598,8 +606,10 @@ class Tracker:
     ):
         self.layout = layout
         self.acceptance = acceptance
-        self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
-        self.cold = cold_start if cold_start is not None else ColdStart(layout, fit_background=fit_background)
+        self.unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
+        self.cold = cold_start
+        if cold_start is None:
+            self.cold = ColdStart(layout, fit_background=fit_background, group_background=group_background)
         self.lost_factor = lost_factor
         self.lm = lm
         self.reset()
@@ -635,7 +645,7 @@ class Tracker:
             if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
                 best = warm
         if self.acceptance:
-            best = accept(best, self.layout, fr, vf, unk.fit_background)
+            best = accept(best, self.layout, fr, vf, unk.fit_background, unk.groups)
         if best.status[0] > 0:
             self._prev = best
             red = best.chi2[0] / max(int(best.dof[0]), 1)
@@ -668,6 +678,7 @@ def _track(layout, field, valid, unknowns, cold, lost_factor, progress, acceptan
         layout,
         fit_moment=unknowns.fit_moment,
         fit_background=unknowns.fit_background,
+        group_background=bool(unknowns.groups),
         cold_start=cold,
         lost_factor=lost_factor,
         acceptance=acceptance,
