@@ -31,11 +31,12 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.acceptance import BAD_FIT, MAX_REDUCED_CHI2, MIN_SIGNAL_CHI2, NO_MAGNET, OUTSIDE, visible_distance
 from magloc.localize.coldstart import ColdStart
+from magloc.localize.lm import iterate, residual_rms, whiten, whitened
 from magloc.localize.lm_single import lm_single_joint
 from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
-from magloc.localize.pose import Unknowns, exp_axis
-from magloc.localize.solver import TERMINATION_MESSAGES, cold_solve, levenberg_marquardt
+from magloc.localize.pose import Unknowns, positive_moments, retract, start_params
+from magloc.localize.solver import TERMINATION_MESSAGES, FitOptions, cold_solve, levenberg_marquardt
 
 __all__ = [
     "ILL_CONDITIONED",
@@ -52,7 +53,6 @@ ILL_CONDITIONED = -7  # -4..-6 are magloc.localize.acceptance's (must not collid
 JOINT_MESSAGES = dict(TERMINATION_MESSAGES)
 JOINT_MESSAGES[ILL_CONDITIONED] = "Magnets too close to separate: the joint covariance is ill-conditioned."
 JOINT_MESSAGES[NO_MAGNET] = "No magnet: a magnet of the fit explains nothing above the noise (wrong K?)."
-_LAMBDA0, _LAMBDA_MAX = 1e-3, 1e10  # as in magloc.localize.solver
 
 
 @dataclass(frozen=True, eq=False)
@@ -208,17 +208,6 @@ def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = Non
     return N
 
 
-def _whiten(layout, field, valid):
-    F, S = field.shape[:2]
-    w = np.broadcast_to(1.0 / layout.noise, (F, S, 3)).copy()  # noise (S, 3): per sensor axis
-    if valid is not None:
-        w *= np.asarray(valid, bool).reshape(F, S)[..., None]
-    finite = np.isfinite(field)
-    w[~finite] = 0.0
-    w = w.reshape(F, -1)
-    return w, np.where(finite, field, 0.0).reshape(F, -1) * w
-
-
 def _inflation(A, K, b):
     """(F, K): sqrt(trace joint pos cov / trace pos cov with the other magnets known)."""
     F = A.shape[0]
@@ -234,22 +223,8 @@ def _inflation(A, K, b):
     return cov, out
 
 
-def joint_lm(
-    layout: Layout,
-    field,
-    position,
-    axis,
-    *,
-    moment=None,
-    background=None,
-    valid=None,
-    unknowns: Unknowns = Unknowns(),  # noqa: B008 (frozen dataclass)
-    max_iter: int = 100,
-    ftol: float = 1e-9,
-    xtol: float = 1e-3,
-    max_inflation: float = 4.0,
-) -> JointSolution:
-    """Batched joint Levenberg-Marquardt from given starts.
+def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.0, **options) -> JointSolution:
+    """Batched joint Levenberg-Marquardt from given starts (:func:`magloc.localize.lm.iterate`).
 
     Parameters
     ----------
@@ -259,143 +234,70 @@ def joint_lm(
         T, sensor axes.
     position, axis : ndarray, shape (F, K, 3)
         Starts (m, unit).
-    moment : ndarray, shape (F, K), optional
-        Start (or fixed) moments; default the layout's.
-    background : ndarray, shape (F, 3), optional
-        Start (or fixed) background, T.
-    valid : ndarray of bool, shape (F, S), optional
-    unknowns : Unknowns
-    max_iter, ftol, xtol
-        As :func:`magloc.localize.solver.levenberg_marquardt`.
     max_inflation : float
         A converged frame with ``inflation.max() > max_inflation`` gets status :data:`ILL_CONDITIONED`.
+    **options
+        :class:`magloc.localize.solver.FitOptions`, the moment (F, K) (default the layout's).
 
     Returns
     -------
     JointSolution
     """
+    o = FitOptions(**options)
+    unknowns = o.unknowns
     field = np.asarray(field, float)
     F, S = field.shape[:2]
     K = layout.n_magnets
     b = block_size(unknowns)
     N = check_unknowns(layout, unknowns)
-    if F == 1 and unknowns.n == 5 and background is None and all(m.model == "dipole" for m in layout.magnets):
-        return _joint_single(
-            layout,
-            field[0],
-            position,
-            axis,
-            moment,
-            valid,
-            max_inflation,
-            unknowns,
-            lm_kw={"max_iter": max_iter, "ftol": ftol, "xtol": xtol},
-        )
-    pos = np.array(position, float).reshape(F, K, 3)
-    ax = np.array(axis, float).reshape(F, K, 3)
-    ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
-    mom = np.broadcast_to(layout.moments if moment is None else np.asarray(moment, float), (F, K)).copy()
-    fit_bg = unknowns.fit_background
-    bg = None
-    if fit_bg or background is not None:
-        bg = np.zeros((F, 3)) if background is None else np.array(background, float).reshape(F, 3)
-    w, meas_w = _whiten(layout, field, valid)
+    if F == 1 and unknowns.n == 5 and o.background is None and all(m.model == "dipole" for m in layout.magnets):
+        return _joint_single(layout, field[0], position, axis, o, max_inflation)
+    p = start_params((F, K), position, axis, layout.moments if o.moment is None else o.moment, o.background, unknowns)
+    w, meas_w = whiten(layout.noise, field, o.valid)
     n_valid = np.count_nonzero(w, axis=1)
     status = np.zeros(F, int)
     status[n_valid < N] = -2
 
-    def evaluate(idx, p, a, m, g):
-        pred, jac = predict_joint_and_jacobian(layout, p, a, m, g, unknowns)
-        r = meas_w[idx] - pred.reshape(len(idx), -1) * w[idx]
-        return r, jac.reshape(len(idx), r.shape[1], N) * w[idx, :, None]
-
-    every = np.arange(F)
-    with np.errstate(all="ignore"):
-        r, J = evaluate(every, pos, ax, mom, bg)
-    cost = 0.5 * np.einsum("fm,fm->f", r, r)
-    status[~np.isfinite(cost) & (status == 0)] = -3
-    lam = np.full(F, _LAMBDA0)
-    iters = np.zeros(F, int)
-    fresh = np.ones(F, bool)
-    active = np.flatnonzero(status == 0)
-    eye = np.eye(N)
-    for _ in range(max_iter):
-        if active.size == 0:
-            break
-        A = np.einsum("fmi,fmj->fij", J[active], J[active])
-        g = np.einsum("fmi,fm->fi", J[active], r[active])
-        d = np.einsum("fii->fi", A)
-        d = np.maximum(d, 1e-12 * d.max(axis=1, keepdims=True) + 1e-300)
-        with np.errstate(all="ignore"):
-            step = np.linalg.solve(A + (lam[active, None] * d)[..., None] * eye, g[..., None])[..., 0]
-        mstep = np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step)))
-        done = fresh[active] & (mstep < xtol)
-        status[active[done]] = 2
-        active, step = active[~done], step[~done]
-        if active.size == 0:
-            break
-        blk = step[:, : K * b].reshape(-1, K, b)
-        t_pos = pos[active] + blk[..., :3]
-        t_ax = exp_axis(ax[active], blk[..., 3:5])
-        t_mom = mom[active] + blk[..., 5] if unknowns.fit_moment else mom[active]
-        t_bg = None if bg is None else (bg[active] + step[:, K * b :] if fit_bg else bg[active])
-        with np.errstate(all="ignore"):
-            r_t, J_t = evaluate(active, t_pos, t_ax, t_mom, t_bg)
-            cost_t = 0.5 * np.einsum("fm,fm->f", r_t, r_t)
-        iters[active] += 1
-        old = cost[active]
-        ok = np.isfinite(cost_t) & (cost_t <= old)
-        acc, rej = active[ok], active[~ok]
-        pos[acc], ax[acc], mom[acc] = t_pos[ok], t_ax[ok], t_mom[ok]
-        if fit_bg:
-            bg[acc] = t_bg[ok]
-        r[acc], J[acc], cost[acc] = r_t[ok], J_t[ok], cost_t[ok]
-        lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
-        lam[rej] *= 4.0
-        fresh[acc], fresh[rej] = True, False
-        status[acc[(old[ok] - cost_t[ok]) <= ftol * old[ok]]] = 1
-        status[rej[lam[rej] > _LAMBDA_MAX]] = 3
-        active = active[status[active] == 0]
+    evaluate = whitened(
+        lambda q: predict_joint_and_jacobian(layout, q["position"], q["axis"], q["moment"], q["background"], unknowns),
+        meas_w,
+        w,
+    )
+    run = iterate(evaluate, retract(unknowns), p, status, o.stop)
     if unknowns.fit_moment:
-        neg = mom < 0
-        mom[neg] *= -1
-        ax[neg] *= -1
-    A = np.einsum("fmi,fmj->fij", J, J)
-    cov, infl = _inflation(A, K, b)
+        positive_moments(p)
+    cov, infl = _inflation(np.einsum("fmi,fmj->fij", run.jacobian, run.jacobian), K, b)
     cov[status < 0] = np.nan
     status[(status > 0) & ~(infl.max(axis=1) <= max_inflation)] = ILL_CONDITIONED
-    resid = r / np.where(w > 0, w, 1.0)
-    with np.errstate(all="ignore"):
-        rms = np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
     return JointSolution(
-        position=pos,
-        axis=ax,
-        moment=mom,
-        background=np.zeros((F, 3)) if bg is None else bg,
+        position=p["position"],
+        axis=p["axis"],
+        moment=p["moment"],
+        background=np.zeros((F, 3)) if p["background"] is None else p["background"],
         covariance=cov,
         inflation=infl,
-        residual_rms=rms,
-        chi2=2 * cost,
+        residual_rms=residual_rms(run.residual, w, n_valid),
+        chi2=2 * run.cost,
         dof=n_valid - N,
-        iterations=iters,
+        iterations=run.iterations,
         status=status,
         names=joint_names(K, unknowns, layout.magnet_labels),
         labels=layout.magnet_labels,
     )
 
 
-def _joint_single(layout, field, position, axis, moment, valid, max_inflation, unknowns, lm_kw) -> JointSolution:
+def _joint_single(layout, field, position, axis, o: FitOptions, max_inflation) -> JointSolution:
     """One frame, poses only, point dipoles: :func:`magloc.localize.lm_single.lm_single_joint`."""
     K = layout.n_magnets
-    mom = layout.moments if moment is None else np.asarray(moment, float).reshape(K)
+    mom = layout.moments if o.moment is None else np.asarray(o.moment, float).reshape(K)
     out = lm_single_joint(
         layout,
         field,
         np.asarray(position, float).reshape(K, 3),
         np.asarray(axis, float).reshape(K, 3),
         mom,
-        None if valid is None else np.asarray(valid, bool).reshape(-1),
-        **lm_kw,
+        None if o.valid is None else np.asarray(o.valid, bool).reshape(-1),
+        o.stop,
     )
     cov = out["covariance"]
     infl = np.ones((1, K))
@@ -421,7 +323,7 @@ def _joint_single(layout, field, position, axis, moment, valid, max_inflation, u
         dof=out["dof"],
         iterations=out["iterations"],
         status=status,
-        names=joint_names(K, unknowns, layout.magnet_labels),
+        names=joint_names(K, o.unknowns, layout.magnet_labels),
         labels=layout.magnet_labels,
     )
 
@@ -582,7 +484,7 @@ def cold_joint(
     cold = ColdStart(layout.single(0), fit_background=fb) if cold is None else cold
     if cold_many is None:
         cold_many = ColdStart(layout.single(0), fit_background=fb, n_starts=_n_candidates(K))
-    w, _ = _whiten(layout, field, valid)
+    w, _ = whiten(layout.noise, field, valid)
     clean = np.nan_to_num(field)
     starts = []
     if K > 1:
@@ -738,7 +640,7 @@ def accept_joint(sol: JointSolution, layout: Layout, field, valid=None, *, visib
     ok = status > 0
     if not ok.any():
         return sol
-    w, bw = _whiten(layout, field, valid)
+    w, bw = whiten(layout.noise, field, valid)
     with np.errstate(all="ignore"):
         each = each_field(layout, sol.position, sol.axis, sol.moment).reshape(F, K, -1) * w[:, None, :]
         bg = to_sensor_frame(np.broadcast_to(sol.background[:, None, :], (F, layout.n_sensors, 3)), layout.rotations)

@@ -1,8 +1,8 @@
 """Levenberg-Marquardt for one frame and the 5-DOF pose only: the live tracker's fast path.
 
 :func:`magloc.localize.solver.levenberg_marquardt` is written for batches, and for a single frame its array
-bookkeeping costs more than the arithmetic. This is the same algorithm (same damping schedule, same
-acceptance and termination tests, same covariance) specialized to one frame and the unknowns
+bookkeeping costs more than the arithmetic. This is the model for the same algorithm run with scalar
+bookkeeping (:func:`magloc.localize.lm.iterate_one`), specialized to one frame and the unknowns
 ``x, y, z, t1, t2``, with the dipole Jacobian written out for (S, 3) arrays. The solver dispatches
 here for single frames without optional unknowns; tests/localize/test_tracklm.py checks that both
 give the same fit. SI units: m, T, A·m², rad.
@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from magloc.localize.lm import Stopping, iterate_one, whiten
 from magloc.localize.model import _K
 
 __all__ = ["lm_single", "lm_single_joint", "weighted_dipoles"]
 
-_LAMBDA0 = 1e-3  # must match magloc.localize.solver
-_LAMBDA_MAX = 1e10
 _EYE3 = np.eye(3)  # must stay float64
 
 
@@ -65,9 +64,7 @@ def _model(s, rot, p, u, km, w):
     return (B * w).reshape(-1), (J * w[:, :, None]).reshape(-1, 5), (e1, e2)
 
 
-def lm_single(
-    layout, field, position, axis, moment, valid=None, *, max_iter: int = 100, ftol: float = 1e-9, xtol: float = 1e-3
-):
+def lm_single(layout, field, position, axis, moment, valid=None, stop: Stopping = Stopping()):  # noqa: B008 (frozen)
     """Fit one frame from one start; returns the arrays of a one-frame :class:`magloc.localize.solver.Solution`.
 
     Parameters
@@ -80,6 +77,7 @@ def lm_single(
     moment : float
         A·m² (fixed).
     valid : ndarray of bool, shape (S,), optional
+    stop : Stopping
 
     Returns
     -------
@@ -88,12 +86,10 @@ def lm_single(
         dof (1,), iterations (1,), status (1,)`` as in :class:`magloc.localize.solver.Solution`.
     """
     with np.errstate(all="ignore"):  # once: a trial step may overflow; the tests below reject it
-        return _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol)
+        return _lm_single(layout, field, position, axis, moment, valid, stop)
 
 
-def lm_single_joint(
-    layout, field, position, axis, moments, valid=None, *, max_iter: int = 100, ftol: float = 1e-9, xtol: float = 1e-3
-):
+def lm_single_joint(layout, field, position, axis, moments, valid=None, stop: Stopping = Stopping()):  # noqa: B008
     """:func:`lm_single` for K point dipoles at once (the joint tracker's fast path).
 
     ``position``, ``axis`` (K, 3), ``moments`` (K,) A·m² fixed. Returns the arrays of a one-frame
@@ -101,7 +97,7 @@ def lm_single_joint(
     iterations, status (1,)``, the parameters magnet-major as :mod:`magloc.localize.magnets`.
     """
     with np.errstate(all="ignore"):
-        return _lm_single(layout, field, position, axis, moments, valid, max_iter, ftol, xtol)
+        return _lm_single(layout, field, position, axis, moments, valid, stop)
 
 
 def weighted_dipoles(s, rot, P, U, KM, w):
@@ -115,19 +111,16 @@ def weighted_dipoles(s, rot, P, U, KM, w):
     return pred, (cols[0] if len(cols) == 1 else np.concatenate(cols, axis=1)), bases
 
 
-def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xtol):
+def _lm_single(layout, field, position, axis, moment, valid, stop):
     """The body of :func:`lm_single` and :func:`lm_single_joint` (K magnets; K = 1 for the former)."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
-    field = np.asarray(field, float)
-    w = np.broadcast_to(1.0 / layout.noise, field.shape).copy()  # (S, 3): per sensor axis
-    if valid is not None:
-        w *= np.asarray(valid, bool)[:, None]
-    finite = np.isfinite(field)
-    w[~finite] = 0.0
-    meas_w = (np.where(finite, field, 0.0) * w).reshape(-1)
-    wf = w.reshape(-1)
-    n_valid = int(np.count_nonzero(wf))
+    w, meas_w = whiten(
+        layout.noise, np.asarray(field, float)[None], None if valid is None else np.asarray(valid, bool)[None]
+    )
+    w, meas_w = w[0], meas_w[0]
+    n_valid = int(np.count_nonzero(w))
+    w = w.reshape(-1, 3)
     mom = np.asarray(moment, float).reshape(-1)
     K = mom.size
     p = np.array(position, float).reshape(K, 3)
@@ -135,51 +128,13 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
     u /= np.sqrt((u * u).sum(axis=1))[:, None]
     km = [_K * float(m) for m in mom]
     n = 5 * K
-    status = -2 if n_valid < n else 0
-    iters = 0
-    pred, J, basis = weighted_dipoles(s, rot, p, u, km, w)
-    r = meas_w - pred
-    cost = 0.5 * (r @ r)
-    if status == 0 and not np.isfinite(cost):
-        status = -3
-    lam = _LAMBDA0
-    fresh = True  # at the start or just after an accepted step (must match magloc.localize.solver)
-    while status == 0 and iters < max_iter:
-        A = J.T @ J
-        g = J.T @ r
-        diag = np.diag(A)
-        diag = np.maximum(diag, 1e-12 * diag.max() + 1e-300)
-        try:
-            step = np.linalg.solve(A + np.diag(lam * diag), g)
-        except np.linalg.LinAlgError:
-            step = np.linalg.pinv(A + np.diag(lam * diag)) @ g
-        if fresh and np.sqrt(abs(step @ A @ step)) < xtol:
-            status = 2  # converged: the remaining step is below xtol standard deviations
-            break
-        st = step.reshape(K, 5)
-        t_p = p + st[:, :3]
-        t_u = np.empty_like(u)
-        for k in range(K):
-            v = st[k, 3] * basis[k][0] + st[k, 4] * basis[k][1]
-            ang = np.sqrt(v @ v)
-            t = np.cos(ang) * u[k] + (np.sin(ang) / ang if ang > 0 else 1.0) * v
-            t_u[k] = t / np.sqrt(t @ t)
-        pred_t, J_t, basis_t = weighted_dipoles(s, rot, t_p, t_u, km, w)
-        r_t = meas_w - pred_t
-        cost_t = 0.5 * (r_t @ r_t)
-        iters += 1
-        old = cost
-        ok = bool(np.isfinite(cost_t) and cost_t <= old)
-        if ok:
-            p, u, r, J, cost, basis = t_p, t_u, r_t, J_t, cost_t, basis_t
-            lam = max(lam / 3.0, 1e-12)
-        else:
-            lam *= 4.0
-        fresh = ok
-        if ok and (old - cost_t) <= ftol * old:
-            status = 1
-        elif not ok and lam > _LAMBDA_MAX:
-            status = 3
+
+    def evaluate(x):
+        pred, J, bases = weighted_dipoles(s, rot, x[0], x[1], km, w)
+        return meas_w - pred, J, bases
+
+    run = iterate_one(evaluate, _retract, (p, u), -2 if n_valid < n else 0, stop)
+    (p, u), status, J = run.x, run.status, run.jacobian
     A = J.T @ J
     try:
         cov = np.linalg.inv(A)  # 5×5 and well conditioned in practice; pinv costs 5× more
@@ -189,16 +144,32 @@ def _lm_single(layout, field, position, axis, moment, valid, max_iter, ftol, xto
         cov = np.linalg.pinv(A, hermitian=True)
     if status < 0:
         cov[:] = np.nan
-    resid = r / np.where(wf > 0, wf, 1.0)
-    rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan
+    wf = w.reshape(-1)
+    resid = run.residual / np.where(wf > 0, wf, 1.0)
+    rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan  # lm.residual_rms, in plain arithmetic
     return {
         "position": p if K == 1 else p[None],
         "axis": u if K == 1 else u[None],
         "moment": mom.copy() if K == 1 else mom[None].copy(),
         "covariance": cov[None],
         "residual_rms": np.array([rms]),
-        "chi2": np.array([2 * cost]),
+        "chi2": np.array([2 * run.cost]),
         "dof": np.array([n_valid - n]),
-        "iterations": np.array([iters]),
+        "iterations": np.array([run.iterations]),
         "status": np.array([status]),
     }
+
+
+def _retract(x, bases, step):
+    """Poses ``x = (p, u)`` (K, 3) moved by ``step`` (5K,): position, and each axis along the great
+    circle in its tangent basis (:func:`magloc.localize.pose.exp_axis` in plain arithmetic)."""
+    p, u = x
+    K = p.shape[0]
+    st = step.reshape(K, 5)
+    t_u = np.empty_like(u)
+    for k in range(K):
+        v = st[k, 3] * bases[k][0] + st[k, 4] * bases[k][1]
+        ang = np.sqrt(v @ v)
+        t = np.cos(ang) * u[k] + (np.sin(ang) / ang if ang > 0 else 1.0) * v
+        t_u[k] = t / np.sqrt(t @ t)
+    return p + st[:, :3], t_u

@@ -29,7 +29,17 @@ import numpy as np
 from magloc.localize.fields import MagnetSpec, magnet_field, magnet_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 
-__all__ = ["Unknowns", "exp_axis", "pose_columns", "predict", "predict_and_jacobian", "tangent_basis"]
+__all__ = [
+    "Unknowns",
+    "exp_axis",
+    "positive_moments",
+    "pose_columns",
+    "predict",
+    "predict_and_jacobian",
+    "retract",
+    "start_params",
+    "tangent_basis",
+]
 
 
 @dataclass(frozen=True)
@@ -131,6 +141,54 @@ def exp_axis(axis, t, basis=None):
     safe = np.where(ang > 0, ang, 1.0)
     new = np.cos(ang) * axis + np.where(ang > 0, np.sin(ang) / safe, 1.0) * v
     return new / np.linalg.norm(new, axis=-1, keepdims=True)  # remove rounding drift
+
+
+def start_params(shape, position, axis, moment, background, unknowns: Unknowns) -> dict:
+    """Validated copies of a fit's starting values, as the parameter dict of
+    :func:`magloc.localize.lm.iterate`.
+
+    ``shape`` is ``(F,)`` for one magnet, ``(F, K)`` for K (:mod:`magloc.localize.magnets`' order):
+    ``position`` and ``axis`` (normalized here) reshape to ``shape + (3,)`` (m, unit), ``moment``
+    broadcasts to ``shape`` (A·m²); ``background`` (F, 3G) T (G background groups, 1 without
+    ``unknowns.groups``), zeros when fitted but not given, None when neither fitted nor given.
+    """
+    ax = np.array(axis, dtype=float).reshape(shape + (3,))
+    ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
+    mom = np.broadcast_to(np.asarray(moment, dtype=float), shape).copy()
+    bg = None
+    if unknowns.fit_background or background is not None:
+        nb = 3 * max(unknowns.n_groups, 1)
+        bg = np.zeros((shape[0], nb)) if background is None else np.array(background, float).reshape(shape[0], nb)
+    pos = np.array(position, dtype=float).reshape(shape + (3,))
+    return {"position": pos, "axis": ax, "moment": mom, "background": bg}
+
+
+def retract(unknowns: Unknowns):
+    """``retract(p, step)`` of :func:`magloc.localize.lm.iterate`: the parameters of
+    :func:`start_params` moved by ``step`` (F, n): per magnet block the position, the axis by
+    :func:`exp_axis` and the moment, then the background."""
+    b = 5 + int(unknowns.fit_moment)
+
+    def moved(p, step):
+        shape = p["moment"].shape  # (F,) or (F, K)
+        nb = b * int(np.prod(shape[1:]))
+        blk = step[:, :nb].reshape(shape + (b,))
+        mom, bg = p["moment"], p["background"]
+        if unknowns.fit_moment:
+            mom = mom + blk[..., 5]
+        if unknowns.fit_background:
+            bg = bg + step[:, nb:]
+        pos, ax = p["position"] + blk[..., :3], exp_axis(p["axis"], blk[..., 3:5])
+        return {"position": pos, "axis": ax, "moment": mom, "background": bg}
+
+    return moved
+
+
+def positive_moments(p: dict) -> None:
+    """A fitted negative moment is the flipped axis: make it positive, flipping the axis (in place)."""
+    neg = p["moment"] < 0
+    p["moment"][neg] *= -1
+    p["axis"][neg] *= -1
 
 
 def predict(sensor_pos, rotations, position, axis, moment, background=None, magnet=None):

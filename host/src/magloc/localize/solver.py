@@ -22,10 +22,20 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.acceptance import accept
 from magloc.localize.coldstart import ColdStart
+from magloc.localize.lm import LMRun, Stopping, iterate, residual_rms, whiten, whitened
 from magloc.localize.lm_single import lm_single
-from magloc.localize.pose import Unknowns, exp_axis, predict_and_jacobian
+from magloc.localize.pose import Unknowns, positive_moments, predict_and_jacobian, retract, start_params
 
-__all__ = ["TERMINATION_MESSAGES", "FrameResult", "Solution", "Tracker", "cold_solve", "levenberg_marquardt", "solve"]
+__all__ = [
+    "TERMINATION_MESSAGES",
+    "FitOptions",
+    "FrameResult",
+    "Solution",
+    "Tracker",
+    "cold_solve",
+    "levenberg_marquardt",
+    "solve",
+]
 
 TERMINATION_MESSAGES = {
     # -4..-6: the fit stopped but is not a pose (magloc.localize.acceptance, must match its codes).
@@ -41,8 +51,6 @@ TERMINATION_MESSAGES = {
 }
 
 _MODES = ("batch", "track")
-_LAMBDA0 = 1e-3
-_LAMBDA_MAX = 1e10
 
 
 @dataclass(frozen=True)
@@ -197,188 +205,92 @@ class Solution:
 # ----------------------------------------------------------------------------------------------
 
 
-def _weights(layout, valid, F):
-    w = np.broadcast_to(1.0 / layout.noise, (F, layout.n_sensors, 3)).copy()  # noise (S, 3): per sensor axis
-    if valid is not None:
-        w *= np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)[..., None]
-    return w.reshape(F, -1)
-
-
-@dataclass
-class _Params:
-    """The parameters of F frames being fitted (SI units); updated in place as steps are accepted.
-
-    ``background`` is None when the background is neither fitted nor given.
-    """
-
-    position: np.ndarray  # (F, 3) m
-    axis: np.ndarray  # (F, 3) unit vector
-    moment: np.ndarray  # (F,) A·m²
-    background: np.ndarray | None  # (F, 3G) T, array frame (G = 1 without groups)
-
-    @classmethod
-    def start(cls, layout, F, position, axis, moment, background, unknowns) -> _Params:
-        """Validated copies of the starting values, broadcast to F frames."""
-        ax = np.array(axis, dtype=float).reshape(F, 3)
-        ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
-        mom = np.broadcast_to(np.asarray(layout.moment if moment is None else moment, dtype=float), (F,)).copy()
-        bg = None
-        if unknowns.fit_background or background is not None:
-            nb = 3 * max(unknowns.n_groups, 1)
-            bg = np.zeros((F, nb)) if background is None else np.array(background, float).reshape(F, nb)
-        return cls(np.array(position, dtype=float).reshape(F, 3), ax, mom, bg)
-
-    def stepped(self, idx, step, unknowns: Unknowns) -> _Params:
-        """The trial parameters of frames ``idx`` after ``step`` (len(idx), n) in :class:`Unknowns` order."""
-        mom = self.moment[idx] + step[:, 5] if unknowns.fit_moment else self.moment[idx]
-        bg = None if self.background is None else self.background[idx]
-        if unknowns.fit_background:
-            bg = bg + step[:, unknowns.n - 3 * unknowns.n_groups :]
-        return _Params(self.position[idx] + step[:, :3], exp_axis(self.axis[idx], step[:, 3:5]), mom, bg)
-
-    def assign(self, idx, other: _Params, sel) -> None:
-        """Take ``other``'s rows ``sel`` as the parameters of frames ``idx``."""
-        self.position[idx], self.axis[idx], self.moment[idx] = other.position[sel], other.axis[sel], other.moment[sel]
-        if self.background is not None:
-            self.background[idx] = other.background[sel]
-
-
-def _evaluate(layout, unknowns, meas_w, w, p: _Params, exact=False):
-    """Whitened residual ``(F, M)`` and Jacobian ``(F, M, n)`` at ``p``; M = 3·S components.
-
-    For a finite magnet the Jacobian's pose columns are the dipole's unless ``exact`` (see
-    :func:`magloc.localize.fields.magnet_jacobian`).
-    """
-    pred, jac = predict_and_jacobian(
-        layout.positions, layout.rotations, p.position, p.axis, p.moment, p.background, unknowns, layout.magnet, exact
+def _evaluator(layout, unknowns, meas_w, w, exact=False):
+    """``evaluate(idx, p)`` of :func:`magloc.localize.lm.iterate` for one magnet. For a finite magnet
+    the Jacobian's pose columns are the dipole's unless ``exact`` (see
+    :func:`magloc.localize.fields.magnet_jacobian`)."""
+    pos, rot = layout.positions, layout.rotations
+    return whitened(
+        lambda p: predict_and_jacobian(
+            pos, rot, p["position"], p["axis"], p["moment"], p["background"], unknowns, layout.magnet, exact
+        ),
+        meas_w,
+        w,
     )
-    F = p.position.shape[0]
-    r = meas_w - pred.reshape(F, -1) * w
-    J = jac.reshape(F, r.shape[1], -1) * w[..., None]
-    return r, J
 
 
-def _damped_step(J, r, lam):
-    """Levenberg-Marquardt step ``(F, n)`` and the normal matrix ``JᵀJ`` ``(F, n, n)``.
-
-    The damping scales the diagonal of ``JᵀJ`` (Marquardt), floored so a parameter the data do not
-    constrain still gets a finite step; a singular system falls back to the pseudo-inverse.
-    """
-    A = np.einsum("fmi,fmj->fij", J, J)
-    g = np.einsum("fmi,fm->fi", J, r)
-    diag = np.einsum("fii->fi", A)
-    diag = np.maximum(diag, 1e-12 * diag.max(axis=1, keepdims=True) + 1e-300)
-    M = A + (lam[:, None] * diag)[..., None] * np.eye(A.shape[-1])
-    try:
-        step = np.linalg.solve(M, g[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        step = np.einsum("fij,fj->fi", np.linalg.pinv(M), g)
-    return step, A
-
-
-def _iterate(layout, unknowns, meas_w, w, p: _Params, status, max_iter, ftol, xtol):
-    """Run LM on the frames with ``status == 0``, updating ``p`` and ``status`` in place.
-
-    Returns the whitened residual, Jacobian and cost at the final parameters and the iteration counts.
-    """
-    F = status.shape[0]
-    iters = np.zeros(F, dtype=int)
-    r, J = _evaluate(layout, unknowns, meas_w, w, p)
-    cost = 0.5 * np.einsum("fm,fm->f", r, r)
-    status[~np.isfinite(cost) & (status == 0)] = -3
-    lam = np.full(F, _LAMBDA0)
-    active = np.flatnonzero(status == 0)
-    fresh = np.ones(F, dtype=bool)  # at the start or just after an accepted step
-    for _ in range(max_iter):
-        if active.size == 0:
-            break
-        step, A = _damped_step(J[active], r[active], lam[active])
-        # xtol: when the step from a freshly accepted point (or the start) is below xtol standard
-        # deviations, the fit has converged; stop without spending an evaluation on that step.
-        small_x = fresh[active] & (np.sqrt(np.abs(np.einsum("fi,fij,fj->f", step, A, step))) < xtol)
-        status[active[small_x]] = 2
-        active, step = active[~small_x], step[~small_x]
-        if active.size == 0:
-            break
-        trial = p.stepped(active, step, unknowns)
-        with np.errstate(all="ignore"):
-            r_t, J_t = _evaluate(layout, unknowns, meas_w[active], w[active], trial)
-            cost_t = 0.5 * np.einsum("fm,fm->f", r_t, r_t)
-        iters[active] += 1
-        old = cost[active]
-        ok = np.isfinite(cost_t) & (cost_t <= old)
-        acc, rej = active[ok], active[~ok]
-        p.assign(acc, trial, ok)
-        r[acc], J[acc], cost[acc] = r_t[ok], J_t[ok], cost_t[ok]
-        lam[acc] = np.maximum(lam[acc] / 3.0, 1e-12)
-        lam[rej] *= 4.0
-        fresh[acc] = True
-        fresh[rej] = False
-        # termination tests (accepted steps only; rejected ones retry with a larger damping)
-        status[active[ok & ((old - cost_t) <= ftol * old)]] = 1
-        status[rej[lam[rej] > _LAMBDA_MAX]] = 3
-        active = active[status[active] == 0]
-    return r, J, cost, iters
-
-
-def _solution(p: _Params, unknowns, r, J, cost, w, n_valid, iters, status) -> Solution:
+def _solution(p: dict, unknowns, run: LMRun, J, w, n_valid, status) -> Solution:
     """Package the final state: the sign convention, the covariance ``(JᵀJ)⁻¹`` and the residual RMS."""
     F = status.shape[0]
-    if unknowns.fit_moment:  # a negative moment is the flipped axis
-        neg = p.moment < 0
-        p.moment[neg] *= -1
-        p.axis[neg] *= -1
+    if unknowns.fit_moment:
+        positive_moments(p)
     with np.errstate(all="ignore"):
         cov = np.linalg.pinv(np.einsum("fmi,fmj->fij", J, J), hermitian=True)
     cov[status < 0] = np.nan
-    resid = r / np.where(w > 0, w, 1.0)
-    with np.errstate(all="ignore"):
-        rms = np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
     return Solution(
-        position=p.position,
-        axis=p.axis,
-        moment=p.moment,
-        background=np.zeros((F, 3)) if p.background is None else p.background,
+        position=p["position"],
+        axis=p["axis"],
+        moment=p["moment"],
+        background=np.zeros((F, 3)) if p["background"] is None else p["background"],
         covariance=cov,
-        residual_rms=rms,
-        chi2=2 * cost,
+        residual_rms=residual_rms(run.residual, w, n_valid),
+        chi2=2 * run.cost,
         dof=n_valid - unknowns.n,
-        iterations=iters,
+        iterations=run.iterations,
         status=status,
         names=unknowns.names,
     )
 
 
-def _single_frame(layout, field, position, axis, moment, valid, unknowns, **lm) -> Solution:
+@dataclass(frozen=True, eq=False)
+class FitOptions:
+    """The keyword arguments of :func:`levenberg_marquardt` and :func:`magloc.localize.joint.joint_lm`
+    (for K magnets the moment gains a K axis).
+
+    Attributes
+    ----------
+    moment : ndarray, shape (F,) or float, optional
+        Starting (or, without ``fit_moment``, fixed) moment, A·m²; default the layout's.
+    background : ndarray, shape (F, 3) or (F, 3G), optional
+        Starting (or fixed) uniform background in T, array frame (per group with ``unknowns.groups``);
+        default zero.
+    valid : ndarray of bool, shape (F, S), optional
+        Sensors to use per frame.
+    unknowns : Unknowns
+    max_iter, ftol, xtol
+        When a frame's fit stops: :class:`magloc.localize.lm.Stopping`.
+    """
+
+    moment: object = None
+    background: object = None
+    valid: object = None
+    unknowns: Unknowns = Unknowns()  # noqa: RUF009 (frozen dataclass: a shared default is safe)
+    max_iter: int = Stopping.max_iter
+    ftol: float = Stopping.ftol
+    xtol: float = Stopping.xtol
+
+    @property
+    def stop(self) -> Stopping:
+        return Stopping(self.max_iter, self.ftol, self.xtol)
+
+
+def _single_frame(layout, field, position, axis, o: FitOptions) -> Solution:
     """One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping."""
-    mom0 = layout.moment if moment is None else float(np.asarray(moment, float).reshape(-1)[0])
+    mom0 = layout.moment if o.moment is None else float(np.asarray(o.moment, float).reshape(-1)[0])
     out = lm_single(
         layout,
         field[0],
         np.asarray(position, float).reshape(3),
         np.asarray(axis, float).reshape(3),
         mom0,
-        None if valid is None else np.asarray(valid, bool).reshape(layout.n_sensors),
-        **lm,
+        None if o.valid is None else np.asarray(o.valid, bool).reshape(layout.n_sensors),
+        o.stop,
     )
-    return Solution(background=np.zeros((1, 3)), names=unknowns.names, **out)
+    return Solution(background=np.zeros((1, 3)), names=o.unknowns.names, **out)
 
 
-def levenberg_marquardt(
-    layout: Layout,
-    field,
-    position,
-    axis,
-    *,
-    moment=None,
-    background=None,
-    valid=None,
-    unknowns: Unknowns = Unknowns(),  # noqa: B008 (frozen dataclass: a shared default is safe)
-    max_iter: int = 100,
-    ftol: float = 1e-9,
-    xtol: float = 1e-3,
-) -> Solution:
-    """Batched Levenberg-Marquardt from given starts.
+def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Solution:
+    """Batched Levenberg-Marquardt from given starts (:func:`magloc.localize.lm.iterate`).
 
     Parameters
     ----------
@@ -387,47 +299,33 @@ def levenberg_marquardt(
         Measured field in T, sensor axes, sensors in ``layout.ids`` order.
     position, axis : ndarray, shape (F, 3)
         Starting pose (m, unit vector).
-    moment : ndarray, shape (F,) or float, optional
-        Starting (or, without ``fit_moment``, fixed) moment; default ``layout.moment``.
-    background : ndarray, shape (F, 3) or (F, 3G), optional
-        Starting (or fixed) uniform background in T, array frame (per group with ``unknowns.groups``);
-        default zero.
-    valid : ndarray of bool, shape (F, S), optional
-        Sensors to use per frame.
-    unknowns : Unknowns
-    max_iter : int
-        Iterations (Jacobian evaluations) per frame.
-    ftol : float
-        Stop when an accepted step lowers the cost by less than ``ftol`` times the cost.
-    xtol : float
-        Stop when the step from the start or from a just-accepted point is below ``xtol`` standard
-        deviations (``sqrt(δᵀ JᵀJ δ) < xtol``); that last, negligible step is not taken.
+    **options
+        :class:`FitOptions`: ``moment``, ``background``, ``valid``, ``unknowns``, ``max_iter``,
+        ``ftol``, ``xtol``.
 
     Returns
     -------
     Solution
     """
+    o = FitOptions(**options)
+    unknowns = o.unknowns
     field = np.asarray(field, dtype=float)
     F, S = field.shape[:2]
     if S != layout.n_sensors:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
-    if F == 1 and unknowns.n == 5 and background is None and layout.magnet_model == "dipole":
-        return _single_frame(
-            layout, field, position, axis, moment, valid, unknowns, max_iter=max_iter, ftol=ftol, xtol=xtol
-        )
-    p = _Params.start(layout, F, position, axis, moment, background, unknowns)
-    w = _weights(layout, valid, F)
-    finite = np.isfinite(field).reshape(F, -1)
-    w[~finite] = 0.0  # a NaN component never enters the fit (callers decide whether that is an error)
-    meas_w = np.where(finite, field.reshape(F, -1), 0.0) * w
+    if F == 1 and unknowns.n == 5 and o.background is None and layout.magnet_model == "dipole":
+        return _single_frame(layout, field, position, axis, o)
+    p = start_params((F,), position, axis, layout.moment if o.moment is None else o.moment, o.background, unknowns)
+    w, meas_w = whiten(layout.noise, field, o.valid)  # a NaN component never enters the fit
     n_valid = np.count_nonzero(w, axis=1)
     status = np.where(n_valid < unknowns.n, -2, 0)
-    r, J, cost, iters = _iterate(layout, unknowns, meas_w, w, p, status, max_iter, ftol, xtol)
+    run = iterate(_evaluator(layout, unknowns, meas_w, w), retract(unknowns), p, status, o.stop)
+    J = run.jacobian
     if layout.magnet_model != "dipole":
         # the steps used the dipole's pose derivatives; the covariance takes the exact ones, once
         with np.errstate(all="ignore"):
-            J = _evaluate(layout, unknowns, meas_w, w, p, exact=True)[1]
-    return _solution(p, unknowns, r, J, cost, w, n_valid, iters, status)
+            J = _evaluator(layout, unknowns, meas_w, w, exact=True)(np.arange(F), p)[1]
+    return _solution(p, unknowns, run, J, w, n_valid, status)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -450,8 +348,7 @@ def _take(sol: Solution, idx) -> Solution:
 def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solution:
     """Multi-start fit: the candidates of ``cold`` each refined by LM, best kept per frame."""
     F = field.shape[0]
-    w = _weights(layout, valid, F)
-    w[~np.isfinite(field).reshape(F, -1)] = 0.0
+    w, _ = whiten(layout.noise, field, valid)
     pos, mvec, bg, _ = cold.search(np.nan_to_num(field), w)
     K = pos.shape[1]
     norm = np.linalg.norm(mvec, axis=-1)
