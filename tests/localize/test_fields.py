@@ -122,3 +122,82 @@ def test_dipole_bias_exceeds_the_bound_near_and_not_far():
     assert dipole_bias(lay, near, z) > 5 * crlb(lay, near, z).position_rms
     assert dipole_bias(lay, far, z) < 0.05 * crlb(lay, far, z).position_rms  # far: negligible against the bound
     assert dipole_bias(Layout.grid(4, 5, 0.030), near, z) == 0.0
+
+
+def test_cylinder_gradient_matches_finite_differences():
+    """∂B/∂z in closed form (two current loops at the faces), and the ρ-derivatives it implies (curl- and
+    divergence-free outside), against central differences: on the axis, near it, by the rim and far."""
+    a, b, J = 2.5e-3, 2e-3, 1.3
+    rho = np.array([0.0, 1e-9, 1e-8, 1e-7, 1e-4, 2.6e-3, 3e-3, 0.01, 0.02, 0.05])
+    z = np.array([0.01, 0.008, 0.008, 0.008, -0.006, 0.0025, 0.0, 0.004, -0.01, 0.03])
+    b_rho, b_z, dzz, drz, phi = cylinder_field_local(rho, z, a, b, J, gradient=True)
+    np.testing.assert_array_equal(np.stack([b_rho, b_z]), np.stack(cylinder_field_local(rho, z, a, b, J)))
+    h = 1e-7
+    up, dn = cylinder_field_local(rho, z + h, a, b, J), cylinder_field_local(rho, z - h, a, b, J)
+    scale = np.hypot(dzz, drz)  # the gradient's size at each point
+    np.testing.assert_allclose((up[1] - dn[1]) / (2 * h), dzz, rtol=0, atol=1e-6 * scale.max())
+    assert np.all(np.abs((up[1] - dn[1]) / (2 * h) - dzz) < 1e-6 * scale)
+    assert np.all(np.abs((up[0] - dn[0]) / (2 * h) - drz) < 1e-6 * scale)
+    off = rho > 1e-6  # the ρ-derivatives by differences need ρ ± h ≥ 0
+    out, inn = cylinder_field_local(rho + h, z, a, b, J), cylinder_field_local(rho - h, z, a, b, J)
+    assert np.all(np.abs((out[1] - inn[1]) / (2 * h) - drz)[off] < 1e-6 * scale[off])  # ∂Bz/∂ρ = ∂Bρ/∂z
+    d_rho = (out[0] - inn[0]) / (2 * h)
+    assert np.all(np.abs(d_rho - (-dzz - phi))[off] < 1e-6 * scale[off])  # ∂Bρ/∂ρ = −∂Bz/∂z − Bρ/ρ
+    # on (and within 1e-6 radii of) the axis Bρ/ρ is its limit −½ ∂Bz/∂z; just outside, the ratio agrees
+    assert phi[0] == -0.5 * dzz[0] and phi[1] == -0.5 * dzz[1]
+    np.testing.assert_allclose(b_rho[2:4] / rho[2:4], phi[1], rtol=1e-6)
+
+
+def test_cuboid_gradient_matches_finite_differences():
+    rng = np.random.default_rng(6)
+    sides, J = (3e-3, 4e-3, 5e-3), 1.2
+    pts = _outside(rng.uniform(-0.02, 0.02, (400, 3)), np.array(sides) / 2)
+    pts = np.vstack([pts, [[0, 0, 0.01], [-0.02, 0.0, 0.0], [0.0, -0.015, -0.001], [0.0015, 0.002, 0.004]]])
+    B, G = cuboid_field_local(pts, sides, J, gradient=True)
+    np.testing.assert_array_equal(B, cuboid_field_local(pts, sides, J))
+    h = 1e-7
+    fd = np.stack(
+        [(cuboid_field_local(pts + h * e, sides, J) - cuboid_field_local(pts - h * e, sides, J)) / (2 * h) for e in np.eye(3)],
+        axis=-1,
+    )
+    scale = np.linalg.norm(G, axis=(1, 2))
+    assert np.all(np.abs(fd - G).max(axis=(1, 2)) < 1e-6 * scale)
+    np.testing.assert_allclose(G, np.swapaxes(G, 1, 2), atol=1e-9 * scale.max())  # curl-free
+    np.testing.assert_allclose(np.einsum("pii->p", G), 0.0, atol=1e-9 * scale.max())  # divergence-free
+
+
+@pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 3e-3, 6e-3))])
+def test_pose_jacobian_matches_finite_differences(model, dims):
+    """The solver's exact columns (position, the two tangent angles, moment) against differences of the field."""
+    from magloc.localize.fields import magnet_jacobian, pose_jacobian
+    from magloc.localize.pose import exp_axis, tangent_basis
+
+    rng = np.random.default_rng(7)
+    spec = MagnetSpec(moment=0.05, model=model, dimensions=dims)
+    F = 6
+    p = np.column_stack([rng.uniform(-0.02, 0.02, (F, 2)), rng.uniform(0.012, 0.03, F)])
+    u = rng.normal(size=(F, 3))
+    u[0] = [0.01, 0.02, -1.0]  # near straight down; tangent-basis switch points are avoided (a cuboid's roll jumps there)
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    m = rng.uniform(0.04, 0.06, F)
+    sensors = np.column_stack([rng.uniform(-0.04, 0.04, (25, 2)), np.zeros(25)])
+    sensors[0] = p[0] + 0.012 * u[0]  # exactly on the axis of frame 0
+    B, cols = pose_jacobian(spec, sensors, p, u, m, fit_moment=True)
+    np.testing.assert_allclose(B, magnet_field(spec, sensors, p, u, m), rtol=1e-14, atol=0)
+    field = lambda pp, uu, mm: magnet_field(spec, sensors, pp, uu, mm)  # noqa: E731
+    h, eps = 1e-7, 1e-6
+    fd = [(field(p + h * e, u, m) - field(p - h * e, u, m)) / (2 * h) for e in np.eye(3)]
+    basis = tangent_basis(u)
+    for k in range(2):
+        t = np.zeros((F, 2))
+        t[:, k] = eps
+        fd.append((field(p, exp_axis(u, t, basis), m) - field(p, exp_axis(u, -t, basis), m)) / (2 * eps))
+    fd.append(field(p, u, m) / m[:, None, None])
+    fd = np.stack(fd, axis=-1)
+    scale = np.abs(fd).max(axis=(1, 2), keepdims=True)  # per frame and column
+    assert np.all(np.abs(cols - fd) < 1e-6 * scale)
+    # the 3×3 form the calibration uses carries the same tangent derivatives
+    Bj, dp, du, dm = magnet_jacobian(spec, sensors, p, u, m)
+    for k, e in enumerate(basis):
+        np.testing.assert_allclose(np.einsum("fsij,fj->fsi", du, e), cols[..., 3 + k], atol=1e-12 * scale.max())
+    np.testing.assert_array_equal(dp, cols[..., :3])

@@ -79,7 +79,7 @@ def fisher_information(
     mom = np.full(F, layout.moment if moment is None else float(moment))
     unk = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
     bg = np.zeros((F, 3 * unk.n_groups)) if fit_background else None
-    _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk, layout.magnet, exact=True)
+    _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk, layout.magnet)
     w = 1.0 / layout.noise  # (S, 3): per sensor axis
     if valid is not None:
         w = w * np.asarray(valid, bool)[:, None]

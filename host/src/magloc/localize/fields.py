@@ -45,6 +45,7 @@ __all__ = [
     "magnet_field",
     "magnet_jacobian",
     "magnet_volume",
+    "pose_jacobian",
 ]
 
 MU0 = 4e-7 * np.pi  # T·m/A; must match magloc.localize.model.MU0
@@ -114,27 +115,34 @@ def cel(kc, p, c, s, iterations: int = 12):
 
     Parameters
     ----------
-    kc, p, c, s : array_like (broadcast together)
+    kc, p : array_like (broadcast together)
         ``kc ≠ 0``; ``p`` may be ≤ 0 (Cauchy principal value) except exactly where ``p = 0`` and ``c = s``.
+    c, s : array_like
+        Broadcast against ``kc`` and ``p``; they may carry extra leading axes (several integrals of
+        the same ``kc, p``): the integral is linear in ``(c, s)``, so the AGM terms are computed once
+        for all of them.
     """
-    kc, p, c, s = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (kc, p, c, s)))
+    kc, p = np.broadcast_arrays(np.asarray(kc, dtype=float), np.asarray(p, dtype=float))
+    c, s = np.asarray(c, dtype=float), np.asarray(s, dtype=float)
     k = np.abs(kc)
     em = np.ones_like(k)
     pos = p > 0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        pp_pos = np.sqrt(np.where(pos, p, 1.0))
-        ss_pos = s / pp_pos
-        f = kc * kc
-        q = 1.0 - f
-        g = 1.0 - p
-        f = f - p
-        q = q * (s - c * p)
-        pp_neg = np.sqrt(np.where(pos, 1.0, f / g))
-        cc_neg = (c - s) / g
-        ss_neg = -q / (g * g * pp_neg) + cc_neg * pp_neg
-    pp = np.where(pos, pp_pos, pp_neg)
-    cc = np.where(pos, c, cc_neg)
-    ss = np.where(pos, ss_pos, ss_neg)
+    if pos.all():  # the usual case (p = 1, or p = γ² off the rim): skip the principal-value branch
+        pp = np.sqrt(p)
+        cc, ss = c, s / pp
+    else:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            pp_pos = np.sqrt(np.where(pos, p, 1.0))
+            f = kc * kc
+            q = 1.0 - f
+            g = 1.0 - p
+            f = f - p
+            pp_neg = np.sqrt(np.where(pos, 1.0, f / g))
+            pp = np.where(pos, pp_pos, pp_neg)
+            cc_neg = (c - s) / g
+            ss_neg = -q * (s - c * p) / (g * g * pp_neg) + cc_neg * pp_neg
+        cc = np.where(pos, c, cc_neg)
+        ss = np.where(pos, s / pp_pos, ss_neg)
     # Bulirsch's first round uses kc itself, each later one the AGM's next term 2·sqrt(kk)
     kk, k_term = k, k
     for n in range(iterations + 1):
@@ -143,9 +151,10 @@ def cel(kc, p, c, s, iterations: int = 12):
             k_term = k * em
             kk = k_term
         f = cc
-        cc = cc + ss / pp
-        ss = 2.0 * (ss + f * k_term / pp)
-        pp = k_term / pp + pp
+        inv_pp = 1.0 / pp
+        cc = cc + ss * inv_pp
+        ss = 2.0 * (ss + f * (k_term * inv_pp))
+        pp = k_term * inv_pp + pp
         g = em
         em = k + em
         # Bulirsch's stopping test: the AGM terms agree to sqrt(eps), so the next round is exact
@@ -154,8 +163,8 @@ def cel(kc, p, c, s, iterations: int = 12):
     return 0.5 * np.pi * (ss + cc * em) / (em * (em + pp))
 
 
-def cylinder_field_local(rho, z, radius: float, half_length: float, polarization: float):
-    """Field of an axially magnetized cylinder in its own cylindrical coordinates.
+def cylinder_field_local(rho, z, radius: float, half_length: float, polarization: float, *, gradient: bool = False):
+    """Field of an axially magnetized cylinder in its own cylindrical coordinates, and its gradient.
 
     Parameters
     ----------
@@ -165,47 +174,120 @@ def cylinder_field_local(rho, z, radius: float, half_length: float, polarization
         m.
     polarization : float
         ``J = μ0 M`` in T.
+    gradient : bool
+        Also return the derivatives along the axis (see below).
 
     Returns
     -------
     b_rho, b_z : ndarray, shape (...)
         T.
+    dbz_dz, dbrho_dz, brho_over_rho : ndarray, shape (...), only with ``gradient``
+        T/m. These three fix the whole gradient outside the magnet, where the field is curl- and
+        divergence-free: ``∂Bz/∂ρ = ∂Bρ/∂z`` and ``∂Bρ/∂ρ = −∂Bz/∂z − Bρ/ρ`` (``Bρ/ρ`` tends to
+        ``−½ ∂Bz/∂z`` on the axis, returned there).
+
+    Notes
+    -----
+    The cylinder is a stack of current loops (surface current ``M`` per unit length), so ``∂B/∂z`` is
+    the field of two loops of current ``M`` at the end faces, ``J/(2π) (ℓ(z + b) − ℓ(z − b))``, in the
+    closed form of a loop with the same modulus ``kc`` as the faces' terms::
+
+        ℓz = [4aρ A1 / D+ + 2a (a − ρ) E / D−] / sqrt(D+)
+        ℓρ = ζ [2a E / D− − 4a A1 / D+] / sqrt(D+),    D± = ζ² + (a ± ρ)²
+
+    with ``A1 = cel(kc, 1, 0, 1) = (K − E)/k²`` and ``E = cel(kc, 1, 1, kc²)``: written so, neither term
+    cancels on the axis. ``A1`` comes from the same AGM run as the radial field's ``cel(kc, 1, 1, −1)``,
+    so the gradient costs one more linear channel of that run, not more elliptic integrals.
     """
     a, b = float(radius), float(half_length)
     rho = np.asarray(rho, dtype=float)
     z = np.asarray(z, dtype=float)
-    zp, zm = z + b, z - b
-    ap2 = (rho + a) ** 2
-    am2 = (a - rho) ** 2
-    alpha_p = 1.0 / np.sqrt(zp * zp + ap2)  # the α of the formula divided by a
-    alpha_m = 1.0 / np.sqrt(zm * zm + ap2)
-    kc_p = np.sqrt((zp * zp + am2) / (zp * zp + ap2))
-    kc_m = np.sqrt((zm * zm + am2) / (zm * zm + ap2))
+    zeta = np.stack([z - b, z + b])  # both faces in one cel call each (half the Python overhead)
+    z2 = zeta * zeta
+    d_plus = z2 + (rho + a) ** 2
+    d_minus = z2 + (a - rho) ** 2
+    inv_sqrt = 1.0 / np.sqrt(d_plus)  # the α of the formula divided by a
+    kc = np.sqrt(d_minus) * inv_sqrt
     gamma = (a - rho) / (a + rho)
-    g2 = gamma * gamma
-    # both faces in one cel call each (half the Python overhead)
-    kc2 = np.stack([kc_m, kc_p])
-    c_rho = cel(kc2, 1.0, 1.0, -1.0)
-    c_z = cel(kc2, g2, 1.0, gamma)
+    c_z = cel(kc, gamma * gamma, 1.0, gamma)
+    if gradient:  # channels (c, s) = (1, −1): the radial field's integral; (0, 1): A1
+        lead = (2,) + (1,) * kc.ndim
+        c_rho, a1 = cel(kc, 1.0, _RHO_A1_C.reshape(lead), _RHO_A1_S.reshape(lead))
+    else:
+        c_rho = cel(kc, 1.0, 1.0, -1.0)
     scale = polarization / np.pi
-    b_rho = scale * a * (alpha_p * c_rho[1] - alpha_m * c_rho[0])
-    b_z = scale * a / (a + rho) * (zp * alpha_p * c_z[1] - zm * alpha_m * c_z[0])
-    return b_rho, b_z
-
-
-def _face_terms(u, v, w):
-    """The corner antiderivative ``(−ln(v+R), −ln(u+R), atan(uv/(wR)))`` of one charged rectangle corner."""
-    R = np.sqrt(u * u + v * v + w * w)
+    t_rho = inv_sqrt * c_rho
+    t_z = zeta * inv_sqrt * c_z
+    b_rho = scale * a * (t_rho[1] - t_rho[0])
+    b_z = scale * a / (a + rho) * (t_z[1] - t_z[0])
+    if not gradient:
+        return b_rho, b_z
+    e = c_rho + (1.0 + kc * kc) * a1  # E = cel(kc, 1, 1, kc²) = cel(kc, 1, 1, −1) + (1 + kc²) A1
     with np.errstate(divide="ignore", invalid="ignore"):
-        # v + R loses every digit for v < 0 far from the face: use (v + R)(R − v) = u² + w²
-        lv = np.where(v >= 0, np.log(v + R), np.log(u * u + w * w) - np.log(R - v))
-        lu = np.where(u >= 0, np.log(u + R), np.log(v * v + w * w) - np.log(R - u))
-        at = np.arctan2(u * v, w * R)
-    return -lv, -lu, at
+        a1_term = 4.0 * a * a1 / d_plus
+        e_term = 2.0 * a * e / d_minus
+    l_z = inv_sqrt * (rho * a1_term + (a - rho) * e_term)
+    l_rho = zeta * inv_sqrt * (e_term - a1_term)
+    half = 0.5 * scale  # J / (2π)
+    dbz_dz = half * (l_z[1] - l_z[0])
+    dbrho_dz = half * (l_rho[1] - l_rho[0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # near the axis Bρ/ρ is a ratio of two vanishing numbers: take its limit there
+        brho_over_rho = np.where(rho > 1e-6 * a, b_rho / rho, -0.5 * dbz_dz)
+    return b_rho, b_z, dbz_dz, dbrho_dz, brho_over_rho
 
 
-def cuboid_field_local(r, sides, polarization: float):
-    """Field of a cuboid magnetized along its own z axis, in its own frame.
+# the two (c, s) channels of cel(kc, 1, c, s) for the gradient (reshaped to lead the (faces, ...) axes)
+_RHO_A1_C = np.array([1.0, 0.0])
+_RHO_A1_S = np.array([-1.0, 1.0])
+
+
+def _corner_terms(u, v, w, gradient):
+    """The corner antiderivative ``(−ln(v+R), −ln(u+R), atan(uv/(wR)))`` of charged rectangle corners.
+
+    ``u, v, w`` broadcast over the corners. With ``gradient`` also ``(∂T1/∂u, ∂T1/∂v, ∂T1/∂w,
+    ∂T2/∂v, ∂T2/∂w)``: the rest of the gradient of the corner *sum* follows from its symmetry and zero
+    trace (the terms of one corner are not symmetric; the asymmetric parts cancel over the corners).
+    """
+    uu, vv, ww = u * u, v * v, w * w
+    R = np.sqrt(uu + vv + ww)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # v + R loses every digit for v < 0 far from the face: there use v + R = (u² + w²) / (R − v)
+        v_r = np.where(v >= 0, v + R, (uu + ww) / (R - v))
+        u_r = np.where(u >= 0, u + R, (vv + ww) / (R - u))
+        terms = [-np.log(v_r), -np.log(u_r), np.arctan2(u * v, w * R)]
+        if gradient:
+            inv_r = 1.0 / R
+            inv_vr = inv_r / v_r  # 1 / (R (v + R))
+            inv_ur = inv_r / u_r
+            terms += [-u * inv_vr, -inv_r, -w * inv_vr, -v * inv_ur, -w * inv_ur]
+    return terms
+
+
+def _cuboid_components(x, y, z, sides, polarization: float, gradient: bool):
+    """Cuboid field ``(bx, by, bz)`` at local ``x, y, z`` (...), and with ``gradient`` the gradient's
+    ``(xx, xy, xz, yy, yz, zz)``; T and T/m, each of shape (...)."""
+    hx, hy, hz = (0.5 * float(s) for s in sides)
+    shape = np.broadcast_shapes(np.shape(x), np.shape(y), np.shape(z))
+    lead = (1,) * len(shape)
+    # the 8 corners on three leading axes: faces z0 = ±hz (charge ±), then x0 = ±hx, y0 = ±hy; the
+    # integral over a face runs x' ∈ [−hx, hx]: the corner (i, j) counts with sign (−1)^(i+j)
+    h = np.array([1.0, -1.0])
+    u = (x + hx * h.reshape((1, 2, 1) + lead))
+    v = (y + hy * h.reshape((1, 1, 2) + lead))
+    w = (z - hz * h.reshape((2, 1, 1) + lead))
+    sign = (h[:, None, None] * h[None, :, None] * h[None, None, :]).ravel()
+    terms = _corner_terms(u, v, w, gradient)
+    k = polarization / (4.0 * np.pi)
+    total = [k * np.tensordot(sign, np.broadcast_to(t, (2, 2, 2) + shape).reshape((8,) + shape), axes=1) for t in terms]
+    if not gradient:
+        return total
+    bx, by, bz, xx, xy, xz, yy, yz = total
+    return bx, by, bz, xx, xy, xz, yy, yz, -(xx + yy)
+
+
+def cuboid_field_local(r, sides, polarization: float, *, gradient: bool = False):
+    """Field of a cuboid magnetized along its own z axis, in its own frame, and its gradient.
 
     Parameters
     ----------
@@ -215,27 +297,39 @@ def cuboid_field_local(r, sides, polarization: float):
         Side lengths along x, y, z, m.
     polarization : float
         T.
+    gradient : bool
+        Also return ``∂B_i/∂r_j``.
 
     Returns
     -------
     ndarray, shape (..., 3)
         T.
+    ndarray, shape (..., 3, 3), only with ``gradient``
+        T/m, symmetric and traceless (outside the magnet).
     """
     r = np.asarray(r, dtype=float)
-    hx, hy, hz = (0.5 * float(s) for s in sides)
-    x, y, z = r[..., 0], r[..., 1], r[..., 2]
-    B = np.zeros(r.shape)
-    for face_sign, z0 in ((1.0, hz), (-1.0, -hz)):
-        w = z - z0
-        for i, x0 in enumerate((hx, -hx)):
-            for j, y0 in enumerate((hy, -hy)):
-                # the integral over the face runs x' ∈ [−hx, hx]: upper limit u = x + hx ... sign (−1)^(i+j)
-                sign = face_sign * (1.0 if (i + j) % 2 == 0 else -1.0)
-                tx, ty, tz = _face_terms(x + x0, y + y0, w)
-                B[..., 0] += sign * tx
-                B[..., 1] += sign * ty
-                B[..., 2] += sign * tz
-    return B * (polarization / (4.0 * np.pi))
+    c = _cuboid_components(r[..., 0], r[..., 1], r[..., 2], sides, polarization, gradient)
+    B = np.stack(c[:3], axis=-1)
+    if not gradient:
+        return B
+    xx, xy, xz, yy, yz, zz = c[3:]
+    rows = [np.stack(row, axis=-1) for row in ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))]
+    return B, np.stack(rows, axis=-2)
+
+
+def _dot(a, b):
+    return np.einsum("...i,...i->...", a, b)
+
+
+def _cylinder_coordinates(r, u):
+    """Axial coordinate ``z`` (...), distance ``ρ`` (...) and unit radial direction (..., 3) (zero on the
+    axis) of offsets ``r`` (..., 3) from a magnet with unit axis ``u`` (broadcast)."""
+    z = _dot(r, u)
+    radial = r - z[..., None] * u
+    rho = np.sqrt(_dot(radial, radial))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit_rho = np.where(rho[..., None] > 0, radial / rho[..., None], 0.0)
+    return z, rho, unit_rho
 
 
 def magnet_field(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment=None):
@@ -248,73 +342,139 @@ def magnet_field(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment=None):
     mom = spec.moment if moment is None else moment
     if spec.model == "dipole":
         return dipole_field(sensor_pos, magnet_pos, axis, mom)
-    s = np.asarray(sensor_pos, dtype=float)
-    p = np.asarray(magnet_pos, dtype=float)
-    u = np.asarray(axis, dtype=float)
-    r = s - p[..., None, :]  # (..., S, 3)
-    scale = (np.asarray(mom, dtype=float) / spec.moment)[..., None, None]
-    J = spec.polarization
+    r, u, scale = _offsets(spec, sensor_pos, magnet_pos, axis, mom)
     if spec.model == "cylinder":
         uu = u[..., None, :]
-        z = np.einsum("...i,...i->...", r, uu)
-        radial = r - z[..., None] * uu
-        rho = np.sqrt(np.einsum("...i,...i->...", radial, radial))
-        b_rho, b_z = cylinder_field_local(rho, z, spec.dimensions[0] / 2, spec.dimensions[1] / 2, J)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            unit_rho = np.where(rho[..., None] > 0, radial / rho[..., None], 0.0)
+        z, rho, unit_rho = _cylinder_coordinates(r, uu)
+        b_rho, b_z = cylinder_field_local(rho, z, spec.dimensions[0] / 2, spec.dimensions[1] / 2, spec.polarization)
         return scale * (b_z[..., None] * uu + b_rho[..., None] * unit_rho)
+    e1, e2, u = _cuboid_axes(u)
+    c = _cuboid_components(_dot(r, e1), _dot(r, e2), _dot(r, u), spec.dimensions, spec.polarization, False)
+    return scale * _to_array(c, e1, e2, u)
+
+
+def _offsets(spec, sensor_pos, magnet_pos, axis, moment):
+    """Sensor offsets ``r`` (..., S, 3) from the centre, the axis as an array and the moment scale (..., 1, 1)."""
+    p = np.asarray(magnet_pos, dtype=float)
+    r = np.asarray(sensor_pos, dtype=float) - p[..., None, :]
+    scale = (np.asarray(moment, dtype=float) / spec.moment)[..., None, None]
+    return r, np.asarray(axis, dtype=float), scale
+
+
+def _cuboid_axes(u):
+    """The cuboid's own x, y, z axes in the array frame, each (..., 1, 3): the tangent basis and ``u``."""
     from magloc.localize.pose import tangent_basis
 
     e1, e2 = tangent_basis(u)
-    frame = np.stack([e1, e2, u], axis=-2)  # (..., 3, 3) rows = cuboid axes in the array frame
-    local = np.einsum("...ij,...sj->...si", frame, r)
-    b = cuboid_field_local(local, spec.dimensions, J)
-    return scale * np.einsum("...ji,...sj->...si", frame, b)
+    return e1[..., None, :], e2[..., None, :], u[..., None, :]
 
 
-def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, *, exact: bool = False):
-    """Field and derivatives like :func:`magloc.localize.model.dipole_jacobian`, for any model.
+def _to_array(c, e1, e2, u):
+    """Array-frame vectors (..., S, 3) from components ``c[0..2]`` (..., S) along ``e1, e2, u`` (..., 1, 3)."""
+    return c[0][..., None] * e1 + c[1][..., None] * e2 + c[2][..., None] * u
 
-    For ``spec.model == "dipole"`` this is the dipole's analytic Jacobian. For a finite magnet the
-    field and ``∂B/∂m = B/m`` are exact; the position and axis derivatives are the dipole's
-    (``exact=False``: the solver's step, cheap, and the residual it drives to its minimum is exact, so
-    the fit converges to the exact model's solution; the derivatives differ by the multipole
-    correction, a few % at two magnet lengths) or central differences of the exact field
-    (``exact=True``: for bounds and the final covariance; 5 more field evaluations).
+
+def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment):
+    """Field and its exact derivatives like :func:`magloc.localize.model.dipole_jacobian`, for any model.
+
+    For a finite magnet ``dB_daxis`` is returned as ``d1 e1ᵀ + d2 e2ᵀ`` with ``d1, d2`` the derivatives
+    along the tangent basis of :func:`magloc.localize.pose.tangent_basis` (see :func:`pose_jacobian`):
+    its products with that basis are those, and the unit-norm direction has none.
     """
     from magloc.localize.model import dipole_jacobian
-
-    B_dip, dp, du, dm = dipole_jacobian(sensor_pos, magnet_pos, axis, moment)
-    if spec.model == "dipole":
-        return B_dip, dp, du, dm
-    moment = np.asarray(moment, dtype=float)
-    B = magnet_field(spec, sensor_pos, magnet_pos, axis, moment)
-    dm = B / moment[..., None, None]
-    if not exact:
-        # the dipole's derivatives, scaled per sensor by the exact-to-dipole field ratio: the multipole
-        # correction changes the field's size more than its direction, and the scaled step converges faster
-        with np.errstate(invalid="ignore", divide="ignore"):
-            ratio = np.sqrt(np.einsum("...i,...i->...", B, B) / np.einsum("...i,...i->...", B_dip, B_dip))
-        ratio = np.where(np.isfinite(ratio), ratio, 1.0)[..., None, None]
-        return B, dp * ratio, du * ratio, dm
-    p = np.asarray(magnet_pos, dtype=float)
-    u = np.asarray(axis, dtype=float)
-    field = lambda pp, uu: magnet_field(spec, sensor_pos, pp, uu, moment)  # noqa: E731
-    # forward differences from the field already computed: 5 more evaluations, ~1e-5 relative at
-    # sensor distances (h / r), ample for covariances and bounds
-    h = 1e-6 * max(spec.dimensions)
-    eye = np.eye(3)
-    dp = np.stack([(field(p + h * e, u) - B) / h for e in eye], axis=-1)
-    # ∂B/∂u on the unit sphere: only the two tangent directions enter a fit (the parametrization of
-    # magloc.localize.pose), so differentiate along those and express them as a 3×3 block (du @ e = dB/dt).
     from magloc.localize.pose import tangent_basis
 
-    eps = 1e-6
-    e1, e2 = tangent_basis(u)
-    d1, d2 = ((field(p, _unit(u + eps * e)) - B) / eps for e in (e1, e2))
-    du = d1[..., :, None] * e1[..., None, None, :] + d2[..., :, None] * e2[..., None, None, :]
-    return B, dp, du, dm
+    if spec.model == "dipole":
+        return dipole_jacobian(sensor_pos, magnet_pos, axis, moment)
+    B, cols = pose_jacobian(spec, sensor_pos, magnet_pos, axis, moment, fit_moment=True)
+    e1, e2 = tangent_basis(np.asarray(axis, dtype=float))
+    du = cols[..., 3, None] * e1[..., None, None, :] + cols[..., 4, None] * e2[..., None, None, :]
+    return B, cols[..., :3], du, cols[..., 5]
 
 
-def _unit(v):
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_moment: bool):
+    """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for a finite magnet, all exact.
+
+    The columns are those of :func:`magloc.localize.pose.pose_columns` (must match its order):
+    ``∂B/∂(x, y, z)`` of the magnet's position (T/m), ``∂B/∂(t1, t2)`` of the axis moving along the
+    tangent basis ``e1, e2`` (T/rad), then ``∂B/∂m = B/m`` with ``fit_moment``.
+
+    The position derivative is ``−∂B/∂r`` from the closed-form gradients. The axis derivative is the
+    field's change as the magnet turns about its centre: by a small ``ω`` it is ``ω × B − (∂B/∂r)(ω × r)``.
+    Moving ``u`` along ``e1`` turns the magnet by ``ω = u × e1 = e2``, along ``e2`` by ``−e1``; for the
+    cuboid also by the roll ``κ u`` the tangent basis makes meanwhile (its own x axis is ``e1``; a
+    cylinder does not see the roll). Everything is assembled from per-sensor scalars in the magnet's
+    axes, never from 3×3 products: a cylinder solve so costs about 1.2× a dipole solve
+    (``benchmarks/finite.py``).
+    """
+    r, u, scale = _offsets(spec, sensor_pos, magnet_pos, axis, moment)
+    n = 5 + int(fit_moment)
+    cols = np.empty(r.shape + (n,))
+    if spec.model == "cylinder":
+        B = _cylinder_columns(spec, r, u, cols)
+    else:
+        B = _cuboid_columns(spec, r, u, cols)
+    B *= scale
+    cols[..., :5] *= scale[..., None]
+    if fit_moment:
+        cols[..., 5] = B / np.asarray(moment, dtype=float)[..., None, None]
+    return B, cols
+
+
+def _cylinder_columns(spec, r, u, cols):
+    """Unit-moment-scale field of a cylinder; fills ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
+    from magloc.localize.pose import tangent_basis
+
+    e1, e2 = (e[..., None, :] for e in tangent_basis(u))
+    uu = u[..., None, :]
+    z, rho, unit_rho = _cylinder_coordinates(r, uu)
+    a, b = spec.dimensions[0] / 2, spec.dimensions[1] / 2
+    b_rho, b_z, dzz, drz, phi = cylinder_field_local(rho, z, a, b, spec.polarization, gradient=True)
+    B = b_z[..., None] * uu + b_rho[..., None] * unit_rho
+    # ∂B/∂r = φ I + p uᵀ + q ρ̂ᵀ with φ = Bρ/ρ, p = (Gzz − φ) u + Gρz ρ̂, q = Gρz u − (Gzz + 2φ) ρ̂
+    p = (dzz - phi)[..., None] * uu + drz[..., None] * unit_rho
+    q = drz[..., None] * uu - (dzz + 2.0 * phi)[..., None] * unit_rho
+    dpos = cols[..., :3]
+    np.multiply(p[..., :, None], -uu[..., None, :], out=dpos)
+    dpos -= q[..., :, None] * unit_rho[..., None, :]
+    for i in range(3):
+        dpos[..., i, i] -= phi
+    # turning by ω_k (ω_k × u = e_k, ω_k × ρ̂ = −c_k u with c_k = ρ̂·e_k), with Bρ = φρ:
+    # ω_k × B − ∂B/∂r (ω_k × r) = (Bz − φ z) e_k + c_k [(ρ Gzz − Bρ − z Gρz) u + (ρ Gρz + z (Gzz + 2φ)) ρ̂]
+    alpha = (b_z - phi * z)[..., None]
+    tail = (rho * dzz - b_rho - z * drz)[..., None] * uu + (rho * drz + z * (dzz + 2.0 * phi))[..., None] * unit_rho
+    for k, e in enumerate((e1, e2)):
+        cols[..., 3 + k] = alpha * e + _dot(unit_rho, e)[..., None] * tail
+    return B
+
+
+def _cuboid_columns(spec, r, u, cols):
+    """Unit-moment-scale field of a cuboid; fills ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
+    e1, e2, uu = _cuboid_axes(u)
+    lx, ly, lz = _dot(r, e1), _dot(r, e2), _dot(r, uu)
+    bx, by, bz, xx, xy, xz, yy, yz, zz = _cuboid_components(lx, ly, lz, spec.dimensions, spec.polarization, True)
+    g = ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))
+    axes = (e1, e2, uu)
+    B = _to_array((bx, by, bz), *axes)
+    # ∂B/∂r = Σ_k f_k (Σ_l g_kl f_l)ᵀ over the cuboid's axes f = (e1, e2, u)
+    dpos = cols[..., :3]
+    dpos[...] = 0.0
+    for f, row in zip(axes, g):
+        dpos -= f[..., :, None] * _to_array(row, *axes)[..., None, :]
+    # the roll of the tangent basis as u moves along e1 (none along e2): with h the array axis it is
+    # built from, e1 = (u × h)/|u × h| gives (de1/dt1)·e2 = −(h·u)/|u × h|
+    pick = np.take_along_axis(u, np.argmin(np.abs(u), axis=-1)[..., None], axis=-1)
+    kappa = (-pick / np.sqrt(1.0 - pick * pick))[..., None]  # (..., 1, 1)
+    local_b, local_r = (bx, by, bz), (lx, ly, lz)
+    for k in range(2):
+        # ω in the cuboid's axes: (0, 1, κ) along e1, (−1, 0, 0) along e2; d = ω × b − g (ω × l)
+        w = (0.0, 1.0, kappa[..., 0]) if k == 0 else (-1.0, 0.0, 0.0)
+        wb, wl = _cross3(w, local_b), _cross3(w, local_r)
+        d = [row[0] * wl[0] + row[1] * wl[1] + row[2] * wl[2] for row in g]
+        cols[..., 3 + k] = _to_array([wb[i] - d[i] for i in range(3)], *axes)
+    return B
+
+
+def _cross3(a, b):
+    """Cross product of component triples (scalars or arrays broadcasting together)."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])

@@ -40,7 +40,7 @@ def magnet_fields(layout, position, axis, moment):
     Parameters
     ----------
     layout : Layout
-        Its ``magnets`` (K) choose the model per magnet (finite magnets: exact field, dipole derivatives).
+        Its ``magnets`` (K) choose the model per magnet (every model with its exact derivatives).
     position, axis : ndarray, shape (F, K, 3)
         m, unit.
     moment : ndarray, shape (F, K)

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from magloc.localize.fields import MagnetSpec, magnet_field, magnet_jacobian
+from magloc.localize.fields import MagnetSpec, magnet_field, pose_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 
 __all__ = [
@@ -202,7 +202,7 @@ def predict(sensor_pos, rotations, position, axis, moment, background=None, magn
     return to_sensor_frame(B, rotations)
 
 
-def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, background, unknowns, magnet=None, exact=False):
+def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, background, unknowns, magnet=None):
     """Predicted readings and their Jacobian with respect to the parameter vector.
 
     Parameters
@@ -219,10 +219,8 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
         T, array frame (one triple per group with ``unknowns.groups``).
     unknowns : Unknowns
     magnet : MagnetSpec or None
-        Field model (``None``: point dipole).
-    exact : bool
-        For a finite magnet, exact derivatives (bounds) instead of the dipole's (the solver's step);
-        see :func:`magloc.localize.fields.magnet_jacobian`.
+        Field model (``None``: point dipole); every model's derivatives are analytic
+        (:func:`magloc.localize.fields.magnet_jacobian`).
 
     Returns
     -------
@@ -233,9 +231,10 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     """
     if magnet is None or magnet.model == "dipole":
         B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
-    else:
-        B, dp, du, dm = magnet_jacobian(magnet, sensor_pos, position, axis, moment, exact=exact)
-    cols = [pose_columns(dp, du, dm, axis, unknowns.fit_moment)]
+        cols = [pose_columns(dp, du, dm, axis, unknowns.fit_moment)]
+    else:  # the pose columns directly (cheaper than the 3×3 blocks pose_columns takes)
+        B, block = pose_jacobian(magnet, sensor_pos, position, axis, moment, unknowns.fit_moment)
+        cols = [block]
     if background is not None:
         B = B + (unknowns.background_field(background, B.shape[-2]) if unknowns.groups else background[:, None, :])
     if unknowns.fit_background:

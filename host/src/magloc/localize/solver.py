@@ -205,14 +205,13 @@ class Solution:
 # ----------------------------------------------------------------------------------------------
 
 
-def _evaluator(layout, unknowns, meas_w, w, exact=False):
-    """``evaluate(idx, p)`` of :func:`magloc.localize.lm.iterate` for one magnet. For a finite magnet
-    the Jacobian's pose columns are the dipole's unless ``exact`` (see
-    :func:`magloc.localize.fields.magnet_jacobian`)."""
+def _evaluator(layout, unknowns, meas_w, w):
+    """``evaluate(idx, p)`` of :func:`magloc.localize.lm.iterate` for one magnet (every field model with its
+    exact Jacobian, :func:`magloc.localize.fields.pose_jacobian`)."""
     pos, rot = layout.positions, layout.rotations
     return whitened(
         lambda p: predict_and_jacobian(
-            pos, rot, p["position"], p["axis"], p["moment"], p["background"], unknowns, layout.magnet, exact
+            pos, rot, p["position"], p["axis"], p["moment"], p["background"], unknowns, layout.magnet
         ),
         meas_w,
         w,
@@ -320,12 +319,7 @@ def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Sol
     n_valid = np.count_nonzero(w, axis=1)
     status = np.where(n_valid < unknowns.n, -2, 0)
     run = iterate(_evaluator(layout, unknowns, meas_w, w), retract(unknowns), p, status, o.stop)
-    J = run.jacobian
-    if layout.magnet_model != "dipole":
-        # the steps used the dipole's pose derivatives; the covariance takes the exact ones, once
-        with np.errstate(all="ignore"):
-            J = _evaluator(layout, unknowns, meas_w, w, exact=True)(np.arange(F), p)[1]
-    return _solution(p, unknowns, run, J, w, n_valid, status)
+    return _solution(p, unknowns, run, run.jacobian, w, n_valid, status)
 
 
 # ----------------------------------------------------------------------------------------------
