@@ -9,8 +9,8 @@
 (b) A tracked tool on the 4×5 board: registration 1.5° / 15 mm, tool point 6 mm ahead, sensors
     misaligned 1.5° RMS, gains 2 %, a shared 0.3 µT drift, moment 5 % off. Goal: ≤ 2× the bound, 0 gross.
 (c) A 5 × 5 mm cylinder 12–25 mm above the 4×5 board, exact field: solved with model = "cylinder",
-    goal ≤ 1.2× the bound; the dipole model's error beside it; and the cost of a cylinder solve against
-    a dipole solve of the same frames (goal ≤ 3×), measured side by side.
+    goal ≤ 1.2× the bound; the dipole model's error beside it (benchmarks/finite.py, which also
+    measures the cost of finite-magnet solves against dipole solves, goal ≤ 3×).
 
 The bound is the Cramér-Rao RMS position bound at the true poses with the true noise (array frame);
 "× bound" is RMS error / RMS bound over the frames scored (gross frames excluded from the RMS).
@@ -33,8 +33,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 from magloc.cli import main as magloc  # noqa: E402
 from magloc.layout import Layout, dump_layout, load_layout  # noqa: E402
 from magloc.localize.crlb import crlb  # noqa: E402
-from magloc.localize.fields import MagnetSpec, magnet_field  # noqa: E402
-from magloc.localize.solver import levenberg_marquardt  # noqa: E402
 from magloc.samples import read_poses, read_truth  # noqa: E402
 from magloc.sim.tracked import SetupErrors, simulate_tracked  # noqa: E402
 
@@ -242,39 +240,11 @@ def case_b(tmp, seed):
 
 
 def case_c(tmp, seed):
-    rng = np.random.default_rng(seed + 2)
-    base = load_layout(GRID)
-    spec = MagnetSpec(moment=0.1, model="cylinder", dimensions=(5e-3, 5e-3))
-    cyl = base.replace(magnets=(spec,), moment=0.1)
-    dip = base.replace(magnets=(MagnetSpec(moment=0.1),), moment=0.1)
-    assert cyl.magnet.model == "cylinder" and dip.magnet.model == "dipole"
-    F = 400
-    P, A = poses(rng, F, 0.04, (0.012, 0.025), tilt_max_deg=90)
-    B = magnet_field(cyl.magnet, cyl.positions, P, A)
-    field = B + rng.normal(size=B.shape) * cyl.noise[None]
-    bound = crlb(cyl, P, A).position_rms
-    start = P + rng.normal(size=P.shape) * 1e-3
-    rows = []
-    for name, lay in (("cylinder", cyl), ("dipole", dip)):
-        best = np.inf
-        for _ in range(3):  # the best of three timings, side by side
-            t0 = time.perf_counter()
-            sol = levenberg_marquardt(lay, field, start, A, max_iter=50)
-            best = min(best, time.perf_counter() - t0)
-        err = np.linalg.norm(sol.position - P, axis=1)
-        rms = np.sqrt(np.mean(err**2))
-        rows.append((name, rms, rms / np.sqrt(np.mean(bound**2)), best, int(sol.iterations.mean() * 10) / 10))
-    print(
-        f"\n(c) 5 × 5 mm cylinder, moment 0.1 A·m², 12–25 mm above the 4×5 board, {F} frames, exact field + "
-        f"{base.noise[0] * 1e6:.2f} µT noise"
-    )
-    for name, rms, ratio, secs, it in rows:
-        print(
-            f"  model = {name:<8}: RMS error {rms * 1e3:.4f} mm = {ratio:.2f}× the bound; solve {secs * 1e3:.0f} ms "
-            f"({it} iterations mean)"
-        )
-    print(f"  cost: cylinder solve / dipole solve = {rows[0][3] / rows[1][3]:.2f}× (goal ≤ 3×)")
-    print(f"  goal: cylinder ≤ 1.2× the bound: {'OK' if rows[0][2] <= 1.2 else 'MISSED'}")
+    """The close-range case is benchmarks/finite.py's accuracy run (its cost run times the solves)."""
+    import finite
+
+    print("\n(c) 5 × 5 mm cylinder (and a cuboid of its volume) 12–25 mm above the 4×5 board (benchmarks/finite.py)")
+    finite.accuracy(finite.layouts(), seed, 400)
 
 
 def main():

@@ -157,7 +157,10 @@ def test_cuboid_gradient_matches_finite_differences():
     np.testing.assert_array_equal(B, cuboid_field_local(pts, sides, J))
     h = 1e-7
     fd = np.stack(
-        [(cuboid_field_local(pts + h * e, sides, J) - cuboid_field_local(pts - h * e, sides, J)) / (2 * h) for e in np.eye(3)],
+        [
+            (cuboid_field_local(pts + h * e, sides, J) - cuboid_field_local(pts - h * e, sides, J)) / (2 * h)
+            for e in np.eye(3)
+        ],
         axis=-1,
     )
     scale = np.linalg.norm(G, axis=(1, 2))
@@ -177,7 +180,8 @@ def test_pose_jacobian_matches_finite_differences(model, dims):
     F = 6
     p = np.column_stack([rng.uniform(-0.02, 0.02, (F, 2)), rng.uniform(0.012, 0.03, F)])
     u = rng.normal(size=(F, 3))
-    u[0] = [0.01, 0.02, -1.0]  # near straight down; tangent-basis switch points are avoided (a cuboid's roll jumps there)
+    # frame 0 near straight down; tangent-basis switch points are avoided (a cuboid's roll jumps there)
+    u[0] = [0.01, 0.02, -1.0]
     u /= np.linalg.norm(u, axis=1, keepdims=True)
     m = rng.uniform(0.04, 0.06, F)
     sensors = np.column_stack([rng.uniform(-0.04, 0.04, (25, 2)), np.zeros(25)])

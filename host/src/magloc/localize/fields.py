@@ -115,15 +115,17 @@ def cel(kc, p, c, s, iterations: int = 12):
 
     Parameters
     ----------
-    kc, p : array_like (broadcast together)
+    kc, p : array_like (broadcast together; a ``p`` with extra leading axes is several integrals of
+        the same ``kc`` at the cost of one AGM)
         ``kc ≠ 0``; ``p`` may be ≤ 0 (Cauchy principal value) except exactly where ``p = 0`` and ``c = s``.
     c, s : array_like
         Broadcast against ``kc`` and ``p``; they may carry extra leading axes (several integrals of
         the same ``kc, p``): the integral is linear in ``(c, s)``, so the AGM terms are computed once
         for all of them.
     """
-    kc, p = np.broadcast_arrays(np.asarray(kc, dtype=float), np.asarray(p, dtype=float))
+    kc, p = np.asarray(kc, dtype=float), np.asarray(p, dtype=float)
     c, s = np.asarray(c, dtype=float), np.asarray(s, dtype=float)
+    # the AGM terms k, em depend on kc alone: they keep its shape, the rest broadcasts
     k = np.abs(kc)
     em = np.ones_like(k)
     pos = p > 0
@@ -145,7 +147,7 @@ def cel(kc, p, c, s, iterations: int = 12):
         ss = np.where(pos, s / pp_pos, ss_neg)
     # Bulirsch's first round uses kc itself, each later one the AGM's next term 2·sqrt(kk)
     kk, k_term = k, k
-    for n in range(iterations + 1):
+    for n in range(_rounds(float(k.min()) if k.size else 1.0, iterations)):
         if n:
             k = 2.0 * np.sqrt(kk)
             k_term = k * em
@@ -155,12 +157,22 @@ def cel(kc, p, c, s, iterations: int = 12):
         cc = cc + ss * inv_pp
         ss = 2.0 * (ss + f * (k_term * inv_pp))
         pp = k_term * inv_pp + pp
-        g = em
         em = k + em
-        # Bulirsch's stopping test: the AGM terms agree to sqrt(eps), so the next round is exact
-        if n and np.all(np.abs(g - k) <= 1.5e-8 * g):
-            break
     return 0.5 * np.pi * (ss + cc * em) / (em * (em + pp))
+
+
+def _rounds(k: float, iterations: int) -> int:
+    """Rounds of :func:`cel` for its smallest ``|kc|`` (the slowest to converge): Bulirsch's stopping test,
+    the AGM terms agree to sqrt(eps) so the next round is exact, run on that one number (the AGM terms
+    depend on ``kc`` alone; for every larger ``kc`` the extra rounds change nothing)."""
+    em, kk = 1.0 + k, k  # after the first round
+    for n in range(1, iterations + 1):
+        k = 2.0 * math.sqrt(kk)
+        kk = k * em
+        if abs(em - k) <= 1.5e-8 * em:
+            return n + 1
+        em = k + em
+    return iterations + 1
 
 
 def cylinder_field_local(rho, z, radius: float, half_length: float, polarization: float, *, gradient: bool = False):
@@ -202,19 +214,25 @@ def cylinder_field_local(rho, z, radius: float, half_length: float, polarization
     a, b = float(radius), float(half_length)
     rho = np.asarray(rho, dtype=float)
     z = np.asarray(z, dtype=float)
-    zeta = np.stack([z - b, z + b])  # both faces in one cel call each (half the Python overhead)
+    zeta = np.add.outer(np.array([-b, b]), z)  # both faces at once (half the Python overhead)
     z2 = zeta * zeta
     d_plus = z2 + (rho + a) ** 2
     d_minus = z2 + (a - rho) ** 2
     inv_sqrt = 1.0 / np.sqrt(d_plus)  # the α of the formula divided by a
     kc = np.sqrt(d_minus) * inv_sqrt
     gamma = (a - rho) / (a + rho)
-    c_z = cel(kc, gamma * gamma, 1.0, gamma)
-    if gradient:  # channels (c, s) = (1, −1): the radial field's integral; (0, 1): A1
-        lead = (2,) + (1,) * kc.ndim
-        c_rho, a1 = cel(kc, 1.0, _RHO_A1_C.reshape(lead), _RHO_A1_S.reshape(lead))
-    else:
-        c_rho = cel(kc, 1.0, 1.0, -1.0)
+    # one cel call for every integral: p = 1 (the radial field, and A1 for the gradient) and p = γ²
+    # (the axial field), as channels (c, s) over (p, faces, ...)
+    p = np.empty((2, 1) + rho.shape)
+    p[0] = 1.0
+    p[1] = gamma * gamma
+    s = np.empty((1 + gradient, 2, 1) + rho.shape)
+    s[0, 0], s[0, 1] = -1.0, gamma
+    if gradient:
+        s[1] = 1.0
+    c = _CHANNELS_C[: 1 + gradient].reshape((1 + gradient, 1, 1) + (1,) * rho.ndim)
+    out = cel(kc, p, c, s)
+    c_rho, c_z = out[0, 0], out[0, 1]
     scale = polarization / np.pi
     t_rho = inv_sqrt * c_rho
     t_z = zeta * inv_sqrt * c_z
@@ -222,24 +240,22 @@ def cylinder_field_local(rho, z, radius: float, half_length: float, polarization
     b_z = scale * a / (a + rho) * (t_z[1] - t_z[0])
     if not gradient:
         return b_rho, b_z
+    a1 = out[1, 0]
     e = c_rho + (1.0 + kc * kc) * a1  # E = cel(kc, 1, 1, kc²) = cel(kc, 1, 1, −1) + (1 + kc²) A1
-    with np.errstate(divide="ignore", invalid="ignore"):
-        a1_term = 4.0 * a * a1 / d_plus
-        e_term = 2.0 * a * e / d_minus
+    a1_term = 4.0 * a * a1 / d_plus
+    e_term = 2.0 * a * e / d_minus  # d_minus > 0 off the rim's edge circle
     l_z = inv_sqrt * (rho * a1_term + (a - rho) * e_term)
     l_rho = zeta * inv_sqrt * (e_term - a1_term)
     half = 0.5 * scale  # J / (2π)
     dbz_dz = half * (l_z[1] - l_z[0])
     dbrho_dz = half * (l_rho[1] - l_rho[0])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        # near the axis Bρ/ρ is a ratio of two vanishing numbers: take its limit there
-        brho_over_rho = np.where(rho > 1e-6 * a, b_rho / rho, -0.5 * dbz_dz)
+    # near the axis Bρ/ρ is a ratio of two vanishing numbers: take its limit there
+    off = rho > 1e-6 * a
+    brho_over_rho = np.where(off, b_rho / np.where(off, rho, 1.0), -0.5 * dbz_dz)
     return b_rho, b_z, dbz_dz, dbrho_dz, brho_over_rho
 
 
-# the two (c, s) channels of cel(kc, 1, c, s) for the gradient (reshaped to lead the (faces, ...) axes)
-_RHO_A1_C = np.array([1.0, 0.0])
-_RHO_A1_S = np.array([-1.0, 1.0])
+_CHANNELS_C = np.array([1.0, 0.0])  # c of cel's (c, s) channels: the fields' integrals, then A1 = cel(kc, 1, 0, 1)
 
 
 def _corner_terms(u, v, w, gradient):
@@ -265,21 +281,21 @@ def _corner_terms(u, v, w, gradient):
 
 
 def _cuboid_components(x, y, z, sides, polarization: float, gradient: bool):
-    """Cuboid field ``(bx, by, bz)`` at local ``x, y, z`` (...), and with ``gradient`` the gradient's
-    ``(xx, xy, xz, yy, yz, zz)``; T and T/m, each of shape (...)."""
+    """Cuboid field ``(bx, by, bz)`` at local ``x, y, z`` (all of one shape (...)), and with ``gradient``
+    the gradient's ``(xx, xy, xz, yy, yz, zz)``; T and T/m, each of shape (...)."""
     hx, hy, hz = (0.5 * float(s) for s in sides)
-    shape = np.broadcast_shapes(np.shape(x), np.shape(y), np.shape(z))
+    shape = np.shape(x)
     lead = (1,) * len(shape)
     # the 8 corners on three leading axes: faces z0 = ±hz (charge ±), then x0 = ±hx, y0 = ±hy; the
     # integral over a face runs x' ∈ [−hx, hx]: the corner (i, j) counts with sign (−1)^(i+j)
     h = np.array([1.0, -1.0])
-    u = (x + hx * h.reshape((1, 2, 1) + lead))
-    v = (y + hy * h.reshape((1, 1, 2) + lead))
-    w = (z - hz * h.reshape((2, 1, 1) + lead))
+    u = x + hx * h.reshape((1, 2, 1) + lead)
+    v = y + hy * h.reshape((1, 1, 2) + lead)
+    w = z - hz * h.reshape((2, 1, 1) + lead)
     sign = (h[:, None, None] * h[None, :, None] * h[None, None, :]).ravel()
-    terms = _corner_terms(u, v, w, gradient)
-    k = polarization / (4.0 * np.pi)
-    total = [k * np.tensordot(sign, np.broadcast_to(t, (2, 2, 2) + shape).reshape((8,) + shape), axes=1) for t in terms]
+    sign *= polarization / (4.0 * np.pi)
+    # each term is (2, 2, 2, ...): its signed sum over the corners is one matrix-vector product
+    total = [(sign @ t.reshape(8, -1)).reshape(shape) for t in _corner_terms(u, v, w, gradient)]
     if not gradient:
         return total
     bx, by, bz, xx, xy, xz, yy, yz = total
@@ -392,7 +408,7 @@ def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment):
     return B, cols[..., :3], du, cols[..., 5]
 
 
-def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_moment: bool):
+def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_moment: bool, basis=None):
     """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for a finite magnet, all exact.
 
     The columns are those of :func:`magloc.localize.pose.pose_columns` (must match its order):
@@ -405,15 +421,19 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     cuboid also by the roll ``κ u`` the tangent basis makes meanwhile (its own x axis is ``e1``; a
     cylinder does not see the roll). Everything is assembled from per-sensor scalars in the magnet's
     axes, never from 3×3 products: a cylinder solve so costs about 1.2× a dipole solve
-    (``benchmarks/finite.py``).
+    (``benchmarks/finite.py``). ``basis``: ``tangent_basis(axis)`` when the caller has it.
     """
+    from magloc.localize.pose import tangent_basis
+
     r, u, scale = _offsets(spec, sensor_pos, magnet_pos, axis, moment)
     n = 5 + int(fit_moment)
     cols = np.empty(r.shape + (n,))
+    e1, e2 = tangent_basis(u) if basis is None else basis
+    e1, e2 = e1[..., None, :], e2[..., None, :]
     if spec.model == "cylinder":
-        B = _cylinder_columns(spec, r, u, cols)
+        B = _cylinder_columns(spec, r, u, e1, e2, cols)
     else:
-        B = _cuboid_columns(spec, r, u, cols)
+        B = _cuboid_columns(spec, r, u, e1, e2, cols)
     B *= scale
     cols[..., :5] *= scale[..., None]
     if fit_moment:
@@ -421,11 +441,9 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     return B, cols
 
 
-def _cylinder_columns(spec, r, u, cols):
-    """Unit-moment-scale field of a cylinder; fills ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
-    from magloc.localize.pose import tangent_basis
-
-    e1, e2 = (e[..., None, :] for e in tangent_basis(u))
+def _cylinder_columns(spec, r, u, e1, e2, cols):
+    """Unit-moment-scale field of a cylinder with tangent basis ``e1, e2`` (..., 1, 3); fills
+    ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
     uu = u[..., None, :]
     z, rho, unit_rho = _cylinder_coordinates(r, uu)
     a, b = spec.dimensions[0] / 2, spec.dimensions[1] / 2
@@ -448,9 +466,10 @@ def _cylinder_columns(spec, r, u, cols):
     return B
 
 
-def _cuboid_columns(spec, r, u, cols):
-    """Unit-moment-scale field of a cuboid; fills ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
-    e1, e2, uu = _cuboid_axes(u)
+def _cuboid_columns(spec, r, u, e1, e2, cols):
+    """Unit-moment-scale field of a cuboid whose own x, y axes are ``e1, e2`` (..., 1, 3); fills
+    ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
+    uu = u[..., None, :]
     lx, ly, lz = _dot(r, e1), _dot(r, e2), _dot(r, uu)
     bx, by, bz, xx, xy, xz, yy, yz, zz = _cuboid_components(lx, ly, lz, spec.dimensions, spec.polarization, True)
     g = ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))

@@ -3,15 +3,17 @@
 :func:`magloc.localize.solver.levenberg_marquardt` is written for batches, and for a single frame its array
 bookkeeping costs more than the arithmetic. This is the model for the same algorithm run with scalar
 bookkeeping (:func:`magloc.localize.lm.iterate_one`), specialized to one frame and the unknowns
-``x, y, z, t1, t2``, with the dipole Jacobian written out for (S, 3) arrays. The solver dispatches
-here for single frames without optional unknowns; tests/localize/test_tracklm.py checks that both
-give the same fit. SI units: m, T, A·m², rad.
+``x, y, z, t1, t2``, with the dipole Jacobian written out for (S, 3) arrays (a finite magnet takes its
+exact columns from :func:`magloc.localize.fields.pose_jacobian`). The solver dispatches here for
+single frames without optional unknowns; tests/localize/test_tracklm.py checks that both give the
+same fit. SI units: m, T, A·m², rad.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from magloc.localize.fields import pose_jacobian
 from magloc.localize.lm import Stopping, iterate_one, whiten
 from magloc.localize.model import _K
 
@@ -100,15 +102,38 @@ def lm_single_joint(layout, field, position, axis, moments, valid=None, stop: St
         return _lm_single(layout, field, position, axis, moments, valid, stop)
 
 
+def _finite_model(spec, s, rot, p, u, moment, w):
+    """:func:`_model` for a finite magnet ``spec`` of ``moment`` A·m² (exact field and columns)."""
+    basis = _basis(u)
+    B, J = pose_jacobian(spec, s, p, u, moment, False, basis=basis)
+    if rot is not None:
+        B = np.einsum("sij,sj->si", rot, B)
+        J = np.einsum("sij,sjk->sik", rot, J)
+    return (B * w).reshape(-1), (J * w[:, :, None]).reshape(-1, 5), basis
+
+
+def _summed(parts):
+    """Summed weighted prediction (3S,), Jacobian (3S, 5K) and the K tangent bases of K magnets' parts."""
+    pred = parts[0][0] if len(parts) == 1 else sum(b for b, _, _ in parts)
+    cols = parts[0][1] if len(parts) == 1 else np.concatenate([j for _, j, _ in parts], axis=1)
+    return pred, cols, [e for _, _, e in parts]
+
+
 def weighted_dipoles(s, rot, P, U, KM, w):
-    """Summed weighted prediction (3S,), Jacobian (3S, 5K) and the K tangent bases."""
-    pred, cols, bases = 0.0, [], []
-    for k in range(len(KM)):
-        b, j, e = _model(s, rot, P[k], U[k], KM[k], w)
-        pred = pred + b
-        cols.append(j)
-        bases.append(e)
-    return pred, (cols[0] if len(cols) == 1 else np.concatenate(cols, axis=1)), bases
+    """Summed weighted prediction (3S,), Jacobian (3S, 5K) and the K tangent bases (``KM`` = μ0 m/4π)."""
+    return _summed([_model(s, rot, P[k], U[k], KM[k], w) for k in range(len(KM))])
+
+
+def _weighted_magnets(layout, s, rot, P, U, moments, w):
+    """:func:`weighted_dipoles` for the layout's magnets, each with its own field model."""
+    return _summed(
+        [
+            _model(s, rot, P[k], U[k], _K * m, w)
+            if spec.model == "dipole"
+            else _finite_model(spec, s, rot, P[k], U[k], m, w)
+            for k, (spec, m) in enumerate(zip(layout.magnets, moments))
+        ]
+    )
 
 
 def _lm_single(layout, field, position, axis, moment, valid, stop):
@@ -126,11 +151,11 @@ def _lm_single(layout, field, position, axis, moment, valid, stop):
     p = np.array(position, float).reshape(K, 3)
     u = np.array(axis, float).reshape(K, 3)
     u /= np.sqrt((u * u).sum(axis=1))[:, None]
-    km = [_K * float(m) for m in mom]
+    moments = [float(m) for m in mom]
     n = 5 * K
 
     def evaluate(x):
-        pred, J, bases = weighted_dipoles(s, rot, x[0], x[1], km, w)
+        pred, J, bases = _weighted_magnets(layout, s, rot, x[0], x[1], moments, w)
         return meas_w - pred, J, bases
 
     run = iterate_one(evaluate, _retract, (p, u), -2 if n_valid < n else 0, stop)

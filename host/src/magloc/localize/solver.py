@@ -312,7 +312,7 @@ def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Sol
     F, S = field.shape[:2]
     if S != layout.n_sensors:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
-    if F == 1 and unknowns.n == 5 and o.background is None and layout.magnet_model == "dipole":
+    if F == 1 and unknowns.n == 5 and o.background is None:
         return _single_frame(layout, field, position, axis, o)
     p = start_params((F,), position, axis, layout.moment if o.moment is None else o.moment, o.background, unknowns)
     w, meas_w = whiten(layout.noise, field, o.valid)  # a NaN component never enters the fit
