@@ -154,9 +154,10 @@ def cel(kc, p, c, s, iterations: int = 12):
             kk = k_term
         f = cc
         inv_pp = 1.0 / pp
+        g = k_term * inv_pp
         cc = cc + ss * inv_pp
-        ss = 2.0 * (ss + f * (k_term * inv_pp))
-        pp = k_term * inv_pp + pp
+        ss = 2.0 * (ss + f * g)
+        pp = g + pp
         em = k + em
     return 0.5 * np.pi * (ss + cc * em) / (em * (em + pp))
 
