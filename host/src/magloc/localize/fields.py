@@ -22,9 +22,11 @@ with ``u, v, w`` the offsets from a face corner and ``R = sqrt(u² + v² + w²)`
 symmetric about its axis; its own x axis is fixed by :func:`magloc.localize.pose.tangent_basis` of the
 axis (5-DOF tracking cannot see the roll), so use a square cross-section when tracking a cuboid.
 
-Cost (``benchmarks/calibration.py`` prints it): one cylinder field evaluation is about 6× a dipole's,
-a cuboid's about 8×. The solver keeps the dipole's analytic derivatives for the step (see
-:func:`magnet_jacobian`), so a solve costs about the field ratio of one evaluation per iteration.
+Derivatives (:func:`pose_jacobian`) are exact and analytic too. The cylinder's ``∂B/∂z`` is the field of
+two current loops at its end faces (a cylinder is a stack of loops), in elliptic integrals of the same
+modulus, so one AGM run gives the field and its gradient (:func:`cylinder_field_local`); the cuboid's
+gradient is the derivative of the corner terms. A solve with either costs 1.2–2× a dipole solve
+(``benchmarks/finite.py`` prints it).
 """
 
 from __future__ import annotations
@@ -421,8 +423,8 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     Moving ``u`` along ``e1`` turns the magnet by ``ω = u × e1 = e2``, along ``e2`` by ``−e1``; for the
     cuboid also by the roll ``κ u`` the tangent basis makes meanwhile (its own x axis is ``e1``; a
     cylinder does not see the roll). Everything is assembled from per-sensor scalars in the magnet's
-    axes, never from 3×3 products: a cylinder solve so costs about 1.2× a dipole solve
-    (``benchmarks/finite.py``). ``basis``: ``tangent_basis(axis)`` when the caller has it.
+    axes, never from 3×3 products (a batched cylinder solve costs about 1.3× a dipole solve,
+    ``benchmarks/finite.py``). ``basis``: ``tangent_basis(axis)`` when the caller has it.
     """
     from magloc.localize.pose import tangent_basis
 

@@ -220,7 +220,7 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     unknowns : Unknowns
     magnet : MagnetSpec or None
         Field model (``None``: point dipole); every model's derivatives are analytic
-        (:func:`magloc.localize.fields.magnet_jacobian`).
+        (:func:`magloc.localize.fields.pose_jacobian` for the finite ones).
 
     Returns
     -------
