@@ -32,7 +32,8 @@ browser:
 	  else echo "make: /usr/bin/chromium missing (apt-get install chromium): the browser tests will skip"; fi; \
 	fi
 
-# Rebuild the committed three.js bundle from host/web/package-lock.json (needs node + npm).
+# Rebuild the committed three.js bundle from host/web/package-lock.json (needs node + npm): minified,
+# template literals lowered to strings (host/web/build.mjs), byte-identical from the same lockfile.
 view-bundle:
 	cd host/web && npm ci --no-audit --no-fund && npm run build
 
