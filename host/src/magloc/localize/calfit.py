@@ -32,6 +32,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.fields import magnet_jacobian
 from magloc.localize.frames import ToolFrame, kabsch, rotvec_matrix
+from magloc.localize.lm import Damping, floored_diagonal
 from magloc.localize.model import to_sensor_frame
 
 __all__ = ["TERMS", "Known", "Plan", "fit_terms"]
@@ -450,6 +451,7 @@ def fit_terms(
     return FitResult(st, plan, x, np.where(ok, raw - pred, np.nan), ok, sigma, cov, names, nfev, before)
 
 
+_DAMPING = Damping(floor=1e-9)
 _F_SCALE = 3.0  # soft-L1 scale, in noise standard deviations
 _PROGRESS_MIN_SIZE = 15000  # readings (F·S·3) from which a fit reports its iterations (a few seconds)
 
@@ -466,14 +468,18 @@ def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7
     """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement).
 
     The normal matrix's background block is block-diagonal (one 3×3 block per frame and sensor group),
-    so each step solves a dense system in the per-sensor and global terms only.
+    so each step solves a dense system in the per-sensor and global terms only. The damping and its
+    scaling are the pose fits' (:mod:`magloc.localize.lm`, with a higher floor, :data:`_DAMPING`);
+    the loop is its own: one sparse Jacobian per accepted point, not per trial (it costs far more than
+    the residual here), the robust weights renewed at each accepted point, and ``max_iter`` counting
+    accepted steps.
     """
     plan = prob.plan
     nb = plan.blocks.get("background", (plan.n, plan.n, None))
     b0, b1 = nb[0], nb[1]
     r = prob.residual(x)
     cost, wts = _robust(r, robust)
-    lam, nfev = 1e-3, 1
+    lam, nfev = _DAMPING.initial, 1
     for it in range(max_iter):
         J = prob.jacobian(x)
         sw = np.sqrt(wts)
@@ -488,12 +494,12 @@ def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7
             cost_t, wts_t = _robust(r_t, robust)
             if np.isfinite(cost_t) and cost_t <= cost:
                 break
-            lam *= 4.0
-            if lam > 1e10:
+            lam *= _DAMPING.up
+            if lam > _DAMPING.ceiling:
                 return x, nfev
         done = cost - cost_t <= ftol * cost
         x, r, cost, wts = x_t, r_t, cost_t, wts_t
-        lam = max(lam / 3.0, 1e-9)
+        lam = max(lam / _DAMPING.down, _DAMPING.floor)
         if log and it % 5 == 4 and prob.raw.size >= _PROGRESS_MIN_SIZE:
             log(f"iteration {it + 1}: cost {cost:.6g}")
         if done:
@@ -504,9 +510,7 @@ def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7
 def _schur_step(N, g, lam, b0, b1):
     """Solve ``(N + λ diag N) δ = −g`` eliminating the columns ``b0:b1`` (3×3 diagonal blocks)."""
     n = N.shape[0]
-    d = N.diagonal()
-    d = np.maximum(d, 1e-12 * d.max() + 1e-300)
-    Nd = N + sp.diags(lam * d)
+    Nd = N + sp.diags(lam * floored_diagonal(N.diagonal()))
     ridx = np.r_[0:b0, b1:n]
     if b1 == b0:
         return np.linalg.solve(Nd.toarray(), -g)
