@@ -23,7 +23,7 @@ nothing else tells them apart without a prior (equal moments: by increasing x). 
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -36,7 +36,7 @@ from magloc.localize.lm_single import lm_single_joint
 from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 from magloc.localize.pose import Unknowns, positive_moments, retract, start_params
-from magloc.localize.solver import TERMINATION_MESSAGES, FitOptions, cold_solve, levenberg_marquardt
+from magloc.localize.solver import TERMINATION_MESSAGES, FitOptions, Fits, cold_solve, levenberg_marquardt
 
 __all__ = [
     "ILL_CONDITIONED",
@@ -56,8 +56,9 @@ JOINT_MESSAGES[NO_MAGNET] = "No magnet: a magnet of the fit explains nothing abo
 
 
 @dataclass(frozen=True, eq=False)
-class JointSolution:
-    """Joint fits of F frames with K magnets. SI units (m, A·m², T, rad).
+class JointSolution(Fits):
+    """Joint fits of F frames with K magnets (the fields of :class:`magloc.localize.solver.Fits` and
+    two more). SI units (m, A·m², T, rad).
 
     Attributes
     ----------
@@ -67,57 +68,27 @@ class JointSolution:
         Zeros when not estimated.
     covariance : ndarray, shape (F, N, N)
         Joint, in the order of ``names``; NaN when the fit failed.
-    inflation : ndarray, shape (F, K)
-        Joint position RMS uncertainty of each magnet over its value with the other magnets' poses
-        known (1 when K = 1); large means the magnets are too close to tell apart.
     residual_rms, chi2 : ndarray, shape (F,)
         T; weighted residual sum of squares.
     dof, iterations, status : ndarray of int, shape (F,)
         Valid components − N; LM iterations; key of :data:`JOINT_MESSAGES` (> 0 converged).
     names : tuple of str
+    inflation : ndarray, shape (F, K)
+        Joint position RMS uncertainty of each magnet over its value with the other magnets' poses
+        known (1 when K = 1); large means the magnets are too close to tell apart.
     labels : tuple of str
         The magnets' labels (``Layout.magnet_labels``).
     """
 
-    position: np.ndarray
-    axis: np.ndarray
-    moment: np.ndarray
-    background: np.ndarray
-    covariance: np.ndarray
     inflation: np.ndarray
-    residual_rms: np.ndarray
-    chi2: np.ndarray
-    dof: np.ndarray
-    iterations: np.ndarray
-    status: np.ndarray
-    names: tuple
     labels: tuple
 
-    _FIELDS = (
-        "position",
-        "axis",
-        "moment",
-        "background",
-        "covariance",
-        "inflation",
-        "residual_rms",
-        "chi2",
-        "dof",
-        "iterations",
-        "status",
-    )
-
-    def __len__(self) -> int:
-        return int(self.status.shape[0])
+    _META = ("names", "labels")
+    _MESSAGES = JOINT_MESSAGES
 
     @property
     def n_magnets(self) -> int:
         return int(self.position.shape[1])
-
-    @property
-    def converged(self) -> np.ndarray:
-        """(F,) bool: converged and separable."""
-        return self.status > 0
 
     def block(self, k: int) -> np.ndarray:
         """(F, b, b) covariance of magnet ``k``'s pose block."""
@@ -139,10 +110,6 @@ class JointSolution:
         """(F, K) 1σ RMS axis-angle uncertainty per magnet, rad."""
         return np.stack([np.sqrt(self.block(k)[:, 3, 3] + self.block(k)[:, 4, 4]) for k in range(self.n_magnets)], 1)
 
-    def take(self, idx) -> JointSolution:
-        """Frames ``idx`` (array index)."""
-        return JointSolution(names=self.names, labels=self.labels, **{f: getattr(self, f)[idx] for f in self._FIELDS})
-
     def permuted(self, perm) -> JointSolution:
         """Magnets reordered per frame: new magnet k of frame f is old ``perm[f, k]`` (F, K)."""
         perm = np.asarray(perm, int)
@@ -154,18 +121,14 @@ class JointSolution:
             [cols, np.broadcast_to(np.arange(K * b, len(self.names)), (F, len(self.names) - K * b))], 1
         )
         cov = self.covariance[rows[:, :, None], cols[:, :, None], cols[:, None, :]]
-        kw = {f: getattr(self, f) for f in self._FIELDS}
-        kw.update(
+        return replace(
+            self,
             position=self.position[rows, perm],
             axis=self.axis[rows, perm],
             moment=self.moment[rows, perm],
             inflation=self.inflation[rows, perm],
             covariance=cov,
         )
-        return JointSolution(names=self.names, labels=self.labels, **kw)
-
-    def message(self, i: int) -> str:
-        return JOINT_MESSAGES[int(self.status[i])]
 
     def magnet_solution(self, k: int):
         """Magnet ``k`` as a single-magnet :class:`magloc.localize.solver.Solution` (its covariance block;
@@ -186,12 +149,6 @@ class JointSolution:
             status=self.status,
             names=tuple(n.split(".", 1)[1] for n in self.names[:per]),
         )
-
-    @staticmethod
-    def concatenate(parts) -> JointSolution:
-        parts = list(parts)
-        kw = {f: np.concatenate([getattr(p, f) for p in parts]) for f in JointSolution._FIELDS}
-        return JointSolution(names=parts[0].names, labels=parts[0].labels, **kw)
 
 
 def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = None) -> int:
@@ -656,6 +613,4 @@ def accept_joint(sol: JointSolution, layout: Layout, field, valid=None, *, visib
     status[no_magnet], status[outside], status[bad] = NO_MAGNET, OUTSIDE, BAD_FIT
     if np.array_equal(status, sol.status):
         return sol
-    kw = {f: getattr(sol, f) for f in JointSolution._FIELDS}
-    kw["status"] = status
-    return JointSolution(names=sol.names, labels=sol.labels, **kw)
+    return replace(sol, status=status)

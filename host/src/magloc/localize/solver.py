@@ -14,7 +14,7 @@ Cramér-Rao covariance at the estimate for the stated sensor noise (not rescaled
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -29,6 +29,7 @@ from magloc.localize.pose import Unknowns, positive_moments, predict_and_jacobia
 __all__ = [
     "TERMINATION_MESSAGES",
     "FitOptions",
+    "Fits",
     "FrameResult",
     "Solution",
     "Tracker",
@@ -107,21 +108,6 @@ class FrameResult:
         return TERMINATION_MESSAGES[self.status]
 
 
-# The per-frame array fields of Solution (leading axis F), for joining and indexing solutions.
-_PER_FRAME = (
-    "position",
-    "axis",
-    "moment",
-    "background",
-    "covariance",
-    "residual_rms",
-    "chi2",
-    "dof",
-    "iterations",
-    "status",
-)
-
-
 def _sqrt_variance(var) -> np.ndarray:
     """√ of summed variances; NaN where they are negative: the inverse of a nearly singular JᵀJ can
     come out with a negative diagonal in floating point (seen with noise 9× the stated), and that is
@@ -131,12 +117,10 @@ def _sqrt_variance(var) -> np.ndarray:
 
 
 @dataclass(frozen=True, eq=False)
-class Solution:
-    """Fits of a batch of F frames; index it (``sol[i]``) for a :class:`FrameResult`.
-
-    Attributes have the shapes of :class:`FrameResult` with a leading ``F`` axis; ``names`` lists the
-    parameters behind the covariance's last two axes.
-    """
+class Fits:
+    """What every batch of F fits holds (:class:`Solution`, :class:`magloc.localize.joint.JointSolution`):
+    per-frame arrays with a leading ``F`` axis, and ``names``, the parameters behind the covariance's
+    last two axes. Subclasses add fields; ``_META`` names those that are not per frame."""
 
     position: np.ndarray
     axis: np.ndarray
@@ -150,13 +134,48 @@ class Solution:
     status: np.ndarray
     names: tuple
 
+    _META = ("names",)
+    _MESSAGES = TERMINATION_MESSAGES
+
     def __len__(self) -> int:
         return int(self.status.shape[0])
 
+    @classmethod
+    def _per_frame(cls) -> tuple:
+        return tuple(f.name for f in fields(cls) if f.name not in cls._META)
+
     @property
     def converged(self) -> np.ndarray:
-        """Boolean (F,): a termination test was met."""
+        """Boolean (F,): a termination test was met (and, for K magnets, they are separable)."""
         return self.status > 0
+
+    @property
+    def reduced_chi2(self) -> np.ndarray:
+        """(F,) ``chi2 / dof`` (≈ 1 when the model and the stated noise fit the data)."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return self.chi2 / self.dof
+
+    def message(self, i: int) -> str:
+        """Termination message of frame ``i``."""
+        return self._MESSAGES[int(self.status[i])]
+
+    def take(self, idx):
+        """Frames ``idx`` (an array index)."""
+        return replace(self, **{f: getattr(self, f)[idx] for f in self._per_frame()})
+
+    @classmethod
+    def concatenate(cls, parts):
+        """Join fits of consecutive frame ranges."""
+        parts = list(parts)
+        return replace(parts[0], **{f: np.concatenate([getattr(p, f) for p in parts]) for f in cls._per_frame()})
+
+
+@dataclass(frozen=True, eq=False)
+class Solution(Fits):
+    """Fits of a batch of F frames with one magnet; index it (``sol[i]``) for a :class:`FrameResult`.
+
+    Attributes have the shapes of :class:`FrameResult` with a leading ``F`` axis (see :class:`Fits`).
+    """
 
     @property
     def sigma_position(self) -> np.ndarray:
@@ -167,16 +186,6 @@ class Solution:
     def sigma_angle(self) -> np.ndarray:
         """(F,) 1σ RMS axis-angle uncertainty, rad (NaN where the covariance is not positive)."""
         return _sqrt_variance(self.covariance[:, 3, 3] + self.covariance[:, 4, 4])
-
-    @property
-    def reduced_chi2(self) -> np.ndarray:
-        """(F,) ``chi2 / dof`` (≈ 1 when the model and the stated noise fit the data)."""
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return self.chi2 / self.dof
-
-    def message(self, i: int) -> str:
-        """Termination message of frame ``i``."""
-        return TERMINATION_MESSAGES[int(self.status[i])]
 
     def __getitem__(self, i: int) -> FrameResult:
         return FrameResult(
@@ -193,13 +202,6 @@ class Solution:
             iterations=int(self.iterations[i]),
             status=int(self.status[i]),
         )
-
-    @staticmethod
-    def concatenate(parts) -> Solution:
-        """Join solutions of consecutive frame ranges."""
-        parts = list(parts)
-        kw = {f: np.concatenate([getattr(p, f) for p in parts]) for f in _PER_FRAME}
-        return Solution(names=parts[0].names, **kw)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -331,12 +333,7 @@ def _select(sol: Solution, F: int, K: int) -> Solution:
     fallback = np.where(np.isfinite(sol.chi2), sol.chi2, np.inf).reshape(F, K)
     key = np.where(np.isinf(key).all(axis=1, keepdims=True), fallback, key)
     pick = np.arange(F) * K + np.argmin(key, axis=1)
-    return _take(sol, pick)
-
-
-def _take(sol: Solution, idx) -> Solution:
-    kw = {f: getattr(sol, f)[idx] for f in _PER_FRAME}
-    return Solution(names=sol.names, **kw)
+    return sol.take(pick)
 
 
 def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solution:
