@@ -34,6 +34,7 @@ from magloc.cli import main as magloc  # noqa: E402
 from magloc.layout import Layout, dump_layout, load_layout  # noqa: E402
 from magloc.localize.crlb import crlb  # noqa: E402
 from magloc.samples import read_poses, read_truth  # noqa: E402
+from magloc.sim.simulate import ErrorSizes  # noqa: E402
 from magloc.sim.tracked import SetupErrors, simulate_tracked  # noqa: E402
 
 GRID = Path(__file__).resolve().parents[1] / "host" / "src" / "magloc" / "data" / "grid4x5.toml"
@@ -168,18 +169,20 @@ def case_a(tmp, seed):
     errors = SetupErrors.random(
         41,
         rng,
-        registration_deg=0.3,
-        registration_mm=7.0,
-        along_mm=7.7,
-        across_mm=1.5,
-        tilt_deg=1.0,
-        misalignment_deg=1.5,
-        gain=0.02,
-        cross_axis=0.005,
-        offset_ut=1.0,
-        position_mm=0.3,
-        moment=0.03,
-        drift_ut=0.2,
+        ErrorSizes(
+            registration_deg=0.3,
+            registration_mm=7.0,
+            along_mm=7.7,
+            across_mm=1.5,
+            tilt_deg=1.0,
+            misalignment_deg=1.5,
+            gain=0.02,
+            cross_axis=0.005,
+            offset_ut=1.0,
+            position_mm=0.3,
+            moment=0.03,
+            drift_ut=0.2,
+        ),
     )
     s = tracked_case(tmp, "a", layout, P, A, errors, rng, "auto", "median ≤ 1.0 mm, p90 ≤ 5 mm, ≤ 5 gross of 324")
     everything = "offset,affine,positions,moment,tilt,registration,tool,background"
@@ -216,14 +219,16 @@ def case_b(tmp, seed):
     errors = SetupErrors.random(
         layout.n_sensors,
         rng,
-        registration_deg=1.5,
-        registration_mm=15.0,
-        along_mm=6.0,
-        misalignment_deg=1.5,
-        gain=0.02,
-        offset_ut=2.0,
-        moment=0.05,
-        drift_ut=0.3,
+        ErrorSizes(
+            registration_deg=1.5,
+            registration_mm=15.0,
+            along_mm=6.0,
+            misalignment_deg=1.5,
+            gain=0.02,
+            offset_ut=2.0,
+            moment=0.05,
+            drift_ut=0.3,
+        ),
     )
     s = tracked_case(
         tmp,

@@ -19,6 +19,7 @@ from magloc.localize.calibration import (
 from magloc.localize.frames import ToolFrame, kabsch, matrix_rotvec, rotvec_matrix
 from magloc.localize.solver import levenberg_marquardt
 from magloc.samples import read_poses, write_samples, write_truth
+from magloc.sim.simulate import ErrorSizes
 from magloc.sim.tracked import SetupErrors, simulate_tracked
 
 
@@ -45,16 +46,18 @@ def tracked():
     err = SetupErrors.random(
         20,
         rng,
-        registration_deg=1.5,
-        registration_mm=15,
-        along_mm=6,
-        across_mm=1.5,
-        tilt_deg=1.0,
-        misalignment_deg=1.5,
-        gain=0.02,
-        offset_ut=2,
-        moment=0.05,
-        drift_ut=0.3,
+        ErrorSizes(
+            registration_deg=1.5,
+            registration_mm=15,
+            along_mm=6,
+            across_mm=1.5,
+            tilt_deg=1.0,
+            misalignment_deg=1.5,
+            gain=0.02,
+            offset_ut=2,
+            moment=0.05,
+            drift_ut=0.3,
+        ),
     )
     rec = simulate_tracked(lay, P, A, err, rng)
     return lay, rec, err
@@ -107,7 +110,7 @@ def test_positions_recovered_without_registration():
     rng = np.random.default_rng(3)
     lay = Layout.grid(4, 5, 0.030, moment=6.5e-3, noise=0.1e-6)
     P, A = _poses(rng, 300, z=(0.012, 0.03))
-    err = SetupErrors.random(20, rng, position_mm=0.3, offset_ut=1)
+    err = SetupErrors.random(20, rng, ErrorSizes(position_mm=0.3, offset_ut=1))
     rec = simulate_tracked(lay, P, A, err, rng)
     cal = fit_calibration(lay, rec.field, rec.point, rec.axis, terms=("offset", "positions"))
     z = _within(cal.position_correction, err.position, cal.sigma["position_correction"], k=5.0)
@@ -169,7 +172,7 @@ def test_undeterminable_terms_refused_by_name():
     lay = Layout.grid(4, 5, 0.030, moment=6.5e-3)
     P, A = _poses(rng, 40)
     A[:] = [0.0, 0.0, -1.0]  # the axis never changes: the tool offset along it is the registration's z
-    rec = simulate_tracked(lay, P, A, SetupErrors.random(20, rng, along_mm=5), rng)
+    rec = simulate_tracked(lay, P, A, SetupErrors.random(20, rng, ErrorSizes(along_mm=5)), rng)
     with pytest.raises(LocalizationError, match="cannot determine|too poorly"):
         fit_calibration(lay, rec.field, rec.point, rec.axis, terms=("offset", "registration", "tool"))
     with pytest.raises(LocalizationError, match="give only"):

@@ -6,7 +6,7 @@ import pytest
 magpy = pytest.importorskip("magpylib")
 
 from magloc.layout import Layout  # noqa: E402
-from magloc.sim import Cylinder, PointDipole, SensorErrors, paths, sensor_fields, static  # noqa: E402
+from magloc.sim import Cylinder, ErrorSizes, PointDipole, SensorErrors, paths, sensor_fields, static  # noqa: E402
 
 
 def _poses(n, rng):
@@ -68,14 +68,28 @@ def test_cylinder_converges_to_dipole_far_away():
 def test_sensor_fields_applies_rotation_gain_offset_and_earth():
     layout = Layout.grid(2, 2, 0.02)
     rng = np.random.default_rng(2)
-    rot = SensorErrors.random(4, rng, angle=0.05).rotation
+    rot = SensorErrors.random(4, rng, ErrorSizes(misalignment_deg=5.0)).rotation
     lay_r = layout.replace(rotations=rot)
     path = static([0.003, -0.002, 0.03], (0.0, 0.6, 0.8), n=3)
     earth = np.array([1e-6, 2e-6, -40e-6])
     plain = sensor_fields(layout, path, earth=earth)
     got = sensor_fields(lay_r, path, earth=earth)
     np.testing.assert_allclose(got, np.einsum("sij,tsj->tsi", rot, plain), rtol=1e-12, atol=1e-20)
-    err = SensorErrors.random(4, rng, offset=1e-6, gain=0.01, position=1e-4)
+    err = SensorErrors.random(4, rng, ErrorSizes(offset_ut=1.0, gain=0.01, position_mm=0.1))
     got = sensor_fields(layout, path, errors=err)
     moved = layout.replace(positions=layout.positions + err.position)
     np.testing.assert_allclose(got, sensor_fields(moved, path) * err.gain + err.offset, rtol=1e-12)
+
+
+def test_both_error_models_draw_the_stated_mounting_angle():
+    """--tilt is the RMS of each sensor's mounting rotation angle in the plain and the tracked set-up
+    alike (the plain one drew it per rotation-vector component, √3 larger)."""
+    from magloc.localize.frames import matrix_rotvec
+    from magloc.sim.tracked import SetupErrors
+
+    sizes = ErrorSizes(misalignment_deg=2.0)
+    plain = SensorErrors.random(4000, np.random.default_rng(1), sizes).rotation
+    tracked = SetupErrors.random(4000, np.random.default_rng(2), sizes).matrix
+    for rot in (plain, tracked):
+        angle = np.degrees(np.linalg.norm(matrix_rotvec(rot), axis=-1))
+        assert np.sqrt(np.mean(angle**2)) == pytest.approx(2.0, rel=0.04)

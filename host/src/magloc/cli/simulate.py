@@ -60,7 +60,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--offset", type=float, default=0.0, help="per-sensor offset errors, µT RMS")
     parser.add_argument("--gain-error", type=float, default=0.0, help="per-sensor gain errors, relative RMS")
     parser.add_argument("--placement", type=float, default=0.0, help="per-sensor placement errors, mm RMS")
-    parser.add_argument("--tilt", type=float, default=0.0, help="per-sensor mounting errors, degrees RMS")
+    parser.add_argument(
+        "--tilt", type=float, default=0.0, help="per-sensor mounting rotation errors, degrees RMS of the angle"
+    )
     g = parser.add_argument_group(
         "a tracked set-up (any of these: each sensor's layout noise, Gaussian, no MLX90393 model; the truth is the "
         "reference's tracked point and axis in its frame)"
@@ -134,14 +136,8 @@ def run(args) -> int:
         earth = _vec3(args.earth, "earth") * 1e-6
     errors = None
     if any((args.offset, args.gain_error, args.placement, args.tilt)):
-        errors = SensorErrors.random(
-            layout.n_sensors,
-            np.random.default_rng(np.random.SeedSequence([args.seed, 2])),
-            offset=args.offset * 1e-6,
-            gain=args.gain_error,
-            position=args.placement * 1e-3,
-            angle=np.radians(args.tilt),
-        )
+        rng = np.random.default_rng(np.random.SeedSequence([args.seed, 2]))
+        errors = SensorErrors.random(layout.n_sensors, rng, _error_sizes(args))
     seed = None if args.noiseless else int(np.random.SeedSequence([args.seed, 3]).generate_state(1)[0])
     sim = simulate(layout, path, args.magnet, config=config, window=window, errors=errors, earth=earth, seed=seed)
     write_simulation(sim, layout, args.out, args.truth)
@@ -160,29 +156,34 @@ def _tracked(args) -> bool:
     return args.layout_noise or any(getattr(args, k) for k in keys)
 
 
-def _run_tracked(args, layout, path) -> int:
-    """The tracked set-up of :mod:`magloc.sim.tracked`: samples and the reference's truth."""
-    from magloc import samples
-    from magloc.sim.tracked import SetupErrors, simulate_tracked
+def _error_sizes(args):
+    """The error options of both set-ups (plain and tracked), as one :class:`magloc.sim.ErrorSizes`."""
+    from magloc.sim import ErrorSizes
 
     reg = (0.0, 0.0) if args.registration is None else floats(args.registration, 2, "--registration", "DEG,MM")
-    rng = np.random.default_rng(np.random.SeedSequence([args.seed, 2]))
-    errors = SetupErrors.random(
-        layout.n_sensors,
-        rng,
+    return ErrorSizes(
+        offset_ut=args.offset,
+        gain=args.gain_error,
+        position_mm=args.placement,
+        misalignment_deg=args.tilt,
+        cross_axis=args.cross_axis,
         registration_deg=reg[0],
         registration_mm=reg[1],
         along_mm=args.tool_offset,
         across_mm=args.tool_across,
         tilt_deg=args.tool_tilt,
-        misalignment_deg=args.tilt,
-        gain=args.gain_error,
-        cross_axis=args.cross_axis,
-        offset_ut=args.offset,
-        position_mm=args.placement,
         moment=args.moment_error,
         drift_ut=args.drift,
     )
+
+
+def _run_tracked(args, layout, path) -> int:
+    """The tracked set-up of :mod:`magloc.sim.tracked`: samples and the reference's truth."""
+    from magloc import samples
+    from magloc.sim.tracked import SetupErrors, simulate_tracked
+
+    rng = np.random.default_rng(np.random.SeedSequence([args.seed, 2]))
+    errors = SetupErrors.random(layout.n_sensors, rng, _error_sizes(args))
     noise_rng = np.random.default_rng(np.random.SeedSequence([args.seed, 3]))
     rec = simulate_tracked(layout, path.position, path.axis, errors, noise_rng, noiseless=args.noiseless)
     t = path.t

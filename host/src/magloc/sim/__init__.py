@@ -9,6 +9,7 @@ from magloc.sim.paths import MagnetPath, circle, from_truth_csv, grid, line, par
 from magloc.sim.sensor import NoiseTable, SensorConfig, effective_noise_ut, moving_average, sensitivity_ut
 from magloc.sim.simulate import (
     EARTH_FIELD,
+    ErrorSizes,
     SensorErrors,
     Simulation,
     sensor_config,
@@ -20,6 +21,7 @@ from magloc.sim.simulate import (
 __all__ = [
     "EARTH_FIELD",
     "Cylinder",
+    "ErrorSizes",
     "MagnetPath",
     "NoiseTable",
     "PointDipole",

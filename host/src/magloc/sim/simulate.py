@@ -30,6 +30,7 @@ from magloc.sim.sensor import SensorConfig, count_limits, measure, moving_averag
 
 __all__ = [
     "EARTH_FIELD",
+    "ErrorSizes",
     "SensorErrors",
     "Simulation",
     "sensor_config",
@@ -49,6 +50,26 @@ def rotation_matrices(angles: np.ndarray) -> np.ndarray:
     from scipy.spatial.transform import Rotation
 
     return Rotation.from_rotvec(np.asarray(angles, float).reshape(-1, 3)).as_matrix()
+
+
+@dataclass(frozen=True)
+class ErrorSizes:
+    """How wrong a simulated set-up is: the RMS sizes the error models draw from, in the units of the
+    ``magloc simulate`` options named below. :meth:`SensorErrors.random` uses the first four,
+    :meth:`magloc.sim.tracked.SetupErrors.random` all of them."""
+
+    offset_ut: float = 0.0  # per-sensor offset per axis, µT RMS (--offset)
+    gain: float = 0.0  # per-sensor gain per axis, relative RMS (--gain-error)
+    position_mm: float = 0.0  # per-sensor placement per coordinate, mm RMS (--placement)
+    misalignment_deg: float = 0.0  # per-sensor mounting rotation, degrees RMS of its angle (--tilt)
+    cross_axis: float = 0.0  # per-sensor cross-axis sensitivity, relative RMS (--cross-axis)
+    registration_deg: float = 0.0  # rotation between the array and the tracker, degrees (--registration)
+    registration_mm: float = 0.0  # translation between them, mm
+    along_mm: float = 0.0  # tracked point ahead of the magnet centre, mm (--tool-offset)
+    across_mm: float = 0.0  # tracked point off the magnet's axis, mm (--tool-across)
+    tilt_deg: float = 0.0  # magnetic axis tilted from the tracked axis, degrees (--tool-tilt)
+    moment: float = 0.0  # true moment / layout moment − 1 (--moment-error)
+    drift_ut: float = 0.0  # slow drift each sensor group shares, µT RMS (--drift)
 
 
 @dataclass(frozen=True)
@@ -79,35 +100,15 @@ class SensorErrors:
         return cls(z, np.ones((n_sensors, 3)), z.copy(), np.broadcast_to(np.eye(3), (n_sensors, 3, 3)).copy())
 
     @classmethod
-    def random(
-        cls,
-        n_sensors: int,
-        rng: np.random.Generator,
-        *,
-        offset: float = 0.0,
-        gain: float = 0.0,
-        position: float = 0.0,
-        angle: float = 0.0,
-    ) -> SensorErrors:
-        """Errors drawn as independent Gaussians of the given RMS per component.
-
-        Parameters
-        ----------
-        offset : float
-            T RMS per axis.
-        gain : float
-            Relative RMS (0.01 = 1 %).
-        position : float
-            m RMS per coordinate.
-        angle : float
-            rad RMS per rotation-vector component.
-        """
+    def random(cls, n_sensors: int, rng: np.random.Generator, sizes: ErrorSizes) -> SensorErrors:
+        """Errors drawn as independent Gaussians of the per-sensor ``sizes`` (offset, gain and placement
+        per component; the mounting rotation's vector isotropic, its angle of the given RMS)."""
         S = n_sensors
         return cls(
-            rng.standard_normal((S, 3)) * offset,
-            1.0 + rng.standard_normal((S, 3)) * gain,
-            rng.standard_normal((S, 3)) * position,
-            rotation_matrices(rng.standard_normal((S, 3)) * angle),
+            rng.standard_normal((S, 3)) * sizes.offset_ut * 1e-6,
+            1.0 + rng.standard_normal((S, 3)) * sizes.gain,
+            rng.standard_normal((S, 3)) * sizes.position_mm * 1e-3,
+            rotation_matrices(rng.standard_normal((S, 3)) * np.radians(sizes.misalignment_deg) / np.sqrt(3)),
         )
 
 

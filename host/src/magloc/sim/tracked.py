@@ -17,6 +17,7 @@ import numpy as np
 from magloc.localize.fields import magnet_field
 from magloc.localize.frames import ToolFrame, rotvec_matrix
 from magloc.localize.model import to_sensor_frame
+from magloc.sim.simulate import ErrorSizes
 
 __all__ = ["SetupErrors", "TrackedRecording", "simulate_tracked"]
 
@@ -49,25 +50,9 @@ class SetupErrors:
     drift: float = 0.0
 
     @classmethod
-    def random(
-        cls,
-        n_sensors: int,
-        rng: np.random.Generator,
-        *,
-        registration_deg: float = 0.0,
-        registration_mm: float = 0.0,
-        along_mm: float = 0.0,
-        across_mm: float = 0.0,
-        tilt_deg: float = 0.0,
-        misalignment_deg: float = 0.0,
-        gain: float = 0.0,
-        cross_axis: float = 0.0,
-        offset_ut: float = 0.0,
-        position_mm: float = 0.0,
-        moment: float = 0.0,
-        drift_ut: float = 0.0,
-    ) -> SetupErrors:
-        """Errors of the given sizes in random directions (registration, tilt and across: that magnitude)."""
+    def random(cls, n_sensors: int, rng: np.random.Generator, sizes: ErrorSizes) -> SetupErrors:
+        """Errors of the given ``sizes`` in random directions (registration, tilt and across: that
+        magnitude; the per-sensor terms Gaussian of that RMS)."""
         S = n_sensors
 
         def direction(n):
@@ -75,23 +60,23 @@ class SetupErrors:
             return v / np.linalg.norm(v)
 
         frame = ToolFrame(
-            rotation=rotvec_matrix(direction(3) * np.radians(registration_deg)),
-            translation=direction(3) * registration_mm * 1e-3,
-            along=along_mm * 1e-3,
-            across=direction(2) * across_mm * 1e-3,
-            tilt=direction(2) * np.radians(tilt_deg),
+            rotation=rotvec_matrix(direction(3) * np.radians(sizes.registration_deg)),
+            translation=direction(3) * sizes.registration_mm * 1e-3,
+            along=sizes.along_mm * 1e-3,
+            across=direction(2) * sizes.across_mm * 1e-3,
+            tilt=direction(2) * np.radians(sizes.tilt_deg),
         )
         # misalignment RMS over the sensors of the rotation angle
-        rot = rotvec_matrix(rng.normal(size=(S, 3)) * np.radians(misalignment_deg) / np.sqrt(3))
-        G = np.eye(3) * (1 + rng.normal(size=(S, 1, 3)) * gain)
-        C = rng.normal(size=(S, 3, 3)) * cross_axis * (1 - np.eye(3))
+        rot = rotvec_matrix(rng.normal(size=(S, 3)) * np.radians(sizes.misalignment_deg) / np.sqrt(3))
+        G = np.eye(3) * (1 + rng.normal(size=(S, 1, 3)) * sizes.gain)
+        C = rng.normal(size=(S, 3, 3)) * sizes.cross_axis * (1 - np.eye(3))
         return cls(
             frame=frame,
             matrix=(G + C) @ rot,
-            offset=rng.normal(size=(S, 3)) * offset_ut * 1e-6,
-            position=rng.normal(size=(S, 3)) * position_mm * 1e-3,
-            moment_factor=1.0 + moment,
-            drift=drift_ut * 1e-6,
+            offset=rng.normal(size=(S, 3)) * sizes.offset_ut * 1e-6,
+            position=rng.normal(size=(S, 3)) * sizes.position_mm * 1e-3,
+            moment_factor=1.0 + sizes.moment,
+            drift=sizes.drift_ut * 1e-6,
         )
 
 
