@@ -31,7 +31,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.acceptance import BAD_FIT, MAX_REDUCED_CHI2, MIN_SIGNAL_CHI2, NO_MAGNET, OUTSIDE, visible_distance
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.lm import iterate, residual_rms, whiten, whitened
+from magloc.localize.lm import iterate, whiten, whitened
 from magloc.localize.lm_single import lm_single_joint
 from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
@@ -226,20 +226,9 @@ def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.
     cov, infl = _inflation(np.einsum("fmi,fmj->fij", run.jacobian, run.jacobian), K, b)
     cov[status < 0] = np.nan
     status[(status > 0) & ~(infl.max(axis=1) <= max_inflation)] = ILL_CONDITIONED
-    return JointSolution(
-        position=p["position"],
-        axis=p["axis"],
-        moment=p["moment"],
-        background=np.zeros((F, 3)) if p["background"] is None else p["background"],
-        covariance=cov,
-        inflation=infl,
-        residual_rms=residual_rms(run.residual, w, n_valid),
-        chi2=2 * run.cost,
-        dof=n_valid - N,
-        iterations=run.iterations,
-        status=status,
-        names=joint_names(K, unknowns, layout.magnet_labels),
-        labels=layout.magnet_labels,
+    names = joint_names(K, unknowns, layout.magnet_labels)
+    return JointSolution.from_run(
+        p, run, w, n_valid, N, status, cov, inflation=infl, names=names, labels=layout.magnet_labels
     )
 
 

@@ -164,6 +164,28 @@ class Fits:
         return replace(self, **{f: getattr(self, f)[idx] for f in self._per_frame()})
 
     @classmethod
+    def from_run(cls, p: dict, run: LMRun, w, n_valid, n: int, status, covariance, **extra):
+        """The fits at the end of :func:`magloc.localize.lm.iterate`: its parameters ``p`` (a negative
+        fitted moment already made positive), the weights ``w`` (F, M) and valid counts (F,) of
+        :func:`magloc.localize.lm.whiten`, ``n`` unknowns per frame, and the subclass's ``extra``
+        fields (``names``...)."""
+        F = status.shape[0]
+        bg = p["background"]
+        return cls(
+            position=p["position"],
+            axis=p["axis"],
+            moment=p["moment"],
+            background=np.zeros((F, 3)) if bg is None else bg,
+            covariance=covariance,
+            residual_rms=residual_rms(run.residual, w, n_valid),
+            chi2=2 * run.cost,
+            dof=n_valid - n,
+            iterations=run.iterations,
+            status=status,
+            **extra,
+        )
+
+    @classmethod
     def concatenate(cls, parts):
         """Join fits of consecutive frame ranges."""
         parts = list(parts)
@@ -222,25 +244,12 @@ def _evaluator(layout, unknowns, meas_w, w):
 
 def _solution(p: dict, unknowns, run: LMRun, J, w, n_valid, status) -> Solution:
     """Package the final state: the sign convention, the covariance ``(JᵀJ)⁻¹`` and the residual RMS."""
-    F = status.shape[0]
     if unknowns.fit_moment:
         positive_moments(p)
     with np.errstate(all="ignore"):
         cov = np.linalg.pinv(np.einsum("fmi,fmj->fij", J, J), hermitian=True)
     cov[status < 0] = np.nan
-    return Solution(
-        position=p["position"],
-        axis=p["axis"],
-        moment=p["moment"],
-        background=np.zeros((F, 3)) if p["background"] is None else p["background"],
-        covariance=cov,
-        residual_rms=residual_rms(run.residual, w, n_valid),
-        chi2=2 * run.cost,
-        dof=n_valid - unknowns.n,
-        iterations=run.iterations,
-        status=status,
-        names=unknowns.names,
-    )
+    return Solution.from_run(p, run, w, n_valid, unknowns.n, status, cov, names=unknowns.names)
 
 
 @dataclass(frozen=True, eq=False)
