@@ -242,11 +242,12 @@ def _evaluator(layout, unknowns, meas_w, w):
     )
 
 
-def _solution(p: dict, unknowns, run: LMRun, J, w, n_valid, status) -> Solution:
+def _solution(p: dict, unknowns, run: LMRun, w, n_valid, status) -> Solution:
     """Package the final state: the sign convention, the covariance ``(JᵀJ)⁻¹`` and the residual RMS."""
     if unknowns.fit_moment:
         positive_moments(p)
     with np.errstate(all="ignore"):
+        J = run.jacobian
         cov = np.linalg.pinv(np.einsum("fmi,fmj->fij", J, J), hermitian=True)
     cov[status < 0] = np.nan
     return Solution.from_run(p, run, w, n_valid, unknowns.n, status, cov, names=unknowns.names)
@@ -330,7 +331,7 @@ def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Sol
     n_valid = np.count_nonzero(w, axis=1)
     status = np.where(n_valid < unknowns.n, -2, 0)
     run = iterate(_evaluator(layout, unknowns, meas_w, w), retract(unknowns), p, status, o.stop)
-    return _solution(p, unknowns, run, run.jacobian, w, n_valid, status)
+    return _solution(p, unknowns, run, w, n_valid, status)
 
 
 # ----------------------------------------------------------------------------------------------
