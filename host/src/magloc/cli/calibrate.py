@@ -111,7 +111,10 @@ def run(args) -> int:
             f"{args.truth}: row {off[0] + 1} has t = {truth.t[off[0]]!r} but {args.samples} has "
             f"{samples.t[off[0]]!r}; truth and samples must match row by row."
         )
-    _fit(args, layout, samples, truth)
+    from magloc.localize.blas import one_blas_thread
+
+    with one_blas_thread():
+        _fit(args, layout, samples, truth)
     return 0
 
 
@@ -136,7 +139,7 @@ def _fit(args, layout, samples, truth) -> None:
     if args.folds < 2:
         raise InputError(f"Input --folds must be at least 2; instead received {args.folds!r}.")
     terms = _terms(args)
-    start = time.monotonic()
+    began = time.monotonic()
     known = Known(truth.position, truth.axis, truth.quaternion)
     noise = args.noise or ("residual" if terms is None else "layout")
     if args.static:
@@ -145,14 +148,17 @@ def _fit(args, layout, samples, truth) -> None:
             raise InputError(f"{args.static}: the static recording's std must be positive for every sensor axis.")
         layout = layout.replace(noise=np.sqrt(np.mean(static.std**2, axis=1)))
         noise = "layout"
-    first = None
+    start = None
     if terms is None:
         progress_log(f"cross-validating {args.folds} folds over {samples.t.size} frames")
-        print(HEADER, file=sys.stderr)
-        rows, terms, first = cross_validate(
+        rows, terms, start = cross_validate(
             layout, samples.field, samples.valid, known, folds=args.folds, log=progress_log
         )
-        progress_log(f"chose {'+'.join(terms)} (smallest held-out median position error)")
+        print("\n".join([HEADER] + [r.line() for r in rows]), file=sys.stderr)
+        progress_log(
+            f"chose {'+'.join(terms)} (smallest held-out median position error); {time.monotonic() - began:.1f} s; "
+            "fitting it on every frame"
+        )
     cal = fit_calibration(
         layout,
         samples.field,
@@ -162,12 +168,12 @@ def _fit(args, layout, samples, truth) -> None:
         quaternion=truth.quaternion,
         valid=samples.valid,
         estimate_noise_from_residual=noise == "residual",
-        first=first if noise == "residual" else None,
+        start=start,
         log=progress_log,
     )
     dump_calibration(cal, args.out)
     print(describe(cal), file=sys.stderr)
-    progress_log(f"{time.monotonic() - start:.1f} s -> {args.out}")
+    progress_log(f"{time.monotonic() - began:.1f} s -> {args.out}")
 
 
 def describe(cal) -> str:

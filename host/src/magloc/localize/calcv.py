@@ -9,6 +9,7 @@ estimated from the residual. A set whose terms the frames cannot determine is re
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +20,7 @@ from magloc.localize.calfit import Known, Plan, fit_terms, initial_frame, normal
 from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty
 from magloc.localize.pose import predict
 
-__all__ = ["CVRow", "cross_validate", "ladder"]
+__all__ = ["CVRow", "cross_validate", "ladder", "merged_start"]
 
 
 def ladder() -> list[tuple]:
@@ -90,39 +91,56 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
 def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds: int = 3, log=None):
     """Score each term set by ``folds``-fold cross-validation.
 
-    Returns the table's rows, the best term set and its fit on every frame (the start of the final fit).
+    Each fold's fit starts from the previous term set's fit of the same fold (the ladder adds terms,
+    so that start is close), the first fold's with its covariance, which refuses a set whose terms the
+    training frames cannot determine. ``log`` gets a line per term set and fold (with the time since
+    the start) and each row of the table.
+
+    Returns the table's rows, the best term set and a start for its fit on every frame: ``(base, x)``,
+    the base frame and the parameter vector merged from the set's fold fits.
     """
     F = raw.shape[0]
     sets = ladder() if sets is None else sets
     edges = np.linspace(0, F, folds + 1).astype(int)
     S, G = raw.shape[1], len(layout.group_names)
     plan_for = lambda terms, n: Plan.make(normalize_terms(terms), S, n, G, True)  # noqa: E731
+    t0 = time.monotonic()
     base = initial_frame(layout, raw, valid, known, ("registration", "tool"), log)
-    rows, prev, fits = [], None, {}
-    for terms in sets:
-        start = None if prev is None else transfer(prev, plan_for(terms, F))
+    rows, prev, kept = [], [None] * folds, {}
+    for i, terms in enumerate(sets):
+        name = "+".join(normalize_terms(terms))
+        fits, perr, aerr, resid = [], [], [], []
         try:
-            full = fit_terms(layout, raw, known, terms, valid=valid, base=base, covariance=True, x_start=start)
-            check_uncertainty(full)
+            for k in range(folds):
+                if log:
+                    log(f"term set {i + 1}/{len(sets)} ({name}), fold {k + 1}/{folds}: {time.monotonic() - t0:.1f} s")
+                test = np.arange(edges[k], edges[k + 1])
+                train = np.setdiff1d(np.arange(F), test)
+                x0 = None if prev[k] is None else transfer(prev[k], plan_for(terms, len(train)))
+                fit = fit_terms(
+                    layout,
+                    raw[train],
+                    known.take(train),
+                    terms,
+                    valid=valid[train],
+                    base=base,
+                    x_start=x0,
+                    max_iter=_FOLD_ITERATIONS,
+                    covariance=k == 0,
+                )
+                check_uncertainty(fit)
+                fits.append(fit)
+                cal = calibration_from_fit(fit, layout, np.nan)
+                r, p, a = held_out_errors(layout, cal, raw[test], valid[test], known.take(test))
+                resid.append(r**2 * len(test))
+                perr.append(p)
+                aerr.append(a)
         except LocalizationError as exc:
             rows.append(CVRow(terms, refused=str(exc).split(";")[0]))
             if log:
-                log(f"{'+'.join(terms)}: refused")
+                log(f"{name}: refused")
             continue
-        prev = fits[terms] = full
-        perr, aerr, resid = [], [], []
-        for k in range(folds):
-            test = np.arange(edges[k], edges[k + 1])
-            train = np.setdiff1d(np.arange(F), test)
-            x0 = transfer(full, plan_for(terms, len(train)), train)
-            fit = fit_terms(
-                layout, raw[train], known.take(train), terms, valid=valid[train], base=base, x_start=x0, max_iter=10
-            )
-            cal = calibration_from_fit(fit, layout, np.nan)
-            r, p, a = held_out_errors(layout, cal, raw[test], valid[test], known.take(test))
-            resid.append(r**2 * len(test))
-            perr.append(p)
-            aerr.append(a)
+        prev = kept[terms] = fits
         p, a = np.concatenate(perr), np.concatenate(aerr)
         row = CVRow(
             terms,
@@ -134,9 +152,31 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
         )
         rows.append(row)
         if log:
-            log(row.line())
+            log(
+                f"term set {i + 1}/{len(sets)}: held-out median {row.position_median * 1e3:.3f} mm, "
+                f"p90 {row.position_p90 * 1e3:.3f} mm, {row.gross} gross; {time.monotonic() - t0:.1f} s"
+            )
     scored = [r for r in rows if r.refused is None]
     if not scored:
         raise LocalizationError("Every candidate term set was refused: " + "; ".join(r.refused for r in rows))
     best = min(scored, key=lambda r: r.position_median)
-    return rows, best.terms, fits[best.terms]
+    return rows, best.terms, (base, merged_start(kept[best.terms], plan_for(best.terms, F), edges))
+
+
+# Iterations of a fold's fit: it starts from the previous set's fit of the fold, and the held-out
+# error it is scored by settles within a few (the final fit on every frame runs to convergence).
+_FOLD_ITERATIONS = 10
+
+
+def merged_start(fits, plan: Plan, edges) -> np.ndarray:
+    """A start on all frames from the fold fits: their mean for the per-sensor and global terms, and each
+    frame's background from a fold it was trained in."""
+    x = np.mean([transfer(f, plan) for f in fits], axis=0)
+    if "background" in plan.blocks:
+        a, b, shape = plan.blocks["background"]
+        bg = x[a:b].reshape(shape)
+        for k, fit in enumerate(fits):
+            train = np.setdiff1d(np.arange(plan.frames), np.arange(edges[k], edges[k + 1]))
+            bg[train] = fit.plan.get(fit.x, "background")
+        x[a:b] = bg.ravel()
+    return x

@@ -1,4 +1,4 @@
-"""Fit a calibration from frames with known poses: the measurement model, its sparse Jacobian, the fit.
+"""Fit a calibration from frames with known poses: the measurement model, its Jacobian, the fit.
 
 Measurement model, frame ``f``, sensor ``s`` in group ``g(s)`` (sensor axes)::
 
@@ -13,11 +13,10 @@ point and axis through the registration, the tool offset and the tilt (:mod:`mag
 Gauges the data cannot fix are pinned by constraint rows: the background has zero mean over the
 frames (the offsets carry its mean), the mean diagonal of ``A`` is 1 when the moment is fitted (the
 moment carries the common scale), and with the registration the position corrections have no net
-translation or rotation (the registration carries those). The fit is ``scipy.optimize.least_squares``
-(trust-region reflective, a soft-L1 robust loss on the noise-whitened residual, an analytic sparse
-Jacobian: per-sensor and per-frame blocks exactly, the ≤ 12 global pose terms through central
-differences of the pose map only).
-"""
+translation or rotation (the registration carries those). The fit is our own robust Levenberg-Marquardt
+(IRLS with a soft-L1 loss on the noise-whitened residual) on the normal equations by blocks of
+:mod:`magloc.localize.calnormal`, from an analytic Jacobian: the per-sensor and per-frame columns
+exactly, the ≤ 12 global pose terms through central differences of the pose map only."""
 
 from __future__ import annotations
 
@@ -26,13 +25,13 @@ import sys
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
+from magloc.localize.calnormal import Normal
 from magloc.localize.fields import magnet_jacobian
 from magloc.localize.frames import ToolFrame, kabsch, rotvec_matrix
-from magloc.localize.lm import Damping, floored_diagonal
+from magloc.localize.lm import Damping
 from magloc.localize.model import to_sensor_frame
 
 __all__ = ["TERMS", "Known", "Plan", "fit_terms"]
@@ -160,7 +159,7 @@ def _global_pose(xg, x, plan, layout, base, sigma, known):
 
 
 class Problem:
-    """Residual and sparse Jacobian of one calibration fit (the callables ``least_squares`` needs)."""
+    """Residual and normal equations (by blocks) of one calibration fit."""
 
     def __init__(self, layout, raw, valid, known, plan, base, sigma):
         self.layout, self.known, self.plan, self.base = layout, known, plan, base
@@ -170,8 +169,9 @@ class Problem:
         self.w = np.where(ok, 1.0 / sigma, 0.0)  # (F, S, 3)
         self.raw = np.where(ok, raw, 0.0)
         self.gidx = layout.group_index
-        self.rows = np.arange(F * S * 3).reshape(F, S, 3)
         self._penalty = self._penalty_matrix()
+        self.ridx = self._indices()
+        self._pen_r = np.zeros((0, self.ridx.size)) if self._penalty is None else self._penalty[:, self.ridx]
 
     # -- model ------------------------------------------------------------------------------
     def _parts(self, x, with_jac):
@@ -190,45 +190,58 @@ class Problem:
         r = ((self.raw - pred) * self.w).ravel()
         return np.concatenate([r, self._penalty @ x]) if self._penalty is not None else r
 
-    def jacobian(self, x):
+    def normal(self, x, r, weight) -> Normal:
+        """The normal equations by blocks (:class:`magloc.localize.calnormal.Normal`) at ``x`` for the
+        residual ``r`` (:meth:`residual`) and IRLS weights ``weight`` (same length)."""
         plan, layout = self.plan, self.layout
         st, _, (Bs, dp, du, dm, c, u) = self._parts(x, True)
         F, S = Bs.shape[:2]
         AR = st.matrix if layout.rotations is None else np.einsum("sij,sjk->sik", st.matrix, layout.rotations)
-        rows, cols, vals = [], [], []
-
-        def add(r, cidx, v):
-            r, cidx, v = np.broadcast_arrays(r, cidx, v)
-            rows.append(r.ravel())
-            cols.append(cidx.ravel())
-            vals.append(v.ravel())
-
-        w = self.w
-        sidx = np.arange(S)
-        for term, (a, _, shape) in plan.blocks.items():
-            if term == "offset":
-                add(self.rows, a + sidx[:, None] * 3 + np.arange(3), self.sigma * w)
+        w = self.w[..., None]
+        local = []  # ∂pred/∂(the sensor's own terms), in plan order
+        for term in plan.blocks:
+            if term == "offset":  # ∂pred_i/∂o_j = σ_j δ_ij (offsets in noise units)
+                local.append(np.broadcast_to(np.eye(3) * self.sigma[:, None, :], (F, S, 3, 3)))
             elif term == "gain":
-                add(self.rows, a + sidx[:, None] * 3 + np.arange(3), Bs * w)
-            elif term == "affine":  # ∂pred_i / ∂A_ij = (R_s B)_j
-                col = a + sidx[:, None, None] * 9 + np.arange(3)[:, None] * 3 + np.arange(3)
-                add(self.rows[..., None], col, Bs[:, :, None, :] * w[..., None])
+                local.append(Bs[..., None] * np.eye(3))
+            elif term == "affine":  # ∂pred_i / ∂A_kj = δ_ik (R_s B)_j
+                local.append((np.eye(3)[:, :, None] * Bs[:, :, None, None, :]).reshape(F, S, 3, 9))
             elif term == "positions":  # ∂B/∂(sensor position) = −∂B/∂(magnet position)
-                v = -np.einsum("sij,fsjk->fsik", AR, dp) * 1e-3
-                add(self.rows[..., None], a + sidx[:, None, None] * 3 + np.arange(3), v * w[..., None])
-            elif term == "background":
-                G = shape[1]
-                col = a + np.arange(F)[:, None, None, None] * G * 3 + self.gidx[None, :, None, None] * 3 + np.arange(3)
-                add(self.rows[..., None], col, (AR * 1e-6)[None] * w[..., None])
+                local.append(-np.einsum("sij,fsjk->fsik", AR, dp) * 1e-3)
+        Jl = -np.concatenate(local, axis=-1) * w
+        Jg = np.zeros((F, S, 3, 0))
         if plan.n_global:
-            add(self.rows[..., None], self._global_columns(), self._global_block(x, st, AR, dp, du, dm) * w[..., None])
-        J = sp.csr_matrix(
-            (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(F * S * 3, plan.n)
+            Jg = -self._global_block(x, st, AR, dp, du, dm) * w
+        Jb = -(AR * 1e-6)[None] * w if "background" in plan.blocks else None
+        n_data = self.w.size
+        pr, pw = r[n_data:], weight[n_data:]
+        return Normal(
+            Jl, Jg, Jb, self.gidx, r[:n_data].reshape(F, S, 3), weight[:n_data].reshape(F, S, 3), self._pen_r, pr, pw
         )
-        J = -J
-        return sp.vstack([J, self._penalty]).tocsr() if self._penalty is not None else J
+
+    def expand(self, dr, db) -> np.ndarray:
+        """A step in the parameter vector's order from the reduced unknowns and the background."""
+        step = np.zeros(self.plan.n)
+        step[self.ridx] = dr
+        if db is not None:
+            a, b, _ = self.plan.blocks["background"]
+            step[a:b] = db.ravel()
+        return step
+
+    def _indices(self):
+        """The parameter vector's index of each reduced unknown (sensor by sensor, then global)."""
+        plan, S = self.plan, self.layout.n_sensors
+        cols = [
+            a + np.arange(S)[:, None] * _PER_SENSOR[t] + np.arange(_PER_SENSOR[t])
+            for t, (a, _, _) in plan.blocks.items()
+            if t in _PER_SENSOR
+        ]
+        local = np.concatenate(cols, axis=1).ravel()
+        return np.concatenate([local, self._global_columns()]) if plan.n_global else local
 
     def _global_columns(self):
+        if not self.plan.n_global:
+            return np.zeros(0, int)
         a = min(self.plan.blocks[t][0] for t in self.plan.blocks if t in ("moment", "tilt", "tool", "registration"))
         return a + np.arange(self.plan.n_global)
 
@@ -280,7 +293,7 @@ class Problem:
             for c in range(3):  # (p × d)_c = p_{c+1} d_{c+2} − p_{c+2} d_{c+1}
                 i1, i2 = (c + 1) % 3, (c + 2) % 3
                 row([(idx[:, i2], _GAUGE * p[:, i1] / S), (idx[:, i1], -_GAUGE * p[:, i2] / S)])
-        return sp.csr_matrix(np.array(rows)) if rows else None
+        return np.array(rows) if rows else None  # (rows, n); they never touch the background
 
 
 # ----------------------------------------------------------------------------------------------
@@ -360,7 +373,7 @@ def _initial_offsets(layout, raw, valid, known, base):
 
 @dataclass(frozen=True, eq=False)
 class FitResult:
-    """One fit: the physical state, the plan, the vector, residuals, covariance (scaled units)."""
+    """One fit: the physical state, the plan, the vector, residuals, the parameters' variances (scaled units)."""
 
     state: State
     plan: Plan
@@ -368,7 +381,7 @@ class FitResult:
     residual: np.ndarray  # (F, S, 3) T, raw − prediction
     valid: np.ndarray  # (F, S, 3) bool
     sigma: np.ndarray  # (S, 3) T: the noise the weights used
-    covariance: np.ndarray | None
+    variance: np.ndarray | None  # (n,) the covariance's diagonal
     names: list
     nfev: int
     residual_before: float  # T RMS without corrections (at the starting registration)
@@ -446,9 +459,9 @@ def fit_terms(
     x = _regauge_background(prob, x)
     st, pred, _ = prob._parts(x, False)
     names = plan.names(layout.ids)
-    cov = _covariance(prob, x, names, terms) if covariance else None
+    var = _variance(prob, x, names, terms) if covariance else None
     ok = prob.w > 0
-    return FitResult(st, plan, x, np.where(ok, raw - pred, np.nan), ok, sigma, cov, names, nfev, before)
+    return FitResult(st, plan, x, np.where(ok, raw - pred, np.nan), ok, sigma, var, names, nfev, before)
 
 
 _DAMPING = Damping(floor=1e-9)
@@ -465,30 +478,20 @@ def _robust(r, robust):
 
 
 def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7, log=None):
-    """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement).
-
-    The normal matrix's background block is block-diagonal (one 3×3 block per frame and sensor group),
-    so each step solves a dense system in the per-sensor and global terms only. The damping and its
-    scaling are the pose fits' (:mod:`magloc.localize.lm`, with a higher floor, :data:`_DAMPING`);
-    the loop is its own: one sparse Jacobian per accepted point, not per trial (it costs far more than
-    the residual here), the robust weights renewed at each accepted point, and ``max_iter`` counting
-    accepted steps.
+    """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement,
+    :meth:`magloc.localize.calnormal.Normal.step`): each step solves a dense system in the per-sensor and
+    global terms only. The damping and its scaling are the pose fits' (:mod:`magloc.localize.lm`, with a
+    higher floor, :data:`_DAMPING`); the loop is its own: one set of normal equations per accepted point,
+    not per trial (it costs far more than the residual here), the robust weights renewed at each accepted
+    point, and ``max_iter`` counting accepted steps.
     """
-    plan = prob.plan
-    nb = plan.blocks.get("background", (plan.n, plan.n, None))
-    b0, b1 = nb[0], nb[1]
     r = prob.residual(x)
     cost, wts = _robust(r, robust)
     lam, nfev = _DAMPING.initial, 1
     for it in range(max_iter):
-        J = prob.jacobian(x)
-        sw = np.sqrt(wts)
-        Jw = sp.diags(sw) @ J
-        N = (Jw.T @ Jw).tocsr()
-        g = Jw.T @ (sw * r)
+        normal = prob.normal(x, r, wts)
         while True:
-            step = _schur_step(N, g, lam, b0, b1)
-            x_t = x + step
+            x_t = x + prob.expand(*normal.step(lam))
             r_t = prob.residual(x_t)
             nfev += 1
             cost_t, wts_t = _robust(r_t, robust)
@@ -505,31 +508,6 @@ def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7
         if done:
             break
     return x, nfev
-
-
-def _schur_step(N, g, lam, b0, b1):
-    """Solve ``(N + λ diag N) δ = −g`` eliminating the columns ``b0:b1`` (3×3 diagonal blocks)."""
-    n = N.shape[0]
-    Nd = N + sp.diags(lam * floored_diagonal(N.diagonal()))
-    ridx = np.r_[0:b0, b1:n]
-    if b1 == b0:
-        return np.linalg.solve(Nd.toarray(), -g)
-    Nrr = Nd[ridx][:, ridx].toarray()
-    Nrb = Nd[ridx][:, b0:b1].toarray()
-    nblk = (b1 - b0) // 3
-    coo = Nd[b0:b1][:, b0:b1].tocoo()  # only 3×3 diagonal blocks are non-zero
-    blocks = np.zeros((nblk, 3, 3))
-    blocks[coo.row // 3, coo.row % 3, coo.col % 3] = coo.data
-    Binv = np.linalg.inv(blocks)
-    gr, gb = g[ridx], g[b0:b1]
-    K = np.einsum("rjk,jki->rji", Nrb.reshape(len(ridx), nblk, 3), Binv).reshape(len(ridx), b1 - b0)
-    schur = Nrr - K @ Nrb.T
-    dr = np.linalg.solve(schur, -gr + K @ gb)
-    db = np.einsum("jik,jk->ji", Binv, (-gb - Nrb.T @ dr).reshape(nblk, 3)).ravel()
-    step = np.zeros(n)
-    step[ridx] = dr
-    step[b0:b1] = db
-    return step
 
 
 def _regauge_background(prob: Problem, x):
@@ -571,43 +549,25 @@ def transfer(res: FitResult, plan: Plan, rows=None) -> np.ndarray:
     return x
 
 
-def _covariance(prob: Problem, x, names, terms):
-    """``(JᵀJ)⁻¹`` in scaled units, the background's zero-mean gauge included; refuses an undetermined
-    problem naming the worst-determined parameters."""
-    J = prob.jacobian(x)
+def _variance(prob: Problem, x, names, terms):
+    """The covariance's diagonal ``diag (JᵀJ)⁻¹`` (n,) in scaled units, the background's zero-mean gauge
+    included (:meth:`magloc.localize.calnormal.Normal.variance`); refuses an undetermined problem
+    naming the worst-determined parameters."""
     plan = prob.plan
+    r = prob.residual(x)
+    normal = prob.normal(x, r, np.ones_like(r))
+    names_r = [names[i] for i in prob.ridx]
+    names_b = None
     if "background" in plan.blocks:
         a, _, (F, G, _) = plan.blocks["background"]
-        idx = a + np.arange(F * G * 3).reshape(F, G, 3)
-        gauge = np.zeros((G * 3, plan.n))
-        for g in range(G):
-            for c in range(3):
-                gauge[g * 3 + c, idx[:, g, c]] = _GAUGE / F
-        J = sp.vstack([J, sp.csr_matrix(gauge)]).tocsr()
-    N = (J.T @ J).toarray()
-    d = np.sqrt(np.diag(N))
-    dead = np.flatnonzero(d == 0)
-    if dead.size:
-        raise LocalizationError(
-            f"The frames carry no information on {', '.join(names[i] for i in dead[:6])}"
-            f"{' …' if dead.size > 6 else ''}; cannot fit {', '.join(terms)}."
-        )
-    Nn = N / d[:, None] / d[None, :]
-    try:
-        L = np.linalg.cholesky(Nn)
-        cond_ok = np.min(np.diag(L)) ** 2 > 1 / _MAX_CONDITION
-    except np.linalg.LinAlgError:
-        cond_ok = False
-    if not cond_ok:
-        s, V = np.linalg.eigh(Nn)
-        worst = np.argsort(np.abs(V[:, 0]))[::-1][:4]
-        raise LocalizationError(
-            f"The frames cannot determine {', '.join(terms)} (condition number {s[-1] / max(s[0], 1e-300):.1e}); "
-            f"worst-determined: {', '.join(names[i] for i in worst)}. Record frames with more varied magnet poses, "
-            "or fit fewer terms."
-        )
-    Linv = np.linalg.inv(L)
-    return (Linv.T @ Linv) / d[:, None] / d[None, :]
+        names_b = [[names[a + (f * G + g) * 3].rsplit(" ", 1)[0] for g in range(G)] for f in range(F)]
+    var_r, var_b = normal.variance(names_r, names_b, _GAUGE, _MAX_CONDITION, terms)
+    var = np.zeros(plan.n)
+    var[prob.ridx] = var_r
+    if var_b is not None:
+        a, b, _ = plan.blocks["background"]
+        var[a:b] = var_b.ravel()
+    return var
 
 
 def estimate_noise(residual, valid, plan: Plan):

@@ -130,8 +130,8 @@ def calibration_from_fit(res, layout: Layout, before: float) -> Calibration:
     st, plan = res.state, res.plan
     S = layout.n_sensors
     sig = {}
-    if res.covariance is not None:
-        std = np.sqrt(np.clip(np.diag(res.covariance), 0, None))
+    if res.variance is not None:
+        std = np.sqrt(np.clip(res.variance, 0, None))
         blk = lambda t: std[plan.blocks[t][0] : plan.blocks[t][1]]  # noqa: E731
         if "offset" in plan.blocks:
             sig["offset"] = blk("offset").reshape(S, 3) * res.sigma
@@ -188,7 +188,7 @@ def fit_calibration(
     quaternion=None,
     valid=None,
     estimate_noise_from_residual: bool = False,
-    first=None,
+    start=None,
     log=None,
 ) -> Calibration:
     """Fit a calibration from frames with known poses.
@@ -207,8 +207,9 @@ def fit_calibration(
         The tool's orientation (w, x, y, z), for the across-axis tool offset.
     estimate_noise_from_residual : bool
         Refit with each sensor's noise estimated from the first fit's residual (honest weights and σ).
-    first : FitResult, optional
-        That first fit, when already done (``--fit auto`` has it from the cross-validation).
+    start : (ToolFrame, ndarray), optional
+        The base frame and parameter vector to start from (``--fit auto`` has them from the
+        cross-validation); default: :func:`magloc.localize.calfit.initial_frame` and offsets from the data.
 
     Raises
     ------
@@ -222,11 +223,20 @@ def fit_calibration(
     F = field.shape[0]
     known = Known(np.asarray(position, float).reshape(F, 3), _unit(np.asarray(axis, float).reshape(F, 3)), quaternion)
     base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame()
-    res = first
-    if res is None:
-        res = fit_terms(
-            layout, field, known, terms, valid=valid, base=base, covariance=not estimate_noise_from_residual, log=log
-        )
+    x_start = None
+    if start is not None:
+        base, x_start = start
+    res = fit_terms(
+        layout,
+        field,
+        known,
+        terms,
+        valid=valid,
+        base=base,
+        x_start=x_start,
+        covariance=not estimate_noise_from_residual,
+        log=log,
+    )
     if estimate_noise_from_residual:
         sigma = estimate_noise(res.residual, res.valid, res.plan)
         res = fit_terms(
@@ -285,9 +295,9 @@ _MAX_STD = {
 
 def check_uncertainty(res) -> None:
     """Refuse a fit whose parameters are too poorly determined, naming the worst ones."""
-    if res.covariance is None:
+    if res.variance is None:
         return
-    std = np.sqrt(np.clip(np.diag(res.covariance), 0, None))
+    std = np.sqrt(np.clip(res.variance, 0, None))
     kinds = [n.split()[0] for n in res.names]
     limit = np.array([_MAX_STD[k] for k in kinds])
     bad = np.flatnonzero(std > limit)
