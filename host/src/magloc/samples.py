@@ -41,6 +41,7 @@ __all__ = [
     "MULTI_POSE_COLUMNS",
     "POSE_COLUMNS",
     "POSE_DECIMALS",
+    "ROWS",
     "Samples",
     "Truth",
     "iter_samples",
@@ -104,6 +105,10 @@ class Samples:
     valid: np.ndarray
     ids: np.ndarray
 
+    def take(self, rows) -> Samples:
+        """The rows ``rows`` (index or boolean mask)."""
+        return Samples(self.t[rows], self.field[rows], self.valid[rows], self.ids)
+
 
 @dataclass(frozen=True, eq=False)
 class Truth:
@@ -113,6 +118,37 @@ class Truth:
     position: np.ndarray
     axis: np.ndarray
     quaternion: np.ndarray | None = None
+
+    def take(self, rows) -> Truth:
+        """The rows ``rows`` (index or boolean mask)."""
+        q = None if self.quaternion is None else self.quaternion[rows]
+        return Truth(self.t[rows], self.position[rows], self.axis[rows], q)
+
+
+ROWS = ("all", "even", "odd")
+
+
+def add_rows_argument(parser) -> None:
+    """--rows all|even|odd (calibrate, solve)."""
+    parser.add_argument(
+        "--rows",
+        choices=ROWS,
+        default="all",
+        help="use only the even or the odd data rows, counted from 0 (the first row after the header is row 0): "
+        "calibrate on one half of a recording, solve the other (default: all)",
+    )
+
+
+def row_mask(rows: str, n: int, start: int = 0) -> np.ndarray:
+    """Boolean (n,) selecting data rows ``start … start + n − 1`` of a file: ``all``, ``even`` or ``odd``.
+
+    Rows count from 0, the first data row after the header (comment and blank lines do not count), so
+    ``even`` and ``odd`` split a recording into two interleaved halves (calibrate on one, test on the other).
+    """
+    if rows not in ROWS:
+        raise InputError(f"Input --rows must be one of {', '.join(ROWS)}; instead received {rows!r}.")
+    k = np.arange(start, start + n)
+    return np.ones(n, bool) if rows == "all" else (k % 2 == (0 if rows == "even" else 1))
 
 
 def _open_text(path):
@@ -303,9 +339,31 @@ def read_truth_multi(path, labels=None) -> dict:
     return out if labels is None else {k: out[k] for k in labels}
 
 
+_UNIT_SUFFIX = re.compile(r"\s*[\[(][^\])]*[\])]$")  # "x [mm]", "t (s)"
+
+
+def _truth_header(path, header) -> list:
+    """Truth column names compared case-insensitively and without a unit suffix ("X [mm]" is x); a
+    header that then names a column twice is an error."""
+    names = [_UNIT_SUFFIX.sub("", h).strip().lower() for h in header]
+    dup = sorted({n for n in names if names.count(n) > 1 and n})
+    if dup:
+        raise InputError(
+            f"{path}: columns {', '.join(dup)} appear twice (ignoring case and units): {','.join(header)}."
+        )
+    return names
+
+
 def _truth_rows(path, header, rows) -> Truth:
     cols = ["t", "x", "y", "z", "mx", "my", "mz"]
     quat = ["qw", "qx", "qy", "qz"]
+    header = _truth_header(path, header)
+    missing = [c for c in cols if c not in header]
+    if missing and not any(c in header for c in quat):
+        raise InputError(
+            f"{path}: missing truth column(s) {', '.join(missing)}: a truth file has t,x,y,z,mx,my,mz (s, mm, the "
+            f"tracked axis) and optionally qw,qx,qy,qz (the tool's orientation); its header is {','.join(header)}."
+        )
     has_q = [c for c in quat if c in header]
     if has_q and any(c not in header for c in ("x", "y", "z")):
         raise InputError(

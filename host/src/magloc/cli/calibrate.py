@@ -28,7 +28,7 @@ from magloc.layout import load_layout
 from magloc.live.collect import samples_from_live, samples_from_recording
 from magloc.localize.background import background_moving, dump_background, mean_background
 from magloc.localize.calibration import dump_calibration, fit_calibration
-from magloc.samples import read_samples, read_truth
+from magloc.samples import add_rows_argument, read_samples, read_truth, row_mask
 
 
 def add_arguments(parser) -> None:
@@ -62,6 +62,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--moment", action="store_true", help="also fit the magnet moment")
     parser.add_argument("--positions", action="store_true", help="also fit per-sensor position corrections")
     parser.add_argument("--nan", choices=("raise", "mask"), default="raise", help="missing/NaN sample values")
+    add_rows_argument(parser)
 
 
 def run(args) -> int:
@@ -86,6 +87,7 @@ def run(args) -> int:
             args.port, layout, args.cycles, log=lambda m: print(f"magloc: {m}", file=sys.stderr)
         )
     if args.target == "background":
+        samples = samples.take(row_mask(args.rows, len(samples.t)))
         bg = mean_background(samples, source=source)
         dump_background(bg, args.out)
         print(
@@ -114,7 +116,8 @@ def run(args) -> int:
     from magloc.localize.blas import one_blas_thread
 
     with one_blas_thread():
-        _fit(args, layout, samples, truth)
+        keep = row_mask(args.rows, len(samples.t))  # after the row-by-row check: the files are matched whole
+    _fit(args, layout, samples.take(keep), truth.take(keep))
     return 0
 
 
@@ -158,6 +161,11 @@ def _fit(args, layout, samples, truth) -> None:
         progress_log(
             f"chose {'+'.join(terms)} (smallest held-out median position error); {time.monotonic() - began:.1f} s; "
             "fitting it on every frame"
+        )
+    if "background" in terms and len(layout.group_names) == 1:
+        progress_log(
+            "note: the layout names no sensor groups, so the drift is fitted as one background for all sensors; "
+            'with sensors of different kinds, give each [[sensor]] its kind (group = "mmc", ...) to fit one per kind'
         )
     cal = fit_calibration(
         layout,

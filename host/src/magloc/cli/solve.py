@@ -31,7 +31,7 @@ from magloc.localize.joint import ILL_CONDITIONED, solve_joint
 from magloc.localize.motion import MOTIONS, MotionModel
 from magloc.localize.multitrack import track
 from magloc.localize.solver import Tracker, solve
-from magloc.samples import iter_samples, read_samples, write_poses
+from magloc.samples import add_rows_argument, iter_samples, read_samples, row_mask, write_poses
 
 _PROGRESS_MIN_FRAMES = 2000
 _POOR_CHI2 = 3.0  # chi²/dof above this: the model (or the number of magnets) does not fit the data
@@ -77,6 +77,7 @@ def add_arguments(parser) -> None:
         "(bounds memory; the poses do not depend on it) (default: %(default)s)",
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    add_rows_argument(parser)
     add_frame_arguments(parser)
 
 
@@ -146,6 +147,7 @@ def run(args) -> int:
     if args.mode == "track" and args.motion == "none" and layout.magnet_labels == ("0",):
         return _run_stream(args, layout, cal, bg)
     samples = read_samples(args.samples, layout, nan_policy=args.nan)
+    samples = samples.take(row_mask(args.rows, len(samples.t)))
     field, layout = apply_calibration(layout, samples.field, cal, bg)
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
@@ -188,7 +190,7 @@ def _run_stream(args, layout, cal, bg) -> int:
         group_background=True,
         cold_start=ColdStart(clayout.single(0), fit_background=fit_bg, group_background=True, side=args.side),
     )
-    done, tally = 0, []
+    done, read, tally = 0, 0, []  # poses written, rows read
     show = not args.no_progress
 
     def progress(k):
@@ -201,6 +203,9 @@ def _run_stream(args, layout, cal, bg) -> int:
         write_poses(fh, np.zeros(0), empty, frame)  # the header
         block = first
         while block is not None:
+            n = len(block.t)
+            block = block.take(row_mask(args.rows, n, read))  # parity of the file's row numbers
+            read += n
             field, _ = apply_calibration(layout, block.field, cal, bg)
             sol, _ = user_frame(tracker.run(field, block.valid, progress), cal, args.frame, args.point)
             write_poses(fh, block.t, sol, header=False)
