@@ -405,3 +405,62 @@ def test_robust_loss_is_not_dragged_by_tracker_dropouts(tracked):
     e_robust = np.linalg.norm(robust.state.frame.translation - err.frame.translation)
     e_plain = np.linalg.norm(plain.state.frame.translation - err.frame.translation)
     assert e_robust < 0.2e-3 and e_plain > 3 * e_robust
+
+
+def test_rows_even_and_odd_split_one_recording_as_separate_files_would(files, tracked, tmp_path, capsys):
+    """--rows even on the whole recording calibrates as the even-rows file does; --rows odd solves the odd rows."""
+    lay, rec, _ = tracked
+    d = files
+    t = np.arange(len(rec.point)) * 0.1
+    write_samples(tmp_path / "all.csv", t, rec.field, lay.ids)
+    write_truth(tmp_path / "all_truth.csv", t, rec.point, rec.axis)
+    fit = ["--layout", str(d / "lay.toml"), "--fit", "offset,gain,registration,tool"]
+    whole = ["--samples", str(tmp_path / "all.csv"), "--truth", str(tmp_path / "all_truth.csv")]
+    split = ["--samples", str(d / "even.csv"), "--truth", str(d / "even_truth.csv")]
+    assert main(["calibrate", *fit, *whole, "--rows", "even", "--out", str(tmp_path / "a.toml")]) == 0
+    assert main(["calibrate", *fit, *split, "--out", str(tmp_path / "b.toml")]) == 0
+    assert (tmp_path / "a.toml").read_text() == (tmp_path / "b.toml").read_text()
+    solve = ["solve", "--layout", str(d / "lay.toml"), "--calibration", str(tmp_path / "a.toml"), "--no-progress"]
+    assert (
+        main([*solve, "--samples", str(tmp_path / "all.csv"), "--rows", "odd", "--out", str(tmp_path / "p.csv")]) == 0
+    )
+    p = read_poses(tmp_path / "p.csv")
+    np.testing.assert_allclose(p["t"], t[1::2], atol=1e-6)
+    # the streaming tracker keeps the file's row parity across its blocks
+    stream = [*solve, "--samples", str(tmp_path / "all.csv"), "--rows", "odd", "--mode", "track", "--chunk-rows", "7"]
+    assert main([*stream, "--out", str(tmp_path / "q.csv")]) == 0
+    np.testing.assert_allclose(read_poses(tmp_path / "q.csv")["t"], t[1::2], atol=1e-6)
+    capsys.readouterr()
+
+
+def test_truth_header_variants_and_mistakes_on_the_acceptance_path(files, tracked, tmp_path, capsys):
+    lay, rec, _ = tracked
+    d = files
+    base = ["calibrate", "--layout", str(d / "lay.toml"), "--samples", str(d / "even.csv")]
+    base += ["--out", str(tmp_path / "c.toml"), "--fit", "offset,registration,tool"]
+    lines = (d / "even_truth.csv").read_text().splitlines()
+    # a tracker's export: capitalized names with units, and the tool's orientation
+    a = rec.axis[::2]  # the tool's orientation: the swing of its z axis onto the tracked axis
+    q = np.column_stack([1 + a[:, 2], -a[:, 1], a[:, 0], np.zeros(len(a))])
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    variant = tmp_path / "variant.csv"
+    rows = [f"{ln},{','.join(map(str, qq))}" for ln, qq in zip(lines[2:], q, strict=True)]
+    variant.write_text("\n".join(["T (s),X [mm],Y [mm],Z [mm],MX,MY,MZ,QW,QX,QY,QZ", *rows]) + "\n")
+    assert main([*base, "--truth", str(variant)]) == 0
+    # missing columns: the message names them and the expected header
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(["time,px,py,pz,mx,my,mz", *lines[2:]]) + "\n")
+    msg = _err(capsys, [*base, "--truth", str(bad)])
+    assert "missing truth column(s) t, x, y, z" in msg and "t,x,y,z,mx,my,mz" in msg
+    # an incomplete orientation
+    partial = tmp_path / "partial.csv"
+    partial.write_text("\n".join(["t,x,y,z,mx,my,mz,qw,qx", *[f"{ln},1,0" for ln in lines[2:]]]) + "\n")
+    assert "needs all of qw,qx,qy,qz" in _err(capsys, [*base, "--truth", str(partial)])
+    # the odd truth against the even samples: rows mismatched
+    assert "row by row" in _err(capsys, [*base[:-2], "--fit", "offset", "--truth", str(d / "odd_truth.csv")])
+    # a layout without groups: the drift is one background for all sensors, and the user is told
+    plain = tmp_path / "plain.toml"
+    dump_layout(lay.replace(groups=None), plain)
+    args = ["calibrate", "--layout", str(plain), "--samples", str(d / "even.csv"), "--truth", str(d / "even_truth.csv")]
+    assert main([*args, "--out", str(tmp_path / "p.toml"), "--fit", "offset,registration,tool,background"]) == 0
+    assert "names no sensor groups" in capsys.readouterr().err
