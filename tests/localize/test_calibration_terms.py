@@ -464,3 +464,16 @@ def test_truth_header_variants_and_mistakes_on_the_acceptance_path(files, tracke
     args = ["calibrate", "--layout", str(plain), "--samples", str(d / "even.csv"), "--truth", str(d / "even_truth.csv")]
     assert main([*args, "--out", str(tmp_path / "p.toml"), "--fit", "offset,registration,tool,background"]) == 0
     assert "names no sensor groups" in capsys.readouterr().err
+
+
+def test_calibrate_fits_with_one_blas_thread(files, monkeypatch):
+    """The fit runs under one BLAS thread (magloc.localize.blas): OpenBLAS's threads wait on a busy machine."""
+    threadpoolctl = pytest.importorskip("threadpoolctl")
+    import magloc.cli.calibrate as cmd
+
+    seen = []
+    monkeypatch.setattr(cmd, "_fit", lambda *a: seen.extend(i["num_threads"] for i in threadpoolctl.threadpool_info()))
+    d = files
+    args = ["--layout", str(d / "lay.toml"), "--samples", str(d / "even.csv"), "--truth", str(d / "even_truth.csv")]
+    assert main(["calibrate", *args, "--out", str(d / "unused.toml")]) == 0
+    assert seen and set(seen) == {1}

@@ -115,9 +115,9 @@ def run(args) -> int:
         )
     from magloc.localize.blas import one_blas_thread
 
+    keep = row_mask(args.rows, len(samples.t))  # after the row-by-row check: the files are matched whole
     with one_blas_thread():
-        keep = row_mask(args.rows, len(samples.t))  # after the row-by-row check: the files are matched whole
-    _fit(args, layout, samples.take(keep), truth.take(keep))
+        _fit(args, layout, samples.take(keep), truth.take(keep))
     return 0
 
 

@@ -20,4 +20,7 @@ def one_blas_thread():
         from threadpoolctl import threadpool_limits
     except ImportError:  # an install without it: BLAS keeps its own threads
         return contextlib.nullcontext()
+    # the limit reaches the libraries loaded when it is set: numpy's BLAS and scipy's own (loaded here)
+    import scipy.linalg  # noqa: F401  (scipy ships its own OpenBLAS)
+
     return threadpool_limits(limits=1, user_api="blas")

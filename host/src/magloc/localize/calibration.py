@@ -46,6 +46,7 @@ and noise. :meth:`Calibration.frame` maps a fitted pose to the reference frame.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -226,31 +227,12 @@ def fit_calibration(
     x_start = None
     if start is not None:
         base, x_start = start
-    res = fit_terms(
-        layout,
-        field,
-        known,
-        terms,
-        valid=valid,
-        base=base,
-        x_start=x_start,
-        covariance=not estimate_noise_from_residual,
-        log=log,
-    )
+    fit = functools.partial(fit_terms, layout, field, known, terms, valid=valid, log=log)
+    res = fit(base=base, x_start=x_start, covariance=not estimate_noise_from_residual)
     if estimate_noise_from_residual:
         sigma = estimate_noise(res.residual, res.valid, res.plan)
-        res = fit_terms(
-            layout,
-            field,
-            known,
-            terms,
-            valid=valid,
-            base=res.state.frame if base is None else base,
-            sigma=sigma,
-            x_start=_rescale_offsets(res, sigma),
-            covariance=True,
-            log=log,
-        )
+        # the first fit's frame becomes the base (its increments restart at zero in _rescale_offsets)
+        res = fit(base=res.state.frame, sigma=sigma, x_start=_rescale_offsets(res, sigma), covariance=True)
         res = res.with_noise_estimated()
     check_uncertainty(res)
     before = res.residual_before
