@@ -102,3 +102,64 @@ def test_filter_prediction_moves_along_velocity_and_great_circle():
     np.testing.assert_allclose(f.u[0], [0.0, 1.0, 0.0], atol=1e-12)
     np.testing.assert_allclose(f.w[0], [-np.pi / 2, 0.0, 0.0], atol=1e-12)
     assert np.all(np.linalg.eigvalsh(f.P) > 0)
+
+
+@pytest.mark.parametrize("K", [1, 2])
+def test_filter_update_in_the_pose_subspace_equals_the_full_state_update(K):
+    """One linearization (iterations=1): the pose-subspace update is the textbook 10K-state EKF update."""
+    from magloc.localize.magnets import predict_joint_and_jacobian
+    from magloc.localize.pose import Unknowns, exp_axis
+
+    mags = tuple(MagnetSpec(M) for _ in range(K))
+    lay = Layout.grid(4, 5, 0.03, noise=NOISE, magnets=mags)
+    rng = np.random.default_rng(3)
+    pos = np.array([[0.005, -0.01, 0.035], [-0.02, 0.03, 0.045]])[:K]
+    ax = np.array([[0.3, 0.2, 0.93], [1.0, 0.1, 0.2]])[:K]
+    ax /= np.linalg.norm(ax, axis=1, keepdims=True)
+    f = CVFilter(lay, MotionModel(accel=0.3, angular=5.0), iterations=1)
+    A0 = rng.normal(size=(5 * K, 5 * K)) * 1e-4
+    f.start(pos, ax, A0 @ A0.T + np.eye(5 * K) * 1e-8)
+    f.v[:] = rng.normal(size=(K, 3)) * 0.01
+    f.w[:] = np.cross(f.u, rng.normal(size=(K, 3))) * 0.5
+    f.predict(0.02)
+    p0, u0, v0, w0, P0 = f.p.copy(), f.u.copy(), f.v.copy(), f.w.copy(), f.P.copy()
+    truth = p0 + rng.normal(size=(K, 3)) * 2e-4
+    b = predict_joint(lay, truth[None], u0[None], np.full((1, K), M))[0] + rng.normal(size=(20, 3)) * NOISE
+    chi2, n = f.update(b)
+    # reference: information-form update of the whole 10K state, measurement Jacobian zero off the pose
+    pred, jac = predict_joint_and_jacobian(lay, p0[None], u0[None], np.full((1, K), M), None, Unknowns())
+    wt = 1.0 / NOISE
+    H = np.zeros((60, 10 * K))
+    pi = (np.arange(K)[:, None] * 10 + np.array([0, 1, 2, 6, 7])).reshape(-1)
+    H[:, pi] = jac.reshape(60, 5 * K) * wt
+    r = (b - pred[0]).reshape(-1) * wt
+    A = np.linalg.inv(P0) + H.T @ H
+    x = np.linalg.solve(A, H.T @ r).reshape(K, 10)
+    np.testing.assert_allclose(f.p, p0 + x[:, :3], atol=1e-9)
+    np.testing.assert_allclose(f.v, v0 + x[:, 3:6], atol=1e-7)
+    from magloc.localize.pose import tangent_basis
+
+    e1, e2 = tangent_basis(u0)
+    np.testing.assert_allclose(f.u, exp_axis(u0, x[:, 6:8], (e1, e2)), atol=1e-9)
+    np.testing.assert_allclose(f.w, w0 + x[:, 8:9] * e1 + x[:, 9:10] * e2, atol=1e-6)
+    np.testing.assert_allclose(f.P, np.linalg.inv(A), rtol=1e-6, atol=1e-12 * np.abs(P0).max())
+    r_after = r - H @ x.reshape(-1)
+    assert chi2 == pytest.approx(float(r_after @ r_after), rel=1e-9)
+    assert n == 60
+
+
+def test_filter_relinearizes_only_when_the_step_is_nonlinear():
+    lay = Layout.grid(4, 5, 0.03, noise=NOISE, moment=M)
+    rng = np.random.default_rng(4)
+    f = CVFilter(lay, MotionModel())
+    f.start([[0.0, 0.0, 0.03]], [[0.0, 0.0, 1.0]], np.eye(5) * 1e-4)
+    true_p = np.array([[0.0005, 0.0, 0.03]])  # 0.5 mm from the prediction: a near-linear step
+    b = predict_joint(lay, true_p[None], f.u[None], np.full((1, 1), M))[0] + rng.normal(size=(20, 3)) * NOISE
+    f.update(b)
+    assert f.last_iterations == 1
+    f.start([[0.0, 0.0, 0.03]], [[0.0, 0.0, 1.0]], np.eye(5) * 1e-4)
+    true_p = np.array([[0.008, -0.006, 0.026]])  # 10 mm off at 30 mm: the first linearization is poor
+    b = predict_joint(lay, true_p[None], f.u[None], np.full((1, 1), M))[0] + rng.normal(size=(20, 3)) * NOISE
+    f.update(b)
+    assert f.last_iterations > 1
+    np.testing.assert_allclose(f.p, true_p, atol=1e-3)

@@ -121,8 +121,9 @@ class ColdStart:
             self._cache[key] = hit
         return hit
 
-    def search(self, field, weight, chunk: int = 256):
-        """Best ``n_starts`` candidates per frame.
+    def search(self, field, weight, chunk: int = 256, n_starts: int | None = None):
+        """Best ``n_starts`` candidates per frame (default the instance's; the K-magnet cold start asks
+        for more from the same grid and cached bases).
 
         Parameters
         ----------
@@ -143,7 +144,7 @@ class ColdStart:
             Half the weighted residual sum of squares at the candidate.
         """
         F = field.shape[0]
-        K = min(self.n_starts, len(self.grid))
+        K = min(self.n_starts if n_starts is None else int(n_starts), len(self.grid))
         b = field.reshape(F, -1) * weight
         pos = np.empty((F, K, 3))
         coef = np.empty((F, K, self._design.shape[-1]))

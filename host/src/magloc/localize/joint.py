@@ -283,23 +283,23 @@ def _best_of(sol: JointSolution, F: int, C: int) -> JointSolution:
     return sol.take(np.arange(F) * C + np.argmin(key, axis=1))
 
 
-def _combo_starts(layout, field, w, cold_many, n_best):
+def _combo_starts(layout, field, w, cold, n_best, n_cand):
     """Joint starts from sets of K single-magnet grid candidates (variable projection over combos).
 
-    The ``N`` best distinct grid points of the single-magnet search are taken per frame; for every
+    The ``n_cand`` best distinct grid points of the single-magnet search (``cold``) are taken per frame; for every
     set of K of them the field is linear in the K moment vectors (and the background), so the best
     vectors and the residual follow from one small normal-equation solve. The ``n_best`` sets with the
     lowest residual become starts. Returns position, axis (F, n_best, K, 3), moment (F, n_best, K).
     """
     K = layout.n_magnets
     F = field.shape[0]
-    P, _, _, _ = cold_many.search(field, w)  # (F, N, 3)
+    P, _, _, _ = cold.search(field, w, n_starts=n_cand)  # (F, N, 3)
     N = P.shape[1]
     _, _, unit, _ = dipole_jacobian(layout.positions, P, np.broadcast_to([0.0, 0.0, 1.0], P.shape), 1.0)
     D = jacobian_to_sensor_frame(unit, layout.rotations)  # (F, N, S, 3, 3): field per unit moment vector
     D = D.reshape(F, N, -1, 3) * w[:, None, :, None]
     cols = [D]
-    if cold_many.fit_background:
+    if cold.fit_background:
         E = np.broadcast_to(np.eye(3), (layout.n_sensors, 3, 3))
         E = jacobian_to_sensor_frame(E, layout.rotations).reshape(-1, 3)
         cols.append((E * w[:, :, None])[:, None])
@@ -308,7 +308,7 @@ def _combo_starts(layout, field, w, cold_many, n_best):
     gram = np.einsum("fami,fbmj->fabij", D, D)
     rhs = np.einsum("fami,fm->fai", D, bw)
     combos = np.array(list(itertools.combinations(range(N), K)))
-    if cold_many.fit_background:
+    if cold.fit_background:
         combos = np.concatenate([combos, np.full((len(combos), 1), N)], axis=1)
     n = combos.shape[1]
     G = gram[:, combos[:, :, None], combos[:, None, :]]  # (F, C, n, n, 3, 3)
@@ -399,6 +399,27 @@ def _sequential(layout, clean, w, valid, unknowns, cold, backfit, lm):
     return fp, fa, fm
 
 
+def _peel(layout, clean, valid, unknowns, cold, lm):
+    """The strongest magnet alone (single-magnet cold start, moment free), its field subtracted, and
+    the other K − 1 found together in the rest by the (K − 1)-magnet cold start (:func:`cold_joint`).
+
+    Complements the K-sets of grid candidates: two weak, far magnets whose fields overlap are told
+    apart far more reliably once a strong, near one no longer dominates the field.
+    Returns position, axis (F, K, 3), moment (F, K)."""
+    lay1 = layout.single(0)
+    s1 = cold_solve(lay1, clean, valid, Unknowns(fit_moment=True, fit_background=unknowns.fit_background), cold, **lm)
+    rest = clean - predict_joint(lay1, s1.position[:, None], s1.axis[:, None], s1.moment[:, None])
+    strongest = int(np.argmax(layout.moments))  # the labels are settled later by moment (_label_by_moment)
+    sub = layout.replace(magnets=tuple(m for j, m in enumerate(layout.magnets) if j != strongest))
+    s2 = cold_joint(
+        sub, rest, valid, Unknowns(fit_background=unknowns.fit_background), cold, reseed=0, wide=False, **lm
+    )
+    pos = np.concatenate([s1.position[:, None], s2.position], axis=1)
+    ax = np.concatenate([s1.axis[:, None], s2.axis], axis=1)
+    mom = np.concatenate([s1.moment[:, None], s2.moment], axis=1)
+    return pos, ax, mom
+
+
 def cold_joint(
     layout: Layout,
     field,
@@ -406,11 +427,11 @@ def cold_joint(
     unknowns: Unknowns = Unknowns(),  # noqa: B008
     cold=None,
     *,
-    cold_many=None,
+    n_candidates: int | None = None,
     n_combos: int = 3,
     backfit: int = 2,
     reseed: int = 2,
-    gate: float = 2.0,
+    retry_p: float = 0.01,
     wide: bool = True,
     **lm,
 ) -> JointSolution:
@@ -419,7 +440,8 @@ def cold_joint(
     Starts: the ``n_combos`` best sets of K grid candidates (:func:`_combo_starts`, with ``cold_many``,
     a :class:`ColdStart` with many ``n_starts``), and the sequential search (:func:`_sequential` with
     ``cold`` and ``backfit`` rounds). Each start is refined jointly and the lowest chi² kept; frames
-    whose ``chi2 > gate · dof`` afterwards get up to ``reseed`` rounds of :func:`_reseed`, and with
+    whose chi² is implausible for the noise afterwards (:func:`_implausible`, false-alarm rate
+    ``retry_p``) get up to ``reseed`` rounds of :func:`_reseed`, and with
     ``wide`` one more cold start from more grid candidates and combinations.
     """
     field = np.asarray(field, float)
@@ -428,46 +450,33 @@ def cold_joint(
     check_unknowns(layout, unknowns)
     fb = unknowns.fit_background
     cold = ColdStart(layout.single(0), fit_background=fb) if cold is None else cold
-    if cold_many is None:
-        cold_many = ColdStart(layout.single(0), fit_background=fb, n_starts=_n_candidates(K))
+    n_cand = _n_candidates(K) if n_candidates is None else int(n_candidates)
     w, _ = whiten(layout.noise, field, valid)
     clean = np.nan_to_num(field)
     starts = []
     if K > 1:
-        cp, ca, cm = _combo_starts(layout, clean, w, cold_many, n_combos)
+        cp, ca, cm = _combo_starts(layout, clean, w, cold, n_combos, n_cand)
         starts += [(cp[:, c], ca[:, c], cm[:, c]) for c in range(cp.shape[1])]
     starts.append(_sequential(layout, clean, w, valid, unknowns, cold, backfit if K > 1 else 0, lm))
+    if K >= 3:
+        starts.append(_peel(layout, clean, valid, unknowns, cold, lm))
     C = len(starts)
     p0, a0, m0 = (
         np.stack([st[i] for st in starts], axis=1).reshape((F * C,) + starts[0][i].shape[1:]) for i in range(3)
     )
     p0, a0, m0 = _label_by_moment(layout, p0, a0, m0)
-    rep = lambda x: None if x is None else np.repeat(x, C, axis=0)  # noqa: E731
-    sol = joint_lm(
-        layout,
-        rep(field),
-        p0,
-        a0,
-        moment=m0 if unknowns.fit_moment else None,
-        valid=rep(valid),
-        unknowns=unknowns,
-        **lm,
-    )
-    best = _best_of(sol, F, C)
+    best = _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm)
     for _ in range(reseed):
-        bad = np.flatnonzero(~(best.chi2 <= gate * np.maximum(best.dof, 1)))
+        bad = np.flatnonzero(_implausible(best, retry_p))
         if bad.size == 0 or K == 1:
             break
         best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
-    bad = np.flatnonzero(~(best.chi2 <= gate * np.maximum(best.dof, 1)))
+    bad = np.flatnonzero(_implausible(best, retry_p))
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
-        cold_wide = getattr(cold_many, "wide", None)
-        if cold_wide is None:
-            cold_wide = ColdStart(layout.single(0), fit_background=fb, n_starts=_n_candidates(K) + 6)
-            cold_many.wide = cold_wide  # built once per cold start (the tracker reuses it)
         vb = None if valid is None else valid[bad]
-        kw = dict(cold_many=cold_wide, n_combos=3 * n_combos, backfit=backfit, reseed=reseed, gate=gate, wide=False)
+        kw = dict(n_candidates=n_cand + 6, n_combos=3 * n_combos, backfit=backfit, reseed=reseed, retry_p=retry_p)
+        kw["wide"] = False
         retry = cold_joint(layout, field[bad], vb, unknowns, cold, **kw, **lm)
         cur = best.take(bad)
         better = np.isfinite(retry.chi2) & ~(retry.chi2 >= cur.chi2)
@@ -475,6 +484,44 @@ def cold_joint(
         idx[bad[better]] = len(best) + np.flatnonzero(better)
         best = JointSolution.concatenate([best, retry]).take(idx)
     return _x_convention(layout, best) if K > 1 else best
+
+
+def _implausible(sol: JointSolution, p: float) -> np.ndarray:
+    """(F,) bool: chi² above what the noise gives with probability ``p`` (or not finite).
+
+    A wrong minimum of a K-magnet fit often still has chi²/dof well under 2, so the test is tied to
+    the chi² distribution of ``dof`` degrees of freedom (the Wilson-Hilferty quantile, within 1 % of
+    the exact one for dof ≥ 10). When the stated noise is too small for the data, every frame's chi²
+    is too large alike: the threshold is scaled by the median chi²/dof of the converged frames when
+    that exceeds 1 (20 frames or more), so a misstated noise does not send every frame to a retry.
+    """
+    dof = np.maximum(sol.dof, 1).astype(float)
+    z = _normal_isf(p)
+    q = dof * np.maximum(1 - 2 / (9 * dof) + z * np.sqrt(2 / (9 * dof)), 0.0) ** 3
+    ok = (sol.status > 0) & np.isfinite(sol.chi2)
+    scale = 1.0
+    if np.count_nonzero(ok) >= 20:
+        scale = max(1.0, float(np.median(sol.chi2[ok] / dof[ok])))
+    return ~(sol.chi2 <= scale * q)
+
+
+def _normal_isf(p: float) -> float:
+    """z with P(N(0, 1) > z) = p (0 < p < 0.5; bisection on erfc, no scipy.stats import)."""
+    from math import erfc, sqrt
+
+    lo, hi = 0.0, 40.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if 0.5 * erfc(mid / sqrt(2)) > p else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
+    """Joint LM from C starts per frame (``p0``, ``a0`` (F·C, K, 3), ``m0`` (F·C, K)); the lowest chi² per frame."""
+    rep = lambda x: None if x is None else np.repeat(x, C, axis=0)  # noqa: E731
+    mom = m0 if unknowns.fit_moment else None
+    sol = joint_lm(layout, rep(field), p0, a0, moment=mom, valid=rep(valid), unknowns=unknowns, **lm)
+    return _best_of(sol, field.shape[0], C)
 
 
 def _n_candidates(K: int) -> int:

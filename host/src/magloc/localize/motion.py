@@ -30,10 +30,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.localize.lm_single import weighted_dipoles
+from magloc.localize.lm_single import _basis, weighted_dipoles
 from magloc.localize.magnets import predict_joint_and_jacobian
 from magloc.localize.model import _K
-from magloc.localize.pose import Unknowns, exp_axis, tangent_basis
+from magloc.localize.pose import Unknowns
 
 __all__ = ["MOTIONS", "MotionModel", "CVFilter", "posterior_bound"]
 
@@ -87,26 +87,44 @@ def _pose_index(K: int) -> np.ndarray:
 class CVFilter:
     """Iterated EKF over K magnets with the constant-velocity model (module docstring).
 
+    The measurement depends on the 5K pose entries only, so the update works in that subspace: the
+    MAP pose from the prediction's pose prior ``P_pp`` and the frame (Gauss-Newton, one 5K × 5K solve
+    per iteration), then velocities and axis rates follow through the prior's cross-covariance,
+    ``x = x⁻ + L δ`` and ``P = P⁻ − L (P_pp − C) Lᵀ`` with ``L = P_xp P_pp⁻¹`` and ``C`` the pose
+    posterior: the same answer as the full 10K-dimensional update at a fraction of its cost.
+    The update relinearizes (up to ``iterations`` times) only when the step's second-order term
+    matters: its size in noise units, estimated as ``‖H δ‖ · max_k(3 |δp_k| / d_k + |δθ_k|)`` (``d_k``
+    the magnet's distance to the nearest sensor; a dipole's field changes by about ``3 δ/d`` of itself
+    over ``δ``), exceeds ``relinearize``. The estimate runs about 4× the pose shift a relinearization
+    then makes, in the posterior's σ (measured on circles 25–40 mm over the 4×5 board), so the default
+    keeps that shift to about σ/4: on smooth motion one linearization per frame is the rule, and the
+    chi² returned is then the linearized residual at the updated pose (exact to second order).
+
     Parameters
     ----------
     layout : Layout
         Its magnets' moments are used (fixed).
     model : MotionModel
     iterations : int
-        Gauss-Newton iterations of the update (1 = the plain EKF).
+        Most Gauss-Newton iterations of the update (1 = the plain EKF).
+    relinearize : float
+        Second-order term (noise units) above which the update iterates.
     """
 
-    def __init__(self, layout, model: MotionModel, *, iterations: int = 2):
+    def __init__(self, layout, model: MotionModel, *, iterations: int = 3, relinearize: float = 1.0):
         self.layout = layout
         self.model = model
         self.iterations = int(iterations)
+        self.relinearize = float(relinearize)
+        self.last_iterations = 0
         self.K = layout.n_magnets
-        self._w = (1.0 / layout.noise).reshape(-1)  # noise (S, 3): per sensor axis
+        self._w = (1.0 / layout.noise).reshape(-1, 3)  # noise (S, 3): per sensor axis
         self._pi = _pose_index(self.K)
         self._unk = Unknowns()
         self._fast = all(m.model == "dipole" for m in layout.magnets)  # the tracker's single-frame model
         self._km = [_K * m.moment for m in layout.magnets]
         self._cache: dict = {}
+        self._eye = np.eye(5 * self.K)
         self.initialized = False
 
     def start(self, position, axis, pose_cov, *, sigma_v: float = 0.5, sigma_w: float = 10.0) -> None:
@@ -128,29 +146,32 @@ class CVFilter:
     def predict(self, dt: float) -> None:
         """Propagate by ``dt`` s: position by velocity, axis along its great circle, covariance by F, Q."""
         K = self.K
-        e1, e2 = tangent_basis(self.u)
-        self.p = self.p + self.v * dt
-        rate = np.linalg.norm(self.w, axis=-1, keepdims=True)
-        ang = rate * dt
-        dirn = np.where(rate > 0, self.w / np.where(rate > 0, rate, 1.0), 0.0)
-        new_u = np.cos(ang) * self.u + np.sin(ang) * dirn
-        new_u /= np.linalg.norm(new_u, axis=-1, keepdims=True)
-        self.w = rate * (np.cos(ang) * dirn - np.sin(ang) * self.u)  # parallel transport along the circle
-        self.u = new_u
         key = round(dt, 9)
         if key not in self._cache:
             if len(self._cache) > 16:
                 self._cache.clear()
             self._cache[key] = self.model.transition(dt, K)
         F, Q = self._cache[key]
-        # express the axis blocks in the new tangent basis (projection of the old basis onto the new)
-        n1, n2 = tangent_basis(self.u)
-        T = np.eye(_NS * K)
+        self.p = self.p + self.v * dt
+        M = F.copy()
         for k in range(K):
-            R = np.array([[n1[k] @ e1[k], n1[k] @ e2[k]], [n2[k] @ e1[k], n2[k] @ e2[k]]])
-            for off in (6, 8):
-                T[k * _NS + off : k * _NS + off + 2, k * _NS + off : k * _NS + off + 2] = R
-        M = T @ F
+            u, w = self.u[k], self.w[k]
+            e1, e2 = _basis(u)
+            rate = float(np.sqrt(w @ w))
+            if rate > 0:
+                ang = rate * dt
+                c, s_ = np.cos(ang), np.sin(ang)
+                d = w / rate
+                new_u = c * u + s_ * d
+                new_u /= np.sqrt(new_u @ new_u)
+                self.w[k] = rate * (c * d - s_ * u)  # parallel transport along the circle
+                self.u[k] = new_u
+            # express the axis blocks in the new tangent basis (projection of the old basis onto the new)
+            n1, n2 = _basis(self.u[k])
+            R = np.array([[n1 @ e1, n1 @ e2], [n2 @ e1, n2 @ e2]])
+            o = k * _NS
+            M[o + 6 : o + 8, :] = R @ M[o + 6 : o + 8, :]
+            M[o + 8 : o + 10, :] = R @ M[o + 8 : o + 10, :]
         self.P = M @ self.P @ M.T + Q
 
     def update(self, field, valid=None):
@@ -158,53 +179,77 @@ class CVFilter:
         measurement residual at the updated pose and the number of valid components."""
         K = self.K
         field = np.asarray(field, float).reshape(-1, 3)
-        w = np.broadcast_to(self._w.reshape(-1, 3), field.shape)
-        if valid is not None:
-            w = w * np.asarray(valid, bool)[:, None]
+        w = self._w if valid is None else self._w * np.asarray(valid, bool)[:, None]
         finite = np.isfinite(field)
-        w = np.where(finite, w, 0.0)
-        bw = (np.where(finite, field, 0.0) * w).reshape(-1)
-        p0, u0, v0, w0 = self.p, self.u, self.v, self.w
-        e1, e2 = tangent_basis(u0)
-        Pinv = np.linalg.inv(self.P)
-        delta = np.zeros(_NS * K)
+        if not finite.all():
+            w = np.where(finite, w, 0.0)
+            field = np.where(finite, field, 0.0)
+        bw = (field * w).reshape(-1)
         pi = self._pi
+        P = self.P
+        Pxp = P[:, pi]
+        Ppp = Pxp[pi]
+        p0, u0 = self.p, self.u
+        bases = [_basis(u) for u in u0]
+        sensors = self.layout.positions
+        delta = np.zeros(5 * K)  # pose error from the prediction, magnet-major (x, y, z, t1, t2)
+        p, u = p0, u0
         for it in range(self.iterations):
-            d = delta.reshape(K, _NS)
-            p = p0 + d[:, 0:3]
-            u = u0 if it == 0 else exp_axis(u0, d[:, 6:8], (e1, e2))
-            # the Jacobian's axis columns are in the tangent basis at u, the state's at u0: equal to first order
-            pred, H, _ = self._model(p, u, w)
+            pred, H = self._model(p, u, w)
             r = bw - pred
-            A = Pinv.copy()
-            A[np.ix_(pi, pi)] += H.T @ H
-            g = np.zeros(_NS * K)
-            g[pi] = H.T @ (r + H @ delta[pi])
-            delta = np.linalg.solve(A, g)
-        d = delta.reshape(K, _NS)
-        self.p = p0 + d[:, 0:3]
-        self.v = v0 + d[:, 3:6]
-        self.u = exp_axis(u0, d[:, 6:8], (e1, e2))
-        self.w = w0 + d[:, 8:9] * e1 + d[:, 9:10] * e2
-        P = np.linalg.inv(A)
+            lin = delta
+            A = self._eye + Ppp @ (H.T @ H)
+            delta = np.linalg.solve(A, Ppp @ (H.T @ (r + H @ lin)))
+            step = (delta - lin).reshape(K, 5)
+            if it + 1 == self.iterations:
+                break
+            d = np.sqrt(np.min(np.square(sensors[None] - p[:, None]).sum(-1), axis=1))  # (K,) m
+            rel = np.max(3 * np.sqrt(np.square(step[:, :3]).sum(1)) / d + np.sqrt(np.square(step[:, 3:]).sum(1)))
+            Hs = H @ step.reshape(-1)
+            if np.sqrt(Hs @ Hs) * rel <= self.relinearize:
+                break
+            dd = delta.reshape(K, 5)
+            p = p0 + dd[:, :3]
+            u = _move(u0, dd[:, 3:], bases)
+        self.last_iterations = it + 1
+        C = np.linalg.solve(A, Ppp)  # posterior pose covariance (I + P_pp HᵀH)⁻¹ P_pp
+        L = np.linalg.solve(Ppp, Pxp.T).T  # (10K, 5K): the prior's regression of the state on the pose
+        x = (L @ delta).reshape(K, _NS)
+        P = P - L @ (Ppp - C) @ L.T
         self.P = 0.5 * (P + P.T)
-        pred, _, _ = self._model(self.p, self.u, w)
-        r = bw - pred
-        return float(r @ r), int(np.count_nonzero(w))
+        self.p = p0 + x[:, 0:3]
+        self.v = self.v + x[:, 3:6]
+        self.u = _move(u0, x[:, 6:8], bases)
+        self.w = self.w + np.array([x[k, 8] * bases[k][0] + x[k, 9] * bases[k][1] for k in range(K)])
+        r_lin = r - H @ (delta - lin)  # the residual at the updated pose, to second order
+        return float(r_lin @ r_lin), int(np.count_nonzero(w))
 
     def _model(self, p, u, w):
-        """Weighted summed prediction (3S,) and Jacobian (3S, 5K) at poses ``p``, ``u`` (K, 3)."""
+        """Weighted summed prediction (3S,) and Jacobian (3S, 5K) at poses ``p``, ``u`` (K, 3); the
+        Jacobian's axis columns in the tangent basis at ``u`` (the state's at the prediction: equal to
+        first order after a step)."""
         if self._fast:
-            return weighted_dipoles(self.layout.positions, self.layout.rotations, p, u, self._km, w)
+            return weighted_dipoles(self.layout.positions, self.layout.rotations, p, u, self._km, w)[:2]
         pred, jac = predict_joint_and_jacobian(
             self.layout, p[None], u[None], self.layout.moments[None], None, self._unk
         )
-        wf = w.reshape(-1)
-        return pred.reshape(-1) * wf, jac.reshape(wf.size, -1) * wf[:, None], None
+        wf = np.broadcast_to(w, pred.shape[1:]).reshape(-1)
+        return pred.reshape(-1) * wf, jac.reshape(wf.size, -1) * wf[:, None]
 
     def pose_covariance(self) -> np.ndarray:
         """(5K, 5K) covariance of the pose entries (the fit's parameter order)."""
         return self.P[np.ix_(self._pi, self._pi)]
+
+
+def _move(u0, t, bases):
+    """Axes ``u0`` (K, 3) moved by tangent steps ``t`` (K, 2) in ``bases`` (K of (e1, e2)) along great circles."""
+    out = np.empty_like(u0)
+    for k in range(len(u0)):
+        v = t[k, 0] * bases[k][0] + t[k, 1] * bases[k][1]
+        ang = float(np.sqrt(v @ v))
+        n = np.cos(ang) * u0[k] + (np.sin(ang) / ang if ang > 0 else 1.0) * v
+        out[k] = n / np.sqrt(n @ n)
+    return out
 
 
 def posterior_bound(layout, position, axis, dt: float, model: MotionModel, prior_cov=None):

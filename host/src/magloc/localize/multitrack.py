@@ -87,14 +87,8 @@ class MultiTracker:
         self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
         check_unknowns(layout, self.unknowns)
         self.cold = cold_start or ColdStart(layout.single(0), fit_background=fit_background)
-        self.cold_many = (
-            ColdStart(
-                layout.single(0), fit_background=fit_background, n_starts={1: 1, 2: 16, 3: 12}.get(layout.n_magnets, 8)
-            )
-            if layout.n_magnets > 1
-            else None
-        )
         self._visible = visible_distance(layout)
+        self._noise = float(np.median(layout.noise))
         self.motion = motion
         self.filter = CVFilter(layout, model or MotionModel()) if motion == "cv" else None
         self.dt = float(dt)
@@ -137,7 +131,7 @@ class MultiTracker:
             self.stats.cold_starts += 1
             if prev is not None:
                 self.stats.reacquisitions += 1
-            best = cold_joint(self.layout, fr, vf, unk, self.cold, cold_many=self.cold_many, **self.lm)
+            best = cold_joint(self.layout, fr, vf, unk, self.cold, **self.lm)
             if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
                 best = warm
         return best
@@ -203,10 +197,10 @@ class MultiTracker:
             background=np.zeros((1, 3)),
             covariance=cov,
             inflation=prev.inflation.copy() if prev is not None else np.ones((1, K)),
-            residual_rms=np.array([np.sqrt(chi2 / max(dof + 5 * K, 1)) * float(np.median(self.layout.noise))]),
+            residual_rms=np.array([np.sqrt(chi2 / max(dof + 5 * K, 1)) * self._noise]),
             chi2=np.array([chi2]),
             dof=np.array([dof]),
-            iterations=np.array([f.iterations]),
+            iterations=np.array([f.last_iterations]),
             status=np.array([1]),
             names=prev.names,
             labels=prev.labels,
