@@ -371,9 +371,16 @@ def _x_convention(layout, sol: JointSolution) -> JointSolution:
     return sol.permuted(perm)
 
 
-def _sequential(layout, clean, w, valid, unknowns, cold, backfit, lm):
-    """Strongest magnet first, its fitted field subtracted, then the next; then ``backfit`` rounds
-    refitting each on the field minus the others. Returns position, axis (F, K, 3), moment (F, K)."""
+def _strongest(layout, clean, valid, unknowns, cold, lm):
+    """The single-magnet cold start (moment free) on the whole field: the strongest magnet's pose."""
+    one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
+    return cold_solve(layout.single(0), clean, valid, one, cold, **lm)
+
+
+def _sequential(layout, clean, first, valid, unknowns, cold, backfit, lm):
+    """Strongest magnet first (``first``, :func:`_strongest`), its fitted field subtracted, then the
+    next; then ``backfit`` rounds refitting each on the field minus the others. Returns position,
+    axis (F, K, 3), moment (F, K)."""
     F, K = clean.shape[0], layout.n_magnets
     lay1 = layout.single(0)
     one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
@@ -387,7 +394,7 @@ def _sequential(layout, clean, w, valid, unknowns, cold, backfit, lm):
         return rest
 
     for k in range(K):
-        s1 = cold_solve(lay1, clean - others_field(k), valid, one, cold, **lm)
+        s1 = first if k == 0 else cold_solve(lay1, clean - others_field(k), valid, one, cold, **lm)
         fp[:, k], fa[:, k], fm[:, k] = s1.position, s1.axis, s1.moment
     for _ in range(backfit):
         for k in range(K):
@@ -399,15 +406,14 @@ def _sequential(layout, clean, w, valid, unknowns, cold, backfit, lm):
     return fp, fa, fm
 
 
-def _peel(layout, clean, valid, unknowns, cold, lm):
-    """The strongest magnet alone (single-magnet cold start, moment free), its field subtracted, and
+def _peel(layout, clean, first, valid, unknowns, cold, lm):
+    """The strongest magnet alone (``first``, :func:`_strongest`), its field subtracted, and
     the other K − 1 found together in the rest by the (K − 1)-magnet cold start (:func:`cold_joint`).
 
     Complements the K-sets of grid candidates: two weak, far magnets whose fields overlap are told
     apart far more reliably once a strong, near one no longer dominates the field.
     Returns position, axis (F, K, 3), moment (F, K)."""
-    lay1 = layout.single(0)
-    s1 = cold_solve(lay1, clean, valid, Unknowns(fit_moment=True, fit_background=unknowns.fit_background), cold, **lm)
+    lay1, s1 = layout.single(0), first
     rest = clean - predict_joint(lay1, s1.position[:, None], s1.axis[:, None], s1.moment[:, None])
     strongest = int(np.argmax(layout.moments))  # the labels are settled later by moment (_label_by_moment)
     sub = layout.replace(magnets=tuple(m for j, m in enumerate(layout.magnets) if j != strongest))
@@ -429,6 +435,7 @@ def cold_joint(
     *,
     n_candidates: int | None = None,
     n_combos: int = 3,
+    sequential: bool | None = None,
     backfit: int = 2,
     reseed: int = 2,
     retry_p: float = 0.01,
@@ -457,9 +464,11 @@ def cold_joint(
     if K > 1:
         cp, ca, cm = _combo_starts(layout, clean, w, cold, n_combos, n_cand)
         starts += [(cp[:, c], ca[:, c], cm[:, c]) for c in range(cp.shape[1])]
-    starts.append(_sequential(layout, clean, w, valid, unknowns, cold, backfit if K > 1 else 0, lm))
+    first = _strongest(layout, clean, valid, unknowns, cold, lm)
+    if K < 3 if sequential is None else sequential:
+        starts.append(_sequential(layout, clean, first, valid, unknowns, cold, backfit if K > 1 else 0, lm))
     if K >= 3:
-        starts.append(_peel(layout, clean, valid, unknowns, cold, lm))
+        starts.append(_peel(layout, clean, first, valid, unknowns, cold, lm))
     C = len(starts)
     p0, a0, m0 = (
         np.stack([st[i] for st in starts], axis=1).reshape((F * C,) + starts[0][i].shape[1:]) for i in range(3)
