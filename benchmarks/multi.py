@@ -25,7 +25,7 @@ import numpy as np
 
 from magloc.layout import Layout, MagnetSpec
 from magloc.localize.crlb import crlb
-from magloc.localize.joint import solve_joint
+from magloc.localize.joint import joint_lm, solve_joint
 from magloc.localize.magnets import predict_joint, predict_joint_and_jacobian
 from magloc.localize.metrics import angle_error
 from magloc.localize.model import moment_from_cylinder
@@ -63,12 +63,13 @@ def measure(lay, pos, ax, rng):
 
 
 def joint_crlb(lay, pos, ax):
-    """(F, K) joint-CRLB position RMS per magnet, m."""
+    """(F, K) joint-CRLB position RMS per magnet (m) and axis-angle RMS (rad)."""
     F, K = pos.shape[:2]
     _, jac = predict_joint_and_jacobian(lay, pos, ax, np.full((F, K), M), None, Unknowns())
     J = jac.reshape(F, -1, 5 * K) / NOISE
     C = np.linalg.inv(np.einsum("fmi,fmj->fij", J, J))
-    return np.stack([np.sqrt(np.einsum("fii->f", C[:, 5 * k : 5 * k + 3, 5 * k : 5 * k + 3])) for k in range(K)], 1)
+    d = np.einsum("fii->fi", C).reshape(F, K, 5)
+    return np.sqrt(d[..., :3].sum(-1)), np.sqrt(d[..., 3:].sum(-1))
 
 
 def match(est, pos):
@@ -91,22 +92,41 @@ def cold_section(K, F, rng):
     est_p, est_a = sol.position[rows, perm], sol.axis[rows, perm]
     err = np.linalg.norm(est_p - pos, axis=-1)
     ang = np.degrees(angle_error(est_a.reshape(-1, 3), ax.reshape(-1, 3))).reshape(F, K)
-    bound = joint_crlb(lay, pos, ax)
+    bound, bound_ang = joint_crlb(lay, pos, ax)
     is_gross = ~((err <= 0.010) & (ang <= 20)).all(axis=1)
     posed = sol.status > 0
+    # the same fit started at the true poses: a cold start whose chi2 is above it sits in a wrong minimum
+    # (a search failure); one at or below it is where the data put the global minimum (the noise)
+    ref = joint_lm(lay, b, pos, ax)
+    wrong = ~(sol.chi2 <= ref.chi2 + 0.1)
     gross = int(np.count_nonzero(is_gross & posed))
     print(f"\nK = {K}: {F} cold-start frames ({F / dt:.1f} frames/s on this machine, {dt:.0f} s)")
+    keep = ~(is_gross & posed)
     for k in range(K):
         rms, crb = np.sqrt(np.mean(err[:, k] ** 2)), np.sqrt(np.mean(bound[:, k] ** 2))
+        rms2, crb2 = np.sqrt(np.mean(err[keep, k] ** 2)), np.sqrt(np.mean(bound[keep, k] ** 2))
         print(
             f"  magnet {k}: RMS error {rms * 1e3:6.3f} mm, joint CRLB RMS {crb * 1e3:6.3f} mm, "
-            f"ratio {rms / crb:5.3f}  (goal <= 1.1)"
+            f"ratio {rms / crb:5.3f}  (goal <= 1.1); without the gross frames {rms2 / crb2:5.3f}"
         )
     print(f"  gross errors (> 10 mm or > 20 deg) among the frames reported as poses: {gross} of {F}  (goal 0)")
+    n_wrong = int(np.count_nonzero(is_gross & posed & wrong))
+    print(f"    in a wrong minimum (chi2 above the fit started at the truth): {n_wrong}")
+    noise = np.flatnonzero(is_gross & posed & ~wrong)
+    if noise.size:
+        worst = np.max(bound[noise], axis=1)
+        worst_ang = np.degrees(np.max(bound_ang[noise], axis=1))
+        print(
+            f"    at the global minimum (the noise: chi2 at or below the truth-started fit's): {noise.size}; "
+            f"their largest joint CRLB median {np.median(worst) * 1e3:.2f} mm / {np.median(worst_ang):.1f} deg "
+            f"(all frames: {np.median(bound.max(axis=1)) * 1e3:.2f} mm / "
+            f"{np.degrees(np.median(bound_ang.max(axis=1))):.1f} deg)"
+        )
     flagged = ~posed
     print(
         f"  frames flagged instead (no pose; status -7 too close / -6 implausible chi2 ...): "
-        f"{int(np.count_nonzero(flagged))}, of which {int(np.count_nonzero(flagged & is_gross))} would have been gross"
+        f"{int(np.count_nonzero(flagged))}, of which {int(np.count_nonzero(flagged & is_gross))} would have been "
+        f"gross ({int(np.count_nonzero(flagged & wrong))} in a wrong minimum)"
     )
 
 
@@ -241,15 +261,24 @@ def cost_section(rng, n):
         ),
     }
     lat = {k: np.empty(n) for k in trackers}
-    for i in range(n):  # interleaved, so load changes hit all three alike
-        for name, (tr, b, fn) in trackers.items():
-            t0 = time.perf_counter()
+    cpu = {k: np.empty(n) for k in trackers}
+    names = list(trackers)
+    for i in range(n):  # interleaved, so load changes hit all three alike; the order turns each frame
+        for name in names[i % 3 :] + names[: i % 3]:
+            tr, b, fn = trackers[name]
+            c0, t0 = time.thread_time(), time.perf_counter()
             fn(tr, b[i])
-            lat[name][i] = time.perf_counter() - t0
-    stats = {k: (np.median(v[5:]), np.percentile(v[5:], 99)) for k, v in lat.items()}
-    base = stats["single-magnet Tracker (today)"]
-    for name, (med, p99) in stats.items():
-        print(f"  {name:34s} median {med * 1e3:6.3f} ms  p99 {p99 * 1e3:7.3f} ms  (p99 {p99 / base[1]:5.2f} x today's)")
+            lat[name][i], cpu[name][i] = time.perf_counter() - t0, time.thread_time() - c0
+    base = {}
+    for label, data in (("wall clock", lat), ("CPU time of this thread (no waiting for a core)", cpu)):
+        print(f"  {label}:")
+        stats = {k: (np.median(v[5:]), np.percentile(v[5:], 99)) for k, v in data.items()}
+        b = base.setdefault(label, stats["single-magnet Tracker (today)"])
+        for name, (med, p99) in stats.items():
+            print(
+                f"    {name:34s} median {med * 1e3:6.3f} ms ({med / b[0]:4.2f} x)  p99 {p99 * 1e3:7.3f} ms  "
+                f"(p99 {p99 / b[1]:5.2f} x today's)"
+            )
     print("  goals: K = 2 p99 <= 2 x the single-magnet figure; one filtered step p99 <= today's tracking p99")
 
 

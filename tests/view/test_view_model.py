@@ -80,3 +80,26 @@ def test_frame_puts_fields_in_the_array_frame_and_compares_with_truth():
     lay = layout_message(layout, title="t", rate_hz=30.0, has_truth=True)
     assert [s["id"] for s in lay["sensors"]] == [3, 9] and lay["sensors"][1]["position_mm"] == [30.0, 0.0, 0.0]
     assert lay["sensors"][1]["axes"] == [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+
+
+def test_each_magnet_gets_its_own_truth_and_error(tmp_path):
+    from argparse import Namespace
+
+    from magloc.samples import write_truth
+    from magloc.view.attach import truth_from_args
+
+    layout = Layout(ids=[3, 9], positions=[[0, 0, 0], [0.03, 0, 0]], noise=1e-7, moment=0.01)
+    cov = np.eye(5) * 1e-8
+    sol = solution([[0, 0, 0.04], [0.02, 0, 0.03]], [[0, 0, 1], [1, 0, 0]], [cov, cov], status=1)
+    rec = PoseRecord(1, 0.0, 0, 0.0, 2, sol, 0.001)
+    t = np.array([0.0, 0.01])
+    pos = np.array([[[0, 0, 0.037], [0.02, 0.004, 0.03]]] * 2)  # (T, K, 3)
+    ax = np.array([[[0, 0, 1.0], [0, 1.0, 0]]] * 2)
+    path = tmp_path / "truth.csv"
+    write_truth(path, t, pos, ax, ("a", "b"))
+    truth = truth_from_args(Namespace(truth=str(path)))
+    msg = frame_message(rec, np.zeros((2, 3)), np.zeros(2, np.uint8), layout, {"rate_hz": 100.0}, truth)
+    assert [x["name"] for x in msg["truth"]] == ["m1", "m2"]
+    assert msg["truth"][1]["position_mm"] == [20.0, 4.0, 30.0]
+    assert math.isclose(msg["magnets"][0]["error_mm"], 3.0) and math.isclose(msg["magnets"][0]["error_deg"], 0.0)
+    assert math.isclose(msg["magnets"][1]["error_mm"], 4.0) and math.isclose(msg["magnets"][1]["error_deg"], 90.0)

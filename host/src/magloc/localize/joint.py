@@ -434,7 +434,7 @@ def cold_joint(
     cold=None,
     *,
     n_candidates: int | None = None,
-    n_combos: int = 3,
+    n_combos: int | None = None,
     sequential: bool | None = None,
     backfit: int = 2,
     reseed: int = 2,
@@ -458,6 +458,7 @@ def cold_joint(
     fb = unknowns.fit_background
     cold = ColdStart(layout.single(0), fit_background=fb) if cold is None else cold
     n_cand = _n_candidates(K) if n_candidates is None else int(n_candidates)
+    n_combos = _n_combos(K) if n_combos is None else int(n_combos)
     w, _ = whiten(layout.noise, field, valid)
     clean = np.nan_to_num(field)
     starts = []
@@ -484,7 +485,7 @@ def cold_joint(
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
         vb = None if valid is None else valid[bad]
-        kw = dict(n_candidates=n_cand + 6, n_combos=3 * n_combos, backfit=backfit, reseed=reseed, retry_p=retry_p)
+        kw = dict(n_candidates=n_cand + 4, n_combos=30, backfit=backfit, reseed=reseed, retry_p=retry_p)
         kw["wide"] = False
         retry = cold_joint(layout, field[bad], vb, unknowns, cold, **kw, **lm)
         cur = best.take(bad)
@@ -531,6 +532,12 @@ def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
     mom = m0 if unknowns.fit_moment else None
     sol = joint_lm(layout, rep(field), p0, a0, moment=mom, valid=rep(valid), unknowns=unknowns, **lm)
     return _best_of(sol, field.shape[0], C)
+
+
+def _n_combos(K: int) -> int:
+    """Sets of grid candidates refined jointly: a wrong minimum of K = 3 often comes from the right
+    set ranked 5th to 8th by the linear residual (the grid is coarse), so K = 3 refines 8."""
+    return {2: 3, 3: 8}.get(K, 8)
 
 
 def _n_candidates(K: int) -> int:

@@ -7,6 +7,8 @@ import time
 import webbrowser
 from pathlib import Path
 
+import numpy as np
+
 from magloc.errors import MissingExtraError
 from magloc.view.model import TruthTrack
 from magloc.view.tap import LatestSlot
@@ -53,13 +55,25 @@ def board_truth(port: str) -> TruthTrack | None:
     p = Path(port)
     if p.name != LINK_NAME or not (p.parent / "truth.csv").is_file():
         return None
-    tr = next(iter(read_truth_multi(p.parent / "truth.csv").values()))  # several magnets: the view shows the first
+    tracks = read_truth_multi(p.parent / "truth.csv")
+    tr = next(iter(tracks.values()))
     period = None
     head = (p.parent / "fields.mlxf").read_bytes()[:24] if (p.parent / "fields.mlxf").is_file() else b""
     if head[:4] == FIELD_MAGIC and head[5]:  # loop flag (vboard.board.write_fields' header): the path repeats
         dt = float(tr.t[1] - tr.t[0]) if len(tr.t) > 1 else 1.0
         period = len(tr.t) * dt
-    return TruthTrack(tr.t, tr.position, tr.axis, period)
+    return _stacked(tracks, period)
+
+
+def _stacked(tracks: dict, period=None) -> TruthTrack:
+    """Every magnet's truth in one track, ``position``/``axis`` (T, K, 3), from ``{label: Truth}`` in the
+    file's (the layout's) order; one magnet stays (T, 3). Magnets sampled at different times: the first only."""
+    trs = list(tracks.values())
+    first = trs[0]
+    if len(trs) == 1 or any(len(t.t) != len(first.t) or not np.array_equal(t.t, first.t) for t in trs):
+        return TruthTrack(first.t, first.position, first.axis, period)
+    pos, ax = np.stack([t.position for t in trs], 1), np.stack([t.axis for t in trs], 1)
+    return TruthTrack(first.t, pos, ax, period)
 
 
 def truth_from_args(args, port: str | None = None) -> TruthTrack | None:
@@ -67,8 +81,7 @@ def truth_from_args(args, port: str | None = None) -> TruthTrack | None:
     if getattr(args, "truth", None):
         from magloc.samples import read_truth_multi
 
-        tr = next(iter(read_truth_multi(args.truth).values()))  # several magnets: the first
-        return TruthTrack(tr.t, tr.position, tr.axis)
+        return _stacked(read_truth_multi(args.truth))
     return board_truth(port) if port else None
 
 

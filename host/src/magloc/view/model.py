@@ -47,7 +47,8 @@ def _rl(a, nd: int = 4) -> list:
 class TruthTrack:
     """A known magnet path: the pose at firmware time ``t`` (s), for the page's truth and error plot.
 
-    ``t`` (T,) s ascending, ``position`` (T, 3) m, ``axis`` (T, 3) unit; the pose of step ``k`` holds from
+    ``t`` (T,) s ascending, ``position`` (T, 3) m, ``axis`` (T, 3) unit, or (T, K, 3) for K magnets in the
+    layout's order (the page's ``m1``, ``m2``, ...); the pose of step ``k`` holds from
     ``t[k]`` to ``t[k+1]`` (as a virtual board's field steps do). ``period`` s: the path repeats (a
     looping virtual board); None: the last pose holds.
     """
@@ -64,7 +65,7 @@ class TruthTrack:
         return cls(np.asarray(vb.truth_t), np.asarray(vb.truth_position), np.asarray(vb.truth_axis), period)
 
     def at(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        """``(position (3,) m, axis (3,))`` at firmware time ``t`` s."""
+        """``(position (3,) m, axis (3,))`` at firmware time ``t`` s ((K, 3) each for K magnets)."""
         if self.period:
             t = t % self.period
         # 1 ns slack: a board time of exactly k·dt is step k, whatever the float rounding of t.
@@ -152,10 +153,12 @@ def frame_message(rec, field_ut, status, layout: Layout, stats: dict, truth: Tru
         "truth": None,
     }
     if truth is not None:
-        p, a = truth.at(rec.t_us * 1e-6)
-        msg["truth"] = [{"name": "m1", "position_mm": _rl(p * 1e3), "axis": _rl(a, 5)}]
-        m = mags[0] if mags else None
-        if m is not None and m["converged"]:
-            m["error_mm"] = _r(float(np.linalg.norm(np.array(m["position_mm"]) - p * 1e3)), 4)
-            m["error_deg"] = _r(_angle_deg(m["axis"], a), 4)
+        ps, axs = (np.reshape(x, (-1, 3)) for x in truth.at(rec.t_us * 1e-6))
+        msg["truth"] = []
+        for k, (p, a) in enumerate(zip(ps, axs, strict=True)):
+            msg["truth"].append({"name": f"m{k + 1}", "position_mm": _rl(p * 1e3), "axis": _rl(a, 5)})
+            m = mags[k] if k < len(mags) else None
+            if m is not None and m["converged"]:
+                m["error_mm"] = _r(float(np.linalg.norm(np.array(m["position_mm"]) - p * 1e3)), 4)
+                m["error_deg"] = _r(_angle_deg(m["axis"], a), 4)
     return msg
