@@ -111,3 +111,61 @@ def test_k1_matches_single_magnet_solver():
     single = solve(lay, b)
     np.testing.assert_allclose(joint.position[:, 0], single.position, atol=1e-6)
     np.testing.assert_allclose(joint.covariance, single.covariance, rtol=1e-3, atol=1e-14)
+
+
+def test_k3_cold_start_reaches_the_global_minimum_where_candidate_sets_alone_did_not():
+    """Three geometries where the best few K-sets of grid candidates all led to wrong minima (two weak
+    magnets ~55-60 mm up next to a strong near one): the peel start and the wider retry find the minimum
+    the fit started at the true poses reaches (chi2 no higher), even where the wrong one's chi2 was plausible."""
+    from magloc.localize.joint import cold_joint
+    from magloc.localize.model import moment_from_cylinder
+
+    m, noise = moment_from_cylinder(1.3, 2e-3, 2e-3), 0.2e-6
+    P = (
+        np.array(
+            [
+                [[-28.4, 23.0, 60.0], [-44.8, -13.9, 56.3], [23.5, 41.4, 25.0]],
+                [[43.1, -24.6, 59.2], [-21.6, 27.1, 21.0], [4.2, -39.6, 53.1]],
+                [[38.2, -26.5, 51.4], [-14.8, -48.9, 35.3], [-41.7, -12.8, 58.8]],
+            ]
+        )
+        * 1e-3
+    )
+    A = np.array(
+        [
+            [[0.552, -0.256, 0.794], [-0.414, 0.588, -0.695], [-0.681, -0.319, -0.659]],
+            [[0.137, 0.111, -0.984], [0.978, -0.156, -0.14], [-0.431, -0.865, 0.258]],
+            [[0.141, -0.142, 0.98], [0.473, 0.792, 0.385], [-0.218, -0.883, -0.416]],
+        ]
+    )
+    A /= np.linalg.norm(A, axis=-1, keepdims=True)
+    lay = Layout.grid(4, 5, 0.030, noise=noise, moment=m, magnets=tuple(MagnetSpec(m) for _ in range(3)))
+    rng = np.random.default_rng(0)
+    b = predict_joint(lay, P, A, np.full((3, 3), m)) + rng.normal(size=(3, 20, 3)) * noise
+    ref = joint_lm(lay, b, P, A)
+    sol = cold_joint(lay, b)
+    assert np.all(sol.chi2 <= ref.chi2 + 0.1), (sol.chi2, ref.chi2)
+    order = [np.argmin(np.linalg.norm(sol.position[f][:, None] - P[f][None], axis=-1), axis=0) for f in range(3)]
+    err = np.array([np.linalg.norm(sol.position[f][order[f]] - P[f], axis=-1) for f in range(3)])
+    assert err.max() < 0.010
+
+
+def test_retry_gate_is_the_chi2_quantile_scaled_by_a_misstated_noise():
+    from scipy.stats import chi2
+
+    from magloc.localize.joint import JointSolution, _implausible
+
+    def sol(c, dof):
+        n = len(c)
+        z = np.zeros((n, 1, 3))
+        return JointSolution(
+            z, z, np.zeros((n, 1)), np.zeros((n, 3)), np.zeros((n, 5, 5)), np.ones((n, 1)), np.zeros(n),
+            np.asarray(c, float), np.full(n, dof), np.zeros(n, int), np.ones(n, int), ("a.x",), ("a",),
+        )  # fmt: skip
+
+    q = chi2.isf(0.01, 45)
+    assert _implausible(sol([q * 1.01, q * 0.99, np.nan], 45), 0.01).tolist() == [True, False, True]
+    # 30 frames whose chi2/dof is 1.5 throughout: the noise is understated, not every frame wrong
+    c = np.full(30, 1.5 * 45.0)
+    c[0] = 1.5 * q * 1.02
+    assert _implausible(sol(c, 45), 0.01).tolist() == [True] + [False] * 29
