@@ -159,9 +159,20 @@ def test_retry_gate_is_the_chi2_quantile_scaled_by_a_misstated_noise():
         n = len(c)
         z = np.zeros((n, 1, 3))
         return JointSolution(
-            z, z, np.zeros((n, 1)), np.zeros((n, 3)), np.zeros((n, 5, 5)), np.ones((n, 1)), np.zeros(n),
-            np.asarray(c, float), np.full(n, dof), np.zeros(n, int), np.ones(n, int), ("a.x",), ("a",),
-        )  # fmt: skip
+            position=z,
+            axis=z,
+            moment=np.zeros((n, 1)),
+            background=np.zeros((n, 3)),
+            covariance=np.zeros((n, 5, 5)),
+            residual_rms=np.zeros(n),
+            chi2=np.asarray(c, float),
+            dof=np.full(n, dof),
+            iterations=np.zeros(n, int),
+            status=np.ones(n, int),
+            names=("a.x", "a.y", "a.z", "a.t1", "a.t2"),
+            inflation=np.ones((n, 1)),
+            labels=("a",),
+        )
 
     q = chi2.isf(0.01, 45)
     assert _implausible(sol([q * 1.01, q * 0.99, np.nan], 45), 0.01).tolist() == [True, False, True]
