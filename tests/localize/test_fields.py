@@ -205,3 +205,31 @@ def test_pose_jacobian_matches_finite_differences(model, dims):
     for k, e in enumerate(basis):
         np.testing.assert_allclose(np.einsum("fsij,fj->fsi", du, e), cols[..., 3 + k], atol=1e-12 * scale.max())
     np.testing.assert_array_equal(dp, cols[..., :3])
+
+
+@pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 4e-3, 5e-3))])
+def test_many_frames_go_in_chunks_with_the_same_result(model, dims):
+    """Frames × sensors beyond one pass (8192) are computed chunk by chunk: the same numbers, any leading shape."""
+    from magloc.localize.fields import pose_jacobian
+
+    rng = np.random.default_rng(8)
+    spec = MagnetSpec(moment=0.05, model=model, dimensions=dims)
+    sensors = np.column_stack([rng.uniform(-0.04, 0.04, (20, 2)), np.zeros(20)])
+    p = np.column_stack([rng.uniform(-0.02, 0.02, (600, 2)), rng.uniform(0.012, 0.03, 600)])
+    u = rng.normal(size=(600, 3))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    m = rng.uniform(0.04, 0.06, 600)
+    B, cols = pose_jacobian(spec, sensors, p, u, m, fit_moment=True)  # 12,000 points: two passes
+    halves = [
+        pose_jacobian(spec, sensors, p[sl], u[sl], m[sl], fit_moment=True) for sl in (slice(0, 300), slice(300, None))
+    ]
+    # (equal to rounding: cel's rounds follow the smallest kc of each pass)
+    np.testing.assert_allclose(B, np.concatenate([h[0] for h in halves]), rtol=1e-13, atol=0)
+    np.testing.assert_allclose(
+        cols, np.concatenate([h[1] for h in halves]), rtol=1e-13, atol=1e-13 * np.abs(cols).max()
+    )
+    field = magnet_field(spec, sensors, p.reshape(20, 30, 3), u.reshape(20, 30, 3))  # the spec's moment
+    assert field.shape == (20, 30, 20, 3)
+    np.testing.assert_allclose(
+        field.reshape(600, 20, 3)[:300], magnet_field(spec, sensors, p[:300], u[:300]), rtol=1e-13
+    )

@@ -361,6 +361,9 @@ def magnet_field(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment=None):
     mom = spec.moment if moment is None else moment
     if spec.model == "dipole":
         return dipole_field(sensor_pos, magnet_pos, axis, mom)
+    parts = _chunked(lambda p, u, m, _: magnet_field(spec, sensor_pos, p, u, m), sensor_pos, magnet_pos, axis, mom)
+    if parts is not None:
+        return parts[0]
     r, u, scale = _offsets(spec, sensor_pos, magnet_pos, axis, mom)
     if spec.model == "cylinder":
         uu = u[..., None, :]
@@ -370,6 +373,28 @@ def magnet_field(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment=None):
     e1, e2, u = _cuboid_axes(u)
     c = _cuboid_components(_dot(r, e1), _dot(r, e2), _dot(r, u), spec.dimensions, spec.polarization, False)
     return scale * _to_array(c, e1, e2, u)
+
+
+_CHUNK_POINTS = 8192  # frames × sensors per pass; beyond that the temporaries leave the cache (2-4× per point)
+
+
+def _chunked(call, sensor_pos, magnet_pos, axis, moment, basis=None):
+    """``call(magnet_pos, axis, moment, basis)`` on consecutive chunks of the frames (leading axes) when
+    frames × sensors exceed :data:`_CHUNK_POINTS`: its arrays joined as a tuple; ``None`` when one pass will do."""
+    p = np.asarray(magnet_pos, dtype=float)
+    lead = p.shape[:-1]
+    n = math.prod(lead)
+    step = max(1, _CHUNK_POINTS // max(1, len(sensor_pos)))
+    if n <= step:
+        return None
+    flat = [p.reshape(n, 3), np.broadcast_to(axis, lead + (3,)).reshape(n, 3), np.broadcast_to(moment, lead).reshape(n)]
+    e = None if basis is None else [np.reshape(b, (n, 3)) for b in basis]
+    out = []
+    for a in range(0, n, step):
+        sl = slice(a, a + step)
+        got = call(*(f[sl] for f in flat), None if e is None else (e[0][sl], e[1][sl]))
+        out.append(got if isinstance(got, tuple) else (got,))
+    return tuple(np.concatenate(parts).reshape(lead + parts[0].shape[1:]) for parts in zip(*out))
 
 
 def _offsets(spec, sensor_pos, magnet_pos, axis, moment):
@@ -428,6 +453,16 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     """
     from magloc.localize.pose import tangent_basis
 
+    parts = _chunked(
+        lambda p, u, m, e: pose_jacobian(spec, sensor_pos, p, u, m, fit_moment, e),
+        sensor_pos,
+        magnet_pos,
+        axis,
+        moment,
+        basis,
+    )
+    if parts is not None:
+        return parts
     r, u, scale = _offsets(spec, sensor_pos, magnet_pos, axis, moment)
     n = 5 + int(fit_moment)
     cols = np.empty(r.shape + (n,))
