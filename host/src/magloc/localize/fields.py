@@ -129,7 +129,6 @@ def cel(kc, p, c, s, iterations: int = 12):
     c, s = np.asarray(c, dtype=float), np.asarray(s, dtype=float)
     # the AGM terms k, em depend on kc alone: they keep its shape, the rest broadcasts
     k = np.abs(kc)
-    em = np.ones_like(k)
     pos = p > 0
     if pos.all():  # the usual case (p = 1, or p = γ² off the rim): skip the principal-value branch
         pp = np.sqrt(p)
@@ -147,18 +146,16 @@ def cel(kc, p, c, s, iterations: int = 12):
             ss_neg = -q * (s - c * p) / (g * g * pp_neg) + cc_neg * pp_neg
         cc = np.where(pos, c, cc_neg)
         ss = np.where(pos, s / pp_pos, ss_neg)
-    # Bulirsch's first round uses kc itself, each later one the AGM's next term 2·sqrt(kk)
-    kk, k_term = k, k
-    for n in range(_rounds(float(k.min()) if k.size else 1.0, iterations)):
-        if n:
-            k = 2.0 * np.sqrt(kk)
-            k_term = k * em
-            kk = k_term
-        f = cc
+    # Bulirsch's first round uses kc itself (with em = 1), each later one the AGM's next term 2·sqrt(kk)
+    inv_pp = 1.0 / pp
+    g = k * inv_pp
+    cc, ss, pp, em, kk = cc + ss * inv_pp, 2.0 * (ss + cc * g), g + pp, k + 1.0, k
+    for _ in range(1, _rounds(float(k.min()) if k.size else 1.0, iterations)):
+        k = 2.0 * np.sqrt(kk)
+        kk = k * em
         inv_pp = 1.0 / pp
-        g = k_term * inv_pp
-        cc = cc + ss * inv_pp
-        ss = 2.0 * (ss + f * g)
+        g = kk * inv_pp
+        cc, ss = cc + ss * inv_pp, 2.0 * (ss + cc * g)
         pp = g + pp
         em = k + em
     return 0.5 * np.pi * (ss + cc * em) / (em * (em + pp))
@@ -253,8 +250,11 @@ def cylinder_field_local(rho, z, radius: float, half_length: float, polarization
     dbz_dz = half * (l_z[1] - l_z[0])
     dbrho_dz = half * (l_rho[1] - l_rho[0])
     # near the axis Bρ/ρ is a ratio of two vanishing numbers: take its limit there
-    off = rho > 1e-6 * a
-    brho_over_rho = np.where(off, b_rho / np.where(off, rho, 1.0), -0.5 * dbz_dz)
+    if rho.size and rho.min() > 1e-6 * a:
+        brho_over_rho = b_rho / rho
+    else:
+        off = rho > 1e-6 * a
+        brho_over_rho = np.where(off, b_rho / np.where(off, rho, 1.0), -0.5 * dbz_dz)
     return b_rho, b_z, dbz_dz, dbrho_dz, brho_over_rho
 
 
