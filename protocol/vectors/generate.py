@@ -29,7 +29,8 @@ cycle: "t" firmware time in s since the last restart; "status" and "valid" per s
 ```
 
 The script uses only the standard library plus the ``cobs`` and ``msgpack`` packages, and the
-canonical encoders of ``magloc.wire.protocol``.
+canonical encoders of ``magloc.wire.protocol``. The rejection causes and alignment counters it counts
+come from SPEC.md's tables (§2.3, §6), not from the host's decoder, which a test holds to the same.
 """
 
 from __future__ import annotations
@@ -48,22 +49,27 @@ sys.path.insert(0, str(HERE.parents[1] / "host" / "src"))
 
 from magloc.wire import protocol as P  # noqa: E402
 
-CAUSES = ("oversize", "cobs", "crc", "msgpack", "schema", "version", "type")
-COUNTERS = (
-    "cycles",
-    "hellos",
-    "before_hello",
-    "map_mismatch",
-    "bad_size",
-    "gaps",
-    "gap_cycles",
-    "duplicates",
-    "out_of_order",
-    "restarts",
-    "device_drops",
-    "events",
-    "acks",
-)
+SPEC = HERE.parent / "SPEC.md"
+
+
+def spec_column(section: str) -> tuple:
+    """The backquoted names in the first column of the first table under SPEC.md's heading ``section``
+    (e.g. ``"§6"``): the vectors take their names from the document, not from a decoder."""
+    lines = SPEC.read_text(encoding="utf-8").splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("#") and f" {section} " in line)
+    rows = []
+    for line in lines[start + 1 :]:
+        if line.startswith("#"):
+            break
+        if line.startswith("| `"):
+            rows.append(line.split("`")[1])
+        elif rows:
+            break  # the end of the first table
+    return tuple(rows)
+
+
+CAUSES = spec_column("§2.3")  # rejection causes, in checking order
+COUNTERS = spec_column("§6")  # alignment counters
 LSB = (struct.unpack("<f", struct.pack("<f", 0.150))[0], struct.unpack("<f", struct.pack("<f", 0.242))[0])
 PERIOD_US = 7100
 TICKS = 1 << 30

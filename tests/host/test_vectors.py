@@ -103,3 +103,18 @@ def test_a_1_0_hello_without_the_1_1_key_is_accepted():
     bad = dict(info, tconv_meas_us="soon")
     dec = FrameDecoder()
     assert dec.feed(P.frame(P.encode_hello(bad))) == [] and dec.rejections["schema"] == 1
+
+
+def test_the_host_counts_what_the_spec_names_in_its_order():
+    """The generator takes the rejection causes (§2.3) and alignment counters (§6) from SPEC.md's
+    tables; the host's tuples must list the same names in the same order."""
+    import importlib.util
+
+    from magloc.wire.align import ALIGN_COUNTERS
+    from magloc.wire.framing import REJECTION_CAUSES
+
+    spec = importlib.util.spec_from_file_location("generate", VECTORS / "generate.py")
+    gen = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(gen)
+    assert gen.CAUSES == REJECTION_CAUSES and len(gen.CAUSES) == 7
+    assert gen.COUNTERS == ALIGN_COUNTERS and len(gen.COUNTERS) == 13
