@@ -27,62 +27,26 @@ def files(tmp_path, grid_layout):
     return tmp_path, pos
 
 
+def magloc(d, *words, extra=(), **files) -> int:
+    """Exit code of ``magloc WORDS --layout d/layout.toml --KEY d/FILE ... EXTRA``."""
+    argv = [*words, "--layout", str(d / "layout.toml")]
+    for key, name in files.items():
+        argv += [f"--{key}", str(d / name)]
+    return main(argv + list(extra))
+
+
 def test_background_then_solve(files, capsys):
     d, pos = files
-    assert (
-        main(
-            [
-                "calibrate",
-                "background",
-                "--layout",
-                str(d / "layout.toml"),
-                "--samples",
-                str(d / "bg.csv"),
-                "--out",
-                str(d / "bg.toml"),
-            ]
-        )
-        == 0
-    )
+    assert magloc(d, "calibrate", "background", samples="bg.csv", out="bg.toml") == 0
     for mode in ("batch", "track"):
-        assert (
-            main(
-                [
-                    "solve",
-                    "--layout",
-                    str(d / "layout.toml"),
-                    "--samples",
-                    str(d / "s.csv"),
-                    "--background",
-                    str(d / "bg.toml"),
-                    "--out",
-                    str(d / "p.csv"),
-                    "--mode",
-                    mode,
-                ]
-            )
-            == 0
-        )
+        assert magloc(d, "solve", samples="s.csv", background="bg.toml", out="p.csv", extra=["--mode", mode]) == 0
         p = read_poses(d / "p.csv")
         assert p["converged"].all()
         err = np.linalg.norm(np.column_stack([p["x"], p["y"], p["z"]]) - pos * 1e3, axis=1)
         assert err.max() < 5 * p["sigma_pos"].max()
     # stdout when no --out
     capsys.readouterr()
-    assert (
-        main(
-            [
-                "solve",
-                "--layout",
-                str(d / "layout.toml"),
-                "--samples",
-                str(d / "s.csv"),
-                "--background",
-                str(d / "bg.toml"),
-            ]
-        )
-        == 0
-    )
+    assert magloc(d, "solve", samples="s.csv", background="bg.toml") == 0
     out = capsys.readouterr().out.splitlines()
     assert out[1].startswith("t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,iterations,converged")
     assert len(out) == 2 + 30
@@ -90,62 +54,17 @@ def test_background_then_solve(files, capsys):
 
 def test_calibrate_writes_cal_and_solve_uses_it(files, capsys):
     d, _ = files
-    assert (
-        main(
-            [
-                "calibrate",
-                "--layout",
-                str(d / "layout.toml"),
-                "--samples",
-                str(d / "s.csv"),
-                "--truth",
-                str(d / "truth.csv"),
-                "--out",
-                str(d / "cal.toml"),
-            ]
-        )
-        == 0
-    )
+    assert magloc(d, "calibrate", samples="s.csv", truth="truth.csv", out="cal.toml") == 0
     assert "residual RMS 0.2" in capsys.readouterr().err
-    assert (
-        main(
-            [
-                "solve",
-                "--layout",
-                str(d / "layout.toml"),
-                "--samples",
-                str(d / "s.csv"),
-                "--calibration",
-                str(d / "cal.toml"),
-                "--out",
-                str(d / "p.csv"),
-            ]
-        )
-        == 0
-    )
+    assert magloc(d, "solve", samples="s.csv", calibration="cal.toml", out="p.csv") == 0
     assert read_poses(d / "p.csv")["converged"].all()
 
 
 @pytest.mark.slow
 def test_calibrate_refuses_undetermined(files, capsys):
     d, _ = files
-    rc = main(
-        [
-            "calibrate",
-            "--layout",
-            str(d / "layout.toml"),
-            "--samples",
-            str(d / "s.csv"),
-            "--truth",
-            str(d / "truth.csv"),
-            "--out",
-            str(d / "cal.toml"),
-            "--gain",
-            "--positions",
-            "--moment",
-        ]
-    )
-    assert rc == 1
+    extra = ["--gain", "--positions", "--moment"]
+    assert magloc(d, "calibrate", samples="s.csv", truth="truth.csv", out="cal.toml", extra=extra) == 1
     assert capsys.readouterr().err.startswith("magloc: The frames")
 
 
