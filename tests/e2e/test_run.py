@@ -235,47 +235,32 @@ def fake():
     dev.close()
 
 
-def test_port_that_is_not_a_board(fake, layout_file, tmp_path, capsys):
-    fake.stream(b"hello, I am a GPS receiver $GPGGA,123519,4807.038,N\r\n", period=0.1)
+@pytest.mark.parametrize(
+    ("stream", "period", "expect"),
+    [
+        pytest.param(
+            b"hello, I am a GPS receiver $GPGGA,123519,4807.038,N\r\n",
+            0.1,
+            ("no HELLO from {port}", "magloc firmware"),
+            id="not-a-board",
+        ),
+        pytest.param(
+            P.frame(P._packb([2, P.HELLO, {"future": True}])),
+            0.05,
+            ("protocol major version 2", "this host knows 1"),
+            id="unknown-protocol-version",
+        ),
+    ],
+)
+def test_a_port_without_a_board_we_know_exits_1_saying_why(fake, layout_file, tmp_path, capsys, stream, period, expect):
+    fake.stream(stream, period=period)
     t0 = time.monotonic()
-    code = main(
-        [
-            "run",
-            "--port",
-            fake.path,
-            "--layout",
-            str(layout_file),
-            "--hello-timeout",
-            "2",
-            "--quiet",
-            "--out",
-            str(tmp_path / "p.csv"),
-        ]
-    )
+    argv = ["run", "--port", fake.path, "--layout", str(layout_file), "--hello-timeout", "2", "--quiet"]
+    code = main([*argv, "--out", str(tmp_path / "p.csv")])
     err = capsys.readouterr().err
     assert code == 1 and time.monotonic() - t0 < 10
-    assert f"no HELLO from {fake.path}" in err and "magloc firmware" in err
-
-
-def test_unknown_protocol_version(fake, layout_file, tmp_path, capsys):
-    body = P._packb([2, P.HELLO, {"future": True}])
-    fake.stream(P.frame(body), period=0.05)
-    code = main(
-        [
-            "run",
-            "--port",
-            fake.path,
-            "--layout",
-            str(layout_file),
-            "--hello-timeout",
-            "2",
-            "--quiet",
-            "--out",
-            str(tmp_path / "p.csv"),
-        ]
-    )
-    err = capsys.readouterr().err
-    assert code == 1 and "protocol major version 2" in err and "this host knows 1" in err
+    for text in expect:
+        assert text.format(port=fake.path) in err
 
 
 def test_missing_port(layout_file, tmp_path, capsys):
