@@ -16,6 +16,11 @@ def random_axes(rng, n):
     return a / np.linalg.norm(a, axis=1, keepdims=True)
 
 
+def random_box(rng, F, x, y, z):
+    """F positions (F, 3) m uniform in ``|x'| ≤ x``, ``|y'| ≤ y``, ``z[0] ≤ z' ≤ z[1]`` (drawn x, y, z in turn)."""
+    return np.column_stack([rng.uniform(-x, x, F), rng.uniform(-y, y, F), rng.uniform(*z, F)])
+
+
 def simulate(layout, pos, axis, rng, noise=NOISE, moment=None, background=None):
     """Forward model plus seeded Gaussian noise: (F, S, 3) T."""
     B = predict(layout.positions, layout.rotations, pos, axis, layout.moment if moment is None else moment, background)
@@ -25,3 +30,11 @@ def simulate(layout, pos, axis, rng, noise=NOISE, moment=None, background=None):
 @pytest.fixture(scope="session")
 def grid_layout():
     return Layout.grid(4, 5, 0.030, moment=moment_from_cylinder(1.3, 2e-3, 2e-3), noise=NOISE)
+
+
+def random_frames(layout, rng, F, x, y, z, **sim):
+    """F poses in :func:`random_box` with random axes, and their field by :func:`simulate` (``sim``: its
+    options): ``pos``, ``axis`` (F, 3) and the field (F, S, 3) T."""
+    pos = random_box(rng, F, x, y, z)
+    axis = random_axes(rng, F)
+    return pos, axis, simulate(layout, pos, axis, rng, **sim)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from lochelpers import NOISE, random_axes, simulate
+from lochelpers import NOISE, random_axes, random_box, simulate
 from magloc.cli import main
 from magloc.errors import InputError
 from magloc.layout import dump_layout, load_layout
@@ -25,7 +25,7 @@ def test_noise_alone_is_no_magnet_not_a_pose(grid_layout):
 def test_a_magnet_in_sight_is_still_accepted(grid_layout):
     rng = np.random.default_rng(2)
     F = 50
-    pos = np.column_stack([rng.uniform(-0.04, 0.04, F), rng.uniform(-0.05, 0.05, F), rng.uniform(0.015, 0.06, F)])
+    pos = random_box(rng, F, 0.04, 0.05, (0.015, 0.06))
     sol = solve(grid_layout, simulate(grid_layout, pos, random_axes(rng, F), rng))
     assert sol.converged.all()
     assert np.abs(sol.position - pos).max() < 3e-3

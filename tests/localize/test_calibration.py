@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from lochelpers import random_axes, simulate
+from lochelpers import random_axes, random_box, simulate
 from magloc.errors import LocalizationError
 from magloc.localize.calibration import apply_calibration, dump_calibration, fit_calibration, load_calibration
 from magloc.localize.pose import predict
@@ -14,7 +14,7 @@ def synthetic(grid_layout):
     rng = np.random.default_rng(21)
     F = 240
     # the magnet visits the whole board at low height, so every sensor sees a strong field
-    pos = np.column_stack([rng.uniform(-0.05, 0.05, F), rng.uniform(-0.065, 0.065, F), rng.uniform(0.012, 0.03, F)])
+    pos = random_box(rng, F, 0.05, 0.065, (0.012, 0.03))
     axis = random_axes(rng, F)
     off = rng.normal(size=(20, 3)) * 5e-6
     gain = 1 + rng.normal(size=(20, 3)) * 0.02
@@ -42,7 +42,7 @@ def test_recovers_offsets_gains_moment_positions(grid_layout, synthetic):
 def test_offsets_only_and_apply_round_trip(grid_layout, tmp_path):
     rng = np.random.default_rng(4)
     F = 60
-    pos = np.column_stack([rng.uniform(-0.04, 0.04, F), rng.uniform(-0.05, 0.05, F), rng.uniform(0.015, 0.03, F)])
+    pos = random_box(rng, F, 0.04, 0.05, (0.015, 0.03))
     axis = random_axes(rng, F)
     off = rng.normal(size=(20, 3)) * 3e-6
     raw = simulate(grid_layout, pos, axis, rng) + off

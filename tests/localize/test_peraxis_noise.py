@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from lochelpers import random_axes
+from lochelpers import random_axes, random_box
 from magloc.layout import Layout
 from magloc.localize import acceptance
 from magloc.localize.crlb import crlb
@@ -38,7 +38,7 @@ def test_fit_with_per_axis_noise_has_chi2_per_dof_near_one():
     rng = np.random.default_rng(2)
     lay = rotated(1).replace(noise=SIGMA[None])
     F = 300
-    pos = np.column_stack([rng.uniform(-0.02, 0.02, F), rng.uniform(-0.02, 0.02, F), rng.uniform(0.02, 0.04, F)])
+    pos = random_box(rng, F, 0.02, 0.02, (0.02, 0.04))
     ax = random_axes(rng, F)
     b = predict(lay.positions, lay.rotations, pos, ax, lay.moment) + rng.normal(size=(F, 20, 3)) * SIGMA
     sol = levenberg_marquardt(lay, b, pos, ax)

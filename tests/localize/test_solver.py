@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from lochelpers import random_axes, simulate
+from lochelpers import random_axes, random_box, random_frames, simulate
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
 from magloc.localize.crlb import crlb
@@ -48,9 +48,7 @@ def test_cold_start_finds_global_minimum_over_visible_volume(grid_layout):
     rng = np.random.default_rng(7)
     F = 1500
     # the board is 90 x 120 mm; the volume extends 15 mm beyond its edges and up to 70 mm
-    pos = np.column_stack([rng.uniform(-0.06, 0.06, F), rng.uniform(-0.075, 0.075, F), rng.uniform(0.01, 0.07, F)])
-    axis = random_axes(rng, F)
-    b = simulate(grid_layout, pos, axis, rng)
+    pos, axis, b = random_frames(grid_layout, rng, F, 0.06, 0.075, (0.01, 0.07))
     sol = solve(grid_layout, b)
     assert sol.converged.all()
     # never a wrong minimum: LM started at the truth finds no lower cost than the cold start did
@@ -80,9 +78,7 @@ def _scipy_fit(layout, b, pos0, ax0):
 def test_same_minima_as_scipy_lm(grid_layout):
     rng = np.random.default_rng(11)
     F = 40
-    pos = np.column_stack([rng.uniform(-0.04, 0.04, F), rng.uniform(-0.05, 0.05, F), rng.uniform(0.02, 0.06, F)])
-    axis = random_axes(rng, F)
-    b = simulate(grid_layout, pos, axis, rng)
+    pos, axis, b = random_frames(grid_layout, rng, F, 0.04, 0.05, (0.02, 0.06))
     start_p = pos + rng.normal(size=pos.shape) * 0.004
     start_a = axis + rng.normal(size=axis.shape) * 0.1
     ours = levenberg_marquardt(grid_layout, b, start_p, start_a)
@@ -122,7 +118,7 @@ def test_validity_mask_excludes_sensors(grid_layout):
 def test_fit_moment_and_background(grid_layout):
     rng = np.random.default_rng(5)
     F = 200
-    pos = np.column_stack([rng.uniform(-0.03, 0.03, F), rng.uniform(-0.03, 0.03, F), rng.uniform(0.02, 0.04, F)])
+    pos = random_box(rng, F, 0.03, 0.03, (0.02, 0.04))
     axis = random_axes(rng, F)
     bg = np.array([20e-6, -5e-6, 40e-6])
     b = simulate(grid_layout, pos, axis, rng, moment=grid_layout.moment * 1.1, background=np.tile(bg, (F, 1)))

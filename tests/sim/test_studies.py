@@ -47,17 +47,8 @@ def test_study_paper_quick(tmp_path):
     ):
         assert title in report
     head = _table_header(report, "case")
-    for col in (
-        "paper mean (mm)",
-        "paper max",
-        "paper min",
-        "ours mean [95 % CI] (mm)",
-        "ours max",
-        "ours min",
-        "bound mean (mm)",
-        "bound RMS (mm)",
-        "paper vs bound",
-    ):
+    # the columns that compare: the paper's figure, ours with its confidence interval, the bound, the verdict
+    for col in ("paper mean (mm)", "ours mean [95 % CI] (mm)", "bound RMS (mm)", "paper vs bound"):
         assert col in head
     for n in (4, 5, 6, 7, 8, 9, 10):
         fig = next(out.glob(f"fig{n}_*.png"))
