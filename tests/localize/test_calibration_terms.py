@@ -374,20 +374,38 @@ def test_simulate_cli_tracked_setup(tmp_path):
 
 
 def test_quaternion_truth_gives_the_across_offset_in_the_tool_frame(tracked):
-    """With orientations whose x, y axes are the axis-following frame, the fit is the one without them."""
-    from scipy.spatial.transform import Rotation
-
-    from magloc.localize.pose import tangent_basis
-
+    """The tool's orientations (the simulator's: a swing without twist) give the across offset as the swing
+    frame does without them; the tool's mean roll from the swing frame is then zero."""
     lay, rec, err = tracked
     sl = slice(0, 160)
-    e1, e2 = tangent_basis(rec.axis[sl])
-    xyzw = Rotation.from_matrix(np.stack([e1, e2, rec.axis[sl]], axis=-1)).as_quat()
-    quat = xyzw[:, [3, 0, 1, 2]]
     plain = fit_calibration(lay, rec.field[sl], rec.point[sl], rec.axis[sl], terms=TERMS)
-    with_q = fit_calibration(lay, rec.field[sl], rec.point[sl], rec.axis[sl], terms=TERMS, quaternion=quat)
-    np.testing.assert_allclose(with_q.frame.across, plain.frame.across, atol=1e-7)
+    with_q = fit_calibration(
+        lay, rec.field[sl], rec.point[sl], rec.axis[sl], terms=TERMS, quaternion=rec.quaternion[sl]
+    )
+    _within(plain.frame.across, err.frame.across, plain.sigma["across"])
     _within(with_q.frame.across, err.frame.across, with_q.sigma["across"])
+    assert abs(with_q.frame.roll) < np.radians(1) and with_q.roll_spread < np.radians(1)
+    assert plain.roll_spread is None and plain.frame.reference_axis is not None
+
+
+def test_a_tool_turning_about_its_axis_is_calibrated_with_its_orientations():
+    """A tool turned 20° RMS about its axis: with the truth's quaternions the across offset is found in the
+    tool's frame and the turn is measured; without them the fit can only average it."""
+    rng = np.random.default_rng(31)
+    lay = _two_kinds()
+    P, A = _poses(rng, 240)
+    err = SetupErrors.random(
+        20, rng, ErrorSizes(registration_deg=1.0, registration_mm=10, along_mm=6, across_mm=2.0, offset_ut=1)
+    )
+    rec = simulate_tracked(lay, P, A, err, rng, roll_deg=20.0)
+    terms = ("offset", "registration", "tool")
+    with_q = fit_calibration(lay, rec.field, rec.point, rec.axis, terms=terms, quaternion=rec.quaternion)
+    plain = fit_calibration(lay, rec.field, rec.point, rec.axis, terms=terms)
+    _within(with_q.frame.across, err.frame.across, with_q.sigma["across"])
+    assert with_q.roll_spread == pytest.approx(np.radians(20), rel=0.15)
+    assert np.linalg.norm(plain.frame.across - err.frame.across) > 5 * np.linalg.norm(
+        with_q.frame.across - err.frame.across
+    )
 
 
 def test_robust_loss_is_not_dragged_by_tracker_dropouts(tracked):

@@ -229,6 +229,11 @@ def describe(cal) -> str:
             f"  position corrections: RMS {np.sqrt(np.mean(cal.position_correction**2)) * 1e3:.3f} mm "
             f"(median 1σ {np.median(sig['position_correction']) * 1e3:.3f} mm)"
         )
+    if cal.roll_spread is not None:
+        out.append(
+            f"  the tool turned about its axis by {np.degrees(cal.roll_spread):.2f}° RMS (around "
+            f"{np.degrees(f.roll):.2f}° from a swing without twist); poses give the tracked point at the mean"
+        )
     if cal.background_rms is not None:
         out.append(
             "  per-frame background RMS " + ", ".join(f"{b * 1e6:.3f}" for b in cal.background_rms) + " µT by group"

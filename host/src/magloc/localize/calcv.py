@@ -17,7 +17,7 @@ import numpy as np
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
 from magloc.localize.calfit import Known, Plan, fit_terms, initial_frame, normalize_terms, transfer
-from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty
+from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty, settle_roll
 from magloc.localize.pose import predict
 
 __all__ = ["CVRow", "cross_validate", "ladder", "merged_start"]
@@ -130,7 +130,7 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
                 )
                 check_uncertainty(fit)
                 fits.append(fit)
-                cal = calibration_from_fit(fit, layout, np.nan)
+                cal = settle_roll(calibration_from_fit(fit, layout, np.nan), known.take(train))
                 r, p, a = held_out_errors(layout, cal, raw[test], valid[test], known.take(test))
                 resid.append(r**2 * len(test))
                 perr.append(p)

@@ -30,7 +30,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.calnormal import Normal
 from magloc.localize.fields import magnet_jacobian
-from magloc.localize.frames import ToolFrame, kabsch, rotvec_matrix
+from magloc.localize.frames import ToolFrame, kabsch, mean_direction, rotvec_matrix
 from magloc.localize.lm import Damping
 from magloc.localize.model import to_sensor_frame
 
@@ -145,7 +145,9 @@ def _unpack(x, plan: Plan, layout: Layout, base: ToolFrame, sigma) -> State:
     if has("tilt"):
         tilt = base.tilt + plan.get(x, "tilt") * 1e-3
     bg = plan.get(x, "background") * 1e-6 if has("background") else np.zeros((plan.frames, plan.groups, 3))
-    frame = ToolFrame(R, t, float(along), np.asarray(across, float), np.asarray(tilt, float))
+    frame = ToolFrame(
+        R, t, float(along), np.asarray(across, float), np.asarray(tilt, float), base.reference_axis, base.roll
+    )
     return State(off, A, d, float(m), frame, bg)
 
 
@@ -312,7 +314,7 @@ def initial_frame(layout, raw, valid, known, terms, log=None) -> ToolFrame:
     from magloc.localize.solver import solve
 
     if "registration" not in terms and "tool" not in terms:
-        return ToolFrame()
+        return ToolFrame(reference_axis=mean_direction(known.axis))
     # no acceptance test: an uncalibrated set-up's χ² is far above its noise, yet its poses are the start
     sol = solve(
         layout,
@@ -355,7 +357,7 @@ def initial_frame(layout, raw, valid, known, terms, log=None) -> ToolFrame:
             f"start: registration {ang:.2f}° and ({', '.join(f'{v * 1e3:.1f}' for v in t)}) mm, tool {L * 1e3:.2f} mm "
             f"ahead, from {int(keep.sum())} of {len(good)} frames (median misfit {np.median(err) * 1e3:.2f} mm)"
         )
-    return ToolFrame(rotation=R, translation=t, along=L)
+    return ToolFrame(rotation=R, translation=t, along=L, reference_axis=mean_direction(known.axis))
 
 
 def _initial_offsets(layout, raw, valid, known, base):

@@ -46,6 +46,7 @@ and noise. :meth:`Calibration.frame` maps a fitted pose to the reference frame.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass, field
 
@@ -57,7 +58,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.background import Background, sensor_vectors
 from magloc.localize.calfit import Known, estimate_noise, fit_terms
-from magloc.localize.frames import ToolFrame
+from magloc.localize.frames import ToolFrame, mean_direction, tool_roll
 
 __all__ = [
     "Calibration",
@@ -99,6 +100,9 @@ class Calibration:
         ``translation``, ``along``, ``across``, ``tilt``.
     background_rms : ndarray, shape (G,) or None
         RMS of the fitted per-frame background per sensor group, T.
+    roll_spread : float or None
+        With the truth's orientations: RMS of the tool's turn about its axis around its mean, rad (the
+        tracked point's offset across the axis moves by that angle in frames ``solve`` cannot tell apart).
     """
 
     ids: np.ndarray
@@ -114,6 +118,7 @@ class Calibration:
     fitted: tuple = ()
     sigma: dict = field(default_factory=dict)
     background_rms: np.ndarray | None = None
+    roll_spread: float | None = None
 
     @property
     def gain(self) -> np.ndarray:
@@ -223,7 +228,7 @@ def fit_calibration(
     field = np.asarray(field, float)
     F = field.shape[0]
     known = Known(np.asarray(position, float).reshape(F, 3), _unit(np.asarray(axis, float).reshape(F, 3)), quaternion)
-    base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame()
+    base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame(reference_axis=mean_direction(axis))
     x_start = None
     if start is not None:
         base, x_start = start
@@ -235,8 +240,21 @@ def fit_calibration(
         res = fit(base=res.state.frame, sigma=sigma, x_start=_rescale_offsets(res, sigma), covariance=True)
         res = res.with_noise_estimated()
     check_uncertainty(res)
-    before = res.residual_before
-    return calibration_from_fit(res, layout, before)
+    return settle_roll(calibration_from_fit(res, layout, res.residual_before), known)
+
+
+def settle_roll(cal: Calibration, known: Known) -> Calibration:
+    """With the truth's tool orientations: the tool's mean turn about its axis from the swing frame
+    (:func:`magloc.localize.frames.tool_roll`, a circular mean) becomes the frame's ``roll`` (the cross
+    frame ``solve`` reports the tracked point in), and its RMS spread ``roll_spread``."""
+    f = cal.frame
+    if known.quaternion is None or f.reference_axis is None:
+        return cal
+    psi = tool_roll(known.axis, known.quaternion, f.reference_axis)
+    m = np.mean(np.exp(1j * psi))
+    mean = float(np.angle(m))
+    spread = float(np.sqrt(np.mean(np.angle(np.exp(1j * (psi - mean))) ** 2)))
+    return dataclasses.replace(cal, frame=dataclasses.replace(f, roll=mean), roll_spread=spread)
 
 
 def _rescale_offsets(res, sigma):
@@ -332,8 +350,6 @@ def user_frame(solution, cal: Calibration | None, frame: str | None = None, poin
     position and axis replaced (uncertainties are rotation invariant) and a description for headers
     (``solution=None``: the description only).
     """
-    import dataclasses
-
     has = cal is not None and cal.has_frame
     frame = frame or ("reference" if has else "array")
     point = point or ("tracked" if has else "magnet")
@@ -341,8 +357,9 @@ def user_frame(solution, cal: Calibration | None, frame: str | None = None, poin
     if solution is None or not has or (frame, point) == ("array", "magnet"):
         return solution, desc
     f = cal.frame
-    if frame == "array":  # the tool geometry only
-        f = ToolFrame(along=f.along, across=f.across, tilt=f.tilt)
+    if frame == "array":  # the tool geometry only, its swing reference turned into the array frame
+        ref = None if f.reference_axis is None else f.reference_axis @ f.rotation
+        f = dataclasses.replace(f, rotation=np.eye(3), translation=np.zeros(3), reference_axis=ref)
     if point == "magnet":
         f = ToolFrame(rotation=f.rotation, translation=f.translation)
     with np.errstate(invalid="ignore"):
@@ -383,6 +400,11 @@ def dump_calibration(cal: Calibration, path) -> None:
             f"across = {_fmt(f.across * 1e3, 6)}  # mm",
         ]
         lines.append(f"tilt = {_fmt(np.degrees(f.tilt), 6)}  # deg")
+        if f.reference_axis is not None:  # the across offset's frame: the swing from this axis, turned by roll
+            lines.append(f"reference_axis = {_fmt(f.reference_axis, 9)}  # the tool's mean direction")
+            lines.append(f"roll = {toml.format_value(round(float(np.degrees(f.roll)), 6))}  # deg")
+        if cal.roll_spread is not None:
+            lines.append(f"roll_spread = {toml.format_value(round(float(np.degrees(cal.roll_spread)), 6))}  # deg RMS")
         for key, scale, unit in (
             ("rotation", np.degrees(1), "deg"),
             ("translation", 1e3, "mm"),
@@ -450,7 +472,19 @@ def _load_frame(path, doc):
         along=(_number(path, tab, "along") or 0.0) * 1e-3,
         across=_array(path, tab, "across", (2,), np.zeros(2)) * 1e-3,
         tilt=np.radians(_array(path, tab, "tilt", (2,), np.zeros(2))),
+        reference_axis=_reference_axis(path, tab),
+        roll=np.radians(_number(path, tab, "roll") or 0.0),
     )
+
+
+def _reference_axis(path, tab):
+    """``[frame] reference_axis`` (a unit vector), or None in files written before it (tangent basis)."""
+    if "reference_axis" not in tab:
+        return None
+    r = _array(path, tab, "reference_axis", (3,), np.zeros(3))
+    if abs(np.linalg.norm(r) - 1) > 1e-3:
+        raise InputError(f"{path}: input frame.reference_axis must be a unit vector; instead received {r.tolist()!r}.")
+    return r / np.linalg.norm(r)
 
 
 def load_calibration(path, layout: Layout) -> Calibration:

@@ -10,12 +10,13 @@ reports: the tracked point and axis in its own frame (:mod:`magloc.localize.fram
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from magloc.localize.fields import magnet_field
-from magloc.localize.frames import ToolFrame, rotvec_matrix
+from magloc.localize.frames import ToolFrame, mean_direction, rotvec_matrix
 from magloc.localize.model import to_sensor_frame
 from magloc.sim.simulate import ErrorSizes
 
@@ -82,8 +83,10 @@ class SetupErrors:
 
 @dataclass(frozen=True, eq=False)
 class TrackedRecording:
-    """``field`` (F, S, 3) T sensor axes; the tracker's ``point`` and ``axis`` (F, 3); the true magnet pose
-    in the array frame ``magnet_position``, ``magnet_axis`` (F, 3); the drift ``background`` (F, G, 3) T."""
+    """``field`` (F, S, 3) T sensor axes; the tracker's ``point`` and ``axis`` (F, 3) and the tool's orientation
+    ``quaternion`` (F, 4) w, x, y, z (its z axis the tracked axis); the true magnet pose in the array frame
+    ``magnet_position``, ``magnet_axis`` (F, 3); the drift ``background`` (F, G, 3) T; the true ``frame``
+    (the errors' registration and tool, with the tool's swing reference)."""
 
     t: np.ndarray
     field: np.ndarray
@@ -92,6 +95,8 @@ class TrackedRecording:
     magnet_position: np.ndarray
     magnet_axis: np.ndarray
     background: np.ndarray
+    quaternion: np.ndarray | None = None
+    frame: ToolFrame | None = None
 
 
 def _drift(rng, F, G, rms):
@@ -107,12 +112,22 @@ def _drift(rng, F, G, rms):
 
 
 def simulate_tracked(
-    layout, position, axis, errors: SetupErrors, rng: np.random.Generator, *, rate: float = 10.0, noiseless=False
+    layout,
+    position,
+    axis,
+    errors: SetupErrors,
+    rng: np.random.Generator,
+    *,
+    rate: float = 10.0,
+    noiseless=False,
+    roll_deg: float = 0.0,
 ) -> TrackedRecording:
     """Readings of the true set-up for magnet poses (F, 3) in the *array* frame, and the tracker's truth.
 
     ``layout`` is the nominal array (its per-sensor noise is the simulated noise); the sensors really
-    sit at ``positions + errors.position`` and read ``A_s R_s (B + drift) + offset + noise``.
+    sit at ``positions + errors.position`` and read ``A_s R_s (B + drift) + offset + noise``. The tool
+    swings without twisting from its mean direction (:func:`magloc.localize.frames.swing_basis`), turned
+    about its axis by ``roll_deg`` RMS from frame to frame; its across offset and tilt are in its own frame.
     """
     position = np.asarray(position, float)
     axis = np.asarray(axis, float)
@@ -127,10 +142,26 @@ def simulate_tracked(
     raw = np.einsum("sij,fsj->fsi", errors.matrix, Bs) + errors.offset
     if not noiseless:
         raw = raw + rng.normal(size=(F, S, 3)) * noise
-    point, taxis = _tracked(errors.frame, position, axis)
-    return TrackedRecording(np.arange(F) / rate, raw, point, taxis, position, axis, bg)
+    roll = rng.normal(size=F) * np.radians(roll_deg) if roll_deg else None
+    frame, point, taxis, q = _tracked(errors.frame, position, axis, roll)
+    return TrackedRecording(np.arange(F) / rate, raw, point, taxis, position, axis, bg, q, frame)
 
 
-def _tracked(frame: ToolFrame, position, axis):
-    """The tracker's point and axis for true magnet poses in the array frame (inverse of ToolFrame.to_array)."""
-    return frame.to_reference(position, axis)
+def _tracked(frame: ToolFrame, position, axis, roll=None):
+    """The tool's frame (its swing reference: the mean tracked axis, found by iterating), the tracker's
+    point and axis (the inverse of ToolFrame.to_array) and the tool's orientation, for true magnet poses
+    in the array frame."""
+    from scipy.spatial.transform import Rotation
+
+    ref = mean_direction(np.asarray(axis, float) @ frame.rotation.T)
+    for _ in range(3):  # the tilt moves the tracked axes off the magnetic ones: the reference follows
+        frame = dataclasses.replace(frame, reference_axis=ref)
+        point, taxis = frame.to_reference(position, axis, roll)
+        ref = mean_direction(taxis)
+        if ref is None:  # axes every way: the tangent basis, no single swing
+            frame = dataclasses.replace(frame, reference_axis=None)
+            point, taxis = frame.to_reference(position, axis)
+            break
+    e1, e2 = frame.cross_basis(taxis, roll=roll)
+    xyzw = Rotation.from_matrix(np.stack([e1, e2, taxis], axis=-1)).as_quat()
+    return frame, point, taxis, xyzw[:, [3, 0, 1, 2]]
