@@ -1,11 +1,15 @@
 """Real-world accuracy (issue 12): calibration against a reference, and finite magnets, on simulations.
 
-(a) A recording like the real one kept for acceptance: 41 sensors of two kinds (25 at 0.02–0.06 µT,
-    16 at 0.15–0.35 µT noise), magnet ≥ 55 mm away, 324 + 324 frames, registration 0.3° / 7 mm, tracked
-    point 7.7 mm ahead and 1.5 mm off the axis, magnetic axis tilted 1°, sensors rotated 1.5° RMS, gains
-    2 %, positions 0.3 mm, a 0.2 µT drift shared by each kind, moment 3 % off. `magloc calibrate --fit
-    auto` on the even rows, `magloc solve --calibration` on the odd rows, scored in the reference frame
-    against the tracked point. Goals: median ≤ 1.0 mm, p90 ≤ 5 mm, ≤ 5 gross (> 10 mm or > 20°) of 324.
+(a) A twin of the real recording kept for acceptance, made by `magloc simulate` (options in TWIN): 41
+    sensors of two kinds (25 at 0.02–0.06 µT, 16 at 0.15–0.35 µT noise), magnet ≥ 55 mm away in a tool
+    swinging without twist, 648 rows, registration 0.3° / 7 mm, tracked point 7.7 mm ahead and 1.5 mm
+    off the axis, magnetic axis tilted 1°, sensors rotated 1.5° RMS, gains 2 % with one kind's z gain
+    0.94, positions 0.3 mm, a 0.2 µT drift shared by each kind, moment 3 % off, truth with the tool's
+    orientation. Then the acceptance's commands: `magloc calibrate --fit auto --rows even`, `magloc
+    solve --calibration --rows odd`, scored in the tracker's frame against the tracked point. Goals:
+    median ≤ 1.0 mm, p90 ≤ 5 mm, ≤ 5 gross (> 10 mm or > 20°) of 324; --fit auto < 60 s. With
+    --variants, the same without orientation columns, with a layout without groups, and with the tool
+    turned 10° RMS about its axis.
 (b) A tracked tool on the 4×5 board: registration 1.5° / 15 mm, tool point 6 mm ahead, sensors
     misaligned 1.5° RMS, gains 2 %, a shared 0.3 µT drift, moment 5 % off. Goal: ≤ 2× the bound, 0 gross.
 (c) A 5 × 5 mm cylinder 12–25 mm above the 4×5 board, exact field: solved with model = "cylinder",
@@ -15,7 +19,7 @@
 The bound is the Cramér-Rao RMS position bound at the true poses with the true noise (array frame);
 "× bound" is RMS error / RMS bound over the frames scored (gross frames excluded from the RMS).
 
-Usage: python benchmarks/calibration.py [--only a,b,c] [--seed N]
+Usage: python benchmarks/calibration.py [--only a,b,c] [--seed N] [--variants]
 """
 
 import argparse
@@ -33,7 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 from magloc.cli import main as magloc  # noqa: E402
 from magloc.layout import Layout, dump_layout, load_layout  # noqa: E402
 from magloc.localize.crlb import crlb  # noqa: E402
-from magloc.samples import read_poses, read_truth  # noqa: E402
+from magloc.samples import read_poses, read_truth, write_truth  # noqa: E402
 from magloc.sim.simulate import ErrorSizes  # noqa: E402
 from magloc.sim.tracked import SetupErrors, simulate_tracked  # noqa: E402
 
@@ -162,53 +166,146 @@ def tracked_case(tmp, name, layout, P, A, errors, rng, fit, line_goal):
     return s
 
 
-def case_a(tmp, seed):
+# `magloc simulate` options of the real recording's set-up, as the study of it found it
+TWIN = [
+    "--layout-noise",  # two kinds: each sensor's noise from the layout (0.02–0.06 and 0.15–0.35 µT)
+    "--registration",
+    "0.3,7",  # the sensor plane turned 0.3° and 7 mm off the tracker's origin
+    "--tool-offset",
+    "7.7",  # the tracked point 7.7 mm ahead of the magnet centre
+    "--tool-across",
+    "1.5",  # and 1.5 mm off its axis
+    "--tool-tilt",
+    "1.0",  # the magnetic axis 1° from the tracked axis
+    "--tilt",
+    "1.5",  # each sensor turned 1.5° RMS
+    "--gain-error",
+    "0.02",  # gains 2 % RMS
+    "--kind-gain",
+    "lis:1,1,0.94",  # one kind's z gain 0.94
+    "--cross-axis",
+    "0.005",
+    "--offset",
+    "1.0",
+    "--placement",
+    "0.3",  # positions off 0.3 mm RMS
+    "--drift",
+    "0.2",  # a 0.2 µT RMS drift shared by each kind
+    "--moment-error",
+    "0.03",
+]
+
+
+def twin(tmp, seed, name, extra=()):
+    """The twin recording through `magloc simulate`: its layout, 648 array-frame magnet poses, samples and
+    tracker truth (with the tool's orientation)."""
     rng = np.random.default_rng(seed)
     layout = layout_41(rng)
     P, A = poses(rng, 648, 0.06, (0.055, 0.12))
-    errors = SetupErrors.random(
-        41,
-        rng,
-        ErrorSizes(
-            registration_deg=0.3,
-            registration_mm=7.0,
-            along_mm=7.7,
-            across_mm=1.5,
-            tilt_deg=1.0,
-            misalignment_deg=1.5,
-            gain=0.02,
-            cross_axis=0.005,
-            offset_ut=1.0,
-            position_mm=0.3,
-            moment=0.03,
-            drift_ut=0.2,
-        ),
-    )
-    s = tracked_case(tmp, "a", layout, P, A, errors, rng, "auto", "median ≤ 1.0 mm, p90 ≤ 5 mm, ≤ 5 gross of 324")
-    everything = "offset,affine,positions,moment,tilt,registration,tool,background"
-    rows = [str(tmp / "a_s_even.csv"), str(tmp / "a_t_even.csv")]
-    _, secs = run_cli(
-        [
-            "calibrate",
-            "--layout",
-            str(tmp / "a.toml"),
-            "--samples",
-            rows[0],
+    dump_layout(layout, tmp / f"{name}.toml")
+    write_truth(tmp / f"{name}_path.csv", np.arange(len(P)) * 0.1, P, A)  # the magnet's path, array frame
+    sim = ["simulate", "--layout", str(tmp / f"{name}.toml"), "--path", f"csv:{tmp / f'{name}_path.csv'}", *TWIN]
+    run_cli(
+        [*sim, "--tool-orientation", *extra, "--seed", str(seed), "--out", str(tmp / f"{name}.csv")]
+        + [
             "--truth",
-            rows[1],
-            "--out",
-            str(tmp / "a_all.toml"),
-            "--fit",
-            everything,
-            "--noise",
-            "layout",
+            str(tmp / f"{name}_truth.csv"),
         ]
     )
-    print(f"  everything on, one fit (--fit {everything}), 324 frames × 41 sensors: {secs:.1f} s (goal < 60 s)")
+    return layout, P, A
+
+
+def acceptance_path(tmp, name, layout_toml, truth_csv, P, A, layout):
+    """The hidden check's commands: calibrate --fit auto on the even rows, solve --calibration on the odd rows,
+    scored against the odd rows' tracked point in the tracker's frame."""
+    cal, out = tmp / f"{name}_cal.toml", tmp / f"{name}_poses.csv"
+    common = ["--layout", str(layout_toml), "--samples", str(tmp / f"{name}.csv")]
+    log, secs = run_cli(
+        ["calibrate", *common, "--truth", str(truth_csv), "--rows", "even", "--fit", "auto"]
+        + [
+            "--out",
+            str(cal),
+        ]
+    )
+    _, solve_secs = run_cli(
+        ["solve", *common, "--calibration", str(cal), "--rows", "odd", "--no-progress"]
+        + [
+            "--out",
+            str(out),
+        ]
+    )
+    tr = read_truth(truth_csv)
+    odd = tmp / f"{name}_odd_truth.csv"
+    write_truth(odd, tr.t[1::2], tr.position[1::2], tr.axis[1::2])
+    bound = tracked_point_bound(layout, P[1::2], A[1::2], 7.7e-3)
+    return score(out, odd, bound), log, secs, solve_secs, bound
+
+
+def tracked_point_bound(layout, P, A, along):
+    """The Cramér-Rao RMS bound (F,) m of the point ``along`` ahead of the magnet on its axis (the tracked
+    point scored), for the fit solve makes (the pose and a background per sensor group), true poses and
+    noise: ``J C Jᵀ`` with ``J = [I, along·e1, along·e2]`` (the point moves with the axis too)."""
+    from magloc.localize.pose import tangent_basis
+
+    C = crlb(layout, P, A, fit_background=True, group_background=True).covariance[:, :5, :5]
+    e1, e2 = tangent_basis(A)
+    J = np.concatenate([np.broadcast_to(np.eye(3), (len(P), 3, 3)), along * e1[..., None], along * e2[..., None]], 2)
+    return np.sqrt(np.einsum("fij,fjk,fik->f", J, C, J))
+
+
+def case_a(tmp, seed, variants=False):
+    layout, P, A = twin(tmp, seed, "a")
+    s, log, secs, solve_secs, bound = acceptance_path(tmp, "a", tmp / "a.toml", tmp / "a_truth.csv", P, A, layout)
+    print(
+        f"\n(a) the twin of the real recording: `magloc simulate --path csv:... {' '.join(TWIN)} --tool-orientation`, "
+        f"648 rows × 41 sensors; `magloc calibrate --fit auto --rows even` ({secs:.1f} s), "
+        f"`magloc solve --calibration --rows odd` ({solve_secs:.1f} s)"
+    )
+    for ln in log.splitlines():
+        if "iteration" not in ln and " fold " not in ln:
+            print("   |", ln)
+    line = (
+        f"median {s['median']:.3f} mm, p90 {s['p90']:.3f} mm, gross {s['gross']} of {s['n']}; RMS {s['rms']:.3f} mm = "
+        f"{s['ratio']:.2f}× the bound (RMS bound of the tracked point {np.sqrt(np.mean(bound**2)) * 1e3:.3f} mm)"
+    )
+    print(f"  held-out (odd rows), tracker frame, tracked point: {line}")
+    print("  goal: median ≤ 1.0 mm, p90 ≤ 5 mm, ≤ 5 gross of 324")
+    print(f"  --fit auto on 324 rows × 41 sensors: {secs:.1f} s = {secs / 60:.2f}× the 60 s goal (progress shown)")
+    everything = "offset,affine,positions,moment,tilt,registration,tool,background"
+    _, one = run_cli(
+        ["calibrate", "--layout", str(tmp / "a.toml"), "--samples", str(tmp / "a.csv"), "--truth"]
+        + [str(tmp / "a_truth.csv"), "--rows", "even", "--out", str(tmp / "a_all.toml"), "--fit", everything]
+    )
+    print(f"  everything on, one fit (--fit {everything}): {one:.1f} s")
     print(
         f"  verdict: median {'OK' if s['median'] <= 1.0 else 'MISSED'}, p90 {'OK' if s['p90'] <= 5 else 'MISSED'}, "
         f"gross {'OK' if s['gross'] <= 5 else 'MISSED'}"
     )
+    if variants:
+        case_a_variants(tmp, seed, layout, P, A)
+
+
+def case_a_variants(tmp, seed, layout, P, A):
+    """The same path when the user's files differ: no orientation columns, a layout without groups, a tool
+    turned about its axis."""
+    print("  variants (same commands):")
+    tr = read_truth(tmp / "a_truth.csv")
+    write_truth(tmp / "a_noq_truth.csv", tr.t, tr.position, tr.axis)
+    runs = [("truth without qw,qx,qy,qz", "a", tmp / "a.toml", tmp / "a_noq_truth.csv", layout)]
+    dump_layout(layout.replace(groups=None), tmp / "a_plain.toml")
+    runs.append(("layout without groups", "a", tmp / "a_plain.toml", tmp / "a_truth.csv", layout))
+    for roll in (10.0,):
+        name = f"r{int(roll)}"
+        twin(tmp, seed, name, ["--tool-roll", str(roll)])
+        runs.append((f"tool turned {roll:g}° RMS about its axis (with its orientations)", name, None, None, layout))
+    for what, name, lay, truth, layout_ in runs:
+        lay = lay or tmp / f"{name}.toml"
+        truth = truth or tmp / f"{name}_truth.csv"
+        s, _, secs, _, _ = acceptance_path(tmp, name, lay, truth, P, A, layout_)
+        print(
+            f"    {what}: median {s['median']:.3f} mm, p90 {s['p90']:.3f} mm, gross {s['gross']}, "
+            f"{s['ratio']:.2f}× the bound; auto {secs:.1f} s"
+        )
 
 
 def case_b(tmp, seed):
@@ -256,11 +353,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--only", default="a,b,c")
     ap.add_argument("--seed", type=int, default=12)
+    ap.add_argument("--variants", action="store_true", help="(a): also the path with the user's usual differences")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         for k in args.only.split(","):
-            {"a": case_a, "b": case_b, "c": case_c}[k](tmp, args.seed)
+            if k == "a":
+                case_a(tmp, args.seed, args.variants)
+            else:
+                {"b": case_b, "c": case_c}[k](tmp, args.seed)
     return 0
 
 

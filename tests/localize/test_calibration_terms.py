@@ -495,3 +495,29 @@ def test_calibrate_fits_with_one_blas_thread(files, monkeypatch):
     args = ["--layout", str(d / "lay.toml"), "--samples", str(d / "even.csv"), "--truth", str(d / "even_truth.csv")]
     assert main(["calibrate", *args, "--out", str(d / "unused.toml")]) == 0
     assert seen and set(seen) == {1}
+
+
+def test_simulate_cli_writes_the_tools_orientation_and_a_kinds_gain(files, tracked, tmp_path, capsys):
+    """`magloc simulate` for a tracked set-up: --tool-orientation adds qw,qx,qy,qz (z axis = the tracked axis),
+    --kind-gain scales one kind's axes, an unknown kind is refused by name."""
+    from magloc.localize.frames import quaternion_matrix
+    from magloc.samples import read_samples, read_truth
+
+    lay, rec, _ = tracked
+    d = files
+    base = ["simulate", "--layout", str(d / "lay.toml"), "--path", "random:-30,-30,25:30,30,45", "--steps", "20"]
+    base += ["--layout-noise", "--noiseless", "--seed", "3"]
+    out = ["--out", str(tmp_path / "s.csv"), "--truth", str(tmp_path / "t.csv")]
+    assert main([*base, "--tool-offset", "6", "--tool-orientation", "--tool-roll", "10", *out]) == 0
+    tr = read_truth(tmp_path / "t.csv")
+    assert tr.quaternion is not None
+    np.testing.assert_allclose(quaternion_matrix(tr.quaternion)[:, :, 2], tr.axis, atol=1e-6)
+    plain = read_samples(tmp_path / "s.csv", lay).field
+    assert main([*base, "--tool-offset", "6", "--kind-gain", "b:1,1,0.94", *out]) == 0
+    scaled = read_samples(tmp_path / "s.csv", lay).field
+    kind_b = np.array(lay.groups) == "b"
+    np.testing.assert_allclose(scaled[:, kind_b, 2], 0.94 * plain[:, kind_b, 2], rtol=1e-3, atol=2e-10)
+    np.testing.assert_allclose(scaled[:, ~kind_b], plain[:, ~kind_b], atol=2e-10)
+    capsys.readouterr()
+    assert main([*base, "--kind-gain", "mmc:1,1,0.94", *out]) == 1
+    assert "must be one of the layout's groups (a, b)" in capsys.readouterr().err

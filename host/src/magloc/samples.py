@@ -426,18 +426,29 @@ def write_samples(dest, t, field, ids) -> None:
             fh.write(f"{float(t[k]):.6f}," + ",".join(cells) + "\n")
 
 
-def write_truth(dest, t, position, axis, labels=None) -> None:
+def write_truth(dest, t, position, axis, labels=None, quaternion=None) -> None:
     """Write a truth CSV from ``position`` (F, 3) m and ``axis`` (F, 3); with ``labels`` (K magnet
-    labels) ``position``/``axis`` are (F, K, 3) and the file is in long format (``magnet`` column)."""
+    labels) ``position``/``axis`` are (F, K, 3) and the file is in long format (``magnet`` column);
+    ``quaternion`` (F, 4) w, x, y, z adds the tool's orientation (one magnet)."""
+    if quaternion is not None and labels is not None:
+        raise InputError("Input quaternion is for a one-magnet truth; instead received labels too.")
+    q_cols = ",qw,qx,qy,qz" if quaternion is not None else ""
     with _sink(dest) as fh:
-        fh.write("# magloc truth: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north\n")
-        fh.write("t,x,y,z,mx,my,mz\n" if labels is None else "t,magnet,x,y,z,mx,my,mz\n")
+        fh.write(
+            "# magloc truth: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north"
+            + (q_cols and "; qw,qx,qy,qz tool orientation")
+            + "\n"
+        )
+        fh.write(f"t,x,y,z,mx,my,mz{q_cols}\n" if labels is None else "t,magnet,x,y,z,mx,my,mz\n")
         for k in range(len(t)):
             for j, label in enumerate([None] if labels is None else labels):
                 p = np.asarray(position[k] if label is None else position[k][j]) * 1e3
                 a = np.asarray(axis[k] if label is None else axis[k][j])
                 lab = "" if label is None else f"{label},"
-                fh.write(f"{float(t[k]):.6f},{lab}{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}\n")
+                q = "" if quaternion is None else "," + ",".join(f"{v:.9f}" for v in quaternion[k])
+                fh.write(
+                    f"{float(t[k]):.6f},{lab}{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}{q}\n"
+                )
 
 
 def write_poses(dest, t, solution, frame: str | None = None, *, header: bool = True) -> None:

@@ -75,6 +75,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     g.add_argument("--drift", type=float, default=0.0, help="slow drift shared by each sensor group, µT RMS")
     g.add_argument("--moment-error", type=float, default=0.0, help="true moment / layout moment − 1")
     g.add_argument("--layout-noise", action="store_true", help="only this: each sensor's noise from the layout")
+    g.add_argument(
+        "--tool-roll",
+        type=float,
+        default=0.0,
+        help="the tool's turn about its axis, degrees RMS frame to frame (else it swings without twisting)",
+    )
+    g.add_argument("--tool-orientation", action="store_true", help="write the tool's orientation qw,qx,qy,qz too")
+    g.add_argument(
+        "--kind-gain",
+        action="append",
+        default=None,
+        metavar="GROUP:GX,GY,GZ",
+        help="a sensor kind's gain per axis on top of --gain-error, e.g. lis:1,1,0.94 (repeatable)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="random seed (noise, errors, random paths)")
     parser.add_argument("--noiseless", action="store_true", help="no noise (quantization and saturation remain)")
     parser.add_argument("--out", default="-", help="samples CSV (default stdout)")
@@ -153,6 +167,7 @@ def run(args) -> int:
 
 def _tracked(args) -> bool:
     keys = ("registration", "tool_offset", "tool_across", "tool_tilt", "cross_axis", "drift", "moment_error")
+    keys += ("tool_roll", "tool_orientation", "kind_gain")
     return args.layout_noise or any(getattr(args, k) for k in keys)
 
 
@@ -177,6 +192,26 @@ def _error_sizes(args):
     )
 
 
+def _kind_gains(specs, layout, errors):
+    """``errors`` with each ``GROUP:GX,GY,GZ`` of --kind-gain scaling that sensor kind's axes."""
+    import dataclasses
+
+    matrix = errors.matrix.copy()
+    for spec in specs:
+        group, _, gains = spec.partition(":")
+        if layout.groups is None or group not in layout.group_names:
+            names = ", ".join(layout.group_names) if layout.groups is not None else "none: no sensor has a group"
+            raise InputError(
+                f"Input --kind-gain group must be one of the layout's groups ({names}); instead received {spec!r}."
+            )
+        g = floats(gains, 3, "--kind-gain", "GROUP:GX,GY,GZ with three positive gains")
+        if np.any(g <= 0):
+            raise InputError(f"Input --kind-gain gains must be positive; instead received {spec!r}.")
+        rows = layout.group_index == layout.group_names.index(group)
+        matrix[rows] = g[:, None] * matrix[rows]  # diag(g) A_s: the kind's axes read g times the field
+    return dataclasses.replace(errors, matrix=matrix)
+
+
 def _run_tracked(args, layout, path) -> int:
     """The tracked set-up of :mod:`magloc.sim.tracked`: samples and the reference's truth."""
     from magloc import samples
@@ -184,12 +219,16 @@ def _run_tracked(args, layout, path) -> int:
 
     rng = np.random.default_rng(np.random.SeedSequence([args.seed, 2]))
     errors = SetupErrors.random(layout.n_sensors, rng, _error_sizes(args))
+    errors = _kind_gains(args.kind_gain or (), layout, errors)
     noise_rng = np.random.default_rng(np.random.SeedSequence([args.seed, 3]))
-    rec = simulate_tracked(layout, path.position, path.axis, errors, noise_rng, noiseless=args.noiseless)
+    rec = simulate_tracked(
+        layout, path.position, path.axis, errors, noise_rng, noiseless=args.noiseless, roll_deg=args.tool_roll
+    )
     t = path.t
     samples.write_samples(args.out, t, rec.field, layout.ids)
     if args.truth is not None:
-        samples.write_truth(args.truth, t, rec.point, rec.axis)
+        q = rec.quaternion if args.tool_orientation else None
+        samples.write_truth(args.truth, t, rec.point, rec.axis, quaternion=q)
     print(
         f"simulate: {len(t)} samples × {layout.n_sensors} sensors, tracked set-up (layout noise "
         f"{layout.noise.min() * 1e6:.3g}–{layout.noise.max() * 1e6:.3g} µT)",
