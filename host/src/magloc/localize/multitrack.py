@@ -27,6 +27,7 @@ from magloc.localize.coldstart import ColdStart
 from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, cold_joint, joint_lm
 from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
 from magloc.localize.pose import Unknowns
+from magloc.localize.solver import warm_options, warm_or_cold
 
 __all__ = ["MultiTracker", "TrackStats", "track"]
 
@@ -112,28 +113,14 @@ class MultiTracker:
     def _fit(self, fr, vf, predicted):
         """Single-frame joint fit warm from ``predicted`` (K, 3) positions; cold start when lost."""
         prev, unk = self._prev, self.unknowns
-        warm = best = None
+        warm = None
         if prev is not None:
-            warm = joint_lm(
-                self.layout,
-                fr,
-                predicted[None],
-                prev.axis,
-                moment=prev.moment,
-                background=prev.background if unk.fit_background else None,
-                valid=vf,
-                unknowns=unk,
-                **self.lm,
-            )
-            if warm.status[0] > 0 and self._gate(warm.chi2[0], warm.dof[0]):
-                best = warm
-        if best is None:
+            warm = joint_lm(self.layout, fr, predicted[None], prev.axis, **warm_options(prev, unk, vf), **self.lm)
+        best, cold = warm_or_cold(warm, self._gate, lambda: cold_joint(self.layout, fr, vf, unk, self.cold, **self.lm))
+        if cold:
             self.stats.cold_starts += 1
             if prev is not None:
                 self.stats.reacquisitions += 1
-            best = cold_joint(self.layout, fr, vf, unk, self.cold, **self.lm)
-            if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
-                best = warm
         return best
 
     def _assign(self, sol: JointSolution, predicted) -> JointSolution:

@@ -36,6 +36,8 @@ __all__ = [
     "cold_solve",
     "levenberg_marquardt",
     "solve",
+    "warm_options",
+    "warm_or_cold",
 ]
 
 TERMINATION_MESSAGES = {
@@ -481,6 +483,32 @@ def _empty(unknowns):
     )
 
 
+def warm_options(prev: Fits, unknowns: Unknowns, valid) -> dict:
+    """The :class:`FitOptions` of a warm start from the one-frame fit ``prev``: its moment and (when
+    fitted) background, the frame's ``valid`` sensors."""
+    return {
+        "moment": prev.moment,
+        "background": prev.background if unknowns.fit_background else None,
+        "valid": valid,
+        "unknowns": unknowns,
+    }
+
+
+def warm_or_cold(warm: Fits | None, gate, cold):
+    """One tracking step's choice (:class:`Tracker`, :class:`magloc.localize.multitrack.MultiTracker`).
+
+    The one-frame warm fit ``warm`` (None without a previous pose) when it converged and
+    ``gate(chi2, dof)`` holds; otherwise ``cold()``, or still the warm fit where it converged with the
+    lower chi². Returns the fit and whether the cold start ran.
+    """
+    if warm is not None and warm.status[0] > 0 and gate(warm.chi2[0], warm.dof[0]):
+        return warm, False
+    best = cold()
+    if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
+        best = warm
+    return best, True
+
+
 class Tracker:
     """Frame-by-frame tracking (the live pipeline's entry point); ``solve(mode='track')`` uses it.
 
@@ -522,26 +550,16 @@ class Tracker:
         fr = np.asarray(field, float).reshape(1, self.layout.n_sensors, 3)
         vf = None if valid is None else np.asarray(valid, bool).reshape(1, -1)
         prev, unk = self._prev, self.unknowns
-        best = warm = None
+        warm = None
         if prev is not None:
             warm = levenberg_marquardt(
-                self.layout,
-                fr,
-                prev.position,
-                prev.axis,
-                moment=prev.moment,
-                background=prev.background if unk.fit_background else None,
-                valid=vf,
-                unknowns=unk,
-                **self.lm,
+                self.layout, fr, prev.position, prev.axis, **warm_options(prev, unk, vf), **self.lm
             )
-            red = warm.chi2[0] / max(int(warm.dof[0]), 1)
-            if warm.status[0] > 0 and red <= self.lost_factor * max(1.0, self._typical):
-                best = warm
-        if best is None:
-            best = cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm)
-            if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
-                best = warm
+        best, _ = warm_or_cold(
+            warm,
+            lambda chi2, dof: chi2 / max(int(dof), 1) <= self.lost_factor * max(1.0, self._typical),
+            lambda: cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm),
+        )
         if self.acceptance:
             best = accept(best, self.layout, fr, vf, unk.fit_background, unk.groups)
         if best.status[0] > 0:
