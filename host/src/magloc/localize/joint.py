@@ -12,12 +12,13 @@ the joint fit grows far beyond what it would be with the other magnet's pose kno
 the two (``inflation``, ≥ 1 per magnet) is reported per frame, and a converged frame whose largest
 inflation exceeds ``max_inflation`` gets status :data:`ILL_CONDITIONED` instead of a silent pose.
 
-**Cold start without a prior** (:func:`cold_joint`): find the strongest magnet with the
-single-magnet cold start (grid search + linear moment, then LM with the moment free), subtract its
-fitted field, find the next, and so on until K are found; this is done from each of the first
-magnet's ``n_starts`` grid candidates, and every resulting set is refined jointly; the lowest chi²
-is kept. Magnets found this way are matched to the layout's magnets by moment (closest first), as
-nothing else tells them apart without a prior (equal moments: by increasing x). SI units throughout (m, T, A·m², rad).
+**Cold start without a prior** (:func:`cold_joint`): starts from the best sets of K single-magnet
+grid candidates (moment vectors solved linearly per set), and from the strongest magnet found alone
+(grid search + linear moment, then LM with the moment free) with its field subtracted, the next found
+in the rest (K = 2) or the other K − 1 together (K ≥ 3); every start is refined jointly and the lowest
+chi² kept; frames whose chi² the noise makes unlikely are searched again from more sets. Magnets
+found this way are matched to the layout's magnets by moment (closest first), as nothing else tells
+them apart without a prior (equal moments: by increasing x). SI units throughout (m, T, A·m², rad).
 """
 
 from __future__ import annotations
@@ -437,19 +438,20 @@ def cold_joint(
     n_combos: int | None = None,
     sequential: bool | None = None,
     backfit: int = 2,
-    reseed: int = 2,
-    retry_p: float = 0.01,
+    reseed: int = 1,
+    retry_p: float = 0.05,
     wide: bool = True,
     **lm,
 ) -> JointSolution:
     """K-magnet cold start (module docstring), batched over the F frames of ``field`` (F, S, 3).
 
-    Starts: the ``n_combos`` best sets of K grid candidates (:func:`_combo_starts`, with ``cold_many``,
-    a :class:`ColdStart` with many ``n_starts``), and the sequential search (:func:`_sequential` with
-    ``cold`` and ``backfit`` rounds). Each start is refined jointly and the lowest chi² kept; frames
-    whose chi² is implausible for the noise afterwards (:func:`_implausible`, false-alarm rate
-    ``retry_p``) get up to ``reseed`` rounds of :func:`_reseed`, and with
-    ``wide`` one more cold start from more grid candidates and combinations.
+    Starts: the ``n_combos`` best sets of K of the ``n_candidates`` best grid points
+    (:func:`_combo_starts`; defaults :func:`_n_combos`, :func:`_n_candidates`), the strongest magnet
+    alone (:func:`_strongest`) continued by the sequential search (:func:`_sequential`, ``backfit``
+    rounds; by default for K < 3) and for K ≥ 3 by the peel (:func:`_peel`). Each start is refined
+    jointly and the lowest chi² kept; frames whose chi² is implausible for the noise afterwards
+    (:func:`_implausible`, false-alarm rate ``retry_p``) get, with ``wide``, one more cold start from
+    30 candidate sets, and before that those at ``retry_p / 5`` ``reseed`` rounds of :func:`_reseed`.
     """
     field = np.asarray(field, float)
     F, S = field.shape[:2]
@@ -476,8 +478,8 @@ def cold_joint(
     )
     p0, a0, m0 = _label_by_moment(layout, p0, a0, m0)
     best = _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm)
-    for _ in range(reseed):
-        bad = np.flatnonzero(_implausible(best, retry_p))
+    for _ in range(reseed):  # the costlier search: only for frames the noise makes 5× less likely still
+        bad = np.flatnonzero(_implausible(best, retry_p / 5))
         if bad.size == 0 or K == 1:
             break
         best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
@@ -485,7 +487,7 @@ def cold_joint(
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
         vb = None if valid is None else valid[bad]
-        kw = dict(n_candidates=n_cand + 4, n_combos=30, backfit=backfit, reseed=reseed, retry_p=retry_p)
+        kw = dict(n_candidates=n_cand, n_combos=30, backfit=backfit, reseed=reseed, retry_p=retry_p)
         kw["wide"] = False
         retry = cold_joint(layout, field[bad], vb, unknowns, cold, **kw, **lm)
         cur = best.take(bad)
