@@ -310,7 +310,9 @@ def case_a_variants(tmp, seed, layout, P, A):
 
 def case_b(tmp, seed):
     rng = np.random.default_rng(seed + 1)
-    layout = load_layout(GRID)
+    # the built-in board at 0.2 µT (the paper's noise; its full-rate default, 1.5–2.3 µT, leaves the edge
+    # sensors' matrices undetermined by 300 frames, and the calibration refuses them)
+    layout = load_layout(GRID).replace(noise=0.2e-6)
     layout = layout.replace(groups=("board",) * layout.n_sensors)
     P, A = poses(rng, 600, 0.045, (0.02, 0.06), tilt_max_deg=80)
     errors = SetupErrors.random(

@@ -162,7 +162,7 @@ def _fit(args, layout, samples, truth) -> None:
             f"chose {'+'.join(terms)} (smallest held-out median position error); {time.monotonic() - began:.1f} s; "
             "fitting it on every frame"
         )
-    if "background" in terms and len(layout.group_names) == 1:
+    if "background" in terms and layout.groups is None:
         progress_log(
             "note: the layout names no sensor groups, so the drift is fitted as one background for all sensors; "
             'with sensors of different kinds, give each [[sensor]] its kind (group = "mmc", ...) to fit one per kind'
