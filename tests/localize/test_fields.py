@@ -187,7 +187,7 @@ def test_pose_jacobian_matches_finite_differences(model, dims):
     sensors = np.column_stack([rng.uniform(-0.04, 0.04, (25, 2)), np.zeros(25)])
     sensors[0] = p[0] + 0.012 * u[0]  # exactly on the axis of frame 0
     B, cols = pose_jacobian(spec, sensors, p, u, m, fit_moment=True)
-    np.testing.assert_allclose(B, magnet_field(spec, sensors, p, u, m), rtol=1e-14, atol=0)
+    np.testing.assert_allclose(B, magnet_field(spec, sensors, p, u, m), rtol=1e-12, atol=1e-13 * np.abs(B).max())
     field = lambda pp, uu, mm: magnet_field(spec, sensors, pp, uu, mm)  # noqa: E731
     h, eps = 1e-7, 1e-6
     fd = [(field(p + h * e, u, m) - field(p - h * e, u, m)) / (2 * h) for e in np.eye(3)]

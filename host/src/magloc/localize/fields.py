@@ -507,31 +507,39 @@ def _cylinder_columns(spec, r, u, e1, e2, cols):
 def _cuboid_columns(spec, r, u, e1, e2, cols):
     """Unit-moment-scale field of a cuboid whose own x, y axes are ``e1, e2`` (..., 1, 3); fills
     ``cols[..., :5]`` (see :func:`pose_jacobian`)."""
-    uu = u[..., None, :]
-    lx, ly, lz = _dot(r, e1), _dot(r, e2), _dot(r, uu)
+    frame = np.concatenate([e1, e2, u[..., None, :]], axis=-2)  # (..., 3, 3), rows: the cuboid's axes
+    local = r @ np.swapaxes(frame, -1, -2)  # offsets in the cuboid's axes
+    lx, ly, lz = local[..., 0], local[..., 1], local[..., 2]
     bx, by, bz, xx, xy, xz, yy, yz, zz = _cuboid_components(lx, ly, lz, spec.dimensions, spec.polarization, True)
-    g = ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))
-    axes = (e1, e2, uu)
-    B = _to_array((bx, by, bz), *axes)
-    # ∂B/∂r = Σ_k f_k (Σ_l g_kl f_l)ᵀ over the cuboid's axes f = (e1, e2, u)
-    dpos = cols[..., :3]
-    dpos[...] = 0.0
-    for f, row in zip(axes, g):
-        dpos -= f[..., :, None] * _to_array(row, *axes)[..., None, :]
-    # the roll of the tangent basis as u moves along e1 (none along e2): with h the array axis it is
-    # built from, e1 = (u × h)/|u × h| gives (de1/dt1)·e2 = −(h·u)/|u × h|
-    pick = np.take_along_axis(u, np.argmin(np.abs(u), axis=-1)[..., None], axis=-1)
-    kappa = (-pick / np.sqrt(1.0 - pick * pick))[..., None]  # (..., 1, 1)
-    local_b, local_r = (bx, by, bz), (lx, ly, lz)
-    for k in range(2):
-        # ω in the cuboid's axes: (0, 1, κ) along e1, (−1, 0, 0) along e2; d = ω × b − g (ω × l)
-        w = (0.0, 1.0, kappa[..., 0]) if k == 0 else (-1.0, 0.0, 0.0)
-        wb, wl = _cross3(w, local_b), _cross3(w, local_r)
-        d = [row[0] * wl[0] + row[1] * wl[1] + row[2] * wl[2] for row in g]
-        cols[..., 3 + k] = _to_array([wb[i] - d[i] for i in range(3)], *axes)
-    return B
+    # ∂B/∂r = frameᵀ g frame = Σ g_kl f_k f_lᵀ over the cuboid's axes f; g is symmetric and traceless
+    f = [frame[..., k, :] for k in range(3)]
+    sym = lambda i, j: f[i][..., :, None] * f[j][..., None, :] + f[j][..., :, None] * f[i][..., None, :]  # noqa: E731
+    zz_q = f[2][..., :, None] * f[2][..., None, :]
+    q = np.stack(
+        [
+            f[0][..., :, None] * f[0][..., None, :] - zz_q,
+            f[1][..., :, None] * f[1][..., None, :] - zz_q,
+            sym(0, 1),
+            sym(0, 2),
+            sym(1, 2),
+        ],
+        axis=-3,
+    )
+    g5 = np.stack([xx, yy, xy, xz, yz], axis=-1)  # (..., S, 5)
+    cols[..., :3] = -(g5 @ q.reshape(q.shape[:-2] + (9,))).reshape(g5.shape[:-1] + (3, 3))
+    # turning the cuboid (in its own axes): along e1 by ω = e_y + κ e_z, κ the roll of the tangent basis
+    # (with h the array axis it is built from, e1 = (u × h)/|u × h| gives (de1/dt1)·e2 = −(h·u)/|u × h|);
+    # along e2 by ω = −e_x. Each column is ω × b − g (ω × l).
+    hu = np.einsum("...i,...i->...", u, _EYE3[np.argmin(np.abs(u), axis=-1)])
+    kappa = (-hu / np.sqrt(1.0 - hu * hu))[..., None]
+    # e_y × v = (v_z, 0, −v_x); e_z × v = (−v_y, v_x, 0); −e_x × v = (0, v_z, −v_y)
+    t1 = (bz - (xx * lz - xz * lx), -(xy * lz - yz * lx), -bx - (xz * lz - zz * lx))
+    roll = (-by - (xy * lx - xx * ly), bx - (yy * lx - xy * ly), -(yz * lx - xz * ly))
+    t2 = (-(xy * lz - xz * ly), bz - (yy * lz - yz * ly), -by - (yz * lz - zz * ly))
+    d = np.stack([t1[i] + kappa * roll[i] for i in range(3)] + list(t2), axis=-1)  # (..., S, 6)
+    d = d.reshape(d.shape[:-1] + (2, 3)) @ frame[..., None, :, :]
+    cols[..., 3:5] = np.swapaxes(d, -1, -2)
+    return np.stack([bx, by, bz], axis=-1) @ frame
 
 
-def _cross3(a, b):
-    """Cross product of component triples (scalars or arrays broadcasting together)."""
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+_EYE3 = np.eye(3)
