@@ -14,7 +14,7 @@
    the page (rendering WebGL in software on the same cores); a stalled client (never reads).
    Printed: latency median and p99 of each, and their ratios to the baseline.
 
-Usage: python benchmarks/pipeline.py [--seconds S] [--view-seconds S]
+Usage: python benchmarks/pipeline.py [--seconds S] [--view-seconds S] [--rounds N]
 """
 
 import argparse
@@ -42,6 +42,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=15.0, help="live run length (default 15)")
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5, x3)")
+    ap.add_argument("--rounds", type=int, default=3, help="turns of the view comparison (default 3)")
     args = ap.parse_args(argv)
     layout = flashing.resolve_layout(None)
     with tempfile.TemporaryDirectory() as tmp:
@@ -57,7 +58,7 @@ def main(argv=None):
                 "--dir",
                 str(tmp / "vb"),
                 "--seconds",
-                str(args.seconds + 15 * args.view_seconds + 120),
+                str(args.seconds + 5 * args.rounds * args.view_seconds + 120),
                 "--steps",
                 "20000",
                 "--rate",
@@ -89,7 +90,7 @@ def main(argv=None):
                     log=lambda m: None,
                 )
             sink.close()
-            view_rows = view_cost(port, layout, tmp, args.view_seconds)
+            view_rows = view_cost(port, layout, tmp, args.view_seconds, args.rounds)
         finally:
             vb.terminate()
             vb.wait(10)
