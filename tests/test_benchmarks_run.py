@@ -1,0 +1,117 @@
+"""Every script in benchmarks/ runs to the end at its smallest size and prints its figures.
+
+Nothing else runs the benchmarks, so without this a benchmark can break unnoticed (case (c) of
+calibration.py raised a TypeError on main for a while). Each runs as a subprocess, as a user runs it;
+the test asserts exit status 0 and that the ratio / goal lines carry a value. Speed is never asserted:
+the figures depend on the machine and its load.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.slow
+
+BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
+NUM = r"-?\d[\d,]*(?:\.\d+)?"
+
+# script, arguments (its smallest sizes), patterns its output must contain.
+CASES = {
+    "calibration-a": (
+        "calibration.py",
+        ["--only", "a"],
+        [rf"median {NUM} mm, p90 {NUM} mm, gross \d+ of \d+", rf"{NUM} s = {NUM}× the 60 s goal", r"verdict: "],
+    ),
+    "calibration-b": ("calibration.py", ["--only", "b"], [r"verdict: (OK|MISSED)"]),
+    "calibration-c": ("calibration.py", ["--only", "c"], [rf"RMS error {NUM} mm = {NUM}× the bound"]),
+    "decode": (
+        "decode.py",
+        ["--frames", "2000", "--repeat", "1"],
+        [rf"ratio full/baseline: {NUM}x\s+goal <= 3x", rf"{NUM} frames/s"],
+    ),
+    "faults": (
+        "faults.py",
+        ["--seconds", "1", "--slow-seconds", "2"],
+        [
+            r"\| killed board \(reboot\) \| exit 0",
+            r"\| SIGINT \(Ctrl-C\) \| exit 0",
+            r"\d+ cycles = summary, 0 torn records",
+            # From 2 s the run is too short for the RSS slope (taken from 8 s): nan is printed then.
+            r"RSS growth (nan|-?\d+(\.\d+)?) KB/s",
+        ],
+    ),
+    "finite": (
+        "finite.py",
+        ["--frames", "40", "--reps", "2", "--blocks", "2", "--block", "5"],
+        [
+            rf"model = cylinder: RMS error {NUM} mm = {NUM}× the bound",
+            rf"cylinder / dipole: median {NUM}×, p90 {NUM}× \(goal ≤ 3×\)",
+            rf"cuboid / dipole: median {NUM}×, p90 {NUM}× \(goal ≤ 3×\)",
+        ],
+    ),
+    "firmware": (
+        "firmware.py",
+        [],
+        [
+            rf"smrm : 64-bit {NUM} B",
+            rf"cycle {NUM} us = {NUM} Hz, ratio {NUM}x; bus {NUM} us, ratio {NUM}x",
+            r"headroom \d+ B",
+            rf"ratio {NUM} reference loops per cycle",
+        ],
+    ),
+    "multi": (
+        "multi.py",
+        ["--quick"],
+        [
+            rf"ratio {NUM}\s+\(goal <= 1.1\)",
+            r"identity swaps against the truth \d+ \(goal 0\)",
+            r"goals: K = 2 p99 <= 2 x the single-magnet figure",
+        ],
+    ),
+    "pipeline": (
+        "pipeline.py",
+        ["--seconds", "2", "--view-seconds", "1"],
+        [
+            rf"p99 {NUM} ms = {NUM}% of the cycle period \(goal < 20 %\)",
+            rf"{NUM} cycles/s, {NUM}x real time",
+            r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
+        ],
+    ),
+    "solve": (
+        "solve.py",
+        ["--quick"],
+        [rf"speed-up\s+{NUM} x\s+\(goal >= 30\)", rf"RMS/CRLB\s+{NUM}", rf"median\s+{NUM} ms\s+p99\s+{NUM} ms"],
+    ),
+    "solve_stream": (
+        "solve_stream.py",
+        ["--rows", "2000", "--small", "1000"],
+        [rf"whole/stream peak RSS {NUM}x, stream/whole rows/s {NUM}x", r"poses identical on 1000 rows: True"],
+    ),
+}
+
+
+def test_every_benchmark_is_covered():
+    scripts = {script for script, _, _ in CASES.values()}
+    assert scripts == {p.name for p in BENCH.glob("*.py")}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_benchmark_runs(name, tmp_path):
+    script, args, patterns = CASES[name]
+    p = subprocess.run(
+        [sys.executable, str(BENCH / script), *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        cwd=tmp_path,
+    )
+    assert p.returncode == 0, (
+        f"{script} {' '.join(args)} exited {p.returncode}:\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}"
+    )
+    missing = [pat for pat in patterns if not re.search(pat, p.stdout)]
+    assert not missing, f"{script} printed none of {missing}:\n{p.stdout[-3000:]}"
