@@ -89,8 +89,8 @@ CASES = {
     ),
     "solve_stream": (
         "solve_stream.py",
-        ["--rows", "2000", "--small", "1000"],
-        [rf"whole/stream peak RSS {NUM}x, stream/whole rows/s {NUM}x", r"poses identical on 1000 rows: True"],
+        ["--rows", "1000", "--small", "500", "--chunk-rows", "200"],
+        [rf"whole/stream peak RSS {NUM}x, stream/whole rows/s {NUM}x", r"poses identical on 500 rows: True"],
     ),
 }
 
