@@ -486,7 +486,8 @@ def test_truth_header_variants_and_mistakes_on_the_acceptance_path(files, tracke
 
 def test_calibrate_fits_with_one_blas_thread(files, monkeypatch):
     """The fit runs under one BLAS thread (magloc.localize.blas): OpenBLAS's threads wait on a busy machine."""
-    threadpoolctl = pytest.importorskip("threadpoolctl")
+    import threadpoolctl
+
     import magloc.cli.calibrate as cmd
 
     seen = []
