@@ -1,7 +1,8 @@
 """Joint fit of K magnets: one batched Levenberg-Marquardt over all K poses, and a K-magnet cold start.
 
 The unknowns of a frame are the K pose blocks of :mod:`magloc.localize.magnets` (5 each, 6 with the
-moment) and, when asked, one uniform background: ``N = 5K (+K) (+3)``. The cost is the noise-
+moment) and, when asked, a uniform background, one for all sensors or one per sensor group
+(``Unknowns.groups``, as for one magnet): ``N = 5K (+K) (+3G)``. The cost is the noise-
 weighted residual of the *summed* field, as in :mod:`magloc.localize.solver` for one magnet, and the
 covariance ``(JᵀJ)⁻¹`` of the whitened joint Jacobian holds each magnet's block and the blocks
 between magnets.
@@ -37,7 +38,14 @@ from magloc.localize.lm_single import lm_single_joint
 from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
 from magloc.localize.pose import Unknowns, positive_moments, retract, start_params
-from magloc.localize.solver import TERMINATION_MESSAGES, FitOptions, Fits, cold_solve, levenberg_marquardt
+from magloc.localize.solver import (
+    TERMINATION_MESSAGES,
+    FitOptions,
+    Fits,
+    cold_solve,
+    levenberg_marquardt,
+    matching_cold_start,
+)
 
 __all__ = [
     "ILL_CONDITIONED",
@@ -65,8 +73,8 @@ class JointSolution(Fits):
     ----------
     position, axis : ndarray, shape (F, K, 3)
     moment : ndarray, shape (F, K)
-    background : ndarray, shape (F, 3)
-        Zeros when not estimated.
+    background : ndarray, shape (F, 3) or (F, 3G)
+        T, array frame; one triple per sensor group when fitted per group; zeros when not estimated.
     covariance : ndarray, shape (F, N, N)
         Joint, in the order of ``names``; NaN when the fit failed.
     residual_rms, chi2 : ndarray, shape (F,)
@@ -91,14 +99,19 @@ class JointSolution(Fits):
     def n_magnets(self) -> int:
         return int(self.position.shape[1])
 
+    @property
+    def block_size(self) -> int:
+        """Parameters per magnet block: 5, or 6 with the moment (:func:`magloc.localize.magnets.block_size`)."""
+        return 5 + int(f"{self.labels[0]}.moment" in self.names)
+
     def block(self, k: int) -> np.ndarray:
         """(F, b, b) covariance of magnet ``k``'s pose block."""
-        b = (len(self.names) - (3 if self.names[-1] == "bz" else 0)) // self.n_magnets
+        b = self.block_size
         return self.covariance[:, k * b : (k + 1) * b, k * b : (k + 1) * b]
 
     def cross(self, j: int, k: int) -> np.ndarray:
         """(F, 3, 3) position covariance between magnets ``j`` and ``k``, m²."""
-        b = (len(self.names) - (3 if self.names[-1] == "bz" else 0)) // self.n_magnets
+        b = self.block_size
         return self.covariance[:, j * b : j * b + 3, k * b : k * b + 3]
 
     @property
@@ -116,7 +129,7 @@ class JointSolution(Fits):
         perm = np.asarray(perm, int)
         F, K = perm.shape
         rows = np.arange(F)[:, None]
-        b = (len(self.names) - (3 if self.names[-1] == "bz" else 0)) // K
+        b = self.block_size
         cols = (perm[:, :, None] * b + np.arange(b)).reshape(F, -1)
         cols = np.concatenate(
             [cols, np.broadcast_to(np.arange(K * b, len(self.names)), (F, len(self.names) - K * b))], 1
@@ -153,14 +166,15 @@ class JointSolution(Fits):
 
 
 def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = None) -> int:
-    """Number of joint unknowns N; LocalizationError when N exceeds the ``3S`` (or ``n_valid``) components."""
-    K = layout.n_magnets
-    N = K * block_size(unknowns) + 3 * int(unknowns.fit_background)
+    """Number of joint unknowns N (3 per background group); LocalizationError when N exceeds the ``3S``
+    (or ``n_valid``) components."""
+    K, G = layout.n_magnets, unknowns.n_groups
+    N = K * block_size(unknowns) + 3 * G
     have = 3 * layout.n_sensors if n_valid is None else n_valid
     if N > have:
+        bg = "" if not G else " + 3 background" if not unknowns.groups else f" + 3 × {G} sensor groups' background"
         raise LocalizationError(
-            f"The fit has {N} unknowns ({K} magnets × {block_size(unknowns)}"
-            f"{' + 3 background' if unknowns.fit_background else ''}) but the layout gives only {have} "
+            f"The fit has {N} unknowns ({K} magnets × {block_size(unknowns)}{bg}) but the layout gives only {have} "
             "sensor components; add sensors, track fewer magnets or fit fewer unknowns."
         )
     return N
@@ -301,16 +315,15 @@ def _combo_starts(layout, field, w, cold, n_best, n_cand):
     D = D.reshape(F, N, -1, 3) * w[:, None, :, None]
     cols = [D]
     if cold.fit_background:
-        E = np.broadcast_to(np.eye(3), (layout.n_sensors, 3, 3))
-        E = jacobian_to_sensor_frame(E, layout.rotations).reshape(-1, 3)
-        cols.append((E * w[:, :, None])[:, None])
-    D = np.concatenate(cols, axis=1)  # (F, N(+1), M, 3)
+        cols.append(_background_design(layout, cold)[None] * w[:, None, :, None])
+    D = np.concatenate(cols, axis=1)  # (F, N(+G), M, 3)
     bw = field.reshape(F, -1) * w
     gram = np.einsum("fami,fbmj->fabij", D, D)
     rhs = np.einsum("fami,fm->fai", D, bw)
     combos = np.array(list(itertools.combinations(range(N), K)))
-    if cold.fit_background:
-        combos = np.concatenate([combos, np.full((len(combos), 1), N)], axis=1)
+    if cold.fit_background:  # every set with the G background triples
+        G = D.shape[1] - N
+        combos = np.concatenate([combos, np.broadcast_to(N + np.arange(G), (len(combos), G))], axis=1)
     n = combos.shape[1]
     G = gram[:, combos[:, :, None], combos[:, None, :]]  # (F, C, n, n, 3, 3)
     G = G.transpose(0, 1, 2, 4, 3, 5).reshape(F, len(combos), 3 * n, 3 * n)
@@ -372,10 +385,23 @@ def _x_convention(layout, sol: JointSolution) -> JointSolution:
     return sol.permuted(perm)
 
 
+def _background_design(layout, cold) -> np.ndarray:
+    """(G, 3S, 3): the field per unit background of each of the cold start's G background groups, in
+    sensor axes (:meth:`magloc.localize.pose.Unknowns.background_columns`), for :func:`_combo_starts`."""
+    cols = Unknowns(fit_background=True, groups=cold.groups).background_columns(layout.n_sensors)  # (S, 3, 3G)
+    E = jacobian_to_sensor_frame(cols, layout.rotations).reshape(3 * layout.n_sensors, -1, 3)
+    return E.transpose(1, 0, 2)
+
+
+def _alone(unknowns: Unknowns) -> Unknowns:
+    """The unknowns of one magnet found alone by the single-magnet cold start: the moment free, the
+    joint fit's background (per group as the joint fit's)."""
+    return replace(unknowns, fit_moment=True)
+
+
 def _strongest(layout, clean, valid, unknowns, cold, lm):
     """The single-magnet cold start (moment free) on the whole field: the strongest magnet's pose."""
-    one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
-    return cold_solve(layout.single(0), clean, valid, one, cold, **lm)
+    return cold_solve(layout.single(0), clean, valid, _alone(unknowns), cold, **lm)
 
 
 def _sequential(layout, clean, first, valid, unknowns, cold, backfit, lm):
@@ -384,7 +410,7 @@ def _sequential(layout, clean, first, valid, unknowns, cold, backfit, lm):
     axis (F, K, 3), moment (F, K)."""
     F, K = clean.shape[0], layout.n_magnets
     lay1 = layout.single(0)
-    one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
+    one = _alone(unknowns)
     fp, fa, fm = np.zeros((F, K, 3)), np.tile([0.0, 0.0, 1.0], (F, K, 1)), np.zeros((F, K))
 
     def others_field(k):
@@ -418,9 +444,7 @@ def _peel(layout, clean, first, valid, unknowns, cold, lm):
     rest = clean - predict_joint(lay1, s1.position[:, None], s1.axis[:, None], s1.moment[:, None])
     strongest = int(np.argmax(layout.moments))  # the labels are settled later by moment (_label_by_moment)
     sub = layout.replace(magnets=tuple(m for j, m in enumerate(layout.magnets) if j != strongest))
-    s2 = cold_joint(
-        sub, rest, valid, Unknowns(fit_background=unknowns.fit_background), cold, reseed=0, wide=False, **lm
-    )
+    s2 = cold_joint(sub, rest, valid, replace(unknowns, fit_moment=False), cold, reseed=0, wide=False, **lm)
     pos = np.concatenate([s1.position[:, None], s2.position], axis=1)
     ax = np.concatenate([s1.axis[:, None], s2.axis], axis=1)
     mom = np.concatenate([s1.moment[:, None], s2.moment], axis=1)
@@ -457,8 +481,7 @@ def cold_joint(
     F, S = field.shape[:2]
     K = layout.n_magnets
     check_unknowns(layout, unknowns)
-    fb = unknowns.fit_background
-    cold = ColdStart(layout.single(0), fit_background=fb) if cold is None else cold
+    cold = matching_cold_start(layout.single(0), unknowns, cold)
     n_cand = _n_candidates(K) if n_candidates is None else int(n_candidates)
     n_combos = _n_combos(K) if n_combos is None else int(n_combos)
     w, _ = whiten(layout.noise, field, valid)
@@ -552,7 +575,7 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
     minus the other magnets' current fits, then a joint refit; kept where chi² drops."""
     K = layout.n_magnets
     lay1 = layout.single(0)
-    one = Unknowns(fit_moment=True, fit_background=unknowns.fit_background)
+    one = _alone(unknowns)
     fb = np.nan_to_num(field[bad])
     vb = None if valid is None else valid[bad]
     cur = best.take(bad)
@@ -587,9 +610,7 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
                 cur.axis[:, k : k + 1],
                 cur.moment[:, k : k + 1],
             )
-            s2 = cold_joint(
-                sub, fb - own, vb, Unknowns(fit_background=unknowns.fit_background), cold, reseed=1, wide=False, **lm
-            )
+            s2 = cold_joint(sub, fb - own, vb, replace(unknowns, fit_moment=False), cold, reseed=1, wide=False, **lm)
             p, a = cur.position.copy(), cur.axis.copy()
             p[:, others], a[:, others] = s2.position, s2.axis
             bg = cur.background if unknowns.fit_background else None
@@ -612,6 +633,7 @@ def solve_joint(
     valid=None,
     fit_moment: bool = False,
     fit_background: bool = False,
+    group_background: bool = False,
     cold_start: ColdStart | None = None,
     chunk: int = 1000,
     progress=None,
@@ -619,13 +641,15 @@ def solve_joint(
     **lm,
 ) -> JointSolution:
     """Cold-start joint fit of every frame of ``field`` (F, S, 3) T (batch mode for K magnets);
-    ``acceptance`` applies :func:`accept_joint`."""
-    unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+    ``group_background`` with ``fit_background``: one background per sensor group when the layout
+    names groups (as :func:`magloc.localize.solver.solve`); ``cold_start`` (on ``layout.single(0)``)
+    must project out the same background; ``acceptance`` applies :func:`accept_joint`."""
+    unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
     check_unknowns(layout, unknowns)
     field = np.asarray(field, float)
     if field.ndim != 3 or field.shape[1:] != (layout.n_sensors, 3):
         raise InputError(f"Input field must have shape (F, {layout.n_sensors}, 3); instead received {field.shape!r}.")
-    cold = cold_start or ColdStart(layout.single(0), fit_background=fit_background)
+    cold = matching_cold_start(layout.single(0), unknowns, cold_start)
     parts = []
     F = field.shape[0]
     for a in range(0, F, chunk):
@@ -644,7 +668,8 @@ def accept_joint(sol: JointSolution, layout: Layout, field, valid=None, *, visib
     ``NO_MAGNET``, the sign of a layout with more magnets than the field holds), every magnet lies
     within the visible volume (``OUTSIDE``; ``visible`` m, default
     :func:`magloc.localize.acceptance.visible_distance`), and ``chi2/dof ≤ MAX_REDUCED_CHI2``
-    (``BAD_FIT``, the sign of fewer magnets than the field holds, among others)."""
+    (``BAD_FIT``, the sign of fewer magnets than the field holds, among others). A background of
+    more than 3 components was fitted per sensor group (``layout.group_index``)."""
     field = np.asarray(field, float)
     F, K = sol.position.shape[:2]
     status = np.array(sol.status, int, copy=True)
@@ -654,7 +679,9 @@ def accept_joint(sol: JointSolution, layout: Layout, field, valid=None, *, visib
     w, bw = whiten(layout.noise, field, valid)
     with np.errstate(all="ignore"):
         each = each_field(layout, sol.position, sol.axis, sol.moment).reshape(F, K, -1) * w[:, None, :]
-        bg = to_sensor_frame(np.broadcast_to(sol.background[:, None, :], (F, layout.n_sensors, 3)), layout.rotations)
+        groups = tuple(int(g) for g in layout.group_index) if sol.background.shape[1] > 3 else ()
+        bg = Unknowns(fit_background=True, groups=groups).background_field(sol.background, layout.n_sensors)
+        bg = to_sensor_frame(bg, layout.rotations)
         r = bw - each.sum(axis=1) - bg.reshape(F, -1) * w
         rk = r[:, None, :] + each
         gains = np.einsum("fkm,fkm->fk", rk, rk) - sol.chi2[:, None]

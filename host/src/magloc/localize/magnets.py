@@ -3,7 +3,8 @@
 The joint parameter vector of one frame is magnet-major: for each magnet ``k`` the block
 ``x, y, z, t1, t2`` (m, rad; the tangent-plane axis step of :mod:`magloc.localize.pose`), then its
 ``moment`` (A·m²) when moments are fitted, and after all K blocks the uniform background
-``bx, by, bz`` (T, array frame) when that is fitted. :func:`joint_names` gives the names.
+``bx, by, bz`` (T, array frame) when that is fitted, or one such triple per sensor group
+(``Unknowns.groups``, as for one magnet: :mod:`magloc.localize.pose`). :func:`joint_names` gives the names.
 
 Each magnet's field comes from its :class:`magloc.localize.fields.MagnetSpec` ``model``
 (:func:`magloc.localize.fields.magnet_jacobian`); when all K are point dipoles they are evaluated for
@@ -27,11 +28,11 @@ def block_size(unknowns: Unknowns) -> int:
 
 
 def joint_names(K: int, unknowns: Unknowns, labels=None) -> tuple[str, ...]:
-    """Names of the joint parameters, ``'<label>.x'`` ... then ``'bx', 'by', 'bz'``."""
+    """Names of the joint parameters, ``'<label>.x'`` ... then the background's (``'bx', 'by', 'bz'``, or
+    ``'bx.0'`` … per sensor group: :attr:`magloc.localize.pose.Unknowns.background_names`)."""
     labels = [str(k) for k in range(K)] if labels is None else list(labels)
     per = ("x", "y", "z", "t1", "t2") + (("moment",) if unknowns.fit_moment else ())
-    out = tuple(f"{labels[k]}.{p}" for k in range(K) for p in per)
-    return out + (("bx", "by", "bz") if unknowns.fit_background else ())
+    return tuple(f"{labels[k]}.{p}" for k in range(K) for p in per) + unknowns.background_names
 
 
 def magnet_fields(layout, position, axis, moment):
@@ -91,7 +92,8 @@ def predict_joint_and_jacobian(layout, position, axis, moment, background, unkno
     ----------
     position, axis : ndarray, shape (F, K, 3)
     moment : ndarray, shape (F, K)
-    background : ndarray, shape (F, 3) or None
+    background : ndarray, shape (F, 3) or (F, 3G) or None
+        T, array frame (one triple per sensor group with ``unknowns.groups``).
     unknowns : Unknowns
 
     Returns
@@ -99,16 +101,13 @@ def predict_joint_and_jacobian(layout, position, axis, moment, background, unkno
     pred : ndarray, shape (F, S, 3)
         T, sensor axes.
     jac : ndarray, shape (F, S, 3, N)
-        ``N = K · block_size + 3 · fit_background`` columns in the order of :func:`joint_names`.
+        ``N = K · block_size + 3G`` columns (``G = unknowns.n_groups``) in the order of :func:`joint_names`.
     """
     B, dp, du, dm = magnet_fields(layout, position, axis, moment)
     F, K = position.shape[:2]
     blocks = pose_columns(dp, du, dm, axis, unknowns.fit_moment)  # (F, K, S, 3, b)
     S = B.shape[2]
     jac = blocks.transpose(0, 2, 3, 1, 4).reshape(F, S, 3, -1)  # magnet-major columns
-    Bsum = B.sum(axis=1)
-    if background is not None:
-        Bsum = Bsum + background[:, None, :]
-    if unknowns.fit_background:
-        jac = np.concatenate([jac, np.broadcast_to(np.eye(3), (F, S, 3, 3))], axis=-1)
+    Bsum = unknowns.add_background(B.sum(axis=1), background)
+    jac = unknowns.with_background_columns(jac)
     return to_sensor_frame(Bsum, layout.rotations), jacobian_to_sensor_frame(jac, layout.rotations)

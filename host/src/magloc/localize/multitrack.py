@@ -27,7 +27,7 @@ from magloc.localize.coldstart import ColdStart
 from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, cold_joint, joint_lm
 from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
 from magloc.localize.pose import Unknowns
-from magloc.localize.solver import warm_options, warm_or_cold
+from magloc.localize.solver import matching_cold_start, warm_options, warm_or_cold
 
 __all__ = ["MultiTracker", "TrackStats", "track"]
 
@@ -62,7 +62,12 @@ class MultiTracker:
         Default frame period (s) when :meth:`update` gets no time.
     fit_moment, fit_background : bool
         Not with ``motion='cv'`` (the filter keeps the layout's moments and no background).
+    group_background : bool
+        With ``fit_background``: one background per sensor group when the layout names groups (as
+        :class:`magloc.localize.solver.Tracker`).
     lost_factor : float
+    cold_start : ColdStart, optional
+        On ``layout.single(0)``, with the same background as the fit.
     """
 
     def __init__(
@@ -74,6 +79,7 @@ class MultiTracker:
         dt: float = 0.02,
         fit_moment: bool = False,
         fit_background: bool = False,
+        group_background: bool = False,
         lost_factor: float = 3.0,
         cold_start: ColdStart | None = None,
         **lm,
@@ -85,9 +91,9 @@ class MultiTracker:
                 "Input motion 'cv' tracks the pose only; it cannot be combined with fitting moments or background."
             )
         self.layout = layout
-        self.unknowns = Unknowns(fit_moment=fit_moment, fit_background=fit_background)
+        self.unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
         check_unknowns(layout, self.unknowns)
-        self.cold = cold_start or ColdStart(layout.single(0), fit_background=fit_background)
+        self.cold = matching_cold_start(layout.single(0), self.unknowns, cold_start)
         self._visible = visible_distance(layout)
         self._noise = float(np.median(layout.noise))
         self.motion = motion

@@ -83,14 +83,16 @@ class Unknowns:
     @property
     def names(self) -> tuple[str, ...]:
         """Parameter names in vector order."""
-        out = ("x", "y", "z", "t1", "t2")
-        if self.fit_moment:
-            out += ("moment",)
-        if self.fit_background and not self.groups:
-            out += ("bx", "by", "bz")
-        elif self.fit_background:
-            out += tuple(f"b{c}.{g}" for g in range(self.n_groups) for c in "xyz")
-        return out
+        return ("x", "y", "z", "t1", "t2") + (("moment",) if self.fit_moment else ()) + self.background_names
+
+    @property
+    def background_names(self) -> tuple[str, ...]:
+        """The background's parameter names: ``bx, by, bz``, or ``bx.0, by.0, bz.0, bx.1, …`` per group."""
+        if not self.fit_background:
+            return ()
+        if not self.groups:
+            return ("bx", "by", "bz")
+        return tuple(f"b{c}.{g}" for g in range(self.n_groups) for c in "xyz")
 
     def background_columns(self, n_sensors: int) -> np.ndarray:
         """``∂B_s/∂b`` (S, 3, 3G): the background's Jacobian columns in the array frame."""
@@ -106,6 +108,19 @@ class Unknowns:
         if not self.groups:
             return np.broadcast_to(b.reshape(-1, 1, 3), (b.shape[0], n_sensors, 3))
         return b.reshape(b.shape[0], -1, 3)[:, np.asarray(self.groups, int), :]
+
+    def add_background(self, B, background):
+        """``B`` (F, S, 3) T plus the background parameters ``background`` (F, 3G) (array frame; None: ``B``)."""
+        if background is None:
+            return B
+        return B + (self.background_field(background, B.shape[-2]) if self.groups else background[:, None, :])
+
+    def with_background_columns(self, jac):
+        """``jac`` (F, S, 3, n) with the background's columns (:meth:`background_columns`) appended when fitted."""
+        if not self.fit_background:
+            return jac
+        cols = self.background_columns(jac.shape[-3])
+        return np.concatenate([jac, np.broadcast_to(cols, jac.shape[:-1] + cols.shape[-1:])], axis=-1)
 
 
 _DIPOLE = MagnetSpec(moment=1.0)  # the point dipole; its field takes the moment passed in
@@ -231,15 +246,11 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     """
     if magnet is None or magnet.model == "dipole":
         B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
-        cols = [pose_columns(dp, du, dm, axis, unknowns.fit_moment)]
+        block = pose_columns(dp, du, dm, axis, unknowns.fit_moment)
     else:  # the pose columns directly (cheaper than the 3×3 blocks pose_columns takes)
         B, block = pose_jacobian(magnet, sensor_pos, position, axis, moment, unknowns.fit_moment)
-        cols = [block]
-    if background is not None:
-        B = B + (unknowns.background_field(background, B.shape[-2]) if unknowns.groups else background[:, None, :])
-    if unknowns.fit_background:
-        cols.append(np.broadcast_to(unknowns.background_columns(B.shape[-2]), B.shape + (3 * unknowns.n_groups,)))
-    jac = np.concatenate(cols, axis=-1)
+    B = unknowns.add_background(B, background)
+    jac = unknowns.with_background_columns(block)
     return to_sensor_frame(B, rotations), jacobian_to_sensor_frame(jac, rotations)
 
 

@@ -447,10 +447,7 @@ def solve(
     F = field.shape[0]
     if valid is not None:
         valid = np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)
-    if cold_start is None:
-        cold_start = ColdStart(layout, fit_background=fit_background, group_background=group_background)
-    elif cold_start.fit_background != fit_background or cold_start.groups != unknowns.groups:
-        raise InputError("Input cold_start must be built with the same fit_background and group_background as the fit.")
+    cold_start = matching_cold_start(layout, unknowns, cold_start)
     if mode == "batch":
         parts = []
         for a in range(0, F, chunk):
@@ -462,6 +459,16 @@ def solve(
                 progress(sl.stop, F)
         return Solution.concatenate(parts) if parts else _empty(unknowns)
     return _track(layout, field, valid, unknowns, cold_start, lost_factor, progress, acceptance, **lm)
+
+
+def matching_cold_start(layout, unknowns: Unknowns, cold_start: ColdStart | None = None) -> ColdStart:
+    """The cold start of a fit with ``unknowns`` on ``layout`` (one magnet): a new one, or ``cold_start``
+    once checked to project out the same background (InputError otherwise)."""
+    if cold_start is None:
+        return ColdStart(layout, fit_background=unknowns.fit_background, group_background=bool(unknowns.groups))
+    if cold_start.fit_background != unknowns.fit_background or cold_start.groups != unknowns.groups:
+        raise InputError("Input cold_start must be built with the same fit_background and group_background as the fit.")
+    return cold_start
 
 
 def _empty(unknowns):
@@ -533,9 +540,7 @@ class Tracker:
         self.layout = layout
         self.acceptance = acceptance
         self.unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
-        self.cold = cold_start
-        if cold_start is None:
-            self.cold = ColdStart(layout, fit_background=fit_background, group_background=group_background)
+        self.cold = matching_cold_start(layout, self.unknowns, cold_start)
         self.lost_factor = lost_factor
         self.lm = lm
         self.reset()
