@@ -157,7 +157,7 @@ def run(args) -> int:
         raise InputError(f"Input --motion {args.motion} needs --mode track; instead received --mode {args.mode}.")
     joint = layout.magnet_labels != ("0",) or args.motion != "none"  # K > 1 or named: long format
     if joint:
-        return _run_joint(args, layout, samples, field, cold, progress)
+        return _run_joint(args, layout, samples, field, cold, progress, fit_bg)
     sol = solve(
         layout,
         field,
@@ -219,9 +219,10 @@ def _run_stream(args, layout, cal, bg) -> int:
     return 0
 
 
-def _run_joint(args, layout, samples, field, cold, progress) -> int:
-    """K magnets (or the motion filter): joint batch fit or tracking, long-format poses."""
-    kw = {"fit_moment": args.fit_moment, "fit_background": args.fit_background}
+def _run_joint(args, layout, samples, field, cold, progress, fit_bg) -> int:
+    """K magnets (or the motion filter): joint batch fit or tracking, long-format poses; the background
+    (``fit_bg``, :func:`background_on`) per sensor group when the layout names groups, as for one magnet."""
+    kw = {"fit_moment": args.fit_moment, "fit_background": fit_bg, "group_background": True}
     if args.mode == "batch":
         sol = solve_joint(layout, field, valid=samples.valid, cold_start=cold, progress=progress, **kw)
         stats = None

@@ -42,7 +42,7 @@ class Localizer:
         Offsets, gains, position corrections and moment (see :mod:`magloc.localize.calibration`).
     fit_background : bool
         Estimate a uniform background per frame as well (3 more unknowns; 3 per sensor group when the
-        layout names groups and the motion filter is off).
+        layout names groups; for one magnet or K, not with the motion filter).
     lost_factor : float
         Track-loss threshold, see :class:`magloc.localize.solver.Tracker`.
     frame, point : str, optional
@@ -77,14 +77,11 @@ class Localizer:
         # takes 2-3 iterations instead of 4 (the solver's default 1e-3 is for certified fits) and
         # changes the pose by a negligible fraction of its own uncertainty.
         self.joint = layout.magnet_labels != ("0",) or motion != "none"
+        kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor, "xtol": 0.05}
         if self.joint:
-            self.tracker = MultiTracker(
-                corrected, motion=motion, model=model, fit_background=fit_background, lost_factor=lost_factor, xtol=0.05
-            )
+            self.tracker = MultiTracker(corrected, motion=motion, model=model, **kw)
         else:
-            self.tracker = Tracker(
-                corrected, fit_background=fit_background, group_background=True, lost_factor=lost_factor, xtol=0.05
-            )
+            self.tracker = Tracker(corrected, **kw)
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
 

@@ -80,12 +80,17 @@ def fisher_information(
     unk = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
     bg = np.zeros((F, 3 * unk.n_groups)) if fit_background else None
     _, jac = predict_and_jacobian(layout.positions, layout.rotations, pos, ax, mom, bg, unk, layout.magnet)
+    return _information(layout, jac, valid).reshape(shape + (unk.n, unk.n))
+
+
+def _information(layout: Layout, jac, valid=None) -> np.ndarray:
+    """Fisher information ``(F, n, n)`` from the Jacobian ``jac`` (F, S, 3, n) of the readings (T per
+    unit parameter) and the layout's noise per sensor axis; ``valid`` (S,) bool restricts the sensors."""
     w = 1.0 / layout.noise  # (S, 3): per sensor axis
     if valid is not None:
         w = w * np.asarray(valid, bool)[:, None]
-    J = (jac * w[None, :, :, None]).reshape(F, -1, unk.n)
-    info = np.einsum("fmi,fmj->fij", J, J)
-    return info.reshape(shape + (unk.n, unk.n))
+    J = (jac * w[None, :, :, None]).reshape(jac.shape[0], -1, jac.shape[-1])
+    return np.einsum("fmi,fmj->fij", J, J)
 
 
 def crlb(layout: Layout, position, axis, **kw) -> Bound:
@@ -159,8 +164,13 @@ def dipole_bias(layout: Layout, position, axis) -> np.ndarray:
     return np.linalg.norm(sol.position - pos, axis=1).reshape(shape)
 
 
-def joint_bound(layout: Layout, position, axis, *, valid=None):
+def joint_bound(
+    layout: Layout, position, axis, *, fit_moment=False, fit_background=False, group_background=False, valid=None
+):
     """Joint Cramér-Rao bound of the K magnets of ``layout`` at ``position``/``axis`` (..., K, 3) (m, unit).
+
+    ``fit_moment``, ``fit_background``, ``group_background`` and ``valid`` as :func:`fisher_information`
+    (the unknowns of :func:`magloc.localize.joint.solve_joint`).
 
     Returns
     -------
@@ -170,7 +180,7 @@ def joint_bound(layout: Layout, position, axis, *, valid=None):
         ``position_rms`` over the bound with the other magnets' poses known (≥ 1): how much the
         other magnets cost this one (:mod:`magloc.localize.joint` flags > 4 as too close).
     """
-    from magloc.localize.magnets import predict_joint_and_jacobian
+    from magloc.localize.magnets import block_size, predict_joint_and_jacobian
 
     position = np.asarray(position, float)
     shape = position.shape[:-2]
@@ -179,17 +189,16 @@ def joint_bound(layout: Layout, position, axis, *, valid=None):
     ax = np.broadcast_to(np.asarray(axis, float), position.shape).reshape(-1, K, 3)
     ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
     F = pos.shape[0]
-    _, jac = predict_joint_and_jacobian(layout, pos, ax, np.broadcast_to(layout.moments, (F, K)), None, Unknowns())
-    w = 1.0 / layout.noise  # (S, 3): per sensor axis
-    if valid is not None:
-        w = w * np.asarray(valid, bool)[:, None]
-    J = (jac * w[None, :, :, None]).reshape(F, -1, 5 * K)
-    info = np.einsum("fmi,fmj->fij", J, J)
+    unk = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
+    bg = np.zeros((F, 3 * unk.n_groups)) if fit_background else None
+    _, jac = predict_joint_and_jacobian(layout, pos, ax, np.broadcast_to(layout.moments, (F, K)), bg, unk)
+    info = _information(layout, jac, valid)
+    b = block_size(unk)
     with np.errstate(all="ignore"):
         cov = np.linalg.pinv(info, hermitian=True)
         pr, ar, inf = (np.empty((F, K)) for _ in range(3))
         for k in range(K):
-            sl = slice(5 * k, 5 * k + 5)
+            sl = slice(b * k, b * k + b)
             c = cov[:, sl, sl]
             alone = np.linalg.pinv(info[:, sl, sl], hermitian=True)
             pr[:, k] = np.sqrt(np.einsum("fii->f", c[:, :3, :3]))
