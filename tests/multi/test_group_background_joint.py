@@ -18,6 +18,7 @@ from magloc.localize.joint import JOINT_MESSAGES, accept_joint, check_unknowns, 
 from magloc.localize.magnets import predict_joint, predict_joint_and_jacobian
 from magloc.localize.multitrack import MultiTracker
 from magloc.localize.pose import Unknowns, retract, start_params
+from magloc.localize.solver import Tracker
 from magloc.samples import read_poses, write_samples
 
 DRIFT = 1.0e-6  # T RMS per group and frame: the groups' drifts differ by about this much
@@ -42,12 +43,16 @@ def poses(rng, F):
     return np.array(out), ax / np.linalg.norm(ax, axis=-1, keepdims=True)
 
 
+def drifting(layout, pos, axis, rng):
+    """The field of the magnets at ``pos``, ``axis`` (F, 2, 3) with each group's own drift (F, G, 3) and noise."""
+    drift = rng.normal(size=(len(pos), len(layout.group_names), 3)) * DRIFT
+    B = predict_joint(layout, pos, axis, np.broadcast_to(layout.moments, (len(pos), 2)))
+    return drift, B + drift[:, layout.group_index] + rng.normal(size=B.shape) * layout.noise[None]
+
+
 def recording(layout, rng, F=60):
     pos, axis = poses(rng, F)
-    drift = rng.normal(size=(F, len(layout.group_names), 3)) * DRIFT
-    B = predict_joint(layout, pos, axis, np.broadcast_to(layout.moments, (F, 2)))
-    B = B + drift[:, layout.group_index] + rng.normal(size=B.shape) * layout.noise[None]
-    return pos, axis, drift, B
+    return (pos, axis, *drifting(layout, pos, axis, rng))
 
 
 def rms(a):
@@ -142,9 +147,7 @@ def test_tracker_single_frame_fits_and_acceptance_per_group():
         [0, -0.001, 0],
     ]
     axis = np.broadcast_to([[0.0, 0.6, 0.8], [0.8, 0.0, -0.6]], (F, 2, 3))
-    drift = rng.normal(size=(F, 2, 3)) * DRIFT
-    B = predict_joint(layout, pos, axis, np.broadcast_to(layout.moments, (F, 2)))
-    B = B + drift[:, layout.group_index] + rng.normal(size=B.shape) * layout.noise[None]
+    drift, B = drifting(layout, pos, axis, rng)
     batch = solve_joint(layout, B, fit_background=True, group_background=True)
     tr = MultiTracker(layout, fit_background=True, group_background=True)
     tracked = [tr.update(B[f]) for f in range(F)]
@@ -173,22 +176,18 @@ def test_tracker_single_frame_fits_and_acceptance_per_group():
         MultiTracker(layout, motion="cv", fit_background=True, group_background=True)
 
 
-def test_mismatched_cold_start_is_refused():
+def test_a_cold_start_for_another_background_is_refused():
     layout = two_kinds()
-    with pytest.raises(InputError, match="group_background"):
-        solve_joint(
-            layout,
-            np.zeros((1, layout.n_sensors, 3)),
-            fit_background=True,
-            group_background=True,
-            cold_start=ColdStart(layout.single(0), fit_background=True),
-        )
-    with pytest.raises(InputError, match="group_background"):
-        MultiTracker(
-            layout,
-            fit_background=True,
-            cold_start=ColdStart(layout.single(0), fit_background=True, group_background=True),
-        )
+    per_group = ColdStart(layout.single(0), fit_background=True, group_background=True)
+    uniform = ColdStart(layout.single(0), fit_background=True)
+    zeros = np.zeros((1, layout.n_sensors, 3))
+    for make in (
+        lambda: solve_joint(layout, zeros, fit_background=True, group_background=True, cold_start=uniform),
+        lambda: MultiTracker(layout, fit_background=True, cold_start=per_group),
+        lambda: Tracker(layout.single(0), fit_background=True, group_background=True, cold_start=uniform),
+    ):
+        with pytest.raises(InputError, match="same fit_background and group_background"):
+            make()
 
 
 def test_solve_cli_fits_two_magnets_per_group_when_the_layout_names_groups(tmp_path, capsys):
