@@ -16,10 +16,12 @@ from magloc.localize.coldstart import ColdStart
 from magloc.localize.crlb import joint_bound
 from magloc.localize.joint import JOINT_MESSAGES, accept_joint, check_unknowns, joint_lm, solve_joint
 from magloc.localize.magnets import predict_joint, predict_joint_and_jacobian
+from magloc.localize.motion import CVFilter, MotionModel, background_design, posterior_bound
 from magloc.localize.multitrack import MultiTracker
 from magloc.localize.pose import Unknowns, retract, start_params
 from magloc.localize.solver import Tracker
 from magloc.samples import read_poses, write_samples
+from magloc.sim.paths import circle
 
 DRIFT = 1.0e-6  # T RMS per group and frame: the groups' drifts differ by about this much
 MOMENTS = (0.01, 0.006)  # different moments: the cold start labels the magnets by moment
@@ -55,6 +57,16 @@ def recording(layout, rng, F=60):
     return (pos, axis, *drifting(layout, pos, axis, rng))
 
 
+def two_circles(n):
+    """Two magnets each on a circle of 15 mm radius (``n`` frames a turn), axes along the motion."""
+    a, b = circle([-0.025, -0.02, 0.045], 0.015, n), circle([0.025, 0.02, 0.04], 0.015, n)
+    return np.stack([a.position, b.position], 1), np.stack([a.axis, b.axis], 1)
+
+
+def per_group_names():
+    return ("bx.0", "by.0", "bz.0", "bx.1", "by.1", "bz.1")
+
+
 def rms(a):
     return float(np.sqrt(np.mean(np.square(a))))
 
@@ -65,7 +77,7 @@ def test_per_group_background_reaches_the_joint_bound_where_one_uniform_backgrou
     pos, axis, drift, B = recording(layout, np.random.default_rng(31), F)
     per = solve_joint(layout, B, fit_background=True, group_background=True)
     one = solve_joint(layout, B, fit_background=True, acceptance=False)
-    assert per.names[10:] == ("bx.0", "by.0", "bz.0", "bx.1", "by.1", "bz.1") and per.covariance.shape == (F, 16, 16)
+    assert per.names[10:] == per_group_names() and per.covariance.shape == (F, 16, 16)
     assert one.names[10:] == ("bx", "by", "bz") and one.background.shape == (F, 3)
     assert per.converged.all() and per.background.shape == (F, 6)
     bound = joint_bound(layout, pos, axis, fit_background=True, group_background=True)[0]  # (F, K)
@@ -171,9 +183,6 @@ def test_tracker_single_frame_fits_and_acceptance_per_group():
 
     assert accept_joint(at_truth(MOMENTS[1]), layout, B[:1]).status[0] > 0
     assert accept_joint(at_truth(1e-12), layout, B[:1]).status[0] == NO_MAGNET
-    # the motion filter still tracks the pose only
-    with pytest.raises(InputError, match="pose only"):
-        MultiTracker(layout, motion="cv", fit_background=True, group_background=True)
 
 
 def test_a_cold_start_for_another_background_is_refused():
@@ -192,15 +201,17 @@ def test_a_cold_start_for_another_background_is_refused():
 
 def test_solve_cli_fits_two_magnets_per_group_when_the_layout_names_groups(tmp_path, capsys):
     layout = two_kinds().replace(magnets=(MagnetSpec(MOMENTS[0], name="tool"), MagnetSpec(MOMENTS[1], name="marker")))
-    F = 20
-    pos, axis, _, B = recording(layout, np.random.default_rng(35), F)
+    F = 30
+    pos, axis = two_circles(F * 10)
+    pos, axis = pos[:F], axis[:F]  # 30 frames at 50 Hz
+    _, B = drifting(layout, pos, axis, np.random.default_rng(35))
     dump_layout(layout, tmp_path / "l.toml")
     assert "[[magnet]]" in (tmp_path / "l.toml").read_text() and 'group = "mmc"' in (tmp_path / "l.toml").read_text()
-    write_samples(tmp_path / "s.csv", np.arange(F) * 0.1, B, layout.ids)
+    write_samples(tmp_path / "s.csv", np.arange(F) * 0.02, B, layout.ids)
     args = ["solve", "--layout", str(tmp_path / "l.toml"), "--samples", str(tmp_path / "s.csv"), "--fit-background"]
     bound = joint_bound(layout, pos, axis, fit_background=True, group_background=True)[0]
-    for mode in ("batch", "track"):
-        assert main(args + ["--mode", mode, "--out", str(tmp_path / "p.csv")]) == 0
+    for mode in (["--mode", "batch"], ["--mode", "track"], ["--mode", "track", "--motion", "cv"]):
+        assert main(args + mode + ["--out", str(tmp_path / "p.csv")]) == 0
         p = read_poses(tmp_path / "p.csv")
         assert list(p["magnet"][:2]) == ["tool", "marker"] and p["converged"].all()
         for k, name in enumerate(("tool", "marker")):
@@ -208,3 +219,70 @@ def test_solve_cli_fits_two_magnets_per_group_when_the_layout_names_groups(tmp_p
             est = np.column_stack([p["x"][rows], p["y"][rows], p["z"][rows]]) * 1e-3
             assert rms(np.linalg.norm(est - pos[:, k], axis=1)) / rms(bound[:, k]) < 1.4
         assert "chi²/dof" not in capsys.readouterr().err  # the groups' drifts are explained
+
+
+def test_filter_update_with_group_background_equals_the_joint_information_update():
+    """One linearization: profiling the per-group background out of the update is the update of the
+    10K-state with each group's background as unknowns of no prior information."""
+    layout = two_kinds()
+    rng = np.random.default_rng(36)
+    q = np.linalg.qr(rng.normal(size=(layout.n_sensors, 3, 3)))[0]
+    layout = layout.replace(rotations=q * np.sign(np.linalg.det(q))[:, None, None])
+    f = CVFilter(layout, MotionModel(accel=0.3, angular=5.0), iterations=1, fit_background=True, group_background=True)
+    ax = np.array([[0.3, 0.2, 0.93], [1.0, 0.1, 0.2]])
+    A0 = rng.normal(size=(10, 10)) * 1e-4
+    f.start([[0.005, -0.01, 0.035], [-0.02, 0.03, 0.045]], ax / np.linalg.norm(ax, axis=1, keepdims=True), A0 @ A0.T)
+    f.v[:] = rng.normal(size=(2, 3)) * 0.01
+    f.predict(0.02)
+    p0, u0, v0, P0 = f.p.copy(), f.u.copy(), f.v.copy(), f.P.copy()
+    _, b = drifting(layout, p0[None] + rng.normal(size=(1, 2, 3)) * 2e-4, u0[None], rng)
+    chi2, n = f.update(b[0])
+    # reference: the information form of the 20 states and the 6 background unknowns
+    pred, jac = predict_joint_and_jacobian(layout, p0[None], u0[None], layout.moments[None], None, Unknowns())
+    wt = (1.0 / layout.noise).reshape(-1)
+    H = np.zeros((60, 26))
+    pi = (np.arange(2)[:, None] * 10 + np.array([0, 1, 2, 6, 7])).reshape(-1)
+    H[:, pi] = jac.reshape(60, 10) * wt[:, None]
+    H[:, 20:] = background_design(layout, f.unknowns) * wt[:, None]
+    r = (b[0] - pred[0]).reshape(-1) * wt
+    info = H.T @ H
+    info[:20, :20] += np.linalg.inv(P0)
+    x = np.linalg.solve(info, H.T @ r)
+    cov = np.linalg.inv(info)
+    np.testing.assert_allclose(f.p, p0 + x[:20].reshape(2, 10)[:, :3], atol=1e-9)
+    np.testing.assert_allclose(f.v, v0 + x[:20].reshape(2, 10)[:, 3:6], atol=1e-7)
+    np.testing.assert_allclose(f.background, x[20:], rtol=1e-6, atol=1e-12)
+    np.testing.assert_allclose(f.P, cov[:20, :20], rtol=1e-6, atol=1e-12 * np.abs(P0).max())
+    np.testing.assert_allclose(f.background_cov, cov[20:, 20:], rtol=1e-6)
+    np.testing.assert_allclose(f.cross_cov, cov[pi, 20:], rtol=1e-5, atol=1e-9 * np.abs(cov[pi, 20:]).max())
+    r_after = r - H @ x
+    assert chi2 == pytest.approx(float(r_after @ r_after), rel=1e-9) and n == 60
+
+
+def test_cv_filter_with_group_background_meets_its_posterior_bound():
+    layout = two_kinds()
+    n = 300
+    pos, ax = two_circles(n)
+    t = np.arange(n) * 0.02
+    drift, B = drifting(layout, pos, ax, np.random.default_rng(37))
+    model = MotionModel(accel=0.02, angular=0.5)
+    tr = MultiTracker(layout, motion="cv", model=model, dt=0.02, fit_background=True, group_background=True)
+    sols = [tr.update(B[f], t=t[f]) for f in range(n)]
+    assert tr.stats.cold_starts == 1 and tr.stats.filter_restarts == 0 and tr.stats.swaps == 0
+    sl = slice(100, None)  # after the filter settled
+    err = np.linalg.norm(np.concatenate([s.position for s in sols]) - pos, axis=-1)[sl]
+    pcrb = posterior_bound(layout, pos, ax, 0.02, model, fit_background=True, group_background=True)[0][sl]
+    single = joint_bound(layout, pos, ax, fit_background=True, group_background=True)[0][sl]
+    for k in range(2):
+        assert rms(err[:, k]) == pytest.approx(rms(pcrb[:, k]), rel=0.3)
+        assert rms(pcrb[:, k]) < 0.8 * rms(single[:, k])  # the motion model helps with the drifts fitted too
+    assert 0.85 < np.median([s.reduced_chi2[0] for s in sols[100:]]) < 1.2
+    # the filtered frame's background per group, within its stated uncertainty
+    bg = np.concatenate([s.background for s in sols[100:]])
+    sd = np.sqrt(np.concatenate([np.diagonal(s.covariance[0])[None, 10:] for s in sols[100:]]))
+    assert sols[-1].covariance.shape == (1, 16, 16) and sols[-1].names[10:] == per_group_names()
+    assert rms((bg - drift[100:].reshape(-1, 6)) / sd) < 1.3
+    # one background for both kinds: the filter's residual says so, and it keeps restarting
+    one = MultiTracker(layout, motion="cv", model=model, dt=0.02, fit_background=True)
+    red = [one.update(B[f], t=t[f]).reduced_chi2[0] for f in range(40)]
+    assert np.median(red) > 5

@@ -127,9 +127,9 @@ def motion_model(args) -> MotionModel:
 
 def background_on(args, cal) -> bool:
     """Fit a background per frame (one per sensor group when the layout names groups): with
-    --fit-background, or when the calibration fitted a drift (the field has one: fit it here too;
-    not under the motion filter, which tracks the pose only)."""
-    drift = cal is not None and "background" in cal.fitted and getattr(args, "motion", "none") == "none"
+    --fit-background, or when the calibration fitted a drift (the field has one: fit it here too,
+    in the single-frame fits and the motion filter alike)."""
+    drift = cal is not None and "background" in cal.fitted
     return bool(args.fit_background) or drift
 
 

@@ -42,7 +42,7 @@ class Localizer:
         Offsets, gains, position corrections and moment (see :mod:`magloc.localize.calibration`).
     fit_background : bool
         Estimate a uniform background per frame as well (3 more unknowns; 3 per sensor group when the
-        layout names groups; for one magnet or K, not with the motion filter).
+        layout names groups; for one magnet or K, with or without the motion filter).
     lost_factor : float
         Track-loss threshold, see :class:`magloc.localize.solver.Tracker`.
     frame, point : str, optional

@@ -15,6 +15,15 @@ prediction and the frame (Gauss-Newton on the whitened residual plus the prior: 
 with the joint field Jacobian of :mod:`magloc.localize.magnets`. The filter's covariance is reported
 with the pose.
 
+**Background.** With ``fit_background`` the frame also holds an unknown uniform background, one
+per sensor group with ``group_background`` (as the single-frame fits, :mod:`magloc.localize.pose`),
+new in every frame: it has no motion model and a flat prior. Minimizing over it first leaves the
+measurement projected onto the complement of its whitened columns ``E``:
+``H → (I − Π) H``, ``r → (I − Π) r`` with ``Π`` the projector onto ``span(E)``, whose information
+``Hᵀ (I − Π) H`` is the Schur complement of the background in the joint information (the pose's
+marginal); the background then follows from the residual, ``b = E⁺ (r − H δ)``, with
+covariance ``(EᵀE)⁻¹ + E⁺ H C Hᵀ E⁺ᵀ`` and ``−E⁺ H C`` with the pose (``C`` the pose posterior).
+
 :func:`posterior_bound` is the posterior Cramér-Rao bound of this model along a known trajectory
 (Tichavský, Muravchik and Nehorai 1998, for additive Gaussian noise and linear dynamics):
 ``J_k = (Q + F J_{k-1}⁻¹ Fᵀ)⁻¹ + H_kᵀ H_k`` with ``H_k`` the whitened Jacobian at the true pose; no
@@ -32,7 +41,7 @@ import numpy as np
 from magloc.errors import InputError
 from magloc.localize.lm_single import _basis, weighted_dipoles
 from magloc.localize.magnets import predict_joint_and_jacobian
-from magloc.localize.model import _K
+from magloc.localize.model import _K, jacobian_to_sensor_frame
 from magloc.localize.pose import Unknowns
 
 __all__ = ["MOTIONS", "MotionModel", "CVFilter", "posterior_bound"]
@@ -109,9 +118,22 @@ class CVFilter:
         Most Gauss-Newton iterations of the update (1 = the plain EKF).
     relinearize : float
         Second-order term (noise units) above which the update iterates.
+    fit_background, group_background : bool
+        A background per frame (per sensor group with ``group_background`` when the layout names
+        groups), profiled out of each update (module docstring): after :meth:`update`,
+        ``background`` (3G,) T (array frame), ``background_cov`` (3G, 3G) and ``cross_cov`` (5K, 3G).
     """
 
-    def __init__(self, layout, model: MotionModel, *, iterations: int = 3, relinearize: float = 1.0):
+    def __init__(
+        self,
+        layout,
+        model: MotionModel,
+        *,
+        iterations: int = 3,
+        relinearize: float = 1.0,
+        fit_background: bool = False,
+        group_background: bool = False,
+    ):
         self.layout = layout
         self.model = model
         self.iterations = int(iterations)
@@ -125,6 +147,14 @@ class CVFilter:
         self._km = [_K * m.moment for m in layout.magnets]
         self._cache: dict = {}
         self._eye = np.eye(5 * self.K)
+        self.unknowns = Unknowns.for_layout(layout, fit_background=fit_background, per_group=group_background)
+        self._E = background_design(layout, self.unknowns)
+        nb = 3 * self.unknowns.n_groups
+        self.background, self.background_cov, self.cross_cov = (
+            np.zeros(nb),
+            np.zeros((nb, nb)),
+            np.zeros((5 * self.K, nb)),
+        )
         self.initialized = False
 
     def start(self, position, axis, pose_cov, *, sigma_v: float = 0.5, sigma_w: float = 10.0) -> None:
@@ -194,9 +224,13 @@ class CVFilter:
         sensors = self.layout.positions
         delta = np.zeros(5 * K)  # pose error from the prediction, magnet-major (x, y, z, t1, t2)
         p, u = p0, u0
+        bgp = None if self._E is None else _Profile(self._E * w.reshape(-1)[:, None])
         for it in range(self.iterations):
             pred, H = self._model(p, u, w)
             r = bw - pred
+            if bgp is not None:  # the background profiled out: the pose's marginal (module docstring)
+                r0, H0 = r, H
+                r, H = bgp.out(r), bgp.out(H)
             lin = delta
             A = self._eye + Ppp @ (H.T @ H)
             delta = np.linalg.solve(A, Ppp @ (H.T @ (r + H @ lin)))
@@ -222,6 +256,8 @@ class CVFilter:
         self.u = _move(u0, x[:, 6:8], bases)
         self.w = self.w + np.array([x[k, 8] * bases[k][0] + x[k, 9] * bases[k][1] for k in range(K)])
         r_lin = r - H @ (delta - lin)  # the residual at the updated pose, to second order
+        if bgp is not None:
+            self.background, self.background_cov, self.cross_cov = bgp.estimate(r0 - H0 @ (delta - lin), H0, C)
         return float(r_lin @ r_lin), int(np.count_nonzero(w))
 
     def _model(self, p, u, w):
@@ -241,6 +277,38 @@ class CVFilter:
         return self.P[np.ix_(self._pi, self._pi)]
 
 
+def background_design(layout, unknowns: Unknowns):
+    """(3S, 3G): the readings (sensor axes) per unit background of each group, or None when not fitted."""
+    if not unknowns.fit_background:
+        return None
+    cols = jacobian_to_sensor_frame(unknowns.background_columns(layout.n_sensors), layout.rotations)
+    return cols.reshape(3 * layout.n_sensors, -1)
+
+
+class _Profile:
+    """The background of one frame profiled out of a whitened linear model: ``Ew`` (M, 3G) are its
+    whitened columns (zero rows for invalid components). Directions ``Ew`` does not determine (a group
+    without a valid sensor) are left out, as a pseudo-inverse does."""
+
+    def __init__(self, Ew):
+        U, sv, Vt = np.linalg.svd(Ew, full_matrices=False)
+        keep = sv > 1e-9 * sv.max() if sv.size and sv.max() > 0 else np.zeros(sv.size, bool)
+        self.Q = U[:, keep]  # orthonormal basis of span(Ew)
+        self.pinv = (Vt[keep].T / sv[keep]) @ U[:, keep].T  # Ew⁺ (3G, M)
+
+    def out(self, a):
+        """``a`` (M,) or (M, n) with its part in the background's span removed."""
+        return a - self.Q @ (self.Q.T @ a)
+
+    def estimate(self, r, H, C):
+        """The background ``Ew⁺ r`` (3G,), its covariance and its covariance with the pose (5K, 3G)
+        for the residual ``r`` (M,) at the updated pose, the unprojected Jacobian ``H`` (M, 5K) and the
+        pose posterior ``C`` (5K, 5K)."""
+        G = self.pinv @ H  # (3G, 5K)
+        cross = -(G @ C)
+        return self.pinv @ r, self.pinv @ self.pinv.T + G @ C @ G.T, cross.T
+
+
 def _move(u0, t, bases):
     """Axes ``u0`` (K, 3) moved by tangent steps ``t`` (K, 2) in ``bases`` (K of (e1, e2)) along great circles."""
     out = np.empty_like(u0)
@@ -252,7 +320,17 @@ def _move(u0, t, bases):
     return out
 
 
-def posterior_bound(layout, position, axis, dt: float, model: MotionModel, prior_cov=None):
+def posterior_bound(
+    layout,
+    position,
+    axis,
+    dt: float,
+    model: MotionModel,
+    prior_cov=None,
+    *,
+    fit_background: bool = False,
+    group_background: bool = False,
+):
     """Posterior Cramér-Rao bound of the constant-velocity model along a true trajectory.
 
     Parameters
@@ -267,6 +345,9 @@ def posterior_bound(layout, position, axis, dt: float, model: MotionModel, prior
     prior_cov : ndarray, shape (10K, 10K), optional
         Covariance before the first frame (default: 1 m, 1 m/s, 1 rad, 10 rad/s standard deviations,
         effectively uninformative).
+    fit_background, group_background : bool
+        A background per frame (per sensor group) unknown too, as :class:`CVFilter`'s: each frame's
+        information is its Schur complement.
 
     Returns
     -------
@@ -281,6 +362,12 @@ def posterior_bound(layout, position, axis, dt: float, model: MotionModel, prior
     )
     w = (1.0 / layout.noise).reshape(-1)  # noise (S, 3): per sensor axis
     H = jac.reshape(T, -1, 5 * K) * w[None, :, None]
+    E = background_design(
+        layout, Unknowns.for_layout(layout, fit_background=fit_background, per_group=group_background)
+    )
+    if E is not None:
+        H = _Profile(E * w[:, None]).out(H.transpose(1, 0, 2).reshape(w.size, -1)).reshape(w.size, T, -1)
+        H = H.transpose(1, 0, 2)
     info = np.einsum("tmi,tmj->tij", H, H)
     pi = _pose_index(K)
     F, Q = model.transition(dt, K)

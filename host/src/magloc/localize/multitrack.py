@@ -61,10 +61,11 @@ class MultiTracker:
     dt : float
         Default frame period (s) when :meth:`update` gets no time.
     fit_moment, fit_background : bool
-        Not with ``motion='cv'`` (the filter keeps the layout's moments and no background).
+        ``fit_moment`` not with ``motion='cv'`` (the filter keeps the layout's moments); the filter
+        profiles a fitted background out of each frame (:class:`magloc.localize.motion.CVFilter`).
     group_background : bool
         With ``fit_background``: one background per sensor group when the layout names groups (as
-        :class:`magloc.localize.solver.Tracker`).
+        :class:`magloc.localize.solver.Tracker`), in the fits and in the filter.
     lost_factor : float
     cold_start : ColdStart, optional
         On ``layout.single(0)``, with the same background as the fit.
@@ -86,18 +87,21 @@ class MultiTracker:
     ):
         if motion not in MOTIONS:
             raise InputError(f"Input motion must be one of {MOTIONS}; instead received {motion!r}.")
-        if motion == "cv" and (fit_moment or fit_background):
+        if motion == "cv" and fit_moment:
             raise InputError(
-                "Input motion 'cv' tracks the pose only; it cannot be combined with fitting moments or background."
+                "Input motion 'cv' keeps the layout's moments; it cannot be combined with fitting moments."
             )
         self.layout = layout
         self.unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
-        check_unknowns(layout, self.unknowns)
+        self._n = check_unknowns(layout, self.unknowns)
         self.cold = matching_cold_start(layout.single(0), self.unknowns, cold_start)
         self._visible = visible_distance(layout)
         self._noise = float(np.median(layout.noise))
         self.motion = motion
-        self.filter = CVFilter(layout, model or MotionModel()) if motion == "cv" else None
+        self.filter = None
+        if motion == "cv":
+            bg = {"fit_background": fit_background, "group_background": group_background}
+            self.filter = CVFilter(layout, model or MotionModel(), **bg)
         self.dt = float(dt)
         self.lost_factor = float(lost_factor)
         self.lm = lm
@@ -155,7 +159,7 @@ class MultiTracker:
         if filt is not None and filt.initialized:
             filt.predict(dt)
             chi2, n_valid = filt.update(fr[0], None if vf is None else vf[0])
-            dof = n_valid - 5 * self.layout.n_magnets
+            dof = n_valid - self._n
             if self._gate(chi2, dof):
                 out = self._filtered(chi2, dof)
                 self._remember(out)
@@ -169,7 +173,8 @@ class MultiTracker:
         if sol.status[0] > 0:
             self._remember(sol)
             if filt is not None:
-                filt.start(sol.position[0], sol.axis[0], sol.covariance[0])
+                n = 5 * self.layout.n_magnets  # the pose block (the fit's background comes after)
+                filt.start(sol.position[0], sol.axis[0], sol.covariance[0, :n, :n])
         else:
             self.reset()
         return sol
@@ -182,15 +187,19 @@ class MultiTracker:
     def _filtered(self, chi2, dof) -> JointSolution:
         f, K = self.filter, self.layout.n_magnets
         prev = self._prev
-        cov = f.pose_covariance()[None]
+        cov = f.pose_covariance()
+        background = np.zeros((1, 3))
+        if self.unknowns.fit_background:  # the background profiled out of the update, and its covariance
+            background = f.background[None].copy()
+            cov = np.block([[cov, f.cross_cov], [f.cross_cov.T, f.background_cov]])
         return JointSolution(
             position=f.p[None].copy(),
             axis=f.u[None].copy(),
             moment=self.layout.moments[None].copy(),
-            background=np.zeros((1, 3)),
-            covariance=cov,
+            background=background,
+            covariance=cov[None],
             inflation=prev.inflation.copy() if prev is not None else np.ones((1, K)),
-            residual_rms=np.array([np.sqrt(chi2 / max(dof + 5 * K, 1)) * self._noise]),
+            residual_rms=np.array([np.sqrt(chi2 / max(dof + self._n, 1)) * self._noise]),
             chi2=np.array([chi2]),
             dof=np.array([dof]),
             iterations=np.array([f.last_iterations]),
