@@ -286,3 +286,21 @@ def test_cv_filter_with_group_background_meets_its_posterior_bound():
     one = MultiTracker(layout, motion="cv", model=model, dt=0.02, fit_background=True)
     red = [one.update(B[f], t=t[f]).reduced_chi2[0] for f in range(40)]
     assert np.median(red) > 5
+
+
+@pytest.mark.parametrize("motion", ["none", "cv"])
+def test_live_localizer_fits_two_magnets_per_group(motion):
+    """`run` and `replay` go through the Localizer: the same background per sensor group as solve."""
+    from magloc.live.pipeline import Localizer
+
+    layout = two_kinds()
+    pos, axis = two_circles(300)
+    _, B = drifting(layout, pos[:6], axis[:6], np.random.default_rng(38))
+    loc = Localizer(layout, fit_background=True, motion=motion)
+    loc.bind(layout.ids)
+    for f in range(6):
+        sol = loc.solve(B[f] * 1e6, np.ones(layout.n_sensors, bool), t=0.02 * f)
+        assert sol.converged[0] and sol.names[10:] == per_group_names() and sol.background.shape == (1, 6)
+        assert np.linalg.norm(sol.position[0] - pos[f], axis=-1).max() < 3 * sol.sigma_position.max()
+    if motion == "cv":  # the later frames are the filter's
+        assert loc.tracker.filter.initialized and loc.tracker.stats.cold_starts == 1
