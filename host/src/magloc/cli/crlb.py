@@ -46,6 +46,12 @@ def _position(layout, text: str) -> np.ndarray:
     return p
 
 
+_BACKGROUND_HELP = (
+    "a background is an unknown too, as `solve` fits it: 3 per sensor group when the layout names groups, "
+    "one uniform field (3) otherwise"
+)
+
+
 def add_arguments(parser) -> None:
     parser.add_argument("--layout", required=True, help="layout TOML file")
     parser.add_argument(
@@ -58,12 +64,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--axis", metavar="MX,MY,MZ", help="magnet axis (normalized); default: worst case")
     parser.add_argument("--fit-moment", action="store_true", help="the moment is an unknown too (per magnet)")
-    parser.add_argument(
-        "--fit-background",
-        action="store_true",
-        help="a background is an unknown too, as `solve` fits it: 3 per sensor group when the layout names "
-        "groups, one uniform field (3) otherwise",
-    )
+    parser.add_argument("--fit-background", action="store_true", help=_BACKGROUND_HELP)
 
 
 def _options(layout, args) -> tuple[dict, str]:
