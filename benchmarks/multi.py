@@ -62,14 +62,33 @@ def measure(lay, pos, ax, rng):
     return predict_joint(lay, pos, ax, np.full((F, K), M)) + rng.normal(size=(F, lay.n_sensors, 3)) * NOISE
 
 
-def joint_crlb(lay, pos, ax):
-    """(F, K) joint-CRLB position RMS per magnet (m) and axis-angle RMS (rad)."""
+def joint_fisher(lay, pos, ax):
+    """(F, 5K, 5K) joint Fisher information of the K poses (whitened Jacobian at the truth)."""
     F, K = pos.shape[:2]
     _, jac = predict_joint_and_jacobian(lay, pos, ax, np.full((F, K), M), None, Unknowns())
     J = jac.reshape(F, -1, 5 * K) / NOISE
-    C = np.linalg.inv(np.einsum("fmi,fmj->fij", J, J))
-    d = np.einsum("fii->fi", C).reshape(F, K, 5)
+    return np.einsum("fmi,fmj->fij", J, J)
+
+
+def joint_crlb(lay, pos, ax):
+    """(F, K) joint-CRLB position RMS per magnet (m) and axis-angle RMS (rad)."""
+    F, K = pos.shape[:2]
+    d = np.einsum("fii->fi", np.linalg.inv(joint_fisher(lay, pos, ax))).reshape(F, K, 5)
     return np.sqrt(d[..., :3].sum(-1)), np.sqrt(d[..., 3:].sum(-1))
+
+
+def expected_gross(lay, pos, ax, rng, draws=400):
+    """Gross frames (> 10 mm or > 20 deg for any magnet) an efficient estimator would have: the sum over
+    frames of the probability that an error drawn from the joint CRLB's Gaussian is gross, by Monte Carlo
+    (``draws`` per frame). The axis error of a draw is the length of its tangent-plane step (rad)."""
+    F, K = pos.shape[:2]
+    total = 0.0
+    for a in range(0, F, 500):
+        L = np.linalg.cholesky(np.linalg.inv(joint_fisher(lay, pos[a : a + 500], ax[a : a + 500])))
+        e = np.einsum("fij,fdj->fdi", L, rng.normal(size=(len(L), draws, 5 * K))).reshape(len(L), draws, K, 5)
+        gross = (np.linalg.norm(e[..., :3], axis=-1) > 0.010) | (np.linalg.norm(e[..., 3:], axis=-1) > np.radians(20))
+        total += float(gross.any(axis=-1).mean(axis=-1).sum())
+    return total
 
 
 def match(est, pos):
@@ -80,6 +99,16 @@ def match(est, pos):
     return perms[np.argmin(np.nan_to_num(cost, nan=np.inf), axis=1)]
 
 
+def errors(est_p, est_a, pos, ax):
+    """(F, K) position error (m) and axis error (deg) of the best-matching labels per frame."""
+    F, K = pos.shape[:2]
+    perm = match(est_p, pos)
+    rows = np.arange(F)[:, None]
+    err = np.linalg.norm(est_p[rows, perm] - pos, axis=-1)
+    ang = np.degrees(angle_error(est_a[rows, perm].reshape(-1, 3), ax.reshape(-1, 3))).reshape(F, K)
+    return err, ang
+
+
 def cold_section(K, F, rng):
     lay = layout_k(K)
     pos, ax = draw(rng, F, K)
@@ -87,11 +116,7 @@ def cold_section(K, F, rng):
     t0 = time.perf_counter()
     sol = solve_joint(lay, b, chunk=250)
     dt = time.perf_counter() - t0
-    perm = match(sol.position, pos)
-    rows = np.arange(F)[:, None]
-    est_p, est_a = sol.position[rows, perm], sol.axis[rows, perm]
-    err = np.linalg.norm(est_p - pos, axis=-1)
-    ang = np.degrees(angle_error(est_a.reshape(-1, 3), ax.reshape(-1, 3))).reshape(F, K)
+    err, ang = errors(sol.position, sol.axis, pos, ax)
     bound, bound_ang = joint_crlb(lay, pos, ax)
     is_gross = ~((err <= 0.010) & (ang <= 20)).all(axis=1)
     posed = sol.status > 0
@@ -99,29 +124,43 @@ def cold_section(K, F, rng):
     # (a search failure); one at or below it is where the data put the global minimum (the noise)
     ref = joint_lm(lay, b, pos, ax)
     wrong = ~(sol.chi2 <= ref.chi2 + 0.1)
+    ref_err, ref_ang = errors(ref.position, ref.axis, pos, ax)
+    ref_gross = int(np.count_nonzero(~((ref_err <= 0.010) & (ref_ang <= 20)).all(axis=1)))
     gross = int(np.count_nonzero(is_gross & posed))
+    mc = np.random.default_rng([K, F])  # its own stream: the later sections' draws stay as they were
     print(f"\nK = {K}: {F} cold-start frames ({F / dt:.1f} frames/s on this machine, {dt:.0f} s)")
-    keep = ~(is_gross & posed)
+    print(f"  frames reported as poses: {int(np.count_nonzero(posed))} of {F}; the rest are flagged (see below)")
+    keep = posed & ~is_gross
+    every = slice(None)
     for k in range(K):
-        rms, crb = np.sqrt(np.mean(err[:, k] ** 2)), np.sqrt(np.mean(bound[:, k] ** 2))
-        rms2, crb2 = np.sqrt(np.mean(err[keep, k] ** 2)), np.sqrt(np.mean(bound[keep, k] ** 2))
+
+        def ratio(e, s, k=k):
+            return np.sqrt(np.mean(e[s, k] ** 2) / np.mean(bound[s, k] ** 2))
+
+        rms, crb = np.sqrt(np.mean(err[posed, k] ** 2)), np.sqrt(np.mean(bound[posed, k] ** 2))
         print(
-            f"  magnet {k}: RMS error {rms * 1e3:6.3f} mm, joint CRLB RMS {crb * 1e3:6.3f} mm, "
-            f"ratio {rms / crb:5.3f}  (goal <= 1.1); without the gross frames {rms2 / crb2:5.3f}"
+            f"  magnet {k}: RMS error {rms * 1e3:6.3f} mm, joint CRLB RMS {crb * 1e3:6.3f} mm, ratio "
+            f"{rms / crb:5.3f} (goal <= 1.1) over the poses; over every frame {ratio(err, every):5.3f}; "
+            f"poses without the gross ones {ratio(err, keep):5.3f}; the fit started at the truth "
+            f"{ratio(ref_err, every):5.3f}"
         )
     print(f"  gross errors (> 10 mm or > 20 deg) among the frames reported as poses: {gross} of {F}  (goal 0)")
     n_wrong = int(np.count_nonzero(is_gross & posed & wrong))
     print(f"    in a wrong minimum (chi2 above the fit started at the truth): {n_wrong}")
     noise = np.flatnonzero(is_gross & posed & ~wrong)
+    print(f"    at the global minimum (the noise: chi2 at or below the truth-started fit's): {noise.size}")
     if noise.size:
         worst = np.max(bound[noise], axis=1)
         worst_ang = np.degrees(np.max(bound_ang[noise], axis=1))
         print(
-            f"    at the global minimum (the noise: chi2 at or below the truth-started fit's): {noise.size}; "
-            f"their largest joint CRLB median {np.median(worst) * 1e3:.2f} mm / {np.median(worst_ang):.1f} deg "
+            f"      their largest joint CRLB median {np.median(worst) * 1e3:.2f} mm / {np.median(worst_ang):.1f} deg "
             f"(all frames: {np.median(bound.max(axis=1)) * 1e3:.2f} mm / "
             f"{np.degrees(np.median(bound_ang.max(axis=1))):.1f} deg)"
         )
+    print(
+        f"    for comparison: the fit started at the true poses has {ref_gross} gross frames; an efficient "
+        f"estimator (errors drawn from the joint CRLB) would have {expected_gross(lay, pos, ax, mc):.1f} on average"
+    )
     flagged = ~posed
     print(
         f"  frames flagged instead (no pose; status -7 too close / -6 implausible chi2 ...): "
@@ -130,9 +169,16 @@ def cold_section(K, F, rng):
     )
 
 
-def truth_swaps(est, pos):
-    """Identity swaps against the truth: frames where the best match of labels to magnets changes."""
-    perm = match(est, pos)
+def truth_swaps(est, pos, apart=0.010):
+    """Identity swaps against the truth: changes of the best match of labels to magnets between the
+    frames where every two magnets are at least ``apart`` (m) apart. Closer than that, which label is
+    which magnet is not defined by distance, so a frame-to-frame match there flips with the noise."""
+    K = pos.shape[1]
+    gap = np.full(len(pos), np.inf)
+    for i, j in itertools.combinations(range(K), 2):
+        gap = np.minimum(gap, np.linalg.norm(pos[:, i] - pos[:, j], axis=-1))
+    sep = gap >= apart
+    perm = match(est[sep], pos[sep])
     return int(np.count_nonzero(np.any(perm[1:] != perm[:-1], axis=1)))
 
 
@@ -170,9 +216,13 @@ def crossing_section(rng, n):
     ax = np.stack([a.axis, b_.axis], 1)
     b = measure(lay, pos, ax, rng)
     for motion in ("none", "cv"):
-        est, st = run_tracker(lay, b, a.t, motion=motion, model=MotionModel(accel=0.05, angular=0.5))
+        tr = MultiTracker(lay, dt=1 / RATE, motion=motion, model=MotionModel(accel=0.05, angular=0.5))
+        sols = [tr.update(b[f], t=a.t[f]) for f in range(n)]
+        est = np.array([s.position[0] for s in sols])
+        no_pose = sum(int(s.status[0] <= 0) for s in sols)
         print(
-            f"  --motion {motion:4s}: identity swaps against the truth {truth_swaps(est, pos)}; tracker: {st.summary()}"
+            f"  --motion {motion:4s}: identity swaps against the truth {truth_swaps(est, pos)} (frames with the "
+            f"magnets >= 10 mm apart); frames without a pose {no_pose}; tracker: {tr.stats.summary()}"
         )
 
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.layout import Layout
+from magloc.localize.lm import normal_matrix
 from magloc.localize.pose import Unknowns, predict_and_jacobian
 
 __all__ = [
@@ -90,7 +91,7 @@ def _information(layout: Layout, jac, valid=None) -> np.ndarray:
     if valid is not None:
         w = w * np.asarray(valid, bool)[:, None]
     J = (jac * w[None, :, :, None]).reshape(jac.shape[0], -1, jac.shape[-1])
-    return np.einsum("fmi,fmj->fij", J, J)
+    return normal_matrix(J)
 
 
 def crlb(layout: Layout, position, axis, **kw) -> Bound:

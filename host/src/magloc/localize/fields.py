@@ -437,9 +437,9 @@ def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment):
 
 
 def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_moment: bool, basis=None):
-    """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for a finite magnet, all exact.
+    """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for any model, all exact.
 
-    The columns are those of :func:`magloc.localize.pose.pose_columns` (must match its order):
+    The columns (the point dipole's: :func:`magloc.localize.model.dipole_pose_jacobian`, same order):
     ``∂B/∂(x, y, z)`` of the magnet's position (T/m), ``∂B/∂(t1, t2)`` of the axis moving along the
     tangent basis ``e1, e2`` (T/rad), then ``∂B/∂m = B/m`` with ``fit_moment``.
 
@@ -463,6 +463,12 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     )
     if parts is not None:
         return parts
+    if spec.model == "dipole":
+        from magloc.localize.model import dipole_pose_jacobian
+
+        return dipole_pose_jacobian(
+            sensor_pos, magnet_pos, axis, moment, fit_moment, basis or tangent_basis(np.asarray(axis, float))
+        )
     r, u, scale = _offsets(spec, sensor_pos, magnet_pos, axis, moment)
     n = 5 + int(fit_moment)
     cols = np.empty(r.shape + (n,))

@@ -33,7 +33,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.acceptance import BAD_FIT, MAX_REDUCED_CHI2, MIN_SIGNAL_CHI2, NO_MAGNET, OUTSIDE, visible_distance
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.lm import iterate, whiten, whitened
+from magloc.localize.lm import iterate, normal_matrix, whiten, whitened
 from magloc.localize.lm_single import lm_single_joint
 from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
 from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
@@ -238,7 +238,7 @@ def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.
     run = iterate(evaluate, retract(unknowns), p, status, o.stop)
     if unknowns.fit_moment:
         positive_moments(p)
-    cov, infl = _inflation(np.einsum("fmi,fmj->fij", run.jacobian, run.jacobian), K, b)
+    cov, infl = _inflation(normal_matrix(run.jacobian), K, b)
     cov[status < 0] = np.nan
     status[(status > 0) & ~(infl.max(axis=1) <= max_inflation)] = ILL_CONDITIONED
     names = joint_names(K, unknowns, layout.magnet_labels)

@@ -162,6 +162,15 @@ def floored_diagonal(d):
     return np.maximum(d, 1e-12 * d.max(axis=-1, keepdims=True) + 1e-300)
 
 
+def normal_matrix(J):
+    """``JᵀJ`` (..., n, n) of stacked Jacobians ``J`` (..., M, n).
+
+    By ``matmul``, which runs on BLAS: ``einsum`` without ``optimize`` does not, and for (20,000, 60, 15)
+    it measured 8× slower here.
+    """
+    return np.matmul(np.swapaxes(J, -1, -2), J)
+
+
 def damped_step(J, r, lam):
     """The Levenberg-Marquardt step of F frames.
 
@@ -181,8 +190,8 @@ def damped_step(J, r, lam):
     A : ndarray, shape (F, n, n)
         The normal matrix ``JᵀJ``.
     """
-    A = np.einsum("fmi,fmj->fij", J, J)
-    g = np.einsum("fmi,fm->fi", J, r)
+    A = normal_matrix(J)
+    g = np.matmul(r[:, None, :], J)[:, 0]
     diag = floored_diagonal(np.einsum("fii->fi", A))
     M = A + (lam[:, None] * diag)[..., None] * np.eye(A.shape[-1])
     try:

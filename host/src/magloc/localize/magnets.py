@@ -7,7 +7,7 @@ The joint parameter vector of one frame is magnet-major: for each magnet ``k`` t
 (``Unknowns.groups``, as for one magnet: :mod:`magloc.localize.pose`). :func:`joint_names` gives the names.
 
 Each magnet's field comes from its :class:`magloc.localize.fields.MagnetSpec` ``model``
-(:func:`magloc.localize.fields.magnet_jacobian`); when all K are point dipoles they are evaluated for
+(:func:`magloc.localize.fields.pose_jacobian`); when all K are point dipoles they are evaluated for
 all F frames in one vectorized call.
 """
 
@@ -15,11 +15,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.localize.fields import magnet_field, magnet_jacobian
-from magloc.localize.model import dipole_field, dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
-from magloc.localize.pose import Unknowns, pose_columns
+from magloc.localize.fields import magnet_field, pose_jacobian
+from magloc.localize.model import dipole_field, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.pose import Unknowns
 
-__all__ = ["block_size", "each_field", "joint_names", "magnet_fields", "predict_joint", "predict_joint_and_jacobian"]
+__all__ = ["block_size", "each_field", "joint_names", "pose_blocks", "predict_joint", "predict_joint_and_jacobian"]
 
 
 def block_size(unknowns: Unknowns) -> int:
@@ -35,8 +35,8 @@ def joint_names(K: int, unknowns: Unknowns, labels=None) -> tuple[str, ...]:
     return tuple(f"{labels[k]}.{p}" for k in range(K) for p in per) + unknowns.background_names
 
 
-def magnet_fields(layout, position, axis, moment):
-    """Each magnet's field and derivatives, array frame.
+def pose_blocks(layout, position, axis, moment, fit_moment: bool):
+    """Each magnet's field and its pose columns, array frame.
 
     Parameters
     ----------
@@ -46,40 +46,46 @@ def magnet_fields(layout, position, axis, moment):
         m, unit.
     moment : ndarray, shape (F, K)
         A·m².
+    fit_moment : bool
 
     Returns
     -------
-    B : (F, K, S, 3) T; dB_dpos, dB_daxis : (F, K, S, 3, 3); dB_dmoment : (F, K, S, 3)
-        As :func:`magloc.localize.model.dipole_jacobian`, one entry per magnet.
+    B : ndarray, shape (F, K, S, 3)
+        T.
+    cols : ndarray, shape (F, K, S, 3, b)
+        The pose block's columns of :func:`magloc.localize.fields.pose_jacobian`, one per magnet.
     """
     if all(m.model == "dipole" for m in layout.magnets):  # one vectorized call for all K
-        return dipole_jacobian(layout.positions, position, axis, moment)
+        return pose_jacobian(layout.magnets[0], layout.positions, position, axis, moment, fit_moment)
     parts = [
-        magnet_jacobian(spec, layout.positions, position[:, k], axis[:, k], moment[:, k])
+        pose_jacobian(spec, layout.positions, position[:, k], axis[:, k], moment[:, k], fit_moment)
         for k, spec in enumerate(layout.magnets)
     ]
-    return tuple(np.stack([p[i] for p in parts], axis=1) for i in range(4))
+    return tuple(np.stack([p[i] for p in parts], axis=1) for i in range(2))
 
 
 def each_field(layout, position, axis, moment):
     """Each magnet's field alone ``(F, K, S, 3)`` T in sensor axes (no background), for ``position``,
     ``axis`` (F, K, 3) and ``moment`` (F, K)."""
+    return to_sensor_frame(_array_fields(layout, position, axis, moment), layout.rotations)
+
+
+def _array_fields(layout, position, axis, moment):
+    """Each magnet's field ``(F, K, S, 3)`` T in the array frame."""
     if all(m.model == "dipole" for m in layout.magnets):
-        B = dipole_field(layout.positions, position, axis, moment)
-    else:
-        B = np.stack(
-            [
-                magnet_field(spec, layout.positions, position[:, k], axis[:, k], moment[:, k])
-                for k, spec in enumerate(layout.magnets)
-            ],
-            axis=1,
-        )
-    return to_sensor_frame(B, layout.rotations)
+        return dipole_field(layout.positions, position, axis, moment)
+    return np.stack(
+        [
+            magnet_field(spec, layout.positions, position[:, k], axis[:, k], moment[:, k])
+            for k, spec in enumerate(layout.magnets)
+        ],
+        axis=1,
+    )
 
 
 def predict_joint(layout, position, axis, moment, background=None):
     """Summed readings ``(F, S, 3)`` T in sensor axes for magnets at ``position``/``axis`` (F, K, 3)."""
-    B = magnet_fields(layout, position, axis, moment)[0].sum(axis=1)
+    B = _array_fields(layout, position, axis, moment).sum(axis=1)
     if background is not None:
         B = B + np.asarray(background)[:, None, :]
     return to_sensor_frame(B, layout.rotations)
@@ -103,9 +109,8 @@ def predict_joint_and_jacobian(layout, position, axis, moment, background, unkno
     jac : ndarray, shape (F, S, 3, N)
         ``N = K · block_size + 3G`` columns (``G = unknowns.n_groups``) in the order of :func:`joint_names`.
     """
-    B, dp, du, dm = magnet_fields(layout, position, axis, moment)
+    B, blocks = pose_blocks(layout, position, axis, moment, unknowns.fit_moment)  # (F, K, S, 3, b)
     F, K = position.shape[:2]
-    blocks = pose_columns(dp, du, dm, axis, unknowns.fit_moment)  # (F, K, S, 3, b)
     S = B.shape[2]
     jac = blocks.transpose(0, 2, 3, 1, 4).reshape(F, S, 3, -1)  # magnet-major columns
     Bsum = unknowns.add_background(B.sum(axis=1), background)

@@ -28,6 +28,7 @@ __all__ = [
     "MU0",
     "dipole_field",
     "dipole_jacobian",
+    "dipole_pose_jacobian",
     "moment_from_cylinder",
     "jacobian_to_sensor_frame",
     "to_sensor_frame",
@@ -134,6 +135,39 @@ def dipole_jacobian(sensor_pos, magnet_pos, axis, moment):
     ) * (k * inv_r3 * inv_r2)[..., None]
     dB_dmoment = _K * unit_field
     return B, -dB_dr, dB_daxis, np.broadcast_to(dB_dmoment, B.shape)
+
+
+def dipole_pose_jacobian(sensor_pos, magnet_pos, axis, moment, fit_moment: bool, basis):
+    """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for a point dipole.
+
+    The columns of :func:`magloc.localize.fields.pose_jacobian` (must match its order): ``∂B/∂(x, y, z)``
+    of the magnet's position (T/m), ``∂B/∂(t1, t2)`` along the tangent basis ``basis = (e1, e2)``
+    (..., 3) of :func:`magloc.localize.pose.tangent_basis` (T/rad), then ``∂B/∂m = B/m`` with
+    ``fit_moment``. Built from per-sensor scalars: the 3×3 axis derivative of
+    :func:`dipole_jacobian` is never formed, since the field is linear in ``u`` and its derivative
+    along ``e`` is the field of a dipole pointing along ``e``.
+    """
+    r, inv_r = _geometry(sensor_pos, magnet_pos)
+    u = np.asarray(axis, dtype=float)[..., None, :]
+    inv2 = inv_r * inv_r
+    a3 = (_K * np.asarray(moment, dtype=float))[..., None] * inv2 * inv_r  # k / R³, (..., S)
+    ur = np.einsum("...i,...i->...", u, r)
+    cols = np.empty(r.shape + (5 + int(fit_moment),))
+    B = a3[..., None] * ((3.0 * ur * inv2)[..., None] * r - u)
+    # ∂B_i/∂p_j = −(3k/R⁵) [r_i (u_j − 5 (u·r) r_j / R²) + u_i r_j + (u·r) δ_ij]
+    v = u - (5.0 * ur * inv2)[..., None] * r
+    P = cols[..., :3]
+    np.multiply(r[..., :, None], v[..., None, :], out=P)
+    P += u[..., :, None] * r[..., None, :]
+    P += ur[..., None, None] * np.eye(3)
+    P *= (-3.0 * a3 * inv2)[..., None, None]
+    for c, e in ((3, basis[0]), (4, basis[1])):
+        e = np.asarray(e, dtype=float)[..., None, :]
+        er = np.einsum("...i,...i->...", e, r)
+        cols[..., c] = a3[..., None] * ((3.0 * er * inv2)[..., None] * r - e)
+    if fit_moment:
+        cols[..., 5] = B / np.asarray(moment, dtype=float)[..., None, None]
+    return B, cols
 
 
 def to_sensor_frame(field, rotations):

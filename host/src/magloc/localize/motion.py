@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
+from magloc.localize.lm import normal_matrix
 from magloc.localize.lm_single import _basis, weighted_dipoles
 from magloc.localize.magnets import predict_joint_and_jacobian
 from magloc.localize.model import _K, jacobian_to_sensor_frame
@@ -368,7 +369,7 @@ def posterior_bound(
     if E is not None:
         H = _Profile(E * w[:, None]).out(H.transpose(1, 0, 2).reshape(w.size, -1)).reshape(w.size, T, -1)
         H = H.transpose(1, 0, 2)
-    info = np.einsum("tmi,tmj->tij", H, H)
+    info = normal_matrix(H)
     pi = _pose_index(K)
     F, Q = model.transition(dt, K)
     if prior_cov is None:

@@ -27,13 +27,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.localize.fields import MagnetSpec, magnet_field, pose_jacobian
-from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.model import jacobian_to_sensor_frame, to_sensor_frame
 
 __all__ = [
     "Unknowns",
     "exp_axis",
     "positive_moments",
-    "pose_columns",
     "predict",
     "predict_and_jacobian",
     "retract",
@@ -244,29 +243,9 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     jac : ndarray, shape (F, S, 3, n)
         ``∂pred / ∂params`` in the units of the table in the module docstring.
     """
-    if magnet is None or magnet.model == "dipole":
-        B, dp, du, dm = dipole_jacobian(sensor_pos, position, axis, moment)
-        block = pose_columns(dp, du, dm, axis, unknowns.fit_moment)
-    else:  # the pose columns directly (cheaper than the 3×3 blocks pose_columns takes)
-        B, block = pose_jacobian(magnet, sensor_pos, position, axis, moment, unknowns.fit_moment)
+    B, block = pose_jacobian(
+        _DIPOLE if magnet is None else magnet, sensor_pos, position, axis, moment, unknowns.fit_moment
+    )
     B = unknowns.add_background(B, background)
     jac = unknowns.with_background_columns(block)
     return to_sensor_frame(B, rotations), jacobian_to_sensor_frame(jac, rotations)
-
-
-def pose_columns(dB_dpos, dB_daxis, dB_dmoment, axis, fit_moment: bool):
-    """Jacobian columns ``(..., S, 3, 5 or 6)`` of one magnet's pose block from the model's derivatives.
-
-    ``dB_dpos``, ``dB_daxis`` (..., S, 3, 3) and ``dB_dmoment`` (..., S, 3) as
-    :func:`magloc.localize.model.dipole_jacobian`; ``axis`` (..., 3). The axis columns are the
-    derivatives along the tangent basis ``(e1, e2)`` of :func:`tangent_basis`.
-    """
-    e1, e2 = tangent_basis(axis)
-    cols = [
-        dB_dpos,
-        np.einsum("...sij,...j->...si", dB_daxis, e1)[..., None],
-        np.einsum("...sij,...j->...si", dB_daxis, e2)[..., None],
-    ]
-    if fit_moment:
-        cols.append(dB_dmoment[..., None])
-    return np.concatenate(cols, axis=-1)

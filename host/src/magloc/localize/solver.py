@@ -22,7 +22,7 @@ from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.acceptance import accept
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.lm import LMRun, Stopping, iterate, residual_rms, whiten, whitened
+from magloc.localize.lm import LMRun, Stopping, iterate, normal_matrix, residual_rms, whiten, whitened
 from magloc.localize.lm_single import lm_single
 from magloc.localize.pose import Unknowns, positive_moments, predict_and_jacobian, retract, start_params
 
@@ -250,7 +250,7 @@ def _solution(p: dict, unknowns, run: LMRun, w, n_valid, status) -> Solution:
         positive_moments(p)
     with np.errstate(all="ignore"):
         J = run.jacobian
-        cov = np.linalg.pinv(np.einsum("fmi,fmj->fij", J, J), hermitian=True)
+        cov = np.linalg.pinv(normal_matrix(J), hermitian=True)
     cov[status < 0] = np.nan
     return Solution.from_run(p, run, w, n_valid, unknowns.n, status, cov, names=unknowns.names)
 
