@@ -180,3 +180,31 @@ def test_retry_gate_is_the_chi2_quantile_scaled_by_a_misstated_noise():
     c = np.full(30, 1.5 * 45.0)
     c[0] = 1.5 * q * 1.02
     assert _implausible(sol(c, 45), 0.01).tolist() == [True] + [False] * 29
+
+
+def test_single_frame_path_agrees_with_the_batch_for_finite_magnets(monkeypatch):
+    """One frame takes the scalar fast path, also for cylinder and cuboid magnets; it lands where the
+    batched fit of the same frame lands, with the same covariance."""
+    import magloc.localize.joint as joint
+
+    calls = []
+    fast = joint.lm_single_joint
+    monkeypatch.setattr(joint, "lm_single_joint", lambda *a, **k: calls.append(1) or fast(*a, **k))
+    rng = np.random.default_rng(21)
+    mags = (
+        MagnetSpec(M, model="cylinder", dimensions=(4e-3, 4e-3)),
+        MagnetSpec(M, model="cuboid", dimensions=(3e-3, 3e-3, 5e-3)),
+    )
+    lay = Layout.grid(4, 5, 0.03, noise=NOISE, magnets=mags)
+    pos, ax = draw(rng, 2, 2)
+    b = predict_joint(lay, pos, ax, np.full((2, 2), M)) + rng.normal(size=(2, 20, 3)) * NOISE
+    start_p, start_a = pos + 0.003, ax
+    batch = joint_lm(lay, b, start_p, start_a)
+    for f in range(2):
+        one = joint_lm(lay, b[f : f + 1], start_p[f : f + 1], start_a[f : f + 1])
+        assert one.status[0] > 0 and batch.status[f] > 0
+        np.testing.assert_allclose(one.position[0], batch.position[f], atol=1e-7)
+        np.testing.assert_allclose(one.chi2[0], batch.chi2[f], rtol=1e-6)
+        np.testing.assert_allclose(one.covariance[0], batch.covariance[f], rtol=1e-4, atol=1e-16)
+        assert np.linalg.norm(one.position[0] - pos[f], axis=-1).max() < 0.003
+    assert len(calls) == 2  # each one-frame fit went through the fast path, the batch did not

@@ -222,7 +222,7 @@ def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.
     K = layout.n_magnets
     b = block_size(unknowns)
     N = check_unknowns(layout, unknowns)
-    if F == 1 and unknowns.n == 5 and o.background is None and all(m.model == "dipole" for m in layout.magnets):
+    if F == 1 and unknowns.n == 5 and o.background is None:  # every field model has its exact columns there
         return _joint_single(layout, field[0], position, axis, o, max_inflation)
     p = start_params((F, K), position, axis, layout.moments if o.moment is None else o.moment, o.background, unknowns)
     w, meas_w = whiten(layout.noise, field, o.valid)
@@ -248,7 +248,7 @@ def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.
 
 
 def _joint_single(layout, field, position, axis, o: FitOptions, max_inflation) -> JointSolution:
-    """One frame, poses only, point dipoles: :func:`magloc.localize.lm_single.lm_single_joint`."""
+    """One frame, poses only: :func:`magloc.localize.lm_single.lm_single_joint` (each magnet's own model)."""
     K = layout.n_magnets
     mom = layout.moments if o.moment is None else np.asarray(o.moment, float).reshape(K)
     out = lm_single_joint(
