@@ -27,7 +27,7 @@ from magloc.localize.acceptance import BAD_FIT, NO_MAGNET
 from magloc.localize.background import load_background
 from magloc.localize.calibration import apply_calibration, load_calibration, user_frame
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.joint import ILL_CONDITIONED, solve_joint
+from magloc.localize.joint import ILL_CONDITIONED, joint_cold_start, solve_joint
 from magloc.localize.motion import MOTIONS, MotionModel
 from magloc.localize.multitrack import track
 from magloc.localize.solver import Tracker, solve
@@ -152,10 +152,10 @@ def run(args) -> int:
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
     fit_bg = background_on(args, cal)
-    cold = ColdStart(layout.single(0), fit_background=fit_bg, group_background=True, side=args.side)
     if args.motion != "none" and args.mode != "track":
         raise InputError(f"Input --motion {args.motion} needs --mode track; instead received --mode {args.mode}.")
     joint = layout.magnet_labels != ("0",) or args.motion != "none"  # K > 1 or named: long format
+    cold = joint_cold_start(layout, fit_background=fit_bg, group_background=True, side=args.side)  # K = 1: ColdStart's
     if joint:
         return _run_joint(args, layout, samples, field, cold, progress, fit_bg)
     sol = solve(

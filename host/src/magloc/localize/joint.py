@@ -53,11 +53,14 @@ __all__ = [
     "JointSolution",
     "accept_joint",
     "check_unknowns",
+    "checked_cold_start",
     "cold_joint",
+    "joint_cold_start",
     "joint_lm",
     "solve_joint",
 ]
 
+JOINT_SPACING = 0.25  # x-y grid step over height (and level ratio − 1) of the K-magnet search (one magnet: 0.5)
 ILL_CONDITIONED = -7  # -4..-6 are magloc.localize.acceptance's (must not collide)
 JOINT_MESSAGES = dict(TERMINATION_MESSAGES)
 JOINT_MESSAGES[ILL_CONDITIONED] = "Magnets too close to separate: the joint covariance is ill-conditioned."
@@ -289,6 +292,29 @@ def _joint_single(layout, field, position, axis, o: FitOptions, max_inflation) -
     )
 
 
+def joint_cold_start(layout: Layout, **options) -> ColdStart:
+    """The grid search the K-magnet cold start draws its candidates from (:class:`ColdStart` keywords).
+
+    For K > 1 the grid is twice as fine as the single-magnet one (:data:`JOINT_SPACING`). Why: the
+    candidate sets are ranked by their linear residual, and on the coarse grid a strong, near magnet's
+    discretization error outweighs a weak, far magnet's whole field, so the right set ranked too low.
+    The search costs about 3× as much there (17,600 grid points instead of 6,100 on the 4×5 board),
+    small beside the joint refits.
+    """
+    if layout.n_magnets > 1:
+        options.setdefault("spacing", JOINT_SPACING)
+    return ColdStart(layout.single(0), **options)
+
+
+def checked_cold_start(layout: Layout, unknowns: Unknowns, cold=None) -> ColdStart:
+    """The cold start of a K-magnet fit with ``unknowns``: ``cold`` once checked to project out the
+    same background (:func:`magloc.localize.solver.matching_cold_start`), or a new
+    :func:`joint_cold_start`."""
+    if cold is None:
+        cold = joint_cold_start(layout, fit_background=unknowns.fit_background, group_background=bool(unknowns.groups))
+    return matching_cold_start(layout.single(0), unknowns, cold)
+
+
 def _best_of(sol: JointSolution, F: int, C: int) -> JointSolution:
     """Per frame, the lowest chi² of C candidates (converged ones first)."""
     chi = np.where(np.isfinite(sol.chi2), sol.chi2, np.inf).reshape(F, C)
@@ -481,7 +507,7 @@ def cold_joint(
     F, S = field.shape[:2]
     K = layout.n_magnets
     check_unknowns(layout, unknowns)
-    cold = matching_cold_start(layout.single(0), unknowns, cold)
+    cold = checked_cold_start(layout, unknowns, cold)
     n_cand = _n_candidates(K) if n_candidates is None else int(n_candidates)
     n_combos = _n_combos(K) if n_combos is None else int(n_combos)
     w, _ = whiten(layout.noise, field, valid)
@@ -604,13 +630,8 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
         for k in range(K):
             others = [j for j in range(K) if j != k]
             sub = layout.replace(magnets=tuple(layout.magnets[j] for j in others))
-            own = predict_joint(
-                layout.replace(magnets=(layout.magnets[k],)),
-                cur.position[:, k : k + 1],
-                cur.axis[:, k : k + 1],
-                cur.moment[:, k : k + 1],
-            )
-            s2 = cold_joint(sub, fb - own, vb, replace(unknowns, fit_moment=False), cold, reseed=1, wide=False, **lm)
+            rest = _without_anchor(layout, k, cur, fb, vb)
+            s2 = cold_joint(sub, rest, vb, replace(unknowns, fit_moment=False), cold, reseed=1, wide=False, **lm)
             p, a = cur.position.copy(), cur.axis.copy()
             p[:, others], a[:, others] = s2.position, s2.axis
             bg = cur.background if unknowns.fit_background else None
@@ -624,6 +645,29 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
     pos_in_bad[bad] = np.arange(bad.size)
     merged = JointSolution.concatenate([best, cur])
     return merged.take(np.where(pos_in_bad >= 0, len(best) + pos_in_bad, idx))
+
+
+def _without_anchor(layout, k, cur: JointSolution, field, valid):
+    """``field`` (F, S, 3) T with everything magnet ``k`` of ``cur`` could explain near its fitted pose
+    taken out: the weighted projection onto its 6 field columns (position and moment vector) removed.
+
+    Subtracting the fitted field alone leaves the fit's own error, and a strong magnet's error
+    outweighs a weak magnet's whole field: the cold start on that rest would again place magnets
+    beside the strong one. Projecting out its linearized neighbourhood removes that error too.
+    """
+    F = field.shape[0]
+    w, bw = whiten(layout.noise, field, valid)
+    lay1 = layout.replace(magnets=(layout.magnets[k],))
+    sl = slice(k, k + 1)
+    _, jac = predict_joint_and_jacobian(
+        lay1, cur.position[:, sl], cur.axis[:, sl], cur.moment[:, sl], None, Unknowns(fit_moment=True)
+    )
+    A = jac.reshape(F, -1, 6) * w[:, :, None]
+    with np.errstate(all="ignore"):
+        Q = np.linalg.qr(A)[0]  # (F, M, 6) orthonormal columns
+        rest = bw - np.matmul(Q, np.matmul(bw[:, None, :], Q).transpose(0, 2, 1))[..., 0]
+    rest = np.where(np.isfinite(rest), rest, bw)  # a degenerate anchor: leave the frame as it is
+    return (rest / np.where(w > 0, w, 1.0)).reshape(field.shape)
 
 
 def solve_joint(
@@ -649,7 +693,7 @@ def solve_joint(
     field = np.asarray(field, float)
     if field.ndim != 3 or field.shape[1:] != (layout.n_sensors, 3):
         raise InputError(f"Input field must have shape (F, {layout.n_sensors}, 3); instead received {field.shape!r}.")
-    cold = matching_cold_start(layout.single(0), unknowns, cold_start)
+    cold = checked_cold_start(layout, unknowns, cold_start)
     parts = []
     F = field.shape[0]
     for a in range(0, F, chunk):

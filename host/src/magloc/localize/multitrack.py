@@ -24,10 +24,10 @@ from scipy.optimize import linear_sum_assignment
 from magloc.errors import InputError
 from magloc.localize.acceptance import visible_distance
 from magloc.localize.coldstart import ColdStart
-from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, cold_joint, joint_lm
+from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, checked_cold_start, cold_joint, joint_lm
 from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
 from magloc.localize.pose import Unknowns
-from magloc.localize.solver import matching_cold_start, warm_options, warm_or_cold
+from magloc.localize.solver import warm_options, warm_or_cold
 
 __all__ = ["MultiTracker", "TrackStats", "track"]
 
@@ -94,7 +94,7 @@ class MultiTracker:
         self.layout = layout
         self.unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
         self._n = check_unknowns(layout, self.unknowns)
-        self.cold = matching_cold_start(layout.single(0), self.unknowns, cold_start)
+        self.cold = checked_cold_start(layout, self.unknowns, cold_start)
         self._visible = visible_distance(layout)
         self._noise = float(np.median(layout.noise))
         self.motion = motion
