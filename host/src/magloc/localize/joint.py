@@ -586,14 +586,16 @@ def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
 
 
 def _n_combos(K: int) -> int:
-    """Sets of grid candidates refined jointly: a wrong minimum of K = 3 often comes from the right
-    set ranked 5th to 8th by the linear residual (the grid is coarse), so K = 3 refines 8."""
-    return {2: 3, 3: 8}.get(K, 8)
+    """Sets of grid candidates refined jointly. For K = 3 a wrong minimum came from the right set ranked
+    below the refined ones by the linear residual (benchmarks/multi.py, seed 13: 8 sets from 12
+    candidates left 8 wrong minima in 10,000 frames; 16 from 16 on the finer grid, with the anchored
+    reseed, none posed)."""
+    return {2: 3, 3: 16}.get(K, 16)
 
 
 def _n_candidates(K: int) -> int:
-    """Grid candidates combined by :func:`_combo_starts` (C(N, K) sets: 120 for K = 2, 220 for K = 3)."""
-    return {1: 1, 2: 16, 3: 12}.get(K, 8)
+    """Grid candidates combined by :func:`_combo_starts` (C(N, K) sets: 120 for K = 2, 560 for K = 3)."""
+    return {1: 1, 2: 16, 3: 16}.get(K, 8)
 
 
 def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
