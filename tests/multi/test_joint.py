@@ -208,3 +208,33 @@ def test_single_frame_path_agrees_with_the_batch_for_finite_magnets(monkeypatch)
         np.testing.assert_allclose(one.covariance[0], batch.covariance[f], rtol=1e-4, atol=1e-16)
         assert np.linalg.norm(one.position[0] - pos[f], axis=-1).max() < 0.003
     assert len(calls) == 2  # each one-frame fit went through the fast path, the batch did not
+
+
+def test_anchor_projection_takes_out_the_kept_magnets_fit_error():
+    """The K ≥ 3 reseed finds the other magnets in the field with the kept magnet's neighbourhood
+    projected out. For a kept magnet whose fit is 1 mm and 3° off, that projection leaves nothing of
+    the kept magnet's field above the noise, while subtracting the fitted field leaves an error far
+    above it; the other magnets' field keeps most of its size."""
+    from dataclasses import replace
+
+    from magloc.localize.joint import _without_anchor
+    from magloc.localize.pose import exp_axis
+
+    lay = layout_k(3)
+    pos = np.array([[[0.0, -0.03, 0.022], [0.03, 0.04, 0.055], [-0.03, 0.04, 0.058]]])
+    ax = np.array([[[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]])
+    mom = np.full((1, 3), M)
+    b = predict_joint(lay, pos, ax, mom)
+    fit = solve_joint(lay, b, acceptance=False)  # a JointSolution to hold the kept magnet's (wrong) fit
+    off_p, off_a = pos.copy(), ax.copy()
+    off_p[0, 0] += [0.001, 0.0, 0.0]
+    off_a[0, 0] = exp_axis(ax[0, 0], np.radians([3.0, 0.0]))
+    kept = replace(fit, position=off_p, axis=off_a, moment=mom)
+    weak = predict_joint(lay.replace(magnets=lay.magnets[1:]), pos[:, 1:], ax[:, 1:], mom[:, 1:])
+    subtracted = b - predict_joint(lay.replace(magnets=lay.magnets[:1]), off_p[:, :1], off_a[:, :1], mom[:, :1])
+    projected = _without_anchor(lay, 0, kept, b, None)
+    weak_left = _without_anchor(lay, 0, kept, weak, None)  # the projection is linear in the field
+    rms = lambda x: np.sqrt(np.mean(x**2)) / NOISE  # noqa: E731  (noise units)
+    assert rms(subtracted - weak) > 5.0  # the kept magnet's fit error, linear in its offset
+    assert rms(projected - weak_left) < 0.5  # what the projection leaves of it is second order
+    assert rms(weak_left) > 0.7 * rms(weak)
