@@ -6,6 +6,7 @@ Every figure is printed beside its goal (issue 13), measured in this one run. Si
     .venv/bin/python benchmarks/multi.py                 # default sizes (several minutes on 2 cores)
     .venv/bin/python benchmarks/multi.py --frames 10000  # the issue's 10,000 cold-start frames per K
     .venv/bin/python benchmarks/multi.py --quick         # a smoke run
+    .venv/bin/python benchmarks/multi.py --only cold3 --frames 10000 --seed 14   # one section, another seed
 
 Sections: (1) K = 2, 3 cold starts, magnets 20–60 mm up and ≥ 40 mm apart: RMS error per magnet
 against the joint CRLB, gross errors; (2) tracking on paths that do not cross: identity swaps;
@@ -38,6 +39,7 @@ from magloc.sim.paths import circle, line
 NOISE = 0.2e-6
 M = moment_from_cylinder(1.3, 2e-3, 2e-3)
 RATE = 50.0  # Hz
+SECTIONS = ("cold2", "cold3", "identity", "crossing", "filter", "cost")
 
 
 def layout_k(K: int) -> Layout:
@@ -127,7 +129,7 @@ def cold_section(K, F, rng):
     ref_err, ref_ang = errors(ref.position, ref.axis, pos, ax)
     ref_gross = int(np.count_nonzero(~((ref_err <= 0.010) & (ref_ang <= 20)).all(axis=1)))
     gross = int(np.count_nonzero(is_gross & posed))
-    mc = np.random.default_rng([K, F])  # its own stream: the later sections' draws stay as they were
+    mc = np.random.default_rng(rng.integers(2**63))  # the Monte Carlo's own stream
     print(f"\nK = {K}: {F} cold-start frames ({F / dt:.1f} frames/s on this machine, {dt:.0f} s)")
     print(f"  frames reported as poses: {int(np.count_nonzero(posed))} of {F}; the rest are flagged (see below)")
     keep = posed & ~is_gross
@@ -340,17 +342,31 @@ def main(argv=None):
     ap.add_argument("--angular", type=float, default=0.3, help="filter axis process noise, rad/s^2/sqrt(Hz)")
     ap.add_argument("--quick", action="store_true", help="small sizes (a smoke run)")
     ap.add_argument("--seed", type=int, default=13)
+    ap.add_argument(
+        "--only",
+        default=",".join(SECTIONS),
+        help=f"comma-separated sections to run, of {', '.join(SECTIONS)} (default all); each draws from its "
+        "own random stream, so a section's data do not depend on which others run",
+    )
     args = ap.parse_args(argv)
+    only = [x.strip() for x in args.only.split(",") if x.strip()]
+    unknown = sorted(set(only) - set(SECTIONS))
+    if unknown:
+        ap.error(f"--only: unknown section(s) {', '.join(unknown)}; choose from {', '.join(SECTIONS)}")
     if args.quick:
         args.frames, args.track_frames = 100, 300
-    rng = np.random.default_rng(args.seed)
     print(f"layout 4x5 grid, 30 mm pitch; moment {M:.4e} A m^2 each; noise {NOISE * 1e6:g} uT; seed {args.seed}")
-    for K in (2, 3):
-        cold_section(K, args.frames, rng)
-    identity_section(rng, args.track_frames)
-    crossing_section(rng, min(args.track_frames, 500))
-    filter_section(rng, args.track_frames, args.accel, args.angular)
-    cost_section(rng, args.track_frames)
+    runs = {
+        "cold2": lambda rng: cold_section(2, args.frames, rng),
+        "cold3": lambda rng: cold_section(3, args.frames, rng),
+        "identity": lambda rng: identity_section(rng, args.track_frames),
+        "crossing": lambda rng: crossing_section(rng, min(args.track_frames, 500)),
+        "filter": lambda rng: filter_section(rng, args.track_frames, args.accel, args.angular),
+        "cost": lambda rng: cost_section(rng, args.track_frames),
+    }
+    for i, name in enumerate(SECTIONS):
+        if name in only:
+            runs[name](np.random.default_rng([args.seed, i]))
 
 
 if __name__ == "__main__":
