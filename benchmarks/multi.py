@@ -221,10 +221,15 @@ def crossing_section(rng, n):
         tr = MultiTracker(lay, dt=1 / RATE, motion=motion, model=MotionModel(accel=0.05, angular=0.5))
         sols = [tr.update(b[f], t=a.t[f]) for f in range(n)]
         est = np.array([s.position[0] for s in sols])
-        no_pose = sum(int(s.status[0] <= 0) for s in sols)
+        posed = np.array([s.status[0] > 0 for s in sols])
+        close = posed & (np.linalg.norm(pos[:, 0] - pos[:, 1], axis=-1) < 0.010)
+        err, _ = errors(est, np.zeros_like(est), pos, np.zeros_like(pos))  # best match per frame
+        near = f"{np.sqrt(np.mean(err[close] ** 2)) * 1e3:.2f} mm" if close.any() else "-"
         print(
             f"  --motion {motion:4s}: identity swaps against the truth {truth_swaps(est, pos)} (frames with the "
-            f"magnets >= 10 mm apart); frames without a pose {no_pose}; tracker: {tr.stats.summary()}"
+            f"magnets >= 10 mm apart); frames without a pose {int(np.count_nonzero(~posed))}; poses while the "
+            f"magnets are < 10 mm apart {int(np.count_nonzero(close))}, their RMS error (either label) "
+            f"{near}; tracker: {tr.stats.summary()}"
         )
 
 
