@@ -600,13 +600,22 @@ def _n_candidates(K: int) -> int:
 
 def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
     """For frames ``bad``: each magnet in turn re-found by the single-magnet cold start on the field
-    minus the other magnets' current fits, then a joint refit; kept where chi² drops."""
+    minus the other magnets' current fits, then a joint refit; kept where chi² drops. For K ≥ 3 then
+    each magnet in turn kept and the other K − 1 re-found together (:func:`_rest_fields`)."""
     K = layout.n_magnets
     lay1 = layout.single(0)
     one = _alone(unknowns)
     fb = np.nan_to_num(field[bad])
     vb = None if valid is None else valid[bad]
     cur = best.take(bad)
+
+    def refit(p, a, m):
+        bg = cur.background if unknowns.fit_background else None
+        trial = joint_lm(layout, field[bad], p, a, moment=m, background=bg, valid=vb, unknowns=unknowns, **lm)
+        better = np.isfinite(trial.chi2) & ~(trial.chi2 >= cur.chi2) & (trial.status != 0)
+        idx = np.where(better, len(cur) + np.arange(len(cur)), np.arange(len(cur)))
+        return JointSolution.concatenate([cur, trial]).take(idx)
+
     for k in range(K):
         others = [j for j in range(K) if j != k]
         rest = predict_joint(
@@ -622,31 +631,37 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
         if unknowns.fit_moment:
             m = cur.moment.copy()
             m[:, k] = s1.moment
-        bg = cur.background if unknowns.fit_background else None
-        trial = joint_lm(layout, field[bad], p, a, moment=m, background=bg, valid=vb, unknowns=unknowns, **lm)
-        better = np.isfinite(trial.chi2) & ~(trial.chi2 >= cur.chi2) & (trial.status != 0)
-        idx = np.where(better, len(cur) + np.arange(len(cur)), np.arange(len(cur)))
-        cur = JointSolution.concatenate([cur, trial]).take(idx)
+        cur = refit(p, a, m)
     if K >= 3:
         # two or more wrong at once: keep one magnet, find the other K-1 jointly in the rest of the field
         for k in range(K):
             others = [j for j in range(K) if j != k]
             sub = layout.replace(magnets=tuple(layout.magnets[j] for j in others))
-            rest = _without_anchor(layout, k, cur, fb, vb)
-            s2 = cold_joint(sub, rest, vb, replace(unknowns, fit_moment=False), cold, reseed=1, wide=False, **lm)
-            p, a = cur.position.copy(), cur.axis.copy()
-            p[:, others], a[:, others] = s2.position, s2.axis
-            bg = cur.background if unknowns.fit_background else None
-            m = cur.moment if unknowns.fit_moment else None
-            trial = joint_lm(layout, field[bad], p, a, moment=m, background=bg, valid=vb, unknowns=unknowns, **lm)
-            better = np.isfinite(trial.chi2) & ~(trial.chi2 >= cur.chi2) & (trial.status != 0)
-            idx = np.where(better, len(cur) + np.arange(len(cur)), np.arange(len(cur)))
-            cur = JointSolution.concatenate([cur, trial]).take(idx)
+            for rest in _rest_fields(layout, k, cur, fb, vb):
+                s2 = cold_joint(sub, rest, vb, replace(unknowns, fit_moment=False), cold, reseed=1, wide=False, **lm)
+                p, a = cur.position.copy(), cur.axis.copy()
+                p[:, others], a[:, others] = s2.position, s2.axis
+                cur = refit(p, a, cur.moment if unknowns.fit_moment else None)
     idx = np.arange(len(best))
     pos_in_bad = np.full(len(best), -1)
     pos_in_bad[bad] = np.arange(bad.size)
     merged = JointSolution.concatenate([best, cur])
     return merged.take(np.where(pos_in_bad >= 0, len(best) + pos_in_bad, idx))
+
+
+def _rest_fields(layout, k, cur: JointSolution, field, valid):
+    """The two fields (F, S, 3) T the other magnets are sought in when magnet ``k`` of ``cur`` is kept:
+    ``field`` minus its fitted field, and ``field`` with its neighbourhood projected out
+    (:func:`_without_anchor`). Neither alone is enough: on the benchmark's K = 3 frames (seed 13) each
+    found the global minimum of frames where the other stayed in a wrong one (3 and 4 of 10,000)."""
+    own = predict_joint(
+        layout.replace(magnets=(layout.magnets[k],)),
+        cur.position[:, k : k + 1],
+        cur.axis[:, k : k + 1],
+        cur.moment[:, k : k + 1],
+    )
+    yield field - own
+    yield _without_anchor(layout, k, cur, field, valid)
 
 
 def _without_anchor(layout, k, cur: JointSolution, field, valid):
