@@ -101,3 +101,16 @@ def test_joint_bad_combinations_are_refused_clearly(tmp_path, capsys, args, mess
     assert main(["crlb", "--layout", str(tmp_path / "l.toml"), *args]) == 1
     err = capsys.readouterr().err
     assert err.startswith("magloc: ") and message in err and "Traceback" not in err
+
+
+def test_two_magnets_at_one_point_are_not_determined():
+    """Two dipoles at one point add up to one moment vector: the information matrix is singular, and
+    the bound says so (infinite), as the single-magnet crlb does, rather than a pseudo-inverse's finite numbers."""
+    lay = Layout.grid(4, 5, 0.03, noise=0.2e-6, magnets=(MagnetSpec(6.5e-3), MagnetSpec(6.5e-3)))
+    pos = np.array([[0.0, 0.0, 0.04], [0.0, 0.0, 0.04]])
+    axis = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
+    pr, ar, _ = joint_bound(lay, pos, axis)
+    assert np.isinf(pr).all() and np.isinf(ar).all()
+    apart = pos + [[0.0, -0.03, 0.0], [0.0, 0.03, 0.0]]
+    pr, ar, _ = joint_bound(lay, apart, axis)
+    assert np.isfinite(pr).all() and (pr < 1e-3).all()

@@ -197,6 +197,9 @@ def joint_bound(
     b = block_size(unk)
     with np.errstate(all="ignore"):
         cov = np.linalg.pinv(info, hermitian=True)
+        # singular (two magnets at one point, say): some parameter is not determined at all, as in crlb
+        singular = np.linalg.matrix_rank(info, hermitian=True) < info.shape[-1]
+        cov[singular] = np.inf
         pr, ar, inf = (np.empty((F, K)) for _ in range(3))
         for k in range(K):
             sl = slice(b * k, b * k + b)
