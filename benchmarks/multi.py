@@ -223,7 +223,7 @@ def crossing_section(rng, n):
         est = np.array([s.position[0] for s in sols])
         posed = np.array([s.status[0] > 0 for s in sols])
         close = posed & (np.linalg.norm(pos[:, 0] - pos[:, 1], axis=-1) < 0.010)
-        err, _ = errors(est, np.zeros_like(est), pos, np.zeros_like(pos))  # best match per frame
+        err = np.linalg.norm(est[np.arange(len(est))[:, None], match(est, pos)] - pos, axis=-1)  # best match
         near = f"{np.sqrt(np.mean(err[close] ** 2)) * 1e3:.2f} mm" if close.any() else "-"
         print(
             f"  --motion {motion:4s}: identity swaps against the truth {truth_swaps(est, pos)} (frames with the "

@@ -163,3 +163,40 @@ def test_filter_relinearizes_only_when_the_step_is_nonlinear():
     f.update(b)
     assert f.last_iterations > 1
     np.testing.assert_allclose(f.p, true_p, atol=1e-3)
+
+
+def _crossing(rng):
+    """Two magnets crossing at one height (the benchmark's crossing, its middle 140 frames at 50 Hz:
+    25 mm apart at both ends, on top of each other in the middle)."""
+    lay = two_magnets()
+    a = line([-0.045, -0.040, 0.035], [0.045, 0.040, 0.035], 500)
+    b = line([0.045, -0.040, 0.035], [-0.045, 0.040, 0.035], 500, axis=(1.0, 0.0, 0.0))
+    sl = slice(180, 320)
+    pos = np.stack([a.position[sl], b.position[sl]], 1)
+    ax = np.stack([a.axis[sl], b.axis[sl]], 1)
+    field = predict_joint(lay, pos, ax, np.full((len(pos), 2), M)) + rng.normal(size=(len(pos), 20, 3)) * NOISE
+    return lay, pos, field, a.t[sl]
+
+
+def test_crossing_frame_by_frame_flags_what_it_cannot_separate_and_the_filter_keeps_labels():
+    lay, pos, field, t = _crossing(np.random.default_rng(5))  # a noise draw where poses were 30 mm off
+    gap = np.linalg.norm(pos[:, 0] - pos[:, 1], axis=-1)
+    out = {}
+    for motion in ("none", "cv"):
+        tr = MultiTracker(lay, motion=motion, model=MotionModel(accel=0.05, angular=0.5), dt=0.02)
+        sols = [tr.update(field[f], t=t[f]) for f in range(len(t))]
+        est = np.array([s.position[0] for s in sols])
+        posed = np.array([s.status[0] > 0 for s in sols])
+        err_same = np.linalg.norm(est - pos, axis=-1).max(axis=1)
+        err_swap = np.linalg.norm(est[:, ::-1] - pos, axis=-1).max(axis=1)
+        out[motion] = posed, err_same, err_swap
+    posed, same, swap = out["none"]
+    # frame by frame: while the magnets overlap some frames get no pose, and no pose is a wrong answer
+    assert not posed[gap < 0.005].all()
+    assert (np.minimum(same, swap)[posed] < 0.010).all()
+    posed, same, swap = out["cv"]
+    # the filter: a pose every frame, each label on its own magnet before and after the crossing
+    assert posed.all()
+    apart = gap >= 0.010
+    assert (same[apart] < 0.005).all() or (swap[apart] < 0.005).all()
+    assert np.sqrt(np.mean(np.minimum(same, swap)[gap < 0.010] ** 2)) < 0.003

@@ -5,7 +5,9 @@ prediction with ``motion='cv'``), fits the frame warm from there with the joint 
 the K-magnet cold start when the warm fit does not converge or its ``chi2/dof`` exceeds
 ``lost_factor · max(1, typical)`` (as :class:`magloc.localize.solver.Tracker`). The magnets of a fit
 are then matched to the predicted positions by minimum total distance
-(:func:`scipy.optimize.linear_sum_assignment`), so a label follows its magnet. Counted in
+(:func:`scipy.optimize.linear_sum_assignment`), so a label follows its magnet. When the cold start
+fails that test too, the frame gets status ``BAD_FIT`` and no pose: the fit is a wrong minimum (two
+magnets on top of each other, say), not a pose to report. Counted in
 :class:`TrackStats`: ``reacquisitions`` (cold starts after the track was lost) and ``swaps`` (frames
 where the match reordered the fit's magnets, i.e. labels that would otherwise have changed hands).
 
@@ -16,13 +18,13 @@ and its covariance the filter's posterior; a frame whose filtered residual fails
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from magloc.errors import InputError
-from magloc.localize.acceptance import visible_distance
+from magloc.localize.acceptance import BAD_FIT, visible_distance
 from magloc.localize.coldstart import ColdStart
 from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, checked_cold_start, cold_joint, joint_lm
 from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
@@ -170,6 +172,12 @@ class MultiTracker:
         sol = accept_joint(
             self._assign(self._fit(fr, vf, predicted), predicted), self.layout, fr, vf, visible=self._visible
         )
+        typical = self._typical
+        if sol.status[0] > 0 and typical is not None and not self._gate(sol.chi2[0], sol.dof[0]):
+            # neither the warm fit nor the cold start explains the frame nearly as well as the track's
+            # frames were: a pose here is a wrong minimum (two magnets on top of each other leave one
+            # fitted magnet 30 mm off, at 3-5x the track's chi2/dof), so the frame gets no pose
+            sol = replace(sol, status=np.array([BAD_FIT]))
         if sol.status[0] > 0:
             self._remember(sol)
             if filt is not None:
@@ -177,6 +185,7 @@ class MultiTracker:
                 filt.start(sol.position[0], sol.axis[0], sol.covariance[0, :n, :n])
         else:
             self.reset()
+            self._typical = typical  # the track is lost, not the data's misfit scale the gate measures
         return sol
 
     def _remember(self, sol):
