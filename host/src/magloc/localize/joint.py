@@ -60,7 +60,7 @@ __all__ = [
     "solve_joint",
 ]
 
-JOINT_SPACING = 0.25  # x-y grid step over height (and level ratio − 1) of the K-magnet search (one magnet: 0.5)
+JOINT_SPACING = 0.25  # x-y grid step over height (and level ratio − 1) of the K ≥ 3 search (ColdStart's: 0.5)
 ILL_CONDITIONED = -7  # -4..-6 are magloc.localize.acceptance's (must not collide)
 JOINT_MESSAGES = dict(TERMINATION_MESSAGES)
 JOINT_MESSAGES[ILL_CONDITIONED] = "Magnets too close to separate: the joint covariance is ill-conditioned."
@@ -295,13 +295,14 @@ def _joint_single(layout, field, position, axis, o: FitOptions, max_inflation) -
 def joint_cold_start(layout: Layout, **options) -> ColdStart:
     """The grid search the K-magnet cold start draws its candidates from (:class:`ColdStart` keywords).
 
-    For K > 1 the grid is twice as fine as the single-magnet one (:data:`JOINT_SPACING`). Why: the
+    For K ≥ 3 the grid is twice as fine as the single-magnet one (:data:`JOINT_SPACING`). Why: the
     candidate sets are ranked by their linear residual, and on the coarse grid a strong, near magnet's
     discretization error outweighs a weak, far magnet's whole field, so the right set ranked too low.
-    The search costs about 3× as much there (17,600 grid points instead of 6,100 on the 4×5 board),
-    small beside the joint refits.
+    The search there costs about 3× as much (17,600 grid points instead of 6,100 on the 4×5 board).
+    K = 2 keeps the coarse grid: its cold start found the global minimum of 10,000 of 10,000 frames
+    on either grid (benchmarks/multi.py), and the fine one cost it 1.2×.
     """
-    if layout.n_magnets > 1:
+    if layout.n_magnets >= 3:
         options.setdefault("spacing", JOINT_SPACING)
     return ColdStart(layout.single(0), **options)
 
