@@ -101,12 +101,15 @@ def match(est, pos):
     return perms[np.argmin(np.nan_to_num(cost, nan=np.inf), axis=1)]
 
 
-def errors(est_p, est_a, pos, ax):
-    """(F, K) position error (m) and axis error (deg) of the best-matching labels per frame."""
+def errors(est_p, est_a, pos, ax=None):
+    """(F, K) position error (m) and axis error (deg; None without ``ax``) of the best-matching labels
+    per frame."""
     F, K = pos.shape[:2]
     perm = match(est_p, pos)
     rows = np.arange(F)[:, None]
     err = np.linalg.norm(est_p[rows, perm] - pos, axis=-1)
+    if ax is None:
+        return err, None
     ang = np.degrees(angle_error(est_a[rows, perm].reshape(-1, 3), ax.reshape(-1, 3))).reshape(F, K)
     return err, ang
 
@@ -185,9 +188,10 @@ def truth_swaps(est, pos, apart=0.010):
 
 
 def run_tracker(lay, b, t, **kw):
+    """Track ``b`` frame by frame: positions (F, K, 3), which frames got a pose (F,), the run's counts."""
     tr = MultiTracker(lay, dt=1 / RATE, **kw)
-    est = np.array([tr.update(b[f], t=t[f]).position[0] for f in range(len(b))])
-    return est, tr.stats
+    sols = [tr.update(b[f], t=t[f]) for f in range(len(b))]
+    return np.array([s.position[0] for s in sols]), np.array([s.status[0] > 0 for s in sols]), tr.stats
 
 
 def identity_section(rng, n):
@@ -205,7 +209,7 @@ def identity_section(rng, n):
         pos = np.stack([p.position for p in ps], 1)
         ax = np.stack([p.axis for p in ps], 1)
         b = measure(lay, pos, ax, rng)
-        est, st = run_tracker(lay, b, ps[0].t)
+        est, _, st = run_tracker(lay, b, ps[0].t)
         print(f"  K = {K}: identity swaps against the truth {truth_swaps(est, pos)} (goal 0); tracker: {st.summary()}")
 
 
@@ -218,18 +222,15 @@ def crossing_section(rng, n):
     ax = np.stack([a.axis, b_.axis], 1)
     b = measure(lay, pos, ax, rng)
     for motion in ("none", "cv"):
-        tr = MultiTracker(lay, dt=1 / RATE, motion=motion, model=MotionModel(accel=0.05, angular=0.5))
-        sols = [tr.update(b[f], t=a.t[f]) for f in range(n)]
-        est = np.array([s.position[0] for s in sols])
-        posed = np.array([s.status[0] > 0 for s in sols])
+        est, posed, st = run_tracker(lay, b, a.t, motion=motion, model=MotionModel(accel=0.05, angular=0.5))
         close = posed & (np.linalg.norm(pos[:, 0] - pos[:, 1], axis=-1) < 0.010)
-        err = np.linalg.norm(est[np.arange(len(est))[:, None], match(est, pos)] - pos, axis=-1)  # best match
+        err, _ = errors(est, None, pos)  # either label
         near = f"{np.sqrt(np.mean(err[close] ** 2)) * 1e3:.2f} mm" if close.any() else "-"
         print(
             f"  --motion {motion:4s}: identity swaps against the truth {truth_swaps(est, pos)} (frames with the "
             f"magnets >= 10 mm apart); frames without a pose {int(np.count_nonzero(~posed))}; poses while the "
             f"magnets are < 10 mm apart {int(np.count_nonzero(close))}, their RMS error (either label) "
-            f"{near}; tracker: {tr.stats.summary()}"
+            f"{near}; tracker: {st.summary()}"
         )
 
 
@@ -278,7 +279,7 @@ def filter_section(rng, n, accel, angular):
         pcrb = np.sqrt(np.mean(pcrb[sl, 0] ** 2))
         res = {}
         for motion in ("none", "cv"):
-            est, _ = run_tracker(lay, b, t, motion=motion, model=model)
+            est, _, _ = run_tracker(lay, b, t, motion=motion, model=model)
             res[motion] = np.sqrt(np.mean(np.sum((est[:, 0] - pos) ** 2, axis=1)[sl]))
         print(f"  {name}:")
         print(

@@ -217,7 +217,7 @@ def test_anchor_projection_takes_out_the_kept_magnets_fit_error():
     above it; the other magnets' field keeps most of its size."""
     from dataclasses import replace
 
-    from magloc.localize.joint import _without_anchor
+    from magloc.localize.joint import _rest_fields
     from magloc.localize.pose import exp_axis
 
     lay = layout_k(3)
@@ -232,9 +232,10 @@ def test_anchor_projection_takes_out_the_kept_magnets_fit_error():
     kept = replace(fit, position=off_p, axis=off_a, moment=mom)
     weak = predict_joint(lay.replace(magnets=lay.magnets[1:]), pos[:, 1:], ax[:, 1:], mom[:, 1:])
     subtracted = b - predict_joint(lay.replace(magnets=lay.magnets[:1]), off_p[:, :1], off_a[:, :1], mom[:, :1])
-    projected = _without_anchor(lay, 0, kept, b, None)
-    weak_left = _without_anchor(lay, 0, kept, weak, None)  # the projection is linear in the field
+    subtracted_too, projected = _rest_fields(lay, 0, kept, b, None)
+    weak_left = list(_rest_fields(lay, 0, kept, weak, None))[1]  # the projection is linear in the field
     rms = lambda x: np.sqrt(np.mean(x**2)) / NOISE  # noqa: E731  (noise units)
+    np.testing.assert_allclose(subtracted_too, subtracted, rtol=1e-12, atol=1e-18)  # the other rest
     assert rms(subtracted - weak) > 5.0  # the kept magnet's fit error, linear in its offset
     assert rms(projected - weak_left) < 0.5  # what the projection leaves of it is second order
     assert rms(weak_left) > 0.7 * rms(weak)

@@ -589,8 +589,8 @@ def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
 def _n_combos(K: int) -> int:
     """Sets of grid candidates refined jointly. For K = 3 a wrong minimum came from the right set ranked
     below the refined ones by the linear residual (benchmarks/multi.py, seed 13: 8 sets from 12
-    candidates left 8 wrong minima in 10,000 frames; 16 from 16 on the finer grid, with the anchored
-    reseed, none posed)."""
+    candidates left 8 wrong minima in 10,000 frames; 16 from 16 on the finer grid, with the reseed of
+    :func:`_rest_fields`, left none with a pose and 2 flagged)."""
     return {2: 3, 3: 16}.get(K, 16)
 
 
@@ -655,19 +655,23 @@ def _rest_fields(layout, k, cur: JointSolution, field, valid):
     ``field`` minus its fitted field, and ``field`` with its neighbourhood projected out
     (:func:`_without_anchor`). Neither alone is enough: on the benchmark's K = 3 frames (seed 13) each
     found the global minimum of frames where the other stayed in a wrong one (3 and 4 of 10,000)."""
-    own = predict_joint(
+    sl = slice(k, k + 1)
+    own, jac = predict_joint_and_jacobian(
         layout.replace(magnets=(layout.magnets[k],)),
-        cur.position[:, k : k + 1],
-        cur.axis[:, k : k + 1],
-        cur.moment[:, k : k + 1],
+        cur.position[:, sl],
+        cur.axis[:, sl],
+        cur.moment[:, sl],
+        None,
+        Unknowns(fit_moment=True),
     )
     yield field - own
-    yield _without_anchor(layout, k, cur, field, valid)
+    yield _without_anchor(layout, jac, field, valid)
 
 
-def _without_anchor(layout, k, cur: JointSolution, field, valid):
-    """``field`` (F, S, 3) T with everything magnet ``k`` of ``cur`` could explain near its fitted pose
-    taken out: the weighted projection onto its 6 field columns (position and moment vector) removed.
+def _without_anchor(layout, jac, field, valid):
+    """``field`` (F, S, 3) T with everything the kept magnet could explain near its fitted pose taken
+    out: the weighted projection onto its 6 field columns ``jac`` (F, S, 3, 6: position, axis and
+    moment) removed.
 
     Subtracting the fitted field alone leaves the fit's own error, and a strong magnet's error
     outweighs a weak magnet's whole field: the cold start on that rest would again place magnets
@@ -675,11 +679,6 @@ def _without_anchor(layout, k, cur: JointSolution, field, valid):
     """
     F = field.shape[0]
     w, bw = whiten(layout.noise, field, valid)
-    lay1 = layout.replace(magnets=(layout.magnets[k],))
-    sl = slice(k, k + 1)
-    _, jac = predict_joint_and_jacobian(
-        lay1, cur.position[:, sl], cur.axis[:, sl], cur.moment[:, sl], None, Unknowns(fit_moment=True)
-    )
     A = jac.reshape(F, -1, 6) * w[:, :, None]
     with np.errstate(all="ignore"):
         Q = np.linalg.qr(A)[0]  # (F, M, 6) orthonormal columns
