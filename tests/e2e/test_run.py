@@ -173,7 +173,10 @@ def test_slow_solver_skips_cycles_but_recording_is_complete(vboard, layout_file,
         n += sum(len(b) for b in al.push(dec.feed(chunk)))
     assert n == c["alignment"]["cycles"]
     assert al.counters["gap_cycles"] == c["alignment"]["gap_cycles"] == 0
-    assert sum(dec.rejections.values()) == 0
+    # the recording holds the bytes the live decoder saw: the same drops (a port opened mid-frame gives
+    # one partial first frame, a COBS rejection, in both), and nothing else
+    assert dec.rejections == c["rejections"]
+    assert sum(dec.rejections.values()) <= 1
 
 
 def test_layout_that_does_not_match_the_board(vboard, layout_file, tmp_path, capsys):
