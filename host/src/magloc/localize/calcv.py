@@ -16,8 +16,9 @@ import numpy as np
 
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
-from magloc.localize.calfit import Known, Plan, fit_terms, initial_frame, normalize_terms, transfer
+from magloc.localize.calfit import Known, Plan, fit_terms, normalize_terms, transfer
 from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty, settle_roll
+from magloc.localize.calstart import initial_frame
 from magloc.localize.pose import predict
 
 __all__ = ["CVRow", "cross_validate", "ladder", "merged_start"]

@@ -29,8 +29,9 @@ import numpy as np
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
 from magloc.localize.calnormal import Normal
+from magloc.localize.calstart import initial_frame, initial_offsets
 from magloc.localize.fields import magnet_jacobian
-from magloc.localize.frames import ToolFrame, kabsch, mean_direction, rotvec_matrix
+from magloc.localize.frames import ToolFrame, rotvec_matrix
 from magloc.localize.lm import Damping
 from magloc.localize.model import to_sensor_frame
 
@@ -299,77 +300,6 @@ class Problem:
 
 
 # ----------------------------------------------------------------------------------------------
-# starting values
-
-
-def initial_frame(layout, raw, valid, known, terms, log=None) -> ToolFrame:
-    """Registration and tool offset from the data: poses fitted in the array frame, then Kabsch.
-
-    Each frame is localized with the nominal layout (and a uniform background); the rotation maps the
-    fitted to the tracked axes and (centred) positions, then ``q − R c = t + L a`` is solved for the
-    translation and the along-axis offset. Frames whose fit disagrees by more than 3× the median
-    are dropped and the estimate repeated.
-    """
-    from magloc.localize.coldstart import ColdStart
-    from magloc.localize.solver import solve
-
-    if "registration" not in terms and "tool" not in terms:
-        return ToolFrame(reference_axis=mean_direction(known.axis))
-    # no acceptance test: an uncalibrated set-up's χ² is far above its noise, yet its poses are the start
-    sol = solve(
-        layout,
-        raw,
-        valid=valid,
-        fit_background=True,
-        cold_start=ColdStart(layout, fit_background=True),
-        acceptance=False,
-    )
-    good = sol.converged & np.isfinite(sol.position).all(axis=1)
-    if good.sum() < 6:
-        raise LocalizationError(
-            f"Only {int(good.sum())} of {len(good)} frames could be localized with the nominal layout; cannot "
-            "estimate the registration. Check the layout, or start from a registration close to the truth."
-        )
-    c, u, q, a = sol.position[good], sol.axis[good], known.point[good], known.axis[good]
-    keep = np.ones(len(c), bool)
-    R, t, L = np.eye(3), np.zeros(3), 0.0
-    for _ in range(4):
-        if "registration" in terms:
-            p_ref = q - L * a
-            pc, qc = c[keep] - c[keep].mean(0), p_ref[keep] - p_ref[keep].mean(0)
-            scale = np.sqrt((pc**2).sum(1).mean()) + 1e-9
-            R = kabsch(np.vstack([pc / scale, u[keep]]), np.vstack([qc / scale, a[keep]]))
-        # q − R c = t + L a: least squares for t (3) and L (1)
-        M = np.concatenate([np.broadcast_to(np.eye(3), (keep.sum(), 3, 3)), a[keep][:, :, None]], axis=2)
-        y = q[keep] - c[keep] @ R.T
-        if "registration" in terms and "tool" in terms:
-            sol_tl = np.linalg.lstsq(M.reshape(-1, 4), y.ravel(), rcond=None)[0]
-            t, L = sol_tl[:3], float(sol_tl[3])
-        elif "registration" in terms:
-            t = y.mean(0)
-        else:
-            L = float(np.linalg.lstsq(a[keep].reshape(-1, 1), (y - 0).ravel(), rcond=None)[0][0])
-        err = np.linalg.norm(q - (c @ R.T + t + L * a), axis=1)
-        keep = err <= 3 * np.median(err) + 1e-6
-    if log:
-        ang = np.degrees(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
-        log(
-            f"start: registration {ang:.2f}° and ({', '.join(f'{v * 1e3:.1f}' for v in t)}) mm, tool {L * 1e3:.2f} mm "
-            f"ahead, from {int(keep.sum())} of {len(good)} frames (median misfit {np.median(err) * 1e3:.2f} mm)"
-        )
-    return ToolFrame(rotation=R, translation=t, along=L, reference_axis=mean_direction(known.axis))
-
-
-def _initial_offsets(layout, raw, valid, known, base):
-    c, u = base.to_array(known.point, known.axis, known.quaternion)
-    from magloc.localize.pose import predict
-
-    B = predict(layout.positions, layout.rotations, c, u, np.full(len(c), layout.moment), magnet=layout.magnet)
-    d = np.where(valid[..., None], raw - B, np.nan)
-    return np.nan_to_num(np.nanmedian(d, axis=0))
-
-
-# ----------------------------------------------------------------------------------------------
 # the fit
 
 
@@ -427,7 +357,7 @@ def fit_terms(
     sigma : ndarray, shape (S, 3), optional
         Noise for the weights, T (default: the layout's).
     base : ToolFrame, optional
-        Starting registration and tool (default: :func:`initial_frame` from the data).
+        Starting registration and tool (default: :func:`magloc.localize.calstart.initial_frame` from the data).
     loss : str
         ``least_squares`` loss on the whitened residual (``soft_l1`` with scale 3σ; ``linear`` for none).
     covariance : bool
@@ -452,7 +382,7 @@ def fit_terms(
     x0 = np.zeros(plan.n)
     if "offset" in plan.blocks:
         a, b, _ = plan.blocks["offset"]
-        x0[a:b] = (_initial_offsets(layout, raw, valid, known, base) / sigma).ravel()
+        x0[a:b] = (initial_offsets(layout, raw, valid, known, base) / sigma).ravel()
     if x_start is not None:
         x0 = x_start
     r0 = prob.residual(np.zeros(plan.n))[: prob.w.size].reshape(prob.w.shape)  # no corrections at all

@@ -215,7 +215,7 @@ def fit_calibration(
         Refit with each sensor's noise estimated from the first fit's residual (honest weights and σ).
     start : (ToolFrame, ndarray), optional
         The base frame and parameter vector to start from (``--fit auto`` has them from the
-        cross-validation); default: :func:`magloc.localize.calfit.initial_frame` and offsets from the data.
+        cross-validation); default: :func:`magloc.localize.calstart.initial_frame` and offsets from the data.
 
     Raises
     ------
