@@ -197,6 +197,11 @@ class Layout:
         The ``[array]`` table with defaults filled in (see module docstring).
     source : str or None
         File the layout was read from (for messages).
+    model_error : float
+        Relative model error ε: how far, as a fraction of the magnet's field, the readings depart from
+        the model beyond the noise (gains, positions, the magnet's shape); the acceptance test allows
+        a component's variance ``σ² + (ε B)²`` (:mod:`magloc.localize.acceptance`). A calibration
+        measures it; default 0.
     """
 
     ids: np.ndarray
@@ -215,6 +220,7 @@ class Layout:
     array: dict = field(default_factory=lambda: _fill_array({}, "<default>"))
     source: str | None = None
     magnets: tuple | None = None
+    model_error: float = 0.0
 
     def __post_init__(self):
         ids = np.asarray(self.ids, dtype=int).reshape(-1)
@@ -235,6 +241,12 @@ class Layout:
             raise InputError(f"Input layout noise must be positive; instead received {noise.tolist()!r}.")
         if not (math.isfinite(self.moment) and self.moment > 0):
             raise InputError(f"Input layout moment must be a positive number; instead received {self.moment!r}.")
+        if not (math.isfinite(self.model_error) and 0 <= self.model_error < 1):
+            raise InputError(
+                f"Input layout model_error must be a fraction of the field in [0, 1); instead received "
+                f"{self.model_error!r}."
+            )
+        object.__setattr__(self, "model_error", float(self.model_error))
         object.__setattr__(self, "ids", _frozen(ids))
         object.__setattr__(self, "positions", _frozen(pos))
         object.__setattr__(self, "noise", _frozen(noise))

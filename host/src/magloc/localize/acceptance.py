@@ -11,8 +11,15 @@ converged only if, in addition,
 2. **the pose lies in the volume the layout can see**: within :func:`visible_distance` of the
    nearest sensor, where the magnet's on-axis field is still :data:`VISIBLE_SNR` times the noise
    (:data:`OUTSIDE`);
-3. **χ²/dof is plausible**: at most :data:`MAX_REDUCED_CHI2` (residuals 5× the stated noise:
-   not a single dipole, a wrong noise figure, or a fit gone wrong; :data:`BAD_FIT`).
+3. **χ²/dof is plausible**: at most :data:`MAX_REDUCED_CHI2` (residuals 5× what is expected: not a
+   single dipole, a wrong layout, or a fit gone wrong; :data:`BAD_FIT`). What is expected is the stated
+   noise plus the *model error the data show*: real sensors and magnets depart from any model by a
+   fraction of the field (gains, positions, the magnet's shape), so near the array, where the field
+   is hundreds of times the noise, a correct fit leaves residuals far above the noise. Each
+   component's variance is ``σ² + (ε B̂)²``, ``B̂`` the fitted magnet's field there and ``ε`` the
+   relative model error (:func:`typical_model_error`): the layout's (a calibration's estimate), or measured
+   from the frames at hand (a batch; the tracker's recent frames), whichever is larger, and at most
+   :data:`MAX_MODEL_ERROR`. Without it the frames with the most signal were the ones refused.
 
 :func:`classify` is applied to a finished :class:`~magloc.localize.solver.Solution`, so batch fits,
 the tracker and the live pipeline share it, whatever the solver's inner steps.
@@ -29,9 +36,12 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.localize.coldstart import reach
+from magloc.localize.model import to_sensor_frame
+from magloc.localize.pose import Unknowns, predict
 
 __all__ = [
     "BAD_FIT",
+    "MAX_MODEL_ERROR",
     "MAX_REDUCED_CHI2",
     "MIN_SIGNAL_CHI2",
     "NO_MAGNET",
@@ -39,7 +49,11 @@ __all__ = [
     "VISIBLE_SNR",
     "accept",
     "check_layout",
+    "assess",
     "classify",
+    "frame_misfit",
+    "misfit_slope",
+    "typical_model_error",
     "visible_distance",
 ]
 
@@ -52,6 +66,9 @@ BAD_FIT = -6
 MIN_SIGNAL_CHI2 = 100.0
 VISIBLE_SNR = 3.0
 MAX_REDUCED_CHI2 = 25.0
+#: The largest relative model error the χ² test allows for: beyond it the field is not one magnet's
+#: as the layout describes it (x and y swapped, a second magnet, a wrong moment by half).
+MAX_MODEL_ERROR = 0.25
 
 
 def visible_distance(layout) -> float:
@@ -88,36 +105,121 @@ def _null_chi2(layout, field, valid, fit_background: bool, groups=()) -> np.ndar
         return np.einsum("fsk,fsk,fsk->f", w, f, f)
 
 
-def classify(solution, layout, field, valid=None, fit_background: bool = False, groups=()) -> np.ndarray:
-    """Status (F,) for a finished ``solution`` of ``field`` (F, S, 3) T: the solver's status where it
-    failed (a fit stopped by the iteration limit on a field that is noise alone: :data:`NO_MAGNET`),
-    else :data:`NO_MAGNET`, :data:`OUTSIDE`, :data:`BAD_FIT` or the solver's (> 0)."""
+@dataclasses.dataclass(frozen=True, eq=False)
+class Assessment:
+    """What :func:`assess` found, per frame (F,): the status, and the frame's own relative model error
+    ``misfit`` (ε_f², see :func:`frame_misfit`) with its ``weight`` (the magnet field's whitened energy)."""
+
+    status: np.ndarray
+    misfit: np.ndarray
+    weight: np.ndarray
+
+
+def frame_misfit(solution, layout, field, valid=None, groups=()):
+    """Whitened residual and magnet field of each frame's fit, and the relative model error they show.
+
+    Returns ``(r2, b2, eps2, weight)``: ``r2`` (F, S, 3) ``(r/σ)²``, ``b2`` (F, S, 3) ``(B̂/σ)²`` of the
+    fitted magnet alone (0 where excluded), ``eps2`` (F,) the model error the frame shows and ``weight``
+    ``Σ b2`` (F,). A relative model error ε makes ``r2 ≈ a + ε² b2`` over a frame's components: the
+    excess grows with the field there. ``eps2`` is the slope of that line (least squares with the
+    intercept ``a`` free, 0 when it falls): noise alone, even more of it than stated, raises ``a`` and
+    not the slope, so it is not mistaken for a model error.
+    """
+    f = np.asarray(field, float)
+    ok = np.isfinite(f)
+    if valid is not None:
+        ok &= np.asarray(valid, bool).reshape(f.shape[:2])[..., None]
+    w2 = np.where(ok, 1.0 / np.asarray(layout.noise) ** 2, 0.0)
+    with np.errstate(all="ignore"):
+        B = predict(
+            layout.positions, layout.rotations, solution.position, solution.axis, solution.moment, magnet=layout.magnet
+        )
+        bg = Unknowns(fit_background=True, groups=tuple(groups)).background_field(solution.background, f.shape[1])
+        r = np.where(ok, f - B - to_sensor_frame(bg, layout.rotations), 0.0)
+        r2, b2 = w2 * r * r, w2 * np.where(ok, B, 0.0) ** 2
+    return (r2, b2, *misfit_slope(r2, b2, ok))
+
+
+def misfit_slope(r2, b2, ok):
+    """``(eps2, weight)`` (F,) of :func:`frame_misfit` from whitened squared residuals ``r2`` and magnet
+    fields ``b2`` (F, S, 3), ``ok`` the components that count."""
+    with np.errstate(all="ignore"):
+        n = np.maximum(ok.sum(axis=(1, 2)), 1)
+        weight = np.where(ok, b2, 0.0).sum(axis=(1, 2))
+        db = np.where(ok, b2 - (weight / n)[:, None, None], 0.0)
+        dr = np.where(ok, r2 - (np.where(ok, r2, 0.0).sum(axis=(1, 2)) / n)[:, None, None], 0.0)
+        eps2 = np.maximum((db * dr).sum(axis=(1, 2)) / (db * db).sum(axis=(1, 2)), 0.0)
+    return np.where(np.isfinite(eps2), eps2, np.inf), np.where(np.isfinite(weight), weight, 0.0)
+
+
+def typical_model_error(eps2, weight) -> float:
+    """The relative model error ε a set of frames shows: the median of their ε_f² weighted by each
+    frame's field energy (:func:`frame_misfit`), so the frames whose misfit the model error sets, the
+    strong ones, set it, and a few bad fits do not; 0 without frames."""
+    eps2, weight = np.asarray(eps2, float).ravel(), np.asarray(weight, float).ravel()
+    keep = np.isfinite(eps2) & (weight > 0)
+    if not keep.any():
+        return 0.0
+    e, wt = eps2[keep], weight[keep]
+    order = np.argsort(e)
+    cw = np.cumsum(wt[order])
+    return float(np.sqrt(e[order][np.searchsorted(cw, 0.5 * cw[-1])]))
+
+
+def assess(solution, layout, field, valid=None, fit_background: bool = False, groups=(), model_error=None, pool=None):
+    """:func:`classify` with the frames' own model error (:class:`Assessment`). ``model_error`` is the ε to
+    allow for; default: the layout's ``model_error`` or what these frames show (with ``pool``, earlier
+    frames' ``(misfit, weight)`` arrays, e.g. a track's), the larger."""
     status = np.array(solution.status, dtype=int, copy=True)
+    F = status.shape[0]
     ok = status > 0
     stopped = status == 0  # iteration limit: with no magnet the fit may wander instead of converging
+    nothing = np.zeros(F)
     if not (ok | stopped).any():
-        return status
+        return Assessment(status, np.full(F, np.inf), nothing)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         null = _null_chi2(layout, field, valid, fit_background, groups)
         gain = null - solution.chi2
         # Not converged: is there any field above the noise at all (chi2_null above its mean, n)?
         excess = null - (solution.dof + len(solution.names))
         d = np.linalg.norm(solution.position[:, None, :] - layout.positions[None], axis=-1).min(axis=1)
-        red = solution.chi2 / np.maximum(solution.dof, 1)
     status[stopped & ~(excess >= MIN_SIGNAL_CHI2)] = NO_MAGNET
     no_magnet = ok & ~(gain >= MIN_SIGNAL_CHI2)
     outside = ok & ~no_magnet & ~(d <= visible_distance(layout))
-    bad = ok & ~no_magnet & ~outside & ~(red <= MAX_REDUCED_CHI2)
+    seen = ok & ~no_magnet & ~outside
+    eps2, weight = np.full(F, np.inf), nothing
+    if seen.any():
+        r2, b2, eps2, weight = frame_misfit(solution, layout, field, valid, groups)
+        eps2, weight = np.where(seen, eps2, np.inf), np.where(seen, weight, 0.0)
+        if model_error is not None:
+            eps = float(model_error)
+        elif pool is not None:
+            eps = typical_model_error(np.concatenate([eps2, pool[0]]), np.concatenate([weight, pool[1]]))
+        else:
+            eps = typical_model_error(eps2, weight)
+        eps = min(max(eps, layout.model_error), MAX_MODEL_ERROR)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            chi2 = (r2 / (1.0 + eps**2 * b2)).sum(axis=(1, 2))
+            red = chi2 / np.maximum(solution.dof, 1)
+        bad = seen & ~(red <= MAX_REDUCED_CHI2)
+        status[bad] = BAD_FIT
     status[no_magnet] = NO_MAGNET
     status[outside] = OUTSIDE
-    status[bad] = BAD_FIT
-    return status
+    return Assessment(status, eps2, weight)
 
 
-def accept(solution, layout, field, valid=None, fit_background: bool = False, groups=()):
+def classify(solution, layout, field, valid=None, fit_background: bool = False, groups=(), model_error=None):
+    """Status (F,) for a finished ``solution`` of ``field`` (F, S, 3) T: the solver's status where it
+    failed (a fit stopped by the iteration limit on a field that is noise alone: :data:`NO_MAGNET`),
+    else :data:`NO_MAGNET`, :data:`OUTSIDE`, :data:`BAD_FIT` (allowing for the model error, see the
+    module docstring; ``model_error`` a given ε) or the solver's (> 0)."""
+    return assess(solution, layout, field, valid, fit_background, groups, model_error).status
+
+
+def accept(solution, layout, field, valid=None, fit_background: bool = False, groups=(), model_error=None):
     """``solution`` with its status replaced by :func:`classify` (rejected fits keep their numbers);
     ``groups`` (per-sensor group index) when the background was fitted per sensor group."""
-    status = classify(solution, layout, field, valid, fit_background, groups)
+    status = classify(solution, layout, field, valid, fit_background, groups, model_error)
     if np.array_equal(status, solution.status):
         return solution
     return dataclasses.replace(solution, status=status)

@@ -1,10 +1,14 @@
 """``--fit auto``: choose the calibration terms by K-fold cross-validation over the known-pose frames.
 
-A ladder of term sets, each adding what real set-ups get wrong, is fitted on K−1 folds of contiguous
-frames and scored on the held-out fold: the residual at the known pose (µT) and the error of a pose
-fitted with that calibration against the reference's tracked point and axis (mm, °). The set with the
-smallest median held-out position error wins and is refitted on every frame, with each sensor's noise
-estimated from the residual. A set whose terms the frames cannot determine is refused with the reason.
+A ladder of term sets, each adding what real set-ups get wrong, is fitted on K−1 folds and scored on
+the held-out fold: the residual at the known pose (µT) and the error of a pose fitted with that
+calibration against the reference's tracked point and axis (mm, °). Every fold sees every kind of pose
+(:func:`fold_labels`), so a term that only some poses determine is not refused for a fold's want of
+them. The set with the smallest median held-out position error wins and is refitted on every frame,
+with each sensor's noise estimated from the residual; offsets alone are on the ladder, so the choice
+never localizes the held-out frames worse than they do. A set whose terms the frames cannot determine
+is refused with the reason; when every set is refused, or even the best leaves most held-out frames
+gross, the cross-validation fails with the table and the likely causes.
 """
 
 from __future__ import annotations
@@ -19,22 +23,71 @@ from magloc.layout import Layout
 from magloc.localize.calfit import Known, Plan, fit_terms, normalize_terms, transfer
 from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty, settle_roll
 from magloc.localize.calstart import initial_frame
+from magloc.localize.frames import ToolFrame, mean_direction
 from magloc.localize.pose import predict
 
-__all__ = ["CVRow", "cross_validate", "ladder", "merged_start"]
+__all__ = ["GROSS_M", "CVRow", "cross_validate", "fold_labels", "ladder", "merged_start"]
+
+
+# The registration and tool need a start from the data (magloc.localize.calstart); the other sets
+# start from the identity frame: the truth is in the array frame (a jig), or they are refused.
+_FRAME_TERMS = ("registration", "tool")
 
 
 def ladder() -> list[tuple]:
-    """Candidate term sets, simplest first (the tool term has its across-axis part when the truth has
-    orientations; the background is one per sensor group)."""
-    base = ("offset", "registration", "tool")
+    """Candidate term sets, simplest first: offsets alone (the baseline no choice may do worse than),
+    then the moment, per-sensor matrices and the drift with the truth in the array frame (a jig), then
+    the same with a registration and the tool (an optical tracker, a robot). The tool term has its
+    across-axis part; the background is one per sensor group."""
+    base = ("offset", "moment")
+    frame = base + _FRAME_TERMS
     return [
+        ("offset",),
         base,
-        base + ("moment", "gain"),
-        base + ("moment", "gain", "tilt", "background"),
-        base + ("moment", "affine", "tilt", "background"),
-        base + ("moment", "affine", "tilt", "positions", "background"),
+        base + ("gain", "background"),
+        base + ("affine", "background"),
+        frame,
+        frame + ("gain", "tilt", "background"),
+        frame + ("affine", "tilt", "background"),
+        frame + ("affine", "tilt", "positions", "background"),
     ]
+
+
+def fold_labels(known: Known, folds: int) -> np.ndarray:
+    """Each frame's fold (F,) in ``0 .. folds − 1``, such that every fold sees every kind of pose.
+
+    The kinds are the tracked axis's directions (frames within :data:`_KIND_DEG` of a kind's first
+    frame), unless there are so many that each would have fewer than two frames per fold (a magnet
+    that turns continuously: one kind). Each kind's frames, in order, are cut into runs of about an
+    eighth of a fold, dealt to the folds in turn: a fold sees every kind, and every part of the
+    recording, without being a random sample of neighbouring frames.
+    """
+    a = np.asarray(known.axis, float)
+    F = len(a)
+    if F < folds:
+        raise LocalizationError(f"--fit auto needs at least {folds} frames for {folds} folds; instead received {F}.")
+    kind = np.full(F, -1)
+    heads = []
+    cos = np.cos(np.radians(_KIND_DEG))
+    for f in range(F):
+        for k, h in enumerate(heads):
+            if a[f] @ h >= cos:
+                kind[f] = k
+                break
+        else:
+            kind[f] = len(heads)
+            heads.append(a[f])
+    if len(heads) * 2 * folds > F:
+        kind[:] = 0
+    labels = np.empty(F, int)
+    for k in np.unique(kind):
+        rows = np.flatnonzero(kind == k)
+        run = max(1, len(rows) // (8 * folds))
+        labels[rows] = (np.arange(len(rows)) // run) % folds
+    return labels
+
+
+_KIND_DEG = 30.0
 
 
 @dataclass(frozen=True)
@@ -90,41 +143,53 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
 
 
 def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds: int = 3, log=None):
-    """Score each term set by ``folds``-fold cross-validation.
+    """Score each term set by ``folds``-fold cross-validation (folds of :func:`fold_labels`).
 
-    Each fold's fit starts from the previous term set's fit of the same fold (the ladder adds terms,
-    so that start is close), the first fold's with its covariance, which refuses a set whose terms the
-    training frames cannot determine. ``log`` gets a line per term set and fold (with the time since
-    the start) and each row of the table.
+    Each fold's fit starts from the fit of the same fold of the largest set already scored that the
+    set contains and that shares its base frame (the identity, or the registration and tool from the
+    data, :func:`magloc.localize.calstart.initial_frame`), the first fold's with its covariance, which
+    refuses a set whose terms the training frames cannot determine. ``log`` gets a line per term set
+    and fold (with the time since the start) and each row of the table.
 
-    Returns the table's rows, the best term set and a start for its fit on every frame: ``(base, x)``,
-    the base frame and the parameter vector merged from the set's fold fits.
+    Returns the table's rows, the best term set (the smallest held-out median position error) and a
+    start for its fit on every frame: ``(base, x)``, the base frame and the parameter vector merged
+    from the set's fold fits.
+
+    Raises
+    ------
+    LocalizationError
+        Every set was refused, or even the best leaves most held-out frames more than
+        :data:`GROSS_M` from the truth (the truth does not belong to these samples, or the layout is
+        wrong); the message holds the table.
     """
     F = raw.shape[0]
-    sets = ladder() if sets is None else sets
-    edges = np.linspace(0, F, folds + 1).astype(int)
+    sets = ladder() if sets is None else [normalize_terms(t) for t in sets]
+    labels = fold_labels(known, folds)
     S, G = raw.shape[1], len(layout.group_names)
     plan_for = lambda terms, n: Plan.make(normalize_terms(terms), S, n, G, True)  # noqa: E731
     t0 = time.monotonic()
-    base = initial_frame(layout, raw, valid, known, ("registration", "tool"), log)
-    rows, prev, kept = [], [None] * folds, {}
+    bases = {False: ToolFrame(reference_axis=mean_direction(known.axis))}
+    rows, kept = [], {}
     for i, terms in enumerate(sets):
         name = "+".join(normalize_terms(terms))
+        framed = any(t in terms for t in _FRAME_TERMS)
         fits, perr, aerr, resid = [], [], [], []
         try:
+            if framed not in bases:
+                bases[framed] = initial_frame(layout, raw, valid, known, _FRAME_TERMS, log)
+            prev = _nearest_subset(terms, kept, framed)
             for k in range(folds):
                 if log:
                     log(f"term set {i + 1}/{len(sets)} ({name}), fold {k + 1}/{folds}: {time.monotonic() - t0:.1f} s")
-                test = np.arange(edges[k], edges[k + 1])
-                train = np.setdiff1d(np.arange(F), test)
-                x0 = None if prev[k] is None else transfer(prev[k], plan_for(terms, len(train)))
+                test, train = np.flatnonzero(labels == k), np.flatnonzero(labels != k)
+                x0 = None if prev is None else transfer(prev[k], plan_for(terms, len(train)))
                 fit = fit_terms(
                     layout,
                     raw[train],
                     known.take(train),
                     terms,
                     valid=valid[train],
-                    base=base,
+                    base=bases[framed],
                     x_start=x0,
                     max_iter=_FOLD_ITERATIONS,
                     covariance=k == 0,
@@ -141,7 +206,7 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
             if log:
                 log(f"{name}: refused")
             continue
-        prev = kept[terms] = fits
+        kept[terms] = (framed, fits)
         p, a = np.concatenate(perr), np.concatenate(aerr)
         row = CVRow(
             terms,
@@ -149,7 +214,7 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
             position_median=float(np.median(p)),
             position_p90=float(np.percentile(p, 90)),
             angle_median=float(np.median(a)),
-            gross=int(np.sum((p > 0.010) | (a > np.radians(20)))),
+            gross=int(np.sum((p > GROSS_M) | (a > np.radians(20)))),
         )
         rows.append(row)
         if log:
@@ -157,27 +222,44 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
                 f"term set {i + 1}/{len(sets)}: held-out median {row.position_median * 1e3:.3f} mm, "
                 f"p90 {row.position_p90 * 1e3:.3f} mm, {row.gross} gross; {time.monotonic() - t0:.1f} s"
             )
-    scored = [r for r in rows if r.refused is None]
+    scored = [r for r in rows if r.refused is None and np.isfinite(r.position_median)]
+    table = "\n".join([HEADER] + [r.line() for r in rows])
     if not scored:
-        raise LocalizationError("Every candidate term set was refused: " + "; ".join(r.refused for r in rows))
+        raise LocalizationError(f"Every candidate term set was refused or failed:\n{table}")
     best = min(scored, key=lambda r: r.position_median)
-    return rows, best.terms, (base, merged_start(kept[best.terms], plan_for(best.terms, F), edges))
+    if not best.position_median <= GROSS_M:
+        raise LocalizationError(
+            f"No term set localizes the held-out frames: even the best ({'+'.join(best.terms)}) leaves half of them "
+            f"more than {best.position_median * 1e3:.1f} mm from the truth. Check that the truth belongs to these "
+            "samples (the same recording, row by row), the layout's sensor positions and axes, and the units.\n" + table
+        )
+    framed, fits = kept[best.terms]
+    return rows, best.terms, (bases[framed], merged_start(fits, plan_for(best.terms, F), labels))
 
 
-# Iterations of a fold's fit: it starts from the previous set's fit of the fold, and the held-out
+#: A held-out pose farther than this from the truth is a gross error (m).
+GROSS_M = 0.010
+
+
+def _nearest_subset(terms, kept, framed):
+    """The fold fits of the largest scored set within ``terms`` on the same base frame (None: none)."""
+    subs = [t for t, (f, _) in kept.items() if f == framed and set(t) <= set(terms)]
+    return kept[max(subs, key=len)][1] if subs else None
+
+
+# Iterations of a fold's fit: it starts from a smaller set's fit of the fold, and the held-out
 # error it is scored by settles within a few (the final fit on every frame runs to convergence).
 _FOLD_ITERATIONS = 10
 
 
-def merged_start(fits, plan: Plan, edges) -> np.ndarray:
+def merged_start(fits, plan: Plan, labels) -> np.ndarray:
     """A start on all frames from the fold fits: their mean for the per-sensor and global terms, and each
-    frame's background from a fold it was trained in."""
+    frame's background from a fold it was trained in (``labels``, each frame's fold)."""
     x = np.mean([transfer(f, plan) for f in fits], axis=0)
     if "background" in plan.blocks:
         a, b, shape = plan.blocks["background"]
         bg = x[a:b].reshape(shape)
         for k, fit in enumerate(fits):
-            train = np.setdiff1d(np.arange(plan.frames), np.arange(edges[k], edges[k + 1]))
-            bg[train] = fit.plan.get(fit.x, "background")
+            bg[labels != k] = fit.plan.get(fit.x, "background")
         x[a:b] = bg.ravel()
     return x

@@ -56,9 +56,11 @@ from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
+from magloc.localize.acceptance import misfit_slope, typical_model_error
 from magloc.localize.background import Background, sensor_vectors
 from magloc.localize.calfit import Known, estimate_noise, fit_terms
 from magloc.localize.frames import ToolFrame, mean_direction, tool_roll
+from magloc.localize.pose import predict
 
 __all__ = [
     "Calibration",
@@ -103,6 +105,9 @@ class Calibration:
     roll_spread : float or None
         With the truth's orientations: RMS of the tool's turn about its axis around its mean, rad (the
         tracked point's offset across the axis moves by that angle in frames ``solve`` cannot tell apart).
+    model_error : float
+        The relative model error the calibrated frames still show at their known poses, beyond the
+        noise (:func:`magloc.localize.acceptance.typical_model_error`); the acceptance test allows for it.
     """
 
     ids: np.ndarray
@@ -119,6 +124,7 @@ class Calibration:
     sigma: dict = field(default_factory=dict)
     background_rms: np.ndarray | None = None
     roll_spread: float | None = None
+    model_error: float = 0.0
 
     @property
     def gain(self) -> np.ndarray:
@@ -240,7 +246,27 @@ def fit_calibration(
         res = fit(base=res.state.frame, sigma=sigma, x_start=_rescale_offsets(res, sigma), covariance=True)
         res = res.with_noise_estimated()
     check_uncertainty(res)
-    return settle_roll(calibration_from_fit(res, layout, res.residual_before), known)
+    cal = settle_roll(calibration_from_fit(res, layout, res.residual_before), known)
+    return dataclasses.replace(cal, model_error=fitted_model_error(res, layout, known))
+
+
+def fitted_model_error(res, layout: Layout, known: Known) -> float:
+    """The relative model error a fit's residuals show at the known poses, beyond the weights' noise
+    (:func:`magloc.localize.acceptance.typical_model_error` of each frame's :func:`misfit_slope`)."""
+    st = res.state
+    c, u = st.frame.to_array(known.point, known.axis, known.quaternion)
+    B = predict(
+        layout.positions + st.position_correction,
+        layout.rotations,
+        c,
+        u,
+        np.full(len(c), st.moment),
+        magnet=layout.magnet,
+    )
+    B = np.einsum("sij,fsj->fsi", st.matrix, B)
+    w2 = np.where(res.valid, 1.0 / res.sigma**2, 0.0)
+    r2 = np.where(res.valid, res.residual, 0.0) ** 2 * w2
+    return min(typical_model_error(*misfit_slope(r2, B**2 * w2, res.valid)), 0.99)
 
 
 def settle_roll(cal: Calibration, known: Known) -> Calibration:
@@ -329,6 +355,7 @@ def apply_calibration(
         changes = {"positions": layout.positions + calibration.position_correction}
         if calibration.moment is not None:
             changes["moment"] = calibration.moment
+        changes["model_error"] = max(layout.model_error, calibration.model_error)
         if calibration.noise is not None:
             # One σ per sensor, the RMS over its axes: the layout could hold one per axis, but weighting
             # each axis by its own residual estimate did worse in test_calibration_terms (1.30 × the
@@ -384,6 +411,7 @@ def dump_calibration(cal: Calibration, path) -> None:
         f"frames = {cal.frames}",
         f"fitted = {toml.format_value(list(cal.fitted))}",
         f"residual_rms = {toml.format_value(cal.residual_rms * 1e6)}  # uT",
+        f"model_error = {toml.format_value(round(cal.model_error, 6))}  # relative, beyond the noise",
     ]
     if cal.moment is not None:
         lines.append(f"moment = {toml.format_value(cal.moment)}  # A m^2")
@@ -518,4 +546,15 @@ def load_calibration(path, layout: Layout) -> Calibration:
         residual_rms=float(doc.get("residual_rms", np.nan)) * 1e-6,
         frames=int(doc.get("frames", 0)),
         fitted=tuple(doc.get("fitted", ())),
+        model_error=_model_error(path, doc),
     )
+
+
+def _model_error(path, doc) -> float:
+    """``model_error`` (a fraction in [0, 1); 0 in files written before it)."""
+    v = _number(path, doc, "model_error")
+    if v is None:
+        return 0.0
+    if not 0 <= v < 1:
+        raise InputError(f"{path}: input model_error must be a fraction in [0, 1); instead received {v!r}.")
+    return v

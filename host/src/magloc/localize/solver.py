@@ -20,7 +20,7 @@ import numpy as np
 
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
-from magloc.localize.acceptance import accept
+from magloc.localize.acceptance import accept, assess
 from magloc.localize.coldstart import ColdStart
 from magloc.localize.lm import LMRun, Stopping, iterate, normal_matrix, residual_rms, whiten, whitened
 from magloc.localize.lm_single import lm_single
@@ -516,6 +516,11 @@ def warm_or_cold(warm: Fits | None, gate, cold):
     return best, True
 
 
+# Frames whose model error the tracker pools (about 1.5 s at the board's full rate): enough for a
+# steady estimate, few enough to follow a change of set-up.
+_MISFIT_FRAMES = 200
+
+
 class Tracker:
     """Frame-by-frame tracking (the live pipeline's entry point); ``solve(mode='track')`` uses it.
 
@@ -543,12 +548,29 @@ class Tracker:
         self.cold = matching_cold_start(layout, self.unknowns, cold_start)
         self.lost_factor = lost_factor
         self.lm = lm
+        self._misfit = np.zeros((_MISFIT_FRAMES, 2))  # recent frames' (ε_f², weight)
+        self._n_misfit = self._next_misfit = 0
         self.reset()
 
     def reset(self) -> None:
-        """Forget the track (the next frame is a cold start)."""
+        """Forget the track (the next frame is a cold start); the model error the frames showed is kept."""
         self._prev = None
         self._typical = None
+
+    def _accept(self, best, fr, vf):
+        """The acceptance test allowing for the model error the recent frames show (their ε_f² pooled
+        with this frame's, :func:`magloc.localize.acceptance.assess`)."""
+        unk = self.unknowns
+        n = self._n_misfit
+        pool = (self._misfit[:n, 0], self._misfit[:n, 1])
+        a = assess(best, self.layout, fr, vf, unk.fit_background, unk.groups, pool=pool)
+        if a.weight[0] > 0:  # a magnet seen in the volume: its misfit joins the pool (a ring buffer)
+            self._misfit[self._next_misfit] = a.misfit[0], a.weight[0]
+            self._next_misfit = (self._next_misfit + 1) % len(self._misfit)
+            self._n_misfit = min(n + 1, len(self._misfit))
+        if np.array_equal(a.status, best.status):
+            return best
+        return replace(best, status=a.status)
 
     def update_solution(self, field, valid=None) -> Solution:
         """Fit one frame ``(S, 3)`` (T) and return a one-frame :class:`Solution`."""
@@ -566,7 +588,7 @@ class Tracker:
             lambda: cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm),
         )
         if self.acceptance:
-            best = accept(best, self.layout, fr, vf, unk.fit_background, unk.groups)
+            best = self._accept(best, fr, vf)
         if best.status[0] > 0:
             self._prev = best
             red = best.chi2[0] / max(int(best.dof[0]), 1)
