@@ -3,13 +3,20 @@
 from __future__ import annotations
 
 import argparse
+import difflib
 import math
 
 import numpy as np
 
 from magloc.errors import InputError
 
-__all__ = ["floats", "positive_int", "positive_seconds", "show"]
+__all__ = ["floats", "nearest", "positive_int", "positive_seconds", "show"]
+
+
+def nearest(name: str, known) -> str:
+    """`` (did you mean 'x'?)`` for the closest of ``known`` to ``name``, or an empty string."""
+    near = difflib.get_close_matches(str(name), [str(k) for k in known], n=1, cutoff=0.6)
+    return f" (did you mean {near[0]!r}?)" if near else ""
 
 
 def floats(text: str, n: int, name: str, form: str = "") -> np.ndarray:

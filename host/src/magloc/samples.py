@@ -9,7 +9,8 @@
   (:data:`magloc.localize.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
   ``nan`` pose and uncertainties.
 * **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading), optionally ``qw,qx,qy,qz``: the
-  tracked tool's orientation (body → reference; for a calibration's across-axis tool offset). With a
+  tracked tool's orientation (body → reference; for a calibration's across-axis tool offset). A row
+  with every pose cell empty is a frame without the magnet (a calibration uses it for the offsets). With a
   calibration against a reference, x,y,z is the reference's tracked point and mx,my,mz its tracked axis.
 * **Several magnets** (a layout with K > 1 magnets, or a named magnet): poses and truth are in
   *long* format, one row per frame and magnet, with a ``magnet`` column after ``t`` that holds the
@@ -48,6 +49,7 @@ __all__ = [
     "pose_edge",
     "read_poses",
     "read_samples",
+    "read_table",
     "read_truth",
     "read_truth_multi",
     "write_poses",
@@ -112,12 +114,18 @@ class Samples:
 
 @dataclass(frozen=True, eq=False)
 class Truth:
-    """Known poses: ``t`` (F,) s, ``position`` (F, 3) m, ``axis`` (F, 3) unit, ``quaternion`` (F, 4) or None."""
+    """Known poses: ``t`` (F,) s, ``position`` (F, 3) m, ``axis`` (F, 3) unit, ``quaternion`` (F, 4) or None.
+    A row of NaN is a frame without the magnet (its pose cells were empty)."""
 
     t: np.ndarray
     position: np.ndarray
     axis: np.ndarray
     quaternion: np.ndarray | None = None
+
+    @property
+    def present(self) -> np.ndarray:
+        """(F,) bool: the magnet is in the frame (its pose is given)."""
+        return np.isfinite(self.position).all(axis=1)
 
     def take(self, rows) -> Truth:
         """The rows ``rows`` (index or boolean mask)."""
@@ -158,7 +166,7 @@ def _open_text(path):
         raise InputError(f"{path}: cannot read ({exc.strerror}).") from exc
 
 
-def _read_table(path):
+def read_table(path):
     """Header and rows (list of (line number, fields)) of a CSV with ``#`` comments."""
     rows = _iter_table(path)
     header = next(rows)
@@ -249,7 +257,7 @@ def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
         Missing ``t`` or sensor columns, a sensor id not in the layout, a cell that is not a number,
         a NaN under ``nan_policy='raise'``, non-increasing... (times may repeat but not be NaN).
     """
-    header, rows = _read_table(path)
+    header, rows = read_table(path)
     return _samples_block(path, header, rows, _samples_columns(path, header, layout, nan_policy), layout, nan_policy)
 
 
@@ -307,7 +315,7 @@ def read_truth(path) -> Truth:
     """Read a truth (or poses) CSV: ``t,x,y,z,mx,my,mz`` in s, mm and a (normalized) axis.
 
     A long-format file (``magnet`` column) is an error here: use :func:`read_truth_multi`."""
-    header, rows = _read_table(path)
+    header, rows = read_table(path)
     if "magnet" in header:
         labels = sorted({r[1][header.index("magnet")] for r in rows})
         if len(labels) > 1:
@@ -323,7 +331,7 @@ def read_truth_multi(path, labels=None) -> dict:
     ``labels`` (the layout's magnet labels) must match the file's set when given; a file without
     the column is one magnet labelled ``"0"``.
     """
-    header, rows = _read_table(path)
+    header, rows = read_table(path)
     if "magnet" not in header:
         out = {"0": _truth_rows(path, header, rows)}
     else:
@@ -372,18 +380,29 @@ def _truth_rows(path, header, rows) -> Truth:
     if has_q and len(has_q) != 4:
         raise InputError(f"{path}: the tool orientation needs all of qw,qx,qy,qz; instead received {has_q}.")
     _require(path, header, cols)
-    v = _floats(
-        path, header, rows, cols + (quat if has_q else []), allow_nan=False, limit=LENGTH_LIMIT_MM, unit="mm or s"
-    )
+    t = _floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
+    pose_cols = cols[1:] + (quat if has_q else [])
+    v = _floats(path, header, rows, pose_cols, allow_nan=True, limit=LENGTH_LIMIT_MM, unit="mm")
+    # A row whose pose cells are all empty is a frame without the magnet (a background row); a pose
+    # given only in part is a mistake.
+    absent = np.isnan(v).all(axis=1)
+    partial = np.flatnonzero(np.isnan(v).any(axis=1) & ~absent)
+    if partial.size:
+        j = header.index(pose_cols[int(np.flatnonzero(np.isnan(v[partial[0]]))[0])])
+        raise InputError(
+            f"{path}: line {rows[partial[0]][0]}, column {j + 1} ({header[j]}): missing value (leave every pose "
+            "cell of a row empty for a frame without the magnet, or give them all)."
+        )
+    v = np.column_stack([t, v])
     axis = v[:, 4:7]
-    n = np.linalg.norm(axis, axis=1)
+    n = np.where(absent, 1.0, np.linalg.norm(axis, axis=1))
     bad = np.flatnonzero(n < 1e-9)
     if bad.size:
         raise InputError(f"{path}: line {rows[bad[0]][0]}: axis (mx,my,mz) is zero.")
     q = None
     if has_q:
         q = v[:, 7:11]
-        qn = np.linalg.norm(q, axis=1)
+        qn = np.where(absent, 1.0, np.linalg.norm(q, axis=1))
         bad = np.flatnonzero(qn < 1e-9)
         if bad.size:
             raise InputError(f"{path}: line {rows[bad[0]][0]}: orientation (qw,qx,qy,qz) is zero.")
@@ -393,7 +412,7 @@ def _truth_rows(path, header, rows) -> Truth:
 
 def read_poses(path) -> dict:
     """Read a poses CSV into a dict of arrays (columns of :data:`POSE_COLUMNS` present; units as in the file)."""
-    header, rows = _read_table(path)
+    header, rows = read_table(path)
     _require(path, header, ["t", "x", "y", "z", "mx", "my", "mz", "converged"])
     cols = [c for c in MULTI_POSE_COLUMNS if c in header and c != "magnet"]
     v = _floats(path, header, rows, cols, allow_nan=True)
@@ -446,6 +465,9 @@ def write_truth(dest, t, position, axis, labels=None, quaternion=None) -> None:
                 a = np.asarray(axis[k] if label is None else axis[k][j])
                 lab = "" if label is None else f"{label},"
                 q = "" if quaternion is None else "," + ",".join(f"{v:.9f}" for v in quaternion[k])
+                if not np.isfinite(p).all():  # no magnet in this frame: empty pose cells
+                    fh.write(f"{float(t[k]):.6f},{lab}" + "," * (5 + (4 if quaternion is not None else 0)) + "\n")
+                    continue
                 fh.write(
                     f"{float(t[k]):.6f},{lab}{p[0]:.5f},{p[1]:.5f},{p[2]:.5f},{a[0]:.7f},{a[1]:.7f},{a[2]:.7f}{q}\n"
                 )

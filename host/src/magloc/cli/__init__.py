@@ -19,6 +19,7 @@ _PROG = "magloc"
 
 # name -> module; the module is imported only when its command runs (or for --help).
 _COMMANDS = {
+    "import": "magloc.cli.importer",
     "decode": "magloc.cli.decode",
     "solve": "magloc.cli.solve",
     "crlb": "magloc.cli.crlb",

@@ -64,12 +64,18 @@ def fold_labels(known: Known, folds: int) -> np.ndarray:
     """
     a = np.asarray(known.axis, float)
     F = len(a)
-    if F < folds:
-        raise LocalizationError(f"--fit auto needs at least {folds} frames for {folds} folds; instead received {F}.")
+    if known.present.sum() < folds:
+        raise LocalizationError(
+            f"--fit auto needs at least {folds} frames with the magnet for {folds} folds; instead received "
+            f"{int(known.present.sum())}."
+        )
     kind = np.full(F, -1)
     heads = []
     cos = np.cos(np.radians(_KIND_DEG))
+    absent = ~known.present
     for f in range(F):
+        if absent[f]:  # frames without the magnet: a kind of their own, below
+            continue
         for k, h in enumerate(heads):
             if a[f] @ h >= cos:
                 kind[f] = k
@@ -79,6 +85,7 @@ def fold_labels(known: Known, folds: int) -> np.ndarray:
             heads.append(a[f])
     if len(heads) * 2 * folds > F:
         kind[:] = 0
+    kind[absent] = len(heads)
     labels = np.empty(F, int)
     for k in np.unique(kind):
         rows = np.flatnonzero(kind == k)
@@ -120,7 +127,7 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
     from magloc.localize.solver import levenberg_marquardt
 
     field, lay = apply_calibration(layout, raw, cal)
-    c, u = cal.frame.to_array(known.point, known.axis, known.quaternion)
+    c, u = known.to_array(cal.frame)
     B = predict(lay.positions, lay.rotations, c, u, np.full(len(c), lay.moment), magnet=lay.magnet)
     ok = valid[..., None] & np.isfinite(field)
     res = np.where(ok, field - B, 0.0)
@@ -139,7 +146,8 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
     perr = np.linalg.norm(point - known.point, axis=1)
     aerr = np.arccos(np.clip(np.einsum("fi,fi->f", axis, known.axis), -1, 1))
     perr = np.where(sol.converged, perr, np.inf)
-    return resid, perr, aerr
+    on = known.present  # a frame without the magnet has no pose to score
+    return resid, perr[on], aerr[on]
 
 
 def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds: int = 3, log=None):
@@ -168,7 +176,7 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
     S, G = raw.shape[1], len(layout.group_names)
     plan_for = lambda terms, n: Plan.make(normalize_terms(terms), S, n, G, True)  # noqa: E731
     t0 = time.monotonic()
-    bases = {False: ToolFrame(reference_axis=mean_direction(known.axis))}
+    bases = {False: ToolFrame(reference_axis=mean_direction(known.axis[known.present]))}
     rows, kept = [], {}
     for i, terms in enumerate(sets):
         name = "+".join(normalize_terms(terms))

@@ -46,7 +46,8 @@ _MAX_CONDITION = 1e10  # of the column-normalized normal matrix
 @dataclass(frozen=True, eq=False)
 class Known:
     """The reference's truth: tracked point ``point`` (F, 3) m, tracked unit ``axis`` (F, 3), optional
-    ``quaternion`` (F, 4) w, x, y, z of the tool (body → reference)."""
+    ``quaternion`` (F, 4) w, x, y, z of the tool (body → reference). Rows of NaN are frames without the
+    magnet (:attr:`present`): they still determine the offsets and the background."""
 
     point: np.ndarray
     axis: np.ndarray
@@ -55,6 +56,28 @@ class Known:
     def take(self, rows) -> Known:
         q = None if self.quaternion is None else self.quaternion[rows]
         return Known(self.point[rows], self.axis[rows], q)
+
+    @property
+    def present(self) -> np.ndarray:
+        """(F,) bool: the magnet is in the frame."""
+        return np.isfinite(self.point).all(axis=1) & np.isfinite(self.axis).all(axis=1)
+
+    def to_array(self, frame: ToolFrame):
+        """Magnet centre and axis in the array frame (F, 3) each through ``frame``; a frame without the
+        magnet has it :data:`_ABSENT_M` away, where its field is nothing (1e-16 of the field at 0.1 m), so
+        every model, Jacobian and sum treats it as absent without a special case."""
+        present = self.present
+        if present.all():
+            return frame.to_array(self.point, self.axis, self.quaternion)
+        c, u = frame.to_array(
+            np.where(present[:, None], self.point, 0.0),
+            np.where(present[:, None], self.axis, [0.0, 0.0, 1.0]),
+            None if self.quaternion is None else np.where(present[:, None], self.quaternion, [1.0, 0, 0, 0]),
+        )
+        return np.where(present[:, None], c, [0.0, 0.0, _ABSENT_M]), u
+
+
+_ABSENT_M = 1e3  # m: where a frame without the magnet has it
 
 
 @dataclass(frozen=True)
@@ -158,7 +181,7 @@ def _global_pose(xg, x, plan, layout, base, sigma, known):
     a = min(plan.blocks[t][0] for t in plan.blocks if t in ("moment", "tilt", "tool", "registration"))
     x[a : a + xg.size] = xg
     st = _unpack(x, plan, layout, base, sigma)
-    return st.frame.to_array(known.point, known.axis, known.quaternion)
+    return known.to_array(st.frame)
 
 
 class Problem:
@@ -179,7 +202,7 @@ class Problem:
     # -- model ------------------------------------------------------------------------------
     def _parts(self, x, with_jac):
         st = _unpack(x, self.plan, self.layout, self.base, self.sigma)
-        c, u = st.frame.to_array(self.known.point, self.known.axis, self.known.quaternion)
+        c, u = self.known.to_array(st.frame)
         sensors = self.layout.positions + st.position_correction
         F = c.shape[0]
         B, dp, du, dm = magnet_jacobian(self.layout.magnet, sensors, c, u, np.full(F, st.moment))

@@ -234,7 +234,10 @@ def fit_calibration(
     field = np.asarray(field, float)
     F = field.shape[0]
     known = Known(np.asarray(position, float).reshape(F, 3), _unit(np.asarray(axis, float).reshape(F, 3)), quaternion)
-    base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame(reference_axis=mean_direction(axis))
+    if not known.present.any():
+        raise InputError("Input truth must give the magnet's pose in at least one frame; every row is empty.")
+    reference = mean_direction(known.axis[known.present])
+    base = None if any(t in terms for t in ("registration", "tool")) else ToolFrame(reference_axis=reference)
     x_start = None
     if start is not None:
         base, x_start = start
@@ -254,7 +257,7 @@ def fitted_model_error(res, layout: Layout, known: Known) -> float:
     """The relative model error a fit's residuals show at the known poses, beyond the weights' noise
     (:func:`magloc.localize.acceptance.typical_model_error` of each frame's :func:`misfit_slope`)."""
     st = res.state
-    c, u = st.frame.to_array(known.point, known.axis, known.quaternion)
+    c, u = known.to_array(st.frame)
     B = predict(
         layout.positions + st.position_correction,
         layout.rotations,
@@ -276,7 +279,8 @@ def settle_roll(cal: Calibration, known: Known) -> Calibration:
     f = cal.frame
     if known.quaternion is None or f.reference_axis is None:
         return cal
-    psi = tool_roll(known.axis, known.quaternion, f.reference_axis)
+    on = known.present
+    psi = tool_roll(known.axis[on], known.quaternion[on], f.reference_axis)
     m = np.mean(np.exp(1j * psi))
     mean = float(np.angle(m))
     spread = float(np.sqrt(np.mean(np.angle(np.exp(1j * (psi - mean))) ** 2)))
@@ -298,10 +302,12 @@ def _rescale_offsets(res, sigma):
 
 
 def _unit(a):
+    """Unit axes (F, 3); rows of NaN (frames without the magnet) stay NaN."""
     n = np.linalg.norm(a, axis=1, keepdims=True)
-    if np.any(~np.isfinite(n)) or np.any(n < 1e-12):
-        raise InputError("Input truth axis must be finite and non-zero in every frame.")
-    return a / n
+    absent = np.isnan(a).all(axis=1, keepdims=True)
+    if np.any(~absent & (~np.isfinite(n) | (n < 1e-12))):
+        raise InputError("Input truth axis must be finite and non-zero in every frame with the magnet.")
+    return a / np.where(absent, 1.0, n)
 
 
 # Largest acceptable 1σ per parameter kind, in the fit's scaled units (offset in noise units, gain and

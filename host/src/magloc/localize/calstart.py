@@ -30,7 +30,7 @@ _ROUNDS = 4  # offset rounds: the start needs poses a few mm right, not the offs
 _WEIGHT_SPAN = 1e3  # largest ratio of two frames' weights in the rigid fit
 
 
-def self_calibrate(layout: Layout, raw, valid, rounds: int = _ROUNDS):
+def self_calibrate(layout: Layout, raw, valid, present=None, rounds: int = _ROUNDS):
     """Per-sensor offsets and array-frame poses from the readings alone (see the module docstring).
 
     Parameters
@@ -38,6 +38,9 @@ def self_calibrate(layout: Layout, raw, valid, rounds: int = _ROUNDS):
     raw : ndarray, shape (F, S, 3)
         Readings, T, sensor axes.
     valid : ndarray of bool, shape (F, S)
+    present : ndarray of bool, shape (F,), optional
+        Frames known to hold the magnet; the others (recorded without it) give the offsets directly:
+        the start is their median reading.
 
     Returns
     -------
@@ -54,7 +57,8 @@ def self_calibrate(layout: Layout, raw, valid, rounds: int = _ROUNDS):
     raw = np.asarray(raw, float)
     ok = np.asarray(valid, bool)[..., None] & np.isfinite(raw)
     masked = np.where(ok, raw, np.nan)
-    offset = np.nan_to_num(np.nanmedian(masked, axis=0))
+    empty = np.zeros(len(raw), bool) if present is None else ~np.asarray(present, bool)
+    offset = np.nan_to_num(np.nanmedian(masked[empty] if empty.any() else masked, axis=0))
     for _ in range(rounds):
         field = np.where(ok, raw - offset, 0.0)
         sol = solve(layout, field, valid=valid, fit_moment=True, acceptance=False)
@@ -62,7 +66,8 @@ def self_calibrate(layout: Layout, raw, valid, rounds: int = _ROUNDS):
         if good.sum() < 6:
             break
         B = predict(layout.positions, layout.rotations, sol.position, sol.axis, sol.moment, magnet=layout.magnet)
-        r = np.where(ok, field - np.where(good[:, None, None], B, np.nan), np.nan)
+        B = np.where(empty[:, None, None], 0.0, B)  # a frame without the magnet: its reading is the offset
+        r = np.where(ok, field - np.where((good | empty)[:, None, None], B, np.nan), np.nan)
         offset = offset + np.nan_to_num(np.nanmedian(r, axis=0))
     return offset, sol, good
 
@@ -89,9 +94,12 @@ def initial_frame(layout: Layout, raw, valid, known, terms, log=None) -> ToolFra
     LocalizationError
         Fewer than 6 frames could be localized.
     """
+    present = known.present
+    reference = mean_direction(known.axis[present])
     if "registration" not in terms and "tool" not in terms:
-        return ToolFrame(reference_axis=mean_direction(known.axis))
-    _, sol, good = self_calibrate(layout, raw, valid)
+        return ToolFrame(reference_axis=reference)
+    _, sol, good = self_calibrate(layout, raw, valid, present)
+    good &= present
     if good.sum() < 6:
         raise LocalizationError(
             f"Only {int(good.sum())} of {len(good)} frames could be localized from the readings alone; cannot "
@@ -130,7 +138,7 @@ def initial_frame(layout: Layout, raw, valid, known, terms, log=None) -> ToolFra
             f"ahead, from {int(keep.sum())} of {len(good)} frames localized from the readings alone (weighted median "
             f"misfit {_wmedian(err, w * keep) * 1e3:.2f} mm)"
         )
-    return ToolFrame(rotation=R, translation=t, along=L, reference_axis=mean_direction(known.axis))
+    return ToolFrame(rotation=R, translation=t, along=L, reference_axis=reference)
 
 
 def _wmean(x, w):
@@ -146,7 +154,7 @@ def _wmedian(x, w) -> float:
 def initial_offsets(layout: Layout, raw, valid, known, base: ToolFrame):
     """Per-sensor offsets (S, 3) T: the median over frames of the readings minus the field at the known
     poses (through ``base``)."""
-    c, u = base.to_array(known.point, known.axis, known.quaternion)
+    c, u = known.to_array(base)
     B = predict(layout.positions, layout.rotations, c, u, np.full(len(c), layout.moment), magnet=layout.magnet)
     d = np.where(valid[..., None], raw - B, np.nan)
     return np.nan_to_num(np.nanmedian(d, axis=0))
