@@ -19,6 +19,8 @@ Units: samples and backgrounds in µT, truth in mm.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import sys
 
 import numpy as np
@@ -27,6 +29,7 @@ from magloc.errors import InputError
 from magloc.layout import load_layout
 from magloc.live.collect import samples_from_live, samples_from_recording
 from magloc.localize.background import background_moving, dump_background, mean_background
+from magloc.localize.calfit import progress_log
 from magloc.localize.calibration import dump_calibration, fit_calibration
 from magloc.samples import add_rows_argument, read_samples, read_truth, row_mask
 
@@ -37,11 +40,19 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--layout", required=True, help="layout TOML file")
     src = parser.add_mutually_exclusive_group(required=True)
-    src.add_argument("--samples", help="samples CSV (µT)")
+    src.add_argument(
+        "--samples", nargs="+", metavar="S.csv", help="samples CSV (µT); several files are one set of frames"
+    )
     src.add_argument("--recording", help="background only: a .mlrec recording or raw capture of the board")
     src.add_argument("--port", help="background only: read cycles live from this serial port ('auto' to find it)")
     parser.add_argument("--cycles", type=int, default=500, help="background only: cycles to average (default 500)")
-    parser.add_argument("--truth", help="truth CSV (t,x,y,z,mx,my,mz; mm), one row per samples row")
+    parser.add_argument(
+        "--truth",
+        nargs="+",
+        metavar="T.csv",
+        help="truth CSV (t,x,y,z,mx,my,mz; mm), one row per samples row (one file per --samples file, in order); "
+        "a row with every pose cell empty is a frame without the magnet",
+    )
     parser.add_argument("--out", required=True, help="TOML file to write")
     parser.add_argument(
         "--fit",
@@ -75,8 +86,9 @@ def run(args) -> int:
     if args.cycles < 1:
         raise InputError(f"Input --cycles must be at least 1; instead received {args.cycles}.")
     if args.samples is not None:
-        source = args.samples
-        samples = read_samples(args.samples, layout, nan_policy=args.nan)
+        source = ", ".join(args.samples)
+        parts = [read_samples(p, layout, nan_policy=args.nan) for p in args.samples]
+        keep = [row_mask(args.rows, len(p.t)) for p in parts]  # each file's rows counted from its first
     elif args.recording is not None:
         source = args.recording
         samples = samples_from_recording(args.recording, layout, args.cycles)
@@ -87,7 +99,10 @@ def run(args) -> int:
             args.port, layout, args.cycles, log=lambda m: print(f"magloc: {m}", file=sys.stderr)
         )
     if args.target == "background":
-        samples = samples.take(row_mask(args.rows, len(samples.t)))
+        if args.samples:
+            samples = _joined([p.take(k) for p, k in zip(parts, keep, strict=True)])
+        else:
+            samples = samples.take(row_mask(args.rows, len(samples.t)))
         bg = mean_background(samples, source=source)
         dump_background(bg, args.out)
         print(
@@ -101,24 +116,52 @@ def run(args) -> int:
         return 0
     if args.truth is None:
         raise InputError("Input --truth is required to fit a calibration (or use `magloc calibrate background`).")
-    truth = read_truth(args.truth)
-    if truth.t.shape != samples.t.shape:
+    if len(args.truth) != len(args.samples):
         raise InputError(
-            f"{args.truth}: {truth.t.size} rows but {args.samples} has {samples.t.size}; "
-            "truth and samples must match row by row."
+            f"Input --truth must name one file per --samples file ({len(args.samples)}); instead received "
+            f"{len(args.truth)}."
         )
-    off = np.flatnonzero(np.abs(truth.t - samples.t) > 1e-3)
-    if off.size:
-        raise InputError(
-            f"{args.truth}: row {off[0] + 1} has t = {truth.t[off[0]]!r} but {args.samples} has "
-            f"{samples.t[off[0]]!r}; truth and samples must match row by row."
-        )
+    truths = []
+    for spath, tpath, smp in zip(args.samples, args.truth, parts, strict=True):
+        truth = read_truth(tpath)
+        if truth.t.shape != smp.t.shape:
+            raise InputError(
+                f"{tpath}: {truth.t.size} rows but {spath} has {smp.t.size}; truth and samples must match row by row."
+            )
+        off = np.flatnonzero(np.abs(truth.t - smp.t) > 1e-3)
+        if off.size:
+            raise InputError(
+                f"{tpath}: row {off[0] + 1} has t = {truth.t[off[0]]!r} but {spath} has "
+                f"{smp.t[off[0]]!r}; truth and samples must match row by row."
+            )
+        truths.append(truth)
     from magloc.localize.blas import one_blas_thread
 
-    keep = row_mask(args.rows, len(samples.t))  # after the row-by-row check: the files are matched whole
+    # after the row-by-row checks: the files are matched whole
+    samples = _joined([p.take(k) for p, k in zip(parts, keep, strict=True)])
+    truth = _joined([p.take(k) for p, k in zip(truths, keep, strict=True)])
     with one_blas_thread():
-        _fit(args, layout, samples.take(keep), truth.take(keep))
+        _fit(args, layout, samples, truth)
     return 0
+
+
+def _joined(parts):
+    """One Samples or Truth of the files' rows in order."""
+    if len(parts) == 1:
+        return parts[0]
+    first = parts[0]
+    cat = {}
+    for f in dataclasses.fields(first):
+        vals = [getattr(p, f.name) for p in parts]
+        if f.name == "ids":
+            cat[f.name] = vals[0]
+        elif any(v is None for v in vals):
+            if not all(v is None for v in vals):
+                raise InputError("Input truth files must all give the tool's orientation (qw,qx,qy,qz) or none.")
+            cat[f.name] = None
+        else:
+            cat[f.name] = np.concatenate(vals)
+    return type(first)(**cat)
 
 
 def _terms(args) -> tuple | None:
@@ -136,8 +179,8 @@ def _fit(args, layout, samples, truth) -> None:
     import time
 
     from magloc.localize.background import load_background
-    from magloc.localize.calcv import HEADER, cross_validate
-    from magloc.localize.calfit import Known, progress_log
+    from magloc.localize.calcv import GROSS_M, HEADER, cross_validate, localized_errors
+    from magloc.localize.calfit import Known
 
     if args.folds < 2:
         raise InputError(f"Input --folds must be at least 2; instead received {args.folds!r}.")
@@ -151,13 +194,14 @@ def _fit(args, layout, samples, truth) -> None:
             raise InputError(f"{args.static}: the static recording's std must be positive for every sensor axis.")
         layout = layout.replace(noise=np.sqrt(np.mean(static.std**2, axis=1)))
         noise = "layout"
-    start = None
+    start, baseline = None, None
     if terms is None:
         progress_log(f"cross-validating {args.folds} folds over {samples.t.size} frames")
         rows, terms, start = cross_validate(
             layout, samples.field, samples.valid, known, folds=args.folds, log=progress_log
         )
         print("\n".join([HEADER] + [r.line() for r in rows]), file=sys.stderr)
+        baseline = next((r for r in rows if r.terms == ("offset",) and r.refused is None), None)
         progress_log(
             f"chose {'+'.join(terms)} (smallest held-out median position error); {time.monotonic() - began:.1f} s; "
             "fitting it on every frame"
@@ -167,21 +211,51 @@ def _fit(args, layout, samples, truth) -> None:
             "note: the layout names no sensor groups, so the drift is fitted as one background for all sensors; "
             'with sensors of different kinds, give each [[sensor]] its kind (group = "mmc", ...) to fit one per kind'
         )
-    cal = fit_calibration(
+    fit = functools.partial(
+        fit_calibration,
         layout,
         samples.field,
         truth.position,
         truth.axis,
-        terms=terms,
         quaternion=truth.quaternion,
         valid=samples.valid,
         estimate_noise_from_residual=noise == "residual",
-        start=start,
         log=progress_log,
     )
+    cal = fit(terms=terms, start=start)
+    err = localized_errors(layout, cal, samples.field, samples.valid, known)
+    if baseline is not None and terms != ("offset",) and np.median(err) > baseline.position_median:
+        # the chosen set's final fit does worse than offsets alone did on held-out frames: never write that
+        progress_log(
+            f"warning: the fit of {'+'.join(terms)} on every frame localizes them a median "
+            f"{np.median(err) * 1e3:.2f} mm from the truth, worse than offsets alone did on held-out frames "
+            f"({baseline.position_median * 1e3:.2f} mm); writing offsets alone"
+        )
+        cal = fit(terms=("offset",))
+        err = localized_errors(layout, cal, samples.field, samples.valid, known)
+    _check(err, GROSS_M)
     dump_calibration(cal, args.out)
     print(describe(cal), file=sys.stderr)
     progress_log(f"{time.monotonic() - began:.1f} s -> {args.out}")
+
+
+def _check(err, gross) -> None:
+    """The frames localized with the new calibration, against their truth (stderr); a loud warning when
+    most lie far from it: the truth is likely another recording's, or rows are shifted."""
+    med = float(np.median(err))
+    with np.errstate(invalid="ignore"):
+        p90 = float(np.percentile(err, 90, method="higher"))
+    progress_log(
+        f"check: the {err.size} frames with the magnet, localized with this calibration from a cold start, lie a "
+        f"median {med * 1e3:.3f} mm (p90 {p90 * 1e3:.3f} mm) from the truth; {int(np.sum(err > gross))} more than "
+        f"{gross * 1e3:.0f} mm (in-sample)"
+    )
+    if not med <= gross:
+        progress_log(
+            "WARNING: most frames lie far from their truth: the truth may belong to another recording or be "
+            "shifted by rows, or the layout's sensor positions, axes or units are wrong. The calibration is "
+            "written, but check it before use."
+        )
 
 
 def describe(cal) -> str:
@@ -216,9 +290,9 @@ def describe(cal) -> str:
         )
     if "matrix" in sig:
         dev = np.abs(cal.matrix - np.eye(3)).max()
-        out.append(
-            f"  sensor matrices: largest deviation from identity {dev:.4f} (median 1σ {np.median(sig['matrix']):.4f})"
-        )
+        fitted = sig["matrix"][sig["matrix"] > 0]  # a gain fit has no off-diagonal entries: not 1σ of 0
+        med = float(np.median(fitted)) if fitted.size else float("nan")
+        out.append(f"  sensor matrices: largest deviation from identity {dev:.4f} (median 1σ {med:.2g})")
     if "offset" in sig:
         out.append(
             f"  offsets: RMS {np.sqrt(np.mean(cal.offset**2)) * 1e6:.3f} µT "

@@ -89,7 +89,11 @@ def run(args) -> int:
     absent = 0 if rec.position is None else int((~(rec.position == rec.position).all(axis=1)).sum())
     print(
         f"magloc import: {len(rec.t)} frames of {layout.n_sensors} sensors -> {args.samples}"
-        + (f", truth -> {args.truth}" + (f" ({absent} frames without the magnet)" if absent else "") if args.truth else ""),
+        + (
+            f", truth -> {args.truth}" + (f" ({absent} frames without the magnet)" if absent else "")
+            if args.truth
+            else ""
+        ),
         file=sys.stderr,
     )
     return 0

@@ -26,7 +26,7 @@ from magloc.localize.calstart import initial_frame
 from magloc.localize.frames import ToolFrame, mean_direction
 from magloc.localize.pose import predict
 
-__all__ = ["GROSS_M", "CVRow", "cross_validate", "fold_labels", "ladder", "merged_start"]
+__all__ = ["GROSS_M", "CVRow", "cross_validate", "fold_labels", "ladder", "localized_errors", "merged_start"]
 
 
 # The registration and tool need a start from the data (magloc.localize.calstart); the other sets
@@ -114,9 +114,14 @@ class CVRow:
         if self.refused:
             return f"{name:<62} refused: {self.refused}"
         return (
-            f"{name:<62} {self.residual * 1e6:8.3f} µT {self.position_median * 1e3:8.3f} "
-            f"{self.position_p90 * 1e3:8.3f} mm {np.degrees(self.angle_median):7.3f}° {self.gross:5d}"
+            f"{name:<62} {_cell(self.residual * 1e6)} µT {_cell(self.position_median * 1e3)} "
+            f"{_cell(self.position_p90 * 1e3)} mm {np.degrees(self.angle_median):7.3f}° {self.gross:5d}"
         )
+
+
+def _cell(v: float) -> str:
+    """A table cell of 8 characters: a fit gone far off shows as such, not as 20 digits."""
+    return f"{v:8.3f}" if abs(v) < 1e5 else f"{'>1e5':>8}" if np.isfinite(v) else f"{'none':>8}"
 
 
 HEADER = f"{'term set':<62} {'held-out residual':>11} {'median':>8} {'p90':>8}    {'angle':>7}  gross"
@@ -148,6 +153,21 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
     perr = np.where(sol.converged, perr, np.inf)
     on = known.present  # a frame without the magnet has no pose to score
     return resid, perr[on], aerr[on]
+
+
+def localized_errors(layout: Layout, cal, raw, valid, known: Known) -> np.ndarray:
+    """How far poses localized with ``cal`` from a cold start (as ``magloc solve`` does) lie from the
+    truth (m, frames with the magnet; inf where no pose): the check that the truth belongs to the
+    samples, which no residual at the known poses can make."""
+    from magloc.localize.solver import solve
+
+    field, lay = apply_calibration(layout, raw, cal)
+    bg = "background" in cal.fitted
+    sol = solve(lay, field, valid=valid, fit_background=bg, group_background=True)
+    point, _ = cal.frame.to_reference(sol.position, sol.axis)
+    with np.errstate(invalid="ignore"):
+        err = np.where(sol.status > 0, np.linalg.norm(point - known.point, axis=1), np.inf)
+    return err[known.present]
 
 
 def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds: int = 3, log=None):
@@ -220,7 +240,7 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
             terms,
             residual=float(np.sqrt(np.sum(resid) / F)),
             position_median=float(np.median(p)),
-            position_p90=float(np.percentile(p, 90)),
+            position_p90=float(np.percentile(p, 90, method="higher")),  # inf (no pose) counts, unsmeared
             angle_median=float(np.median(a)),
             gross=int(np.sum((p > GROSS_M) | (a > np.radians(20)))),
         )

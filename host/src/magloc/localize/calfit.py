@@ -155,7 +155,8 @@ def _unpack(x, plan: Plan, layout: Layout, base: ToolFrame, sigma) -> State:
     if has("affine"):
         A += plan.get(x, "affine").reshape(S, 3, 3)
     d = plan.get(x, "positions") * 1e-3 if has("positions") else np.zeros((S, 3))
-    m = layout.moment * (1.0 + plan.get(x, "moment")[0]) if has("moment") else layout.moment
+    # the moment as m0·exp(x): relative near the start, and positive however far a bad start sends it
+    m = layout.moment * np.exp(plan.get(x, "moment")[0]) if has("moment") else layout.moment
     R, t, along, across, tilt = base.rotation, base.translation, base.along, base.across, base.tilt
     if has("registration"):
         reg = plan.get(x, "registration")
@@ -287,7 +288,7 @@ class Problem:
             dc[..., k], duu[..., k] = (c1 - c0) / 2e-3, (u1 - u0) / 2e-3
         dB = np.einsum("fsij,fjk->fsik", dp, dc) + np.einsum("fsij,fjk->fsik", du, duu)
         if "moment" in plan.blocks:  # the moment is the first global term
-            dB[..., 0] += dm * self.layout.moment
+            dB[..., 0] += dm * st.moment
         return np.einsum("sij,fsjk->fsik", AR, dB)
 
     def _penalty_matrix(self):

@@ -154,7 +154,7 @@ def calibration_from_fit(res, layout: Layout, before: float) -> Calibration:
         if "positions" in plan.blocks:
             sig["position_correction"] = blk("positions").reshape(S, 3) * 1e-3
         if "moment" in plan.blocks:
-            sig["moment"] = float(blk("moment")[0]) * layout.moment
+            sig["moment"] = float(blk("moment")[0]) * st.moment  # d m = m dx
         if "tilt" in plan.blocks:
             sig["tilt"] = blk("tilt") * 1e-3
         if "tool" in plan.blocks:
