@@ -82,6 +82,12 @@ CASES = {
             r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
         ],
     ),
+    "realdata": (
+        "realdata.py",
+        ["--quick"],
+        # with the recording beside the checkout its figures, else the reason it was skipped
+        [rf"(held-out \(odd rows\): median {NUM} mm, p90 {NUM} mm|permatracks recording: skipped, .* is absent)"],
+    ),
     "solve": (
         "solve.py",
         ["--quick"],

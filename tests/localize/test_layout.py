@@ -85,7 +85,7 @@ def test_grid():
             "noise = 0.3", "noise = [0.3, 0.3]", r"sensor id 3 noise must be a number or a list of 3", id="noise-3"
         ),
         pytest.param("noise = 0.3", "noise = [0.3, 0.3, 0]", r"sensor id 3 noise must be a positive", id="noise-0"),
-        pytest.param("[[0, 1, 0]", "[[0, 2, 0]", r"sensor id 7 rotation must be a proper rotation", id="rotation"),
+        pytest.param("[[0, 1, 0]", "[[0, 2, 0]", r"sensor id 7 rotation must be an orthonormal matrix", id="rotation"),
         pytest.param(
             "gain_sel = 5",
             "gain_sel = 9",
@@ -138,3 +138,45 @@ def test_noise_shapes_and_defaults():
     np.testing.assert_allclose(g.replace(noise=[1e-6, 2e-6, 3e-6, 4e-6]).noise[:, 2], [1e-6, 2e-6, 3e-6, 4e-6])
     with pytest.raises(InputError, match=r"noise must be .* for 4 sensors; instead received shape \(3, 2\)"):
         g.replace(noise=np.ones((3, 2)))
+
+
+def test_axes_map_describes_a_board_that_swaps_x_and_y(tmp_path):
+    """A firmware reporting (by, bx, bz) is a mirrored frame (det −1): `axes = "y,x,z"` says so, and the
+    fit of such readings finds the magnet where a layout without it cannot."""
+    from lochelpers import simulate
+
+    from magloc.localize.solver import solve
+
+    grid = Layout.grid(4, 4, 0.030, moment=6.5e-3, noise=0.1e-6)
+    p = tmp_path / "swapped.toml"
+    dump_layout(grid, p)
+    text = p.read_text()
+    p.write_text(text.replace('units = "mm"', 'units = "mm"\naxes = "y,x,z"', 1))
+    swapped = load_layout(p)
+    assert np.linalg.det(swapped.rotations).round(6).tolist() == [-1.0] * 16
+    np.testing.assert_array_equal(swapped.rotations[0], [[0, 1, 0], [1, 0, 0], [0, 0, 1]])
+    rng = np.random.default_rng(3)
+    pos = np.array([[0.01, -0.005, 0.035], [-0.012, 0.02, 0.03]])
+    axis = np.array([[1.0, 0.0, 0.0], [0.0, 0.6, 0.8]])
+    field = simulate(swapped, pos, axis, rng, noise=0.1e-6)  # what the board reports, x and y swapped
+    ok = solve(swapped, field)
+    assert (ok.status > 0).all()
+    np.testing.assert_allclose(ok.position, pos, atol=1e-3)
+    plain = solve(grid, field)  # the layout without the map: no pose, or one far off
+    assert not ((plain.status > 0) & (np.linalg.norm(plain.position - pos, axis=1) < 2e-3)).all()
+    dump_layout(swapped, tmp_path / "back.toml")  # the mirrored frame survives a round trip
+    np.testing.assert_array_equal(load_layout(tmp_path / "back.toml").rotations, swapped.rotations)
+
+
+@pytest.mark.parametrize("bad", ['"x,x,z"', '"x,y"', '"a,b,c"', "3"])
+def test_axes_map_refuses_what_is_not_a_signed_permutation(tmp_path, bad):
+    p = tmp_path / "bad.toml"
+    p.write_text(GOOD.replace("noise = 0.3", f"noise = 0.3\naxes = {bad}", 1))
+    with pytest.raises(InputError, match=r"sensor id 3 axes must be three of x, y, z"):
+        load_layout(p)
+
+
+def test_sign_in_axes_map(tmp_path):
+    p = tmp_path / "l.toml"
+    p.write_text(GOOD.replace("noise = 0.3", 'noise = 0.3\naxes = "-x,y,-z"', 1))
+    np.testing.assert_array_equal(load_layout(p).rotations[0], np.diag([-1.0, 1.0, -1.0]))

@@ -7,6 +7,8 @@ number for all three axes or ``[x, y, z]``; without it, :func:`default_noise` of
 settings (MLX90393 datasheet Rev003, Figures 2 and 3, through the firmware's moving average)::
 
     units = "mm"
+    model_error = 0.0        # optional: the relative misfit beyond the noise that the acceptance test
+                             # allows for (a fraction of the field; a calibration measures its own)
     [magnet]
     moment = 6.5e-3          # A·m²; or remanence (T) with diameter and length (mm)
     diameter = 2.0           # mm, optional with moment
@@ -45,6 +47,9 @@ settings (MLX90393 datasheet Rev003, Figures 2 and 3, through the firmware's mov
     position = [-45.0, -60.0, 0.0]   # mm, array frame
     noise = [1.5, 1.5, 2.3]          # optional, µT RMS (x, y, z), or one number (default: from [array])
     rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]  # optional: rows = sensor x, y, z axes in the array frame
+    axes = "y,x,z"                   # optional: what the sensor reports as its x, y, z (signed: "-x,y,z");
+                                     # a top-level `axes` applies to every sensor. A board whose firmware
+                                     # swaps two axes reports a mirrored frame (det -1): say so here.
     channel = 0                      # optional: TCA9548A channel
     address = 0x0C                   # optional: I2C address
     mux = 0x70                       # optional: multiplexer address
@@ -70,7 +75,7 @@ from magloc.localize.model import MU0, moment_from_cylinder
 from magloc.noise import filtered_noise
 from magloc.sim.sensor import sensitivity_ut
 
-__all__ = ["DEFAULT_NOISE", "Layout", "default_noise", "dump_layout", "load_layout", "parse_layout"]
+__all__ = ["DEFAULT_NOISE", "Layout", "axis_map", "default_noise", "dump_layout", "load_layout", "parse_layout"]
 
 # [array] defaults. A key absent from a sub-table keeps the default; MUST match what
 # `magloc flash` expects (it reads Layout.array).
@@ -88,9 +93,9 @@ FIRMWARE_PASS_THROUGH = ("retry_every", "retries", "watchdog_ms", "tconv_margin_
 # and the nearest known one (a typo such as `noize` silently became the default before). A change
 # that adds a key to the format adds it here.
 KNOWN_KEYS: dict[str, set] = {
-    "top level": {"units", "magnet", "array", "sensor"},
+    "top level": {"units", "magnet", "array", "sensor", "axes", "model_error"},
     "[magnet]": {"name", "moment", "remanence", "diameter", "length", "model", "dimensions"},
-    "[[sensor]]": {"id", "position", "noise", "rotation", "channel", "address", "mux", "group"},
+    "[[sensor]]": {"id", "position", "noise", "rotation", "axes", "channel", "address", "mux", "group"},
     "[array]": {"board", "filter", "period_us", "i2c", "mlx", *FIRMWARE_PASS_THROUGH},
     "[array.i2c]": {"id", "scl", "sda", "freq"},
     "[array.mlx]": {"gain_sel", "res", "osr", "dig_filt", "osr2", "burst"},
@@ -406,6 +411,22 @@ class Layout:
 # reading
 
 
+_AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
+
+
+def axis_map(text, src="<layout>", key="axes") -> np.ndarray:
+    """The signed permutation (3, 3) of ``axes = "y,x,z"``: row k picks the component the sensor reports
+    as its k-th (``"-x"``: the negated x). Each of x, y, z appears once; the result may be a reflection."""
+    parts = [p.strip() for p in text.split(",")] if isinstance(text, str) else []
+    names = [p.lstrip("+-") for p in parts]
+    if len(parts) != 3 or sorted(names) != ["x", "y", "z"]:
+        _fail(src, key, 'three of x, y, z, each once and optionally signed (such as "y,x,z" or "-x,y,z")', text)
+    A = np.zeros((3, 3))
+    for k, (p, n) in enumerate(zip(parts, names, strict=True)):
+        A[k, _AXIS_INDEX[n]] = -1.0 if p.startswith("-") else 1.0
+    return A
+
+
 def _fail(src, key, what, value):
     raise InputError(f"{src}: input {key} must be {what}; instead received {show(value)}.")
 
@@ -559,6 +580,9 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
     specs, dia, length = _parse_magnets(doc, src)
     moment, model, dims = specs[0].moment, specs[0].model, specs[0].dimensions
     array = _fill_array(doc.get("array", {}), src)
+    model_error = doc.get("model_error", 0.0)
+    if isinstance(model_error, bool) or not isinstance(model_error, (int, float)) or not 0 <= model_error < 1:
+        _fail(src, "model_error", "a fraction of the field in [0, 1) (the relative model error)", model_error)
     noise_default = (default_noise(array) * 1e6).tolist()
     sensors = doc.get("sensor")
     if not isinstance(sensors, list) or not sensors:
@@ -581,14 +605,24 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         pos.append([_number(src, f"{where} position", v) * 1e-3 for v in p])
         noise.append(_noise(src, f"{where} noise", s.get("noise", noise_default)))
         r = s.get("rotation")
+        R = None
         if r is not None:
             ok = isinstance(r, list) and len(r) == 3 and all(isinstance(row, list) and len(row) == 3 for row in r)
             if not ok:
                 _fail(src, f"{where} rotation", "a 3x3 list of lists", r)
             R = np.array([[_number(src, f"{where} rotation", v) for v in row] for row in r])
-            if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
-                _fail(src, f"{where} rotation", "a proper rotation matrix (orthonormal rows, det +1)", r)
-        rots.append(r if r is None else R)
+            if not np.allclose(R @ R.T, np.eye(3), atol=1e-6):
+                _fail(
+                    src,
+                    f"{where} rotation",
+                    "an orthonormal matrix (rows: the sensor's x, y, z axes in the array frame)",
+                    r,
+                )
+        axes = s.get("axes", doc.get("axes"))
+        if axes is not None:
+            A = axis_map(axes, src, f"{where} axes")
+            R = A if R is None else A @ R
+        rots.append(R)
         chan.append(None if "channel" not in s else _integer(src, f"{where} channel", s["channel"], 0, 7))
         addr.append(None if "address" not in s else _integer(src, f"{where} address", s["address"], 0, 127))
         mux.append(None if "mux" not in s else _integer(src, f"{where} mux", s["mux"], 0, 127))
@@ -620,6 +654,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         array=array,
         source=src,
         magnets=tuple(specs),
+        model_error=float(model_error),
     )
 
 
@@ -652,6 +687,8 @@ def _noise_value(noise):
 def dump_layout(layout: Layout, path) -> None:
     """Write ``layout`` as a TOML file that :func:`load_layout` reads back to an equal layout."""
     lines = ['units = "mm"']
+    if layout.model_error:
+        lines.append(f"model_error = {toml.format_value(layout.model_error)}  # relative to the field")
     single = layout.n_magnets == 1 and layout.magnets[0].name is None
     for k, mag in enumerate(layout.magnets):
         lines += ["", "[magnet]" if single else "[[magnet]]"]
