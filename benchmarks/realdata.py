@@ -152,9 +152,8 @@ def permatracks(src: Path, quick: bool) -> None:
             else:
                 sc = score_files(poses, t2, odd)
                 print(f"  truth turned 90° about z, moved 300 mm: {sc.line()}")
-                print(
-                    f"    ratio to the untouched truth: median {sc.median / results['auto'].median:.3f} (goal 0.95-1.05)"
-                )
+                ratio = sc.median / results["auto"].median
+                print(f"    ratio to the untouched truth: median {ratio:.3f} (goal 0.95-1.05)")
         if "auto" in results:
             a = results["auto"]
             ok = a.median <= 1.0 and a.p90 <= 4.0 and a.gross <= 5 and a.no_pose <= 3

@@ -1,8 +1,11 @@
 """A finished fit is a pose only with a magnet in sight and a plausible chi2 (issue 10, item 6)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+import magloc
 from lochelpers import NOISE, random_axes, random_box, simulate
 from magloc.cli import main
 from magloc.errors import InputError
@@ -99,3 +102,31 @@ def test_solve_csv_status_column_says_no_magnet(tmp_path, grid_layout):
     assert main(["solve", "--layout", str(lay), "--samples", str(s), "--out", str(out)]) == 0
     p = read_poses(out)
     assert (p["converged"] == 0).all() and (p["status"] == A.NO_MAGNET).all() and np.isnan(p["x"]).all()
+
+
+def _demo_board(path, seed):
+    """The built-in board as the demo runs it (datasheet noise at OSR 0 / DIG_FILT 2, the firmware's
+    moving average of 4) along ``path``: the fields the tracker sees (F, S, 3) T."""
+    from magloc.layout import load_layout
+    from magloc.sim.simulate import simulate as simulate_board
+
+    lay = load_layout(Path(magloc.__file__).parent / "data" / "grid4x5.toml")
+    return lay, simulate_board(lay, path, window=lay.array["filter"], seed=seed).field_ut * 1e-6
+
+
+@pytest.mark.slow
+def test_the_demos_magnet_is_a_pose_and_an_empty_board_gives_none():
+    """The demo's magnet (40 mm above the board, the datasheet noise) stands at the edge of what the array
+    sees: ≥ 98 % of its frames are poses. A board without a magnet for 60 s at the full 140 Hz (8,400
+    frames) gives none."""
+    from magloc.sim import paths
+
+    full = lay_filter = 4  # the first W − 1 cycles are FILLING: the live pipeline leaves them out of the fit
+    lay, field = _demo_board(paths.circle([0.0, 0.0, 0.040], 0.030, 2000, rate_hz=140.0), seed=4)
+    assert lay.array["filter"] == lay_filter
+    sol = Tracker(lay).run(field[full - 1 :])
+    assert (sol.status > 0).mean() >= 0.98
+    _, empty = _demo_board(paths.static([0.0, 0.0, 1e3], n=8400, rate_hz=140.0), seed=5)
+    sol = solve(lay, empty[full - 1 :])  # every frame a cold start, as the tracker's are without a pose
+    assert not (sol.status > 0).any()
+    assert set(np.unique(sol.status).tolist()) <= {A.NO_MAGNET, A.OUTSIDE}

@@ -31,7 +31,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seconds", type=float, default=20.0, help="how long to track, s (default 20)")
     parser.add_argument("--layout", help="layout TOML (default: the built-in 4×5 grid, 30 mm pitch)")
     parser.add_argument(
-        "--path", default=DEFAULT_PATH, help="magnet path spec in mm, as for `magloc simulate` (default: %(default)s)"
+        "--path",
+        default=DEFAULT_PATH,
+        help="magnet path spec in mm, as for `magloc simulate`, or none: a board without a magnet, where every "
+        "pose is a false alarm (default: %(default)s)",
     )
     parser.add_argument("--period", type=float, default=10.0, help="time for one pass of the path, s (default 10)")
     parser.add_argument(
@@ -66,10 +69,11 @@ def run(args) -> int:
     log = lambda m: print(f"magloc: {m}", file=sys.stderr, flush=True)  # noqa: E731
     with tempfile.TemporaryDirectory(prefix="magloc-demo-") as tmp:
         log(f"starting a virtual board (real firmware under MicroPython, emulated chips) in {tmp}")
+        empty = args.path == "none"
         vb = VirtualBoard.create(
             Path(tmp) / "board",
             layout,
-            args.path,
+            None if empty else args.path,
             realtime=True,
             steps=steps,
             rate_hz=rate,
@@ -90,13 +94,18 @@ def run(args) -> int:
             )
             from magloc.view.model import TruthTrack
 
-            view = start_view(args, pipeline, layout, truth=TruthTrack.from_board(vb), title="magloc demo", log=log)
+            truth = None if empty else TruthTrack.from_board(vb)
+            view = start_view(args, pipeline, layout, truth=truth, title="magloc demo", log=log)
             sink = PoseSink(str(out / "poses.csv"), "csv", live=True, force=True)
             track = {"t": [], "est": [], "truth": [], "err": [], "ang": [], "sig": []}
             last_print = [0.0]
 
             def on_pose(rec, d):
                 if not d["converged"]:
+                    return
+                if empty:  # no magnet on the board: a pose is a false alarm
+                    track["t"].append(rec.t)
+                    print(f"t {rec.t:7.2f} s  FALSE pose ({d['x']:7.2f}, {d['y']:7.2f}, {d['z']:7.2f}) mm", flush=True)
                     return
                 p_true, a_true = vb.truth_at(rec.t_us)
                 est = np.array([d["x"], d["y"], d["z"]]) * 1e-3
@@ -136,6 +145,9 @@ def run(args) -> int:
     err = np.array(track["err"])
     ang = np.array(track["ang"])
     print(format_summary(counts, counts["elapsed"], stats))
+    if empty:
+        print(f"  no magnet on the board: {len(track['t'])} poses (false alarms) of {counts['solved']} solved cycles")
+        return 1 if track["t"] else 0
     if len(err):
         print(
             f"  error against the truth: position mean {err.mean():.2f} mm, p95 {np.percentile(err, 95):.2f} mm; "

@@ -199,7 +199,11 @@ class Pipeline:
             if batch.sensor_map is not self.sensor_map:
                 self.sensor_map = batch.sensor_map
                 self.localizer.bind(batch.ids)
-            sol = self.localizer.solve(batch.field_ut[i], batch.valid[i], float(batch.t[i]))
+            # A FILLING sensor's value is the mean of fewer samples than the window: its noise is up to
+            # sqrt(W) times the layout's, which the fit cannot weigh, so it sits out until its window is
+            # full (W − 1 cycles after a start); on an empty board it would otherwise pass for a magnet.
+            fit = batch.valid[i] & ((batch.status[i] & P.ST_FILLING) == 0)
+            sol = self.localizer.solve(batch.field_ut[i], fit, float(batch.t[i]))
             self.solved += 1
             self.converged += int(sol.status[0] > 0)
             msg = self.noise_check.add(float(sol.chi2[0]), float(sol.dof[0]), bool(sol.status[0] > 0))

@@ -6,7 +6,11 @@ converged only if, in addition,
 1. **a magnet is there**: the fit explains the field far better than "no magnet" does. The test is
    the likelihood ratio ``chi2_null − chi2 ≥ MIN_SIGNAL_CHI2``, where ``chi2_null`` is the weighted
    sum of squares of the field itself (after the uniform background, when that is fitted). With
-   noise alone the best of all dipole positions gains a few tens at most; a 10σ magnet gains 100.
+   noise alone the best of all dipole positions gains little: on the built-in 4×5 layout, at most
+   31.8 in 90,000 frames of pure noise (99.9 % of them below 26, with and without a fitted
+   background), the tail falling by about a decade per 5 (extrapolated: once in 10⁸ frames at 45); a
+   7σ magnet gains 50. A magnet at the edge of what the array sees (the demo's, 40 mm above it, 77–300
+   in 3,000 simulated frames) is not refused.
    Otherwise the status is :data:`NO_MAGNET`;
 2. **the pose lies in the volume the layout can see**: within :func:`visible_distance` of the
    nearest sensor, where the magnet's on-axis field is still :data:`VISIBLE_SNR` times the noise
@@ -63,7 +67,7 @@ NO_MAGNET = -4
 OUTSIDE = -5
 BAD_FIT = -6
 
-MIN_SIGNAL_CHI2 = 100.0
+MIN_SIGNAL_CHI2 = 50.0
 VISIBLE_SNR = 3.0
 MAX_REDUCED_CHI2 = 25.0
 #: The largest relative model error the χ² test allows for: beyond it the field is not one magnet's
