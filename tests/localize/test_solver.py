@@ -11,7 +11,7 @@ from magloc.layout import Layout
 from magloc.localize.crlb import crlb
 from magloc.localize.metrics import angle_error, position_error
 from magloc.localize.pose import predict
-from magloc.localize.solver import TERMINATION_MESSAGES, levenberg_marquardt, solve
+from magloc.localize.solver import TERMINATION_MESSAGES, Tracker, levenberg_marquardt, solve
 
 # Certified cases: a pose, many noise realizations; the estimator must be unbiased and efficient.
 CERTIFIED = [
@@ -167,3 +167,27 @@ def test_sigma_of_a_covariance_with_a_negative_diagonal_is_nan_not_a_warning():
 
     out = _sqrt_variance(np.array([4.0, -1e-12, np.nan]))
     assert out[0] == 2.0 and np.isnan(out[1]) and np.isnan(out[2])
+
+
+@pytest.mark.parametrize("fit_background", [False, True])
+def test_a_frame_with_too_few_valid_sensors_is_status_minus_2_not_an_error(fit_background):
+    """Every sensor missing (or still filling after a restart) in one frame, one left in another: the cold
+    start has nothing to search there, and those frames report -2 while the others are fitted."""
+    from magloc.localize.fields import MagnetSpec
+    from magloc.localize.joint import solve_joint
+    from magloc.localize.multitrack import MultiTracker
+
+    lay = Layout.grid(4, 5, 0.030, noise=0.2e-6)
+    rng = np.random.default_rng(8)
+    pos = np.array([[0.0, 0.01, 0.03]] * 3)
+    field = predict(lay.positions, None, pos, np.tile([0.0, 0.0, 1.0], (3, 1)), lay.moment)
+    field = field + rng.normal(size=field.shape) * 0.2e-6
+    valid = np.ones((3, 20), bool)
+    valid[1] = False
+    valid[2, 1:] = False
+    sol = solve(lay, field, valid=valid, fit_background=fit_background)
+    assert sol.status[0] > 0 and sol.status[1:].tolist() == [-2, -2]
+    assert Tracker(lay, fit_background=fit_background).update_solution(field[1], valid[1]).status.tolist() == [-2]
+    two = lay.replace(magnets=(MagnetSpec(lay.moment), MagnetSpec(lay.moment)))
+    assert solve_joint(two, field, valid=valid, fit_background=fit_background).status[1:].tolist() == [-2, -2]
+    assert MultiTracker(two, fit_background=fit_background).update(field[1], valid[1], 0.0).status.tolist() == [-2]

@@ -152,8 +152,14 @@ class ColdStart:
         patterns, inverse = np.unique(weight, axis=0, return_inverse=True)
         inverse = np.asarray(inverse).reshape(-1)
         for p, w in enumerate(patterns):
-            Qm, R = self._basis(w)
             frames = np.flatnonzero(inverse == p)
+            if np.count_nonzero(w) <= self._design.shape[-1]:
+                # Fewer valid components than the linear unknowns (every sensor missing, or still
+                # filling): no basis to project on. A start with no moment; the fit reports -2.
+                pos[frames], coef[frames] = self.grid[0], 0.0
+                cost[frames] = 0.5 * np.einsum("fm,fm->f", b[frames], b[frames])[:, None]
+                continue
+            Qm, R = self._basis(w)
             for start in range(0, frames.size, chunk):
                 fr = frames[start : start + chunk]
                 proj = (b[fr] @ Qm).reshape(fr.size, len(self.grid), -1)

@@ -507,11 +507,27 @@ def cold_joint(
     field = np.asarray(field, float)
     F, S = field.shape[:2]
     K = layout.n_magnets
-    check_unknowns(layout, unknowns)
+    N = check_unknowns(layout, unknowns)
     cold = checked_cold_start(layout, unknowns, cold)
+    w, _ = whiten(layout.noise, field, valid)
+    few = (w > 0).sum(axis=1) <= N
+    if few.any():
+        # Fewer valid components than unknowns (every sensor missing, or still filling): nothing to
+        # search. A fit from a plain start reports status -2 there; the other frames are searched.
+        kw = dict(n_candidates=n_candidates, n_combos=n_combos, sequential=sequential, backfit=backfit)
+        kw.update(reseed=reseed, retry_p=retry_p, wide=wide)
+        vm = (lambda m: None) if valid is None else (lambda m: valid[m])  # noqa: E731
+        p0 = np.zeros((int(few.sum()), K, 3))
+        p0[..., 2] = 1.0
+        a0 = np.broadcast_to([0.0, 0.0, 1.0], p0.shape).copy()
+        m0 = np.broadcast_to(layout.moments, p0.shape[:2]).copy()
+        parts = [_refine_starts(layout, field[few], vm(few), unknowns, p0, a0, m0, 1, lm)]
+        if (~few).any():
+            parts.append(cold_joint(layout, field[~few], vm(~few), unknowns, cold, **kw, **lm))
+        order = np.argsort(np.concatenate([np.flatnonzero(few), np.flatnonzero(~few)]), kind="stable")
+        return JointSolution.concatenate(parts).take(order)
     n_cand = _n_candidates(K) if n_candidates is None else int(n_candidates)
     n_combos = _n_combos(K) if n_combos is None else int(n_combos)
-    w, _ = whiten(layout.noise, field, valid)
     clean = np.nan_to_num(field)
     starts = []
     if K > 1:

@@ -352,13 +352,7 @@ def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solutio
     """Multi-start fit: the candidates of ``cold`` each refined by LM, best kept per frame."""
     F = field.shape[0]
     w, _ = whiten(layout.noise, field, valid)
-    # A frame with fewer valid components than unknowns (every sensor missing or still filling) has no
-    # grid to search; LM then gives it status -2. The others are searched on their own.
-    enough = (w > 0).sum(axis=1) > unknowns.n
-    if enough.all():
-        pos, mvec, bg, _ = cold.search(np.nan_to_num(field), w)
-    else:
-        pos, mvec, bg = _search_some(cold, np.nan_to_num(field), w, enough, unknowns)
+    pos, mvec, bg, _ = cold.search(np.nan_to_num(field), w)
     K = pos.shape[1]
     norm = np.linalg.norm(mvec, axis=-1)
     axis = np.where(norm[..., None] > 0, mvec / np.where(norm > 0, norm, 1)[..., None], [0, 0, 1.0])
@@ -376,22 +370,6 @@ def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solutio
         **lm,
     )
     return _select(sol, F, K)
-
-
-def _search_some(cold: ColdStart, field, w, enough, unknowns: Unknowns):
-    """:meth:`ColdStart.search` of the frames ``enough`` only; the others start 1 m above the origin
-    with no moment (a start LM refuses with too few measurements)."""
-    F = field.shape[0]
-    K = min(cold.n_starts, len(cold.grid))
-    pos = np.zeros((F, K, 3))
-    pos[..., 2] = 1.0
-    mvec = np.zeros((F, K, 3))
-    bg = np.zeros((F, K, 3 * unknowns.n_groups)) if unknowns.fit_background else None
-    if enough.any():
-        pos[enough], mvec[enough], bg_e, _ = cold.search(field[enough], w[enough])
-        if bg is not None:
-            bg[enough] = bg_e
-    return pos, mvec, bg
 
 
 def solve(
