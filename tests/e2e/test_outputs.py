@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from magloc.cli import main
+from magloc.layout import load_layout
 from magloc.live.sinks import LIVE_COLUMNS
 from magloc.wire.recording import iter_chunks
 
@@ -223,7 +224,8 @@ def test_sigterm_prints_the_same_summary_as_ctrl_c(vboard, tmp_path):
 
 def test_no_magnet_on_the_board_is_no_magnet_in_the_poses(make_vboard, layout_file, tmp_path, capsys):
     """`magloc vboard --path none` then `run`: every cycle said converged before; now none does, and
-    the status column says why (no magnet)."""
+    the status column says why: no magnet, or (the first W − 1 cycles, every sensor still filling the
+    firmware's moving average and left out of the fit) too few valid measurements."""
     from magloc.localize.acceptance import NO_MAGNET
     from magloc.samples import read_poses
 
@@ -232,5 +234,8 @@ def test_no_magnet_on_the_board_is_no_magnet_in_the_poses(make_vboard, layout_fi
     assert main(["run", "--port", vb.port, "--seconds", "2", "--quiet", "--out", str(out)]) == 0
     err = capsys.readouterr().err
     p = read_poses(out)
-    assert len(p["status"]) > 10 and (p["converged"] == 0).all() and (p["status"] == NO_MAGNET).all()
+    assert len(p["status"]) > 10 and (p["converged"] == 0).all()
+    w = load_layout(layout_file).array["filter"]
+    assert set(p["status"][: w - 1].tolist()) <= {-2.0, NO_MAGNET}
+    assert (p["status"][w - 1 :] == NO_MAGNET).all()
     assert "(0 converged)" in err

@@ -148,7 +148,10 @@ def test_board_unplugged_and_rebooted_mid_run_reconnects(vboard, layout_file):
     assert c["reconnects"] >= 1 and any("reconnected" in m for m in logs), logs
     assert c["alignment"]["hellos"] >= 2  # the rebooted board said HELLO again
     assert c["alignment"]["cycles"] > before + 20  # and it kept tracking afterwards
-    assert c["converged"] == c["solved"]
+    # every solved cycle is a pose but the first W − 1 after each start, whose sensors are still
+    # filling the firmware's moving average (left out of the fit: status -2)
+    filling = (layout.array["filter"] - 1) * c["alignment"]["hellos"]
+    assert c["solved"] - filling <= c["converged"] <= c["solved"]
 
 
 def test_slow_solver_skips_cycles_but_recording_is_complete(vboard, layout_file, tmp_path, monkeypatch):
