@@ -36,7 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 
 from magloc.cli import main as magloc  # noqa: E402
 from magloc.layout import Layout, dump_layout, load_layout  # noqa: E402
-from magloc.localize.crlb import crlb  # noqa: E402
+from magloc.localize.fit.crlb import crlb  # noqa: E402
 from magloc.samples import read_poses, read_truth, write_truth  # noqa: E402
 from magloc.sim.simulate import ErrorSizes  # noqa: E402
 from magloc.sim.tracked import SetupErrors, simulate_tracked  # noqa: E402
@@ -245,7 +245,7 @@ def tracked_point_bound(layout, P, A, along):
     """The Cramér-Rao RMS bound (F,) m of the point ``along`` ahead of the magnet on its axis (the tracked
     point scored), for the fit solve makes (the pose and a background per sensor group), true poses and
     noise: ``J C Jᵀ`` with ``J = [I, along·e1, along·e2]`` (the point moves with the axis too)."""
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.sphere import tangent_basis
 
     C = crlb(layout, P, A, fit_background=True, group_background=True).covariance[:, :5, :5]
     e1, e2 = tangent_basis(A)

@@ -34,9 +34,11 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 
 from magloc.layout import load_layout  # noqa: E402
-from magloc.localize.crlb import crlb  # noqa: E402
-from magloc.localize.fields import MagnetSpec, magnet_field  # noqa: E402
-from magloc.localize.solver import Tracker, levenberg_marquardt, solve  # noqa: E402
+from magloc.localize.fit.crlb import crlb  # noqa: E402
+from magloc.localize.fit.magnet_models import MagnetSpec, magnet_field  # noqa: E402
+from magloc.localize.fit.solver import levenberg_marquardt
+from magloc.localize.solving import solve  # noqa: E402
+from magloc.localize.tracking.tracker import Tracker
 
 GRID = Path(__file__).resolve().parents[1] / "host" / "src" / "magloc" / "data" / "grid4x5.toml"
 MOMENT = 0.1  # A·m²: a 5 × 5 mm N45-class cylinder

@@ -25,15 +25,15 @@ import time
 import numpy as np
 
 from magloc.layout import Layout, MagnetSpec
-from magloc.localize.crlb import crlb
-from magloc.localize.joint import joint_lm, solve_joint
-from magloc.localize.magnets import predict_joint, predict_joint_and_jacobian
-from magloc.localize.metrics import angle_error
-from magloc.localize.model import moment_from_cylinder
-from magloc.localize.motion import MotionModel, posterior_bound
-from magloc.localize.multitrack import MultiTracker
-from magloc.localize.pose import Unknowns
-from magloc.localize.solver import Tracker
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.dipole import moment_from_cylinder
+from magloc.localize.fit.joint import joint_lm, solve_joint
+from magloc.localize.fit.metrics import angle_error
+from magloc.localize.fit.superposition import predict_joint, predict_joint_and_jacobian
+from magloc.localize.fit.unknowns import Unknowns
+from magloc.localize.tracking.motion import MotionModel, posterior_bound
+from magloc.localize.tracking.multi import MultiTracker
+from magloc.localize.tracking.tracker import Tracker
 from magloc.sim.paths import circle, line
 
 NOISE = 0.2e-6

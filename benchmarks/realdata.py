@@ -33,8 +33,8 @@ import numpy as np
 from magloc.cli import main
 from magloc.evaluate import score_files
 from magloc.layout import load_layout
-from magloc.localize.calibration import apply_calibration, load_calibration
-from magloc.localize.crlb import crlb
+from magloc.localize.calibration.result import apply_calibration, load_calibration
+from magloc.localize.fit.crlb import crlb
 from magloc.samples import read_samples, read_truth, row_mask, write_samples, write_truth
 
 ROOT = Path(__file__).resolve().parents[1]

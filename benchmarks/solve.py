@@ -17,12 +17,14 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from magloc.layout import Layout
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.crlb import crlb
-from magloc.localize.metrics import angle_error, position_error
-from magloc.localize.model import moment_from_cylinder
-from magloc.localize.pose import predict
-from magloc.localize.solver import Tracker, levenberg_marquardt, solve
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.dipole import moment_from_cylinder
+from magloc.localize.fit.metrics import angle_error, position_error
+from magloc.localize.fit.solver import levenberg_marquardt
+from magloc.localize.fit.unknowns import predict
+from magloc.localize.solving import solve
+from magloc.localize.tracking.tracker import Tracker
 
 NOISE = 0.2e-6
 

@@ -226,7 +226,7 @@ def test_no_magnet_on_the_board_is_no_magnet_in_the_poses(make_vboard, layout_fi
     """`magloc vboard --path none` then `run`: every cycle said converged before; now none does, and
     the status column says why: no magnet, or (the first W − 1 cycles, every sensor still filling the
     firmware's moving average and left out of the fit) too few valid measurements."""
-    from magloc.localize.acceptance import NO_MAGNET
+    from magloc.localize.fit.acceptance import NO_MAGNET
     from magloc.samples import read_poses
 
     vb = make_vboard("none", layout_file, None, realtime=True, noise_nt="datasheet")

@@ -11,7 +11,7 @@ def test_curated_api_names_resolve():
     for name in magloc.__all__:
         assert getattr(magloc, name) is not None, name
     assert issubclass(magloc.InputError, magloc.MaglocError) and issubclass(magloc.InputError, ValueError)
-    assert magloc.solve.__module__ == "magloc.localize.solver"
+    assert magloc.solve.__module__ == "magloc.localize.solving"
 
 
 def test_version_comes_from_the_package_metadata():

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from magloc.layout import Layout
-from magloc.localize.model import moment_from_cylinder
-from magloc.localize.pose import predict
+from magloc.localize.fit.dipole import moment_from_cylinder
+from magloc.localize.fit.unknowns import predict
 
 NOISE = 0.2e-6
 

@@ -10,8 +10,10 @@ from lochelpers import NOISE, random_axes, random_box, simulate
 from magloc.cli import main
 from magloc.errors import InputError
 from magloc.layout import dump_layout, load_layout
-from magloc.localize import acceptance as A
-from magloc.localize.solver import TERMINATION_MESSAGES, Tracker, solve
+from magloc.localize.fit import acceptance as A
+from magloc.localize.fit.solver import TERMINATION_MESSAGES
+from magloc.localize.solving import solve
+from magloc.localize.tracking.tracker import Tracker
 from magloc.samples import read_poses, write_samples
 
 
@@ -66,10 +68,14 @@ def _layout_file(tmp_path, grid_layout, positions):
     return path
 
 
-def test_degenerate_layouts_refused_at_load(tmp_path, grid_layout):
+def test_degenerate_layouts_refused_by_the_fits_loader(tmp_path, grid_layout):
+    """The file is valid (load_layout reads it); the fit refuses it (load_solvable_layout, every command)."""
+    from magloc.localize.fit.crlb import load_solvable_layout
+
     one_point = _layout_file(tmp_path, grid_layout, np.zeros((20, 3)))
+    assert load_layout(one_point).n_sensors == 20
     with pytest.raises(InputError, match="all at one point"):
-        load_layout(one_point)
+        load_solvable_layout(one_point)
     # A solve on it used to give 500/500 converged: now the command refuses the layout.
     assert main(["solve", "--layout", str(one_point), "--samples", "nothing.csv"]) == 1
 

@@ -5,8 +5,13 @@ import pytest
 
 from lochelpers import random_axes, random_box, simulate
 from magloc.errors import LocalizationError
-from magloc.localize.calibration import apply_calibration, dump_calibration, fit_calibration, load_calibration
-from magloc.localize.pose import predict
+from magloc.localize.calibration.result import (
+    apply_calibration,
+    dump_calibration,
+    fit_calibration,
+    load_calibration,
+)
+from magloc.localize.fit.unknowns import predict
 
 
 @pytest.fixture(scope="module")

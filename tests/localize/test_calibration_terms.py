@@ -7,17 +7,17 @@ import pytest
 from magloc.cli import main
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout, dump_layout
-from magloc.localize.calcv import cross_validate
-from magloc.localize.calfit import Known
-from magloc.localize.calibration import (
+from magloc.localize.calibration.crossval import cross_validate
+from magloc.localize.calibration.reference import ToolFrame, kabsch, matrix_rotvec, rotvec_matrix
+from magloc.localize.calibration.result import (
     apply_calibration,
     dump_calibration,
     fit_calibration,
     load_calibration,
     user_frame,
 )
-from magloc.localize.frames import ToolFrame, kabsch, matrix_rotvec, rotvec_matrix
-from magloc.localize.solver import levenberg_marquardt
+from magloc.localize.calibration.terms import Known
+from magloc.localize.fit.solver import levenberg_marquardt
 from magloc.samples import read_poses, write_samples, write_truth
 from magloc.sim.simulate import ErrorSizes
 from magloc.sim.tracked import SetupErrors, simulate_tracked
@@ -122,14 +122,14 @@ def test_solve_after_calibration_reaches_the_bound_in_the_reference_frame(tracke
     cal = calibrated
     field, lay_c = apply_calibration(lay, rec.field[1::2], cal)
     c0, u0 = cal.frame.to_array(rec.point[1::2], rec.axis[1::2])
-    from magloc.localize.pose import Unknowns
+    from magloc.localize.fit.unknowns import Unknowns
 
     sol = levenberg_marquardt(lay_c, field, c0 + 1e-3, u0, unknowns=Unknowns(fit_background=True))
     user, desc = user_frame(sol, cal)
     assert desc == "reference frame, tracked point and axis"
     err_ref = np.linalg.norm(user.position - rec.point[1::2], axis=1)
     # the bound of the array-frame fit with the true noise and a per-frame background (the drift)
-    from magloc.localize.crlb import crlb
+    from magloc.localize.fit.crlb import crlb
 
     bound = crlb(lay, rec.magnet_position[1::2], rec.magnet_axis[1::2], fit_background=True).position_rms
     ratio = np.sqrt(np.mean(err_ref**2)) / np.sqrt(np.mean(bound**2))
@@ -304,7 +304,7 @@ def test_replay_reports_the_reference_frame_with_a_registration(tmp_path):
     from pathlib import Path
 
     from magloc.layout import load_layout
-    from magloc.localize.calibration import Calibration
+    from magloc.localize.calibration.result import Calibration
 
     data = Path(__file__).resolve().parents[1] / "data"
     lay = load_layout(data / "grid4x5.toml")
@@ -410,7 +410,7 @@ def test_a_tool_turning_about_its_axis_is_calibrated_with_its_orientations():
 
 def test_robust_loss_is_not_dragged_by_tracker_dropouts(tracked):
     """10 of 160 truth frames 15 mm off (a tracker dropout): soft-L1 keeps the registration, least squares does not."""
-    from magloc.localize.calfit import fit_terms
+    from magloc.localize.calibration.terms import fit_terms
 
     lay, rec, err = tracked
     sl = slice(0, 160)
@@ -485,7 +485,8 @@ def test_truth_header_variants_and_mistakes_on_the_acceptance_path(files, tracke
 
 
 def test_calibrate_fits_with_one_blas_thread(files, monkeypatch):
-    """The fit runs under one BLAS thread (magloc.localize.blas): OpenBLAS's threads wait on a busy machine."""
+    """The fit runs under one BLAS thread (magloc.localize.calibration.threads): OpenBLAS's threads wait on a
+    busy machine."""
     import threadpoolctl
 
     import magloc.cli.calibrate as cmd
@@ -501,7 +502,7 @@ def test_calibrate_fits_with_one_blas_thread(files, monkeypatch):
 def test_simulate_cli_writes_the_tools_orientation_and_a_kinds_gain(files, tracked, tmp_path, capsys):
     """`magloc simulate` for a tracked set-up: --tool-orientation adds qw,qx,qy,qz (z axis = the tracked axis),
     --kind-gain scales one kind's axes, an unknown kind is refused by name."""
-    from magloc.localize.frames import quaternion_matrix
+    from magloc.localize.calibration.reference import quaternion_matrix
     from magloc.samples import read_samples, read_truth
 
     lay, rec, _ = tracked

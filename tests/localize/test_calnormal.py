@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from magloc.errors import LocalizationError
-from magloc.localize.calnormal import Normal
+from magloc.localize.calibration.normal import Normal
 
 F, S, P, NG = 7, 5, 4, 3
 GROUP = np.array([0, 1, 0, 1, 1])

@@ -6,10 +6,10 @@ from scipy.special import ellipe, ellipkm1
 
 from magloc.errors import InputError
 from magloc.layout import Layout, parse_layout
-from magloc.localize.crlb import crlb
-from magloc.localize.fields import MagnetSpec, cel, cuboid_field_local, cylinder_field_local, magnet_field
-from magloc.localize.model import dipole_field
-from magloc.localize.solver import levenberg_marquardt
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.dipole import dipole_field
+from magloc.localize.fit.magnet_models import MagnetSpec, cel, cuboid_field_local, cylinder_field_local, magnet_field
+from magloc.localize.fit.solver import levenberg_marquardt
 
 magpy = pytest.importorskip("magpylib")
 
@@ -53,7 +53,7 @@ def test_cuboid_matches_magpylib():
 def test_rotated_magnet_matches_magpylib_and_tends_to_the_dipole(model, dims):
     from scipy.spatial.transform import Rotation
 
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.sphere import tangent_basis
 
     rng = np.random.default_rng(3)
     spec = MagnetSpec(moment=0.05, model=model, dimensions=dims)
@@ -114,7 +114,7 @@ def test_solver_fits_the_exact_cylinder_where_the_dipole_is_biased():
 
 
 def test_dipole_bias_exceeds_the_bound_near_and_not_far():
-    from magloc.localize.crlb import dipole_bias
+    from magloc.localize.fit.crlb import dipole_bias
 
     lay = Layout.grid(4, 5, 0.030, moment=0.1, noise=0.2e-6, magnet_model="cylinder", magnet_dimensions=(5e-3, 5e-3))
     near, far = np.array([0.0, 0.0, 0.012]), np.array([0.0, 0.0, 0.3])
@@ -172,8 +172,8 @@ def test_cuboid_gradient_matches_finite_differences():
 @pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 3e-3, 6e-3))])
 def test_pose_jacobian_matches_finite_differences(model, dims):
     """The solver's exact columns (position, the two tangent angles, moment) against differences of the field."""
-    from magloc.localize.fields import magnet_jacobian, pose_jacobian
-    from magloc.localize.pose import exp_axis, tangent_basis
+    from magloc.localize.fit.magnet_models import magnet_jacobian, pose_jacobian
+    from magloc.localize.fit.sphere import exp_axis, tangent_basis
 
     rng = np.random.default_rng(7)
     spec = MagnetSpec(moment=0.05, model=model, dimensions=dims)
@@ -210,7 +210,7 @@ def test_pose_jacobian_matches_finite_differences(model, dims):
 @pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 4e-3, 5e-3))])
 def test_many_frames_go_in_chunks_with_the_same_result(model, dims):
     """Frames × sensors beyond one pass (8192) are computed chunk by chunk: the same numbers, any leading shape."""
-    from magloc.localize.fields import pose_jacobian
+    from magloc.localize.fit.magnet_models import pose_jacobian
 
     rng = np.random.default_rng(8)
     spec = MagnetSpec(moment=0.05, model=model, dimensions=dims)

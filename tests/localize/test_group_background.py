@@ -6,9 +6,11 @@ import pytest
 from lochelpers import random_axes
 from magloc.cli import main
 from magloc.layout import Layout, dump_layout
-from magloc.localize.crlb import crlb
-from magloc.localize.pose import Unknowns, predict
-from magloc.localize.solver import TERMINATION_MESSAGES, Tracker, solve
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.solver import TERMINATION_MESSAGES
+from magloc.localize.fit.unknowns import Unknowns, predict
+from magloc.localize.solving import solve
+from magloc.localize.tracking.tracker import Tracker
 from magloc.samples import read_poses, write_samples
 
 DRIFT = 1.0e-6  # T RMS per group and frame: the groups' drifts differ by about this much
@@ -86,7 +88,7 @@ def test_unknowns_beyond_the_valid_data_are_refused_per_frame():
 
 def test_mismatched_cold_start_is_refused():
     from magloc.errors import InputError
-    from magloc.localize.coldstart import ColdStart
+    from magloc.localize.fit.coldstart import ColdStart
 
     layout = two_kinds()
     with pytest.raises(InputError, match="group_background"):

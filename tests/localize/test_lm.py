@@ -4,7 +4,7 @@ drivers agree step for step, and both reach scipy's MINPACK minimum."""
 import numpy as np
 from scipy.optimize import least_squares
 
-from magloc.localize.lm import Damping, Stopping, iterate, iterate_one
+from magloc.localize.fit.lm import Damping, Stopping, iterate, iterate_one
 
 T = np.linspace(0.0, 4.0, 30)
 

@@ -4,7 +4,7 @@ import magpylib as magpy
 import numpy as np
 import pytest
 
-from magloc.localize.model import (
+from magloc.localize.fit.dipole import (
     dipole_field,
     dipole_jacobian,
     jacobian_to_sensor_frame,

@@ -6,10 +6,10 @@ from scipy.spatial.transform import Rotation
 
 from lochelpers import random_axes, random_box
 from magloc.layout import Layout
-from magloc.localize import acceptance
-from magloc.localize.crlb import crlb
-from magloc.localize.pose import Unknowns, predict, predict_and_jacobian
-from magloc.localize.solver import levenberg_marquardt
+from magloc.localize.fit import acceptance
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.solver import levenberg_marquardt
+from magloc.localize.fit.unknowns import Unknowns, predict, predict_and_jacobian
 
 SIGMA = np.array([0.5e-6, 1.0e-6, 2.0e-6])  # deliberately unequal x, y, z
 

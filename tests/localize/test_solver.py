@@ -8,10 +8,12 @@ from scipy.optimize import least_squares
 from lochelpers import random_axes, random_box, random_frames, simulate
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
-from magloc.localize.crlb import crlb
-from magloc.localize.metrics import angle_error, position_error
-from magloc.localize.pose import predict
-from magloc.localize.solver import TERMINATION_MESSAGES, Tracker, levenberg_marquardt, solve
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.metrics import angle_error, position_error
+from magloc.localize.fit.solver import TERMINATION_MESSAGES, levenberg_marquardt
+from magloc.localize.fit.unknowns import predict
+from magloc.localize.solving import solve
+from magloc.localize.tracking.tracker import Tracker
 
 # Certified cases: a pose, many noise realizations; the estimator must be unbiased and efficient.
 CERTIFIED = [
@@ -163,9 +165,9 @@ def test_too_few_sensors_for_unknowns():
 
 
 def test_sigma_of_a_covariance_with_a_negative_diagonal_is_nan_not_a_warning():
-    from magloc.localize.solver import _sqrt_variance
+    from magloc.localize.fit.solver import sqrt_variance
 
-    out = _sqrt_variance(np.array([4.0, -1e-12, np.nan]))
+    out = sqrt_variance(np.array([4.0, -1e-12, np.nan]))
     assert out[0] == 2.0 and np.isnan(out[1]) and np.isnan(out[2])
 
 
@@ -173,9 +175,9 @@ def test_sigma_of_a_covariance_with_a_negative_diagonal_is_nan_not_a_warning():
 def test_a_frame_with_too_few_valid_sensors_is_status_minus_2_not_an_error(fit_background):
     """Every sensor missing (or still filling after a restart) in one frame, one left in another: the cold
     start has nothing to search there, and those frames report -2 while the others are fitted."""
-    from magloc.localize.fields import MagnetSpec
-    from magloc.localize.joint import solve_joint
-    from magloc.localize.multitrack import MultiTracker
+    from magloc.localize.fit.joint import solve_joint
+    from magloc.localize.fit.magnet_models import MagnetSpec
+    from magloc.localize.tracking.multi import MultiTracker
 
     lay = Layout.grid(4, 5, 0.030, noise=0.2e-6)
     rng = np.random.default_rng(8)

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from magloc.layout import Layout
-from magloc.localize.model import dipole_field, to_sensor_frame
-from magloc.localize.solver import TERMINATION_MESSAGES, levenberg_marquardt
+from magloc.localize.fit.dipole import dipole_field, to_sensor_frame
+from magloc.localize.fit.solver import TERMINATION_MESSAGES, levenberg_marquardt
 
 
 def rot(angles):
@@ -71,8 +71,8 @@ def test_single_frame_path_reports_too_few_measurements():
 
 
 def test_float_basis_equals_the_array_basis():
-    from magloc.localize.lm_single import _basis
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.lm_frame import frame_basis
+    from magloc.localize.fit.sphere import tangent_basis
 
     rng = np.random.default_rng(0)
     axes = [rng.normal(size=3) for _ in range(500)] + [
@@ -80,5 +80,5 @@ def test_float_basis_equals_the_array_basis():
     ]
     for u in axes:
         u = u / np.linalg.norm(u)
-        for got, want in zip(_basis(u), tangent_basis(u)):
+        for got, want in zip(frame_basis(u), tangent_basis(u)):
             np.testing.assert_allclose(got, want, rtol=0, atol=1e-15)

@@ -6,7 +6,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.layout import Layout, MagnetSpec, dump_layout
-from magloc.localize.crlb import crlb, joint_bound, worst_case_crlb
+from magloc.localize.fit.crlb import crlb, joint_bound, worst_case_crlb
 
 
 def test_crlb_joint_rows(tmp_path, capsys):

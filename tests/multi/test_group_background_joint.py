@@ -11,15 +11,15 @@ import pytest
 from magloc.cli import main
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout, MagnetSpec, dump_layout
-from magloc.localize.acceptance import NO_MAGNET
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.crlb import joint_bound
-from magloc.localize.joint import JOINT_MESSAGES, accept_joint, check_unknowns, joint_lm, solve_joint
-from magloc.localize.magnets import predict_joint, predict_joint_and_jacobian
-from magloc.localize.motion import CVFilter, MotionModel, background_design, posterior_bound
-from magloc.localize.multitrack import MultiTracker
-from magloc.localize.pose import Unknowns, retract, start_params
-from magloc.localize.solver import Tracker
+from magloc.localize.fit.acceptance import NO_MAGNET
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.crlb import joint_bound
+from magloc.localize.fit.joint import JOINT_MESSAGES, accept_joint, check_unknowns, joint_lm, solve_joint
+from magloc.localize.fit.superposition import predict_joint, predict_joint_and_jacobian
+from magloc.localize.fit.unknowns import Unknowns, retract, start_params
+from magloc.localize.tracking.motion import CVFilter, MotionModel, background_design, posterior_bound
+from magloc.localize.tracking.multi import MultiTracker
+from magloc.localize.tracking.tracker import Tracker
 from magloc.samples import read_poses, write_samples
 from magloc.sim.paths import circle
 

@@ -5,9 +5,9 @@ import pytest
 
 from magloc.errors import LocalizationError
 from magloc.layout import Layout, MagnetSpec
-from magloc.localize.joint import ILL_CONDITIONED, joint_lm, solve_joint
-from magloc.localize.magnets import predict_joint
-from magloc.localize.pose import Unknowns
+from magloc.localize.fit.joint import ILL_CONDITIONED, joint_lm, solve_joint
+from magloc.localize.fit.superposition import predict_joint
+from magloc.localize.fit.unknowns import Unknowns
 
 M = 6.5e-3
 NOISE = 0.2e-6
@@ -101,7 +101,7 @@ def test_too_close_is_a_status_not_a_pose():
 
 
 def test_k1_matches_single_magnet_solver():
-    from magloc.localize.solver import solve
+    from magloc.localize.solving import solve
 
     rng = np.random.default_rng(9)
     lay = layout_k(1)
@@ -117,8 +117,8 @@ def test_k3_cold_start_reaches_the_global_minimum_where_candidate_sets_alone_did
     """Three geometries where the best few K-sets of grid candidates all led to wrong minima (two weak
     magnets ~55-60 mm up next to a strong near one): the peel start and the wider retry find the minimum
     the fit started at the true poses reaches (chi2 no higher), even where the wrong one's chi2 was plausible."""
-    from magloc.localize.joint import cold_joint
-    from magloc.localize.model import moment_from_cylinder
+    from magloc.localize.fit.dipole import moment_from_cylinder
+    from magloc.localize.fit.joint import cold_joint
 
     m, noise = moment_from_cylinder(1.3, 2e-3, 2e-3), 0.2e-6
     P = (
@@ -153,7 +153,7 @@ def test_k3_cold_start_reaches_the_global_minimum_where_candidate_sets_alone_did
 def test_retry_gate_is_the_chi2_quantile_scaled_by_a_misstated_noise():
     from scipy.stats import chi2
 
-    from magloc.localize.joint import JointSolution, _implausible
+    from magloc.localize.fit.joint import JointSolution, _implausible
 
     def sol(c, dof):
         n = len(c)
@@ -185,11 +185,11 @@ def test_retry_gate_is_the_chi2_quantile_scaled_by_a_misstated_noise():
 def test_single_frame_path_agrees_with_the_batch_for_finite_magnets(monkeypatch):
     """One frame takes the scalar fast path, also for cylinder and cuboid magnets; it lands where the
     batched fit of the same frame lands, with the same covariance."""
-    import magloc.localize.joint as joint
+    import magloc.localize.fit.joint as joint
 
     calls = []
-    fast = joint.lm_single_joint
-    monkeypatch.setattr(joint, "lm_single_joint", lambda *a, **k: calls.append(1) or fast(*a, **k))
+    fast = joint.lm_frame_joint
+    monkeypatch.setattr(joint, "lm_frame_joint", lambda *a, **k: calls.append(1) or fast(*a, **k))
     rng = np.random.default_rng(21)
     mags = (
         MagnetSpec(M, model="cylinder", dimensions=(4e-3, 4e-3)),
@@ -217,8 +217,8 @@ def test_anchor_projection_takes_out_the_kept_magnets_fit_error():
     above it; the other magnets' field keeps most of its size."""
     from dataclasses import replace
 
-    from magloc.localize.joint import _rest_fields
-    from magloc.localize.pose import exp_axis
+    from magloc.localize.fit.joint import _rest_fields
+    from magloc.localize.fit.sphere import exp_axis
 
     lay = layout_k(3)
     pos = np.array([[[0.0, -0.03, 0.022], [0.03, 0.04, 0.055], [-0.03, 0.04, 0.058]]])

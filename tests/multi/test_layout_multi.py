@@ -5,9 +5,10 @@ import pytest
 
 from magloc.errors import InputError
 from magloc.layout import Layout, MagnetSpec, dump_layout, load_layout, parse_layout
-from magloc.localize.magnets import joint_names, predict_joint, predict_joint_and_jacobian
-from magloc.localize.model import moment_from_cylinder
-from magloc.localize.pose import Unknowns, exp_axis, predict
+from magloc.localize.fit.dipole import moment_from_cylinder
+from magloc.localize.fit.sphere import exp_axis
+from magloc.localize.fit.superposition import joint_names, predict_joint, predict_joint_and_jacobian
+from magloc.localize.fit.unknowns import Unknowns, predict
 
 SENSOR = """
 [[sensor]]

@@ -4,7 +4,7 @@ import numpy as np
 
 from magloc.cli import main
 from magloc.layout import Layout, MagnetSpec, dump_layout
-from magloc.localize.crlb import crlb, joint_bound
+from magloc.localize.fit.crlb import crlb, joint_bound
 from magloc.studies.separation import separation_map
 
 

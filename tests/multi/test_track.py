@@ -5,10 +5,10 @@ import pytest
 
 from magloc.errors import InputError
 from magloc.layout import Layout, MagnetSpec
-from magloc.localize.crlb import crlb
-from magloc.localize.magnets import predict_joint
-from magloc.localize.motion import CVFilter, MotionModel, posterior_bound
-from magloc.localize.multitrack import MultiTracker
+from magloc.localize.fit.crlb import crlb
+from magloc.localize.fit.superposition import predict_joint
+from magloc.localize.tracking.motion import CVFilter, MotionModel, posterior_bound
+from magloc.localize.tracking.multi import MultiTracker
 from magloc.sim.paths import circle, line
 
 M = 6.5e-3
@@ -107,8 +107,9 @@ def test_filter_prediction_moves_along_velocity_and_great_circle():
 @pytest.mark.parametrize("K", [1, 2])
 def test_filter_update_in_the_pose_subspace_equals_the_full_state_update(K):
     """One linearization (iterations=1): the pose-subspace update is the textbook 10K-state EKF update."""
-    from magloc.localize.magnets import predict_joint_and_jacobian
-    from magloc.localize.pose import Unknowns, exp_axis
+    from magloc.localize.fit.sphere import exp_axis
+    from magloc.localize.fit.superposition import predict_joint_and_jacobian
+    from magloc.localize.fit.unknowns import Unknowns
 
     mags = tuple(MagnetSpec(M) for _ in range(K))
     lay = Layout.grid(4, 5, 0.03, noise=NOISE, magnets=mags)
@@ -137,7 +138,7 @@ def test_filter_update_in_the_pose_subspace_equals_the_full_state_update(K):
     x = np.linalg.solve(A, H.T @ r).reshape(K, 10)
     np.testing.assert_allclose(f.p, p0 + x[:, :3], atol=1e-9)
     np.testing.assert_allclose(f.v, v0 + x[:, 3:6], atol=1e-7)
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.sphere import tangent_basis
 
     e1, e2 = tangent_basis(u0)
     np.testing.assert_allclose(f.u, exp_axis(u0, x[:, 6:8], (e1, e2)), atol=1e-9)

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from magloc.layout import Layout, dump_layout, load_layout
-from magloc.localize.frames import ToolFrame
+from magloc.localize.calibration.reference import ToolFrame
 from magloc.samples import write_samples, write_truth
 from magloc.sim.simulate import ErrorSizes
 from magloc.sim.tracked import SetupErrors, simulate_tracked

@@ -84,7 +84,7 @@ def test_sensor_fields_applies_rotation_gain_offset_and_earth():
 def test_both_error_models_draw_the_stated_mounting_angle():
     """--tilt is the RMS of each sensor's mounting rotation angle in the plain and the tracked set-up
     alike (the plain one drew it per rotation-vector component, √3 larger)."""
-    from magloc.localize.frames import matrix_rotvec
+    from magloc.localize.calibration.reference import matrix_rotvec
     from magloc.sim.tracked import SetupErrors
 
     sizes = ErrorSizes(misalignment_deg=2.0)

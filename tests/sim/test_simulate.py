@@ -86,7 +86,8 @@ def test_cli_bad_path_is_an_input_error(tmp_path, capsys):
 
 @pytest.mark.parametrize("magnet", ["dipole", "cylinder"])
 def test_solver_error_is_within_a_small_factor_of_the_bound(magnet):
-    from magloc.localize import crlb, solver
+    from magloc.localize.fit import crlb
+    from magloc.localize.solving import solve
 
     noise = 0.3  # µT, above one LSB so quantization adds ~LSB²/12 as the bound assumes
     cfg = SensorConfig(noise=NoiseTable.constant(noise))
@@ -94,7 +95,7 @@ def test_solver_error_is_within_a_small_factor_of_the_bound(magnet):
     lay = _layout().replace(noise=np.full(20, eff))
     pose = ([0.01, -0.02, 0.035], [0.6, 0.0, 0.8])
     sim = simulate(lay, static(*pose, n=300), magnet, config=cfg, seed=11)
-    sol = solver.solve(lay, sim.field_ut * 1e-6)
+    sol = solve(lay, sim.field_ut * 1e-6)
     assert sol.converged.all()
     rms = np.sqrt(np.mean(np.sum((sol.position - pose[0]) ** 2, axis=1)))
     bound = crlb.crlb(lay, np.array(pose[0]), np.array(pose[1])).position_rms

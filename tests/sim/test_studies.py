@@ -8,7 +8,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.layout import Layout, dump_layout
-from magloc.localize.crlb import worst_case_crlb
+from magloc.localize.fit.crlb import worst_case_crlb
 from magloc.studies.runner import run_tasks, task_seed
 
 pytest.importorskip("matplotlib")

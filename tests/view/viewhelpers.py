@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from magloc.localize.solver import Solution
+from magloc.localize.fit.solver import Solution
 
 
 def solution(pos_m, axis, cov, status=1):

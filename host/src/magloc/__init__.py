@@ -17,7 +17,9 @@ from magloc.errors import (
     ProtocolError,
 )
 from magloc.layout import Layout, load_layout
-from magloc.localize.solver import FrameResult, Solution, Tracker, solve
+from magloc.localize.fit.solver import FrameResult, Solution
+from magloc.localize.solving import solve
+from magloc.localize.tracking.tracker import Tracker
 from magloc.wire.framing import FrameDecoder
 
 

@@ -10,7 +10,15 @@ import numpy as np
 
 from magloc.errors import InputError
 
-__all__ = ["floats", "nearest", "positive_int", "positive_seconds", "show"]
+__all__ = ["floats", "integer", "nearest", "positive_int", "positive_seconds", "show"]
+
+
+def integer(name: str, value, lo: int, hi: int) -> int:
+    """``value`` as an int in ``lo..hi`` (an int or numpy integer, not a bool or a float such as 3.0), or an
+    InputError naming ``name`` and the value."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or not lo <= int(value) <= hi:
+        raise InputError(f"Input {name} must be an integer {lo}..{hi}; instead received {show(value)}.")
+    return int(value)
 
 
 def nearest(name: str, known) -> str:

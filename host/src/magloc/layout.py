@@ -70,10 +70,10 @@ from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.checks import show
 from magloc.errors import InputError
-from magloc.localize.fields import MODELS, MagnetSpec, magnet_volume
-from magloc.localize.model import MU0, moment_from_cylinder
+from magloc.localize.fit.dipole import MU0, moment_from_cylinder
+from magloc.localize.fit.magnet_models import MODELS, MagnetSpec, magnet_volume
 from magloc.noise import filtered_noise
-from magloc.sim.sensor import sensitivity_ut
+from magloc.sensitivity import sensitivity_ut
 
 __all__ = ["DEFAULT_NOISE", "Layout", "axis_map", "default_noise", "dump_layout", "load_layout", "parse_layout"]
 
@@ -205,7 +205,7 @@ class Layout:
     model_error : float
         Relative model error ε: how far, as a fraction of the magnet's field, the readings depart from
         the model beyond the noise (gains, positions, the magnet's shape); the acceptance test allows
-        a component's variance ``σ² + (ε B)²`` (:mod:`magloc.localize.acceptance`). A calibration
+        a component's variance ``σ² + (ε B)²`` (:mod:`magloc.localize.fit.acceptance`). A calibration
         measures it; default 0.
     """
 
@@ -303,7 +303,7 @@ class Layout:
 
     @property
     def magnet(self) -> MagnetSpec:
-        """The (first) magnet's spec (moment, field model, size) for :mod:`magloc.localize.fields`."""
+        """The (first) magnet's spec (moment, field model, size) for :mod:`magloc.localize.fit.magnet_models`."""
         return self.magnets[0]
 
     @property
@@ -666,12 +666,12 @@ def load_layout(path) -> Layout:
     InputError
         Unreadable file, TOML syntax error, or a key with a bad value; the message names the file,
         the key and the value.
-    """
-    layout = parse_layout(toml.load(path, "layout"), str(path))
-    from magloc.localize.acceptance import check_layout  # here: acceptance needs Layout (import cycle)
 
-    check_layout(layout, str(path))
-    return layout
+    Whether the sensors can determine a pose at all is the fit's question, asked by its callers:
+    :func:`magloc.localize.fit.crlb.check_layout` (every command does, through
+    :func:`magloc.localize.fit.crlb.load_solvable_layout`).
+    """
+    return parse_layout(toml.load(path, "layout"), str(path))
 
 
 # ----------------------------------------------------------------------------------------------

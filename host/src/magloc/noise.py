@@ -35,8 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.checks import show
-from magloc.errors import InputError
+from magloc.checks import integer
 
 __all__ = [
     "FIGURE_SOURCE",
@@ -60,17 +59,10 @@ Z_OVER_XY = 1.5  # Z where Figure 3 was not read: the ratio of its two readings 
 _MG = 1e-7  # T per mGauss
 
 
-def _check_int(name: str, value, lo: int, hi: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or not lo <= int(value) <= hi:
-        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {show(value)}."
-        raise InputError(msg)
-    return int(value)
-
-
 def conversion_units(osr: int, dig_filt: int) -> int:
     """Per-axis conversion time in units of 64 µs: ``(2 + 2**dig_filt) · 2**osr`` (datasheet Rev003, Table 7)."""
-    osr = _check_int("osr", osr, 0, 3)
-    dig_filt = _check_int("dig_filt", dig_filt, 0, 7)
+    osr = integer("osr", osr, 0, 3)
+    dig_filt = integer("dig_filt", dig_filt, 0, 7)
     return (2 + 2**dig_filt) * 2**osr
 
 
@@ -132,7 +124,7 @@ def average_noise(sigma, lsb, window: int = 1) -> np.ndarray:
     ndarray
         RMS noise of one filtered reading, same unit and broadcast shape.
     """
-    window = _check_int("window", window, 1, 64)
+    window = integer("window", window, 1, 64)
     s = np.asarray(sigma, dtype=float)
     q = np.asarray(lsb, dtype=float)
     var = (s**2 + q**2 / 12.0) / window + q**2 * (window**2 - 1) / (12.0 * window**2)

@@ -6,7 +6,7 @@
 * **Poses** (written by ``magloc solve``): ``t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,
   iterations,converged,moment,chi2,status`` — mm, unit axis south→north, 1σ RMS position (mm) and
   angle (deg) uncertainty, residual RMS (µT), moment (A·m²), weighted chi², status code
-  (:data:`magloc.localize.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
+  (:data:`magloc.localize.fit.solver.TERMINATION_MESSAGES`). Frames whose fit failed have ``converged = 0`` and
   ``nan`` pose and uncertainties.
 * **Truth**: ``t,x,y,z,mx,my,mz`` (mm, axis normalized on reading), optionally ``qw,qx,qy,qz``: the
   tracked tool's orientation (body → reference; for a calibration's across-axis tool offset). A row
@@ -82,7 +82,7 @@ POSE_FRAME_DEFAULT = "array frame, magnet centre and axis"
 _POSE_UNITS = (
     "# magloc poses: t [s]; x,y,z [mm]; mx,my,mz unit axis south->north; sigma_pos [mm] and "
     "sigma_angle [deg] 1-sigma RMS; residual_rms [uT]; moment [A m^2]; chi2 noise-weighted; "
-    "status: magloc.localize.solver.TERMINATION_MESSAGES; converged=0 rows have nan pose"
+    "status: magloc.localize.fit.solver.TERMINATION_MESSAGES; converged=0 rows have nan pose"
 )
 _NAN_POLICIES = ("raise", "mask")
 
@@ -474,8 +474,8 @@ def write_truth(dest, t, position, axis, labels=None, quaternion=None) -> None:
 
 
 def write_poses(dest, t, solution, frame: str | None = None, *, header: bool = True) -> None:
-    """Write a poses CSV for a :class:`magloc.localize.solver.Solution` (one row per frame), or for a
-    :class:`magloc.localize.joint.JointSolution` in long format (one row per frame and magnet).
+    """Write a poses CSV for a :class:`magloc.localize.fit.solver.Solution` (one row per frame), or for a
+    :class:`magloc.localize.fit.joint.JointSolution` in long format (one row per frame and magnet).
 
     ``frame`` describes the poses' frame and point for the header comment (default: the array frame, the
     magnet centre). ``header=False`` writes the rows only (to append a block to an open stream).

@@ -26,11 +26,11 @@ import sys
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.layout import load_layout
 from magloc.live.collect import samples_from_live, samples_from_recording
-from magloc.localize.background import background_moving, dump_background, mean_background
-from magloc.localize.calfit import progress_log
-from magloc.localize.calibration import dump_calibration, fit_calibration
+from magloc.localize.calibration.background import background_moving, dump_background, mean_background
+from magloc.localize.calibration.result import dump_calibration, fit_calibration
+from magloc.localize.calibration.terms import progress_log
+from magloc.localize.fit.crlb import load_solvable_layout
 from magloc.samples import add_rows_argument, read_samples, read_truth, row_mask
 
 
@@ -77,7 +77,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    layout = load_layout(args.layout)
+    layout = load_solvable_layout(args.layout)
     if args.target != "background" and args.samples is None:
         raise InputError(
             "Input --samples is required to fit a calibration (--recording and --port are for "
@@ -135,7 +135,7 @@ def run(args) -> int:
                 f"{smp.t[off[0]]!r}; truth and samples must match row by row."
             )
         truths.append(truth)
-    from magloc.localize.blas import one_blas_thread
+    from magloc.localize.calibration.threads import one_blas_thread
 
     # after the row-by-row checks: the files are matched whole
     samples = _joined([p.take(k) for p, k in zip(parts, keep, strict=True)])
@@ -166,7 +166,7 @@ def _joined(parts):
 
 def _terms(args) -> tuple | None:
     """The requested terms (None for auto)."""
-    from magloc.localize.calfit import check_terms
+    from magloc.localize.calibration.terms import check_terms
 
     if args.fit == "auto":
         return None
@@ -178,9 +178,9 @@ def _terms(args) -> tuple | None:
 def _fit(args, layout, samples, truth) -> None:
     import time
 
-    from magloc.localize.background import load_background
-    from magloc.localize.calcv import GROSS_M, HEADER, cross_validate, localized_errors
-    from magloc.localize.calfit import Known
+    from magloc.localize.calibration.background import load_background
+    from magloc.localize.calibration.crossval import GROSS_M, HEADER, cross_validate, localized_errors
+    from magloc.localize.calibration.terms import Known
 
     if args.folds < 2:
         raise InputError(f"Input --folds must be at least 2; instead received {args.folds!r}.")
@@ -269,7 +269,7 @@ def describe(cal) -> str:
         out.append(f"  moment {cal.moment:.5e} ± {sig.get('moment', np.nan):.1e} A·m²")
     f = cal.frame
     if "registration" in cal.fitted:
-        from magloc.localize.frames import matrix_rotvec
+        from magloc.localize.calibration.reference import matrix_rotvec
 
         ang = np.degrees(np.linalg.norm(matrix_rotvec(f.rotation)))
         t = f.translation * 1e3

@@ -21,10 +21,9 @@ import numpy as np
 
 from magloc.checks import floats
 from magloc.errors import InputError
-from magloc.layout import load_layout
-from magloc.localize.crlb import crlb, dipole_bias, joint_bound, worst_case_crlb
-from magloc.localize.joint import check_unknowns
-from magloc.localize.pose import Unknowns
+from magloc.localize.fit.crlb import crlb, dipole_bias, joint_bound, load_solvable_layout, worst_case_crlb
+from magloc.localize.fit.joint import check_unknowns
+from magloc.localize.fit.unknowns import Unknowns
 
 
 def _vec3(text: str, name: str) -> np.ndarray:
@@ -82,7 +81,7 @@ def _options(layout, args) -> tuple[dict, str]:
 
 
 def run(args) -> int:
-    layout = load_layout(args.layout)
+    layout = load_solvable_layout(args.layout)
     kw, note = _options(layout, args)
     if layout.n_magnets > 1:
         return _run_joint(args, layout, kw, note)

@@ -20,7 +20,7 @@ import numpy as np
 
 from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
-from magloc.localize.metrics import angle_error, position_error
+from magloc.localize.fit.metrics import angle_error, position_error
 from magloc.view.attach import add_view_arguments, start_view
 from magloc.wire import protocol as P
 
@@ -49,16 +49,16 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     from magloc.device import flash as flashing
-    from magloc.layout import load_layout
     from magloc.live.pipeline import Localizer, Pipeline
     from magloc.live.sinks import PoseSink
+    from magloc.localize.fit.crlb import load_solvable_layout
     from magloc.vboard.board import VirtualBoard
 
     if args.seconds <= 0 or args.period <= 0:
         raise InputError(
             f"Input --seconds and --period must be positive; instead received {args.seconds!r}, {args.period!r}."
         )
-    layout = load_layout(args.layout) if args.layout else flashing.resolve_layout(None)
+    layout = load_solvable_layout(args.layout) if args.layout else flashing.resolve_layout(None)
     noise_ut = flashing.chip_noise_ut(layout) if args.noise is None else [args.noise] * 3
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

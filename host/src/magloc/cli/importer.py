@@ -20,7 +20,7 @@ from pathlib import Path
 
 from magloc.errors import InputError
 from magloc.importer import FIELD_UNITS, LENGTH_UNITS, WideFormat, read_wide
-from magloc.layout import load_layout
+from magloc.localize.fit.crlb import load_solvable_layout
 from magloc.samples import write_samples, write_truth
 
 _DEFAULT = WideFormat()
@@ -63,7 +63,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    layout = load_layout(args.layout)
+    layout = load_solvable_layout(args.layout)
     fmt = WideFormat(
         field_columns=args.field_columns,
         field_unit=args.field_unit,

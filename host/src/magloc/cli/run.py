@@ -81,8 +81,8 @@ def build_localizer(args):
     """Layout (the built-in one without --layout), background and calibration from the command line."""
     from magloc.device.flash import resolve_layout
     from magloc.live.pipeline import Localizer
-    from magloc.localize.background import load_background
-    from magloc.localize.calibration import load_calibration
+    from magloc.localize.calibration.background import load_background
+    from magloc.localize.calibration.result import load_calibration
 
     layout = resolve_layout(args.layout)
     bg = load_background(args.background, layout) if args.background else None

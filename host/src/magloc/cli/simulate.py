@@ -96,7 +96,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    from magloc.layout import load_layout
+    from magloc.localize.fit.crlb import load_solvable_layout
     from magloc.sim import (
         EARTH_FIELD,
         NoiseTable,
@@ -107,7 +107,7 @@ def run(args) -> int:
         write_simulation,
     )
 
-    layout = load_layout(args.layout)
+    layout = load_solvable_layout(args.layout)
     if args.steps < 1 or args.repeat < 1:
         raise InputError(
             f"Input --steps and --repeat must be positive; instead received {args.steps!r}, {args.repeat!r}."

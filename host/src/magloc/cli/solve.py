@@ -22,15 +22,16 @@ import numpy as np
 from magloc.atomicio import atomic_output
 from magloc.checks import positive_int
 from magloc.errors import InputError
-from magloc.layout import load_layout
-from magloc.localize.acceptance import BAD_FIT, NO_MAGNET
-from magloc.localize.background import load_background
-from magloc.localize.calibration import apply_calibration, load_calibration, user_frame
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.joint import ILL_CONDITIONED, joint_cold_start, solve_joint
-from magloc.localize.motion import MOTIONS, MotionModel
-from magloc.localize.multitrack import track
-from magloc.localize.solver import Tracker, solve
+from magloc.localize.calibration.background import load_background
+from magloc.localize.calibration.result import apply_calibration, load_calibration, user_frame
+from magloc.localize.fit.acceptance import BAD_FIT, NO_MAGNET
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.crlb import load_solvable_layout
+from magloc.localize.fit.joint import ILL_CONDITIONED, joint_cold_start, solve_joint
+from magloc.localize.solving import solve
+from magloc.localize.tracking.motion import MOTIONS, MotionModel
+from magloc.localize.tracking.multi import track
+from magloc.localize.tracking.tracker import Tracker
 from magloc.samples import add_rows_argument, iter_samples, read_samples, row_mask, write_poses
 
 _PROGRESS_MIN_FRAMES = 2000
@@ -141,7 +142,7 @@ def _progress_bar(done: int, total: int) -> None:
 
 
 def run(args) -> int:
-    layout = load_layout(args.layout)
+    layout = load_solvable_layout(args.layout)
     cal = load_calibration(args.calibration, layout) if args.calibration else None
     bg = load_background(args.background, layout) if args.background else None
     if args.mode == "track" and args.motion == "none" and layout.magnet_labels == ("0",):

@@ -136,11 +136,11 @@ def _workspace(args, layouts):
 
 
 def _run_layout(args) -> int:
-    from magloc.layout import load_layout
+    from magloc.localize.fit.crlb import load_solvable_layout
     from magloc.studies.layout_maps import run_layout_study
 
     paths = [args.layout, *args.compare]
-    layouts = [(p.stem, load_layout(p)) for p in paths]
+    layouts = [(p.stem, load_solvable_layout(p)) for p in paths]
     names = [n for n, _ in layouts]
     if len(set(names)) != len(names):
         layouts = [(f"{i}_{n}", lay) for i, (n, lay) in enumerate(layouts)]
@@ -166,7 +166,8 @@ def _run_layout(args) -> int:
 def _run_design(args) -> int:
     import numpy as np
 
-    from magloc.layout import DEFAULT_NOISE, load_layout
+    from magloc.layout import DEFAULT_NOISE
+    from magloc.localize.fit.crlb import load_solvable_layout
     from magloc.studies.design import candidates, run_design_study
     from magloc.studies.layout_maps import Workspace
 
@@ -175,7 +176,7 @@ def _run_design(args) -> int:
     moment = args.moment
     noise = DEFAULT_NOISE if args.noise is None else np.full(3, args.noise * 1e-6)
     if args.layout is not None:
-        ref = load_layout(args.layout)
+        ref = load_solvable_layout(args.layout)
         moment, noise = ref.moment, np.median(ref.noise, axis=0)
     try:
         planes = tuple(float(z) * MM for z in args.planes.split(","))
@@ -210,7 +211,7 @@ def _run_design(args) -> int:
         noise=noise,
         criterion=args.criterion,
         aggregate=args.aggregate,
-        compare=[(p.stem, load_layout(p)) for p in args.compare],
+        compare=[(p.stem, load_solvable_layout(p)) for p in args.compare],
         **_report_options(args),
     )
     print(args.out / "layout.toml")

@@ -69,11 +69,12 @@ def _say(msg: str) -> None:
 
 def resolve_layout(layout):
     """A Layout from a Layout, a path, or None (the built-in 4×5 grid)."""
-    from magloc.layout import Layout, load_layout
+    from magloc.layout import Layout
+    from magloc.localize.fit.crlb import load_solvable_layout
 
     if isinstance(layout, Layout):
         return layout
-    return load_layout(DEFAULT_LAYOUT if layout is None else layout)
+    return load_solvable_layout(DEFAULT_LAYOUT if layout is None else layout)
 
 
 def chip_noise_ut(layout) -> np.ndarray:

@@ -41,7 +41,7 @@ class _Discard:
         pass
 
 
-# Why a cycle has no pose, for the status line (codes of magloc.localize.acceptance).
+# Why a cycle has no pose, for the status line (codes of magloc.localize.fit.acceptance).
 _NO_POSE = {-4: "no magnet", -5: "outside the visible volume", -6: "implausible fit"}
 
 

@@ -17,12 +17,13 @@ import numpy as np
 from magloc.errors import ProtocolError
 from magloc.layout import Layout
 from magloc.live.noisecheck import NoiseCheck
-from magloc.localize.background import Background
-from magloc.localize.calibration import Calibration, apply_calibration, user_frame
-from magloc.localize.joint import JointSolution
-from magloc.localize.motion import MotionModel
-from magloc.localize.multitrack import MultiTracker
-from magloc.localize.solver import Solution, Tracker
+from magloc.localize.calibration.background import Background
+from magloc.localize.calibration.result import Calibration, apply_calibration, user_frame
+from magloc.localize.fit.joint import JointSolution
+from magloc.localize.fit.solver import Solution
+from magloc.localize.tracking.motion import MotionModel
+from magloc.localize.tracking.multi import MultiTracker
+from magloc.localize.tracking.tracker import Tracker
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner, SensorMap
 from magloc.wire.framing import FrameDecoder
@@ -39,19 +40,19 @@ class Localizer:
     background : Background, optional
         Subtracted from every cycle (it holds the sensor offsets too).
     calibration : Calibration, optional
-        Offsets, gains, position corrections and moment (see :mod:`magloc.localize.calibration`).
+        Offsets, gains, position corrections and moment (see :mod:`magloc.localize.calibration.result`).
     fit_background : bool
         Estimate a uniform background per frame as well (3 more unknowns; 3 per sensor group when the
         layout names groups; for one magnet or K, with or without the motion filter).
     lost_factor : float
-        Track-loss threshold, see :class:`magloc.localize.solver.Tracker`.
+        Track-loss threshold, see :class:`magloc.localize.tracking.tracker.Tracker`.
     frame, point : str, optional
-        Frame and point of the poses returned (see :func:`magloc.localize.calibration.user_frame`;
+        Frame and point of the poses returned (see :func:`magloc.localize.calibration.result.user_frame`;
         default: the reference frame's tracked point when the calibration has a registration or tool).
     motion : {'none', 'cv'}
-        ``'cv'``: the constant-velocity filter (:mod:`magloc.localize.motion`) with process noise ``model``.
+        ``'cv'``: the constant-velocity filter (:mod:`magloc.localize.tracking.motion`) with process noise ``model``.
         A layout with several (or named) magnets, or ``'cv'``, tracks with
-        :class:`magloc.localize.multitrack.MultiTracker` and returns joint solutions.
+        :class:`magloc.localize.tracking.multi.MultiTracker` and returns joint solutions.
     """
 
     def __init__(

@@ -3,7 +3,7 @@
 SI units: positions in m, fields in T, moments in A·m², remanence in T. Fields come out in the array
 frame, shape (T, S, 3) for T poses and S sensors.
 
-The point dipole calls :func:`magloc.localize.model.dipole_field`, the same formula the solver fits, so a
+The point dipole calls :func:`magloc.localize.fit.dipole.dipole_field`, the same formula the solver fits, so a
 dipole simulation tests the solver against its own model. The cylinder uses magpylib's exact
 field of a uniformly magnetized cylinder (install the ``sim`` extra: ``pip install magloc[sim]``),
 which differs from the dipole near the magnet and converges to it far away; that is the model
@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.localize.fields import MagnetSpec, magnet_field
-from magloc.localize.model import MU0, dipole_field, moment_from_cylinder
+from magloc.localize.fit.dipole import MU0, dipole_field, moment_from_cylinder
+from magloc.localize.fit.magnet_models import MagnetSpec, magnet_field
 
 __all__ = ["Cylinder", "FiniteMagnet", "PointDipole", "Source", "source_from_layout"]
 
@@ -116,7 +116,7 @@ class Cylinder:
 
 @dataclass(frozen=True)
 class FiniteMagnet:
-    """A magnet of any model of :mod:`magloc.localize.fields` (closed-form field, no extra dependency)."""
+    """A magnet of any model of :mod:`magloc.localize.fit.magnet_models` (closed-form field, no extra dependency)."""
 
     spec: MagnetSpec
 
@@ -141,7 +141,7 @@ def source_from_layout(layout, kind: str = "dipole") -> Source:
 
     The cylinder needs the layout's magnet diameter and length; its remanence follows from the
     layout's moment, so both sources have the same moment. ``kind="layout"`` takes the layout's own
-    ``[magnet] model`` (closed-form fields of :mod:`magloc.localize.fields`).
+    ``[magnet] model`` (closed-form fields of :mod:`magloc.localize.fit.magnet_models`).
     """
     if kind == "layout":
         spec = layout.magnet

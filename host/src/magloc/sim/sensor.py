@@ -33,9 +33,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from magloc.checks import show
+from magloc.checks import integer
 from magloc.errors import InputError
 from magloc.noise import FIGURE_SOURCE, average_noise, noise_table
+from magloc.sensitivity import BASE_SENS_UT, GAIN_FACTOR, sensitivity_ut
 
 __all__ = [
     "BASE_SENS_UT",
@@ -53,19 +54,9 @@ __all__ = [
     "to_field_ut",
 ]
 
-# MUST match docs/hardware.md §5 and the virtual board's emulator (magloc.vboard).
-BASE_SENS_UT = (0.150, 0.242)  # µT/LSB at GAIN_SEL 7 (1×), RES 0: (X and Y, Z)
-GAIN_FACTOR = (5.0, 4.0, 3.0, 2.5, 2.0, 1.667, 1.333, 1.0)
 
 # (OSR, DIG_FILT) pairs refused by driver practice, not listed in the datasheet (docs/hardware.md §7).
 _FORBIDDEN = {(0, 0), (0, 1), (1, 0)}
-
-
-def _check_int(name: str, value, lo: int, hi: int) -> int:
-    if isinstance(value, bool) or int(value) != value or not lo <= int(value) <= hi:
-        msg = f"Input {name} must be an integer {lo}..{hi}; instead received {show(value)}."
-        raise InputError(msg)
-    return int(value)
 
 
 @dataclass(frozen=True)
@@ -125,7 +116,7 @@ class SensorConfig:
     noise: NoiseTable = field(default_factory=NoiseTable.datasheet)
 
     def __post_init__(self) -> None:
-        _check_int("gain_sel", self.gain_sel, 0, 7)
+        integer("gain_sel", self.gain_sel, 0, 7)
         res = self.res
         if isinstance(res, int | np.integer):
             res = (int(res),) * 3
@@ -133,9 +124,9 @@ class SensorConfig:
         if not isinstance(res, tuple | list | np.ndarray) or len(res) != 3:
             msg = f"Input res must be an int or 3 ints 0..3; instead received {self.res!r}."
             raise InputError(msg)
-        object.__setattr__(self, "res", tuple(_check_int("res", r, 0, 3) for r in res))
-        _check_int("osr", self.osr, 0, 3)
-        _check_int("dig_filt", self.dig_filt, 0, 7)
+        object.__setattr__(self, "res", tuple(integer("res", r, 0, 3) for r in res))
+        integer("osr", self.osr, 0, 3)
+        integer("dig_filt", self.dig_filt, 0, 7)
         if (self.osr, self.dig_filt) in _FORBIDDEN:
             msg = (
                 f"Input (osr, dig_filt) must not be one of {sorted(_FORBIDDEN)} (the chip refuses "
@@ -152,18 +143,6 @@ class SensorConfig:
     def sigma_ut(self) -> np.ndarray:
         """RMS analog noise (X, Y, Z) in µT from the noise table, shape (3,)."""
         return self.noise.sigma_ut(self.osr, self.dig_filt)
-
-
-def sensitivity_ut(gain_sel: int, res) -> np.ndarray:
-    """µT/LSB for (X, Y, Z): ``base × GAIN_FACTOR[gain_sel] × 2**res``; shape (3,).
-
-    >>> sensitivity_ut(7, 0).tolist()
-    [0.15, 0.15, 0.242]
-    """
-    gain_sel = _check_int("gain_sel", gain_sel, 0, 7)
-    res = np.broadcast_to(np.asarray(res, dtype=int), (3,))
-    base = np.array([BASE_SENS_UT[0], BASE_SENS_UT[0], BASE_SENS_UT[1]])
-    return base * GAIN_FACTOR[gain_sel] * 2.0**res
 
 
 def count_limits(res) -> tuple[np.ndarray, np.ndarray]:
@@ -230,7 +209,7 @@ def moving_average(counts: np.ndarray, window: int) -> np.ndarray:
     exist (FILLING), the result is ``(sum + n // 2) // n`` of the n samples so far.
     ``window = 1`` returns the input unchanged.
     """
-    window = _check_int("window", window, 1, 64)
+    window = integer("window", window, 1, 64)
     c = np.asarray(counts, dtype=np.int64)
     csum = np.cumsum(c, axis=0)
     prev = np.zeros_like(csum)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.localize.model import to_sensor_frame
+from magloc.localize.fit.dipole import to_sensor_frame
 from magloc.sim.magnet import Source, source_from_layout
 from magloc.sim.paths import MagnetPath
 from magloc.sim.sensor import SensorConfig, count_limits, measure, moving_average, to_field_ut

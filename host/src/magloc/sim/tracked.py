@@ -5,7 +5,7 @@ per-sensor misalignment, cross-axis, gains, offsets and placement; the registrat
 and the tracker; the tracked point's offset from the magnet and the magnetic axis's tilt from the
 tracked axis; a slow drift shared by each sensor group; the moment differing from the nominal one;
 two sensor kinds with their own noise (the layout's per-sensor noise). The truth is what the tracker
-reports: the tracked point and axis in its own frame (:mod:`magloc.localize.frames`). SI units.
+reports: the tracked point and axis in its own frame (:mod:`magloc.localize.calibration.reference`). SI units.
 """
 
 from __future__ import annotations
@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from magloc.localize.fields import magnet_field
-from magloc.localize.frames import ToolFrame, mean_direction, rotvec_matrix
-from magloc.localize.model import to_sensor_frame
+from magloc.localize.calibration.reference import ToolFrame, mean_direction, rotvec_matrix
+from magloc.localize.fit.dipole import to_sensor_frame
+from magloc.localize.fit.magnet_models import magnet_field
 from magloc.sim.simulate import ErrorSizes
 
 __all__ = ["SetupErrors", "TrackedRecording", "simulate_tracked"]
@@ -126,7 +126,7 @@ def simulate_tracked(
 
     ``layout`` is the nominal array (its per-sensor noise is the simulated noise); the sensors really
     sit at ``positions + errors.position`` and read ``A_s R_s (B + drift) + offset + noise``. The tool
-    swings without twisting from its mean direction (:func:`magloc.localize.frames.swing_basis`), turned
+    swings without twisting from its mean direction (:func:`magloc.localize.calibration.reference.swing_basis`), turned
     about its axis by ``roll_deg`` RMS from frame to frame; its across offset and tilt are in its own frame.
     """
     position = np.asarray(position, float)

@@ -9,7 +9,7 @@ criterion, evaluated at target poses = workspace points × magnet axes:
 - ``D``: −log det of the 5×5 Fisher information (volume of the uncertainty ellipsoid);
 
 aggregated by ``mean`` or ``worst`` (max) over the target poses. Per-candidate information comes
-from :func:`magloc.localize.crlb.fisher_information` on one-sensor layouts, so the physics is the engine's.
+from :func:`magloc.localize.fit.crlb.fisher_information` on one-sensor layouts, so the physics is the engine's.
 A weak prior (100 mm on position, 1 rad on the axis angle) keeps the first steps, with fewer than
 two sensors, well defined; it is far below what two sensors contribute.
 Greedy selection of a submodular-like criterion is not guaranteed optimal; a Fedorov-style exchange
@@ -26,7 +26,7 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.localize.crlb import fibonacci_hemisphere, fisher_information
+from magloc.localize.fit.crlb import fibonacci_hemisphere, fisher_information
 from magloc.studies.runner import Progress
 
 __all__ = ["DesignResult", "candidates", "evaluate", "greedy_design", "run_design_study", "target_poses"]

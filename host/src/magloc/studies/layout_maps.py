@@ -1,7 +1,7 @@
 """`magloc study layout`: Cramér-Rao maps of a layout over a workspace, and a comparison of layouts.
 
 For every point of a workspace grid the bound is taken at its worst over the magnet axis
-(:func:`magloc.localize.crlb.worst_case_crlb`), with each layout's own sensor noise and magnet moment. The
+(:func:`magloc.localize.fit.crlb.worst_case_crlb`), with each layout's own sensor noise and magnet moment. The
 study writes heatmaps of the position and angle bound at a few heights, the volume where both
 bounds are under the thresholds, and a table comparing the layouts.
 """
@@ -17,7 +17,7 @@ import numpy as np
 from magloc.checks import floats
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.localize.crlb import dipole_bias, worst_case_crlb
+from magloc.localize.fit.crlb import dipole_bias, worst_case_crlb
 from magloc.studies.common import pyplot
 from magloc.studies.runner import run_tasks
 
@@ -106,7 +106,7 @@ def bound_maps(
         m and rad; ``inf`` where the pose is not determined.
     bias : ndarray, shape (nz, ny, nx)
         m: a point-dipole fit's error on the exact field of a finite magnet (zeros for a dipole layout),
-        at the worst axis (:func:`magloc.localize.crlb.dipole_bias`).
+        at the worst axis (:func:`magloc.localize.fit.crlb.dipole_bias`).
     """
     xs, ys, zs = ws.axes()
     Z, Y, X = np.meshgrid(zs, ys, xs, indexing="ij")

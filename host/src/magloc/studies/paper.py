@@ -8,7 +8,7 @@ Each *case* is one magnet pose on one board, with or without the 4-sample filter
 ``trials`` independent readings (exact finite-cylinder field, MLX90393 noise and quantization, the
 firmware moving average), solves each with the engine's cold-start solver (no prior, as the
 paper's linear-then-LM method), and compares the errors (paper eqs. 10 and 12) with the
-Cramér-Rao bound at that pose (:mod:`magloc.localize.crlb`).
+Cramér-Rao bound at that pose (:mod:`magloc.localize.fit.crlb`).
 """
 
 from __future__ import annotations
@@ -21,10 +21,11 @@ from pathlib import Path
 import numpy as np
 
 from magloc.layout import Layout
-from magloc.localize import crlb as crlb_mod
-from magloc.localize import metrics, solver
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.model import moment_from_cylinder
+from magloc.localize.fit import crlb as crlb_mod
+from magloc.localize.fit import metrics
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.dipole import moment_from_cylinder
+from magloc.localize.solving import solve
 from magloc.sim.magnet import Cylinder
 from magloc.sim.paths import static
 from magloc.sim.sensor import BASE_SENS_UT, SensorConfig, effective_noise_ut
@@ -96,7 +97,7 @@ ASSUMPTIONS = [
     ),
     (
         "Solver",
-        "magloc.localize.solver.solve in batch mode: cold start (grid search + multi-start LM) on every reading, "
+        "magloc.localize.solving.solve in batch mode: cold start (grid search + multi-start LM) on every reading, "
         f"search heights {SEARCH_HEIGHTS[0] / MM:g}-{SEARCH_HEIGHTS[1] / MM:g} mm; the noise weights are the "
         "effective per-reading noise of each axis.",
     ),
@@ -260,8 +261,8 @@ def run_case(task) -> CaseResult:
     frames = sim.field_ut[case.window - 1 :: case.window] * 1e-6  # independent averages
     cold = ColdStart(layout, heights=SEARCH_HEIGHTS)
     # The bare termination status: the study measures the estimator against the bound, also where a
-    # live run would call the magnet out of sight (magloc.localize.acceptance).
-    sol = solver.solve(layout, frames, cold_start=cold, acceptance=False)
+    # live run would call the magnet out of sight (magloc.localize.fit.acceptance).
+    sol = solve(layout, frames, cold_start=cold, acceptance=False)
     truth_p = np.broadcast_to(np.array(case.position), (len(frames), 3))
     truth_a = np.broadcast_to(np.array(AXIS), (len(frames), 3))
     pos = metrics.position_error(sol.position, truth_p) / MM

@@ -2,7 +2,7 @@
 
 For each point of a horizontal plane (the workspace's middle height), two equal magnets sit at that
 point ± d/2 along x, both axes vertical (the array's normal: the common case for fingertip magnets),
-and the joint Cramér-Rao bound (:func:`magloc.localize.crlb.joint_bound`) gives each one's position
+and the joint Cramér-Rao bound (:func:`magloc.localize.fit.crlb.joint_bound`) gives each one's position
 uncertainty in the joint fit. The map holds the smallest tested separation d at which both bounds
 are within the accuracy asked and neither magnet's uncertainty is inflated more than 4× by the
 other's (the joint solver's too-close status); NaN where no tested separation qualifies.
@@ -13,13 +13,13 @@ from __future__ import annotations
 import numpy as np
 
 from magloc.layout import Layout, MagnetSpec
-from magloc.localize.crlb import joint_bound
+from magloc.localize.fit.crlb import joint_bound
 from magloc.studies.common import pyplot
 
 __all__ = ["separation_map", "write_separation"]
 
 MM = 1e-3
-_MAX_INFLATION = 4.0  # must match magloc.localize.joint.joint_lm's max_inflation default
+_MAX_INFLATION = 4.0  # must match magloc.localize.fit.joint.joint_lm's max_inflation default
 
 
 def separation_map(layout: Layout, xs, ys, z: float, accuracy: float, seps=None):

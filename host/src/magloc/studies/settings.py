@@ -23,7 +23,7 @@ import numpy as np
 from magloc.device.timing import cycle_us
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.localize.crlb import worst_case_crlb
+from magloc.localize.fit.crlb import worst_case_crlb
 from magloc.noise import filtered_noise
 from magloc.sim.sensor import SensorConfig, sensitivity_ut
 

@@ -94,7 +94,7 @@ def layout_message(layout: Layout, *, title: str, rate_hz: float, has_truth: boo
 
 
 def magnets_of(solution) -> list[dict]:
-    """One dict per magnet of a :class:`magloc.localize.solver.Solution` (one row per magnet; a list
+    """One dict per magnet of a :class:`magloc.localize.fit.solver.Solution` (one row per magnet; a list
     of solutions is read as one magnet each): mm, unit axis, mm² covariance, its 1σ ellipsoid
     (``radii_mm`` along the columns of ``rotation``), degrees."""
     sols = list(solution) if isinstance(solution, (list, tuple)) else [solution]

@@ -15,7 +15,7 @@ mean ``roll`` from that frame when the calibration saw its orientation. A pose f
 maps back with :meth:`ToolFrame.to_reference` in that same frame, as a 5-DOF fit cannot see the roll:
 a tool that turns about its axis during a recording moves the tracked point on a circle of the across
 offset's radius that no field can show. Without a ``reference_axis`` (calibrations written before
-it), the frame is :func:`magloc.localize.pose.tangent_basis` of ``a``, which turns by 90° where the
+it), the frame is :func:`magloc.localize.fit.sphere.tangent_basis` of ``a``, which turns by 90° where the
 axis crosses a diagonal between the array axes. SI units: m, rad.
 """
 
@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from magloc.localize.pose import tangent_basis
+from magloc.localize.fit.sphere import tangent_basis
 
 __all__ = ["ToolFrame", "kabsch", "mean_direction", "quaternion_matrix", "rotvec_matrix", "swing_basis"]
 
@@ -130,7 +130,7 @@ class ToolFrame:
         Magnetic axis minus tracked axis in the cross frame, rad (small-angle components).
     reference_axis : ndarray, shape (3,) or None
         The tool's mean direction in the reference frame, the reference of the swing frame
-        (:func:`swing_basis`); None: :func:`magloc.localize.pose.tangent_basis` of the axis.
+        (:func:`swing_basis`); None: :func:`magloc.localize.fit.sphere.tangent_basis` of the axis.
     roll : float
         The tool's mean turn about its axis from the swing frame, rad: its cross frame when no
         orientation is given (measured by the calibration from the truth's quaternions).

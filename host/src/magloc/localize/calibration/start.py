@@ -21,8 +21,8 @@ import numpy as np
 
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
-from magloc.localize.frames import ToolFrame, kabsch, mean_direction
-from magloc.localize.pose import predict
+from magloc.localize.calibration.reference import ToolFrame, kabsch, mean_direction
+from magloc.localize.fit.unknowns import predict
 
 __all__ = ["initial_frame", "initial_offsets", "self_calibrate"]
 
@@ -46,13 +46,13 @@ def self_calibrate(layout: Layout, raw, valid, present=None, rounds: int = _ROUN
     -------
     offset : ndarray, shape (S, 3)
         T, sensor axes.
-    solution : magloc.localize.solver.Solution
+    solution : magloc.localize.fit.solver.Solution
         The last round's fits (moment free, no acceptance test: an uncalibrated set-up's χ² is far
         above its noise, yet its poses are the start).
     good : ndarray of bool, shape (F,)
         Frames whose fit converged to a finite pose with a finite uncertainty.
     """
-    from magloc.localize.solver import solve
+    from magloc.localize.solving import solve
 
     raw = np.asarray(raw, float)
     ok = np.asarray(valid, bool)[..., None] & np.isfinite(raw)

@@ -35,7 +35,7 @@ __all__ = [
 ]
 
 MU0 = 4e-7 * np.pi  # T·m/A; the 2019 SI value differs by 1e-10, far below any sensor noise
-_K = MU0 / (4 * np.pi)  # = 1e-7 T·m/A
+DIPOLE_K = MU0 / (4 * np.pi)  # = 1e-7 T·m/A
 
 
 def moment_from_cylinder(remanence: float, diameter: float, length: float) -> float:
@@ -87,7 +87,7 @@ def dipole_field(sensor_pos, magnet_pos, axis, moment):
     """
     r, inv_r = _geometry(sensor_pos, magnet_pos)
     u = np.asarray(axis, dtype=float)[..., None, :]
-    k = _K * np.asarray(moment, dtype=float)[..., None, None]
+    k = DIPOLE_K * np.asarray(moment, dtype=float)[..., None, None]
     inv_r3 = inv_r[..., None] ** 3
     ur = np.einsum("...i,...i->...", u, r)[..., None]
     return k * (3.0 * ur * r * inv_r[..., None] ** 2 - u) * inv_r3
@@ -110,14 +110,14 @@ def dipole_jacobian(sensor_pos, magnet_pos, axis, moment):
         ``dB_dpos[..., s, i, j] = ∂B_i / ∂p_j`` in T/m (p = magnet position).
     dB_daxis : ndarray, shape (..., S, 3, 3)
         ``∂B_i / ∂u_j`` in T, treating the three axis components as free (the field is linear in u;
-        the unit-norm constraint is applied by the parametrization, see :mod:`magloc.localize.pose`).
+        the unit-norm constraint is applied by the parametrization, see :mod:`magloc.localize.fit.unknowns`).
     dB_dmoment : ndarray, shape (..., S, 3)
         ``∂B / ∂m`` in T/(A·m²), equal to ``B / m``.
     """
     r, inv_r = _geometry(sensor_pos, magnet_pos)
     u = np.asarray(axis, dtype=float)[..., None, :]
     m = np.asarray(moment, dtype=float)
-    k = (_K * m)[..., None, None]
+    k = (DIPOLE_K * m)[..., None, None]
     inv_r2 = (inv_r**2)[..., None]
     inv_r3 = (inv_r**3)[..., None]
     ur = np.einsum("...i,...i->...", u, r)[..., None]  # (..., S, 1)
@@ -133,16 +133,16 @@ def dipole_jacobian(sensor_pos, magnet_pos, axis, moment):
         3.0 * (r[..., :, None] * u[..., None, :] + u[..., :, None] * r[..., None, :] + ur2 * eye)
         - 15.0 * ur2 * rr * inv_r2[..., None]
     ) * (k * inv_r3 * inv_r2)[..., None]
-    dB_dmoment = _K * unit_field
+    dB_dmoment = DIPOLE_K * unit_field
     return B, -dB_dr, dB_daxis, np.broadcast_to(dB_dmoment, B.shape)
 
 
 def dipole_pose_jacobian(sensor_pos, magnet_pos, axis, moment, fit_moment: bool, basis):
     """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for a point dipole.
 
-    The columns of :func:`magloc.localize.fields.pose_jacobian` (must match its order): ``∂B/∂(x, y, z)``
+    The columns of :func:`magloc.localize.fit.magnet_models.pose_jacobian` (must match its order): ``∂B/∂(x, y, z)``
     of the magnet's position (T/m), ``∂B/∂(t1, t2)`` along the tangent basis ``basis = (e1, e2)``
-    (..., 3) of :func:`magloc.localize.pose.tangent_basis` (T/rad), then ``∂B/∂m = B/m`` with
+    (..., 3) of :func:`magloc.localize.fit.sphere.tangent_basis` (T/rad), then ``∂B/∂m = B/m`` with
     ``fit_moment``. Built from per-sensor scalars: the 3×3 axis derivative of
     :func:`dipole_jacobian` is never formed, since the field is linear in ``u`` and its derivative
     along ``e`` is the field of a dipole pointing along ``e``.
@@ -150,7 +150,7 @@ def dipole_pose_jacobian(sensor_pos, magnet_pos, axis, moment, fit_moment: bool,
     r, inv_r = _geometry(sensor_pos, magnet_pos)
     u = np.asarray(axis, dtype=float)[..., None, :]
     inv2 = inv_r * inv_r
-    a3 = (_K * np.asarray(moment, dtype=float))[..., None] * inv2 * inv_r  # k / R³, (..., S)
+    a3 = (DIPOLE_K * np.asarray(moment, dtype=float))[..., None] * inv2 * inv_r  # k / R³, (..., S)
     ur = np.einsum("...i,...i->...", u, r)
     cols = np.empty(r.shape + (5 + int(fit_moment),))
     B = a3[..., None] * ((3.0 * ur * inv2)[..., None] * r - u)

@@ -8,14 +8,14 @@ Measurement model, frame ``f``, sensor ``s`` in group ``g(s)`` (sensor axes)::
 matrix with *affine*: misalignment, gains and cross-axis), ``o_s`` the offset, ``d_s`` the position
 correction, ``b`` a uniform background per frame and sensor group (*background*: the drift a group of
 sensors shares), and the magnet pose ``(c_f, u_f)`` in the array frame from the reference's tracked
-point and axis through the registration, the tool offset and the tilt (:mod:`magloc.localize.frames`).
+point and axis through the registration, the tool offset and the tilt (:mod:`magloc.localize.calibration.reference`).
 
 Gauges the data cannot fix are pinned by constraint rows: the background has zero mean over the
 frames (the offsets carry its mean), the mean diagonal of ``A`` is 1 when the moment is fitted (the
 moment carries the common scale), and with the registration the position corrections have no net
 translation or rotation (the registration carries those). The fit is our own robust Levenberg-Marquardt
 (IRLS with a soft-L1 loss on the noise-whitened residual) on the normal equations by blocks of
-:mod:`magloc.localize.calnormal`, from an analytic Jacobian: the per-sensor and per-frame columns
+:mod:`magloc.localize.calibration.normal`, from an analytic Jacobian: the per-sensor and per-frame columns
 exactly, the ≤ 12 global pose terms through central differences of the pose map only."""
 
 from __future__ import annotations
@@ -28,12 +28,12 @@ import numpy as np
 
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
-from magloc.localize.calnormal import Normal
-from magloc.localize.calstart import initial_frame, initial_offsets
-from magloc.localize.fields import magnet_jacobian
-from magloc.localize.frames import ToolFrame, rotvec_matrix
-from magloc.localize.lm import Damping
-from magloc.localize.model import to_sensor_frame
+from magloc.localize.calibration.normal import Normal
+from magloc.localize.calibration.reference import ToolFrame, rotvec_matrix
+from magloc.localize.calibration.start import initial_frame, initial_offsets
+from magloc.localize.fit.dipole import to_sensor_frame
+from magloc.localize.fit.lm import Damping
+from magloc.localize.fit.magnet_models import magnet_jacobian
 
 __all__ = ["TERMS", "Known", "Plan", "fit_terms"]
 
@@ -218,7 +218,7 @@ class Problem:
         return np.concatenate([r, self._penalty @ x]) if self._penalty is not None else r
 
     def normal(self, x, r, weight) -> Normal:
-        """The normal equations by blocks (:class:`magloc.localize.calnormal.Normal`) at ``x`` for the
+        """The normal equations by blocks (:class:`magloc.localize.calibration.normal.Normal`) at ``x`` for the
         residual ``r`` (:meth:`residual`) and IRLS weights ``weight`` (same length)."""
         plan, layout = self.plan, self.layout
         st, _, (Bs, dp, du, dm, c, u) = self._parts(x, True)
@@ -381,7 +381,7 @@ def fit_terms(
     sigma : ndarray, shape (S, 3), optional
         Noise for the weights, T (default: the layout's).
     base : ToolFrame, optional
-        Starting registration and tool (default: :func:`magloc.localize.calstart.initial_frame` from the data).
+        Starting registration and tool (default: :func:`magloc.localize.calibration.start.initial_frame` from the data).
     loss : str
         ``least_squares`` loss on the whitened residual (``soft_l1`` with scale 3σ; ``linear`` for none).
     covariance : bool
@@ -435,8 +435,8 @@ def _robust(r, robust):
 
 def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7, log=None):
     """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement,
-    :meth:`magloc.localize.calnormal.Normal.step`): each step solves a dense system in the per-sensor and
-    global terms only. The damping and its scaling are the pose fits' (:mod:`magloc.localize.lm`, with a
+    :meth:`magloc.localize.calibration.normal.Normal.step`): each step solves a dense system in the per-sensor and
+    global terms only. The damping and its scaling are the pose fits' (:mod:`magloc.localize.fit.lm`, with a
     higher floor, :data:`_DAMPING`); the loop is its own: one set of normal equations per accepted point,
     not per trial (it costs far more than the residual here), the robust weights renewed at each accepted
     point, and ``max_iter`` counting accepted steps.
@@ -507,7 +507,7 @@ def transfer(res: FitResult, plan: Plan, rows=None) -> np.ndarray:
 
 def _variance(prob: Problem, x, names, terms):
     """The covariance's diagonal ``diag (JᵀJ)⁻¹`` (n,) in scaled units, the background's zero-mean gauge
-    included (:meth:`magloc.localize.calnormal.Normal.variance`); refuses an undetermined problem
+    included (:meth:`magloc.localize.calibration.normal.Normal.variance`); refuses an undetermined problem
     naming the worst-determined parameters."""
     plan = prob.plan
     r = prob.residual(x)

@@ -20,16 +20,21 @@ import numpy as np
 
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
-from magloc.localize.calfit import Known, Plan, fit_terms, normalize_terms, transfer
-from magloc.localize.calibration import apply_calibration, calibration_from_fit, check_uncertainty, settle_roll
-from magloc.localize.calstart import initial_frame
-from magloc.localize.frames import ToolFrame, mean_direction
-from magloc.localize.pose import predict
+from magloc.localize.calibration.reference import ToolFrame, mean_direction
+from magloc.localize.calibration.result import (
+    apply_calibration,
+    calibration_from_fit,
+    check_uncertainty,
+    settle_roll,
+)
+from magloc.localize.calibration.start import initial_frame
+from magloc.localize.calibration.terms import Known, Plan, fit_terms, normalize_terms, transfer
+from magloc.localize.fit.unknowns import predict
 
 __all__ = ["GROSS_M", "CVRow", "cross_validate", "fold_labels", "ladder", "localized_errors", "merged_start"]
 
 
-# The registration and tool need a start from the data (magloc.localize.calstart); the other sets
+# The registration and tool need a start from the data (magloc.localize.calibration.start); the other sets
 # start from the identity frame: the truth is in the array frame (a jig), or they are refused.
 _FRAME_TERMS = ("registration", "tool")
 
@@ -129,7 +134,7 @@ HEADER = f"{'term set':<62} {'held-out residual':>11} {'median':>8} {'p90':>8}  
 
 def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
     """Residual at the known pose and the pose error of fits with ``cal``, on held-out frames."""
-    from magloc.localize.solver import levenberg_marquardt
+    from magloc.localize.fit.solver import levenberg_marquardt
 
     field, lay = apply_calibration(layout, raw, cal)
     c, u = known.to_array(cal.frame)
@@ -143,7 +148,7 @@ def held_out_errors(layout: Layout, cal, raw, valid, known: Known):
             mean = np.einsum("fs,fsi->fi", m, res) / np.maximum(m.sum(1), 1)[:, None]
             res = res - m[..., None] * mean[:, None, :]
     resid = float(np.sqrt(np.mean(res[ok] ** 2)))
-    from magloc.localize.pose import Unknowns
+    from magloc.localize.fit.unknowns import Unknowns
 
     unknowns = Unknowns.for_layout(lay, fit_background=bg)  # as solve fits it: per sensor group
     sol = levenberg_marquardt(lay, field, c, u, valid=valid, unknowns=unknowns, max_iter=50)
@@ -159,7 +164,7 @@ def localized_errors(layout: Layout, cal, raw, valid, known: Known) -> np.ndarra
     """How far poses localized with ``cal`` from a cold start (as ``magloc solve`` does) lie from the
     truth (m, frames with the magnet; inf where no pose): the check that the truth belongs to the
     samples, which no residual at the known poses can make."""
-    from magloc.localize.solver import solve
+    from magloc.localize.solving import solve
 
     field, lay = apply_calibration(layout, raw, cal)
     bg = "background" in cal.fitted
@@ -175,7 +180,7 @@ def cross_validate(layout: Layout, raw, valid, known: Known, sets=None, *, folds
 
     Each fold's fit starts from the fit of the same fold of the largest set already scored that the
     set contains and that shares its base frame (the identity, or the registration and tool from the
-    data, :func:`magloc.localize.calstart.initial_frame`), the first fold's with its covariance, which
+    data, :func:`magloc.localize.calibration.start.initial_frame`), the first fold's with its covariance, which
     refuses a set whose terms the training frames cannot determine. ``log`` gets a line per term set
     and fold (with the time since the start) and each row of the table.
 

@@ -7,7 +7,7 @@ is the bare batched iteration from given starts. SI units throughout (m, T, A·m
 
 The cost per frame is ``½ Σ ((b − b̂)/σ)²`` over the valid sensor components (paper eqs. 6-9, with
 each sensor weighted by its noise). The axis constraint (eq. 5) is built into the parametrization,
-see :mod:`magloc.localize.pose`. The covariance is ``(JᵀJ)⁻¹`` of the whitened Jacobian at the solution: the
+see :mod:`magloc.localize.fit.unknowns`. The covariance is ``(JᵀJ)⁻¹`` of the whitened Jacobian at the solution: the
 Cramér-Rao covariance at the estimate for the stated sensor noise (not rescaled by the residual; use
 ``reduced_chi2`` to judge whether the stated noise and the model fit the data).
 """
@@ -18,30 +18,28 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from magloc.errors import InputError, LocalizationError
+from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.localize.acceptance import accept, assess
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.lm import LMRun, Stopping, iterate, normal_matrix, residual_rms, whiten, whitened
-from magloc.localize.lm_single import lm_single
-from magloc.localize.pose import Unknowns, positive_moments, predict_and_jacobian, retract, start_params
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.lm import LMRun, Stopping, iterate, normal_matrix, residual_rms, whiten, whitened
+from magloc.localize.fit.lm_frame import lm_frame
+from magloc.localize.fit.unknowns import Unknowns, positive_moments, predict_and_jacobian, retract, start_params
 
 __all__ = [
+    "empty_solution",
+    "matching_cold_start",
+    "sqrt_variance",
     "TERMINATION_MESSAGES",
     "FitOptions",
     "Fits",
     "FrameResult",
     "Solution",
-    "Tracker",
     "cold_solve",
     "levenberg_marquardt",
-    "solve",
-    "warm_options",
-    "warm_or_cold",
 ]
 
 TERMINATION_MESSAGES = {
-    # -4..-6: the fit stopped but is not a pose (magloc.localize.acceptance, must match its codes).
+    # -4..-6: the fit stopped but is not a pose (magloc.localize.fit.acceptance, must match its codes).
     -6: "chi2/dof is implausible: the field is not that of one dipole with the stated noise.",
     -5: "The pose lies outside the volume the layout can see.",
     -4: "No magnet: the field is not above the noise.",
@@ -52,8 +50,6 @@ TERMINATION_MESSAGES = {
     2: "`xtol` termination condition is satisfied (step below xtol standard deviations).",
     3: "No downhill step exists: the fit is at a minimum to machine precision.",
 }
-
-_MODES = ("batch", "track")
 
 
 @dataclass(frozen=True)
@@ -68,9 +64,9 @@ class FrameResult:
     moment : float
     background : ndarray, shape (3,) or (3G,)
         Estimated uniform background (array frame), zeros when not estimated; one triple per sensor
-        group when fitted per group (:attr:`magloc.localize.pose.Unknowns.groups`).
+        group when fitted per group (:attr:`magloc.localize.fit.unknowns.Unknowns.groups`).
     covariance : ndarray, shape (n, n)
-        In the parameter order of :class:`magloc.localize.pose.Unknowns`; NaN when the fit failed.
+        In the parameter order of :class:`magloc.localize.fit.unknowns.Unknowns`; NaN when the fit failed.
     sigma_position : float
         1σ RMS position uncertainty ``sqrt(trace(C_pos))``, m.
     sigma_angle : float
@@ -110,7 +106,7 @@ class FrameResult:
         return TERMINATION_MESSAGES[self.status]
 
 
-def _sqrt_variance(var) -> np.ndarray:
+def sqrt_variance(var) -> np.ndarray:
     """√ of summed variances; NaN where they are negative: the inverse of a nearly singular JᵀJ can
     come out with a negative diagonal in floating point (seen with noise 9× the stated), and that is
     no uncertainty at all rather than a warning or a complex number."""
@@ -120,7 +116,7 @@ def _sqrt_variance(var) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class Fits:
-    """What every batch of F fits holds (:class:`Solution`, :class:`magloc.localize.joint.JointSolution`):
+    """What every batch of F fits holds (:class:`Solution`, :class:`magloc.localize.fit.joint.JointSolution`):
     per-frame arrays with a leading ``F`` axis, and ``names``, the parameters behind the covariance's
     last two axes. Subclasses add fields; ``_META`` names those that are not per frame."""
 
@@ -167,9 +163,9 @@ class Fits:
 
     @classmethod
     def from_run(cls, p: dict, run: LMRun, w, n_valid, n: int, status, covariance, **extra):
-        """The fits at the end of :func:`magloc.localize.lm.iterate`: its parameters ``p`` (a negative
+        """The fits at the end of :func:`magloc.localize.fit.lm.iterate`: its parameters ``p`` (a negative
         fitted moment already made positive), the weights ``w`` (F, M) and valid counts (F,) of
-        :func:`magloc.localize.lm.whiten`, ``n`` unknowns per frame, and the subclass's ``extra``
+        :func:`magloc.localize.fit.lm.whiten`, ``n`` unknowns per frame, and the subclass's ``extra``
         fields (``names``...)."""
         F = status.shape[0]
         bg = p["background"]
@@ -204,12 +200,12 @@ class Solution(Fits):
     @property
     def sigma_position(self) -> np.ndarray:
         """(F,) 1σ RMS position uncertainty, m (NaN where the covariance is not positive)."""
-        return _sqrt_variance(np.einsum("fii->f", self.covariance[:, :3, :3]))
+        return sqrt_variance(np.einsum("fii->f", self.covariance[:, :3, :3]))
 
     @property
     def sigma_angle(self) -> np.ndarray:
         """(F,) 1σ RMS axis-angle uncertainty, rad (NaN where the covariance is not positive)."""
-        return _sqrt_variance(self.covariance[:, 3, 3] + self.covariance[:, 4, 4])
+        return sqrt_variance(self.covariance[:, 3, 3] + self.covariance[:, 4, 4])
 
     def __getitem__(self, i: int) -> FrameResult:
         return FrameResult(
@@ -232,8 +228,8 @@ class Solution(Fits):
 
 
 def _evaluator(layout, unknowns, meas_w, w):
-    """``evaluate(idx, p)`` of :func:`magloc.localize.lm.iterate` for one magnet (every field model with its
-    exact Jacobian, :func:`magloc.localize.fields.pose_jacobian`)."""
+    """``evaluate(idx, p)`` of :func:`magloc.localize.fit.lm.iterate` for one magnet (every field model with its
+    exact Jacobian, :func:`magloc.localize.fit.magnet_models.pose_jacobian`)."""
     pos, rot = layout.positions, layout.rotations
     return whitened(
         lambda p: predict_and_jacobian(
@@ -257,7 +253,7 @@ def _solution(p: dict, unknowns, run: LMRun, w, n_valid, status) -> Solution:
 
 @dataclass(frozen=True, eq=False)
 class FitOptions:
-    """The keyword arguments of :func:`levenberg_marquardt` and :func:`magloc.localize.joint.joint_lm`
+    """The keyword arguments of :func:`levenberg_marquardt` and :func:`magloc.localize.fit.joint.joint_lm`
     (for K magnets the moment gains a K axis).
 
     Attributes
@@ -271,7 +267,7 @@ class FitOptions:
         Sensors to use per frame.
     unknowns : Unknowns
     max_iter, ftol, xtol
-        When a frame's fit stops: :class:`magloc.localize.lm.Stopping`.
+        When a frame's fit stops: :class:`magloc.localize.fit.lm.Stopping`.
     """
 
     moment: object = None
@@ -290,7 +286,7 @@ class FitOptions:
 def _single_frame(layout, field, position, axis, o: FitOptions) -> Solution:
     """One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping."""
     mom0 = layout.moment if o.moment is None else float(np.asarray(o.moment, float).reshape(-1)[0])
-    out = lm_single(
+    out = lm_frame(
         layout,
         field[0],
         np.asarray(position, float).reshape(3),
@@ -303,7 +299,7 @@ def _single_frame(layout, field, position, axis, o: FitOptions) -> Solution:
 
 
 def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Solution:
-    """Batched Levenberg-Marquardt from given starts (:func:`magloc.localize.lm.iterate`).
+    """Batched Levenberg-Marquardt from given starts (:func:`magloc.localize.fit.lm.iterate`).
 
     Parameters
     ----------
@@ -372,95 +368,6 @@ def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solutio
     return _select(sol, F, K)
 
 
-def solve(
-    layout: Layout,
-    field,
-    *,
-    valid=None,
-    mode: str = "batch",
-    fit_moment: bool = False,
-    fit_background: bool = False,
-    group_background: bool = False,
-    cold_start: ColdStart | None = None,
-    lost_factor: float = 3.0,
-    chunk: int = 2000,
-    progress=None,
-    acceptance: bool = True,
-    **lm,
-) -> Solution:
-    """Fit the magnet pose in every frame of a recording.
-
-    Parameters
-    ----------
-    layout : Layout
-    field : ndarray, shape (F, S, 3)
-        Measured field in T, each sensor in its own axes, sensors in ``layout.ids`` order, with any
-        known background already subtracted.
-    valid : ndarray of bool, shape (F, S), optional
-        Sensors to use per frame (others are excluded from the fit); NaN components are excluded too.
-    mode : {'batch', 'track'}
-        ``'batch'``: cold start (multi-start) on every frame, frames fitted together.
-        ``'track'``: each frame warm-starts from the previous converged pose; a cold start is run
-        when the warm fit does not converge or its ``chi2/dof`` exceeds ``lost_factor`` times
-        ``max(1, typical chi2/dof of the track)``, and the better of the two fits is kept.
-    fit_moment, fit_background : bool
-        Estimate the moment magnitude / a uniform background too (see :class:`magloc.localize.pose.Unknowns`).
-    group_background : bool
-        With ``fit_background``: one background per sensor group when the layout names groups (the
-        drift each kind of sensor shares; 3 unknowns per group and frame).
-    cold_start : ColdStart, optional
-        Reuse a prepared cold start (its ``fit_background`` and ``group_background`` must match).
-    lost_factor : float
-        Track-loss threshold for ``mode='track'``.
-    chunk : int
-        Frames per vectorized pass in batch mode (bounds memory).
-    progress : callable(done, total), optional
-        Called after each chunk (batch) or every 100 frames (track).
-    acceptance : bool
-        Apply :func:`magloc.localize.acceptance.classify` (default): a fit is converged only with a
-        magnet above the noise, inside the visible volume, at a plausible chi2/dof. ``False`` keeps
-        the bare termination status (statistics of the estimator itself, e.g. against the bound).
-    **lm
-        ``max_iter``, ``ftol``, ``xtol`` for :func:`levenberg_marquardt`.
-
-    Returns
-    -------
-    Solution
-        One entry per frame; frames that failed have ``status <= 0``.
-
-    Raises
-    ------
-    LocalizationError
-        The layout has fewer measurements than unknowns.
-    """
-    if mode not in _MODES:
-        raise InputError(f"Input mode must be one of {_MODES}; instead received {mode!r}.")
-    unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
-    if 3 * layout.n_sensors < unknowns.n:
-        raise LocalizationError(
-            f"The layout has {layout.n_sensors} sensors ({3 * layout.n_sensors} measurements) but the fit "
-            f"has {unknowns.n} unknowns ({', '.join(unknowns.names)}); add sensors or fit fewer unknowns."
-        )
-    field = np.asarray(field, dtype=float)
-    if field.ndim != 3 or field.shape[1:] != (layout.n_sensors, 3):
-        raise InputError(f"Input field must have shape (F, {layout.n_sensors}, 3); instead received {field.shape!r}.")
-    F = field.shape[0]
-    if valid is not None:
-        valid = np.asarray(valid, dtype=bool).reshape(F, layout.n_sensors)
-    cold_start = matching_cold_start(layout, unknowns, cold_start)
-    if mode == "batch":
-        parts = []
-        for a in range(0, F, chunk):
-            sl = slice(a, min(F, a + chunk))
-            vs = None if valid is None else valid[sl]
-            part = cold_solve(layout, field[sl], vs, unknowns, cold_start, **lm)
-            parts.append(accept(part, layout, field[sl], vs, fit_background, unknowns.groups) if acceptance else part)
-            if progress is not None:
-                progress(sl.stop, F)
-        return Solution.concatenate(parts) if parts else _empty(unknowns)
-    return _track(layout, field, valid, unknowns, cold_start, lost_factor, progress, acceptance, **lm)
-
-
 def matching_cold_start(layout, unknowns: Unknowns, cold_start: ColdStart | None = None) -> ColdStart:
     """The cold start of a fit with ``unknowns`` on ``layout`` (one magnet): a new one, or ``cold_start``
     once checked to project out the same background (InputError otherwise)."""
@@ -471,7 +378,7 @@ def matching_cold_start(layout, unknowns: Unknowns, cold_start: ColdStart | None
     return cold_start
 
 
-def _empty(unknowns):
+def empty_solution(unknowns):
     n = unknowns.n
     z = np.zeros((0, 3))
     e = np.zeros(0)
@@ -488,143 +395,3 @@ def _empty(unknowns):
         status=e.astype(int),
         names=unknowns.names,
     )
-
-
-def warm_options(prev: Fits, unknowns: Unknowns, valid) -> dict:
-    """The :class:`FitOptions` of a warm start from the one-frame fit ``prev``: its moment and (when
-    fitted) background, the frame's ``valid`` sensors."""
-    return {
-        "moment": prev.moment,
-        "background": prev.background if unknowns.fit_background else None,
-        "valid": valid,
-        "unknowns": unknowns,
-    }
-
-
-def warm_or_cold(warm: Fits | None, gate, cold):
-    """One tracking step's choice (:class:`Tracker`, :class:`magloc.localize.multitrack.MultiTracker`).
-
-    The one-frame warm fit ``warm`` (None without a previous pose) when it converged and
-    ``gate(chi2, dof)`` holds; otherwise ``cold()``, or still the warm fit where it converged with the
-    lower chi². Returns the fit and whether the cold start ran.
-    """
-    if warm is not None and warm.status[0] > 0 and gate(warm.chi2[0], warm.dof[0]):
-        return warm, False
-    best = cold()
-    if warm is not None and warm.status[0] > 0 and warm.chi2[0] < best.chi2[0]:
-        best = warm
-    return best, True
-
-
-# Frames whose model error the tracker pools (about 1.5 s at the board's full rate): enough for a
-# steady estimate, few enough to follow a change of set-up.
-_MISFIT_FRAMES = 200
-
-
-class Tracker:
-    """Frame-by-frame tracking (the live pipeline's entry point); ``solve(mode='track')`` uses it.
-
-    Each :meth:`update` warm-starts LM from the last converged pose. The track counts as lost when the
-    warm fit does not converge or its ``chi2/dof`` exceeds ``lost_factor · max(1, typical)``, where
-    ``typical`` is an exponential average (weight 0.1) of the track's ``chi2/dof``; a cold start is
-    then run and the better of the two fits kept.
-    """
-
-    def __init__(
-        self,
-        layout: Layout,
-        *,
-        fit_moment: bool = False,
-        fit_background: bool = False,
-        group_background: bool = False,
-        cold_start: ColdStart | None = None,
-        lost_factor: float = 3.0,
-        acceptance: bool = True,
-        **lm,
-    ):
-        self.layout = layout
-        self.acceptance = acceptance
-        self.unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
-        self.cold = matching_cold_start(layout, self.unknowns, cold_start)
-        self.lost_factor = lost_factor
-        self.lm = lm
-        self._misfit = np.zeros((_MISFIT_FRAMES, 2))  # recent frames' (ε_f², weight)
-        self._n_misfit = self._next_misfit = 0
-        self.reset()
-
-    def reset(self) -> None:
-        """Forget the track (the next frame is a cold start); the model error the frames showed is kept."""
-        self._prev = None
-        self._typical = None
-
-    def _accept(self, best, fr, vf):
-        """The acceptance test allowing for the model error the recent frames show (their ε_f² pooled
-        with this frame's, :func:`magloc.localize.acceptance.assess`)."""
-        unk = self.unknowns
-        n = self._n_misfit
-        pool = (self._misfit[:n, 0], self._misfit[:n, 1])
-        a = assess(best, self.layout, fr, vf, unk.fit_background, unk.groups, pool=pool)
-        if a.weight[0] > 0:  # a magnet seen in the volume: its misfit joins the pool (a ring buffer)
-            self._misfit[self._next_misfit] = a.misfit[0], a.weight[0]
-            self._next_misfit = (self._next_misfit + 1) % len(self._misfit)
-            self._n_misfit = min(n + 1, len(self._misfit))
-        if np.array_equal(a.status, best.status):
-            return best
-        return replace(best, status=a.status)
-
-    def update_solution(self, field, valid=None) -> Solution:
-        """Fit one frame ``(S, 3)`` (T) and return a one-frame :class:`Solution`."""
-        fr = np.asarray(field, float).reshape(1, self.layout.n_sensors, 3)
-        vf = None if valid is None else np.asarray(valid, bool).reshape(1, -1)
-        prev, unk = self._prev, self.unknowns
-        warm = None
-        if prev is not None:
-            warm = levenberg_marquardt(
-                self.layout, fr, prev.position, prev.axis, **warm_options(prev, unk, vf), **self.lm
-            )
-        best, _ = warm_or_cold(
-            warm,
-            lambda chi2, dof: chi2 / max(int(dof), 1) <= self.lost_factor * max(1.0, self._typical),
-            lambda: cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm),
-        )
-        if self.acceptance:
-            best = self._accept(best, fr, vf)
-        if best.status[0] > 0:
-            self._prev = best
-            red = best.chi2[0] / max(int(best.dof[0]), 1)
-            self._typical = red if self._typical is None else 0.9 * self._typical + 0.1 * red
-        else:
-            self.reset()
-        return best
-
-    def update(self, field, valid=None) -> FrameResult:
-        """Fit one frame ``(S, 3)`` (T); see the class docstring."""
-        return self.update_solution(field, valid)[0]
-
-    def run(self, field, valid=None, progress=None) -> Solution:
-        """Track the frames ``field`` (F, S, 3) T in order, continuing from the current state (so blocks of
-        one recording give the same poses as the whole). ``progress(done)`` every 100 frames and at the end."""
-        F = field.shape[0]
-        out = []
-        for f in range(F):
-            out.append(self.update_solution(field[f], None if valid is None else valid[f]))
-            if progress is not None and (f + 1) % 100 == 0:
-                progress(f + 1)
-        if progress is not None:
-            progress(F)
-        return Solution.concatenate(out) if out else _empty(self.unknowns)
-
-
-def _track(layout, field, valid, unknowns, cold, lost_factor, progress, acceptance=True, **lm):
-    F = field.shape[0]
-    tracker = Tracker(
-        layout,
-        fit_moment=unknowns.fit_moment,
-        fit_background=unknowns.fit_background,
-        group_background=bool(unknowns.groups),
-        cold_start=cold,
-        lost_factor=lost_factor,
-        acceptance=acceptance,
-        **lm,
-    )
-    return tracker.run(field, valid, None if progress is None else lambda done: progress(done, F))

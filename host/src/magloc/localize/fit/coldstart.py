@@ -21,8 +21,8 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.localize.model import _K
-from magloc.localize.pose import Unknowns
+from magloc.localize.fit.dipole import DIPOLE_K
+from magloc.localize.fit.unknowns import Unknowns
 
 __all__ = ["ColdStart", "default_region"]
 
@@ -31,7 +31,7 @@ _SIDES = ("above", "below", "both")
 
 def reach(layout: Layout, snr: float = 10.0) -> float:
     """Distance (m) at which the magnet's on-axis field falls to ``snr`` times the median noise."""
-    return float((2 * _K * layout.moment / (snr * float(np.median(layout.noise)))) ** (1 / 3))
+    return float((2 * DIPOLE_K * layout.moment / (snr * float(np.median(layout.noise)))) ** (1 / 3))
 
 
 def default_region(layout: Layout):
@@ -56,7 +56,7 @@ class ColdStart:
         Also project out a uniform background field (array frame).
     group_background : bool
         With ``fit_background``: one background per sensor group when the layout names groups (as
-        :meth:`magloc.localize.pose.Unknowns.for_layout`).
+        :meth:`magloc.localize.fit.unknowns.Unknowns.for_layout`).
     side : {'above', 'below', 'both'}
         For planar layouts: search over +z, −z or both sides of the sensor plane.
     heights : (float, float) or None
@@ -99,7 +99,7 @@ class ColdStart:
         r = layout.positions[None] - self.grid[:, None]
         inv = 1.0 / np.linalg.norm(r, axis=-1)
         rr = r[..., :, None] * r[..., None, :]
-        unit = _K * (3 * rr * inv[..., None, None] ** 5 - np.eye(3) * inv[..., None, None] ** 3)
+        unit = DIPOLE_K * (3 * rr * inv[..., None, None] ** 5 - np.eye(3) * inv[..., None, None] ** 3)
         if fit_background:
             bcols = unknowns.background_columns(layout.n_sensors)
             unit = np.concatenate([unit, np.broadcast_to(bcols, unit.shape[:-1] + bcols.shape[-1:])], axis=-1)

@@ -19,7 +19,7 @@ potential gradient of Akoun & Yonnet (IEEE Trans. Magn. 20, 1984)::
     B = J/(4π) Σ_faces ±1 Σ_corners (−1)^(i+j) (−ln(v + R), −ln(u + R), atan(u v / (w R)))
 
 with ``u, v, w`` the offsets from a face corner and ``R = sqrt(u² + v² + w²)``. A cuboid's field is not
-symmetric about its axis; its own x axis is fixed by :func:`magloc.localize.pose.tangent_basis` of the
+symmetric about its axis; its own x axis is fixed by :func:`magloc.localize.fit.sphere.tangent_basis` of the
 axis (5-DOF tracking cannot see the roll), so use a square cross-section when tracking a cuboid.
 
 Derivatives (:func:`pose_jacobian`) are exact and analytic too. The cylinder's ``∂B/∂z`` is the field of
@@ -50,7 +50,7 @@ __all__ = [
     "pose_jacobian",
 ]
 
-MU0 = 4e-7 * np.pi  # T·m/A; must match magloc.localize.model.MU0
+MU0 = 4e-7 * np.pi  # T·m/A; must match magloc.localize.fit.dipole.MU0
 MODELS = ("dipole", "cylinder", "cuboid")
 _N_DIMS = {"dipole": (0, 2, 3), "cylinder": (2,), "cuboid": (3,)}  # accepted dimension counts
 
@@ -356,7 +356,7 @@ def magnet_field(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment=None):
 
     ``moment`` (..., optional) overrides ``spec.moment`` (the field is proportional to it).
     """
-    from magloc.localize.model import dipole_field
+    from magloc.localize.fit.dipole import dipole_field
 
     mom = spec.moment if moment is None else moment
     if spec.model == "dipole":
@@ -407,7 +407,7 @@ def _offsets(spec, sensor_pos, magnet_pos, axis, moment):
 
 def _cuboid_axes(u):
     """The cuboid's own x, y, z axes in the array frame, each (..., 1, 3): the tangent basis and ``u``."""
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.sphere import tangent_basis
 
     e1, e2 = tangent_basis(u)
     return e1[..., None, :], e2[..., None, :], u[..., None, :]
@@ -419,14 +419,14 @@ def _to_array(c, e1, e2, u):
 
 
 def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment):
-    """Field and its exact derivatives like :func:`magloc.localize.model.dipole_jacobian`, for any model.
+    """Field and its exact derivatives like :func:`magloc.localize.fit.dipole.dipole_jacobian`, for any model.
 
     For a finite magnet ``dB_daxis`` is returned as ``d1 e1ᵀ + d2 e2ᵀ`` with ``d1, d2`` the derivatives
-    along the tangent basis of :func:`magloc.localize.pose.tangent_basis` (see :func:`pose_jacobian`):
+    along the tangent basis of :func:`magloc.localize.fit.sphere.tangent_basis` (see :func:`pose_jacobian`):
     its products with that basis are those, and the unit-norm direction has none.
     """
-    from magloc.localize.model import dipole_jacobian
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.dipole import dipole_jacobian
+    from magloc.localize.fit.sphere import tangent_basis
 
     if spec.model == "dipole":
         return dipole_jacobian(sensor_pos, magnet_pos, axis, moment)
@@ -439,7 +439,7 @@ def magnet_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment):
 def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_moment: bool, basis=None):
     """Field ``(..., S, 3)`` T and its pose columns ``(..., S, 3, 5 or 6)`` for any model, all exact.
 
-    The columns (the point dipole's: :func:`magloc.localize.model.dipole_pose_jacobian`, same order):
+    The columns (the point dipole's: :func:`magloc.localize.fit.dipole.dipole_pose_jacobian`, same order):
     ``∂B/∂(x, y, z)`` of the magnet's position (T/m), ``∂B/∂(t1, t2)`` of the axis moving along the
     tangent basis ``e1, e2`` (T/rad), then ``∂B/∂m = B/m`` with ``fit_moment``.
 
@@ -451,7 +451,7 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     axes, never from 3×3 products (a batched cylinder solve costs about 1.3× a dipole solve,
     ``benchmarks/finite.py``). ``basis``: ``tangent_basis(axis)`` when the caller has it.
     """
-    from magloc.localize.pose import tangent_basis
+    from magloc.localize.fit.sphere import tangent_basis
 
     parts = _chunked(
         lambda p, u, m, e: pose_jacobian(spec, sensor_pos, p, u, m, fit_moment, e),
@@ -464,7 +464,7 @@ def pose_jacobian(spec: MagnetSpec, sensor_pos, magnet_pos, axis, moment, fit_mo
     if parts is not None:
         return parts
     if spec.model == "dipole":
-        from magloc.localize.model import dipole_pose_jacobian
+        from magloc.localize.fit.dipole import dipole_pose_jacobian
 
         return dipole_pose_jacobian(
             sensor_pos, magnet_pos, axis, moment, fit_moment, basis or tangent_basis(np.asarray(axis, float))

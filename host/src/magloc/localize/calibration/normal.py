@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from magloc.errors import LocalizationError
-from magloc.localize.lm import floored_diagonal
+from magloc.localize.fit.lm import floored_diagonal
 
 __all__ = ["Normal"]
 

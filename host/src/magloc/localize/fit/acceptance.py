@@ -25,7 +25,7 @@ converged only if, in addition,
    from the frames at hand (a batch; the tracker's recent frames), whichever is larger, and at most
    :data:`MAX_MODEL_ERROR`. Without it the frames with the most signal were the ones refused.
 
-:func:`classify` is applied to a finished :class:`~magloc.localize.solver.Solution`, so batch fits,
+:func:`classify` is applied to a finished :class:`~magloc.localize.fit.solver.Solution`, so batch fits,
 the tracker and the live pipeline share it, whatever the solver's inner steps.
 
 :func:`check_layout` refuses, at load time, layouts that cannot determine a pose at all (every sensor
@@ -38,10 +38,9 @@ import dataclasses
 
 import numpy as np
 
-from magloc.errors import InputError
-from magloc.localize.coldstart import reach
-from magloc.localize.model import to_sensor_frame
-from magloc.localize.pose import Unknowns, predict
+from magloc.localize.fit.coldstart import reach
+from magloc.localize.fit.dipole import to_sensor_frame
+from magloc.localize.fit.unknowns import Unknowns, predict
 
 __all__ = [
     "BAD_FIT",
@@ -52,7 +51,6 @@ __all__ = [
     "OUTSIDE",
     "VISIBLE_SNR",
     "accept",
-    "check_layout",
     "assess",
     "classify",
     "frame_misfit",
@@ -62,7 +60,7 @@ __all__ = [
 ]
 
 # Status codes of fits that stopped but are not poses; their texts are in
-# magloc.localize.solver.TERMINATION_MESSAGES (must match).
+# magloc.localize.fit.solver.TERMINATION_MESSAGES (must match).
 NO_MAGNET = -4
 OUTSIDE = -5
 BAD_FIT = -6
@@ -227,32 +225,3 @@ def accept(solution, layout, field, valid=None, fit_background: bool = False, gr
     if np.array_equal(status, solution.status):
         return solution
     return dataclasses.replace(solution, status=status)
-
-
-def check_layout(layout, source: str = "layout") -> None:
-    """Refuse a layout that cannot determine a 5-DOF pose anywhere (InputError naming ``source``)."""
-    from magloc.localize.crlb import fibonacci_hemisphere, fisher_information
-
-    p = layout.positions
-    if layout.n_sensors < 2 or float(np.max(np.ptp(p, axis=0))) < 1e-6:
-        raise InputError(
-            f"{source}: the sensors are all at one point ({layout.n_sensors} sensor(s)); a pose cannot be "
-            "determined: give at least two sensors at different positions"
-        )
-    span = float(np.max(np.ptp(p, axis=0)))
-    centre = p.mean(axis=0)
-    # Probe points around the array, off its symmetry planes, with several axes: the information
-    # must have full rank (5) at some of them, or no fit can determine the pose.
-    probes = centre + span * np.array([[0.31, 0.17, 0.83], [-0.23, 0.41, -0.67], [0.57, -0.29, 0.11]])
-    axes = fibonacci_hemisphere(4)
-    best = 0
-    for q in probes:
-        info = fisher_information(layout, np.broadcast_to(q, axes.shape), axes)
-        s = np.linalg.svd(info, compute_uv=False)  # (A, 5)
-        rank = (s > s[:, :1] * 1e-10).sum(axis=1)
-        best = max(best, int(rank.max()))
-    if best < 5:
-        raise InputError(
-            f"{source}: the sensor geometry cannot determine a pose (Fisher information of rank {best} of 5 "
-            "around the array): spread the sensors out"
-        )

@@ -1,7 +1,7 @@
 """Constant-velocity motion model: an iterated extended Kalman filter over K magnets, and its bound.
 
 State per magnet (error-state order): position ``p`` (3, m), velocity ``v`` (3, m/s), axis ``u``
-(unit; its error is the tangent-plane step ``θ`` (2, rad) of :mod:`magloc.localize.pose`) and axis
+(unit; its error is the tangent-plane step ``θ`` (2, rad) of :mod:`magloc.localize.fit.unknowns`) and axis
 rate ``ω`` (2, rad/s, the axis' velocity on the sphere in the same tangent basis). Between frames
 ``dt`` apart the position moves at constant velocity and the axis along a great circle at constant
 rate; the deviations are white accelerations with spectral densities
@@ -12,11 +12,11 @@ rate; the deviations are white accelerations with spectral densities
 so each (position, velocity) pair gets ``Q = q [[dt³/3, dt²/2], [dt²/2, dt]]`` (the standard
 discretized white-noise-acceleration model). The update is the maximum a posteriori pose given the
 prediction and the frame (Gauss-Newton on the whitened residual plus the prior: the iterated EKF),
-with the joint field Jacobian of :mod:`magloc.localize.magnets`. The filter's covariance is reported
+with the joint field Jacobian of :mod:`magloc.localize.fit.superposition`. The filter's covariance is reported
 with the pose.
 
 **Background.** With ``fit_background`` the frame also holds an unknown uniform background, one
-per sensor group with ``group_background`` (as the single-frame fits, :mod:`magloc.localize.pose`),
+per sensor group with ``group_background`` (as the single-frame fits, :mod:`magloc.localize.fit.unknowns`),
 new in every frame: it has no motion model and a flat prior. Minimizing over it first leaves the
 measurement projected onto the complement of its whitened columns ``E``:
 ``H → (I − Π) H``, ``r → (I − Π) r`` with ``Π`` the projector onto ``span(E)``, whose information
@@ -39,11 +39,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.localize.lm import normal_matrix
-from magloc.localize.lm_single import _basis, weighted_dipoles
-from magloc.localize.magnets import predict_joint_and_jacobian
-from magloc.localize.model import _K, jacobian_to_sensor_frame
-from magloc.localize.pose import Unknowns
+from magloc.localize.fit.dipole import DIPOLE_K, jacobian_to_sensor_frame
+from magloc.localize.fit.lm import normal_matrix
+from magloc.localize.fit.lm_frame import frame_basis, weighted_dipoles
+from magloc.localize.fit.superposition import predict_joint_and_jacobian
+from magloc.localize.fit.unknowns import Unknowns
 
 __all__ = ["MOTIONS", "MotionModel", "CVFilter", "posterior_bound"]
 
@@ -145,7 +145,7 @@ class CVFilter:
         self._pi = _pose_index(self.K)
         self._unk = Unknowns()
         self._fast = all(m.model == "dipole" for m in layout.magnets)  # the tracker's single-frame model
-        self._km = [_K * m.moment for m in layout.magnets]
+        self._km = [DIPOLE_K * m.moment for m in layout.magnets]
         self._cache: dict = {}
         self._eye = np.eye(5 * self.K)
         self.unknowns = Unknowns.for_layout(layout, fit_background=fit_background, per_group=group_background)
@@ -187,7 +187,7 @@ class CVFilter:
         M = F.copy()
         for k in range(K):
             u, w = self.u[k], self.w[k]
-            e1, e2 = _basis(u)
+            e1, e2 = frame_basis(u)
             rate = float(np.sqrt(w @ w))
             if rate > 0:
                 ang = rate * dt
@@ -198,7 +198,7 @@ class CVFilter:
                 self.w[k] = rate * (c * d - s_ * u)  # parallel transport along the circle
                 self.u[k] = new_u
             # express the axis blocks in the new tangent basis (projection of the old basis onto the new)
-            n1, n2 = _basis(self.u[k])
+            n1, n2 = frame_basis(self.u[k])
             R = np.array([[n1 @ e1, n1 @ e2], [n2 @ e1, n2 @ e2]])
             o = k * _NS
             M[o + 6 : o + 8, :] = R @ M[o + 6 : o + 8, :]
@@ -221,7 +221,7 @@ class CVFilter:
         Pxp = P[:, pi]
         Ppp = Pxp[pi]
         p0, u0 = self.p, self.u
-        bases = [_basis(u) for u in u0]
+        bases = [frame_basis(u) for u in u0]
         sensors = self.layout.positions
         delta = np.zeros(5 * K)  # pose error from the prediction, magnet-major (x, y, z, t1, t2)
         p, u = p0, u0

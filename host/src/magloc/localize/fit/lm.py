@@ -2,8 +2,8 @@
 
 :func:`iterate` runs F independent fits at once; a model enters only through two callbacks, the
 whitened residual with its Jacobian (``evaluate``) and the update of its parameters by a step
-(``retract``), so the single-magnet fit (:func:`magloc.localize.solver.levenberg_marquardt`) and
-the joint K-magnet fit (:func:`magloc.localize.joint.joint_lm`) are one algorithm:
+(``retract``), so the single-magnet fit (:func:`magloc.localize.fit.solver.levenberg_marquardt`) and
+the joint K-magnet fit (:func:`magloc.localize.fit.joint.joint_lm`) are one algorithm:
 
 - the step solves ``(JᵀJ + λ D) δ = Jᵀr`` with ``D`` the diagonal of ``JᵀJ`` (Marquardt's scaling,
   floored so an unconstrained parameter still gets a finite step, :func:`damped_step`);
@@ -15,7 +15,7 @@ the joint K-magnet fit (:func:`magloc.localize.joint.joint_lm`) are one algorith
 
 :func:`iterate_one` is the same iteration for one frame with scalar bookkeeping: for a single frame
 the batch's index arrays cost more than the arithmetic (about half of a live tracker's fit), so the
-live fast path (:mod:`magloc.localize.lm_single`) runs there; tests/localize/test_tracklm.py checks
+live fast path (:mod:`magloc.localize.fit.lm_frame`) runs there; tests/localize/test_tracklm.py checks
 that both give the same fit. The cost of a frame is ``½ rᵀr`` of its whitened residual ``r``
 (dimensionless: residual over noise); :func:`whiten` builds the weights from a layout's noise.
 """
@@ -298,7 +298,7 @@ def iterate_one(
     evaluate : callable(x) -> (r, J, aux)
         Whitened residual ``(M,)`` and Jacobian ``(M, n)`` at parameters ``x``, and whatever the
         model needs to step from ``x`` (passed on to ``retract``). Called under
-        ``np.errstate(all="ignore")`` by the caller's choice (see :func:`magloc.localize.lm_single.lm_single`).
+        ``np.errstate(all="ignore")`` by the caller's choice (see :func:`magloc.localize.fit.lm_frame.lm_frame`).
     retract : callable(x, aux, step) -> x
         The parameters moved by ``step`` (n,).
     x : object

@@ -1,13 +1,13 @@
 """Forward model for K magnets at once: the sum of each magnet's field, computed by its own model.
 
 The joint parameter vector of one frame is magnet-major: for each magnet ``k`` the block
-``x, y, z, t1, t2`` (m, rad; the tangent-plane axis step of :mod:`magloc.localize.pose`), then its
+``x, y, z, t1, t2`` (m, rad; the tangent-plane axis step of :mod:`magloc.localize.fit.unknowns`), then its
 ``moment`` (A·m²) when moments are fitted, and after all K blocks the uniform background
 ``bx, by, bz`` (T, array frame) when that is fitted, or one such triple per sensor group
-(``Unknowns.groups``, as for one magnet: :mod:`magloc.localize.pose`). :func:`joint_names` gives the names.
+(``Unknowns.groups``, as for one magnet: :mod:`magloc.localize.fit.unknowns`). :func:`joint_names` gives the names.
 
-Each magnet's field comes from its :class:`magloc.localize.fields.MagnetSpec` ``model``
-(:func:`magloc.localize.fields.pose_jacobian`); when all K are point dipoles they are evaluated for
+Each magnet's field comes from its :class:`magloc.localize.fit.magnet_models.MagnetSpec` ``model``
+(:func:`magloc.localize.fit.magnet_models.pose_jacobian`); when all K are point dipoles they are evaluated for
 all F frames in one vectorized call.
 """
 
@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.localize.fields import magnet_field, pose_jacobian
-from magloc.localize.model import dipole_field, jacobian_to_sensor_frame, to_sensor_frame
-from magloc.localize.pose import Unknowns
+from magloc.localize.fit.dipole import dipole_field, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.fit.magnet_models import magnet_field, pose_jacobian
+from magloc.localize.fit.unknowns import Unknowns
 
 __all__ = ["block_size", "each_field", "joint_names", "pose_blocks", "predict_joint", "predict_joint_and_jacobian"]
 
@@ -29,7 +29,7 @@ def block_size(unknowns: Unknowns) -> int:
 
 def joint_names(K: int, unknowns: Unknowns, labels=None) -> tuple[str, ...]:
     """Names of the joint parameters, ``'<label>.x'`` ... then the background's (``'bx', 'by', 'bz'``, or
-    ``'bx.0'`` … per sensor group: :attr:`magloc.localize.pose.Unknowns.background_names`)."""
+    ``'bx.0'`` … per sensor group: :attr:`magloc.localize.fit.unknowns.Unknowns.background_names`)."""
     labels = [str(k) for k in range(K)] if labels is None else list(labels)
     per = ("x", "y", "z", "t1", "t2") + (("moment",) if unknowns.fit_moment else ())
     return tuple(f"{labels[k]}.{p}" for k in range(K) for p in per) + unknowns.background_names
@@ -53,7 +53,7 @@ def pose_blocks(layout, position, axis, moment, fit_moment: bool):
     B : ndarray, shape (F, K, S, 3)
         T.
     cols : ndarray, shape (F, K, S, 3, b)
-        The pose block's columns of :func:`magloc.localize.fields.pose_jacobian`, one per magnet.
+        The pose block's columns of :func:`magloc.localize.fit.magnet_models.pose_jacobian`, one per magnet.
     """
     if all(m.model == "dipole" for m in layout.magnets):  # one vectorized call for all K
         return pose_jacobian(layout.magnets[0], layout.positions, position, axis, moment, fit_moment)

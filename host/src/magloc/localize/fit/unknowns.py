@@ -26,18 +26,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from magloc.localize.fields import MagnetSpec, magnet_field, pose_jacobian
-from magloc.localize.model import jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.fit.dipole import jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.fit.magnet_models import MagnetSpec, magnet_field, pose_jacobian
+from magloc.localize.fit.sphere import exp_axis
 
 __all__ = [
     "Unknowns",
-    "exp_axis",
     "positive_moments",
     "predict",
     "predict_and_jacobian",
     "retract",
     "start_params",
-    "tangent_basis",
 ]
 
 
@@ -125,43 +124,11 @@ class Unknowns:
 _DIPOLE = MagnetSpec(moment=1.0)  # the point dipole; its field takes the moment passed in
 
 
-def _cross(a, b):
-    """``np.cross`` over the last axis, without its axis bookkeeping (it dominated small solves)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
-
-
-def tangent_basis(axis):
-    """Orthonormal ``(e1, e2)`` spanning the plane perpendicular to each unit ``axis`` (..., 3).
-
-    ``e1`` is built from the array axis least aligned with ``axis``, so the basis is smooth away from
-    those switch points and never degenerate.
-    """
-    u = np.asarray(axis, dtype=float)
-    pick = np.argmin(np.abs(u), axis=-1)
-    helper = np.eye(3)[pick]
-    e1 = _cross(u, helper)
-    e1 /= np.linalg.norm(e1, axis=-1, keepdims=True)
-    e2 = _cross(u, e1)
-    return e1, e2
-
-
-def exp_axis(axis, t, basis=None):
-    """Move unit ``axis`` (..., 3) by tangent step ``t`` (..., 2) rad along the great circle."""
-    e1, e2 = tangent_basis(axis) if basis is None else basis
-    v = t[..., :1] * e1 + t[..., 1:2] * e2
-    ang = np.linalg.norm(v, axis=-1, keepdims=True)
-    safe = np.where(ang > 0, ang, 1.0)
-    new = np.cos(ang) * axis + np.where(ang > 0, np.sin(ang) / safe, 1.0) * v
-    return new / np.linalg.norm(new, axis=-1, keepdims=True)  # remove rounding drift
-
-
 def start_params(shape, position, axis, moment, background, unknowns: Unknowns) -> dict:
     """Validated copies of a fit's starting values, as the parameter dict of
-    :func:`magloc.localize.lm.iterate`.
+    :func:`magloc.localize.fit.lm.iterate`.
 
-    ``shape`` is ``(F,)`` for one magnet, ``(F, K)`` for K (:mod:`magloc.localize.magnets`' order):
+    ``shape`` is ``(F,)`` for one magnet, ``(F, K)`` for K (:mod:`magloc.localize.fit.superposition`' order):
     ``position`` and ``axis`` (normalized here) reshape to ``shape + (3,)`` (m, unit), ``moment``
     broadcasts to ``shape`` (A·m²); ``background`` (F, 3G) T (G background groups, 1 without
     ``unknowns.groups``), zeros when fitted but not given, None when neither fitted nor given.
@@ -178,7 +145,7 @@ def start_params(shape, position, axis, moment, background, unknowns: Unknowns) 
 
 
 def retract(unknowns: Unknowns):
-    """``retract(p, step)`` of :func:`magloc.localize.lm.iterate`: the parameters of
+    """``retract(p, step)`` of :func:`magloc.localize.fit.lm.iterate`: the parameters of
     :func:`start_params` moved by ``step`` (F, n): per magnet block the position, the axis by
     :func:`exp_axis` and the moment, then the background."""
     b = 5 + int(unknowns.fit_moment)
@@ -208,7 +175,7 @@ def positive_moments(p: dict) -> None:
 def predict(sensor_pos, rotations, position, axis, moment, background=None, magnet=None):
     """What each sensor reads, ``(..., S, 3)`` T in sensor axes: the magnet's field plus background.
 
-    ``magnet`` (:class:`magloc.localize.fields.MagnetSpec`) picks the field model; ``None`` is the dipole.
+    ``magnet`` (:class:`magloc.localize.fit.magnet_models.MagnetSpec`) picks the field model; ``None`` is the dipole.
     """
     B = magnet_field(magnet or _DIPOLE, sensor_pos, position, axis, moment)
     if background is not None:
@@ -224,7 +191,7 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     sensor_pos : ndarray, shape (S, 3)
         m.
     rotations : ndarray, shape (S, 3, 3) or None
-        Array→sensor rotations (see :func:`magloc.localize.model.to_sensor_frame`).
+        Array→sensor rotations (see :func:`magloc.localize.fit.dipole.to_sensor_frame`).
     position, axis : ndarray, shape (F, 3)
         m, unit.
     moment : ndarray, shape (F,)
@@ -234,7 +201,7 @@ def predict_and_jacobian(sensor_pos, rotations, position, axis, moment, backgrou
     unknowns : Unknowns
     magnet : MagnetSpec or None
         Field model (``None``: point dipole); every model's derivatives are analytic
-        (:func:`magloc.localize.fields.pose_jacobian` for the finite ones).
+        (:func:`magloc.localize.fit.magnet_models.pose_jacobian` for the finite ones).
 
     Returns
     -------

@@ -1,6 +1,6 @@
 """Calibration against an external reference: the result, applying it, its file; the fit is in calfit.
 
-Terms (``magloc calibrate --fit ...``; the measurement model is in :mod:`magloc.localize.calfit`):
+Terms (``magloc calibrate --fit ...``; the measurement model is in :mod:`magloc.localize.calibration.terms`):
 
 ==============  =========================================================================
 offset          per sensor, 3 (always fitted)
@@ -56,11 +56,11 @@ from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
-from magloc.localize.acceptance import misfit_slope, typical_model_error
-from magloc.localize.background import Background, sensor_vectors
-from magloc.localize.calfit import Known, estimate_noise, fit_terms
-from magloc.localize.frames import ToolFrame, mean_direction, tool_roll
-from magloc.localize.pose import predict
+from magloc.localize.calibration.background import Background, sensor_vectors
+from magloc.localize.calibration.reference import ToolFrame, mean_direction, tool_roll
+from magloc.localize.calibration.terms import Known, estimate_noise, fit_terms
+from magloc.localize.fit.acceptance import misfit_slope, typical_model_error
+from magloc.localize.fit.unknowns import predict
 
 __all__ = [
     "Calibration",
@@ -107,7 +107,7 @@ class Calibration:
         tracked point's offset across the axis moves by that angle in frames ``solve`` cannot tell apart).
     model_error : float
         The relative model error the calibrated frames still show at their known poses, beyond the
-        noise (:func:`magloc.localize.acceptance.typical_model_error`); the acceptance test allows for it.
+        noise (:func:`magloc.localize.fit.acceptance.typical_model_error`); the acceptance test allows for it.
     """
 
     ids: np.ndarray
@@ -138,7 +138,7 @@ class Calibration:
 
 
 def calibration_from_fit(res, layout: Layout, before: float) -> Calibration:
-    """Package a :class:`magloc.localize.calfit.FitResult` (with its covariance) as a Calibration."""
+    """Package a :class:`magloc.localize.calibration.terms.FitResult` (with its covariance) as a Calibration."""
     st, plan = res.state, res.plan
     S = layout.n_sensors
     sig = {}
@@ -214,14 +214,14 @@ def fit_calibration(
         The reference's tracked point (m) and axis; without registration or tool terms these are the
         magnet's centre and axis in the array frame.
     terms : sequence of str, optional
-        Terms of :data:`magloc.localize.calfit.TERMS`; default from the ``fit_*`` flags (offsets always).
+        Terms of :data:`magloc.localize.calibration.terms.TERMS`; default from the ``fit_*`` flags (offsets always).
     quaternion : ndarray, shape (F, 4), optional
         The tool's orientation (w, x, y, z), for the across-axis tool offset.
     estimate_noise_from_residual : bool
         Refit with each sensor's noise estimated from the first fit's residual (honest weights and σ).
     start : (ToolFrame, ndarray), optional
         The base frame and parameter vector to start from (``--fit auto`` has them from the
-        cross-validation); default: :func:`magloc.localize.calstart.initial_frame` and offsets from the data.
+        cross-validation); default: :func:`magloc.localize.calibration.start.initial_frame` and offsets from the data.
 
     Raises
     ------
@@ -255,7 +255,7 @@ def fit_calibration(
 
 def fitted_model_error(res, layout: Layout, known: Known) -> float:
     """The relative model error a fit's residuals show at the known poses, beyond the weights' noise
-    (:func:`magloc.localize.acceptance.typical_model_error` of each frame's :func:`misfit_slope`)."""
+    (:func:`magloc.localize.fit.acceptance.typical_model_error` of each frame's :func:`misfit_slope`)."""
     st = res.state
     c, u = known.to_array(st.frame)
     B = predict(
@@ -274,7 +274,7 @@ def fitted_model_error(res, layout: Layout, known: Known) -> float:
 
 def settle_roll(cal: Calibration, known: Known) -> Calibration:
     """With the truth's tool orientations: the tool's mean turn about its axis from the swing frame
-    (:func:`magloc.localize.frames.tool_roll`, a circular mean) becomes the frame's ``roll`` (the cross
+    (:func:`magloc.localize.calibration.reference.tool_roll`, a circular mean) becomes the frame's ``roll`` (the cross
     frame ``solve`` reports the tracked point in), and its RMS spread ``roll_spread``."""
     f = cal.frame
     if known.quaternion is None or f.reference_axis is None:

@@ -3,7 +3,7 @@
 Each :meth:`MultiTracker.update` predicts every magnet's position (the last pose, or the filter's
 prediction with ``motion='cv'``), fits the frame warm from there with the joint LM, and falls back to
 the K-magnet cold start when the warm fit does not converge or its ``chi2/dof`` exceeds
-``lost_factor · max(1, typical)`` (as :class:`magloc.localize.solver.Tracker`). The magnets of a fit
+``lost_factor · max(1, typical)`` (as :class:`magloc.localize.tracking.tracker.Tracker`). The magnets of a fit
 are then matched to the predicted positions by minimum total distance
 (:func:`scipy.optimize.linear_sum_assignment`), so a label follows its magnet. When the cold start
 fails that test too, the frame gets status ``BAD_FIT`` and no pose: the fit is a wrong minimum (two
@@ -11,7 +11,7 @@ magnets on top of each other, say), not a pose to report. Counted in
 :class:`TrackStats`: ``reacquisitions`` (cold starts after the track was lost) and ``swaps`` (frames
 where the match reordered the fit's magnets, i.e. labels that would otherwise have changed hands).
 
-With ``motion='cv'`` the pose reported is the filter's (:class:`magloc.localize.motion.CVFilter`)
+With ``motion='cv'`` the pose reported is the filter's (:class:`magloc.localize.tracking.motion.CVFilter`)
 and its covariance the filter's posterior; a frame whose filtered residual fails the same
 ``lost_factor`` test restarts the filter from the single-frame fit.
 """
@@ -24,12 +24,19 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from magloc.errors import InputError
-from magloc.localize.acceptance import BAD_FIT, visible_distance
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.joint import JointSolution, accept_joint, check_unknowns, checked_cold_start, cold_joint, joint_lm
-from magloc.localize.motion import MOTIONS, CVFilter, MotionModel
-from magloc.localize.pose import Unknowns
-from magloc.localize.solver import warm_options, warm_or_cold
+from magloc.localize.fit.acceptance import BAD_FIT, visible_distance
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.joint import (
+    JointSolution,
+    accept_joint,
+    check_unknowns,
+    checked_cold_start,
+    cold_joint,
+    joint_lm,
+)
+from magloc.localize.fit.unknowns import Unknowns
+from magloc.localize.tracking.motion import MOTIONS, CVFilter, MotionModel
+from magloc.localize.tracking.tracker import warm_options, warm_or_cold
 
 __all__ = ["MultiTracker", "TrackStats", "track"]
 
@@ -64,10 +71,10 @@ class MultiTracker:
         Default frame period (s) when :meth:`update` gets no time.
     fit_moment, fit_background : bool
         ``fit_moment`` not with ``motion='cv'`` (the filter keeps the layout's moments); the filter
-        profiles a fitted background out of each frame (:class:`magloc.localize.motion.CVFilter`).
+        profiles a fitted background out of each frame (:class:`magloc.localize.tracking.motion.CVFilter`).
     group_background : bool
         With ``fit_background``: one background per sensor group when the layout names groups (as
-        :class:`magloc.localize.solver.Tracker`), in the fits and in the filter.
+        :class:`magloc.localize.tracking.tracker.Tracker`), in the fits and in the filter.
     lost_factor : float
     cold_start : ColdStart, optional
         On ``layout.single(0)``, with the same background as the fit.

@@ -1,10 +1,10 @@
 """Levenberg-Marquardt for one frame and the 5-DOF pose only: the live tracker's fast path.
 
-:func:`magloc.localize.solver.levenberg_marquardt` is written for batches, and for a single frame its array
+:func:`magloc.localize.fit.solver.levenberg_marquardt` is written for batches, and for a single frame its array
 bookkeeping costs more than the arithmetic. This is the model for the same algorithm run with scalar
-bookkeeping (:func:`magloc.localize.lm.iterate_one`), specialized to one frame and the unknowns
+bookkeeping (:func:`magloc.localize.fit.lm.iterate_one`), specialized to one frame and the unknowns
 ``x, y, z, t1, t2``, with the dipole Jacobian written out for (S, 3) arrays (a finite magnet takes its
-exact columns from :func:`magloc.localize.fields.pose_jacobian`). The solver dispatches here for
+exact columns from :func:`magloc.localize.fit.magnet_models.pose_jacobian`). The solver dispatches here for
 single frames without optional unknowns; tests/localize/test_tracklm.py checks that both give the
 same fit. SI units: m, T, A·m², rad.
 """
@@ -13,17 +13,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.localize.fields import pose_jacobian
-from magloc.localize.lm import Stopping, iterate_one, whiten
-from magloc.localize.model import _K
+from magloc.localize.fit.dipole import DIPOLE_K
+from magloc.localize.fit.lm import Stopping, iterate_one, whiten
+from magloc.localize.fit.magnet_models import pose_jacobian
 
-__all__ = ["lm_single", "lm_single_joint", "weighted_dipoles"]
+__all__ = ["lm_frame", "lm_frame_joint", "weighted_dipoles"]
 
 _EYE3 = np.eye(3)  # must stay float64
 
 
-def _basis(u):
-    """:func:`magloc.localize.pose.tangent_basis` for one axis, in plain floats (numpy calls on 3-vectors cost
+def frame_basis(u):
+    """:func:`magloc.localize.fit.sphere.tangent_basis` for one axis, in plain floats (numpy calls on 3-vectors cost
     more than the arithmetic)."""
     x, y, z = (float(v) for v in u)
     ax, ay, az = abs(x), abs(y), abs(z)
@@ -48,7 +48,7 @@ def _model(s, rot, p, u, km, w):
     a = r @ u
     q5 = 3.0 * km * iR3 * iR2  # 3 k m / R^5
     B = (q5 * a)[:, None] * r - (km * iR3)[:, None] * u
-    e1, e2 = _basis(u)
+    e1, e2 = frame_basis(u)
     # dB/dr_j = 3km/R^5 [u_j r + (u.r) e_j + u r_j - 5 (u.r) r r_j / R^2]; dB/dp = -dB/dr
     dBdr = q5[:, None, None] * (
         r[:, :, None] * u[None, None, :]
@@ -66,8 +66,8 @@ def _model(s, rot, p, u, km, w):
     return (B * w).reshape(-1), (J * w[:, :, None]).reshape(-1, 5), (e1, e2)
 
 
-def lm_single(layout, field, position, axis, moment, valid=None, stop: Stopping = Stopping()):  # noqa: B008 (frozen)
-    """Fit one frame from one start; returns the arrays of a one-frame :class:`magloc.localize.solver.Solution`.
+def lm_frame(layout, field, position, axis, moment, valid=None, stop: Stopping = Stopping()):  # noqa: B008 (frozen)
+    """Fit one frame from one start; returns the arrays of a one-frame :class:`magloc.localize.fit.solver.Solution`.
 
     Parameters
     ----------
@@ -85,26 +85,26 @@ def lm_single(layout, field, position, axis, moment, valid=None, stop: Stopping 
     -------
     dict
         ``position (1,3), axis (1,3), moment (1,), covariance (1,5,5), residual_rms (1,), chi2 (1,),
-        dof (1,), iterations (1,), status (1,)`` as in :class:`magloc.localize.solver.Solution`.
+        dof (1,), iterations (1,), status (1,)`` as in :class:`magloc.localize.fit.solver.Solution`.
     """
     with np.errstate(all="ignore"):  # once: a trial step may overflow; the tests below reject it
-        return _lm_single(layout, field, position, axis, moment, valid, stop)
+        return _lm_frame(layout, field, position, axis, moment, valid, stop)
 
 
-def lm_single_joint(layout, field, position, axis, moments, valid=None, stop: Stopping = Stopping()):  # noqa: B008
-    """:func:`lm_single` for K point dipoles at once (the joint tracker's fast path).
+def lm_frame_joint(layout, field, position, axis, moments, valid=None, stop: Stopping = Stopping()):  # noqa: B008
+    """:func:`lm_frame` for K point dipoles at once (the joint tracker's fast path).
 
     ``position``, ``axis`` (K, 3), ``moments`` (K,) A·m² fixed. Returns the arrays of a one-frame
     joint fit: ``position (1,K,3), axis (1,K,3), covariance (1,5K,5K), residual_rms, chi2, dof,
-    iterations, status (1,)``, the parameters magnet-major as :mod:`magloc.localize.magnets`.
+    iterations, status (1,)``, the parameters magnet-major as :mod:`magloc.localize.fit.superposition`.
     """
     with np.errstate(all="ignore"):
-        return _lm_single(layout, field, position, axis, moments, valid, stop)
+        return _lm_frame(layout, field, position, axis, moments, valid, stop)
 
 
 def _finite_model(spec, s, rot, p, u, moment, w):
     """:func:`_model` for a finite magnet ``spec`` of ``moment`` A·m² (exact field and columns)."""
-    basis = _basis(u)
+    basis = frame_basis(u)
     B, J = pose_jacobian(spec, s, p, u, moment, False, basis=basis)
     if rot is not None:
         B = np.einsum("sij,sj->si", rot, B)
@@ -128,7 +128,7 @@ def _weighted_magnets(layout, s, rot, P, U, moments, w):
     """:func:`weighted_dipoles` for the layout's magnets, each with its own field model."""
     return _summed(
         [
-            _model(s, rot, P[k], U[k], _K * m, w)
+            _model(s, rot, P[k], U[k], DIPOLE_K * m, w)
             if spec.model == "dipole"
             else _finite_model(spec, s, rot, P[k], U[k], m, w)
             for k, (spec, m) in enumerate(zip(layout.magnets, moments))
@@ -136,8 +136,8 @@ def _weighted_magnets(layout, s, rot, P, U, moments, w):
     )
 
 
-def _lm_single(layout, field, position, axis, moment, valid, stop):
-    """The body of :func:`lm_single` and :func:`lm_single_joint` (K magnets; K = 1 for the former)."""
+def _lm_frame(layout, field, position, axis, moment, valid, stop):
+    """The body of :func:`lm_frame` and :func:`lm_frame_joint` (K magnets; K = 1 for the former)."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
     w, meas_w = whiten(
@@ -187,7 +187,7 @@ def _lm_single(layout, field, position, axis, moment, valid, stop):
 
 def _retract(x, bases, step):
     """Poses ``x = (p, u)`` (K, 3) moved by ``step`` (5K,): position, and each axis along the great
-    circle in its tangent basis (:func:`magloc.localize.pose.exp_axis` in plain arithmetic)."""
+    circle in its tangent basis (:func:`magloc.localize.fit.sphere.exp_axis` in plain arithmetic)."""
     p, u = x
     K = p.shape[0]
     st = step.reshape(K, 5)

@@ -1,12 +1,13 @@
 """Cramér-Rao bound of the pose fit for a layout, a magnet pose and the sensor noise.
 
 With independent Gaussian noise σ per sensor axis (``layout.noise``, (S, 3)), the Fisher information of
-the parameters is ``I = Jᵀ J`` of the noise-whitened Jacobian (:func:`magloc.localize.pose.predict_and_jacobian`),
-and no unbiased estimator beats ``C = I⁻¹``. Reported figures:
+the parameters is ``I = Jᵀ J`` of the noise-whitened Jacobian
+(:func:`magloc.localize.fit.unknowns.predict_and_jacobian`), and no unbiased estimator beats ``C = I⁻¹``.
+Reported figures:
 
 * position RMS bound ``sqrt(trace C_pos)`` (m): the bound on ``sqrt(E|p̂ − p|²)``;
 * angle RMS bound ``sqrt(C_t1 + C_t2)`` (rad): the bound on the RMS angle between the estimated
-  and the true axis (the tangent-plane parameters of :mod:`magloc.localize.pose`).
+  and the true axis (the tangent-plane parameters of :mod:`magloc.localize.fit.unknowns`).
 
 The bound depends on the axis; :func:`worst_case_crlb` maximizes over axes (the study maps use it).
 Fisher information is the same for ``u`` and ``−u``, so a hemisphere of axes suffices.
@@ -18,11 +19,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from magloc.layout import Layout
-from magloc.localize.lm import normal_matrix
-from magloc.localize.pose import Unknowns, predict_and_jacobian
+from magloc.errors import InputError
+from magloc.layout import Layout, load_layout
+from magloc.localize.fit.lm import normal_matrix
+from magloc.localize.fit.unknowns import Unknowns, predict_and_jacobian
 
 __all__ = [
+    "check_layout",
+    "load_solvable_layout",
     "Bound",
     "crlb",
     "joint_bound",
@@ -40,7 +44,7 @@ class Bound:
     Attributes
     ----------
     covariance : ndarray, shape (..., n, n)
-        Bound on the parameter covariance (order of :class:`magloc.localize.pose.Unknowns`).
+        Bound on the parameter covariance (order of :class:`magloc.localize.fit.unknowns.Unknowns`).
     position_rms : ndarray, shape (...)
         m.
     angle_rms : ndarray, shape (...)
@@ -69,7 +73,7 @@ def fisher_information(
     """Fisher information ``(..., n, n)`` of the fit at poses ``position``, ``axis`` (..., 3) (m, unit).
 
     ``valid`` (S,) bool restricts the sensors used; ``group_background``: the background is one per
-    sensor group (:meth:`magloc.localize.pose.Unknowns.for_layout`).
+    sensor group (:meth:`magloc.localize.fit.unknowns.Unknowns.for_layout`).
     """
     position = np.asarray(position, float)
     shape = position.shape[:-1]
@@ -147,9 +151,9 @@ def dipole_bias(layout: Layout, position, axis) -> np.ndarray:
     """
     import dataclasses
 
-    from magloc.localize.fields import magnet_field
-    from magloc.localize.model import to_sensor_frame
-    from magloc.localize.solver import levenberg_marquardt
+    from magloc.localize.fit.dipole import to_sensor_frame
+    from magloc.localize.fit.magnet_models import magnet_field
+    from magloc.localize.fit.solver import levenberg_marquardt
 
     position = np.asarray(position, float)
     shape = position.shape[:-1]
@@ -171,7 +175,7 @@ def joint_bound(
     """Joint Cramér-Rao bound of the K magnets of ``layout`` at ``position``/``axis`` (..., K, 3) (m, unit).
 
     ``fit_moment``, ``fit_background``, ``group_background`` and ``valid`` as :func:`fisher_information`
-    (the unknowns of :func:`magloc.localize.joint.solve_joint`).
+    (the unknowns of :func:`magloc.localize.fit.joint.solve_joint`).
 
     Returns
     -------
@@ -179,9 +183,9 @@ def joint_bound(
         Each magnet's bound in the joint fit (m, rad).
     inflation : ndarray, shape (..., K)
         ``position_rms`` over the bound with the other magnets' poses known (≥ 1): how much the
-        other magnets cost this one (:mod:`magloc.localize.joint` flags > 4 as too close).
+        other magnets cost this one (:mod:`magloc.localize.fit.joint` flags > 4 as too close).
     """
-    from magloc.localize.magnets import block_size, predict_joint_and_jacobian
+    from magloc.localize.fit.superposition import block_size, predict_joint_and_jacobian
 
     position = np.asarray(position, float)
     shape = position.shape[:-2]
@@ -209,3 +213,37 @@ def joint_bound(
             ar[:, k] = np.sqrt(c[:, 3, 3] + c[:, 4, 4])
             inf[:, k] = pr[:, k] / np.sqrt(np.einsum("fii->f", alone[:, :3, :3]))
     return pr.reshape(shape + (K,)), ar.reshape(shape + (K,)), inf.reshape(shape + (K,))
+
+
+def load_solvable_layout(path) -> Layout:
+    """:func:`magloc.layout.load_layout`, then :func:`check_layout`: a layout file the fit can use."""
+    layout = load_layout(path)
+    check_layout(layout, str(path))
+    return layout
+
+
+def check_layout(layout, source: str = "layout") -> None:
+    """Refuse a layout that cannot determine a 5-DOF pose anywhere (InputError naming ``source``)."""
+    p = layout.positions
+    if layout.n_sensors < 2 or float(np.max(np.ptp(p, axis=0))) < 1e-6:
+        raise InputError(
+            f"{source}: the sensors are all at one point ({layout.n_sensors} sensor(s)); a pose cannot be "
+            "determined: give at least two sensors at different positions"
+        )
+    span = float(np.max(np.ptp(p, axis=0)))
+    centre = p.mean(axis=0)
+    # Probe points around the array, off its symmetry planes, with several axes: the information
+    # must have full rank (5) at some of them, or no fit can determine the pose.
+    probes = centre + span * np.array([[0.31, 0.17, 0.83], [-0.23, 0.41, -0.67], [0.57, -0.29, 0.11]])
+    axes = fibonacci_hemisphere(4)
+    best = 0
+    for q in probes:
+        info = fisher_information(layout, np.broadcast_to(q, axes.shape), axes)
+        s = np.linalg.svd(info, compute_uv=False)  # (A, 5)
+        rank = (s > s[:, :1] * 1e-10).sum(axis=1)
+        best = max(best, int(rank.max()))
+    if best < 5:
+        raise InputError(
+            f"{source}: the sensor geometry cannot determine a pose (Fisher information of rank {best} of 5 "
+            "around the array): spread the sensors out"
+        )

@@ -1,9 +1,9 @@
 """Joint fit of K magnets: one batched Levenberg-Marquardt over all K poses, and a K-magnet cold start.
 
-The unknowns of a frame are the K pose blocks of :mod:`magloc.localize.magnets` (5 each, 6 with the
+The unknowns of a frame are the K pose blocks of :mod:`magloc.localize.fit.superposition` (5 each, 6 with the
 moment) and, when asked, a uniform background, one for all sensors or one per sensor group
 (``Unknowns.groups``, as for one magnet): ``N = 5K (+K) (+3G)``. The cost is the noise-
-weighted residual of the *summed* field, as in :mod:`magloc.localize.solver` for one magnet, and the
+weighted residual of the *summed* field, as in :mod:`magloc.localize.fit.solver` for one magnet, and the
 covariance ``(JᵀJ)⁻¹`` of the whitened joint Jacobian holds each magnet's block and the blocks
 between magnets.
 
@@ -31,14 +31,19 @@ import numpy as np
 
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout
-from magloc.localize.acceptance import BAD_FIT, MAX_REDUCED_CHI2, MIN_SIGNAL_CHI2, NO_MAGNET, OUTSIDE, visible_distance
-from magloc.localize.coldstart import ColdStart
-from magloc.localize.lm import iterate, normal_matrix, whiten, whitened
-from magloc.localize.lm_single import lm_single_joint
-from magloc.localize.magnets import block_size, each_field, joint_names, predict_joint, predict_joint_and_jacobian
-from magloc.localize.model import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
-from magloc.localize.pose import Unknowns, positive_moments, retract, start_params
-from magloc.localize.solver import (
+from magloc.localize.fit.acceptance import (
+    BAD_FIT,
+    MAX_REDUCED_CHI2,
+    MIN_SIGNAL_CHI2,
+    NO_MAGNET,
+    OUTSIDE,
+    visible_distance,
+)
+from magloc.localize.fit.coldstart import ColdStart
+from magloc.localize.fit.dipole import dipole_jacobian, jacobian_to_sensor_frame, to_sensor_frame
+from magloc.localize.fit.lm import iterate, normal_matrix, whiten, whitened
+from magloc.localize.fit.lm_frame import lm_frame_joint
+from magloc.localize.fit.solver import (
     TERMINATION_MESSAGES,
     FitOptions,
     Fits,
@@ -46,6 +51,14 @@ from magloc.localize.solver import (
     levenberg_marquardt,
     matching_cold_start,
 )
+from magloc.localize.fit.superposition import (
+    block_size,
+    each_field,
+    joint_names,
+    predict_joint,
+    predict_joint_and_jacobian,
+)
+from magloc.localize.fit.unknowns import Unknowns, positive_moments, retract, start_params
 
 __all__ = [
     "ILL_CONDITIONED",
@@ -61,7 +74,7 @@ __all__ = [
 ]
 
 JOINT_SPACING = 0.25  # x-y grid step over height (and level ratio − 1) of the K ≥ 3 search (ColdStart's: 0.5)
-ILL_CONDITIONED = -7  # -4..-6 are magloc.localize.acceptance's (must not collide)
+ILL_CONDITIONED = -7  # -4..-6 are magloc.localize.fit.acceptance's (must not collide)
 JOINT_MESSAGES = dict(TERMINATION_MESSAGES)
 JOINT_MESSAGES[ILL_CONDITIONED] = "Magnets too close to separate: the joint covariance is ill-conditioned."
 JOINT_MESSAGES[NO_MAGNET] = "No magnet: a magnet of the fit explains nothing above the noise (wrong K?)."
@@ -69,7 +82,7 @@ JOINT_MESSAGES[NO_MAGNET] = "No magnet: a magnet of the fit explains nothing abo
 
 @dataclass(frozen=True, eq=False)
 class JointSolution(Fits):
-    """Joint fits of F frames with K magnets (the fields of :class:`magloc.localize.solver.Fits` and
+    """Joint fits of F frames with K magnets (the fields of :class:`magloc.localize.fit.solver.Fits` and
     two more). SI units (m, A·m², T, rad).
 
     Attributes
@@ -104,7 +117,8 @@ class JointSolution(Fits):
 
     @property
     def block_size(self) -> int:
-        """Parameters per magnet block: 5, or 6 with the moment (:func:`magloc.localize.magnets.block_size`)."""
+        """Parameters per magnet block: 5, or 6 with the moment
+        (:func:`magloc.localize.fit.superposition.block_size`)."""
         return 5 + int(f"{self.labels[0]}.moment" in self.names)
 
     def block(self, k: int) -> np.ndarray:
@@ -148,9 +162,9 @@ class JointSolution(Fits):
         )
 
     def magnet_solution(self, k: int):
-        """Magnet ``k`` as a single-magnet :class:`magloc.localize.solver.Solution` (its covariance block;
+        """Magnet ``k`` as a single-magnet :class:`magloc.localize.fit.solver.Solution` (its covariance block;
         the frame's chi², residual and status are the joint fit's)."""
-        from magloc.localize.solver import Solution
+        from magloc.localize.fit.solver import Solution
 
         per = self.block(k).shape[-1]
         return Solution(
@@ -199,7 +213,7 @@ def _inflation(A, K, b):
 
 
 def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.0, **options) -> JointSolution:
-    """Batched joint Levenberg-Marquardt from given starts (:func:`magloc.localize.lm.iterate`).
+    """Batched joint Levenberg-Marquardt from given starts (:func:`magloc.localize.fit.lm.iterate`).
 
     Parameters
     ----------
@@ -212,7 +226,7 @@ def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.
     max_inflation : float
         A converged frame with ``inflation.max() > max_inflation`` gets status :data:`ILL_CONDITIONED`.
     **options
-        :class:`magloc.localize.solver.FitOptions`, the moment (F, K) (default the layout's).
+        :class:`magloc.localize.fit.solver.FitOptions`, the moment (F, K) (default the layout's).
 
     Returns
     -------
@@ -251,10 +265,10 @@ def joint_lm(layout: Layout, field, position, axis, *, max_inflation: float = 4.
 
 
 def _joint_single(layout, field, position, axis, o: FitOptions, max_inflation) -> JointSolution:
-    """One frame, poses only: :func:`magloc.localize.lm_single.lm_single_joint` (each magnet's own model)."""
+    """One frame, poses only: :func:`magloc.localize.fit.lm_frame.lm_frame_joint` (each magnet's own model)."""
     K = layout.n_magnets
     mom = layout.moments if o.moment is None else np.asarray(o.moment, float).reshape(K)
-    out = lm_single_joint(
+    out = lm_frame_joint(
         layout,
         field,
         np.asarray(position, float).reshape(K, 3),
@@ -309,7 +323,7 @@ def joint_cold_start(layout: Layout, **options) -> ColdStart:
 
 def checked_cold_start(layout: Layout, unknowns: Unknowns, cold=None) -> ColdStart:
     """The cold start of a K-magnet fit with ``unknowns``: ``cold`` once checked to project out the
-    same background (:func:`magloc.localize.solver.matching_cold_start`), or a new
+    same background (:func:`magloc.localize.fit.solver.matching_cold_start`), or a new
     :func:`joint_cold_start`."""
     if cold is None:
         cold = joint_cold_start(layout, fit_background=unknowns.fit_background, group_background=bool(unknowns.groups))
@@ -414,7 +428,7 @@ def _x_convention(layout, sol: JointSolution) -> JointSolution:
 
 def _background_design(layout, cold) -> np.ndarray:
     """(G, 3S, 3): the field per unit background of each of the cold start's G background groups, in
-    sensor axes (:meth:`magloc.localize.pose.Unknowns.background_columns`), for :func:`_combo_starts`."""
+    sensor axes (:meth:`magloc.localize.fit.unknowns.Unknowns.background_columns`), for :func:`_combo_starts`."""
     cols = Unknowns(fit_background=True, groups=cold.groups).background_columns(layout.n_sensors)  # (S, 3, 3G)
     E = jacobian_to_sensor_frame(cols, layout.rotations).reshape(3 * layout.n_sensors, -1, 3)
     return E.transpose(1, 0, 2)
@@ -719,7 +733,7 @@ def solve_joint(
 ) -> JointSolution:
     """Cold-start joint fit of every frame of ``field`` (F, S, 3) T (batch mode for K magnets);
     ``group_background`` with ``fit_background``: one background per sensor group when the layout
-    names groups (as :func:`magloc.localize.solver.solve`); ``cold_start`` (on ``layout.single(0)``)
+    names groups (as :func:`magloc.localize.solving.solve`); ``cold_start`` (on ``layout.single(0)``)
     must project out the same background; ``acceptance`` applies :func:`accept_joint`."""
     unknowns = Unknowns.for_layout(layout, fit_moment, fit_background, group_background)
     check_unknowns(layout, unknowns)
@@ -740,11 +754,11 @@ def solve_joint(
 
 
 def accept_joint(sol: JointSolution, layout: Layout, field, valid=None, *, visible=None) -> JointSolution:
-    """:mod:`magloc.localize.acceptance` for K magnets: a converged frame keeps its status only if
+    """:mod:`magloc.localize.fit.acceptance` for K magnets: a converged frame keeps its status only if
     **every** magnet is needed (removing it raises chi² by at least ``MIN_SIGNAL_CHI2``: else
     ``NO_MAGNET``, the sign of a layout with more magnets than the field holds), every magnet lies
     within the visible volume (``OUTSIDE``; ``visible`` m, default
-    :func:`magloc.localize.acceptance.visible_distance`), and ``chi2/dof ≤ MAX_REDUCED_CHI2``
+    :func:`magloc.localize.fit.acceptance.visible_distance`), and ``chi2/dof ≤ MAX_REDUCED_CHI2``
     (``BAD_FIT``, the sign of fewer magnets than the field holds, among others). A background of
     more than 3 components was fitted per sensor group (``layout.group_index``)."""
     field = np.asarray(field, float)
