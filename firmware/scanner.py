@@ -225,14 +225,22 @@ class Scanner:
         for m in self.muxes.muxes():
             for ch in range(8):
                 routes.append((m.addr, ch))
+        b = bytearray(1)
         for mux, ch in routes:
             try:
                 self.muxes.select(mux, ch)
-                addrs = i2c.scan()
             except OSError:
                 continue
-            for a in addrs:
-                if _SCAN_LO <= a <= _SCAN_HI and (mux == 0 or [0, 0, a] not in found):
+            # Each address is probed with a one-byte read, not I2C.scan(): rp2's scan bit-bangs zero-length
+            # writes on the pins, which a bus without pull-up modelling (the emulated RP2040) never ACKs, and a
+            # stuck line would make it hang; a read is an ordinary transfer with the port's timeout. An MLX90393
+            # answers a read without a command with its last response; nothing changes state.
+            for a in range(_SCAN_LO, _SCAN_HI + 1):
+                try:
+                    i2c.readfrom_into(a, b)
+                except OSError:
+                    continue
+                if mux == 0 or [0, 0, a] not in found:
                     found.append([mux, ch, a])
         self.muxes.select(0, 0)
         want = [[s.mux, s.ch, s.addr] for s in self.sensors]

@@ -10,9 +10,10 @@ FIELDS = {str(i): [1000 * i - 7000, -450 * i + 3000, 20000 + 731 * i] for i in r
 # 20 sensors, 5 channels, 400 kHz: the bus time (7,100 µs); the SM -> RM wait (1.10 x 1,760 µs from the
 # first acknowledged SM) is hidden by the 2,200 µs SM pass.
 CYCLE_US = 7100
-# Start-up before the first cycle: EX, RT, configuration, the bus scan of 0x0C-0x1B on every channel and
-# the timing of every sensor's conversion: about 100 ms of virtual time. Event times below are after it.
-S = 100_000
+# Start-up before the first cycle: EX, RT, configuration, the bus scan of 0x0C-0x1B on every channel (a
+# one-byte read per address) and the timing of every sensor's conversion: about 77 ms of virtual time.
+# Event times below are after it.
+S = 80_000
 
 
 def write_field_file(path, steps, dt_us, flags=0):
