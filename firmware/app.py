@@ -8,12 +8,15 @@ and on the virtual board (host/src/magloc/vboard/vboard_main.py):
 - ``make_bus(cfg)``: returns the I2C bus for a validated config
 - ``kbd_intr``: micropython.kbd_intr (or None)
 - ``wdt_factory(timeout_ms)``: machine.WDT-like with feed(), or None
+- ``engine_factory(cfg, bus)``: the engine that runs the scan passes (passes.py), or None for a
+  passes.BusEngine on the bus (main.py gives the RP2040's rp2i2c.Engine)
 """
 
 import config as configmod
 import wire
+from crc import crc32_into
 from mlx90393 import HALLCONF, lsb_pt, tconv_us
-from scanner import Scanner
+from scanner import P_CRC, P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
 from tca9548a import MuxSet
 
 FW_VERSION = "0.1.0"
@@ -32,6 +35,7 @@ class App:
         kbd_intr=None,
         wdt_factory=None,
         watchdog_reset=False,
+        engine_factory=None,
     ):
         self.port = port
         self.clock = clock
@@ -42,6 +46,8 @@ class App:
         self.wdt_factory = wdt_factory
         self.wdt = None
         self.watchdog_reset = watchdog_reset
+        self.engine_factory = engine_factory
+        self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
         self.scanner = None
         self.frame = None
@@ -136,7 +142,9 @@ class App:
                 m.start()
             except OSError:
                 self.event(wire.EV_MUX_ERROR, m.addr, "mux 0x%02x: no answer or bad mask" % m.addr)
-        self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event)
+        engine = self.engine_factory(cfg, bus) if self.engine_factory else None
+        self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event, engine)
+        self.scanner.prof = self.prof
         self.frame = wire.DataFrame(self.scanner.n)
         self.scanner.scan()
         self.scanner.init_all()
@@ -280,6 +288,9 @@ class App:
     # --- the loop -------------------------------------------------------------------------
     def step(self):
         """One pass of the main loop: input, then one scan cycle (or an idle tick)."""
+        p = self.prof
+        if p is not None:
+            return self._step_profiled(p)
         if self.wdt is not None:
             self.wdt.feed()
         self.poll_input()
@@ -290,7 +301,6 @@ class App:
             return
         sc = self.scanner
         fr = self.frame
-        clock = self.clock
         t0 = sc.cycle(fr)
         if self.first:
             self.first = False
@@ -303,6 +313,52 @@ class App:
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
         self.cycles = (self.cycles + 1) & 0x3FFFFFFF
+        self._pace(t0)
+
+    def _step_profiled(self, p):
+        # step() with the time of each part summed into p (scanner.P_* slots); the same calls in the same
+        # order, so the parts add up to an ordinary step plus the clock reads.
+        clock = self.clock
+        ta = clock.ticks_us()
+        if self.wdt is not None:
+            self.wdt.feed()
+        self.poll_input()
+        if self.exit:
+            return
+        if not self.streaming:
+            self.clock.sleep_us(_IDLE_US)
+            return
+        sc = self.scanner
+        fr = self.frame
+        tb = clock.ticks_us()
+        p[P_INPUT] += clock.ticks_diff(tb, ta)
+        t0 = sc.cycle(fr)
+        tc = clock.ticks_us()
+        if self.first:
+            self.first = False
+        else:
+            fr.next_seq()
+        fr.set_times(t0, sc.dur_us, self.drops)
+        td = clock.ticks_us()
+        crc32_into(fr.body, fr.size, fr.body_mv)
+        te = clock.ticks_us()
+        p[P_CRC] += clock.ticks_diff(te, td)
+        mv = fr.encode()  # the CRC again, and COBS
+        tf = clock.ticks_us()
+        p[P_FRAME] += clock.ticks_diff(tf, tc) - clock.ticks_diff(te, td)
+        if self.port.writable():
+            self.port.write(mv)
+            self.drops = 0
+        elif self.drops < 0x3FFFFFFF:
+            self.drops += 1
+        tg = clock.ticks_us()
+        p[P_USB] += clock.ticks_diff(tg, tf)
+        self.cycles = (self.cycles + 1) & 0x3FFFFFFF
+        p[P_STEP] += clock.ticks_diff(tg, ta)
+        self._pace(t0)
+
+    def _pace(self, t0):
+        clock = self.clock
         p = self.cfg["period_us"]
         if p:
             d = p - clock.ticks_diff(clock.ticks_us(), t0)

@@ -43,6 +43,15 @@ def main():
         wdt_reset = machine.reset_cause() == machine.WDT_RESET
     except Exception:
         pass
+    engine_factory = None
+    if sys.platform == "rp2":
+        try:
+            import rp2i2c  # the passes on the I2C controller itself (needs its .mpy for armv6m or the .py)
+
+            def engine_factory(cfg, bus):
+                return rp2i2c.Engine(cfg["i2c"]["id"])
+        except (ImportError, SyntaxError, ValueError):
+            pass  # no native code: passes.BusEngine over machine.I2C (slower, same results)
     board_id = ubinascii.hexlify(machine.unique_id()).decode()
     a = app.App(
         port.CDCPort(),
@@ -53,6 +62,7 @@ def main():
         micropython.kbd_intr,
         lambda ms: machine.WDT(timeout=ms),
         wdt_reset,
+        engine_factory,
     )
     a.run()
 

@@ -22,6 +22,8 @@ _CMD_WR = const(0x60)
 _CMD_EX = const(0x80)
 _CMD_RT = const(0xF0)
 _ZYX = const(0x0E)  # X, Y and Z, no temperature
+SM_XYZ = const(0x3E)  # _CMD_SM | _ZYX: the scan passes send it themselves (passes.py)
+RM_XYZ = const(0x4E)  # _CMD_RM | _ZYX; its answer is 7 bytes
 
 # Status byte bits (docs/hardware.md §3).
 ST_BURST = const(0x80)
@@ -147,14 +149,21 @@ class MLX90393:
         """
         b = self._b7
         st = self._xfer(_CMD_RM | _ZYX, b, 8)
+        self.take(b, 0)
+        return st
+
+    def take(self, b, o):
+        """Take an RM XYZ answer (status, then X Y Z MSB first) from ``b[o:o + 7]``: x, y, z, saturated and
+        status as ``read_measurement`` sets them (the scan passes read many sensors in one call, passes.py)."""
+        st = self.status = b[o]
         if st & ST_ERROR or (st & ST_D) != 2:
-            return st
+            return
         rx = self.res_x
         ry = self.res_y
         rz = self.res_z
-        x = self._decode((b[1] << 8) | b[2], rx)
-        y = self._decode((b[3] << 8) | b[4], ry)
-        z = self._decode((b[5] << 8) | b[6], rz)
+        x = self._decode((b[o + 1] << 8) | b[o + 2], rx)
+        y = self._decode((b[o + 3] << 8) | b[o + 4], ry)
+        z = self._decode((b[o + 5] << 8) | b[o + 6], rz)
         self.saturated = (
             x <= RAIL_LO[rx]
             or x >= RAIL_HI[rx]
@@ -166,7 +175,6 @@ class MLX90393:
         self.x = x
         self.y = y
         self.z = z
-        return st
 
     @staticmethod
     def _decode(word, res):

@@ -23,9 +23,12 @@ probes) allocates nothing: ints stay small, buffers are preallocated, no tuples 
 
 from array import array
 
+import passes
 import wire
 from compat import const
-from mlx90393 import MLX90393, ST_ERROR, ST_RS, ST_SM, tconv_us
+from mlx90393 import MLX90393, RM_XYZ, SM_XYZ, ST_ERROR, ST_RS, ST_SM, tconv_us
+from passes import rm_process_fast as rm_process
+from passes import sm_check_fast as sm_check
 
 # Sensor states
 _OK = const(0)
@@ -96,7 +99,8 @@ class MovingAverage:
 
 
 class Sensor:
-    def __init__(self, i2c, sid, mux, ch, addr, retries):
+    def __init__(self, i2c, i, sid, mux, ch, addr, retries):
+        self.i = i  # scan index
         self.id = sid
         self.mux = mux
         self.ch = ch
@@ -105,8 +109,6 @@ class Sensor:
         self.state = _LOST
         self.retry_in = 0  # cycles until the next probe while LOST (a countdown: no wrap)
         self.t_reset = 0  # ticks_us of the RT while RESETTING
-        self.t_sm = 0  # ticks_us when this cycle's SM was acknowledged
-        self.measuring = False  # an SM was accepted this cycle
         self.errs = 0  # consecutive cycles with ERROR
         self.fresh = False  # (re-)initialised: flag RESET on the next cycle
         self.before = None  # reg 0-2 as found before configure(): reported with the first RM
@@ -122,25 +124,74 @@ def _put16(buf, off, v):
 _SCAN_LO = const(0x0C)
 _SCAN_HI = const(0x1B)
 
+# Profile slots (``Scanner.prof``, app.App.prof; tools/rp2040/profile_main.py reads them): µs summed over
+# the cycles counted in slot 0. Must match the names in tools/rp2040/profile_main.py.
+P_CYCLES = const(0)
+P_SM = const(1)  # SM phase: recovery steps, the SM pass (bus + engine), its check
+P_WAIT = const(2)  # the conversion wait (and a remeasure inside it)
+P_RM = const(3)  # RM phase: the RM pass (bus + engine), decode, filter, frame bytes
+P_PROC = const(4)  # of P_RM: decode, flags, filter and frame bytes (rm_process and the per-sensor rest)
+P_FRAME = const(5)  # app: times, seq, CRC and COBS
+P_CRC = const(6)  # of P_FRAME: the CRC
+P_USB = const(7)  # app: the poll for POLLOUT and the USB write
+P_INPUT = const(8)  # app: the input poll and the watchdog
+P_STEP = const(9)  # app: the whole step
+P_SLOTS = const(10)
+
+
+class _Recorder:
+    """Stands in for the bus while a plan is built: keeps the mux writes MuxSet.select makes."""
+
+    def __init__(self):
+        self.ops = []
+
+    def writeto(self, addr, buf, stop=True):
+        self.ops.append((addr, buf[0]))
+
 
 class Scanner:
     """Scans the sensors of a validated config in its scan order.
 
     ``emit(code, arg, text)`` reports SENSOR_LOST / SENSOR_RECOVERED / MUX_ERROR / CHIP / SCAN events;
-    it is called only on changes, so it may allocate.
+    it is called only on changes, so it may allocate. ``engine`` runs the passes (passes.py); default a
+    passes.BusEngine on ``i2c``.
+
+    The healthy sensors' SM and RM passes each run as one plan (passes.py), built again whenever the set of
+    healthy sensors changes; a sensor the plan cannot take (a failed op, RS, ERROR, its first RM after
+    configuring) is handled per sensor in Python, as every sensor that is not healthy is.
     """
 
-    def __init__(self, i2c, muxset, cfg, clock, emit):
+    def __init__(self, i2c, muxset, cfg, clock, emit, engine=None):
         self.i2c = i2c
         self.muxes = muxset
         self.clock = clock
         self.emit = emit
-        self.sensors = [Sensor(i2c, s[0], s[1], s[2], s[3], cfg["retries"]) for s in cfg["sensors"]]
-        self.n = len(self.sensors)
+        self.sensors = [Sensor(i2c, i, s[0], s[1], s[2], s[3], cfg["retries"]) for i, s in enumerate(cfg["sensors"])]
+        n = self.n = len(self.sensors)
         self.mux_bad = 0  # address of a mux whose last select failed (one event per failure run)
         self.all_reset = True  # next cycle flags RESET on every sensor (SPEC §6 rule 4)
         self.found = []  # [mux, channel, address] of the scan at start-up
         self.late = 0  # RMs that found no data at the wait's end (retried); wraps at 2**30
+        self.engine = engine or passes.BusEngine(i2c, clock)
+        self.rx = bytearray(8 * n)  # answers by sensor: rx[8 i] status, then X Y Z (passes.py)
+        self.engine.bind(self.rx, n)
+        self.healthy = bytearray(n)  # 1: in the plans (state _OK when they were built)
+        self.meas = bytearray(n)  # 1: converting this cycle (an SM was accepted)
+        self.special = bytearray(n)  # 1: its RM is handled per sensor (CHIP report, errors, RESET due)
+        self.attn = bytearray(n)  # set by passes: handle per sensor now
+        self.t_sm = array("i", bytes(4 * (n + 1)))  # ticks_us of each SM's end; [n]: the first, or -1
+        m = 3 * n  # ops at most: each sensor, and a deselect + select before it
+        self.plan_sm = bytearray(4 * m)
+        self.plan_rm = bytearray(4 * m)
+        self.res = bytearray(m)
+        self.stamps = array("i", bytes(4 * m))
+        self.n_ops = 0
+        self.plan_dirty = True
+        self.route0 = None  # the first planned sensor: its route is selected before each pass
+        self.end_cur = None  # the mux state a pass ends in: MuxSet.current and each mux's channel
+        self.end_ch = []
+        self.unhealthy = []  # scan indices not in the plans
+        self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
         self.apply(cfg)
 
     def apply(self, cfg):
@@ -148,6 +199,9 @@ class Scanner:
         m = cfg["mlx"]
         self.mlx = m
         self.burst = m["burst"]
+        r = m["res"]
+        self.resw = r[0] | (r[1] << 2) | (r[2] << 4)
+        self.retries = cfg["retries"]
         self.retry_every = cfg["retry_every"]
         self.reset_wait_us = cfg["reset_wait_us"]
         self.margin_us = cfg["tconv_margin_us"]
@@ -163,6 +217,7 @@ class Scanner:
         self.rm_lead = 19 * 1000000 // cfg["i2c"]["freq"]
         self.filter = MovingAverage(self.n, cfg["filter"])
         self.t_last = None  # burst mode: start of the previous RM pass
+        self.plan_dirty = True
 
     def _set_wait(self):
         w = self.tconv * 11 // 10
@@ -183,14 +238,18 @@ class Scanner:
                 self.mux_bad = 0
             return True
         except OSError:
-            if self.mux_bad != s.mux:
-                self.mux_bad = s.mux
-                self.emit(wire.EV_MUX_ERROR, s.mux, "mux 0x%02x select failed" % s.mux)
+            self._mux_failed(s.mux)
             return False
+
+    def _mux_failed(self, mux):
+        if self.mux_bad != mux:
+            self.mux_bad = mux
+            self.emit(wire.EV_MUX_ERROR, mux, "mux 0x%02x select failed" % mux)
 
     def _configure(self, s):
         m = self.mlx
         s.before = s.drv.configure(m["gain_sel"], m["res"], m["osr"], m["dig_filt"], m["osr2"], m["burst"])
+        self.special[s.i] = 1  # the CHIP report goes with its first RM
         if m["burst"]:
             st = s.drv.start_burst()
             if st & ST_ERROR:
@@ -210,11 +269,18 @@ class Scanner:
     def _lose(self, s, why):
         was_ok = s.state != _LOST
         s.state = _LOST
-        s.measuring = False
+        self.meas[s.i] = 0
+        self.plan_dirty = True
         s.retry_in = self.retry_every
-        self.filter.reset(self.sensors.index(s))
+        self.filter.reset(s.i)
         if was_ok:
             self.emit(wire.EV_SENSOR_LOST, s.id, "sensor %d 0x%02x: %s" % (s.id, s.addr, why))
+
+    def _needcfg(self, s):
+        # The chip reset itself (brown-out): its registers are defaults now.
+        s.state = _NEEDCFG
+        self.meas[s.i] = 0
+        self.plan_dirty = True
 
     def scan(self):
         """Start-up: every channel of every mux (and the bare bus) scanned for 0x0C-0x1B; the result
@@ -255,9 +321,10 @@ class Scanner:
     def init_all(self):
         """Blocking start-up of every sensor (not steady state): EX, RT, wait, configure, time."""
         clock = self.clock
+        self.plan_dirty = True
         for s in self.sensors:
             s.state = _OK
-            s.measuring = False
+            self.meas[s.i] = 0
             if not self._select(s):
                 self._lose(s, "mux")
                 continue
@@ -361,6 +428,7 @@ class Scanner:
             self._lose(s, "re-init failed")
             return False
         s.state = _OK
+        self.plan_dirty = True
         s.errs = 0
         s.fresh = True
         self.filter.reset(i)
@@ -368,57 +436,159 @@ class Scanner:
             self.emit(wire.EV_SENSOR_RECOVERED, s.id, "sensor %d back" % s.id)
         return True
 
+    # --- the plans -------------------------------------------------------------------------
+    def _build_plan(self):
+        """The SM and RM plans of the healthy sensors, in scan order, with the mux writes between them
+        that MuxSet.select makes (recorded from it, so the plans route exactly as select does). Runs on
+        a change of the healthy set only: it allocates."""
+        self.plan_dirty = False
+        sensors = self.sensors
+        hl = self.healthy
+        ok = []
+        self.unhealthy = []
+        for i in range(self.n):
+            good = sensors[i].state == _OK
+            hl[i] = 1 if good else 0
+            self.meas[i] = 0
+            if good:
+                ok.append(i)
+            else:
+                self.unhealthy.append(i)
+        self.n_ops = 0
+        if not ok:
+            return
+        muxes = self.muxes
+        cur = muxes.current
+        saved = [(m, m.i2c, m.channel) for m in muxes.muxes()]
+        rec = _Recorder()
+        for m in muxes.muxes():
+            m.i2c = rec
+        try:
+            s0 = sensors[ok[0]]
+            muxes.select(s0.mux, s0.ch)  # each pass starts from this route (_route), not in the plan
+            rec.ops = []
+            k = 0
+            for i in ok:
+                s = sensors[i]
+                muxes.select(s.mux, s.ch)
+                for a, v in rec.ops:
+                    k = self._put_op(k, a, passes.MUX, v, v)
+                rec.ops = []
+                k = self._put_op(k, s.addr, i, SM_XYZ, RM_XYZ)
+            self.n_ops = k
+            self.end_cur = muxes.current
+            self.end_ch = [(m, m.channel) for m in muxes.muxes()]
+        finally:
+            for m, bus, ch in saved:
+                m.i2c = bus
+                m.channel = ch
+            muxes.current = cur
+        self.route0 = s0
+
+    def _put_op(self, k, addr, si, sm_out, rm_out):
+        # op k of both plans: a mux write (si = MUX, the control byte in sm_out), or the sensor's SM / RM
+        j = 4 * k
+        mux = si == passes.MUX
+        for plan, out, nrd in ((self.plan_sm, sm_out, 1), (self.plan_rm, rm_out, 7)):
+            plan[j] = addr
+            plan[j + 1] = out
+            plan[j + 2] = 0 if mux else nrd
+            plan[j + 3] = si
+        return k + 1
+
+    def _run(self, plan, gate):
+        """Run one pass's plan from the first planned sensor's route; the muxes' state follows."""
+        if not self._select(self.route0):
+            for k in range(self.n_ops):
+                self.res[k] = passes.SKIP
+            return
+        fails = self.engine.run(plan, self.n_ops, self.rx, self.res, self.stamps, gate, self.retries)
+        if not fails:
+            muxes = self.muxes
+            muxes.current = self.end_cur
+            for m, ch in self.end_ch:
+                m.channel = ch
+            return
+        # A failed op: report a failed mux once per failure run (as _select does) and forget every mux's
+        # channel, so the next select writes it again; the sensors it did not route are MISSING.
+        res = self.res
+        for k in range(self.n_ops):
+            if plan[4 * k + 3] == passes.MUX and res[k] != passes.OK and res[k] != passes.SKIP:
+                self._mux_failed(plan[4 * k])  # a mux op's address is its TCA9548A's
+        for m in self.muxes.muxes():
+            m.channel = None
+            try:
+                m.select(-1)
+            except OSError:
+                pass
+        self.muxes.current = None
+
     # --- the cycle ------------------------------------------------------------------------
     def cycle(self, frame):
-        """One scan cycle into frame (a wire.DataFrame): SM pass, wait, RM pass. Returns t0
+        """One scan cycle into frame (a wire.DataFrame): SM phase, wait, RM phase. Returns t0
         (ticks_us of the cycle start); the duration is in self.dur_us."""
         clock = self.clock
         t0 = clock.ticks_us()
-        t_sm = self._sm_pass(frame.status)
+        t_sm = self._sm_phase(frame.status, frame.raw)
+        p = self.prof
+        if p is not None:
+            t1 = clock.ticks_us()
+            p[P_SM] += clock.ticks_diff(t1, t0)
         t0 = self._wait(t0, t_sm)
-        self._rm_pass(frame.status, frame.raw)
-        self.dur_us = clock.ticks_diff(clock.ticks_us(), t0)
+        if p is not None:
+            t2 = clock.ticks_us()
+            p[P_WAIT] += clock.ticks_diff(t2, t1)
+        self._rm_phase(frame.status, frame.raw)
+        t3 = clock.ticks_us()
+        self.dur_us = clock.ticks_diff(t3, t0)
+        if p is not None:
+            p[P_RM] += clock.ticks_diff(t3, t2)
+            p[P_CYCLES] += 1
         return t0
 
-    def _sm_pass(self, status):
-        """SM every healthy sensor (burst: none, the chips convert continuously); recovery steps for
-        the others. Returns the ticks_us of the first acknowledged SM, or -1."""
-        clock = self.clock
-        burst = self.burst
-        t_sm = -1
-        i = 0
-        for s in self.sensors:
-            st = 0
-            s.measuring = False
-            if s.state != _OK:
-                if not self._recover_step(i, s):
-                    status[i] = wire.ST_MISSING if s.state != _NEEDCFG else wire.ST_STALE
-                    i += 1
-                    continue
-            if burst:
-                s.measuring = True
-            elif self._select(s):
-                try:
-                    r = s.drv.start_measurement()
-                    if r & ST_RS:
-                        # The chip reset itself (brown-out): its registers are defaults now.
-                        s.state = _NEEDCFG
-                        st = wire.ST_STALE | wire.ST_RESET
-                    elif r & ST_ERROR:
-                        st = wire.ST_CHIP_ERROR | wire.ST_STALE
-                    else:
-                        s.measuring = True
-                        s.t_sm = clock.ticks_us()
-                        if t_sm < 0:
-                            t_sm = s.t_sm
-                except OSError:
-                    self._lose(s, "NACK on SM")
-                    st = wire.ST_MISSING
-            else:
+    def _sm_phase(self, status, raw):
+        """Recovery steps for the sensors not in the plan, then the SM pass (burst: none, the chips convert
+        continuously). Returns the ticks_us of the first acknowledged SM, or -1."""
+        if self.plan_dirty:
+            self._build_plan()
+        for i in self.unhealthy:
+            s = self.sensors[i]
+            if self._recover_step(i, s):
+                continue  # healthy again: in the plans rebuilt below, measured this cycle
+            self._finish(i, s, wire.ST_MISSING if s.state != _NEEDCFG else wire.ST_STALE, status, raw)
+        if self.plan_dirty:
+            self._build_plan()
+        if self.burst or not self.n_ops:
+            return -1
+        self._run(self.plan_sm, self.healthy)
+        n = sm_check(self.plan_sm, self.n_ops, self.rx, self.res, self.stamps, status, self.meas, self.t_sm, self.attn)
+        if n:
+            self._sm_attn(status, raw)
+        return self.t_sm[self.n]
+
+    def _sm_attn(self, status, raw):
+        """The SM pass's sensors that sm_check left: unrouted (MISSING), NACK (lost), RS, ERROR."""
+        plan = self.plan_sm
+        res = self.res
+        attn = self.attn
+        for k in range(self.n_ops):
+            si = plan[4 * k + 3]
+            if si == passes.MUX or not attn[si]:
+                continue
+            attn[si] = 0
+            s = self.sensors[si]
+            r = res[k]
+            if r == passes.SKIP:
+                st = wire.ST_MISSING  # its mux did not answer: not routed
+            elif r != passes.OK:
+                self._lose(s, "NACK on SM")
                 st = wire.ST_MISSING
-            status[i] = st
-            i += 1
-        return t_sm
+            elif self.rx[8 * si] & ST_RS:
+                self._needcfg(s)
+                st = wire.ST_STALE | wire.ST_RESET
+            else:
+                st = wire.ST_CHIP_ERROR | wire.ST_STALE
+            self._finish(si, s, st, status, raw)
 
     def _wait(self, t0, t_sm):
         """Wait for the conversion; returns the cycle start (burst mode may move it)."""
@@ -456,17 +626,18 @@ class Scanner:
         n = self.n
         k = self.remeasure_next
         for _ in range(n):
-            s = self.sensors[k]
+            i = k
             k = k + 1 if k + 1 < n else 0
-            if s.measuring:
+            if self.meas[i]:
                 break
         else:
             return
         self.remeasure_next = k
+        s = self.sensors[i]
         if not self._select(s):
             return
         try:
-            t = self._time_one(s, s.t_sm, 4 * self.tconv + 20000)
+            t = self._time_one(s, self.t_sm[i], 4 * self.tconv + 20000)
         except OSError:
             return
         if t > 0:
@@ -478,66 +649,126 @@ class Scanner:
             self.tconv_meas = m
             self._set_wait()
 
-    def _rm_pass(self, status, raw):
-        """RM every sensor that converts; decode, filter, flag (SPEC §3.2.1)."""
+    def _rm_phase(self, status, raw):
+        """The RM pass of the converting sensors (burst: of every healthy one); decode, filter, flag
+        (SPEC §3.2.1)."""
+        p = self.prof
+        if self.n_ops:
+            gate = self.healthy if self.burst else self.meas
+            self._run(self.plan_rm, gate)
+            if p is not None:
+                t = self.clock.ticks_us()
+            n = rm_process(
+                self.plan_rm,
+                self.n_ops,
+                self.rx,
+                self.res,
+                gate,
+                self.special,
+                self.attn,
+                status,
+                raw,
+                self.filter,
+                self.resw,
+                self.burst,
+            )
+            if n:
+                self._rm_attn(status, raw, gate)
+            if p is not None:
+                p[P_PROC] += self.clock.ticks_diff(self.clock.ticks_us(), t)
+        if self.all_reset:
+            self.all_reset = False
+            for s in self.sensors:
+                status[s.i] |= wire.ST_RESET
+                s.fresh = False
+                self._mark(s)
+
+    def _rm_attn(self, status, raw, gate):
+        """The RM pass's sensors that rm_process left, each as the per-sensor path has it."""
+        plan = self.plan_rm
+        res = self.res
+        attn = self.attn
+        for k in range(self.n_ops):
+            si = plan[4 * k + 3]
+            if si == passes.MUX or not gate[si] or not attn[si]:
+                continue
+            attn[si] = 0
+            s = self.sensors[si]
+            r = res[k]
+            if r == passes.SKIP:
+                st = wire.ST_MISSING  # its mux did not answer: not routed
+            elif r != passes.OK:
+                self._lose(s, "NACK on RM")
+                st = wire.ST_MISSING
+            else:
+                st = self._rm_sensor(si, s, raw)
+            self._finish(si, s, st, status, raw)
+
+    def _rm_sensor(self, i, s, raw):
+        """One sensor's RM answer (in rx), with the retry of a late one; returns its status bits."""
         flt = self.filter
         burst = self.burst
-        i = 0
-        for s in self.sensors:
-            st = status[i]
-            off = 6 * i
-            if s.measuring:
-                if self._select(s):
-                    drv = s.drv
-                    try:
-                        r = drv.read_measurement()
-                        if r & ST_ERROR and not burst and not r & ST_RS:
-                            # No data yet: a slow chip. Retry once after a short extra wait.
-                            self.late = (self.late + 1) & 0x3FFFFFFF
-                            self.clock.sleep_us(self.retry_us)
-                            r = drv.read_measurement()
-                        if s.before is not None:
-                            self._report(s, r)
-                        if r & ST_RS:
-                            s.state = _NEEDCFG
-                            st |= wire.ST_STALE | wire.ST_RESET
-                        elif r & ST_ERROR:
-                            # burst: no new sample since the last read, never a fault
-                            st |= wire.ST_STALE if burst else wire.ST_CHIP_ERROR | wire.ST_STALE
-                        elif (r & 3) != 2:
-                            st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
-                        elif drv.saturated:
-                            # Unusable: report the raw sample, restart the filter after it.
-                            st |= wire.ST_SATURATED
-                            flt.reset(i)
-                            _put16(raw, off, drv.x)
-                            _put16(raw, off + 2, drv.y)
-                            _put16(raw, off + 4, drv.z)
-                        else:
-                            if flt.push(i, drv.x, drv.y, drv.z):
-                                st |= wire.ST_FILLING
-                            _put16(raw, off, flt.x)
-                            _put16(raw, off + 2, flt.y)
-                            _put16(raw, off + 4, flt.z)
-                    except OSError:
-                        self._lose(s, "NACK on RM")
-                        st = wire.ST_MISSING
-                else:
-                    st = wire.ST_MISSING
-            if st & wire.ST_CHIP_ERROR:
-                s.errs += 1
-                if s.errs >= _ERR_LIMIT:
-                    # Persistent ERROR (ECC fault, stuck mode): reset it like a lost sensor.
-                    s.state = _OK
-                    self._lose(s, "repeated ERROR")
-                    s.retry_in = 1
-            elif s.state == _OK:
-                s.errs = 0
-            if st & wire.ST_MISSING:
-                raw[off] = raw[off + 1] = raw[off + 2] = raw[off + 3] = raw[off + 4] = raw[off + 5] = 0
-            if s.fresh or self.all_reset:
-                st |= wire.ST_RESET
-                s.fresh = False
-            status[i] = st
-            i += 1
-        self.all_reset = False
+        drv = s.drv
+        off = 6 * i
+        st = 0
+        try:
+            drv.take(self.rx, 8 * i)
+            r = drv.status
+            if r & ST_ERROR and not burst and not r & ST_RS:
+                # No data yet: a slow chip. Retry once after a short extra wait.
+                self.late = (self.late + 1) & 0x3FFFFFFF
+                self.clock.sleep_us(self.retry_us)
+                if not self._select(s):
+                    return wire.ST_MISSING
+                r = drv.read_measurement()
+            if s.before is not None:
+                self._report(s, r)
+            if r & ST_RS:
+                self._needcfg(s)
+                st |= wire.ST_STALE | wire.ST_RESET
+            elif r & ST_ERROR:
+                # burst: no new sample since the last read, never a fault
+                st |= wire.ST_STALE if burst else wire.ST_CHIP_ERROR | wire.ST_STALE
+            elif (r & 3) != 2:
+                st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
+            elif drv.saturated:
+                # Unusable: report the raw sample, restart the filter after it.
+                st |= wire.ST_SATURATED
+                flt.reset(i)
+                _put16(raw, off, drv.x)
+                _put16(raw, off + 2, drv.y)
+                _put16(raw, off + 4, drv.z)
+            else:
+                if flt.push(i, drv.x, drv.y, drv.z):
+                    st |= wire.ST_FILLING
+                _put16(raw, off, flt.x)
+                _put16(raw, off + 2, flt.y)
+                _put16(raw, off + 4, flt.z)
+        except OSError:
+            self._lose(s, "NACK on RM")
+            st = wire.ST_MISSING
+        return st
+
+    def _finish(self, i, s, st, status, raw):
+        """The end of one sensor's cycle on the per-sensor path: error count, zeroed reading, RESET."""
+        off = 6 * i
+        if st & wire.ST_CHIP_ERROR:
+            s.errs += 1
+            if s.errs >= _ERR_LIMIT:
+                # Persistent ERROR (ECC fault, stuck mode): reset it like a lost sensor.
+                s.state = _OK
+                self._lose(s, "repeated ERROR")
+                s.retry_in = 1
+        elif s.state == _OK:
+            s.errs = 0
+        if st & wire.ST_MISSING:
+            raw[off] = raw[off + 1] = raw[off + 2] = raw[off + 3] = raw[off + 4] = raw[off + 5] = 0
+        if s.fresh or self.all_reset:
+            st |= wire.ST_RESET
+            s.fresh = False
+        status[i] = st
+        self._mark(s)
+
+    def _mark(self, s):
+        # Whether the sensor's next RM needs the per-sensor path: a CHIP report, an error count, a RESET.
+        self.special[s.i] = 1 if (s.before is not None or s.errs or s.fresh) else 0

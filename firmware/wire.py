@@ -108,6 +108,20 @@ def cobs_encode_into(src, n, dst, d0):
     return d
 
 
+def _pick_cobs():
+    # The viper COBS (scan_viper.py) where a native emitter exists: 167 bytes a cycle through the
+    # interpreter cost about 1.5 ms on an RP2040. Same bytes (tests/firmware/test_passes.py).
+    try:
+        import scan_viper
+
+        return scan_viper.cobs_encode_into
+    except (ImportError, SyntaxError, ValueError):  # no native emitter, or a .mpy for another arch
+        return cobs_encode_into
+
+
+_cobs_fast = _pick_cobs()
+
+
 def cobs_decode(data):
     """Decode one COBS frame (no delimiters). Raises ValueError when malformed."""
     out = bytearray()
@@ -205,7 +219,7 @@ class DataFrame:
         crc32_into(st, n, self.body_mv)  # no long int on 32-bit ports (crc.py)
         out = self.out
         out[0] = 0
-        end = cobs_encode_into(st, n + 4, out, 1)
+        end = _cobs_fast(st, n + 4, out, 1)
         out[end] = 0
         end += 1
         if end != self._last_n:

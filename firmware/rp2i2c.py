@@ -1,0 +1,115 @@
+"""The scan passes on the RP2040's own I2C controller (a DesignWare DW_apb_i2c), driven from viper.
+
+A plan (passes.py) of 25 ops per pass through machine.I2C costs about 31 µs of C and far more of interpreter
+per op on an RP2040, more than the bus time itself; here one viper call runs the whole plan, and the core
+only waits for the bus. Same plan, same results, same retries as passes.BusEngine, which every other port
+uses; main.py picks this one on rp2 only. machine.I2C still does everything else (start-up, registers,
+recovery) on the same controller: it sets the controller up (pins, clock, IC_CON) and leaves it enabled,
+and each of its transfers, like each op here, disables it, sets the target, enables it.
+
+The registers (RP2040 datasheet §4.3.17, I2C0 at 0x40044000, I2C1 at 0x40048000; word index = offset / 4):
+IC_TAR 0x04, IC_DATA_CMD 0x10 (bit 8 CMD = read, bit 9 STOP, bit 10 RESTART), IC_RAW_INTR_STAT 0x34
+(bit 6 TX_ABRT: NACK or lost arbitration, bit 9 STOP_DET), IC_CLR_TX_ABRT 0x54 and IC_CLR_STOP_DET 0x60
+(cleared by a read), IC_ENABLE 0x6c (bit 0 ENABLE, bit 1 ABORT), IC_RXFLR 0x78. IC_TAR can only change
+while the controller is disabled. The TX FIFO holds 16 entries: an op's bytes (at most 8) all go in at
+once. The timer's TIMERAWL (0x40054028) gives the µs stamps (ticks_us is it modulo 2**30).
+
+An op ends at STOP_DET, which the controller also raises after an abort (it sends STOP itself). An op that
+does not end within ``timeout_us`` (a held SCL or SDA: the bus is stuck) is aborted and reported as
+passes.TIMEOUT; machine.I2C's own default timeout is 50 ms, the same here.
+"""
+
+import micropython
+
+# ruff: noqa: F821  (ptr8, ptr32 are viper types, known to the MicroPython compiler only)
+
+
+class Engine:
+    def __init__(self, i2c_id, timeout_us=50000):
+        if i2c_id not in (0, 1):
+            raise ValueError("RP2040 I2C id must be 0 or 1")
+        self.i2c_id = i2c_id
+        self.timeout_us = timeout_us
+
+    def bind(self, rx, n):
+        pass  # rx is passed to run(); nothing to prepare
+
+    @micropython.viper
+    def run(self, plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, stamps: ptr32, gate: ptr8, retries: int) -> int:
+        # Addresses above 2**30 are built from halves: a literal that large is a long-int object.
+        r = ptr32(((uint(0x4004) << 16) | uint(0x4000)) + (uint(self.i2c_id) << 14))
+        tm = ptr32((uint(0x4005) << 16) | uint(0x4028))
+        tmo = int(self.timeout_us)
+        fails = 0
+        routed = 1
+        k = 0
+        j = 0
+        while k < n_ops:
+            si = plan[j + 3]
+            if si != 255 and (not gate[si] or not routed):
+                res[k] = 3  # passes.SKIP: gated off, or its mux write failed (it would reach the wrong chip)
+                k += 1
+                j += 4
+                continue
+            a = plan[j]
+            out = plan[j + 1]
+            nrd = plan[j + 2]
+            b = 8 * si
+            left = retries
+            while True:
+                r[27] = 0  # IC_ENABLE: off, to set the target
+                r[1] = a  # IC_TAR
+                r[27] = 1
+                r[24]  # IC_CLR_STOP_DET (a read clears it)
+                r[21]  # IC_CLR_TX_ABRT
+                if nrd == 0:
+                    r[4] = out | 0x200  # one byte, STOP
+                else:
+                    r[4] = out  # the command byte, then a repeated START and nrd reads, the last with STOP
+                    i = 0
+                    while i < nrd:
+                        c = 0x100
+                        if i == 0:
+                            c |= 0x400
+                        if i == nrd - 1:
+                            c |= 0x200
+                        r[4] = c
+                        i += 1
+                t0 = tm[0]
+                got = 0
+                code = 0
+                while True:
+                    raw = r[13]  # IC_RAW_INTR_STAT, read before the FIFO: at STOP_DET every byte is in it
+                    while got < nrd and r[30]:
+                        rx[b + got] = r[4] & 0xFF
+                        got += 1
+                    if raw & 0x200:
+                        break
+                    if tm[0] - t0 > tmo:
+                        code = 2  # passes.TIMEOUT
+                        break
+                if code == 2:
+                    # Abort the transfer (the controller sends STOP when it can), then leave it disabled;
+                    # the next op or machine.I2C transfer enables it again.
+                    r[27] = 3
+                    t0 = tm[0]
+                    while r[27] & 2 and tm[0] - t0 < 1000:
+                        pass
+                    r[27] = 0
+                elif raw & 0x40 or got < nrd:
+                    r[21]
+                    code = 1  # passes.FAIL: NACK
+                if code == 0 or left <= 0 or code == 2:
+                    break
+                left -= 1
+            res[k] = code
+            if code:
+                fails += 1
+                if si == 255:
+                    routed = 0
+            elif si == 255:
+                routed = 1
+            stamps[k] = tm[0] & 0x3FFFFFFF
+            k += 1
+            j += 4
+        return fails
