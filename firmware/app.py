@@ -14,9 +14,8 @@ and on the virtual board (host/src/magloc/vboard/vboard_main.py):
 
 import config as configmod
 import wire
-from crc import crc32_into
 from mlx90393 import HALLCONF, lsb_pt, tconv_us
-from scanner import P_CRC, P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
+from scanner import P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
 from tca9548a import MuxSet
 
 FW_VERSION = "0.1.0"
@@ -49,6 +48,7 @@ class App:
         self.engine_factory = engine_factory
         self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
+        self.period_us = 0  # cfg["period_us"], kept apart: read every cycle
         self.scanner = None
         self.frame = None
         self.streaming = False
@@ -136,6 +136,7 @@ class App:
             self.reject("bus: %s" % (e,))
             return
         self.cfg = cfg
+        self.period_us = cfg["period_us"]
         self.muxes = MuxSet(bus, cfg["muxes"])
         for m in self.muxes.muxes():
             try:
@@ -273,6 +274,7 @@ class App:
                 self.event(wire.EV_SET_REJECTED, token, str(e.args[0] if e.args else e))
                 return
             self.cfg = new
+            self.period_us = new["period_us"]
             self.scanner.apply(new)
             if mlx_changed:
                 self.scanner.init_all()
@@ -288,11 +290,11 @@ class App:
     # --- the loop -------------------------------------------------------------------------
     def step(self):
         """One pass of the main loop: input, then one scan cycle (or an idle tick)."""
-        p = self.prof
-        if p is not None:
-            return self._step_profiled(p)
         if self.wdt is not None:
             self.wdt.feed()
+        p = self.prof
+        if p is not None:
+            ta = self.clock.ticks_us()
         self.poll_input()
         if self.exit:
             return
@@ -301,69 +303,38 @@ class App:
             return
         sc = self.scanner
         fr = self.frame
+        if p is not None:
+            tb = self.clock.ticks_us()
+            p[P_INPUT] += self.clock.ticks_diff(tb, ta)
         t0 = sc.cycle(fr)
+        if p is not None:
+            tb = self.clock.ticks_us()
         if self.first:
             self.first = False
         else:
             fr.next_seq()
         fr.set_times(t0, sc.dur_us, self.drops)
+        if p is not None:
+            tc = self.clock.ticks_us()
+            p[P_FRAME] += self.clock.ticks_diff(tc, tb)
         if self.port.writable():
             self.port.write(fr.encode())
             self.drops = 0
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
         self.cycles = (self.cycles + 1) & 0x3FFFFFFF
-        self._pace(t0)
-
-    def _step_profiled(self, p):
-        # step() with the time of each part summed into p (scanner.P_* slots); the same calls in the same
-        # order, so the parts add up to an ordinary step plus the clock reads.
-        clock = self.clock
-        ta = clock.ticks_us()
-        if self.wdt is not None:
-            self.wdt.feed()
-        self.poll_input()
-        if self.exit:
-            return
-        if not self.streaming:
-            self.clock.sleep_us(_IDLE_US)
-            return
-        sc = self.scanner
-        fr = self.frame
-        tb = clock.ticks_us()
-        p[P_INPUT] += clock.ticks_diff(tb, ta)
-        t0 = sc.cycle(fr)
-        tc = clock.ticks_us()
-        if self.first:
-            self.first = False
-        else:
-            fr.next_seq()
-        fr.set_times(t0, sc.dur_us, self.drops)
-        td = clock.ticks_us()
-        crc32_into(fr.body, fr.size, fr.body_mv)
-        te = clock.ticks_us()
-        p[P_CRC] += clock.ticks_diff(te, td)
-        mv = fr.encode()  # the CRC again, and COBS
-        tf = clock.ticks_us()
-        p[P_FRAME] += clock.ticks_diff(tf, tc) - clock.ticks_diff(te, td)
-        if self.port.writable():
-            self.port.write(mv)
-            self.drops = 0
-        elif self.drops < 0x3FFFFFFF:
-            self.drops += 1
-        tg = clock.ticks_us()
-        p[P_USB] += clock.ticks_diff(tg, tf)
-        self.cycles = (self.cycles + 1) & 0x3FFFFFFF
-        p[P_STEP] += clock.ticks_diff(tg, ta)
-        self._pace(t0)
+        if p is not None:
+            td = self.clock.ticks_us()
+            p[P_USB] += self.clock.ticks_diff(td, tc)
+            p[P_STEP] += self.clock.ticks_diff(td, ta)
+        if self.period_us:
+            self._pace(t0)
 
     def _pace(self, t0):
         clock = self.clock
-        p = self.cfg["period_us"]
-        if p:
-            d = p - clock.ticks_diff(clock.ticks_us(), t0)
-            if d > 0:
-                clock.sleep_us(d)
+        d = self.period_us - clock.ticks_diff(clock.ticks_us(), t0)
+        if d > 0:
+            clock.sleep_us(d)
 
     def run(self):
         """setup() then loop until a REPL command. Ctrl-C is restored on the way out."""

@@ -93,14 +93,17 @@ class MLX90393:
     re-sends of one transaction after an OSError (a NACK, a glitch on a long cable).
     """
 
+    # Transfer buffers, shared by every instance: a transaction fills and reads its buffer within one call,
+    # and the firmware talks to one chip at a time (20 sensors x 4 buffers would cost about 2.5 KB of heap).
+    _b1 = bytearray(1)
+    _b3 = bytearray(3)
+    _b4 = bytearray(4)
+    _b7 = bytearray(7)
+
     def __init__(self, i2c, addr, retries=1):
         self.i2c = i2c
         self.addr = addr
         self.retries = retries
-        self._b1 = bytearray(1)
-        self._b3 = bytearray(3)
-        self._b4 = bytearray(4)
-        self._b7 = bytearray(7)
         self.status = 0
         self.res_x = self.res_y = self.res_z = 0
         self.x = self.y = self.z = 0

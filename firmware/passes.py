@@ -1,36 +1,44 @@
 """The steady-state scan as plans run in one call: bus transactions, their check, decode and filter.
 
-A pass (the SM pass or the RM pass of one cycle) is a *plan*: a bytearray of 4-byte ops, built once while
-the set of healthy sensors stays the same (scanner.py rebuilds it on a change):
+On an RP2040 every interpreter operation of the scan loop costs microseconds (an attribute load about 2.5 µs,
+a call about 7 µs, measured on the emulated RP2040: docs/hardware.md), so the per-sensor work of a cycle is
+done by a few calls with few arguments, each over all sensors. Everything they share lives in one
+bytearray, the context (``Context``), at fixed offsets from its header:
 
-    addr   7-bit I2C address
-    out    the command byte (SM 0x3E, RM 0x4E) or, for a mux op, the TCA9548A control byte
-    nrd    bytes read after a repeated START (1: status, 7: status + X Y Z); 0 = a mux write with STOP
-    si     the sensor's scan index, or 255 for a mux op
+    header 8 bytes: n_ops (u16 LE), n (sensors), retries, flags (bit 0 burst), resw (RES_X | RES_Y << 2 |
+                    RES_Z << 4), 0, 0
+    plan_sm, plan_rm: 4 bytes per op (m = 3 n ops at most: each sensor, and a mux deselect + select before it)
+    res: one per op     rx: 8 per sensor     healthy, meas, special, attn: one per sensor
 
-The sensor command goes out exactly as MLX90393.readfrom_mem_into would send it (command byte, repeated
-START, read); a mux op as TCA9548A.select would (one byte, STOP). An engine runs a plan: it writes the
-bytes read to ``rx[8 * si ...]``, a result per op to ``res`` (_OK, _FAIL: NACK or bus error after the
-retries, _TIMEOUT: the bus did not complete, _SKIP: not run) and the ticks_us (mod 2**30) at each op's
-end to ``stamps``. An op for sensor si runs only if ``gate[si]`` is non-zero and the last mux op before it
-succeeded (else it is _SKIP); mux ops always run. A timeout is not retried.
+A plan op is ``addr, out, nrd, si``: the 7-bit address; the command byte (SM 0x3E, RM 0x4E) or, for a mux
+op, the TCA9548A control byte; the bytes read after a repeated START (1: status, 7: status + X Y Z; 0: a
+mux write with STOP); the sensor's scan index, or 255 (MUX) for a mux op. A sensor op goes out exactly as
+MLX90393.readfrom_mem_into sends it (command, repeated START, read), a mux op as TCA9548A.select does.
 
-Engines:
-- ``BusEngine`` (here): any machine.I2C-like bus, one call per op. Every port.
-- ``rp2i2c.Engine``: the RP2040's I2C controller driven from viper, no interpreter per op (main.py).
+An engine runs a plan (``run(ctx, tm, which)``, which = 0 the SM plan gated by ``healthy``, 1 the RM plan
+gated by ``meas``, or by ``healthy`` in burst mode): the bytes read go to ``rx[8 si ...]``, a result per op
+to ``res`` (OK, FAIL: NACK or bus error after the retries, TIMEOUT: the bus did not complete, SKIP: not
+run) and the ticks_us (mod 2**30) at each op's end to ``tm[k]``. A sensor op runs only if its gate byte is
+set and the last mux op before it succeeded (else SKIP: it would reach another channel's chip); mux ops
+always run; a timeout is not retried. Engines: ``BusEngine`` (here,
+any machine.I2C-like bus, every port) and ``rp2i2c.Engine`` (the RP2040's controller from viper; main.py
+picks it on rp2).
 
-Then ``sm_check`` / ``rm_process`` take the results of a whole pass for every sensor whose case is the
-common one and mark the others in ``attn`` for the scanner's per-sensor Python code (scanner.py): a
-failed op, RS (the chip reset itself), ERROR (except "no new sample" in burst mode), and any sensor whose
-``special`` flag is set (first RM after configuring: the CHIP event; consecutive errors pending). What they
-do per sensor is what scanner.py's per-sensor path does; the two must match (tests/firmware/test_passes.py
-compares them on random input). Their viper versions are in scan_viper.py; this module's Python versions
-are used where no native emitter exists (the WebAssembly port) and are the reference. All allocation-free.
+``sm_check`` / ``rm_process`` then take a whole pass's results for every sensor in the common case and
+mark the others in ``attn`` for the scanner's per-sensor Python (scanner.py): a failed or skipped op, RS
+(the chip reset itself), ERROR (except "no new sample" in burst mode), and any sensor whose ``special``
+byte is set (first RM after configuring: the CHIP event; an error count or a RESET flag pending). What they
+do per sensor is what scanner.py's per-sensor path does. Their viper versions are in scan_viper.py; this
+module's Python is used where no native emitter exists (the WebAssembly port) and is the reference
+(tests/firmware/test_passes.py compares the two on random input). All allocation-free.
 
 Status bits are protocol/SPEC.md §3.2.1 (must match wire.py); decoding and the filter's mean are SPEC
-§3.2.2 (must match mlx90393.py MLX90393._decode and scanner.MovingAverage).
+§3.2.2 (must match mlx90393.MLX90393._decode and scanner.MovingAverage).
 """
 
+from array import array
+
+import wire
 from compat import const
 
 OK = const(0)
@@ -49,11 +57,59 @@ _F_STALE = const(0x02)
 _F_SATURATED = const(0x04)
 _F_FILLING = const(0x20)
 
+HEADER = const(8)
+F_BURST = const(1)
+
+
+class Context:
+    """The context bytearray of n sensors (``buf``), its regions as memoryviews for the Python side, and ``tm``:
+    array("i") of the op stamps [0, m), each sensor's SM stamp [m, m + n) and the first one [m + n] (-1: none).
+    Offsets must match the computations in scan_viper.py and rp2i2c.py (the layout above)."""
+
+    def __init__(self, n):
+        m = 3 * n
+        self.n = n
+        self.m = m
+        size = HEADER + 9 * m + 12 * n
+        self.buf = b = bytearray(size)
+        b[2] = n
+        mv = memoryview(b)
+        o = HEADER
+        self.plan_sm = mv[o : o + 4 * m]
+        self.plan_rm = mv[o + 4 * m : o + 8 * m]
+        o += 8 * m
+        self.res = mv[o : o + m]
+        o += m
+        self.rx_off = o
+        self.rx = mv[o : o + 8 * n]
+        o += 8 * n
+        self.healthy = mv[o : o + n]
+        self.meas = mv[o + n : o + 2 * n]
+        self.special = mv[o + 2 * n : o + 3 * n]
+        self.attn = mv[o + 3 * n : o + 4 * n]
+        self.tm = array("i", bytes(4 * (m + n + 1)))
+
+    def set_ops(self, n_ops):
+        self.buf[0] = n_ops & 0xFF
+        self.buf[1] = n_ops >> 8
+
+    def n_ops(self):
+        return self.buf[0] | (self.buf[1] << 8)
+
+    def set_mode(self, retries, burst, resw):
+        b = self.buf
+        b[3] = retries
+        b[4] = F_BURST if burst else 0
+        b[5] = resw
+
+    def first_sm(self):
+        return self.tm[self.m + self.n]
+
 
 class BusEngine:
-    """Runs plans on an injected machine.I2C-like bus (readfrom_mem_into, writeto).
+    """Runs plans on an injected machine.I2C-like bus (readfrom_mem_into, writeto), one call per op.
 
-    ``bind(rx, n)`` makes the per-sensor memoryviews once, so ``run`` allocates nothing."""
+    ``bind(ctx)`` makes the per-sensor memoryviews of rx once, so ``run`` allocates nothing."""
 
     def __init__(self, i2c, clock):
         self.i2c = i2c
@@ -65,18 +121,25 @@ class BusEngine:
             self._masks[1 << c] = bytes((1 << c,))
         self._masks[0] = b"\x00"
 
-    def bind(self, rx, n):
-        mv = memoryview(rx)
-        self._mv1 = [mv[8 * i : 8 * i + 1] for i in range(n)]
-        self._mv7 = [mv[8 * i : 8 * i + 7] for i in range(n)]
+    def bind(self, ctx):
+        self.ctx = ctx
+        rx = ctx.rx
+        self._mv1 = [rx[8 * i : 8 * i + 1] for i in range(ctx.n)]
+        self._mv7 = [rx[8 * i : 8 * i + 7] for i in range(ctx.n)]
 
-    def run(self, plan, n_ops, rx, res, stamps, gate, retries):
-        """Run the plan's n_ops ops; returns how many failed (FAIL or TIMEOUT)."""
+    def run(self, buf, tm, which):
+        """Run plan ``which`` (0 SM, 1 RM) of the bound context; returns how many ops failed."""
+        ctx = self.ctx
         i2c = self.i2c
         clock = self.clock  # (clock.ticks_us() each time: a bound method kept in a local is a heap object)
         mv1 = self._mv1
         mv7 = self._mv7
         masks = self._masks
+        plan = ctx.plan_rm if which else ctx.plan_sm
+        gate = ctx.meas if which and not buf[4] & F_BURST else ctx.healthy
+        res = ctx.res
+        retries = buf[3]
+        n_ops = buf[0] | (buf[1] << 8)
         fails = 0
         routed = True
         k = 0
@@ -84,7 +147,7 @@ class BusEngine:
         while k < n_ops:
             si = plan[j + 3]
             if si != MUX and (not gate[si] or not routed):
-                res[k] = SKIP  # gated off, or its mux write failed (it would reach another channel's chip)
+                res[k] = SKIP
             else:
                 a = plan[j]
                 nrd = plan[j + 2]
@@ -108,37 +171,45 @@ class BusEngine:
                         left -= 1
                 if si == MUX:
                     routed = res[k] == OK
-                stamps[k] = clock.ticks_us()
+                tm[k] = clock.ticks_us()
             k += 1
             j += 4
         return fails
 
 
-def sm_check(plan, n_ops, rx, res, stamps, status, meas, t_sm, attn):
-    """After the SM pass: a sensor whose SM was acknowledged without RS or ERROR is measuring (meas = 1,
-    status 0, t_sm = its op's stamp); every other sensor of the plan goes to attn. t_sm[n] (one slot past
-    the sensors) gets the first measuring sensor's stamp, or -1. Returns the number marked in attn."""
+def sm_check(buf, tm):
+    """After the SM pass: a sensor whose SM was acknowledged without RS or ERROR is measuring (meas = 1, its
+    stamp in tm[m + si]; rm_process writes its status); every other sensor of the plan goes to attn
+    (meas = 0). tm[m + n] gets the first measuring sensor's stamp, or -1. Returns the number marked in
+    attn. It writes nothing of the frame: the previous frame may still be going out of it (scanner.cycle)."""
+    n = buf[2]  # the layout above (a tuple of offsets would be a heap object a call)
+    m = 3 * n
+    res = HEADER + 8 * m
+    rx = res + m
+    hl = rx + 8 * n
+    meas = hl + n
+    attn = hl + 3 * n
+    n_ops = buf[0] | (buf[1] << 8)
     n_attn = 0
     first = -1
     k = 0
-    j = 0
+    j = HEADER
     while k < n_ops:
-        si = plan[j + 3]
+        si = buf[j + 3]
         if si != MUX:
-            meas[si] = 0
-            if res[k] != OK or rx[8 * si] & (_ST_RS | _ST_ERROR):
-                attn[si] = 1
+            buf[meas + si] = 0
+            if buf[res + k] != OK or buf[rx + 8 * si] & (_ST_RS | _ST_ERROR):
+                buf[attn + si] = 1
                 n_attn += 1
             else:
-                meas[si] = 1
-                status[si] = 0
-                t = stamps[k]
-                t_sm[si] = t
+                buf[meas + si] = 1
+                t = tm[k]
+                tm[m + si] = t
                 if first < 0:
                     first = t
         k += 1
         j += 4
-    t_sm[len(t_sm) - 1] = first
+    tm[m + n] = first
     return n_attn
 
 
@@ -165,35 +236,46 @@ def _put16(raw, off, v):
     raw[off + 1] = (v >> 8) & 0xFF
 
 
-def rm_process(plan, n_ops, rx, res, gate, special, attn, status, raw, flt, resw, burst):
+def rm_process(buf, status, raw, flt):
     """After the RM pass: decode, flag, filter and write the frame's status (assigned: a measuring sensor's
     status is 0 until here) and raw bytes of every sensor in the common case, as scanner.py's per-sensor
-    path does; mark the others in attn, leaving their status alone. ``flt`` is the scanner's
-    MovingAverage, ``resw`` RES_X | RES_Y << 2 | RES_Z << 4. Returns the number marked."""
+    path does; mark the others in attn, leaving their status alone. ``flt`` is the scanner's MovingAverage.
+    Returns the number marked."""
+    n = buf[2]  # the layout above
+    m = 3 * n
+    res = HEADER + 8 * m
+    rx = res + m
+    hl = rx + 8 * n
+    burst = buf[4] & F_BURST
+    gate = hl if burst else hl + n
+    special = hl + 2 * n
+    attn = hl + 3 * n
+    resw = buf[5]
+    r0 = resw & 3
+    r1 = (resw >> 2) & 3
+    r2 = (resw >> 4) & 3
+    n_ops = buf[0] | (buf[1] << 8)
     n_attn = 0
-    rx0 = resw & 3
-    ry = (resw >> 2) & 3
-    rz = (resw >> 4) & 3
     k = 0
-    j = 0
+    j = HEADER + 4 * m
     while k < n_ops:
-        si = plan[j + 3]
-        if si != MUX and gate[si]:
-            b = 8 * si
-            r = rx[b]
-            if special[si] or res[k] != OK or r & _ST_RS or (r & _ST_ERROR and not burst):
-                attn[si] = 1
+        si = buf[j + 3]
+        if si != MUX and buf[gate + si]:
+            b = rx + 8 * si
+            r = buf[b]
+            if buf[special + si] or buf[res + k] != OK or r & _ST_RS or (r & _ST_ERROR and not burst):
+                buf[attn + si] = 1
                 n_attn += 1
             elif r & _ST_ERROR:
                 status[si] = _F_STALE  # burst: no new sample since the last read
             elif (r & 3) != 2:
                 status[si] = _F_STALE  # D1:D0 says not 6 data bytes: no new data
             else:
-                x = _decode((rx[b + 1] << 8) | rx[b + 2], rx0)
-                y = _decode((rx[b + 3] << 8) | rx[b + 4], ry)
-                z = _decode((rx[b + 5] << 8) | rx[b + 6], rz)
+                x = _decode((buf[b + 1] << 8) | buf[b + 2], r0)
+                y = _decode((buf[b + 3] << 8) | buf[b + 4], r1)
+                z = _decode((buf[b + 5] << 8) | buf[b + 6], r2)
                 off = 6 * si
-                if _saturated(x, rx0) or _saturated(y, ry) or _saturated(z, rz):
+                if _saturated(x, r0) or _saturated(y, r1) or _saturated(z, r2):
                     status[si] = _F_SATURATED
                     flt.reset(si)
                     _put16(raw, off, x)
@@ -209,13 +291,8 @@ def rm_process(plan, n_ops, rx, res, gate, special, attn, status, raw, flt, resw
     return n_attn
 
 
-def _pick():
-    try:
-        import scan_viper
-
-        return scan_viper.sm_check, scan_viper.rm_process, "viper"
-    except (ImportError, SyntaxError, ValueError):  # no native emitter, or a .mpy for another arch
-        return sm_check, rm_process, "python"
-
-
-sm_check_fast, rm_process_fast, IMPL = _pick()
+# The viper versions where a native emitter exists (wire.py tried the import once).
+_sv = wire.scan_viper
+sm_check_fast = _sv.sm_check if _sv else sm_check
+rm_process_fast = _sv.rm_process if _sv else rm_process
+IMPL = "viper" if _sv else "python"

@@ -31,30 +31,38 @@ class Engine:
         self.i2c_id = i2c_id
         self.timeout_us = timeout_us
 
-    def bind(self, rx, n):
-        pass  # rx is passed to run(); nothing to prepare
+    def bind(self, ctx):
+        pass  # run() gets the context's bytearray: nothing to prepare
 
     @micropython.viper
-    def run(self, plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, stamps: ptr32, gate: ptr8, retries: int) -> int:
+    def run(self, buf: ptr8, tm: ptr32, which: int) -> int:
         # Addresses above 2**30 are built from halves: a literal that large is a long-int object.
         r = ptr32(((uint(0x4004) << 16) | uint(0x4000)) + (uint(self.i2c_id) << 14))
-        tm = ptr32((uint(0x4005) << 16) | uint(0x4028))
+        tmr = ptr32((uint(0x4005) << 16) | uint(0x4028))
         tmo = int(self.timeout_us)
+        n = int(buf[2])
+        m = 3 * n
+        res = 8 + 8 * m  # the context layout of passes.py
+        rx = res + m
+        hl = rx + 8 * n
+        gate = hl + n if which and not int(buf[4]) & 1 else hl
+        j = 8 + 4 * m if which else 8
+        retries = int(buf[3])
+        n_ops = int(buf[0]) | (int(buf[1]) << 8)
         fails = 0
         routed = 1
         k = 0
-        j = 0
         while k < n_ops:
-            si = plan[j + 3]
-            if si != 255 and (not gate[si] or not routed):
-                res[k] = 3  # passes.SKIP: gated off, or its mux write failed (it would reach the wrong chip)
+            si = int(buf[j + 3])
+            if si != 255 and (not buf[gate + si] or not routed):
+                buf[res + k] = 3  # passes.SKIP: gated off, or its mux write failed (it would reach the wrong chip)
                 k += 1
                 j += 4
                 continue
-            a = plan[j]
-            out = plan[j + 1]
-            nrd = plan[j + 2]
-            b = 8 * si
+            a = int(buf[j])
+            out = int(buf[j + 1])
+            nrd = int(buf[j + 2])
+            b = rx + 8 * si
             left = retries
             while True:
                 r[27] = 0  # IC_ENABLE: off, to set the target
@@ -75,25 +83,25 @@ class Engine:
                             c |= 0x200
                         r[4] = c
                         i += 1
-                t0 = tm[0]
+                t0 = int(tmr[0])
                 got = 0
                 code = 0
                 while True:
-                    raw = r[13]  # IC_RAW_INTR_STAT, read before the FIFO: at STOP_DET every byte is in it
+                    raw = int(r[13])  # IC_RAW_INTR_STAT, read before the FIFO: at STOP_DET every byte is in it
                     while got < nrd and r[30]:
-                        rx[b + got] = r[4] & 0xFF
+                        buf[b + got] = r[4] & 0xFF
                         got += 1
                     if raw & 0x200:
                         break
-                    if tm[0] - t0 > tmo:
+                    if int(tmr[0]) - t0 > tmo:
                         code = 2  # passes.TIMEOUT
                         break
                 if code == 2:
                     # Abort the transfer (the controller sends STOP when it can), then leave it disabled;
                     # the next op or machine.I2C transfer enables it again.
                     r[27] = 3
-                    t0 = tm[0]
-                    while r[27] & 2 and tm[0] - t0 < 1000:
+                    t0 = int(tmr[0])
+                    while r[27] & 2 and int(tmr[0]) - t0 < 1000:
                         pass
                     r[27] = 0
                 elif raw & 0x40 or got < nrd:
@@ -102,14 +110,14 @@ class Engine:
                 if code == 0 or left <= 0 or code == 2:
                     break
                 left -= 1
-            res[k] = code
+            buf[res + k] = code
             if code:
                 fails += 1
                 if si == 255:
                     routed = 0
             elif si == 255:
                 routed = 1
-            stamps[k] = tm[0] & 0x3FFFFFFF
+            tm[k] = int(tmr[0]) & 0x3FFFFFFF
             k += 1
             j += 4
         return fails

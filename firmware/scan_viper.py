@@ -2,10 +2,10 @@
 a cycle (status check, decode, saturation, moving average, frame bytes) and the COBS framing in machine
 words, without the interpreter per byte or per sensor.
 
-Same arguments, same results as the Python versions (passes.py, wire.py are the reference;
-tests/firmware/test_passes.py compares them on random input). Needs a native emitter: rp2 (armv6m),
-esp32 (xtensawin), the unix port (x64); elsewhere importing this module fails and passes.py / wire.py use
-their Python code. Compile with ``mpy-cross -march=...``.
+Same arguments (the context bytearray of passes.Context), same results as the Python versions (passes.py,
+wire.py are the reference; tests/firmware/test_passes.py compares them on random input). Needs a native
+emitter: rp2 (armv6m), esp32 (xtensawin), the unix port (x64); elsewhere importing this module fails and
+passes.py / wire.py use their Python code. Compile with ``mpy-cross -march=...``.
 
 Viper notes: pointer loads are uint, so every load that takes part in signed arithmetic or a compare with a
 negative bound is cast to int first (a uint sum is floor-divided as a huge positive number); ptr32 loads are
@@ -16,6 +16,7 @@ port's division helper decides the rounding (SPEC §3.2.2: floor).
 """
 
 import micropython
+from crc_viper import _TABLE  # the CRC-32 table (crc_viper.py), for head_into
 
 # ruff: noqa: F821  (ptr8, ptr16, ptr32 are viper types, known to the MicroPython compiler only)
 
@@ -25,37 +26,39 @@ import micropython
 
 
 @micropython.viper
-def sm_check(
-    plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, stamps: ptr32, status: ptr8, meas: ptr8, t_sm, attn: ptr8
-) -> int:
-    ts = ptr32(t_sm)
+def sm_check(buf: ptr8, tm: ptr32) -> int:
+    n = int(buf[2])
+    m = 3 * n
+    res = 8 + 8 * m  # the context layout of passes.py
+    rx = res + m
+    meas = rx + 9 * n
+    attn = rx + 11 * n
+    n_ops = int(buf[0]) | (int(buf[1]) << 8)
     n_attn = 0
     first = -1
     k = 0
-    j = 0
+    j = 8
     while k < n_ops:
-        si = int(plan[j + 3])
+        si = int(buf[j + 3])
         if si != 255:
-            meas[si] = 0
-            if res[k] != 0 or rx[8 * si] & 0x14:
-                attn[si] = 1
+            buf[meas + si] = 0
+            if buf[res + k] != 0 or buf[rx + 8 * si] & 0x14:
+                buf[attn + si] = 1
                 n_attn += 1
             else:
-                meas[si] = 1
-                status[si] = 0
-                t = int(stamps[k])
-                ts[si] = t
+                buf[meas + si] = 1
+                t = int(tm[k])
+                tm[m + si] = t
                 if first < 0:
                     first = t
         k += 1
         j += 4
-    ts[int(len(t_sm)) - 1] = first
+    tm[m + n] = first
     return n_attn
 
 
 @micropython.viper
-def rm_process(plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, gate: ptr8, special: ptr8, attn: ptr8, status: ptr8,
-               raw: ptr8, flt, resw: int, burst: int) -> int:  # fmt: skip
+def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     fb = ptr16(flt.buf)
     fs = ptr32(flt.sum)
     fc = ptr8(flt.count)
@@ -63,16 +66,27 @@ def rm_process(plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, gate: ptr8, special:
     w = int(flt.w)
     one = 1
     sx = one << 31  # sign-extends a ptr32 load on a 64-bit port: (x ^ sx) - sx (a no-op on 32 bits)
+    n = int(buf[2])
+    m = 3 * n
+    res = 8 + 8 * m  # the context layout of passes.py
+    rx = res + m
+    hl = rx + 8 * n
+    burst = int(buf[4]) & 1
+    gate = hl if burst else hl + n
+    special = hl + 2 * n
+    attn = hl + 3 * n
+    resw = int(buf[5])
+    n_ops = int(buf[0]) | (int(buf[1]) << 8)
     n_attn = 0
     k = 0
-    j = 0
+    j = 8 + 4 * m
     while k < n_ops:
-        si = int(plan[j + 3])
-        if si != 255 and gate[si]:
-            b = 8 * si
-            r = int(rx[b])
-            if special[si] or res[k] != 0 or r & 0x04 or (r & 0x10 and not burst):
-                attn[si] = 1
+        si = int(buf[j + 3])
+        if si != 255 and buf[gate + si]:
+            b = rx + 8 * si
+            r = int(buf[b])
+            if buf[special + si] or buf[res + k] != 0 or r & 0x04 or (r & 0x10 and not burst):
+                buf[attn + si] = 1
                 n_attn += 1
             elif r & 0x10:
                 status[si] = 0x02
@@ -84,7 +98,7 @@ def rm_process(plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, gate: ptr8, special:
                 o = 6 * si
                 while a < 3:
                     rs = (resw >> (2 * a)) & 3
-                    word = int((rx[b + 1 + 2 * a] << 8) | rx[b + 2 + 2 * a])
+                    word = int((buf[b + 1 + 2 * a] << 8) | buf[b + 2 + 2 * a])
                     # decode (SPEC §3.2.2, mlx90393.MLX90393._decode) and the rails (Rev003 Table 18)
                     if rs <= 1:
                         v = word - 65536 if word >= 32768 else word
@@ -136,11 +150,11 @@ def rm_process(plan: ptr8, n_ops: int, rx: ptr8, res: ptr8, gate: ptr8, special:
                         if v & 0x8000:
                             v -= 0x10000
                         fb[q + a] = v & 0xFFFF
-                        m = ((int(fs[3 * si + a]) ^ sx) - sx) + v
-                        fs[3 * si + a] = m
-                        # the mean (m + c // 2) // c with // flooring (SPEC §3.2.2), non-negative divisions only
-                        m += c >> 1
-                        v = m // c if m >= 0 else 0 - ((c - 1 - m) // c)
+                        mm = ((int(fs[3 * si + a]) ^ sx) - sx) + v
+                        fs[3 * si + a] = mm
+                        # the mean (mm + c // 2) // c with // flooring (SPEC §3.2.2), non-negative divisions only
+                        mm += c >> 1
+                        v = mm // c if mm >= 0 else 0 - ((c - 1 - mm) // c)
                         raw[o + 2 * a] = v & 0xFF
                         raw[o + 2 * a + 1] = (v >> 8) & 0xFF
                         a += 1
@@ -180,3 +194,39 @@ def cobs_encode_into(src: ptr8, n: int, dst: ptr8, d0: int) -> int:
                 d += 1
     dst[code_i] = code
     return d
+
+
+@micropython.viper
+def head_into(body: ptr8, size: int, t_us: int, dur_us: int, drops: int, first: int, mv):
+    # wire.head_into: seq + 1 unless first, t_us (mod 2**30), dur_us and drops (u32 big-endian at the DATA
+    # layout's offsets 4, 9, 14, 19: SPEC §3.2, wire.py _OFF_*), then the CRC-32 (crc_viper.py).
+    if not first:
+        i = 7
+        while i >= 4:
+            v = int(body[i]) + 1
+            if v < 256:
+                body[i] = v
+                break
+            body[i] = 0
+            i -= 1
+    t_us &= 0x3FFFFFFF
+    o = 9
+    while o <= 19:
+        v = t_us if o == 9 else dur_us if o == 14 else drops
+        body[o] = (v >> 24) & 0xFF
+        body[o + 1] = (v >> 16) & 0xFF
+        body[o + 2] = (v >> 8) & 0xFF
+        body[o + 3] = v & 0xFF
+        o += 5
+    t = ptr32(_TABLE)
+    ones = (uint(0xFFFF) << 16) | uint(0xFFFF)
+    c = ones
+    i = 0
+    while i < size:
+        c = (c >> 8) ^ uint(t[(c ^ uint(body[i])) & 0xFF])
+        i += 1
+    c ^= ones
+    body[size] = c & 0xFF
+    body[size + 1] = (c >> 8) & 0xFF
+    body[size + 2] = (c >> 16) & 0xFF
+    body[size + 3] = (c >> 24) & 0xFF

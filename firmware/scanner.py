@@ -131,12 +131,11 @@ P_SM = const(1)  # SM phase: recovery steps, the SM pass (bus + engine), its che
 P_WAIT = const(2)  # the conversion wait (and a remeasure inside it)
 P_RM = const(3)  # RM phase: the RM pass (bus + engine), decode, filter, frame bytes
 P_PROC = const(4)  # of P_RM: decode, flags, filter and frame bytes (rm_process and the per-sensor rest)
-P_FRAME = const(5)  # app: times, seq, CRC and COBS
-P_CRC = const(6)  # of P_FRAME: the CRC
-P_USB = const(7)  # app: the poll for POLLOUT and the USB write
-P_INPUT = const(8)  # app: the input poll and the watchdog
-P_STEP = const(9)  # app: the whole step
-P_SLOTS = const(10)
+P_FRAME = const(5)  # app: the frame's seq, times, CRC and COBS
+P_USB = const(6)  # app: the POLLOUT poll and the USB write
+P_INPUT = const(7)  # app: the input poll
+P_STEP = const(8)  # app: the whole step
+P_SLOTS = const(9)
 
 
 class _Recorder:
@@ -173,23 +172,20 @@ class Scanner:
         self.found = []  # [mux, channel, address] of the scan at start-up
         self.late = 0  # RMs that found no data at the wait's end (retried); wraps at 2**30
         self.engine = engine or passes.BusEngine(i2c, clock)
-        self.rx = bytearray(8 * n)  # answers by sensor: rx[8 i] status, then X Y Z (passes.py)
-        self.engine.bind(self.rx, n)
-        self.healthy = bytearray(n)  # 1: in the plans (state _OK when they were built)
-        self.meas = bytearray(n)  # 1: converting this cycle (an SM was accepted)
-        self.special = bytearray(n)  # 1: its RM is handled per sensor (CHIP report, errors, RESET due)
-        self.attn = bytearray(n)  # set by passes: handle per sensor now
-        self.t_sm = array("i", bytes(4 * (n + 1)))  # ticks_us of each SM's end; [n]: the first, or -1
-        m = 3 * n  # ops at most: each sensor, and a deselect + select before it
-        self.plan_sm = bytearray(4 * m)
-        self.plan_rm = bytearray(4 * m)
-        self.res = bytearray(m)
-        self.stamps = array("i", bytes(4 * m))
+        ctx = self.ctx = passes.Context(n)  # plans, answers, per-sensor flags (passes.py)
+        self.buf = ctx.buf
+        self.tm = ctx.tm  # op stamps; tm[ctx.m + i]: sensor i's SM; tm[self.t_first]: the first SM, or -1
+        self.t_first = ctx.m + n
+        self.rx = ctx.rx  # answers by sensor: rx[8 i] status, then X Y Z
+        self.healthy = ctx.healthy  # 1: in the plans (state _OK when they were built)
+        self.meas = ctx.meas  # 1: converting this cycle (an SM was accepted)
+        self.special = ctx.special  # 1: its RM is handled per sensor (CHIP report, errors, RESET due)
+        self.attn = ctx.attn  # set by sm_check / rm_process: handle per sensor now
+        self.engine.bind(ctx)
         self.n_ops = 0
         self.plan_dirty = True
-        self.route0 = None  # the first planned sensor: its route is selected before each pass
-        self.end_cur = None  # the mux state a pass ends in: MuxSet.current and each mux's channel
-        self.end_ch = []
+        self.route_end = None  # the last planned sensor: a pass ends on its route and starts from it
+        self.route_dirty = True  # the muxes may not be on route_end (something else selected a route)
         self.unhealthy = []  # scan indices not in the plans
         self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
         self.apply(cfg)
@@ -206,6 +202,7 @@ class Scanner:
         self.reset_wait_us = cfg["reset_wait_us"]
         self.margin_us = cfg["tconv_margin_us"]
         self.remeasure_every = cfg["remeasure_every"]
+        self.ctx.set_mode(self.retries, self.burst, self.resw)
         self.remeasure_in = self.remeasure_every
         self.remeasure_next = 0
         # Datasheet time + 10 %: the oscillator may run 10 % slow (Rev003: +-5 % trim, +-5 % drift).
@@ -232,6 +229,7 @@ class Scanner:
     # --- sensor lifecycle ---------------------------------------------------------------
     def _select(self, s):
         """Route the bus to s. Returns False (and reports MUX_ERROR once) when the mux fails."""
+        self.route_dirty = True
         try:
             self.muxes.select(s.mux, s.ch)
             if self.mux_bad == s.mux:
@@ -292,6 +290,7 @@ class Scanner:
             for ch in range(8):
                 routes.append((m.addr, ch))
         b = bytearray(1)
+        self.route_dirty = True
         for mux, ch in routes:
             try:
                 self.muxes.select(mux, ch)
@@ -439,10 +438,12 @@ class Scanner:
     # --- the plans -------------------------------------------------------------------------
     def _build_plan(self):
         """The SM and RM plans of the healthy sensors, in scan order, with the mux writes between them
-        that MuxSet.select makes (recorded from it, so the plans route exactly as select does). Runs on
-        a change of the healthy set only: it allocates."""
+        that MuxSet.select makes (recorded from it, so the plans route exactly as select does). A pass
+        starts on the route the previous one ended on (the last planned sensor's), so the plan's first ops
+        move from there to the first sensor. Runs on a change of the healthy set only: it allocates."""
         self.plan_dirty = False
         sensors = self.sensors
+        ctx = self.ctx
         hl = self.healthy
         ok = []
         self.unhealthy = []
@@ -455,6 +456,7 @@ class Scanner:
             else:
                 self.unhealthy.append(i)
         self.n_ops = 0
+        ctx.set_ops(0)
         if not ok:
             return
         muxes = self.muxes
@@ -463,9 +465,9 @@ class Scanner:
         rec = _Recorder()
         for m in muxes.muxes():
             m.i2c = rec
+        end = sensors[ok[-1]]
         try:
-            s0 = sensors[ok[0]]
-            muxes.select(s0.mux, s0.ch)  # each pass starts from this route (_route), not in the plan
+            muxes.select(end.mux, end.ch)  # where the previous pass ended
             rec.ops = []
             k = 0
             for i in ok:
@@ -475,43 +477,42 @@ class Scanner:
                     k = self._put_op(k, a, passes.MUX, v, v)
                 rec.ops = []
                 k = self._put_op(k, s.addr, i, SM_XYZ, RM_XYZ)
-            self.n_ops = k
-            self.end_cur = muxes.current
-            self.end_ch = [(m, m.channel) for m in muxes.muxes()]
         finally:
             for m, bus, ch in saved:
                 m.i2c = bus
                 m.channel = ch
             muxes.current = cur
-        self.route0 = s0
+        self.n_ops = k
+        ctx.set_ops(k)
+        self.route_end = end
+        self.route_dirty = True  # the real muxes are not there yet: _restore selects route_end
 
     def _put_op(self, k, addr, si, sm_out, rm_out):
         # op k of both plans: a mux write (si = MUX, the control byte in sm_out), or the sensor's SM / RM
         j = 4 * k
         mux = si == passes.MUX
-        for plan, out, nrd in ((self.plan_sm, sm_out, 1), (self.plan_rm, rm_out, 7)):
+        for plan, out, nrd in ((self.ctx.plan_sm, sm_out, 1), (self.ctx.plan_rm, rm_out, 7)):
             plan[j] = addr
             plan[j + 1] = out
             plan[j + 2] = 0 if mux else nrd
             plan[j + 3] = si
         return k + 1
 
-    def _run(self, plan, gate):
-        """Run one pass's plan from the first planned sensor's route; the muxes' state follows."""
-        if not self._select(self.route0):
-            for k in range(self.n_ops):
-                self.res[k] = passes.SKIP
-            return
-        fails = self.engine.run(plan, self.n_ops, self.rx, self.res, self.stamps, gate, self.retries)
-        if not fails:
-            muxes = self.muxes
-            muxes.current = self.end_cur
-            for m, ch in self.end_ch:
-                m.channel = ch
-            return
-        # A failed op: report a failed mux once per failure run (as _select does) and forget every mux's
-        # channel, so the next select writes it again; the sensors it did not route are MISSING.
-        res = self.res
+    def _restore(self):
+        """Put the muxes on route_end (a pass starts there). False when its mux does not answer: then
+        every op of the pass is SKIP."""
+        if self._select(self.route_end):
+            self.route_dirty = False
+            return True
+        res = self.ctx.res
+        for k in range(self.n_ops):
+            res[k] = passes.SKIP
+        return False
+
+    def _failed(self, plan):
+        """After a pass with a failed op: report a failed mux once per failure run (as _select does) and
+        forget every mux's channel (deselecting each), so the next select writes it again."""
+        res = self.ctx.res
         for k in range(self.n_ops):
             if plan[4 * k + 3] == passes.MUX and res[k] != passes.OK and res[k] != passes.SKIP:
                 self._mux_failed(plan[4 * k])  # a mux op's address is its TCA9548A's
@@ -522,15 +523,29 @@ class Scanner:
             except OSError:
                 pass
         self.muxes.current = None
+        self.route_dirty = True
 
     # --- the cycle ------------------------------------------------------------------------
     def cycle(self, frame):
         """One scan cycle into frame (a wire.DataFrame): SM phase, wait, RM phase. Returns t0
-        (ticks_us of the cycle start); the duration is in self.dur_us."""
+        (ticks_us of the cycle start); the duration is in self.dur_us.
+
+        The steady state (every sensor healthy, muxes where the last pass left them) is a handful of
+        calls: each interpreter operation costs microseconds on an RP2040 (passes.py)."""
         clock = self.clock
         t0 = clock.ticks_us()
-        t_sm = self._sm_phase(frame.status, frame.raw)
+        status = frame.status
+        raw = frame.raw
         p = self.prof
+        if self.plan_dirty or self.unhealthy:
+            self._sm_prep(status, raw)
+        t_sm = -1
+        if self.n_ops and not self.burst:
+            if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 0):
+                self._failed(self.ctx.plan_sm)
+            if sm_check(self.buf, self.tm):
+                self._sm_attn(status, raw)
+            t_sm = self.tm[self.t_first]
         if p is not None:
             t1 = clock.ticks_us()
             p[P_SM] += clock.ticks_diff(t1, t0)
@@ -538,7 +553,21 @@ class Scanner:
         if p is not None:
             t2 = clock.ticks_us()
             p[P_WAIT] += clock.ticks_diff(t2, t1)
-        self._rm_phase(frame.status, frame.raw)
+        if self.n_ops:
+            if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 1):
+                self._failed(self.ctx.plan_rm)
+            if p is not None:
+                t = clock.ticks_us()
+            if rm_process(self.buf, status, raw, self.filter):
+                self._rm_attn(status, raw)
+            if p is not None:
+                p[P_PROC] += clock.ticks_diff(clock.ticks_us(), t)
+        if self.all_reset:
+            self.all_reset = False
+            for s in self.sensors:
+                status[s.i] |= wire.ST_RESET
+                s.fresh = False
+                self._mark(s)
         t3 = clock.ticks_us()
         self.dur_us = clock.ticks_diff(t3, t0)
         if p is not None:
@@ -546,30 +575,23 @@ class Scanner:
             p[P_CYCLES] += 1
         return t0
 
-    def _sm_phase(self, status, raw):
-        """Recovery steps for the sensors not in the plan, then the SM pass (burst: none, the chips convert
-        continuously). Returns the ticks_us of the first acknowledged SM, or -1."""
+    def _sm_prep(self, status, raw):
+        """Before the SM pass, when not every sensor is healthy or the plans are stale: recovery steps for
+        the sensors not in the plans (a recovered one joins them and is measured this cycle)."""
         if self.plan_dirty:
             self._build_plan()
         for i in self.unhealthy:
             s = self.sensors[i]
             if self._recover_step(i, s):
-                continue  # healthy again: in the plans rebuilt below, measured this cycle
+                continue  # healthy again: in the plans rebuilt below
             self._finish(i, s, wire.ST_MISSING if s.state != _NEEDCFG else wire.ST_STALE, status, raw)
         if self.plan_dirty:
             self._build_plan()
-        if self.burst or not self.n_ops:
-            return -1
-        self._run(self.plan_sm, self.healthy)
-        n = sm_check(self.plan_sm, self.n_ops, self.rx, self.res, self.stamps, status, self.meas, self.t_sm, self.attn)
-        if n:
-            self._sm_attn(status, raw)
-        return self.t_sm[self.n]
 
     def _sm_attn(self, status, raw):
         """The SM pass's sensors that sm_check left: unrouted (MISSING), NACK (lost), RS, ERROR."""
-        plan = self.plan_sm
-        res = self.res
+        plan = self.ctx.plan_sm
+        res = self.ctx.res
         attn = self.attn
         for k in range(self.n_ops):
             si = plan[4 * k + 3]
@@ -637,7 +659,7 @@ class Scanner:
         if not self._select(s):
             return
         try:
-            t = self._time_one(s, self.t_sm[i], 4 * self.tconv + 20000)
+            t = self._time_one(s, self.tm[self.ctx.m + i], 4 * self.tconv + 20000)
         except OSError:
             return
         if t > 0:
@@ -649,44 +671,11 @@ class Scanner:
             self.tconv_meas = m
             self._set_wait()
 
-    def _rm_phase(self, status, raw):
-        """The RM pass of the converting sensors (burst: of every healthy one); decode, filter, flag
-        (SPEC §3.2.1)."""
-        p = self.prof
-        if self.n_ops:
-            gate = self.healthy if self.burst else self.meas
-            self._run(self.plan_rm, gate)
-            if p is not None:
-                t = self.clock.ticks_us()
-            n = rm_process(
-                self.plan_rm,
-                self.n_ops,
-                self.rx,
-                self.res,
-                gate,
-                self.special,
-                self.attn,
-                status,
-                raw,
-                self.filter,
-                self.resw,
-                self.burst,
-            )
-            if n:
-                self._rm_attn(status, raw, gate)
-            if p is not None:
-                p[P_PROC] += self.clock.ticks_diff(self.clock.ticks_us(), t)
-        if self.all_reset:
-            self.all_reset = False
-            for s in self.sensors:
-                status[s.i] |= wire.ST_RESET
-                s.fresh = False
-                self._mark(s)
-
-    def _rm_attn(self, status, raw, gate):
+    def _rm_attn(self, status, raw):
         """The RM pass's sensors that rm_process left, each as the per-sensor path has it."""
-        plan = self.plan_rm
-        res = self.res
+        plan = self.ctx.plan_rm
+        res = self.ctx.res
+        gate = self.healthy if self.burst else self.meas
         attn = self.attn
         for k in range(self.n_ops):
             si = plan[4 * k + 3]

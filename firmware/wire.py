@@ -108,18 +108,41 @@ def cobs_encode_into(src, n, dst, d0):
     return d
 
 
-def _pick_cobs():
-    # The viper COBS (scan_viper.py) where a native emitter exists: 167 bytes a cycle through the
-    # interpreter cost about 1.5 ms on an RP2040. Same bytes (tests/firmware/test_passes.py).
+def head_into(body, size, t_us, dur_us, drops, first, mv):
+    """The DATA frame's variable header and its CRC, in one call: seq + 1 (unless ``first``), t_us (mod 2**30),
+    dur_us and drops into the body, the CRC-32 after it. ``mv``: a memoryview of body[0:size] (crc.py's
+    binascii path needs one). Allocation-free; scan_viper.head_into is the same in viper (one call instead
+    of the dozens of interpreter operations this takes, each microseconds on an RP2040)."""
+    if not first:
+        i = _OFF_SEQ + 3
+        while i >= _OFF_SEQ:
+            v = body[i] + 1
+            if v < 256:
+                body[i] = v
+                break
+            body[i] = 0
+            i -= 1
+    _put_u32(body, _OFF_T, t_us & TICKS_MASK)
+    _put_u32(body, _OFF_DUR, dur_us)
+    _put_u32(body, _OFF_DROPS, drops)
+    crc32_into(body, size, mv)
+
+
+def _load_viper():
+    # scan_viper.py where a native emitter exists, else None. Tried once here, for passes.py too: a failed
+    # import is not remembered, and compiling the module to find out costs heap each time.
     try:
         import scan_viper
 
-        return scan_viper.cobs_encode_into
+        return scan_viper
     except (ImportError, SyntaxError, ValueError):  # no native emitter, or a .mpy for another arch
-        return cobs_encode_into
+        return None
 
 
-_cobs_fast = _pick_cobs()
+scan_viper = _load_viper()
+# The viper versions where there are; same bytes (tests/firmware/test_passes.py).
+_cobs_fast = scan_viper.cobs_encode_into if scan_viper else cobs_encode_into
+_head_fast = scan_viper.head_into if scan_viper else head_into
 
 
 def cobs_decode(data):
@@ -221,7 +244,28 @@ class DataFrame:
         out[0] = 0
         end = _cobs_fast(st, n + 4, out, 1)
         out[end] = 0
-        end += 1
+        return self._wire(end + 1)
+
+    def head(self, t_us, dur_us, drops, first):
+        """seq + 1 (unless ``first``: the stream's first frame keeps its seq), the times and drops, the CRC
+        (head_into). Then ``cobs()`` gives the wire bytes: two calls, so each fits in one bus transfer
+        while the next cycle scans (app.py)."""
+        _head_fast(self.body, self.size, t_us, dur_us, drops, first, self.body_mv)
+
+    def cobs(self):
+        """COBS of the body and its CRC, with both delimiters: the wire bytes as a memoryview."""
+        out = self.out
+        out[0] = 0
+        end = _cobs_fast(self.body, self.size + 4, out, 1)
+        out[end] = 0
+        return self._wire(end + 1)
+
+    def finish(self, t_us, dur_us, drops, first):
+        """``head`` then ``cobs``."""
+        _head_fast(self.body, self.size, t_us, dur_us, drops, first, self.body_mv)
+        return self.cobs()
+
+    def _wire(self, end):
         if end != self._last_n:
             # A memoryview slice is a heap object: cache it. The length only changes
             # with the COBS overhead, which is constant for N <= 42.
