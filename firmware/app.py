@@ -46,6 +46,9 @@ class App:
         self.wdt = None
         self.watchdog_reset = watchdog_reset
         self.engine_factory = engine_factory
+        # port.events() where the port has it: one poll a cycle for both directions (port.py)
+        self._events = getattr(port, "events", None)
+        self.rx_wait = True  # input may be waiting: poll it at the next step
         self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
         self.period_us = 0  # cfg["period_us"], kept apart: read every cycle
@@ -295,7 +298,9 @@ class App:
         p = self.prof
         if p is not None:
             ta = self.clock.ticks_us()
-        self.poll_input()
+        if self.rx_wait or not self.streaming:
+            self.rx_wait = False
+            self.poll_input()
         if self.exit:
             return
         if not self.streaming:
@@ -317,11 +322,13 @@ class App:
         if p is not None:
             tc = self.clock.ticks_us()
             p[P_FRAME] += self.clock.ticks_diff(tc, tb)
-        if self.port.writable():
+        ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
+        if ev & 2:
             self.port.write(fr.encode())
             self.drops = 0
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
+        self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle
         self.cycles = (self.cycles + 1) & 0x3FFFFFFF
         if p is not None:
             td = self.clock.ticks_us()

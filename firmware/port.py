@@ -1,9 +1,10 @@
 """The USB CDC port (the REPL's stdin/stdout) as the firmware's byte channel.
 
 Output is raw (``sys.stdout.buffer.write``; ``sys.stdout.write`` would turn LF into CRLF).
-``writable()`` asks ``select.poll`` for POLLOUT first: on rp2/ESP32-S3 a write to a connected
-host that is not reading blocks up to 500 ms and then drops the rest of the frame
-(docs/hardware.md §12), so the firmware drops whole frames instead and counts them.
+``writable()`` (or ``events()``, which also says whether input is waiting) asks ``select.poll`` for
+POLLOUT first: on rp2/ESP32-S3 a write to a connected host that is not reading blocks up to 500 ms and
+then drops the rest of the frame (docs/hardware.md §12), so the firmware drops whole frames instead and
+counts them.
 Input is read one byte at a time and only while POLLIN says a byte is there
 (``sys.stdin.buffer.read(n)`` blocks until n bytes arrive).
 
@@ -28,6 +29,13 @@ class CDCPort:
         self._mp = hasattr(self._po, "ipoll")
         self.eof = False
         self.stalled = False  # test seam: pretend POLLOUT is never ready
+        # On a board stdin and stdout are the one CDC stream, and every poll of it runs the USB stack
+        # (shared/tinyusb mp_usbd_cdc_poll_interfaces: about 0.3 ms a run on the emulated RP2040): events()
+        # asks for both directions in one poll there.
+        self._one = self._mp and sys.platform in ("rp2", "esp32")
+        if self._one:
+            self._pio = select.poll()
+            self._pio.register(self.stdin, select.POLLIN | select.POLLOUT)
         if not self._mp:
             import os
 
@@ -45,6 +53,22 @@ class CDCPort:
                 return bool(ev & select.POLLOUT)
             return False
         return bool(self._po.poll(0))
+
+    def events(self):
+        """1 | 2: input is waiting (1), there is room to write (2); from one poll on a board."""
+        if self._one:
+            for _obj, ev in self._pio.ipoll(0):
+                w = 0 if self.stalled or not ev & select.POLLOUT else 2
+                return w | (1 if ev & select.POLLIN and not self.eof else 0)
+            return 0
+        r = 0
+        if not self.eof:
+            if not self._mp and self._pending:
+                r = 1
+            else:
+                for _obj, ev in self._pi.ipoll(0) if self._mp else self._pi.poll(0):
+                    r = 1 if ev else 0  # POLLHUP too: read_byte sees the end
+        return r | (2 if self.writable() else 0)
 
     def write(self, mv):
         self._w(mv)

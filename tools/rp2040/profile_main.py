@@ -56,6 +56,26 @@ def main():
     out = {"total_us": total, "engine": "rp2i2c" if use_engine else "BusEngine", "passes": PASS_IMPL, "crc": CRC_IMPL}
     for k in range(scanner.P_SLOTS):
         out[NAMES[k]] = p[k]
+    # Unprofiled steps, then the same with one part replaced by nothing: what each part costs in the loop
+    a.prof = None
+    a.scanner.prof = None
+
+    def steps(k=50):
+        t1 = time.ticks_us()
+        for _ in range(k):
+            a.step()
+        return time.ticks_diff(time.ticks_us(), t1) / k
+
+    out["step_us"] = steps()
+    out["cycle_us"] = a.scanner.dur_us
+    w = a.port.write
+    a.port.write = lambda mv: None
+    out["step_without_usb_write_us"] = steps()
+    a.port.write = w
+    pi = a.poll_input
+    a.poll_input = lambda: None
+    out["step_without_input_poll_us"] = steps()
+    a.poll_input = pi
     fr = a.frame
     reps = 20
     t0 = time.ticks_us()
