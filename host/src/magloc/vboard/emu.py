@@ -68,15 +68,60 @@ def _tdiff(a, b):
     return d - 0x40000000 if d >= _HALF30 else d
 
 
+# The firmware's own time between two calls into the emulated hardware is tens of µs in a cycle; a span
+# this long on the host is the process not running (VirtualClock.enter).
+_CPU_GAP_US = 5000
+
+
+def _host_us():
+    # the interpreter's own µs clock (wraps; compared with _host_diff only)
+    if hasattr(time, "ticks_us"):
+        return time.ticks_us()
+    return time.perf_counter_ns() // 1000
+
+
+def _host_diff(a, b):
+    if hasattr(time, "ticks_diff"):
+        return time.ticks_diff(a, b)
+    return a - b
+
+
+def reference_us(rounds=3):
+    """A fixed reference workload (integer arithmetic and buffer writes, like the scan loop's), µs: the
+    fastest of ``rounds``. The CPU cost model (VirtualClock.set_cpu) scales by it, so a figure measured
+    on one host and day applies on another."""
+    buf = bytearray(256)
+    best = -1
+    for _ in range(rounds):
+        acc = 1
+        r0 = _host_us()
+        for i in range(20000):
+            acc = (acc * 31 + i) & 0xFFFF
+            buf[i & 255] = acc & 0xFF
+        d = _host_diff(_host_us(), r0)
+        if best < 0 or d < best:
+            best = d
+    return best
+
+
 class VirtualClock:
     """Virtual µs clock with the MicroPython ``time`` API subset the firmware uses.
 
     ``us`` is µs since boot modulo 2**30 and ``frac_ns`` the sub-µs rest, so no value reaches 2**30.
     ``realtime=True`` paces virtual time to wall time; ``limit_us`` ends the run (SystemExit) once
     virtual time passes it.
+
+    The CPU cost model (``set_cpu``, off by default): virtual time counts the bus and the sleeps only, not
+    the interpreter's own time, which on an RP2040 is a large part of a cycle. With it on, every time the
+    firmware calls into the emulated hardware (the bus, the clock) the host time it spent since its last
+    call is charged to the virtual clock, scaled to RP2040 time (``cpu_host_us`` sums the host µs). The
+    emulator's own time is never charged.
     """
 
     def __init__(self, realtime=False, limit_us=0):
+        self.cpu_milli = 0  # virtual µs charged per 1000 host µs of the firmware's own time (0: off)
+        self.cpu_host_us = 0
+        self._mark = 0
         self.us = 0
         self.frac_ns = 0
         self.wraps = 0
@@ -85,11 +130,38 @@ class VirtualClock:
         self._wall0 = None
         self.on_advance = None  # callback(ticks_us), e.g. the fault schedule
 
+    def set_cpu(self, factor, ref_us=0):
+        """Charge the firmware's own time: ``factor`` RP2040 µs per host µs, as measured with a reference
+        workload taking ``ref_us`` on the measuring host (scaled by this host's now; 0: unscaled).
+        magloc.vboard.rp2040_figures holds the factor the emulated RP2040 measured."""
+        f = float(factor)
+        if ref_us:
+            f *= ref_us / reference_us()
+        self.cpu_milli = int(f * 1000 + 0.5)
+        self._mark = _host_us()
+
+    def enter(self):
+        """The firmware calls into the emulated hardware: charge its time since it last came back. A span
+        over _CPU_GAP_US is the host pausing this process (a shared machine), not the firmware: not charged."""
+        if self.cpu_milli:
+            d = _host_diff(_host_us(), self._mark)
+            if 0 < d < _CPU_GAP_US:
+                self.cpu_host_us += d
+                self.advance(d * self.cpu_milli // 1000, 0)
+
+    def leave(self):
+        """Back to the firmware: its time counts from here."""
+        if self.cpu_milli:
+            self._mark = _host_us()
+
     def now_us(self):
         """µs since boot (a long int after 2**30 µs, 17.9 min: not on the steady-state path)."""
         return self.us if not self.wraps else (self.wraps << 30) + self.us
 
     def ticks_us(self):
+        if self.cpu_milli:
+            self.enter()
+            self.leave()
         return self.us
 
     def ticks_diff(self, a, b):
@@ -99,8 +171,10 @@ class VirtualClock:
         return (a + b) & _M30
 
     def sleep_us(self, us):
+        self.enter()
         if us > 0:
             self.advance(us, 0)
+        self.leave()
 
     def sleep_ms(self, ms):
         self.sleep_us(ms * 1000)
@@ -661,6 +735,13 @@ class VirtualI2C:
 
     # --- machine.I2C API ---------------------------------------------------------------
     def readfrom_mem_into(self, addr, memaddr, buf, addrsize=8):
+        self.clock.enter()
+        try:
+            return self._readfrom_mem_into(addr, memaddr, buf, addrsize)
+        finally:
+            self.clock.leave()
+
+    def _readfrom_mem_into(self, addr, memaddr, buf, addrsize=8):
         """addrsize 8 (a command byte) or 16 (command + one argument byte, RR)."""
         dev = self._begin(addr)
         nb = addrsize // 8
@@ -687,6 +768,13 @@ class VirtualI2C:
         self._log(addr, mb[0], len(buf))
 
     def writeto(self, addr, buf, stop=True):
+        self.clock.enter()
+        try:
+            return self._writeto(addr, buf, stop)
+        finally:
+            self.clock.leave()
+
+    def _writeto(self, addr, buf, stop=True):
         dev = self._begin(addr)
         t = self._t_after(1 + len(buf))
         if isinstance(dev, list):
@@ -699,6 +787,13 @@ class VirtualI2C:
         return len(buf) + 1
 
     def readfrom_into(self, addr, buf, stop=True):
+        self.clock.enter()
+        try:
+            return self._readfrom_into(addr, buf, stop)
+        finally:
+            self.clock.leave()
+
+    def _readfrom_into(self, addr, buf, stop=True):
         dev = self._begin(addr)
         t = self.clock.us
         if isinstance(dev, list):
