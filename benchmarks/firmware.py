@@ -297,7 +297,12 @@ def rp2040_part(args):
                 "(the RP2040 bootrom), which are never in the repository (docs/hardware.md: where to get them)"
             )
         for mode in modes:
-            r = run_unix(d64, config(mode == "burst"), args.cycles, cpu=(fig["factor"], fig["reference_us"]))
+            # the median of three runs: the model charges host time, and the host is shared
+            runs = [
+                run_unix(d64, config(mode == "burst"), args.cycles, cpu=(fig["factor"], fig["reference_us"]))
+                for _ in range(3)
+            ]
+            r = sorted(runs, key=lambda x: x["virtual_us_median"])[1]
             c = r["virtual_us_median"]
             m = minimum_us(r, mode == "burst")
             ref = emu[mode]["cycle_us"] if mode in emu else fig["modes"][mode]["cycle_us"]

@@ -56,12 +56,16 @@ CASES = {
     ),
     "firmware": (
         "firmware.py",
-        [],
+        ["--cycles", "200"],
         [
             rf"smrm : 64-bit {NUM} B",
             rf"cycle {NUM} us = {NUM} Hz, ratio {NUM}x; bus {NUM} us, ratio {NUM}x",
             r"headroom \d+ B",
             rf"ratio {NUM} reference loops per cycle",
+            # without --uf2 / --bootrom the emulated RP2040 skips, saying why; the cost model always runs
+            r"RP2040 \(emulated\): skipped: it needs --uf2",
+            rf"smrm : RP2040 \(cost model\): cycle {NUM} us = {NUM} Hz, ratio {NUM} of the bus-limited rate",
+            rf"burst: RP2040 \(cost model\): cycle {NUM} us = {NUM} Hz, ratio {NUM} of the bus-limited rate",
         ],
     ),
     "multi": (

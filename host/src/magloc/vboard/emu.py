@@ -86,10 +86,10 @@ def _host_diff(a, b):
     return a - b
 
 
-def reference_us(rounds=3):
+def reference_us(rounds=10):
     """A fixed reference workload (integer arithmetic and buffer writes, like the scan loop's), µs: the
-    fastest of ``rounds``. The CPU cost model (VirtualClock.set_cpu) scales by it, so a figure measured
-    on one host and day applies on another."""
+    fastest of ``rounds`` (the fastest: a shared host only ever slows a round down). The CPU cost model
+    (VirtualClock.set_cpu) scales by it, so a figure measured on one host and day applies on another."""
     buf = bytearray(256)
     best = -1
     for _ in range(rounds):
