@@ -76,6 +76,7 @@ def run(args) -> int:
             axis="tangent",
             noise_nt="datasheet" if args.noise is None else int(round(args.noise * 1e3)),
             log=None,
+            cpu_model=True,  # the rate a Pico reaches (magloc.vboard.rp2040_figures), not the bus-only rate
         )
         with vb:
             log(

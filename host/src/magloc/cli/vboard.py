@@ -91,6 +91,7 @@ def run(args) -> int:
         heap=args.heap or DEFAULT_HEAP,
         log=log,
         start=False,
+        cpu_model=True,  # the rate a Pico reaches (magloc.vboard.rp2040_figures), not the bus-only rate
     )
     try:
         vb.start()

@@ -54,6 +54,46 @@ class HeldInput:
         return self.p.read_byte()
 
 
+class HostPort:
+    """Wraps the port when the CPU cost model is on: the host's own I/O (pty reads, writes and polls: system
+    calls) is not the firmware's time, so it is bracketed like a call into the emulated hardware. The model's
+    factor was measured with a port that costs nothing (bench_mp.NullPort); the RP2040's USB time is in it."""
+
+    def __init__(self, port, clock):
+        self.p = port
+        self.clock = clock
+        if hasattr(port, "events"):
+            self.events = self._events
+
+    def _events(self):
+        self.clock.enter()
+        try:
+            return self.p.events()
+        finally:
+            self.clock.leave()
+
+    def writable(self):
+        self.clock.enter()
+        try:
+            return self.p.writable()
+        finally:
+            self.clock.leave()
+
+    def write(self, mv):
+        self.clock.enter()
+        try:
+            self.p.write(mv)
+        finally:
+            self.clock.leave()
+
+    def read_byte(self):
+        self.clock.enter()
+        try:
+            return self.p.read_byte()
+        finally:
+            self.clock.leave()
+
+
 def make(
     config="config.json",
     fields=None,
@@ -67,20 +107,28 @@ def make(
     cfg_dict=None,
     hold_input_us=0,
     vboard=None,
+    cpu=None,
 ):
     """Build (app, holder) without running. holder["board"] is the emulated Board once the
     firmware has asked for its bus (tests use it for faults and the transaction log).
     ``vboard``: a world map (the config's "vboard" key) that replaces the config's own, so the
-    emulated world (noise, faults) survives a config.json written by ``magloc flash``."""
+    emulated world (noise, faults) survives a config.json written by ``magloc flash``. ``cpu``: (factor,
+    reference µs) turns the CPU cost model on (emu.VirtualClock.set_cpu): the clock then runs at the rate a
+    Pico would, not at the bus-only rate."""
     _paths(fw or _default_fw())
     import app as appmod
     import emu
     import port as portmod
 
     clock = emu.VirtualClock(realtime=realtime, limit_us=until_us)
+    if cpu:
+        # the CPU cost model: (factor, reference µs) as magloc.vboard.rp2040_figures has them
+        clock.set_cpu(cpu[0], cpu[1])
     p = port or portmod.CDCPort()
     holder = {"clock": clock, "port": p, "board": None}
     outer = HeldInput(p, clock, hold_input_us) if hold_input_us else p
+    if cpu:
+        outer = HostPort(outer, clock)
 
     def on_fault(op, arg):
         if op == "stall_out":
