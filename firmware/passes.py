@@ -26,7 +26,8 @@ picks it on rp2).
 
 ``sm_check`` / ``rm_process`` then take a whole pass's results for every sensor in the common case and
 mark the others in ``attn`` for the scanner's per-sensor Python (scanner.py): a failed or skipped op, RS
-(the chip reset itself), ERROR (except "no new sample" in burst mode), and any sensor whose ``special``
+(the chip reset itself), ERROR (except "no new sample" in burst mode), a burst-mode status without
+BURST_MODE (the chip left burst mode), and any sensor whose ``special``
 byte is set (first RM after configuring: the CHIP event; an error count or a RESET flag pending). What they
 do per sensor is what scanner.py's per-sensor path does. Their viper versions are in scan_viper.py; this
 module's Python is used where no native emitter exists (the WebAssembly port) and is the reference
@@ -50,6 +51,7 @@ MUX = const(255)  # si of a mux op
 _ETIMEDOUT = const(110)  # machine.I2C's clock-stretch / transfer timeout (rp2, esp32)
 
 # MLX90393 status byte (docs/hardware.md §3); must match mlx90393.py.
+_ST_BURST = const(0x80)
 _ST_ERROR = const(0x10)
 _ST_RS = const(0x04)
 # Frame status bits (SPEC §3.2.1); must match wire.py.
@@ -263,7 +265,14 @@ def rm_process(buf, status, raw, flt):
         if si != MUX and buf[gate + si]:
             b = rx + 8 * si
             r = buf[b]
-            if buf[special + si] or buf[res + k] != OK or r & _ST_RS or (r & _ST_ERROR and not burst):
+            # (burst: a status without BURST_MODE is a chip that left burst mode: SB again, per sensor)
+            if (
+                buf[special + si]
+                or buf[res + k] != OK
+                or r & _ST_RS
+                or (r & _ST_ERROR and not burst)
+                or (burst and not r & _ST_BURST)
+            ):
                 buf[attn + si] = 1
                 n_attn += 1
             elif r & _ST_ERROR:

@@ -21,8 +21,8 @@ from crc_viper import _TABLE  # the CRC-32 table (crc_viper.py), for head_into
 # ruff: noqa: F821  (ptr8, ptr16, ptr32 are viper types, known to the MicroPython compiler only)
 
 # Constants are literals here: viper functions see no module globals at machine speed.
-# MUX = 255, passes.OK = 0; status bits: MLX ERROR 0x10, RS 0x04 (docs/hardware.md §3); frame STALE 0x02,
-# SATURATED 0x04, FILLING 0x20 (SPEC §3.2.1). Must match passes.py.
+# MUX = 255, passes.OK = 0; status bits: MLX BURST_MODE 0x80, ERROR 0x10, RS 0x04 (docs/hardware.md §3);
+# frame STALE 0x02, SATURATED 0x04, FILLING 0x20 (SPEC §3.2.1). Must match passes.py.
 
 
 @micropython.viper
@@ -85,7 +85,13 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
         if si != 255 and buf[gate + si]:
             b = rx + 8 * si
             r = int(buf[b])
-            if buf[special + si] or buf[res + k] != 0 or r & 0x04 or (r & 0x10 and not burst):
+            if buf[special + si] or buf[res + k] != 0 or r & 0x04:
+                attn_ = 1
+            elif burst:
+                attn_ = 0 if r & 0x80 else 1  # out of burst mode: SB again (scanner.py)
+            else:
+                attn_ = 1 if r & 0x10 else 0
+            if attn_:
                 buf[attn + si] = 1
                 n_attn += 1
             elif r & 0x10:

@@ -26,7 +26,7 @@ from array import array
 import passes
 import wire
 from compat import const
-from mlx90393 import MLX90393, RM_XYZ, SM_XYZ, ST_ERROR, ST_RS, ST_SM, tconv_us
+from mlx90393 import MLX90393, RM_XYZ, SM_XYZ, ST_BURST, ST_ERROR, ST_RS, ST_SM, tconv_us
 from passes import rm_process_fast as rm_process
 from passes import sm_check_fast as sm_check
 
@@ -171,6 +171,7 @@ class Scanner:
         self.all_reset = True  # next cycle flags RESET on every sensor (SPEC §6 rule 4)
         self.found = []  # [mux, channel, address] of the scan at start-up
         self.late = 0  # RMs that found no data at the wait's end (retried); wraps at 2**30
+        self.reburst = 0  # burst mode: chips found out of burst mode and started again; wraps at 2**30
         self.engine = engine or passes.BusEngine(i2c, clock)
         ctx = self.ctx = passes.Context(n)  # plans, answers, per-sensor flags (passes.py)
         self.buf = ctx.buf
@@ -712,6 +713,15 @@ class Scanner:
                 r = drv.read_measurement()
             if s.before is not None:
                 self._report(s, r)
+            if burst and not r & (ST_BURST | ST_RS):
+                # The chip left burst mode without a reset (its status says so; Rev003 p.13): it would give
+                # no new sample again, ever. Start the burst again; this cycle's reading is not new.
+                if not self._select(s):
+                    return wire.ST_MISSING
+                if s.drv.start_burst() & ST_ERROR:
+                    raise OSError(5, "SB rejected")
+                self.reburst = (self.reburst + 1) & 0x3FFFFFFF
+                return wire.ST_STALE
             if r & ST_RS:
                 self._needcfg(s)
                 st |= wire.ST_STALE | wire.ST_RESET

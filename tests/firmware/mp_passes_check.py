@@ -66,7 +66,7 @@ for r in range(rounds):
     for cyc in range(1 + rnd(30)):
         # the answers, results and flags of one pass, the same in both contexts
         for i in range(n):
-            ca.rx[8 * i] = 0x02 if rnd(10) else rnd(256)
+            ca.rx[8 * i] = (0x02 | (0x80 if burst and rnd(6) else 0)) if rnd(10) else rnd(256)
             for k in range(3):
                 v = word()
                 ca.rx[8 * i + 1 + 2 * k] = v >> 8

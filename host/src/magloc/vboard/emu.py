@@ -837,7 +837,8 @@ class Board:
     oscillator, permille of nominal, or "random" for a draw in 900..1100), "t_stby_us", "tcmp_on",
     "code" (ordering code 0..3), "res0_wrap", "nack", "self_reset_us", "offset_nt" [x, y, z],
     "gain_permille" [x, y, z]. Fault ops: unplug, replug (power-on: RS, default registers),
-    saturate, saturate_neg, unsaturate, glitch (the chip resets itself), nack / ack (the chip NACKs
+    saturate, saturate_neg, unsaturate, glitch (the chip resets itself), exit_burst (the chip leaves burst
+    mode without a reset), nack / ack (the chip NACKs
     its data from now / stops), stuck / unstuck (the bus), mux_off / mux_on (sensor = mux address),
     stall_out / resume_out (the host stops / resumes reading; needs on_fault).
     """
@@ -933,6 +934,8 @@ class Board:
             chip.force_sat = 0
         elif op == "glitch":
             chip.power_on(now)
+        elif op == "exit_burst":
+            chip.mode = 0  # out of burst without a reset (as an EX would): no RS, registers kept
         elif op == "nack":
             chip.spec.nack = True
         elif op == "ack":
