@@ -154,6 +154,8 @@ class App:
         self.scanner.init_all()
         if cfg["watchdog_ms"] and self.wdt_factory:
             self.wdt = self.wdt_factory(cfg["watchdog_ms"])
+            # fed in the blocking steps too (a SET to slow settings re-times every chip: seconds)
+            self.scanner.feed = self.wdt.feed
         self.hello()
         self.start_streaming()
 

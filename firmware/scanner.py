@@ -188,6 +188,7 @@ class Scanner:
         self.route_end = None  # the last planned sensor: a pass ends on its route and starts from it
         self.route_dirty = True  # the muxes may not be on route_end (something else selected a route)
         self.unhealthy = []  # scan indices not in the plans
+        self.feed = None  # the watchdog's feed(), fed in the blocking start-up steps (app.py)
         self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
         self.apply(cfg)
 
@@ -322,6 +323,8 @@ class Scanner:
         """Blocking start-up of every sensor (not steady state): EX, RT, wait, configure, time."""
         clock = self.clock
         self.plan_dirty = True
+        if self.feed is not None:
+            self.feed()
         for s in self.sensors:
             s.state = _OK
             self.meas[s.i] = 0
@@ -366,7 +369,10 @@ class Scanner:
         if step < 50:
             step = 50
         first = True
+        feed = self.feed
         while True:
+            if feed is not None:
+                feed()  # one conversion may take 220 ms, a poll up to 4 of them
             st = s.drv.nop()
             dt = clock.ticks_diff(clock.ticks_us(), t_sm)
             if not st & ST_SM:

@@ -104,6 +104,25 @@ def reference_us(rounds=10):
     return best
 
 
+class WatchdogReset(BaseException):
+    """The emulated watchdog expired: the board resets (vboard_main.run starts the firmware again). Not an
+    Exception: the firmware's own handlers must not catch it, as they cannot stop a real reset."""
+
+
+class VirtualWDT:
+    """machine.WDT on the virtual clock: ``feed()``; WatchdogReset once ``timeout_ms`` of virtual time pass
+    without one (checked at every advance of the clock)."""
+
+    def __init__(self, clock, timeout_ms):
+        self.clock = clock
+        self.timeout_us = timeout_ms * 1000
+        self.last = clock.us
+        clock.wdt = self
+
+    def feed(self):
+        self.last = self.clock.us
+
+
 class VirtualClock:
     """Virtual µs clock with the MicroPython ``time`` API subset the firmware uses.
 
@@ -119,6 +138,7 @@ class VirtualClock:
     """
 
     def __init__(self, realtime=False, limit_us=0):
+        self.wdt = None  # a VirtualWDT, once the firmware starts one
         self.cpu_milli = 0  # virtual µs charged per 1000 host µs of the firmware's own time (0: off)
         self.cpu_host_us = 0
         self._mark = 0
@@ -190,6 +210,10 @@ class VirtualClock:
             u &= _M30
             self.wraps += 1
         self.us = u
+        w = self.wdt
+        if w is not None and _tdiff(u, w.last) > w.timeout_us:
+            self.wdt = None  # a reset stops the watchdog; the restarted firmware starts its own
+            raise WatchdogReset()
         if self.on_advance is not None:
             self.on_advance(u)
         if self.limit_us and (u > self.limit_us or self.wraps) and self.now_us() > self.limit_us:

@@ -108,6 +108,9 @@ def make(
     hold_input_us=0,
     vboard=None,
     cpu=None,
+    clock=None,
+    board=None,
+    watchdog_reset=False,
 ):
     """Build (app, holder) without running. holder["board"] is the emulated Board once the
     firmware has asked for its bus (tests use it for faults and the transaction log).
@@ -120,7 +123,9 @@ def make(
     import emu
     import port as portmod
 
-    clock = emu.VirtualClock(realtime=realtime, limit_us=until_us)
+    # clock, board, watchdog_reset: a restart after the emulated watchdog reset the board (run()); the chips
+    # keep their state, as a watchdog reset does not cut their power.
+    clock = clock or emu.VirtualClock(realtime=realtime, limit_us=until_us)
     if cpu:
         # the CPU cost model: (factor, reference µs) as magloc.vboard.rp2040_figures has them
         clock.set_cpu(cpu[0], cpu[1])
@@ -139,6 +144,9 @@ def make(
             raise ValueError("unknown fault op " + str(op))
 
     def make_bus(cfg):
+        if board is not None:
+            holder["board"] = board
+            return board.bus
         if vboard is not None:
             cfg = dict(cfg)
             cfg["vboard"] = vboard
@@ -152,17 +160,40 @@ def make(
         kbd = micropython.kbd_intr
     except (ImportError, AttributeError):
         kbd = None
-    a = appmod.App(outer, clock, make_bus, cfg_dict if cfg_dict is not None else config, board_id, kbd)
+    a = appmod.App(
+        outer,
+        clock,
+        make_bus,
+        cfg_dict if cfg_dict is not None else config,
+        board_id,
+        kbd,
+        lambda ms: emu.VirtualWDT(clock, ms),
+        watchdog_reset,
+    )
     holder["app"] = a
     return a, holder
 
 
 def run(**kw):
     a, holder = make(**kw)
-    try:
-        a.run()
-    except SystemExit:
-        pass  # --until-us reached
+    import emu  # (on the path once make() has put it there)
+
+    resets = 0
+    while True:
+        try:
+            a.run()
+        except SystemExit:
+            pass  # --until-us reached
+        except emu.WatchdogReset:
+            # As a board does: the firmware starts again (reset cause WDT), the chips and the clock go on.
+            resets += 1
+            sys.stderr.write("vboard: watchdog reset at %d us\n" % holder["clock"].now_us())
+            b = holder["board"]
+            kw2 = dict(kw, clock=holder["clock"], board=b, watchdog_reset=True, port=holder["port"])
+            a, holder = make(**kw2)
+            continue
+        break
+    holder["watchdog_resets"] = resets
     return holder
 
 
