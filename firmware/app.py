@@ -8,12 +8,14 @@ and on the virtual board (host/src/magloc/vboard/vboard_main.py):
 - ``make_bus(cfg)``: returns the I2C bus for a validated config
 - ``kbd_intr``: micropython.kbd_intr (or None)
 - ``wdt_factory(timeout_ms)``: machine.WDT-like with feed(), or None
+- ``engine_factory(cfg, bus)``: the engine that runs the scan passes (passes.py), or None for a
+  passes.BusEngine on the bus (main.py gives the RP2040's rp2i2c.Engine)
 """
 
 import config as configmod
 import wire
 from mlx90393 import HALLCONF, lsb_pt, tconv_us
-from scanner import Scanner
+from scanner import P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
 from tca9548a import MuxSet
 
 FW_VERSION = "0.1.0"
@@ -32,6 +34,7 @@ class App:
         kbd_intr=None,
         wdt_factory=None,
         watchdog_reset=False,
+        engine_factory=None,
     ):
         self.port = port
         self.clock = clock
@@ -42,7 +45,13 @@ class App:
         self.wdt_factory = wdt_factory
         self.wdt = None
         self.watchdog_reset = watchdog_reset
+        self.engine_factory = engine_factory
+        # port.events() where the port has it: one poll a cycle for both directions (port.py)
+        self._events = getattr(port, "events", None)
+        self.rx_wait = True  # input may be waiting: poll it at the next step
+        self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
+        self.period_us = 0  # cfg["period_us"], kept apart: read every cycle
         self.scanner = None
         self.frame = None
         self.streaming = False
@@ -130,18 +139,23 @@ class App:
             self.reject("bus: %s" % (e,))
             return
         self.cfg = cfg
+        self.period_us = cfg["period_us"]
         self.muxes = MuxSet(bus, cfg["muxes"])
         for m in self.muxes.muxes():
             try:
                 m.start()
             except OSError:
                 self.event(wire.EV_MUX_ERROR, m.addr, "mux 0x%02x: no answer or bad mask" % m.addr)
-        self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event)
+        engine = self.engine_factory(cfg, bus) if self.engine_factory else None
+        self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event, engine)
+        self.scanner.prof = self.prof
         self.frame = wire.DataFrame(self.scanner.n)
         self.scanner.scan()
         self.scanner.init_all()
         if cfg["watchdog_ms"] and self.wdt_factory:
             self.wdt = self.wdt_factory(cfg["watchdog_ms"])
+            # fed in the blocking steps too (a SET to slow settings re-times every chip: seconds)
+            self.scanner.feed = self.wdt.feed
         self.hello()
         self.start_streaming()
 
@@ -265,6 +279,7 @@ class App:
                 self.event(wire.EV_SET_REJECTED, token, str(e.args[0] if e.args else e))
                 return
             self.cfg = new
+            self.period_us = new["period_us"]
             self.scanner.apply(new)
             if mlx_changed:
                 self.scanner.init_all()
@@ -282,7 +297,12 @@ class App:
         """One pass of the main loop: input, then one scan cycle (or an idle tick)."""
         if self.wdt is not None:
             self.wdt.feed()
-        self.poll_input()
+        p = self.prof
+        if p is not None:
+            ta = self.clock.ticks_us()
+        if self.rx_wait or not self.streaming:
+            self.rx_wait = False
+            self.poll_input()
         if self.exit:
             return
         if not self.streaming:
@@ -290,24 +310,40 @@ class App:
             return
         sc = self.scanner
         fr = self.frame
-        clock = self.clock
+        if p is not None:
+            tb = self.clock.ticks_us()
+            p[P_INPUT] += self.clock.ticks_diff(tb, ta)
         t0 = sc.cycle(fr)
+        if p is not None:
+            tb = self.clock.ticks_us()
         if self.first:
             self.first = False
         else:
             fr.next_seq()
         fr.set_times(t0, sc.dur_us, self.drops)
-        if self.port.writable():
+        if p is not None:
+            tc = self.clock.ticks_us()
+            p[P_FRAME] += self.clock.ticks_diff(tc, tb)
+        ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
+        if ev & 2:
             self.port.write(fr.encode())
             self.drops = 0
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
+        self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle
         self.cycles = (self.cycles + 1) & 0x3FFFFFFF
-        p = self.cfg["period_us"]
-        if p:
-            d = p - clock.ticks_diff(clock.ticks_us(), t0)
-            if d > 0:
-                clock.sleep_us(d)
+        if p is not None:
+            td = self.clock.ticks_us()
+            p[P_USB] += self.clock.ticks_diff(td, tc)
+            p[P_STEP] += self.clock.ticks_diff(td, ta)
+        if self.period_us:
+            self._pace(t0)
+
+    def _pace(self, t0):
+        clock = self.clock
+        d = self.period_us - clock.ticks_diff(clock.ticks_us(), t0)
+        if d > 0:
+            clock.sleep_us(d)
 
     def run(self):
         """setup() then loop until a REPL command. Ctrl-C is restored on the way out."""

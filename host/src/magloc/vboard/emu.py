@@ -68,15 +68,80 @@ def _tdiff(a, b):
     return d - 0x40000000 if d >= _HALF30 else d
 
 
+# The firmware's own time between two calls into the emulated hardware is tens of µs in a cycle; a span
+# this long on the host is the process not running (VirtualClock.enter).
+_CPU_GAP_US = 5000
+
+
+def _host_us():
+    # the interpreter's own µs clock (wraps; compared with _host_diff only)
+    if hasattr(time, "ticks_us"):
+        return time.ticks_us()
+    return time.perf_counter_ns() // 1000
+
+
+def _host_diff(a, b):
+    if hasattr(time, "ticks_diff"):
+        return time.ticks_diff(a, b)
+    return a - b
+
+
+def reference_us(rounds=10):
+    """A fixed reference workload (integer arithmetic and buffer writes, like the scan loop's), µs: the
+    fastest of ``rounds`` (the fastest: a shared host only ever slows a round down). The CPU cost model
+    (VirtualClock.set_cpu) scales by it, so a figure measured on one host and day applies on another."""
+    buf = bytearray(256)
+    best = -1
+    for _ in range(rounds):
+        acc = 1
+        r0 = _host_us()
+        for i in range(20000):
+            acc = (acc * 31 + i) & 0xFFFF
+            buf[i & 255] = acc & 0xFF
+        d = _host_diff(_host_us(), r0)
+        if best < 0 or d < best:
+            best = d
+    return best
+
+
+class WatchdogReset(BaseException):
+    """The emulated watchdog expired: the board resets (vboard_main.run starts the firmware again). Not an
+    Exception: the firmware's own handlers must not catch it, as they cannot stop a real reset."""
+
+
+class VirtualWDT:
+    """machine.WDT on the virtual clock: ``feed()``; WatchdogReset once ``timeout_ms`` of virtual time pass
+    without one (checked at every advance of the clock)."""
+
+    def __init__(self, clock, timeout_ms):
+        self.clock = clock
+        self.timeout_us = timeout_ms * 1000
+        self.last = clock.us
+        clock.wdt = self
+
+    def feed(self):
+        self.last = self.clock.us
+
+
 class VirtualClock:
     """Virtual µs clock with the MicroPython ``time`` API subset the firmware uses.
 
     ``us`` is µs since boot modulo 2**30 and ``frac_ns`` the sub-µs rest, so no value reaches 2**30.
     ``realtime=True`` paces virtual time to wall time; ``limit_us`` ends the run (SystemExit) once
     virtual time passes it.
+
+    The CPU cost model (``set_cpu``, off by default): virtual time counts the bus and the sleeps only, not
+    the interpreter's own time, which on an RP2040 is a large part of a cycle. With it on, every time the
+    firmware calls into the emulated hardware (the bus, the clock) the host time it spent since its last
+    call is charged to the virtual clock, scaled to RP2040 time (``cpu_host_us`` sums the host µs). The
+    emulator's own time is never charged.
     """
 
     def __init__(self, realtime=False, limit_us=0):
+        self.wdt = None  # a VirtualWDT, once the firmware starts one
+        self.cpu_milli = 0  # virtual µs charged per 1000 host µs of the firmware's own time (0: off)
+        self.cpu_host_us = 0
+        self._mark = 0
         self.us = 0
         self.frac_ns = 0
         self.wraps = 0
@@ -85,11 +150,38 @@ class VirtualClock:
         self._wall0 = None
         self.on_advance = None  # callback(ticks_us), e.g. the fault schedule
 
+    def set_cpu(self, factor, ref_us=0):
+        """Charge the firmware's own time: ``factor`` RP2040 µs per host µs, as measured with a reference
+        workload taking ``ref_us`` on the measuring host (scaled by this host's now; 0: unscaled).
+        magloc.vboard.rp2040_figures holds the factor the emulated RP2040 measured."""
+        f = float(factor)
+        if ref_us:
+            f *= ref_us / reference_us()
+        self.cpu_milli = int(f * 1000 + 0.5)
+        self._mark = _host_us()
+
+    def enter(self):
+        """The firmware calls into the emulated hardware: charge its time since it last came back. A span
+        over _CPU_GAP_US is the host pausing this process (a shared machine), not the firmware: not charged."""
+        if self.cpu_milli:
+            d = _host_diff(_host_us(), self._mark)
+            if 0 < d < _CPU_GAP_US:
+                self.cpu_host_us += d
+                self.advance(d * self.cpu_milli // 1000, 0)
+
+    def leave(self):
+        """Back to the firmware: its time counts from here."""
+        if self.cpu_milli:
+            self._mark = _host_us()
+
     def now_us(self):
         """µs since boot (a long int after 2**30 µs, 17.9 min: not on the steady-state path)."""
         return self.us if not self.wraps else (self.wraps << 30) + self.us
 
     def ticks_us(self):
+        if self.cpu_milli:
+            self.enter()
+            self.leave()
         return self.us
 
     def ticks_diff(self, a, b):
@@ -99,8 +191,10 @@ class VirtualClock:
         return (a + b) & _M30
 
     def sleep_us(self, us):
+        self.enter()
         if us > 0:
             self.advance(us, 0)
+        self.leave()
 
     def sleep_ms(self, ms):
         self.sleep_us(ms * 1000)
@@ -116,6 +210,10 @@ class VirtualClock:
             u &= _M30
             self.wraps += 1
         self.us = u
+        w = self.wdt
+        if w is not None and _tdiff(u, w.last) > w.timeout_us:
+            self.wdt = None  # a reset stops the watchdog; the restarted firmware starts its own
+            raise WatchdogReset()
         if self.on_advance is not None:
             self.on_advance(u)
         if self.limit_us and (u > self.limit_us or self.wraps) and self.now_us() > self.limit_us:
@@ -661,6 +759,13 @@ class VirtualI2C:
 
     # --- machine.I2C API ---------------------------------------------------------------
     def readfrom_mem_into(self, addr, memaddr, buf, addrsize=8):
+        self.clock.enter()
+        try:
+            return self._readfrom_mem_into(addr, memaddr, buf, addrsize)
+        finally:
+            self.clock.leave()
+
+    def _readfrom_mem_into(self, addr, memaddr, buf, addrsize=8):
         """addrsize 8 (a command byte) or 16 (command + one argument byte, RR)."""
         dev = self._begin(addr)
         nb = addrsize // 8
@@ -687,6 +792,13 @@ class VirtualI2C:
         self._log(addr, mb[0], len(buf))
 
     def writeto(self, addr, buf, stop=True):
+        self.clock.enter()
+        try:
+            return self._writeto(addr, buf, stop)
+        finally:
+            self.clock.leave()
+
+    def _writeto(self, addr, buf, stop=True):
         dev = self._begin(addr)
         t = self._t_after(1 + len(buf))
         if isinstance(dev, list):
@@ -699,6 +811,13 @@ class VirtualI2C:
         return len(buf) + 1
 
     def readfrom_into(self, addr, buf, stop=True):
+        self.clock.enter()
+        try:
+            return self._readfrom_into(addr, buf, stop)
+        finally:
+            self.clock.leave()
+
+    def _readfrom_into(self, addr, buf, stop=True):
         dev = self._begin(addr)
         t = self.clock.us
         if isinstance(dev, list):
@@ -742,7 +861,8 @@ class Board:
     oscillator, permille of nominal, or "random" for a draw in 900..1100), "t_stby_us", "tcmp_on",
     "code" (ordering code 0..3), "res0_wrap", "nack", "self_reset_us", "offset_nt" [x, y, z],
     "gain_permille" [x, y, z]. Fault ops: unplug, replug (power-on: RS, default registers),
-    saturate, saturate_neg, unsaturate, glitch (the chip resets itself), nack / ack (the chip NACKs
+    saturate, saturate_neg, unsaturate, glitch (the chip resets itself), exit_burst (the chip leaves burst
+    mode without a reset), nack / ack (the chip NACKs
     its data from now / stops), stuck / unstuck (the bus), mux_off / mux_on (sensor = mux address),
     stall_out / resume_out (the host stops / resumes reading; needs on_fault).
     """
@@ -838,6 +958,8 @@ class Board:
             chip.force_sat = 0
         elif op == "glitch":
             chip.power_on(now)
+        elif op == "exit_burst":
+            chip.mode = 0  # out of burst without a reset (as an EX would): no RS, registers kept
         elif op == "nack":
             chip.spec.nack = True
         elif op == "ack":
