@@ -5,8 +5,9 @@ PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
-# The 32-bit MicroPython (WebAssembly port, npm) that tests/firmware/test_mp32.py runs under node.
-NODE_STAMP := node_modules/.installed-stamp
+# The developer tools from npm, in tools/: the 32-bit MicroPython (WebAssembly port) that the firmware
+# tests run under node, and rp2040js for the emulated-RP2040 bench.
+NODE_STAMP := tools/node_modules/.installed-stamp
 
 .PHONY: demo test test-fast lint bench clean vectors browser view-bundle
 
@@ -15,8 +16,8 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[test]'
 	touch $(STAMP)
 
-$(NODE_STAMP): package.json package-lock.json
-	npm ci --no-audit --no-fund
+$(NODE_STAMP): tools/package.json tools/package-lock.json
+	cd tools && npm ci --no-audit --no-fund
 	touch $(NODE_STAMP)
 
 # `make demo VIEW=1`: also serve the live browser view and open it.
@@ -55,4 +56,4 @@ vectors: $(STAMP)
 	$(PY) protocol/vectors/generate.py
 
 clean:
-	rm -rf $(VENV) node_modules .pytest_cache .hypothesis build host/src/*.egg-info
+	rm -rf $(VENV) tools/node_modules .pytest_cache .hypothesis build host/src/*.egg-info

@@ -35,12 +35,16 @@ from pathlib import Path
 
 from magloc.device.firmware import compile_mpy, find_tool, unix_port_sources, uses_native_code
 from magloc.errors import DeviceError, InputError
-from magloc.vboard import mp32, rp2040
 from magloc.vboard import rp2040_figures as figures
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))  # the developer tools
+import mp32  # noqa: E402
+import rp2040_host as rp2040  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FW = ROOT / "firmware"
-VB = ROOT / "host" / "src" / "magloc" / "vboard"
+VB = ROOT / "host" / "src" / "magloc" / "vboard" / "mp"
+TOOLS = ROOT / "tools"
 MP = find_tool("micropython")
 MPYC = find_tool("mpy-cross")
 CYCLES = 1000
@@ -49,7 +53,7 @@ MODULES = "compat,crc,wire,mlx90393,tca9548a,config,scanner,port,app,mp_import_h
 
 
 def build(d, march):
-    srcs = [p for p in unix_port_sources() if march or not uses_native_code(p)]
+    srcs = [p for p in unix_port_sources() + [TOOLS / "bench_mp.py"] if march or not uses_native_code(p)]
     compile_mpy(srcs, Path(d), MPYC, march)
 
 
@@ -81,7 +85,7 @@ def run_unix(d, cfg, cycles, cpu=None):
 def run_32(d, cfg, cycles):
     cp = os.path.join(d, "cfg.json")
     Path(cp).write_text(json.dumps(cfg))
-    return mp32.run(VB / "bench_mp.py", cp, cycles, dirs=[d]).json()
+    return mp32.run(TOOLS / "bench_mp.py", cp, cycles, dirs=[d]).json()
 
 
 def minimum_us(r, burst):

@@ -1,7 +1,7 @@
 """The firmware main loop: configuration, HELLO, streaming DATA, commands (SPEC §3, §4).
 
 Everything that touches hardware is injected, so the same code runs on a board (main.py)
-and on the virtual board (host/src/magloc/vboard/vboard_main.py):
+and on the virtual board (host/src/magloc/vboard/mp/vboard_main.py):
 
 - ``port``: CDCPort-like (writable(), write(mv), read_byte() -> int or -1)
 - ``clock``: ticks_us(), ticks_diff(a, b), sleep_us(n) (the ``time`` module on a board)

@@ -3,9 +3,14 @@
 ``slow`` is set on the tests themselves. ``make test-fast`` runs what is left: the host-only tests.
 """
 
+import sys
 from pathlib import Path
 
 import pytest
+
+# The developer tools the tests drive (tools/mp32.py: the 32-bit MicroPython; tools/rp2040_host.py), which
+# need the checkout and so are not in the package.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
 
 _BY_FOLDER = {"e2e": pytest.mark.e2e, "firmware": pytest.mark.firmware}
 _ROOT = Path(__file__).resolve().parent

@@ -25,7 +25,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "host" / "src"))
-sys.path.insert(0, str(ROOT / "host" / "src" / "magloc" / "vboard"))
+sys.path.insert(0, str(ROOT / "host" / "src" / "magloc" / "vboard" / "mp"))
 
 from emu import write_field_file  # noqa: E402
 
@@ -67,7 +67,7 @@ def main():
                 ["mpy-cross", "-o", str(build / f"{name}.mpy"), str(ROOT / "firmware" / f"{name}.py")], check=True
             )
         for name in ("emu", "vboard_main"):
-            src = ROOT / "host" / "src" / "magloc" / "vboard" / f"{name}.py"
+            src = ROOT / "host" / "src" / "magloc" / "vboard" / "mp" / f"{name}.py"
             subprocess.run(["mpy-cross", "-o", str(build / f"{name}.mpy"), str(src)], check=True)
         cfg = json.loads((ROOT / "firmware" / "config.json").read_text())
         cfg["sensors"] = wires

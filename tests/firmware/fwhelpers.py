@@ -10,16 +10,17 @@ import subprocess
 import sys
 from pathlib import Path
 
+import mp32 as mp32mod  # tools/ (tests/conftest.py puts it on sys.path)
 import pytest
 
 from magloc.device.firmware import compile_mpy, find_tool, unix_port_sources, uses_native_code
-from magloc.vboard import mp32 as mp32mod
 from magloc.wire import protocol as P
 from magloc.wire.framing import FrameDecoder
 
 ROOT = Path(__file__).resolve().parents[2]
 FW = ROOT / "firmware"
-VB = ROOT / "host" / "src" / "magloc" / "vboard"
+VB = ROOT / "host" / "src" / "magloc" / "vboard" / "mp"  # the MicroPython side
+TOOLS = ROOT / "tools"
 MICROPYTHON = find_tool("micropython")
 MPY_CROSS = find_tool("mpy-cross")
 # The unix port's objects are about twice a 32-bit port's, and the emulator shares the heap: the Pico-sized
@@ -54,8 +55,9 @@ def mpy_dir(tmp_path_factory):
 
 
 def build_mpy(d, march="host"):
-    """Firmware + virtual-board modules as .mpy in ``d`` (viper code for ``march``; None: left out)."""
-    srcs = unix_port_sources()
+    """Firmware + virtual-board modules and the benchmark body (tools/bench_mp.py) as .mpy in ``d`` (viper
+    code for ``march``; None: left out)."""
+    srcs = unix_port_sources() + [TOOLS / "bench_mp.py"]
     if march is None:
         srcs = [p for p in srcs if not uses_native_code(p)]
     compile_mpy(srcs, Path(d), MPY_CROSS, march=march)

@@ -3,7 +3,7 @@ holds 31 bits there, as on an RP2040 or ESP32-S3, so a value >= 2**30 is a heap 
 
 import pytest
 
-from fwhelpers import FW, MICROPYTHON, ROOT, VB, build_mpy, mp32
+from fwhelpers import FW, MICROPYTHON, ROOT, TOOLS, build_mpy, mp32
 
 pytestmark = pytest.mark.firmware
 HERE = ROOT / "tests" / "firmware"
@@ -51,7 +51,7 @@ def bench32(tmp_path, cfg, cycles):
 
     build_mpy(tmp_path, march=None)
     (tmp_path / "cfg.json").write_text(json.dumps(cfg))
-    return mp32(VB / "bench_mp.py", tmp_path / "cfg.json", cycles, dirs=[tmp_path]).json()
+    return mp32(TOOLS / "bench_mp.py", tmp_path / "cfg.json", cycles, dirs=[tmp_path]).json()
 
 
 @pytest.mark.parametrize("burst", [False, True])

@@ -13,7 +13,7 @@ import subprocess
 import pytest
 
 from fwhelpers import FW, HEAP, MICROPYTHON
-from magloc.vboard import emu
+from magloc.vboard.mp import emu
 from magloc.vboard.rp2040_figures import FIGURES
 
 pytestmark = pytest.mark.slow

@@ -97,7 +97,7 @@ def test_bad_settings_are_refused(kw):
 
 
 def test_same_sensitivity_rails_and_rounding_as_the_virtual_board():
-    emu = pytest.importorskip("magloc.vboard.emu")
+    emu = pytest.importorskip("magloc.vboard.mp.emu")
     for g in range(8):
         for r in range(4):
             # the emulator converts with the datasheet's Table 14 (3 digits); the closed form agrees within them

@@ -1,7 +1,7 @@
 // The emulated-RP2040 bench: the real MicroPython rp2 port (a UF2 the user supplies) on rp2040js, an
 // instruction-level RP2040 whose clock advances with the executed instructions at 125 MHz, with the
 // board's filesystem from a LittleFS2 image and the I2C0 bus answered by the project's one chip emulator
-// (host/src/magloc/vboard/emu.py), run by the 32-bit MicroPython (WebAssembly port) in this same process.
+// (host/src/magloc/vboard/mp/emu.py), run by the 32-bit MicroPython (WebAssembly port) in this same process.
 //
 //   node tools/rp2040/bench.mjs --uf2 FIRMWARE.uf2 --bootrom BOOTROM --fs FS.img --py DIR [--py DIR]...
 //        --config CONFIG.json --ms N [--out USB.bin] [--input FILE --input-at-ms T]

@@ -1,7 +1,7 @@
 """The emulated chips behind the emulated RP2040's I2C0, byte by byte (tools/rp2040/bench.mjs calls these).
 
 rp2040js reports the bus as events: START (or repeated START), the address byte with its direction, each
-written byte, each read byte, STOP. The chips (host/src/magloc/vboard/emu.py, the same emulator the
+written byte, each read byte, STOP. The chips (host/src/magloc/vboard/mp/emu.py, the same emulator the
 virtual board runs) answer transactions: a write delivers a command or a mux mask, a read returns the
 response. So the bytes of a write phase are collected and delivered when the phase ends (repeated START
 or STOP), and a read phase takes the addressed device's response when it starts. Routing through the

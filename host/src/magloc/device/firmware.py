@@ -67,8 +67,9 @@ def firmware_files(fw: Path | None = None) -> list[Path]:
 
 def unix_port_sources() -> list[Path]:
     """The modules a firmware run under the unix port imports (tests, benchmarks): the firmware's and the
-    virtual board's (magloc/vboard), without the entry points main.py/boot.py and ``__init__.py``."""
-    vboard = Path(__file__).resolve().parents[1] / "vboard"
+    virtual board's MicroPython side (magloc/vboard/mp), without the entry points main.py/boot.py and
+    ``__init__.py``."""
+    vboard = Path(__file__).resolve().parents[1] / "vboard" / "mp"
     skip = ENTRY | {"__init__.py"}
     return [p for p in firmware_files() + sorted(vboard.glob("*.py")) if p.name not in skip]
 

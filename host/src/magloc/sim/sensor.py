@@ -13,7 +13,7 @@ Output encoding and saturation (docs/hardware.md §6, protocol/SPEC.md §3.2.2):
 two's complement for RES 0 and 1, ``count + 32768`` for RES 2 and ``count + 16384`` for RES 3. The
 count saturates at the rails [-32768, 32767] for RES 0 and 1, and at the usable range of the datasheet
 (Rev003 Table 18) for RES 2 (+-22000) and RES 3 (+-11000); these rails MUST match firmware/mlx90393.py
-``RAIL_*`` and the virtual board's emulator, magloc/vboard/emu.py. Rounding is to the nearest count,
+``RAIL_*`` and the virtual board's emulator, magloc/vboard/mp/emu.py. Rounding is to the nearest count,
 halves up, as the emulator does.
 
 Noise: :class:`NoiseTable`, indexed by (OSR, DIG_FILT), X/Y and Z separately. Its default is

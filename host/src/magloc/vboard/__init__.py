@@ -1,6 +1,7 @@
-"""The virtual board: register-level MLX90393/TCA9548A emulators and a runner.
+"""The virtual board: the real firmware under the MicroPython unix port on emulated chips, behind a pty.
 
-The modules in this directory are written in the MicroPython ∩ CPython subset and import
-each other *flatly* (put this directory on sys.path), because ``vboard_main.py`` runs them
-under the ``micropython`` unix port next to the real firmware. Never flashed to a board.
+Two runtimes, two places: this package (``board``: the :class:`~magloc.vboard.board.VirtualBoard` and
+its pty, ``world``: the emulated world from the host's tables, ``rp2040_figures``: the CPU cost model's
+factor) is CPython; :mod:`magloc.vboard.mp` holds what runs under MicroPython (the chip emulators and
+the runner). Never flashed to a board.
 """

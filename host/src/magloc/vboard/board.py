@@ -327,7 +327,7 @@ class VirtualBoard:
 
     # -- life cycle -----------------------------------------------------------------------------
     def _build(self) -> None:
-        sources = [VB_DIR / "emu.py", VB_DIR / "vboard_main.py"]
+        sources = [VB_DIR / "mp" / "emu.py", VB_DIR / "mp" / "vboard_main.py"]
         if find_tool("mpy-cross") is None:  # the unix port runs the sources too, only slower to import
             self.build_dir.mkdir(parents=True, exist_ok=True)
             for src in sources:

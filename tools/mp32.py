@@ -1,5 +1,5 @@
 """Run a script on the 32-bit MicroPython (the WebAssembly port under node, tools/mp32.mjs), for the firmware
-tests and benchmarks/firmware.py. ``make test`` installs the port with ``npm ci`` (package.json)."""
+tests and benchmarks/firmware.py. ``make test`` installs the port with ``npm ci`` in tools/ (tools/package.json)."""
 
 from __future__ import annotations
 
@@ -13,9 +13,9 @@ from magloc.errors import DeviceError
 
 __all__ = ["MP32_PKG", "Mp32Run", "available", "run"]
 
-ROOT = Path(__file__).resolve().parents[4]
+ROOT = Path(__file__).resolve().parents[1]
 MP32 = ROOT / "tools" / "mp32.mjs"
-MP32_PKG = ROOT / "node_modules" / "@micropython" / "micropython-webassembly-pyscript"
+MP32_PKG = ROOT / "tools" / "node_modules" / "@micropython" / "micropython-webassembly-pyscript"
 
 
 @dataclass

@@ -21,10 +21,10 @@ from magloc.errors import DeviceError, InputError
 
 __all__ = ["ROOT", "Run", "available", "check_images", "run"]
 
-ROOT = Path(__file__).resolve().parents[4]
+ROOT = Path(__file__).resolve().parents[1]
 TOOLS = ROOT / "tools" / "rp2040"
-VB = Path(__file__).resolve().parent
-RP2040JS = ROOT / "node_modules" / "rp2040js"
+VB = ROOT / "host" / "src" / "magloc" / "vboard" / "mp"
+RP2040JS = ROOT / "tools" / "node_modules" / "rp2040js"
 _START_MS = 1000 + 250  # main.py's START_DELAY_MS, then start-up (scan, configuration, timing)
 
 

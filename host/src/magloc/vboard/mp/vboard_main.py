@@ -1,6 +1,6 @@
 """Virtual board: the real firmware (firmware/*.py) on emulated chips, stdin/stdout as USB CDC.
 
-    micropython -X heapsize=160k host/src/magloc/vboard/vboard_main.py --config CFG.json \\
+    micropython -X heapsize=160k host/src/magloc/vboard/mp/vboard_main.py --config CFG.json \\
         [--fields FILE [--loop]] [--realtime] [--until-us N] [--hold-input-us N]
         [--board-id ID] [--fw DIR]
 
