@@ -14,6 +14,7 @@ import signal
 import subprocess
 import sys
 import sysconfig
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -83,7 +84,7 @@ def test_the_installed_package_is_the_wheel_and_carries_the_firmware(installed):
     assert names == sorted(p.name for p in (ROOT / "firmware").glob("*.py"))
     for p in (ROOT / "firmware").glob("*.py"):
         assert (Path(fw) / p.name).read_bytes() == p.read_bytes(), p.name
-    assert version == "0.1.0" or version.startswith("0.")
+    assert version == tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
 
 
 def test_vboard_flash_check_and_demo_from_the_wheel(installed):

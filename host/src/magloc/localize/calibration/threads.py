@@ -1,10 +1,10 @@
 """One BLAS thread for the calibration's dense algebra.
 
 The calibration fit's matrices (a few hundred to a few thousand columns) are where OpenBLAS starts
-its threads, and on a machine whose cores are busy those threads wait for each other: a
-``magloc calibrate --fit auto`` of 324 frames × 41 sensors took 50 s with OpenBLAS's default threads
-and 14 s with one, measured once on the project's shared 2-core machine (benchmarks/calibration.py
-prints the time of the one-thread run). ``threadpoolctl`` (a dependency) sets the limit for a block.
+its threads, and on a machine whose cores are busy those threads wait for each other, which made a
+whole ``--fit auto`` several times slower (docs/benchmarks.md gives the measurement). One thread is
+never slower here: the work is many medium-sized products, not one large one. ``threadpoolctl`` (a
+dependency) sets the limit for a block.
 """
 
 from __future__ import annotations

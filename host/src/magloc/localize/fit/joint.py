@@ -617,10 +617,9 @@ def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
 
 
 def _n_combos(K: int) -> int:
-    """Sets of grid candidates refined jointly. For K = 3 a wrong minimum came from the right set ranked
-    below the refined ones by the linear residual (benchmarks/multi.py, seed 13: 8 sets from 12
-    candidates left 8 wrong minima in 10,000 frames; 16 from 16 on the finer grid, with the reseed of
-    :func:`_rest_fields`, left none with a pose and 2 flagged)."""
+    """Sets of grid candidates refined jointly: for K ≥ 3 the right set can rank below others by its
+    linear residual, so more are refined (how many left no wrong minimum with a pose on the K = 3
+    frames of benchmarks/multi.py: docs/localization.md)."""
     return {2: 3, 3: 16}.get(K, 16)
 
 
@@ -683,8 +682,8 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
 def _rest_fields(layout, k, cur: JointSolution, field, valid):
     """The two fields (F, S, 3) T the other magnets are sought in when magnet ``k`` of ``cur`` is kept:
     ``field`` minus its fitted field, and ``field`` with its neighbourhood projected out
-    (:func:`_without_anchor`). Neither alone is enough: on the benchmark's K = 3 frames (seed 13) each
-    found the global minimum of frames where the other stayed in a wrong one (3 and 4 of 10,000)."""
+    (:func:`_without_anchor`). Neither alone is enough: each finds the global minimum in frames where
+    the other stays in a wrong one (docs/localization.md)."""
     sl = slice(k, k + 1)
     own, jac = predict_joint_and_jacobian(
         layout.replace(magnets=(layout.magnets[k],)),
