@@ -9,8 +9,11 @@ from pathlib import Path
 import pytest
 
 # The developer tools the tests drive (tools/mp32.py: the 32-bit MicroPython; tools/rp2040_host.py), which
-# need the checkout and so are not in the package.
+# need the checkout and so are not in the package; and tests/ itself, for the shared helpers package.
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from helpers.loc import grid_layout  # noqa: E402, F401 (a fixture for every folder)
 
 _BY_FOLDER = {"e2e": pytest.mark.e2e, "firmware": pytest.mark.firmware}
 _ROOT = Path(__file__).resolve().parent

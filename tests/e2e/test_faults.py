@@ -1,4 +1,4 @@
-"""The fault scenarios of benchmarks/faults.py end to end, with what each must keep (issue 10).
+"""The fault scenarios of benchmarks/faults.py end to end, with what each must keep.
 
 Real `magloc run` processes on one virtual board; the benchmark prints the same scenarios as a table.
 """

@@ -1,4 +1,4 @@
-"""Outputs under faults (issue 10): nothing existing destroyed, nothing blocked, nothing torn.
+"""Outputs under faults: nothing existing destroyed, nothing blocked, nothing torn.
 
 Real processes on the virtual board (real firmware under MicroPython behind a pty); the full disk
 is a real 64 kB tmpfs (root only: skipped with the reason otherwise).

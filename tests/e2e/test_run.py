@@ -120,7 +120,11 @@ def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     # behind) its warm start differs, so a fit may stop elsewhere within its xtol (0.05 sigma).
     rseqs = [r["seq"] for r in replay_rows]
     chain = next((i for i, (a, b) in enumerate(zip(seqs, rseqs)) if a != b), len(seqs))
-    assert skipped > 0 or chain == len(seqs)  # nothing skipped: every pose identical
+    # The replay solves every cycle from the first; the live run the same ones up to its first skipped
+    # cycle (where its seqs leave the replay's numbering, or the end): that far every pose must be the
+    # replay's, skipped cycles or not, and it is the end exactly when nothing was skipped.
+    first_skip = next((i for i, q in enumerate(seqs) if q != rseqs[0] + i), len(seqs))
+    assert chain == first_skip and (chain == len(seqs)) == (skipped == 0)
     for i, r in enumerate(rows):
         q = replayed[r["seq"]]
         d = max(abs(q[k] - r[k]) for k in ("x", "y", "z"))

@@ -235,7 +235,7 @@ def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command):
     assert not errors, errors
     n = len(read_poses(poses))
     # The page saw the replay go by at the display rate (30 Hz over ~3 s), not just its last frame.
-    assert 400 < n and 40 <= points <= n, (points, n)
+    assert n > 400 and 40 <= points <= n, (points, n)
     err = [float(x) for x in re.findall(r"error ([\d.]+) mm", text)]
     assert len(err) == 1 and err[0] < 1.5, text  # quantization-only recording: sub-mm errors
 

@@ -2,19 +2,16 @@
 over files that each hold one kind of pose, frames without the magnet, a board with x and y swapped, and
 the acceptance test out of the box."""
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from helpers.jigtwin import write_jig_twin  # noqa: E402
 from magloc.cli import main
 from magloc.evaluate import score_files
 from magloc.layout import load_layout
 from magloc.samples import read_samples, read_truth, write_samples
-
-sys.path.insert(0, str(Path(__file__).parent))
-from jigtwin import write_jig_twin  # noqa: E402
 
 
 @pytest.fixture(scope="module")

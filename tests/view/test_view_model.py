@@ -6,8 +6,8 @@ import json
 import math
 
 import numpy as np
-from viewhelpers import solution
 
+from helpers.view import solution
 from magloc.layout import Layout
 from magloc.live.pipeline import PoseRecord
 from magloc.view.model import TruthTrack, frame_message, layout_message, magnets_of, status_names

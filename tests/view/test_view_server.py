@@ -11,8 +11,8 @@ from types import SimpleNamespace
 import aiohttp
 import numpy as np
 import pytest
-from viewhelpers import solution
 
+from helpers.view import solution
 from magloc.errors import InputError
 from magloc.layout import Layout
 from magloc.live.pipeline import PoseRecord

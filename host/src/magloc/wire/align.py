@@ -17,7 +17,7 @@ from magloc.wire import protocol as P
 
 __all__ = ["ALIGN_COUNTERS", "Cycle", "CycleBatch", "CycleAligner", "SensorMap"]
 
-#: Alignment counters (must match the table of SPEC §6; tests/host/test_vectors.py checks).
+#: Alignment counters (must match the table of SPEC §6; tests/wire/test_vectors.py checks).
 ALIGN_COUNTERS = (
     "cycles",
     "hellos",

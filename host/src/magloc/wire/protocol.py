@@ -2,7 +2,7 @@
 
 Everything here must match protocol/SPEC.md; section numbers are given beside each block. The
 firmware has its own copy of the constants in firmware/wire.py (checked against this module by
-tests/host/test_protocol_constants.py).
+tests/wire/test_protocol_constants.py).
 """
 
 from __future__ import annotations

@@ -188,7 +188,7 @@ def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = Non
     K, G = layout.n_magnets, unknowns.n_groups
     N = K * block_size(unknowns) + 3 * G
     have = 3 * layout.n_sensors if n_valid is None else n_valid
-    if N > have:
+    if have < N:
         bg = "" if not G else " + 3 background" if not unknowns.groups else f" + 3 × {G} sensor groups' background"
         raise LocalizationError(
             f"The fit has {N} unknowns ({K} magnets × {block_size(unknowns)}{bg}) but the layout gives only {have} "

@@ -15,7 +15,7 @@ the joint K-magnet fit (:func:`magloc.localize.fit.joint.joint_lm`) are one algo
 
 :func:`iterate_one` is the same iteration for one frame with scalar bookkeeping: for a single frame
 the batch's index arrays cost more than the arithmetic (about half of a live tracker's fit), so the
-live fast path (:mod:`magloc.localize.fit.lm_frame`) runs there; tests/localize/test_tracklm.py checks
+live fast path (:mod:`magloc.localize.fit.lm_frame`) runs there; tests/fit/test_lm_frame.py checks
 that both give the same fit. The cost of a frame is ``½ rᵀr`` of its whitened residual ``r``
 (dimensionless: residual over noise); :func:`whiten` builds the weights from a layout's noise.
 """

@@ -5,7 +5,7 @@ bookkeeping costs more than the arithmetic. This is the model for the same algor
 bookkeeping (:func:`magloc.localize.fit.lm.iterate_one`), specialized to one frame and the unknowns
 ``x, y, z, t1, t2``, with the dipole Jacobian written out for (S, 3) arrays (a finite magnet takes its
 exact columns from :func:`magloc.localize.fit.magnet_models.pose_jacobian`). The solver dispatches here for
-single frames without optional unknowns; tests/localize/test_tracklm.py checks that both give the
+single frames without optional unknowns; tests/fit/test_lm_frame.py checks that both give the
 same fit. SI units: m, T, A·m², rad.
 """
 

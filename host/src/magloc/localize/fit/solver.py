@@ -320,7 +320,7 @@ def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Sol
     unknowns = o.unknowns
     field = np.asarray(field, dtype=float)
     F, S = field.shape[:2]
-    if S != layout.n_sensors:
+    if layout.n_sensors != S:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
     if F == 1 and unknowns.n == 5 and o.background is None:
         return _single_frame(layout, field, position, axis, o)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from lochelpers import random_axes, simulate
+from helpers.loc import random_axes, simulate
 from magloc.cli import main
 from magloc.layout import dump_layout
 from magloc.samples import read_poses, write_samples, write_truth

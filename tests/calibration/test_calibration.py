@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from lochelpers import random_axes, random_box, simulate
+from helpers.loc import random_axes, random_box, simulate
 from magloc.errors import LocalizationError
 from magloc.localize.calibration.result import (
     apply_calibration,

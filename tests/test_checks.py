@@ -19,7 +19,7 @@ def test_floats_parses_and_refuses():
 
 
 def test_bad_workspace_is_an_error_not_a_traceback(tmp_path, capsys):
-    layout = str(Path(__file__).resolve().parents[1] / "data" / "grid4x5.toml")
+    layout = str(Path(__file__).resolve().parent / "data" / "grid4x5.toml")
     code = main(["study", "layout", "--layout", layout, "--workspace", "a,b", "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err
     assert code == 1 and "Input workspace must be x0,x1,y0,y1,z0,z1" in err and "'a,b'" in err

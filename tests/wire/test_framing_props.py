@@ -75,9 +75,7 @@ def corrupted_streams(draw):
         else:
             del stream[pos:]
         for i, (a, b) in enumerate(spans):
-            if kind == "truncate" and b > pos:
-                touched.add(i)
-            elif a <= pos < b or (kind == "insert" and pos == b):
+            if kind == "truncate" and b > pos or a <= pos < b or (kind == "insert" and pos == b):
                 touched.add(i)
     cuts = sorted(draw(st.lists(st.integers(0, max(len(stream), 1)), max_size=10)))
     return sent, bytes(stream), touched, cuts

@@ -1,4 +1,4 @@
-"""A finished fit is a pose only with a magnet in sight and a plausible chi2 (issue 10, item 6)."""
+"""A finished fit is a pose only with a magnet in sight and a plausible chi2."""
 
 from pathlib import Path
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import magloc
-from lochelpers import NOISE, random_axes, random_box, simulate
+from helpers.loc import NOISE, random_axes, random_box, simulate
 from magloc.cli import main
 from magloc.errors import InputError
 from magloc.layout import dump_layout, load_layout
@@ -76,7 +76,7 @@ def test_degenerate_layouts_refused_by_the_fits_loader(tmp_path, grid_layout):
     assert load_layout(one_point).n_sensors == 20
     with pytest.raises(InputError, match="all at one point"):
         load_solvable_layout(one_point)
-    # A solve on it used to give 500/500 converged: now the command refuses the layout.
+    # the command refuses the layout rather than reporting poses from it
     assert main(["solve", "--layout", str(one_point), "--samples", "nothing.csv"]) == 1
 
 

@@ -1,5 +1,5 @@
 """Layout files: unknown keys name the key and the nearest known one; bytes that are not text are a
-clear error with the line (issue 10, items 7 and 8)."""
+clear error with the line."""
 
 import pytest
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from lochelpers import random_axes, random_box, random_frames, simulate
+from helpers.loc import random_axes, random_box, random_frames, simulate
 from magloc.errors import LocalizationError
 from magloc.layout import Layout
 from magloc.localize.fit.crlb import crlb

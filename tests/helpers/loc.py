@@ -1,5 +1,6 @@
-"""Helpers for tests/localize (not conftest.py, so no clash with other folders' conftest). Shared synthetic data: "
-"the paper's 4×5 grid (30 mm pitch), 2 mm × 2 mm N45 magnet, 0.2 µT noise."""
+"""Synthetic data and layouts for the fit, calibration, tracking and CLI tests (``grid_layout``, a fixture
+for every folder through tests/conftest.py): the paper's 4×5 grid (30 mm pitch), 2 mm × 2 mm N45
+magnet, 0.2 µT noise."""
 
 import numpy as np
 import pytest

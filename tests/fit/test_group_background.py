@@ -1,9 +1,9 @@
-"""A background per sensor group in the pose fit: two kinds of sensor drifting apart (issue 12)."""
+"""A background per sensor group in the pose fit: two kinds of sensor drifting apart."""
 
 import numpy as np
 import pytest
 
-from lochelpers import random_axes
+from helpers.loc import random_axes
 from magloc.cli import main
 from magloc.layout import Layout, dump_layout
 from magloc.localize.fit.crlb import crlb

@@ -1,10 +1,10 @@
-"""Command-line values that used to be accepted (issue 10): --seconds -1/nan, --cycles 0; and the
+"""Command-line values that are refused: --seconds -1/nan, --cycles 0; and the
 background warning when the field moves while it is recorded."""
 
 import numpy as np
 import pytest
 
-from lochelpers import random_axes, simulate
+from helpers.loc import random_axes, simulate
 from magloc.cli import main
 from magloc.layout import dump_layout
 from magloc.samples import write_samples

@@ -143,7 +143,7 @@ def test_noise_shapes_and_defaults():
 def test_axes_map_describes_a_board_that_swaps_x_and_y(tmp_path):
     """A firmware reporting (by, bx, bz) is a mirrored frame (det −1): `axes = "y,x,z"` says so, and the
     fit of such readings finds the magnet where a layout without it cannot."""
-    from lochelpers import simulate
+    from helpers.loc import simulate
     from magloc.localize.solving import solve
 
     grid = Layout.grid(4, 4, 0.030, moment=6.5e-3, noise=0.1e-6)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from lochelpers import random_axes, random_box
+from helpers.loc import random_axes, random_box
 from magloc.layout import Layout
 from magloc.localize.fit import acceptance
 from magloc.localize.fit.crlb import crlb

@@ -1,6 +1,6 @@
 """A background per sensor group in the K-magnet joint fit: two kinds of sensor drifting apart, K = 2.
 
-The K-magnet analogue of tests/localize/test_group_background.py.
+The K-magnet analogue of tests/fit/test_group_background.py.
 """
 
 from dataclasses import replace

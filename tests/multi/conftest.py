@@ -1,1 +1,0 @@
-"""Fixtures for tests/multi (several magnets at once)."""
