@@ -95,10 +95,29 @@ def main(argv=None):
     )
     print(f"  scipy least_squares lm (numeric J) {r_sp:9.0f} solves/s  ({n_sp} frames)")
     print(f"  speed-up                          {r_ours / r_sp:10.1f} x   (goal >= 30)")
+    # ---------------- end to end: a batch solve, cold start on every frame ----------------
+    # The baseline does what a solve needs with scipy's LM: the same grid search (it has no cold start
+    # of its own), then least_squares from the best candidate, each frame on its own.
+    n_e2e = 1000 if args.quick else 3000
+    pe, ae, be = make(layout, n_e2e, rng)
     t = time.perf_counter()
-    solve(layout, b, cold_start=cold)
+    sol = solve(layout, be, cold_start=cold)
     t_full = time.perf_counter() - t
-    print(f"  magloc full cold start + 3-start LM {n_thr / t_full:8.0f} frames/s  (grid search included)")
+    t = time.perf_counter()
+    cp, cm, _, _ = cold.search(be, np.full((n_e2e, 60), 1 / NOISE))
+    t_grid = time.perf_counter() - t
+    t = time.perf_counter()
+    for k in range(n_sp):
+        scipy_fit(layout, be[k], cp[k, 0], cm[k, 0] / np.linalg.norm(cm[k, 0]))
+    t_sp_e2e = t_grid + (time.perf_counter() - t) * n_e2e / n_sp
+    print(f"\nend to end: solve() of {n_e2e} frames, a cold start on each (grid search, LM, acceptance)")
+    print(f"  magloc solve                      {n_e2e / t_full:10.0f} frames/s  ({t_full:.2f} s)")
+    print(
+        f"  grid search + scipy lm per frame  {n_e2e / t_sp_e2e:10.0f} frames/s  ({t_sp_e2e:.2f} s; lm timed on {n_sp})"
+    )
+    print(f"  end-to-end speed-up               {t_sp_e2e / t_full:10.1f} x   (goal >= 10)")
+    gross = int(np.count_nonzero(position_error(sol.position, pe) > 0.010))
+    print(f"  gross (> 10 mm) {gross} of {n_e2e}")
 
     # ---------------- tracking latency ----------------
     F = 1000 if args.quick else 3000

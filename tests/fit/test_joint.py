@@ -153,7 +153,8 @@ def test_k3_cold_start_reaches_the_global_minimum_where_candidate_sets_alone_did
 def test_retry_gate_is_the_chi2_quantile_scaled_by_a_misstated_noise():
     from scipy.stats import chi2
 
-    from magloc.localize.fit.joint import JointSolution, _implausible
+    from magloc.localize.fit.acceptance import implausible_chi2 as _implausible
+    from magloc.localize.fit.joint import JointSolution
 
     def sol(c, dof):
         n = len(c)

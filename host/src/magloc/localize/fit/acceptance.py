@@ -54,6 +54,7 @@ __all__ = [
     "assess",
     "classify",
     "frame_misfit",
+    "implausible_chi2",
     "misfit_slope",
     "typical_model_error",
     "visible_distance",
@@ -225,3 +226,34 @@ def accept(solution, layout, field, valid=None, fit_background: bool = False, gr
     if np.array_equal(status, solution.status):
         return solution
     return dataclasses.replace(solution, status=status)
+
+
+def implausible_chi2(sol, p: float) -> np.ndarray:
+    """(F,) bool: a batch of fits ``sol`` whose chi² is above what the noise gives with probability ``p``
+    (or not finite): the cold starts' test for a fit worth refining from more starts.
+
+    A wrong minimum of a K-magnet fit often still has chi²/dof well under 2, so the test is tied to
+    the chi² distribution of ``dof`` degrees of freedom (the Wilson-Hilferty quantile, within 1 % of
+    the exact one for dof ≥ 10). When the stated noise is too small for the data, every frame's chi²
+    is too large alike: the threshold is scaled by the median chi²/dof of the converged frames when
+    that exceeds 1 (20 frames or more), so a misstated noise does not send every frame to a retry.
+    """
+    dof = np.maximum(sol.dof, 1).astype(float)
+    z = _normal_isf(p)
+    q = dof * np.maximum(1 - 2 / (9 * dof) + z * np.sqrt(2 / (9 * dof)), 0.0) ** 3
+    ok = (sol.status > 0) & np.isfinite(sol.chi2)
+    scale = 1.0
+    if np.count_nonzero(ok) >= 20:
+        scale = max(1.0, float(np.median(sol.chi2[ok] / dof[ok])))
+    return ~(sol.chi2 <= scale * q)
+
+
+def _normal_isf(p: float) -> float:
+    """z with P(N(0, 1) > z) = p (0 < p < 0.5; bisection on erfc, no scipy.stats import)."""
+    from math import erfc, sqrt
+
+    lo, hi = 0.0, 40.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if 0.5 * erfc(mid / sqrt(2)) > p else (lo, mid)
+    return 0.5 * (lo + hi)

@@ -17,6 +17,8 @@ per validity-mask pattern.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from magloc.errors import InputError
@@ -108,6 +110,19 @@ class ColdStart:
         self._design = unit.reshape(len(self.grid), 3 * layout.n_sensors, unit.shape[-1])
         self._cache: dict[bytes, tuple] = {}
 
+    @functools.cached_property
+    def _neighbours(self) -> np.ndarray:
+        """(G, M) int: each grid point's neighbours within its suppression radius (itself included), padded
+        with its own index; what a pick suppresses before the next one."""
+        from scipy.spatial import cKDTree
+
+        near = cKDTree(self.grid).query_ball_point(self.grid, r=self._radius * (1 - 1e-12))
+        M = max(len(n) for n in near)
+        out = np.repeat(np.arange(len(self.grid))[:, None], M, axis=1)
+        for i, n in enumerate(near):
+            out[i, : len(n)] = n
+        return out
+
     def _basis(self, w):
         key = w.tobytes()
         hit = self._cache.get(key)
@@ -115,7 +130,8 @@ class ColdStart:
             A = self._design * w[None, :, None]
             Q, R = np.linalg.qr(A)
             G, M, c = Q.shape
-            hit = (np.ascontiguousarray(Q.transpose(1, 0, 2).reshape(M, G * c)), R)
+            Qm = np.ascontiguousarray(Q.transpose(1, 0, 2).reshape(M, G * c))
+            hit = (Qm, R, Qm.astype(np.float32))
             if len(self._cache) > 8:
                 self._cache.clear()
             self._cache[key] = hit
@@ -159,22 +175,25 @@ class ColdStart:
                 pos[frames], coef[frames] = self.grid[0], 0.0
                 cost[frames] = 0.5 * np.einsum("fm,fm->f", b[frames], b[frames])[:, None]
                 continue
-            Qm, R = self._basis(w)
+            Qm, R, Q32 = self._basis(w)
+            c = R.shape[-1]
+            Q3 = Qm.reshape(Qm.shape[0], len(self.grid), c)
             for start in range(0, frames.size, chunk):
                 fr = frames[start : start + chunk]
-                proj = (b[fr] @ Qm).reshape(fr.size, len(self.grid), -1)
-                energy = np.square(proj).sum(axis=-1)
+                # Ranking the grid needs no more than single precision (energies are compared, and the
+                # picks are recomputed in double below); it halves the product and the memory traffic.
+                proj = (b[fr].astype(np.float32) @ Q32).reshape(fr.size, len(self.grid), c)
+                energy = np.einsum("fgc,fgc->fg", proj, proj)
                 total = np.einsum("fm,fm->f", b[fr], b[fr])
                 rows = np.arange(fr.size)
                 for k in range(K):
                     best = np.argmax(energy, axis=1)
                     pos[fr, k] = self.grid[best]
-                    cost[fr, k] = 0.5 * (total - energy[rows, best])
-                    coef[fr, k] = np.linalg.solve(R[best], proj[rows, best][..., None])[..., 0]
-                    if k + 1 < K:  # suppress the neighbourhood of this pick (squared distances by BLAS)
-                        c = self.grid[best]
-                        d2 = self._g2[None] + np.einsum("fi,fi->f", c, c)[:, None] - 2.0 * (c @ self.grid.T)
-                        energy[d2 < np.square(self._radius[best])[:, None]] = -np.inf
+                    exact = np.einsum("fm,mfc->fc", b[fr], Q3[:, best, :])  # the picks' projections, float64
+                    cost[fr, k] = 0.5 * (total - np.einsum("fc,fc->f", exact, exact))
+                    coef[fr, k] = np.linalg.solve(R[best], exact[..., None])[..., 0]
+                    if k + 1 < K:  # suppress the neighbourhood of this pick (its precomputed neighbours)
+                        energy[rows[:, None], self._neighbours[best]] = -np.inf
         bg = coef[..., 3:] if self.fit_background else None
         return pos, coef[..., :3], bg, cost
 

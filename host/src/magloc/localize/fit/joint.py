@@ -37,6 +37,7 @@ from magloc.localize.fit.acceptance import (
     MIN_SIGNAL_CHI2,
     NO_MAGNET,
     OUTSIDE,
+    implausible_chi2,
     visible_distance,
 )
 from magloc.localize.fit.coldstart import ColdStart
@@ -559,11 +560,11 @@ def cold_joint(
     p0, a0, m0 = _label_by_moment(layout, p0, a0, m0)
     best = _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm)
     for _ in range(reseed):  # the costlier search: only for frames the noise makes 5× less likely still
-        bad = np.flatnonzero(_implausible(best, retry_p / 5))
+        bad = np.flatnonzero(implausible_chi2(best, retry_p / 5))
         if bad.size == 0 or K == 1:
             break
         best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
-    bad = np.flatnonzero(_implausible(best, retry_p))
+    bad = np.flatnonzero(implausible_chi2(best, retry_p))
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
         vb = None if valid is None else valid[bad]
@@ -576,36 +577,6 @@ def cold_joint(
         idx[bad[better]] = len(best) + np.flatnonzero(better)
         best = JointSolution.concatenate([best, retry]).take(idx)
     return _x_convention(layout, best) if K > 1 else best
-
-
-def _implausible(sol: JointSolution, p: float) -> np.ndarray:
-    """(F,) bool: chi² above what the noise gives with probability ``p`` (or not finite).
-
-    A wrong minimum of a K-magnet fit often still has chi²/dof well under 2, so the test is tied to
-    the chi² distribution of ``dof`` degrees of freedom (the Wilson-Hilferty quantile, within 1 % of
-    the exact one for dof ≥ 10). When the stated noise is too small for the data, every frame's chi²
-    is too large alike: the threshold is scaled by the median chi²/dof of the converged frames when
-    that exceeds 1 (20 frames or more), so a misstated noise does not send every frame to a retry.
-    """
-    dof = np.maximum(sol.dof, 1).astype(float)
-    z = _normal_isf(p)
-    q = dof * np.maximum(1 - 2 / (9 * dof) + z * np.sqrt(2 / (9 * dof)), 0.0) ** 3
-    ok = (sol.status > 0) & np.isfinite(sol.chi2)
-    scale = 1.0
-    if np.count_nonzero(ok) >= 20:
-        scale = max(1.0, float(np.median(sol.chi2[ok] / dof[ok])))
-    return ~(sol.chi2 <= scale * q)
-
-
-def _normal_isf(p: float) -> float:
-    """z with P(N(0, 1) > z) = p (0 < p < 0.5; bisection on erfc, no scipy.stats import)."""
-    from math import erfc, sqrt
-
-    lo, hi = 0.0, 40.0
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if 0.5 * erfc(mid / sqrt(2)) > p else (lo, mid)
-    return 0.5 * (lo + hi)
 
 
 def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):

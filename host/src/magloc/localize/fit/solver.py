@@ -20,6 +20,7 @@ import numpy as np
 
 from magloc.errors import InputError
 from magloc.layout import Layout
+from magloc.localize.fit.acceptance import implausible_chi2
 from magloc.localize.fit.coldstart import ColdStart
 from magloc.localize.fit.lm import LMRun, Stopping, iterate, normal_matrix, residual_rms, whiten, whitened
 from magloc.localize.fit.lm_frame import lm_frame
@@ -345,27 +346,60 @@ def _select(sol: Solution, F: int, K: int) -> Solution:
 
 
 def cold_solve(layout, field, valid, unknowns, cold: ColdStart, **lm) -> Solution:
-    """Multi-start fit: the candidates of ``cold`` each refined by LM, best kept per frame."""
+    """Multi-start fit: the candidates of ``cold`` refined by LM, the best kept per frame.
+
+    The best grid candidate is refined first in every frame; the others only where that fit is in
+    doubt (:func:`_in_doubt`: not converged, an implausible chi², or a runner-up the grid ranks nearly
+    as well). On 20,000 random frames over the built-in board the first candidate's fit was never worse
+    than the best of three, and refining one start instead of three is most of a batch's LM time.
+    """
     F = field.shape[0]
     w, _ = whiten(layout.noise, field, valid)
-    pos, mvec, bg, _ = cold.search(np.nan_to_num(field), w)
+    pos, mvec, bg, cost = cold.search(np.nan_to_num(field), w)
     K = pos.shape[1]
     norm = np.linalg.norm(mvec, axis=-1)
     axis = np.where(norm[..., None] > 0, mvec / np.where(norm > 0, norm, 1)[..., None], [0, 0, 1.0])
-    mom = norm.reshape(-1) if unknowns.fit_moment else None
-    rep = lambda a: None if a is None else np.repeat(a, K, axis=0)  # noqa: E731
-    sol = levenberg_marquardt(
-        layout,
-        rep(field),
-        pos.reshape(-1, 3),
-        axis.reshape(-1, 3),
-        moment=mom,
-        background=None if bg is None else bg.reshape(F * K, -1),
-        valid=rep(valid),
-        unknowns=unknowns,
-        **lm,
-    )
-    return _select(sol, F, K)
+
+    def refine(frames, k):  # LM from candidates k (a slice) of ``frames``
+        n = len(range(*k.indices(K)))
+        rep = lambda a: None if a is None else np.repeat(a[frames], n, axis=0)  # noqa: E731
+        return levenberg_marquardt(
+            layout,
+            rep(field),
+            pos[frames, k].reshape(-1, 3),
+            axis[frames, k].reshape(-1, 3),
+            moment=norm[frames, k].reshape(-1) if unknowns.fit_moment else None,
+            background=None if bg is None else bg[frames, k].reshape(-1, bg.shape[-1]),
+            valid=rep(valid),
+            unknowns=unknowns,
+            **lm,
+        ), n
+
+    every = np.arange(F)
+    first, _ = refine(every, slice(0, 1))
+    if K == 1:
+        return first
+    doubt = np.flatnonzero(_in_doubt(first, cost))
+    if doubt.size == 0:
+        return first
+    rest, n = refine(doubt, slice(1, K))
+    # each frame in doubt: its first fit followed by its n others, then the best of the K
+    D = doubt.size
+    pooled = Solution.concatenate([first.take(doubt), rest])
+    order = np.column_stack([np.arange(D), D + np.arange(D * n).reshape(D, n)]).ravel()
+    best = _select(pooled.take(order), D, K)
+    idx = every.copy()
+    idx[doubt] = F + np.arange(doubt.size)
+    return Solution.concatenate([first, best]).take(idx)
+
+
+#: A runner-up whose linear residual on the grid is within this factor of the best's is refined too.
+_AMBIGUOUS_GRID = 1.05
+
+
+def _in_doubt(first: Solution, cost) -> np.ndarray:
+    """(F,) bool: frames whose fit from the best grid candidate may not be the global minimum."""
+    return ~(first.status > 0) | implausible_chi2(first, 1e-3) | (cost[:, 1] <= _AMBIGUOUS_GRID * cost[:, 0])
 
 
 def matching_cold_start(layout, unknowns: Unknowns, cold_start: ColdStart | None = None) -> ColdStart:
