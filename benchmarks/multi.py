@@ -32,8 +32,9 @@ from magloc.localize.fit.metrics import angle_error
 from magloc.localize.fit.superposition import predict_joint, predict_joint_and_jacobian
 from magloc.localize.fit.unknowns import Unknowns
 from magloc.localize.tracking.motion import MotionModel, posterior_bound
-from magloc.localize.tracking.multi import MultiTracker
+from magloc.localize.tracking.multi import MultiTracker, track
 from magloc.localize.tracking.tracker import Tracker
+from magloc.localize.tracking.tuning import estimate_motion_model
 from magloc.sim.paths import circle, line
 
 NOISE = 0.2e-6
@@ -256,40 +257,69 @@ def random_accel_path(rng, n, accel, angular, z=0.040):
     return out_p, out_u
 
 
+def smooth_path(rng, n, rate):
+    """A random smooth path over the board: each coordinate a sum of four sinusoids of 0.05-0.4 Hz (20 mm
+    across, 8 mm in height around 40 mm), the axis swinging about +z by two more (0.05-0.3 Hz)."""
+    t = np.arange(n) / rate
+    p = np.zeros((n, 3))
+    p[:, 2] = 0.040
+    for c, amp in ((0, 0.020), (1, 0.020), (2, 0.008)):
+        for _ in range(4):
+            p[:, c] += amp / 2 * np.sin(2 * np.pi * rng.uniform(0.05, 0.4) * t + rng.uniform(0, 2 * np.pi))
+    a = np.zeros((n, 3))
+    a[:, 2] = 1.0
+    for c in (0, 1):
+        for _ in range(3):
+            a[:, c] += 0.4 * np.sin(2 * np.pi * rng.uniform(0.05, 0.3) * t + rng.uniform(0, 2 * np.pi))
+    return p, a / np.linalg.norm(a, axis=1, keepdims=True)
+
+
 def filter_section(rng, n, accel, angular):
-    print(f"\nthe constant-velocity filter (K = 1, {n} frames at {RATE:g} Hz, first 100 frames excluded)")
-    lay = layout_k(1)
-    model = MotionModel(accel=accel, angular=angular)
-    demo = circle([0, 0, 0.040], 0.030, int(10 * RATE))  # the demo's path: circle:0,0,40:30, 10 s per pass
-    reps = max(1, n // len(demo))
-    cases = {
-        "demo circle (0,0,40) r 30 mm, 10 s/pass": (np.tile(demo.position, (reps, 1)), np.tile(demo.axis, (reps, 1))),
-        f"random acceleration ({accel:g} m/s^2/sqrt(Hz), {angular:g} rad/s^2/sqrt(Hz))": random_accel_path(
-            rng, n, accel, angular
+    """The motion filter and the smoother with the process noise estimated from each recording (no tuning
+    flag), on smooth paths at the full rate, at 0.2 µT and at the datasheet noise."""
+    rate = 140.0  # the board's full rate
+    print(f"\nthe constant-velocity filter and the smoother (K = 1, {n} frames at {rate:g} Hz, first 100 excluded)")
+    print("  process noise estimated from each recording (maximum likelihood of the innovations), no flag")
+    demo = circle([0, 0, 0.040], 0.030, int(10 * rate), rate_hz=rate)  # the demo's path, 10 s per pass
+    reps = -(-n // len(demo))
+    paths = {
+        "demo circle (0,0,40) r 30 mm, 10 s/pass": (
+            np.tile(demo.position, (reps, 1))[:n],
+            np.tile(demo.axis, (reps, 1))[:n],
         ),
+        "random smooth path": smooth_path(rng, n, rate),
     }
-    print(f"  process noise: accel {accel:g} m/s^2/sqrt(Hz), angular {angular:g} rad/s^2/sqrt(Hz)")
-    for name, (pos, ax) in cases.items():
-        F = len(pos)
-        t = np.arange(F) / RATE
-        b = measure(lay, pos[:, None], ax[:, None], rng)
-        sl = slice(100, None)
-        single = np.sqrt(np.mean(crlb(lay, pos, ax).position_rms[sl] ** 2))
-        pcrb, _ = posterior_bound(lay, pos[:, None], ax[:, None], 1 / RATE, model)
-        pcrb = np.sqrt(np.mean(pcrb[sl, 0] ** 2))
-        res = {}
-        for motion in ("none", "cv"):
-            est, _, _ = run_tracker(lay, b, t, motion=motion, model=model)
-            res[motion] = np.sqrt(np.mean(np.sum((est[:, 0] - pos) ** 2, axis=1)[sl]))
-        print(f"  {name}:")
-        print(
-            f"    single-frame CRLB RMS {single * 1e3:6.3f} mm; filter posterior bound (PCRB) RMS {pcrb * 1e3:6.3f} mm"
-        )
-        print(f"    --motion none: RMS error {res['none'] * 1e3:6.3f} mm = {res['none'] / single:5.3f} x single CRLB")
-        print(
-            f"    --motion cv:   RMS error {res['cv'] * 1e3:6.3f} mm = {res['cv'] / single:5.3f} x single-frame CRLB "
-            f"(goal <= 0.7), {res['cv'] / pcrb:5.3f} x PCRB"
-        )
+    datasheet = np.array([1.5e-6, 1.5e-6, 2.3e-6])  # OSR 0 / DIG_FILT 2, the firmware's W 4, per axis
+    for noise_name, noise in (("0.2 uT", np.full(3, NOISE)), ("datasheet 1.5/2.3 uT", datasheet)):
+        lay = Layout.grid(4, 5, 0.030, noise=noise, moment=M, magnets=(MagnetSpec(M),))
+        for name, (pos, ax) in paths.items():
+            t = np.arange(n) / rate
+            b = predict_joint(lay, pos[:, None], ax[:, None], np.full((n, 1), M))
+            b = b + rng.normal(size=b.shape) * noise
+            sl = slice(100, None)
+            single = np.sqrt(np.mean(crlb(lay, pos, ax).position_rms[sl] ** 2))
+            t0 = time.perf_counter()
+            model = estimate_motion_model(lay, b, t, dt=1 / rate)
+            took = time.perf_counter() - t0
+            print(f"  {name}, noise {noise_name}: single-frame CRLB RMS {single * 1e3:.3f} mm")
+            print(
+                f"    estimated accel {model.accel:.3g} m/s^2/sqrt(Hz), angular {np.degrees(model.angular):.3g} "
+                f"deg/s^2/sqrt(Hz) in {took:.1f} s"
+            )
+            for smooth, goal in ((False, 0.7), (True, 0.5)):
+                sol, st = track(lay, b, t=t, motion="cv", model=model, dt=1 / rate, smooth=smooth)
+                e = np.linalg.norm(sol.position[:, 0] - pos, axis=1)[sl]
+                sig = np.sqrt(np.einsum("fii->f", sol.covariance[:, :3, :3]))[sl]
+                rms = np.sqrt(np.mean(e**2))
+                what = "smoother" if smooth else "filter  "
+                print(
+                    f"    {what}: RMS error {rms * 1e3:6.3f} mm = {rms / single:5.3f} x single-frame CRLB "
+                    f"(goal <= {goal}); RMS error / reported sigma {rms / np.sqrt(np.mean(sig**2)):4.2f} "
+                    f"(goal 0.8-1.25); {st.filter_restarts} restarts"
+                )
+            pcrb, _ = posterior_bound(lay, pos[:, None], ax[:, None], 1 / rate, model)
+            pcrb = np.sqrt(np.mean(pcrb[sl, 0] ** 2))
+            print(f"    the filter's posterior bound (PCRB) with that model: RMS {pcrb * 1e3:.3f} mm")
 
 
 def timed(fn, frames):
@@ -367,7 +397,7 @@ def main(argv=None):
         "cold3": lambda rng: cold_section(3, args.frames, rng),
         "identity": lambda rng: identity_section(rng, args.track_frames),
         "crossing": lambda rng: crossing_section(rng, min(args.track_frames, 500)),
-        "filter": lambda rng: filter_section(rng, args.track_frames, args.accel, args.angular),
+        "filter": lambda rng: filter_section(rng, max(args.track_frames, 1000), args.accel, args.angular),
         "cost": lambda rng: cost_section(rng, args.track_frames),
     }
     for i, name in enumerate(SECTIONS):

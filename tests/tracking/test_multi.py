@@ -139,10 +139,12 @@ def test_filter_update_in_the_pose_subspace_equals_the_full_state_update(K):
     np.testing.assert_allclose(f.p, p0 + x[:, :3], atol=1e-9)
     np.testing.assert_allclose(f.v, v0 + x[:, 3:6], atol=1e-7)
     from magloc.localize.fit.sphere import tangent_basis
+    from magloc.localize.tracking.motion import transport
 
     e1, e2 = tangent_basis(u0)
     np.testing.assert_allclose(f.u, exp_axis(u0, x[:, 6:8], (e1, e2)), atol=1e-9)
-    np.testing.assert_allclose(f.w, w0 + x[:, 8:9] * e1 + x[:, 9:10] * e2, atol=1e-6)
+    # the rate's increment is in the predicted axis' tangent plane, then carried to the moved axis
+    np.testing.assert_allclose(f.w, transport(w0 + x[:, 8:9] * e1 + x[:, 9:10] * e2, u0, f.u), atol=1e-6)
     np.testing.assert_allclose(f.P, np.linalg.inv(A), rtol=1e-6, atol=1e-12 * np.abs(P0).max())
     r_after = r - H @ x.reshape(-1)
     assert chi2 == pytest.approx(float(r_after @ r_after), rel=1e-9)

@@ -7,7 +7,8 @@ t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,iterations,converged,moment,
 
 A layout with several magnets ([[magnet]] tables) is fitted jointly and written in long format (one
 row per frame and magnet, `magnet` column; see magloc.samples). With --mode track, --motion cv runs the
-constant-velocity filter (process noise --accel-noise, --angular-noise) and reports filtered poses.
+constant-velocity filter and reports filtered poses: its process noise (--accel-noise, --angular-noise)
+is estimated from the recording when neither is given; --smooth smooths the whole recording.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from magloc.localize.solving import solve
 from magloc.localize.tracking.motion import MOTIONS, MotionModel
 from magloc.localize.tracking.multi import track
 from magloc.localize.tracking.tracker import Tracker
+from magloc.localize.tracking.tuning import estimate_motion_model
 from magloc.samples import add_rows_argument, iter_samples, read_samples, row_mask, write_poses
 
 _PROGRESS_MIN_FRAMES = 2000
@@ -77,6 +79,12 @@ def add_arguments(parser) -> None:
         help="--mode track: rows of samples read and solved at a time, poses written as they come "
         "(bounds memory; the poses do not depend on it) (default: %(default)s)",
     )
+    parser.add_argument(
+        "--smooth",
+        action="store_true",
+        help="with --motion cv: smooth the whole recording (Rauch-Tung-Striebel): each pose from the frames "
+        "before and after it",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     add_rows_argument(parser)
     add_frame_arguments(parser)
@@ -110,20 +118,25 @@ def add_motion_arguments(parser) -> None:
     parser.add_argument(
         "--accel-noise",
         type=float,
-        default=MotionModel.accel,
-        help="cv process noise: white-acceleration spectral density, m/s²/√Hz (default: %(default)s)",
+        default=None,
+        help="cv process noise: white-acceleration spectral density, m/s²/√Hz (default: `solve` estimates it from "
+        f"the recording, `run` and `replay` take {MotionModel.accel})",
     )
     parser.add_argument(
         "--angular-noise",
         type=float,
-        default=math.degrees(MotionModel.angular),
-        help="cv process noise of the axis: angular-acceleration spectral density, deg/s²/√Hz (default: %(default).0f)",
+        default=None,
+        help="cv process noise of the axis: angular-acceleration spectral density, deg/s²/√Hz (default: estimated "
+        f"by `solve`, {math.degrees(MotionModel.angular):.0f} for `run` and `replay`)",
     )
 
 
 def motion_model(args) -> MotionModel:
-    """The --accel-noise / --angular-noise options as a MotionModel (SI)."""
-    return MotionModel(accel=args.accel_noise, angular=math.radians(args.angular_noise))
+    """The --accel-noise / --angular-noise options as a MotionModel (SI); an option not given keeps the
+    model's default."""
+    accel = MotionModel.accel if args.accel_noise is None else args.accel_noise
+    angular = MotionModel.angular if args.angular_noise is None else math.radians(args.angular_noise)
+    return MotionModel(accel=accel, angular=angular)
 
 
 def background_on(args, cal) -> bool:
@@ -145,6 +158,11 @@ def run(args) -> int:
     layout = load_solvable_layout(args.layout)
     cal = load_calibration(args.calibration, layout) if args.calibration else None
     bg = load_background(args.background, layout) if args.background else None
+    if args.smooth and (args.motion != "cv" or args.mode != "track"):
+        raise InputError(
+            "Input --smooth needs --mode track --motion cv; instead received "
+            f"--mode {args.mode} --motion {args.motion}."
+        )
     if args.mode == "track" and args.motion == "none" and layout.magnet_labels == ("0",):
         return _run_stream(args, layout, cal, bg)
     samples = read_samples(args.samples, layout, nan_policy=args.nan)
@@ -229,6 +247,13 @@ def _run_joint(args, layout, samples, field, cold, progress, fit_bg) -> int:
         stats = None
     else:
         dt = float(np.median(np.diff(samples.t))) if len(samples.t) > 1 else 0.02
+        dt = dt if dt > 0 else 0.02
+        model = motion_model(args)
+        if args.motion == "cv" and args.accel_noise is None and args.angular_noise is None:
+            # the recording's own process noise (maximum likelihood of the filter's innovations)
+            model = estimate_motion_model(
+                layout, field, samples.t, valid=samples.valid, dt=dt, cold_start=cold, log=_log, **kw
+            )
         sol, stats = track(
             layout,
             field,
@@ -236,15 +261,20 @@ def _run_joint(args, layout, samples, field, cold, progress, fit_bg) -> int:
             valid=samples.valid,
             progress=progress,
             motion=args.motion,
-            model=motion_model(args),
-            dt=dt if dt > 0 else 0.02,
+            model=model,
+            dt=dt,
             cold_start=cold,
+            smooth=args.smooth,
             **kw,
         )
     write_poses(args.out, samples.t, sol)
     F = len(sol)
     report(F, sol, stats)
     return 0
+
+
+def _log(message: str) -> None:
+    print(f"magloc solve: {message}", file=sys.stderr, flush=True)
 
 
 def report(F, sol, stats) -> None:

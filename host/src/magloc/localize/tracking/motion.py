@@ -45,10 +45,20 @@ from magloc.localize.fit.lm_frame import frame_basis, weighted_dipoles
 from magloc.localize.fit.superposition import predict_joint_and_jacobian
 from magloc.localize.fit.unknowns import Unknowns
 
-__all__ = ["MOTIONS", "MotionModel", "CVFilter", "posterior_bound"]
+__all__ = [
+    "MOTIONS",
+    "STATE_SIZE",
+    "CVFilter",
+    "MotionModel",
+    "Step",
+    "move_axes",
+    "pose_index",
+    "posterior_bound",
+    "transport",
+]
 
 MOTIONS = ("none", "cv")
-_NS = 10  # error-state size per magnet: p 3, v 3, θ 2, ω 2
+STATE_SIZE = 10  # error-state size per magnet: p 3, v 3, θ 2, ω 2
 _POSE = np.array([0, 1, 2, 6, 7])  # pose entries (x, y, z, t1, t2) within a magnet's state
 
 
@@ -75,10 +85,10 @@ class MotionModel:
 
     def transition(self, dt: float, K: int = 1):
         """``(F, Q)``, each (10K, 10K), for a step of ``dt`` s."""
-        f = np.eye(_NS)
+        f = np.eye(STATE_SIZE)
         f[0:3, 3:6] = dt * np.eye(3)
         f[6:8, 8:10] = dt * np.eye(2)
-        q = np.zeros((_NS, _NS))
+        q = np.zeros((STATE_SIZE, STATE_SIZE))
         for sl_p, sl_v, n, dens in (
             (slice(0, 3), slice(3, 6), 3, self.accel**2),
             (slice(6, 8), slice(8, 10), 2, self.angular**2),
@@ -90,8 +100,9 @@ class MotionModel:
         return np.kron(np.eye(K), f), np.kron(np.eye(K), q)
 
 
-def _pose_index(K: int) -> np.ndarray:
-    return (np.arange(K)[:, None] * _NS + _POSE).reshape(-1)
+def pose_index(K: int) -> np.ndarray:
+    """(5K,): the pose entries (x, y, z, t1, t2 of each magnet) within the 10K error state."""
+    return (np.arange(K)[:, None] * STATE_SIZE + _POSE).reshape(-1)
 
 
 class CVFilter:
@@ -142,7 +153,7 @@ class CVFilter:
         self.last_iterations = 0
         self.K = layout.n_magnets
         self._w = (1.0 / layout.noise).reshape(-1, 3)  # noise (S, 3): per sensor axis
-        self._pi = _pose_index(self.K)
+        self._pi = pose_index(self.K)
         self._unk = Unknowns()
         self._fast = all(m.model == "dipole" for m in layout.magnets)  # the tracker's single-frame model
         self._km = [DIPOLE_K * m.moment for m in layout.magnets]
@@ -157,6 +168,12 @@ class CVFilter:
             np.zeros((5 * self.K, nb)),
         )
         self.initialized = False
+        #: With ``record``: a list of segments, each a list of :class:`Step` (one per started or updated
+        #: frame) for the smoother (:mod:`magloc.localize.tracking.smoother`); None: nothing kept.
+        self.segments: list | None = None
+        #: The last update's innovation negative log-likelihood (its Gaussian's, up to a constant).
+        self.last_nll = 0.0
+        self._pred = None
 
     def start(self, position, axis, pose_cov, *, sigma_v: float = 0.5, sigma_w: float = 10.0) -> None:
         """Start from a fitted pose: ``position``/``axis`` (K, 3), ``pose_cov`` (5K, 5K) in the fit's order;
@@ -166,13 +183,16 @@ class CVFilter:
         self.u = np.array(axis, float).reshape(K, 3)
         self.v = np.zeros((K, 3))
         self.w = np.zeros((K, 3))  # axis rate as a tangent vector, rad/s
-        P = np.zeros((_NS * K, _NS * K))
+        P = np.zeros((STATE_SIZE * K, STATE_SIZE * K))
         P[np.ix_(self._pi, self._pi)] = pose_cov
         for k in range(K):
-            P[k * _NS + 3 : k * _NS + 6, k * _NS + 3 : k * _NS + 6] = np.eye(3) * sigma_v**2
-            P[k * _NS + 8 : k * _NS + 10, k * _NS + 8 : k * _NS + 10] = np.eye(2) * sigma_w**2
+            o = k * STATE_SIZE
+            P[o + 3 : o + 6, o + 3 : o + 6] = np.eye(3) * sigma_v**2
+            P[o + 8 : o + 10, o + 8 : o + 10] = np.eye(2) * sigma_w**2
         self.P = P
         self.initialized = True
+        if self.segments is not None:
+            self.segments.append([self._step(None)])
 
     def predict(self, dt: float) -> None:
         """Propagate by ``dt`` s: position by velocity, axis along its great circle, covariance by F, Q."""
@@ -200,10 +220,12 @@ class CVFilter:
             # express the axis blocks in the new tangent basis (projection of the old basis onto the new)
             n1, n2 = frame_basis(self.u[k])
             R = np.array([[n1 @ e1, n1 @ e2], [n2 @ e1, n2 @ e2]])
-            o = k * _NS
+            o = k * STATE_SIZE
             M[o + 6 : o + 8, :] = R @ M[o + 6 : o + 8, :]
             M[o + 8 : o + 10, :] = R @ M[o + 8 : o + 10, :]
         self.P = M @ self.P @ M.T + Q
+        if self.segments is not None:  # the prediction and its Jacobian, for the smoother
+            self._pred = (self._state(), self.P.copy(), M)
 
     def update(self, field, valid=None):
         """MAP update with one frame ``field`` (S, 3) T. Returns ``(chi2_meas, n_valid)``: the weighted
@@ -234,6 +256,11 @@ class CVFilter:
                 r, H = bgp.out(r), bgp.out(H)
             lin = delta
             A = self._eye + Ppp @ (H.T @ H)
+            if it == 0:
+                # the innovation's -log-likelihood: log det S + rᵀS⁻¹r, S = I + H P Hᵀ (whitened), by the
+                # determinant lemma and Woodbury in the 5K-dimensional pose space
+                g = H.T @ r
+                self.last_nll = float(np.linalg.slogdet(A)[1] + r @ r - g @ np.linalg.solve(A, Ppp @ g))
             delta = np.linalg.solve(A, Ppp @ (H.T @ (r + H @ lin)))
             step = (delta - lin).reshape(K, 5)
             if it + 1 == self.iterations:
@@ -245,21 +272,37 @@ class CVFilter:
                 break
             dd = delta.reshape(K, 5)
             p = p0 + dd[:, :3]
-            u = _move(u0, dd[:, 3:], bases)
+            u = move_axes(u0, dd[:, 3:], bases)
         self.last_iterations = it + 1
         C = np.linalg.solve(A, Ppp)  # posterior pose covariance (I + P_pp HᵀH)⁻¹ P_pp
         L = np.linalg.solve(Ppp, Pxp.T).T  # (10K, 5K): the prior's regression of the state on the pose
-        x = (L @ delta).reshape(K, _NS)
+        x = (L @ delta).reshape(K, STATE_SIZE)
         P = P - L @ (Ppp - C) @ L.T
         self.P = 0.5 * (P + P.T)
         self.p = p0 + x[:, 0:3]
         self.v = self.v + x[:, 3:6]
-        self.u = _move(u0, x[:, 6:8], bases)
-        self.w = self.w + np.array([x[k, 8] * bases[k][0] + x[k, 9] * bases[k][1] for k in range(K)])
+        self.u = move_axes(u0, x[:, 6:8], bases)
+        rate = self.w + np.array([x[k, 8] * bases[k][0] + x[k, 9] * bases[k][1] for k in range(K)])
+        # carried to the moved axis by parallel transport: a projection onto its tangent plane would shrink
+        # the rate by the square of each step, and on noisy frames that adds up to a rate biased low
+        self.w = transport(rate, u0, self.u)
         r_lin = r - H @ (delta - lin)  # the residual at the updated pose, to second order
         if bgp is not None:
             self.background, self.background_cov, self.cross_cov = bgp.estimate(r0 - H0 @ (delta - lin), H0, C)
+        if self.segments is not None and self.segments and self._pred is not None:
+            self.segments[-1].append(self._step(self._pred))
+        self._pred = None
         return float(r_lin @ r_lin), int(np.count_nonzero(w))
+
+    def _state(self):
+        return (self.p.copy(), self.v.copy(), self.u.copy(), self.w.copy())
+
+    def _step(self, pred) -> Step:
+        """The filtered state now, with the prediction it was updated from (None: a start)."""
+        bg = None
+        if self._E is not None:
+            bg = (self.background.copy(), self.background_cov.copy(), self.cross_cov.copy())
+        return Step(self._state(), self.P.copy(), pred, bg)
 
     def _model(self, p, u, w):
         """Weighted summed prediction (3S,) and Jacobian (3S, 5K) at poses ``p``, ``u`` (K, 3); the
@@ -276,6 +319,20 @@ class CVFilter:
     def pose_covariance(self) -> np.ndarray:
         """(5K, 5K) covariance of the pose entries (the fit's parameter order)."""
         return self.P[np.ix_(self._pi, self._pi)]
+
+
+@dataclass(frozen=True, eq=False)
+class Step:
+    """One frame of a recorded filter run: the filtered ``state`` (p, v, u, w: each (K, 3)) and its
+    covariance ``P`` (10K, 10K) in the error-state order, the prediction it came from ``pred``
+    ((state, P⁻, M): the predicted state, its covariance and the transition's Jacobian; None where the
+    filter started), and the frame's ``background`` (b, its covariance, its covariance with the pose)
+    when one was profiled out."""
+
+    state: tuple
+    P: np.ndarray
+    pred: tuple | None
+    background: tuple | None = None
 
 
 def background_design(layout, unknowns: Unknowns):
@@ -310,7 +367,25 @@ class _Profile:
         return self.pinv @ r, self.pinv @ self.pinv.T + G @ C @ G.T, cross.T
 
 
-def _move(u0, t, bases):
+def transport(w, u_from, u_to):
+    """Tangent vectors ``w`` (K, 3) at ``u_from`` carried to ``u_to`` (K, 3) by the rotation that takes one
+    axis to the other (parallel transport along the great circle): length kept, tangent at ``u_to``."""
+    out = np.empty_like(w)
+    for k in range(len(w)):
+        a, b = u_from[k], u_to[k]
+        n = np.cross(a, b)
+        s_, c = float(np.sqrt(n @ n)), float(a @ b)
+        if s_ < 1e-15:
+            out[k] = w[k] - (w[k] @ b) * b
+            continue
+        n = n / s_
+        v = w[k]
+        # Rodrigues: v cos + (n × v) sin + n (n·v)(1 − cos)
+        out[k] = v * c + np.cross(n, v) * s_ + n * (n @ v) * (1 - c)
+    return out
+
+
+def move_axes(u0, t, bases):
     """Axes ``u0`` (K, 3) moved by tangent steps ``t`` (K, 2) in ``bases`` (K of (e1, e2)) along great circles."""
     out = np.empty_like(u0)
     for k in range(len(u0)):
@@ -370,7 +445,7 @@ def posterior_bound(
         H = _Profile(E * w[:, None]).out(H.transpose(1, 0, 2).reshape(w.size, -1)).reshape(w.size, T, -1)
         H = H.transpose(1, 0, 2)
     info = normal_matrix(H)
-    pi = _pose_index(K)
+    pi = pose_index(K)
     F, Q = model.transition(dt, K)
     if prior_cov is None:
         prior_cov = np.kron(np.eye(K), np.diag([1.0] * 3 + [1.0] * 3 + [1.0] * 2 + [100.0] * 2))
@@ -383,7 +458,7 @@ def posterior_bound(
         J = J.copy()
         J[np.ix_(pi, pi)] += info[t]
         C = np.linalg.inv(J)
-        d = np.diag(C).reshape(K, _NS)
+        d = np.diag(C).reshape(K, STATE_SIZE)
         pos_rms[t] = np.sqrt(d[:, :3].sum(axis=1))
         ang_rms[t] = np.sqrt(d[:, 6:8].sum(axis=1))
     return pos_rms, ang_rms

@@ -35,7 +35,8 @@ from magloc.localize.fit.joint import (
     joint_lm,
 )
 from magloc.localize.fit.unknowns import Unknowns
-from magloc.localize.tracking.motion import MOTIONS, CVFilter, MotionModel
+from magloc.localize.tracking.motion import MOTIONS, CVFilter, MotionModel, pose_index
+from magloc.localize.tracking.smoother import smooth_segment
 from magloc.localize.tracking.tracker import warm_options, warm_or_cold
 
 __all__ = ["MultiTracker", "TrackStats", "track"]
@@ -92,6 +93,7 @@ class MultiTracker:
         group_background: bool = False,
         lost_factor: float = 3.0,
         cold_start: ColdStart | None = None,
+        record: bool = False,
         **lm,
     ):
         if motion not in MOTIONS:
@@ -111,6 +113,10 @@ class MultiTracker:
         if motion == "cv":
             bg = {"fit_background": fit_background, "group_background": group_background}
             self.filter = CVFilter(layout, model or MotionModel(), **bg)
+            if record:  # keep the filter's states for the smoother (magloc.localize.tracking.smoother)
+                self.filter.segments = []
+        #: With ``record``: the frame index of each recorded filter step, segment by segment.
+        self.segment_frames: list[list[int]] = []
         self.dt = float(dt)
         self.lost_factor = float(lost_factor)
         self.lm = lm
@@ -172,9 +178,13 @@ class MultiTracker:
             if self._gate(chi2, dof):
                 out = self._filtered(chi2, dof)
                 self._remember(out)
+                if filt.segments is not None:
+                    self.segment_frames[-1].append(self.stats.frames - 1)
                 return out
             self.stats.filter_restarts += 1
             filt.initialized = False
+            if filt.segments is not None:  # the update just recorded is not this frame's pose
+                filt.segments[-1].pop()
         predicted = None if self._prev is None else self._prev.position[0]
         sol = accept_joint(
             self._assign(self._fit(fr, vf, predicted), predicted), self.layout, fr, vf, visible=self._visible
@@ -190,6 +200,8 @@ class MultiTracker:
             if filt is not None:
                 n = 5 * self.layout.n_magnets  # the pose block (the fit's background comes after)
                 filt.start(sol.position[0], sol.axis[0], sol.covariance[0, :n, :n])
+                if filt.segments is not None:
+                    self.segment_frames.append([self.stats.frames - 1])
         else:
             self.reset()
             self._typical = typical  # the track is lost, not the data's misfit scale the gate measures
@@ -225,9 +237,18 @@ class MultiTracker:
         )
 
 
-def track(layout, field, *, t=None, valid=None, progress=None, **kw) -> tuple[JointSolution, TrackStats]:
-    """Track every frame of ``field`` (F, S, 3) T with a :class:`MultiTracker` (keywords); ``t`` (F,) s."""
-    tr = MultiTracker(layout, **kw)
+def track(
+    layout, field, *, t=None, valid=None, progress=None, smooth: bool = False, **kw
+) -> tuple[JointSolution, TrackStats]:
+    """Track every frame of ``field`` (F, S, 3) T with a :class:`MultiTracker` (keywords); ``t`` (F,) s.
+
+    ``smooth`` (with ``motion='cv'``): afterwards, each stretch of filtered frames between two filter
+    starts is smoothed backwards (:func:`magloc.localize.tracking.smoother.smooth_segment`): the poses
+    and covariances become the smoother's, which use the frames after each one too.
+    """
+    if smooth and kw.get("motion", "none") != "cv":
+        raise InputError("Input smooth needs the motion filter (motion 'cv'); instead received motion 'none'.")
+    tr = MultiTracker(layout, record=smooth, **kw)
     F = field.shape[0]
     out = []
     for f in range(F):
@@ -238,4 +259,21 @@ def track(layout, field, *, t=None, valid=None, progress=None, **kw) -> tuple[Jo
         progress(F, F)
     if not out:
         raise InputError("Input field must have at least one frame; instead received none.")
-    return JointSolution.concatenate(out), tr.stats
+    sol = JointSolution.concatenate(out)
+    if smooth:
+        sol = _smoothed(tr, sol)
+    return sol, tr.stats
+
+
+def _smoothed(tr: MultiTracker, sol: JointSolution) -> JointSolution:
+    """``sol`` with the filtered frames' poses and pose covariances replaced by the smoother's."""
+    position, axis, cov = sol.position.copy(), sol.axis.copy(), sol.covariance.copy()
+    pi = pose_index(tr.layout.n_magnets)
+    for steps, frames in zip(tr.filter.segments, tr.segment_frames, strict=True):
+        if len(steps) < 2:
+            continue
+        p, u, P = smooth_segment(steps)
+        idx = np.asarray(frames)
+        position[idx], axis[idx] = p, u
+        cov[idx, : pi.size, : pi.size] = P[:, pi][:, :, pi]
+    return replace(sol, position=position, axis=axis, covariance=cov)
