@@ -48,12 +48,12 @@ HALLCONF = const(0x0C)  # the only supported HALLCONF (0x0 sensitivity is disput
 _T_STBY_MAX = const(600)
 _T_ACTIVE = const(8)
 
-# Gain factors x1000 for GAIN_SEL 0..7, and the base sensitivity in pT/LSB at gain 1x, RES 0,
-# HALLCONF 0xC. One formula for all table entries: sens = base * gain * 2**RES
+# Gain factors x1000 for GAIN_SEL 0..7, and the base sensitivity in nT/LSB at gain 1x, RES 0,
+# HALLCONF 0xC (0.150 / 0.242 µT). One formula for all table entries: sens = base * gain * 2**RES
 # (the datasheet table's 4.840 at GAIN 1 / RES 3 is taken to be a typo for 4.808).
 GAIN_MILLI = (5000, 4000, 3000, 2500, 2000, 1667, 1333, 1000)
-BASE_PT_XY = const(150)
-BASE_PT_Z = const(242)
+BASE_NT_XY = const(150)
+BASE_NT_Z = const(242)
 
 # Decoded-count rails per RES for the SATURATED flag (SPEC §3.2.1), from the datasheet's output range
 # (Rev003 Table 18): RES 0/1 span int16; RES 2 is unsigned around 0x8000 with a usable range of
@@ -64,7 +64,7 @@ RAIL_HI = (32767, 32767, 22000, 11000)
 
 def lsb_pt(gain_sel, res, z):
     """Sensitivity in pT per LSB: an exact integer (base nT x gain factor in thousandths)."""
-    return (BASE_PT_Z if z else BASE_PT_XY) * GAIN_MILLI[gain_sel] << res
+    return (BASE_NT_Z if z else BASE_NT_XY) * GAIN_MILLI[gain_sel] << res
 
 
 def osr_df_allowed(osr, dig_filt):
@@ -110,12 +110,21 @@ class MLX90393:
         self.saturated = False
         self.regs = (0, 0, 0)  # reg 0-2 as read back by configure()
 
-    def _xfer(self, memaddr, buf, addrsize):
+    def _xfer(self, memaddr, buf, addrsize, out=None):
+        """One command with bounded retries; the status byte (buf[0]) is returned and kept in ``status``.
+
+        The command goes out as ``memaddr`` (``addrsize`` bits) with a repeated start before the read, or, when
+        ``out`` is given (WR: four bytes), as ``writeto(out, stop=False)`` then ``readfrom_into(buf)``."""
         # Bounded retry: an unbounded `while True` on a dead chip would stall the whole scan.
         n = self.retries
+        i2c = self.i2c
         while True:
             try:
-                self.i2c.readfrom_mem_into(self.addr, memaddr, buf, addrsize=addrsize)
+                if out is None:
+                    i2c.readfrom_mem_into(self.addr, memaddr, buf, addrsize=addrsize)
+                else:
+                    i2c.writeto(self.addr, out, False)
+                    i2c.readfrom_into(self.addr, buf)
                 self.status = buf[0]
                 return buf[0]
             except OSError:
@@ -209,17 +218,7 @@ class MLX90393:
         b[1] = (value >> 8) & 0xFF
         b[2] = value & 0xFF
         b[3] = (reg & 0x3F) << 2
-        n = self.retries
-        while True:
-            try:
-                self.i2c.writeto(self.addr, b, False)
-                self.i2c.readfrom_into(self.addr, self._b1)
-                break
-            except OSError:
-                if n <= 0:
-                    raise
-                n -= 1
-        st = self.status = self._b1[0]
+        st = self._xfer(0, self._b1, 8, b)
         if st & ST_ERROR:
             raise MLXError(5, "WR error, addr 0x%02x reg %d" % (self.addr, reg))
         return st
