@@ -9,6 +9,8 @@ bytearray, the context (``Context``), at fixed offsets from its header:
                     RES_Z << 4), 0, 0
     plan_sm, plan_rm: 4 bytes per op (m = 3 n ops at most: each sensor, and a mux deselect + select before it)
     res: one per op     rx: 8 per sensor     healthy, meas, special, attn: one per sensor
+    wrap: 8 per sensor: the last decoded X Y Z (int16 LE), then the wrap state (bit 7: they are set; bits 0-2:
+          X Y Z wrapped past +32767; bits 3-5: past -32768), one spare byte
 
 A plan op is ``addr, out, nrd, si``: the 7-bit address; the command byte (SM 0x3E, RM 0x4E) or, for a mux
 op, the TCA9548A control byte; the bytes read after a repeated START (1: status, 7: status + X Y Z; 0: a
@@ -23,6 +25,13 @@ set and the last mux op before it succeeded (else SKIP: it would reach another c
 always run; a timeout is not retried. Engines: ``BusEngine`` (here,
 any machine.I2C-like bus, every port) and ``rp2i2c.Engine`` (the RP2040's controller from viper; main.py
 picks it on rp2).
+
+RES 0/1 wrap: a chip whose RES 0/1 output wraps beyond the 16-bit range instead of clipping (the datasheet does not
+say which; its ADC spans about 17.4 bits, Rev003 p11: docs/hardware.md §6) reads +40 000 counts as -25 536, a
+valid-looking value. Between two samples a real field moves far less than half the range, so a step from one
+outer half straight into the other (|jump| near 2**16) is a wrap: the axis counts as beyond the range (SATURATED,
+its rail in raw) until the opposite step brings it back (``wrapped``). A sensor whose first sample after a (re)start
+is already wrapped cannot be told from a true reading.
 
 ``sm_check`` / ``rm_process`` then take a whole pass's results for every sensor in the common case and
 mark the others in ``attn`` for the scanner's per-sensor Python (scanner.py): a failed or skipped op, RS
@@ -62,6 +71,12 @@ _F_FILLING = const(0x20)
 HEADER = const(8)
 F_BURST = const(1)
 
+# RES 0/1 wrap detection (``wrapped``): the outer halves of the int16 range, and the band a wrapped axis cannot
+# read (the ADC's +-88 000 counts at RES 0 wrap to at most +-22 464: a reading beyond 24 576 ends the wrap).
+_HALF = const(16384)
+_NOWRAP = const(24576)
+_W_SEEN = const(0x80)
+
 
 class Context:
     """The context bytearray of n sensors (``buf``), its regions as memoryviews for the Python side, and ``tm``:
@@ -72,7 +87,7 @@ class Context:
         m = 3 * n
         self.n = n
         self.m = m
-        size = HEADER + 9 * m + 12 * n
+        size = HEADER + 9 * m + 20 * n
         self.buf = b = bytearray(size)
         b[2] = n
         mv = memoryview(b)
@@ -89,7 +104,12 @@ class Context:
         self.meas = mv[o + n : o + 2 * n]
         self.special = mv[o + 2 * n : o + 3 * n]
         self.attn = mv[o + 3 * n : o + 4 * n]
+        self.wrap_off = o + 4 * n
         self.tm = array("i", bytes(4 * (m + n + 1)))
+
+    def forget(self, si):
+        """Sensor si (re)starts: its last sample is unknown, no axis is wrapped (``wrapped``)."""
+        self.buf[self.wrap_off + 8 * si + 6] = 0
 
     def set_ops(self, n_ops):
         self.buf[0] = n_ops & 0xFF
@@ -233,6 +253,48 @@ def _saturated(v, res):
     return v <= -lim or v >= lim
 
 
+def wrapped(buf, si, x, y, z):
+    """The RES 0/1 wrap state of sensor si after its new decoded sample x, y, z (module docstring): updates the
+    context's wrap region and returns a bit per axis beyond the range, 1 | 2 | 4 wrapped past +32767 (X, Y, Z),
+    8 | 16 | 32 past -32768. RES 2/3 cannot wrap (their 16-bit words hold the ADC's span): their axes are left
+    alone (Scanner.apply forgets every sensor when RES changes). Must match scan_viper.rm_process."""
+    n = buf[2]  # the layout above
+    w = HEADER + 9 * 3 * n + 12 * n + 8 * si
+    resw = buf[5]
+    st = buf[w + 6]
+    seen = st & _W_SEEN
+    a = 0
+    while a < 3:
+        if (resw >> (2 * a)) & 3 > 1:
+            a += 1
+            continue
+        v = x if a == 0 else y if a == 1 else z
+        up = (st >> a) & 1
+        dn = (st >> (a + 3)) & 1
+        if seen:
+            p = buf[w + 2 * a] | (buf[w + 2 * a + 1] << 8)
+            if p & 0x8000:
+                p -= 0x10000
+            if p >= _HALF and v < -_HALF:  # up across +32767, or back from below -32768
+                if dn:
+                    dn = 0
+                else:
+                    up = 1
+            elif p < -_HALF and v >= _HALF:  # down across -32768, or back from above +32767
+                if up:
+                    up = 0
+                else:
+                    dn = 1
+            elif up and v > _NOWRAP or dn and v < -_NOWRAP:
+                up = dn = 0  # a value a wrapped axis cannot read: the jump was the field's own
+        buf[w + 2 * a] = v & 0xFF
+        buf[w + 2 * a + 1] = (v >> 8) & 0xFF
+        st = (st & ~((1 << a) | (8 << a))) | (up << a) | (dn << (a + 3))
+        a += 1
+    buf[w + 6] = st | _W_SEEN
+    return st & 0x3F
+
+
 def _put16(raw, off, v):
     raw[off] = v & 0xFF
     raw[off + 1] = (v >> 8) & 0xFF
@@ -284,12 +346,13 @@ def rm_process(buf, status, raw, flt):
                 y = _decode((buf[b + 3] << 8) | buf[b + 4], r1)
                 z = _decode((buf[b + 5] << 8) | buf[b + 6], r2)
                 off = 6 * si
-                if _saturated(x, r0) or _saturated(y, r1) or _saturated(z, r2):
+                wr = wrapped(buf, si, x, y, z)
+                if wr or _saturated(x, r0) or _saturated(y, r1) or _saturated(z, r2):
                     status[si] = _F_SATURATED
                     flt.reset(si)
-                    _put16(raw, off, x)
-                    _put16(raw, off + 2, y)
-                    _put16(raw, off + 4, z)
+                    _put16(raw, off, 32767 if wr & 1 else -32768 if wr & 8 else x)
+                    _put16(raw, off + 2, 32767 if wr & 2 else -32768 if wr & 16 else y)
+                    _put16(raw, off + 4, 32767 if wr & 4 else -32768 if wr & 32 else z)
                 else:
                     status[si] = _F_FILLING if flt.push(si, x, y, z) else 0
                     _put16(raw, off, flt.x)

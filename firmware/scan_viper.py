@@ -75,6 +75,7 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     gate = hl if burst else hl + n
     special = hl + 2 * n
     attn = hl + 3 * n
+    wrr = hl + 4 * n  # the wrap region (passes.wrapped)
     resw = int(buf[5])
     n_ops = int(buf[0]) | (int(buf[1]) << 8)
     n_attn = 0
@@ -102,6 +103,8 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                 sat = 0
                 a = 0
                 o = 6 * si
+                wb = wrr + 8 * si
+                ws = int(buf[wb + 6])
                 while a < 3:
                     rs = (resw >> (2 * a)) & 3
                     word = int((buf[b + 1 + 2 * a] << 8) | buf[b + 2 + 2 * a])
@@ -109,6 +112,35 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                     if rs <= 1:
                         v = word - 65536 if word >= 32768 else word
                         if v <= -32768 or v >= 32767:
+                            sat = 1
+                        # passes.wrapped, inlined: a step between the outer halves is a wrap
+                        up = (ws >> a) & 1
+                        dn = (ws >> (a + 3)) & 1
+                        if ws & 0x80:
+                            pv = int((buf[wb + 2 * a + 1] << 8) | buf[wb + 2 * a])
+                            if pv & 0x8000:
+                                pv -= 0x10000
+                            if pv >= 16384 and v < -16384:
+                                if dn:
+                                    dn = 0
+                                else:
+                                    up = 1
+                            elif pv < -16384 and v >= 16384:
+                                if up:
+                                    up = 0
+                                else:
+                                    dn = 1
+                            elif (up and v > 24576) or (dn and v < -24576):
+                                up = 0
+                                dn = 0
+                        buf[wb + 2 * a] = v & 0xFF
+                        buf[wb + 2 * a + 1] = (v >> 8) & 0xFF
+                        ws = (ws & (0xFF ^ ((1 << a) | (8 << a)))) | (up << a) | (dn << (a + 3))
+                        if up:
+                            v = 32767
+                            sat = 1
+                        elif dn:
+                            v = -32768
                             sat = 1
                     elif rs == 2:
                         v = word - 32768
@@ -124,6 +156,7 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                     raw[o + 2 * a] = v & 0xFF
                     raw[o + 2 * a + 1] = (v >> 8) & 0xFF
                     a += 1
+                buf[wb + 6] = ws | 0x80
                 if sat:
                     status[si] = 0x04
                     # MovingAverage.reset: the filter restarts after a saturated sample

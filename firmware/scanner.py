@@ -215,6 +215,8 @@ class Scanner:
         # command byte, 9 clocks each plus start. Used in the SM -> RM wait.
         self.rm_lead = 19 * 1000000 // cfg["i2c"]["freq"]
         self.filter = MovingAverage(self.n, cfg["filter"])
+        for i in range(self.n):
+            self.ctx.forget(i)  # RES may have changed: no wrap state carries over
         self.t_last = None  # burst mode: start of the previous RM pass
         self.plan_dirty = True
 
@@ -273,6 +275,7 @@ class Scanner:
         self.plan_dirty = True
         s.retry_in = self.retry_every
         self.filter.reset(s.i)
+        self.ctx.forget(s.i)
         if was_ok:
             self.emit(wire.EV_SENSOR_LOST, s.id, "sensor %d 0x%02x: %s" % (s.id, s.addr, why))
 
@@ -349,6 +352,7 @@ class Scanner:
             if s.state != _OK:
                 continue
             self.filter.reset(i)
+            self.ctx.forget(i)
             try:
                 if not self._select(s):
                     raise OSError(5, "mux")
@@ -438,6 +442,7 @@ class Scanner:
         s.errs = 0
         s.fresh = True
         self.filter.reset(i)
+        self.ctx.forget(i)
         if was_lost:
             self.emit(wire.EV_SENSOR_RECOVERED, s.id, "sensor %d back" % s.id)
         return True
@@ -736,13 +741,14 @@ class Scanner:
                 st |= wire.ST_STALE if burst else wire.ST_CHIP_ERROR | wire.ST_STALE
             elif (r & 3) != 2:
                 st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
-            elif drv.saturated:
-                # Unusable: report the raw sample, restart the filter after it.
+            elif passes.wrapped(self.buf, i, drv.x, drv.y, drv.z) or drv.saturated:
+                # Unusable: report the raw sample (a wrapped axis at its rail), restart the filter after it.
+                wr = self.buf[self.ctx.wrap_off + 8 * i + 6]
                 st |= wire.ST_SATURATED
                 flt.reset(i)
-                _put16(raw, off, drv.x)
-                _put16(raw, off + 2, drv.y)
-                _put16(raw, off + 4, drv.z)
+                _put16(raw, off, 32767 if wr & 1 else -32768 if wr & 8 else drv.x)
+                _put16(raw, off + 2, 32767 if wr & 2 else -32768 if wr & 16 else drv.y)
+                _put16(raw, off + 4, 32767 if wr & 4 else -32768 if wr & 32 else drv.z)
             else:
                 if flt.push(i, drv.x, drv.y, drv.z):
                     st |= wire.ST_FILLING
