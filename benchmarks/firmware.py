@@ -49,7 +49,7 @@ MP = find_tool("micropython")
 MPYC = find_tool("mpy-cross")
 CYCLES = 1000
 PICO_HEAP = 160 * 1024
-MODULES = "compat,crc,wire,mlx90393,tca9548a,config,scanner,port,app,mp_import_heap"
+MODULES = "compat,crc,wire,mlx90393,tca9548a,config,passes,scanner,port,app,mp_import_heap"
 
 
 def build(d, march):

@@ -10,6 +10,8 @@ and on the virtual board (host/src/magloc/vboard/mp/vboard_main.py):
 - ``wdt_factory(timeout_ms)``: machine.WDT-like with feed(), or None
 - ``engine_factory(cfg, bus)``: the engine that runs the scan passes (passes.py), or None for a
   passes.BusEngine on the bus (main.py gives the RP2040's rp2i2c.Engine)
+- ``busctl_factory(cfg)``: the bus lines' control for clearing a stuck bus (busclear.PinBusCtl on a board),
+  or None: a stuck bus is then only noticed, not cleared
 """
 
 import config as configmod
@@ -35,6 +37,7 @@ class App:
         wdt_factory=None,
         watchdog_reset=False,
         engine_factory=None,
+        busctl_factory=None,
     ):
         self.port = port
         self.clock = clock
@@ -46,6 +49,7 @@ class App:
         self.wdt = None
         self.watchdog_reset = watchdog_reset
         self.engine_factory = engine_factory
+        self.busctl_factory = busctl_factory
         # port.events() where the port has it: one poll a cycle for both directions (port.py)
         self._events = getattr(port, "events", None)
         self.rx_wait = True  # input may be waiting: poll it at the next step
@@ -149,6 +153,9 @@ class App:
         engine = self.engine_factory(cfg, bus) if self.engine_factory else None
         self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event, engine)
         self.scanner.prof = self.prof
+        if self.busctl_factory is not None:
+            f = self.busctl_factory
+            self.scanner.busctl_factory = lambda: f(cfg)  # called at the first fault (busclear.py)
         self.frame = wire.DataFrame(self.scanner.n)
         self.scanner.scan()
         self.scanner.init_all()

@@ -22,6 +22,7 @@ _DEFAULTS = {
     "tconv_margin_us": 0,
     "reset_wait_us": 2000,
     "remeasure_every": 1000,
+    "mux_reset_pin": None,
 }
 
 
@@ -155,6 +156,8 @@ def validate(d):
     _int(c, "tconv_margin_us", 0, 100000)
     _int(c, "reset_wait_us", 0, 100000)
     _int(c, "remeasure_every", 0, 1000000)
+    if c["mux_reset_pin"] is not None:
+        _int(c, "mux_reset_pin", 0, 63)  # the GPIO wired to every TCA9548A's RESET (busclear.py)
     b = c["board"]
     if b is not None and (not isinstance(b, str) or len(b) > 32):
         _bad("board", b)

@@ -52,6 +52,12 @@ def main():
                 return rp2i2c.Engine(cfg["i2c"]["id"])
         except (ImportError, SyntaxError, ValueError):
             pass  # no native code: passes.BusEngine over machine.I2C (slower, same results)
+
+    def busctl_factory(cfg):
+        import busclear
+
+        return busclear.PinBusCtl(cfg, make_bus, machine, time)
+
     board_id = ubinascii.hexlify(machine.unique_id()).decode()
     a = app.App(
         port.CDCPort(),
@@ -63,6 +69,7 @@ def main():
         lambda ms: machine.WDT(timeout=ms),
         wdt_reset,
         engine_factory,
+        busctl_factory,
     )
     a.run()
 

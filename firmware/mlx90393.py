@@ -21,6 +21,7 @@ _CMD_RR = const(0x50)
 _CMD_WR = const(0x60)
 _CMD_EX = const(0x80)
 _CMD_RT = const(0xF0)
+_ETIMEDOUT = const(110)  # machine.I2C's transfer timeout (rp2, esp32)
 _ZYX = const(0x0E)  # X, Y and Z, no temperature
 SM_XYZ = const(0x3E)  # _CMD_SM | _ZYX: the scan passes send it themselves (passes.py)
 RM_XYZ = const(0x4E)  # _CMD_RM | _ZYX; its answer is 7 bytes
@@ -127,9 +128,9 @@ class MLX90393:
                     i2c.readfrom_into(self.addr, buf)
                 self.status = buf[0]
                 return buf[0]
-            except OSError:
-                if n <= 0:
-                    raise
+            except OSError as e:
+                if n <= 0 or (e.args and e.args[0] == _ETIMEDOUT):
+                    raise  # (a timeout is not retried: the bus is stuck, each try would wait it again)
                 n -= 1
 
     # --- single-byte commands: the answer is the status byte -------------------------------

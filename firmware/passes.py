@@ -22,9 +22,9 @@ gated by ``meas``, or by ``healthy`` in burst mode): the bytes read go to ``rx[8
 to ``res`` (OK, FAIL: NACK or bus error after the retries, TIMEOUT: the bus did not complete, SKIP: not
 run) and the ticks_us (mod 2**30) at each op's end to ``tm[k]``. A sensor op runs only if its gate byte is
 set and the last mux op before it succeeded (else SKIP: it would reach another channel's chip); mux ops
-always run; a timeout is not retried. Engines: ``BusEngine`` (here,
-any machine.I2C-like bus, every port) and ``rp2i2c.Engine`` (the RP2040's controller from viper; main.py
-picks it on rp2).
+always run; a timeout is not retried and ends the pass (every later op SKIP: each would wait the timeout).
+Engines: ``BusEngine`` (here, any machine.I2C-like bus, every port) and ``rp2i2c.Engine`` (the RP2040's
+controller from viper; main.py picks it on rp2).
 
 RES 0/1 wrap: a chip whose RES 0/1 output wraps beyond the 16-bit range instead of clipping (the datasheet does not
 say which; its ADC spans about 17.4 bits, Rev003 p11: docs/hardware.md §6) reads +40 000 counts as -25 536, a
@@ -194,6 +194,13 @@ class BusEngine:
                 if si == MUX:
                     routed = res[k] == OK
                 tm[k] = clock.ticks_us()
+                if res[k] == TIMEOUT:
+                    # The bus is stuck: every later op would wait the timeout too. The pass ends here.
+                    k += 1
+                    while k < n_ops:
+                        res[k] = SKIP
+                        k += 1
+                    return fails
             k += 1
             j += 4
         return fails

@@ -120,4 +120,9 @@ class Engine:
             tm[k] = int(tmr[0]) & 0x3FFFFFFF
             k += 1
             j += 4
+            if code == 2:
+                # the bus is stuck: the pass ends here (every later op SKIP), as in passes.BusEngine
+                while k < n_ops:
+                    buf[res + k] = 3
+                    k += 1
         return fails

@@ -17,6 +17,16 @@ only every ``retry_every`` cycles; its re-initialisation (EX, RT, then configure
 later) is spread over cycles instead of sleeping. Per-sensor status bits follow
 protocol/SPEC.md §3.2.1 (must match).
 
+A stuck bus (a device holding SDA or SCL low: every transfer waits machine.I2C's timeout, 50 ms by default)
+costs one timeout, not one per transfer: a pass ends at its first timeout, a command is not retried after one,
+and the cycle ends there with every sensor MISSING. Then ``busclear.clear`` reads the lines (``busctl``, given by
+the board: main.py's busclear.PinBusCtl), clocks SCL nine times and sends a STOP if SDA is held (the I2C bus
+clear), pulses the muxes' RESET pin if one is wired and a line is still held (that cuts a holder behind a
+mux channel off; the sensors of that channel are then taken out of the scan), and reports the outcome in one
+BUS_STUCK event. A bus it cannot clear is "down": no bus traffic, every sensor MISSING, a new try every
+``retry_every`` cycles. A failed mux write also has the lines read (at most every ``retry_every`` cycles):
+with SDA held the rp2 controller reports a lost arbitration (EIO) at once instead of a timeout.
+
 The steady state (``cycle()`` with every sensor healthy, or a sensor merely missing between
 probes) allocates nothing: ints stay small, buffers are preallocated, no tuples or slices.
 """
@@ -37,6 +47,7 @@ _RESETTING = const(2)  # answered a probe, RT sent; configure once reset_wait_us
 _NEEDCFG = const(3)  # chip reset itself (RS seen): registers are defaults, reprogram
 
 _ERR_LIMIT = const(3)  # consecutive ERROR cycles before a sensor is reset
+_ETIMEDOUT = const(110)  # machine.I2C gave up on a transfer after its timeout: the bus may be stuck
 
 
 class MovingAverage:
@@ -189,6 +200,13 @@ class Scanner:
         self.route_dirty = True  # the muxes may not be on route_end (something else selected a route)
         self.unhealthy = []  # scan indices not in the plans
         self.feed = None  # the watchdog's feed(), fed in the blocking start-up steps (app.py)
+        self.busctl_factory = None  # makes the board's line control (busclear.PinBusCtl; app.py); None: no clearing
+        self.busctl = None  # made at the first fault
+        self.stuck = False  # a transfer timed out since the last busclear.clear
+        self.stuck_at = None  # the sensor whose transfer timed out, if one did (its route may hold the line)
+        self.down = False  # the bus stayed held after busclear.clear: no traffic until the next try
+        self.down_in = 0  # cycles to the next try while down
+        self.check_in = 0  # cycles before a failed mux write may have the lines read again
         self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
         self.apply(cfg)
 
@@ -239,9 +257,18 @@ class Scanner:
             if self.mux_bad == s.mux:
                 self.mux_bad = 0
             return True
-        except OSError:
-            self._mux_failed(s.mux)
+        except OSError as e:
+            if not self._timed_out(e):
+                self._mux_failed(s.mux)
             return False
+
+    def _timed_out(self, e, s=None):
+        """True (and the bus is suspect: ``stuck``, on sensor s's route if given) when OSError e is a timeout."""
+        if e.args and e.args[0] == _ETIMEDOUT:
+            self.stuck = True
+            self.stuck_at = s
+            return True
+        return False
 
     def _mux_failed(self, mux):
         if self.mux_bad != mux:
@@ -297,9 +324,12 @@ class Scanner:
         b = bytearray(1)
         self.route_dirty = True
         for mux, ch in routes:
+            if not self._settle_bus():
+                break  # a held line nothing clears: no point in waiting a timeout per address
             try:
                 self.muxes.select(mux, ch)
-            except OSError:
+            except OSError as e:
+                self._timed_out(e)
                 continue
             # Each address is probed with a one-byte read, not I2C.scan(): rp2's scan bit-bangs zero-length
             # writes on the pins, which a bus without pull-up modelling (the emulated RP2040) never ACKs, and a
@@ -308,11 +338,17 @@ class Scanner:
             for a in range(_SCAN_LO, _SCAN_HI + 1):
                 try:
                     i2c.readfrom_into(a, b)
-                except OSError:
+                except OSError as e:
+                    if self._timed_out(e):
+                        break  # cleared (or not) before the next route
                     continue
                 if mux == 0 or [0, 0, a] not in found:
                     found.append([mux, ch, a])
-        self.muxes.select(0, 0)
+        if self._settle_bus():
+            try:
+                self.muxes.select(0, 0)
+            except OSError as e:
+                self._timed_out(e)
         want = [[s.mux, s.ch, s.addr] for s in self.sensors]
         missing = [w for w in want if w not in found]
         extra = [f for f in found if f not in want]
@@ -331,20 +367,21 @@ class Scanner:
         for s in self.sensors:
             s.state = _OK
             self.meas[s.i] = 0
-            if not self._select(s):
-                self._lose(s, "mux")
+            if not self._settle_bus() or not self._select(s):
+                self._lose(s, "mux" if not self.down else "bus down")
                 continue
             try:
                 # EX first: RT does not leave burst mode.
                 s.drv.exit_mode()
-            except OSError:
-                self._lose(s, "no answer")
+            except OSError as e:
+                self._lose(s, "bus stuck" if self._timed_out(e, s) else "no answer")
         clock.sleep_us(1000)
         for s in self.sensors:
-            if s.state == _OK and self._select(s):
+            if s.state == _OK and self._settle_bus() and self._select(s):
                 try:
                     s.drv.reset()
-                except OSError:
+                except OSError as e:
+                    self._timed_out(e, s)
                     self._lose(s, "no answer to RT")
         # Power-on reset completes in 1.5 ms at most (datasheet Rev003); reset_wait_us defaults to 2000.
         clock.sleep_us(self.reset_wait_us)
@@ -354,13 +391,15 @@ class Scanner:
             self.filter.reset(i)
             self.ctx.forget(i)
             try:
-                if not self._select(s):
+                if not self._settle_bus() or not self._select(s):
                     raise OSError(5, "mux")
                 self._configure(s)
                 s.fresh = True
                 s.errs = 0
-            except OSError:
+            except OSError as e:
+                self._timed_out(e, s)
                 self._lose(s, "configure failed")
+        self._settle_bus()
         self.t_last = None
         self.measure_all()
 
@@ -393,14 +432,15 @@ class Scanner:
         if not self.burst:
             limit = 4 * self.tconv + 20000
             for s in self.sensors:
-                if s.state != _OK or not self._select(s):
+                if s.state != _OK or not self._settle_bus() or not self._select(s):
                     continue
                 try:
                     if s.drv.start_measurement() & ST_ERROR:
                         continue
                     s.tconv = self._time_one(s, self.clock.ticks_us(), limit)
                     s.drv.read_measurement()  # take the sample, so the first cycle starts from idle
-                except OSError:
+                except OSError as e:
+                    self._timed_out(e, s)
                     s.tconv = -1
                 if s.tconv > self.tconv_meas:
                     self.tconv_meas = s.tconv
@@ -419,7 +459,8 @@ class Scanner:
             try:
                 s.drv.exit_mode()
                 s.drv.reset()
-            except OSError:
+            except OSError as e:
+                self._timed_out(e, s)
                 return False
             s.state = _RESETTING
             s.t_reset = self.clock.ticks_us()
@@ -433,7 +474,8 @@ class Scanner:
         was_lost = s.state == _RESETTING
         try:
             self._configure(s)
-        except OSError:
+        except OSError as e:
+            self._timed_out(e, s)
             s.state = _OK  # so _lose reports it if it was NEEDCFG
             self._lose(s, "re-init failed")
             return False
@@ -522,20 +564,25 @@ class Scanner:
         return False
 
     def _failed(self, plan):
-        """After a pass with a failed op: report a failed mux once per failure run (as _select does) and
-        forget every mux's channel (deselecting each), so the next select writes it again."""
-        res = self.ctx.res
-        for k in range(self.n_ops):
-            if plan[4 * k + 3] == passes.MUX and res[k] != passes.OK and res[k] != passes.SKIP:
-                self._mux_failed(plan[4 * k])  # a mux op's address is its TCA9548A's
-        for m in self.muxes.muxes():
-            m.channel = None
-            try:
-                m.select(-1)
-            except OSError:
-                pass
-        self.muxes.current = None
-        self.route_dirty = True
+        import busclear
+
+        busclear.failed(self, plan)
+
+    # --- a stuck bus (busclear.py) ----------------------------------------------------------
+    # busclear.py is the fault path only: imported when a fault first needs it (the heap of a board that never
+    # sees one does not hold it).
+    def _settle_bus(self):
+        """After a timeout (``stuck``): clear the bus now. False while it is down."""
+        if self.stuck:
+            import busclear
+
+            busclear.clear(self)
+        return not self.down
+
+    def _stuck_cycle(self, t0, status, raw):
+        import busclear
+
+        return busclear.stuck_cycle(self, t0, status, raw)
 
     # --- the cycle ------------------------------------------------------------------------
     def cycle(self, frame):
@@ -549,15 +596,20 @@ class Scanner:
         status = frame.status
         raw = frame.raw
         p = self.prof
+        self.check_in -= 1
+        if self.down:
+            return self._stuck_cycle(t0, status, raw)
         if self.plan_dirty or self.unhealthy:
             self._sm_prep(status, raw)
         t_sm = -1
-        if self.n_ops and not self.burst:
+        if self.n_ops and not self.burst and not self.stuck:
             if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 0):
                 self._failed(self.ctx.plan_sm)
             if sm_check(self.buf, self.tm):
                 self._sm_attn(status, raw)
             t_sm = self.tm[self.t_first]
+        if self.stuck:
+            return self._stuck_cycle(t0, status, raw)
         if p is not None:
             t1 = clock.ticks_us()
             p[P_SM] += clock.ticks_diff(t1, t0)
@@ -565,6 +617,8 @@ class Scanner:
         if p is not None:
             t2 = clock.ticks_us()
             p[P_WAIT] += clock.ticks_diff(t2, t1)
+        if self.stuck:
+            return self._stuck_cycle(t0, status, raw)
         if self.n_ops:
             if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 1):
                 self._failed(self.ctx.plan_rm)
@@ -574,6 +628,8 @@ class Scanner:
                 self._rm_attn(status, raw)
             if p is not None:
                 p[P_PROC] += clock.ticks_diff(clock.ticks_us(), t)
+            if self.stuck:
+                return self._stuck_cycle(t0, status, raw)
         if self.all_reset:
             self.all_reset = False
             for s in self.sensors:
@@ -593,6 +649,8 @@ class Scanner:
         if self.plan_dirty:
             self._build_plan()
         for i in self.unhealthy:
+            if self.stuck:
+                break  # a probe found the bus held: the cycle ends (every sensor MISSING), no more timeouts
             s = self.sensors[i]
             if self._recover_step(i, s):
                 continue  # healthy again: in the plans rebuilt below
@@ -612,8 +670,8 @@ class Scanner:
             attn[si] = 0
             s = self.sensors[si]
             r = res[k]
-            if r == passes.SKIP:
-                st = wire.ST_MISSING  # its mux did not answer: not routed
+            if r == passes.SKIP or r == passes.TIMEOUT:
+                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is stuck
             elif r != passes.OK:
                 self._lose(s, "NACK on SM")
                 st = wire.ST_MISSING
@@ -672,7 +730,8 @@ class Scanner:
             return
         try:
             t = self._time_one(s, self.tm[self.ctx.m + i], 4 * self.tconv + 20000)
-        except OSError:
+        except OSError as e:
+            self._timed_out(e, s)
             return
         if t > 0:
             s.tconv = t
@@ -696,8 +755,8 @@ class Scanner:
             attn[si] = 0
             s = self.sensors[si]
             r = res[k]
-            if r == passes.SKIP:
-                st = wire.ST_MISSING  # its mux did not answer: not routed
+            if r == passes.SKIP or r == passes.TIMEOUT:
+                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is stuck
             elif r != passes.OK:
                 self._lose(s, "NACK on RM")
                 st = wire.ST_MISSING
@@ -755,8 +814,9 @@ class Scanner:
                 _put16(raw, off, flt.x)
                 _put16(raw, off + 2, flt.y)
                 _put16(raw, off + 4, flt.z)
-        except OSError:
-            self._lose(s, "NACK on RM")
+        except OSError as e:
+            if not self._timed_out(e, s):
+                self._lose(s, "NACK on RM")
             st = wire.ST_MISSING
         return st
 

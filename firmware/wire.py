@@ -49,6 +49,7 @@ EV_BOOT = const(7)
 EV_MUX_ERROR = const(8)
 EV_CHIP = const(9)  # 1.2: registers found / read back, first RM status
 EV_SCAN = const(10)  # 1.2: start-up bus scan against the config
+EV_BUS_STUCK = const(11)  # 1.3: a held bus line, and whether clearing it worked
 # §3.2: DATA timestamps wrap at 2**30 (MicroPython ticks_us period on 32-bit ports).
 TICKS_BITS = const(30)
 TICKS_MASK = const(0x3FFFFFFF)

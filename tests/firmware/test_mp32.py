@@ -74,7 +74,7 @@ def test_no_allocation_per_cycle_on_32_bits(tmp_path, burst):
     assert r["bytes_out"] > 300 * 170
 
 
-FIRMWARE_MODULES = "compat,crc,wire,mlx90393,tca9548a,config,scanner,port,app,mp_import_heap"
+FIRMWARE_MODULES = "compat,crc,wire,mlx90393,tca9548a,config,passes,scanner,port,app,mp_import_heap"
 
 
 def import_peak(tmp_path, form):

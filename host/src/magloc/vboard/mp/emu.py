@@ -21,6 +21,8 @@ _HALF30 = 0x20000000
 _ENODEV = 19  # address NACK (MicroPython SoftI2C / esp32)
 _EIO = 5  # data NACK or bus error (MicroPython rp2)
 _ETIMEDOUT = 110  # SCL held low: clock-stretch timeout
+# machine.I2C(..., timeout=50000): MicroPython's default transfer timeout, µs (rp2 and esp32 ports)
+I2C_TIMEOUT_US = 50000
 
 # Status byte (DS p.13, "Status byte"): BURST_MODE, WOC_MODE, SM_MODE, ERROR, SED, RS, D1:D0.
 _BURST = 0x80
@@ -677,31 +679,81 @@ class TCA9548AEmu:
 class VirtualI2C:
     """machine.I2C look-alike over emulated devices, advancing a VirtualClock.
 
-    ``stuck``: SDA/SCL held low (a stuck line): every transaction times out with ETIMEDOUT after the
-    port's timeout (here 1 ms of virtual time), as rp2/esp32 report a clock-stretch timeout.
+    A stuck line: a device holds SDA low (a chip whose read was cut off mid-byte: it waits for clocks to
+    finish its byte) or SCL low (a chip stretching the clock for ever). While the holder is connected to the
+    main bus (on it, or behind a mux whose channel is enabled) no START gets through: every transfer waits the
+    port's timeout (``timeout_us``, MicroPython's default 50 ms) and raises ETIMEDOUT. The line stays stuck
+    until the master clears it: ``clock_out`` (nine SCL clocks and a STOP, the I2C bus clear, NXP UM10204
+    §3.1.16) releases an SDA holder that the clocks reach; ``reset_muxes`` (the TCA9548A's RESET pin) deselects
+    every channel, which cuts a holder behind a mux off the main bus (its own channel stays held).
+    ``stuck`` is an SDA holder on the main bus itself; ``hold(dev, scl)`` makes a device behind a mux one.
     """
 
-    def __init__(self, clock, freq=400000, log_limit=0):
+    def __init__(self, clock, freq=400000, log_limit=0, timeout_us=I2C_TIMEOUT_US):
         self.clock = clock
         self.freq = freq
+        self.timeout_us = timeout_us
         self.ns_per_clock = 1000000000 // freq  # 2500 at 400 kHz: a small int
         self.direct = {}  # devices on the main bus (muxes, sensors without mux)
         self.muxes = []
         self.clocks = 0  # SCL clocks so far (bus-time benchmark); wraps at 2**30
         self.xfers = 0
         self.nacks = 0
-        self.stuck = False
+        self.stuck = False  # SDA held low on the main bus (not behind a mux)
+        self.holder = None  # a device behind a mux that holds a line, and which: "sda" or "scl"
+        self.held = "sda"
+        self.timeouts = 0
         self.log = []
         self.log_limit = log_limit  # 0: no log (allocation-free)
         self._mb = bytearray(2)  # command byte + packed arguments of readfrom_mem_into
 
     def add(self, dev, mux=None, channel=0):
+        dev.seg = None if mux is None else (mux, channel)  # where it sits: the main bus, or (mux, channel)
         if mux is None:
             self.direct[dev.addr] = dev
             if isinstance(dev, TCA9548AEmu):
                 self.muxes.append(dev)
         else:
             mux.chan[channel][dev.addr] = dev
+
+    # --- a stuck line and its clearing -------------------------------------------------------
+    def hold(self, dev, line="sda"):
+        """``dev`` holds ``line`` ("sda" or "scl") low from now on (None: the main bus's own SDA holder)."""
+        if dev is None or dev.seg is None:
+            self.stuck = True
+        else:
+            self.holder = dev
+            self.held = line
+
+    def _connected(self, dev):
+        m, ch = dev.seg
+        return m.present and m.mask & (1 << ch)
+
+    def lines(self):
+        """The line levels a master reads on the main bus: 1 if SDA is low, | 2 if SCL is low (0: idle)."""
+        h = self.holder
+        v = 1 if self.stuck else 0
+        if h is not None and self._connected(h):
+            v |= 2 if self.held == "scl" else 1
+        return v
+
+    def clock_out(self):
+        """Nine SCL clocks with SDA released, then a STOP (bit-banged by the master at this bus's clock): an SDA
+        holder that sees them finishes its byte, reads the NACK and lets go. Nothing clocks a held SCL."""
+        h = self.holder
+        if self.lines() & 2 == 0:
+            self.stuck = False
+            if h is not None and self._connected(h):
+                self.holder = None
+        ns = 11 * self.ns_per_clock  # 9 clocks, STOP's set-up and hold
+        self.clock.advance(ns // 1000, ns % 1000)
+
+    def reset_muxes(self):
+        """A low pulse on every TCA9548A's RESET (SCPS207F: tW(L) >= 6 ns, then 500 ns to SDA clear): its
+        registers and I2C state machine reset, every channel deselected."""
+        for m in self.muxes:
+            m.mask = 0
+        self.clock.advance(2, 0)
 
     def _find(self, addr):
         found = None
@@ -733,8 +785,9 @@ class VirtualI2C:
         self.clock.advance(ns // 1000, ns % 1000)
 
     def _begin(self, addr):
-        if self.stuck:
-            self.clock.advance(1000, 0)
+        if self.stuck or (self.holder is not None and self._connected(self.holder)):
+            self.timeouts += 1
+            self.clock.advance(self.timeout_us, 0)  # machine.I2C waits its timeout, then gives up
             raise OSError(_ETIMEDOUT)
         dev = self._find(addr)
         if dev is None:
@@ -842,12 +895,53 @@ class VirtualI2C:
         """Addresses 0x08..0x77 that ACK a zero-length write (as machine.I2C.scan)."""
         out = []
         for a in range(0x08, 0x78):
-            if self.stuck:
+            if self.lines():
+                self.clock.advance(self.timeout_us, 0)
                 raise OSError(_ETIMEDOUT)
             self._time(1, 1)
             if self._find(a) is not None:
                 out.append(a)
         return out
+
+
+class BusCtl:
+    """What firmware/busclear.PinBusCtl does on a board, on the emulated bus: the lines read (``lines``), the
+    nine clocks and STOP (``clock_out``), the muxes' RESET pulse (``reset_muxes``; False when the config names
+    no ``mux_reset_pin``: nothing is wired). Each costs its time on the virtual clock: a pin read and the I2C
+    set up again about 10 µs; the clocks are VirtualI2C.clock_out's."""
+
+    def __init__(self, bus, reset_wired):
+        self.bus = bus
+        self.reset_wired = reset_wired
+
+    def lines(self):
+        c = self.bus.clock
+        c.enter()
+        try:
+            c.advance(10, 0)
+            return self.bus.lines()
+        finally:
+            c.leave()
+
+    def clock_out(self):
+        c = self.bus.clock
+        c.enter()
+        try:
+            c.advance(10, 0)
+            self.bus.clock_out()
+        finally:
+            c.leave()
+
+    def reset_muxes(self):
+        if not self.reset_wired:
+            return False
+        c = self.bus.clock
+        c.enter()
+        try:
+            self.bus.reset_muxes()
+        finally:
+            c.leave()
+        return True
 
 
 class Board:
@@ -863,7 +957,8 @@ class Board:
     "gain_permille" [x, y, z]. Fault ops: unplug, replug (power-on: RS, default registers),
     saturate, saturate_neg, unsaturate, glitch (the chip resets itself), exit_burst (the chip leaves burst
     mode without a reset), nack / ack (the chip NACKs
-    its data from now / stops), stuck / unstuck (the bus), mux_off / mux_on (sensor = mux address),
+    its data from now / stops), stuck (the chip, or without a sensor a device on the main bus, holds SDA low
+    until nine clocks reach it), stuck_scl (the chip holds SCL low for ever), mux_off / mux_on (sensor = mux address),
     stall_out / resume_out (the host stops / resumes reading; needs on_fault).
     """
 
@@ -871,7 +966,8 @@ class Board:
         vb = cfg.get("vboard") or {}
         self.clock = clock
         self.bus = VirtualI2C(clock, cfg["i2c"]["freq"], log_limit)
-        self.bus.stuck = bool(vb.get("stuck", False))
+        self.bus.stuck = bool(vb.get("stuck", False))  # SDA held on the main bus from boot
+        self.busctl = BusCtl(self.bus, cfg.get("mux_reset_pin") is not None)
         sensors = cfg["sensors"]
         n = len(sensors)
         if fields_path:
@@ -965,9 +1061,9 @@ class Board:
         elif op == "ack":
             chip.spec.nack = False
         elif op == "stuck":
-            self.bus.stuck = True
-        elif op == "unstuck":
-            self.bus.stuck = False
+            self.bus.hold(chip, "sda")  # (no "unstuck": a held line stays held until the master clears it)
+        elif op == "stuck_scl":
+            self.bus.hold(chip, "scl")
         elif op == "mux_off":
             self.mux[sid].present = False
         elif op == "mux_on":

@@ -169,6 +169,8 @@ def make(
         kbd,
         lambda ms: emu.VirtualWDT(clock, ms),
         watchdog_reset,
+        None,
+        lambda cfg: holder["board"].busctl,
     )
     holder["app"] = a
     return a, holder
