@@ -49,7 +49,7 @@ MP = find_tool("micropython")
 MPYC = find_tool("mpy-cross")
 CYCLES = 1000
 PICO_HEAP = 160 * 1024
-MODULES = "compat,crc,wire,mlx90393,tca9548a,config,passes,scanner,port,app,mp_import_heap"
+MODULES = "compat,crc,wire,mlx90393,tca9548a,config,passes,scanner,port,app,mp_import_cfg,mp_import_heap"
 
 
 def build(d, march):
@@ -213,12 +213,13 @@ def main(argv=None):
                 run_unix(d64, config(osr=osr, df=df), cyc),
                 run_unix(d64, config(osr=osr, df=df, clock=1100), cyc),
             )
-        for src in (ROOT / "tests" / "firmware" / "mp_import_heap.py",):
+        steps = [ROOT / "tests" / "firmware" / n for n in ("mp_import_cfg.py", "mp_import_heap.py")]
+        for src in steps:
             shutil.copy(src, d32)
         (Path(d32) / "empty.py").write_text("")
         heap_mpy = mp32.run(Path(d32) / "empty.py", dirs=[d32], heap=PICO_HEAP, extra=["--import-steps", MODULES])
         with tempfile.TemporaryDirectory() as dpy:
-            for src in list(FW.glob("*.py")) + [ROOT / "tests" / "firmware" / "mp_import_heap.py"]:
+            for src in list(FW.glob("*.py")) + steps:
                 shutil.copy(src, dpy)
             (Path(dpy) / "empty.py").write_text("")
             heap_py = mp32.run(Path(dpy) / "empty.py", dirs=[dpy], heap=PICO_HEAP, extra=["--import-steps", MODULES])

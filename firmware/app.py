@@ -118,6 +118,7 @@ class App:
                 ("tconv_meas_us", self.scanner.tconv_meas if self.scanner else -1),
                 ("tconv_wait_us", self.scanner.wait_us if self.scanner else -1),
                 ("found", self.scanner.found if self.scanner else []),
+                ("temp_every", self.scanner.temp_every if self.scanner else 0),
             ]
         )
 
@@ -157,6 +158,7 @@ class App:
             f = self.busctl_factory
             self.scanner.busctl_factory = lambda: f(cfg)  # called at the first fault (busclear.py)
         self.frame = wire.DataFrame(self.scanner.n)
+        self.tframe = wire.TempFrame(self.scanner.n)
         self.scanner.scan()
         self.scanner.init_all()
         if cfg["watchdog_ms"] and self.wdt_factory:
@@ -335,6 +337,10 @@ class App:
         if ev & 2:
             self.port.write(fr.encode())
             self.drops = 0
+            if sc.tcyc:
+                # the cycle read the temperature: a TEMP frame after its DATA (SPEC §3.5)
+                sc.temps_into(self.tframe, fr.status)
+                self.port.write(self.tframe.encode(fr.body))
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
         self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle

@@ -23,6 +23,7 @@ _DEFAULTS = {
     "reset_wait_us": 2000,
     "remeasure_every": 1000,
     "mux_reset_pin": None,
+    "temp_every": 100,
 }
 
 
@@ -156,6 +157,7 @@ def validate(d):
     _int(c, "tconv_margin_us", 0, 100000)
     _int(c, "reset_wait_us", 0, 100000)
     _int(c, "remeasure_every", 0, 1000000)
+    _int(c, "temp_every", 0, 100000)  # cycles between temperature readings (TEMP frames), 0 = none
     if c["mux_reset_pin"] is not None:
         _int(c, "mux_reset_pin", 0, 63)  # the GPIO wired to every TCA9548A's RESET (busclear.py)
     b = c["board"]

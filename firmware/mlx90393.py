@@ -39,6 +39,7 @@ ST_D = const(0x03)
 _REG0 = const(0x00)  # HALLCONF 3:0, GAIN_SEL 6:4, Z_SERIES 7, BIST 8, reserved 15:9
 _REG1 = const(0x01)  # BURST_DATA_RATE 5:0, BURST_SEL 9:6, ...
 _REG2 = const(0x02)  # OSR 1:0, DIG_FILT 4:2, RES_X 6:5, RES_Y 8:7, RES_Z 10:9, OSR2 12:11
+_REG_TREF = const(0x24)  # the temperature reading at 35 °C, trimmed per part (Melexis area, read-only)
 _REG0_KEEP = const(0xFE00)  # reg 0 bits 15:9 (ANA_RESERVED_LOW, trimming): kept as read; 8:0 are ours
 HALLCONF = const(0x0C)  # the only supported HALLCONF (0x0 sensitivity is disputed)
 
@@ -100,6 +101,7 @@ class MLX90393:
     _b3 = bytearray(3)
     _b4 = bytearray(4)
     _b7 = bytearray(7)
+    _b9 = bytearray(9)
 
     def __init__(self, i2c, addr, retries=1):
         self.i2c = i2c
@@ -110,6 +112,8 @@ class MLX90393:
         self.x = self.y = self.z = 0
         self.saturated = False
         self.regs = (0, 0, 0)  # reg 0-2 as read back by configure()
+        self.tref = 46696  # TREF (reg 0x24), read by configure(); typically 0xB668
+        self.t_raw = -1  # the temperature word of the last RM with T, or -1
 
     def _xfer(self, memaddr, buf, addrsize, out=None):
         """One command with bounded retries; the status byte (buf[0]) is returned and kept in ``status``.
@@ -154,23 +158,28 @@ class MLX90393:
         """SB XYZ: continuous conversions at BURST_DATA_RATE; RM then reads the latest."""
         return self._xfer(_CMD_SB | _ZYX, self._b1, 8)
 
-    def read_measurement(self):
-        """RM XYZ into x, y, z (decoded per RES, SPEC §3.2.2). Returns the status byte.
+    def read_measurement(self, t=0):
+        """RM XYZ (with ``t``: RM XYZT) into x, y, z (decoded per RES, SPEC §3.2.2) and t_raw. Returns the
+        status byte.
 
-        Values are only updated when the status has no ERROR and D1:D0 says 6 data bytes
-        (2 + 2·D = 6 → D = 2); otherwise x, y, z keep the previous measurement.
+        Values are only updated when the status has no ERROR and D1:D0 says 6 data bytes (2 + 2·D = 6 → D = 2;
+        8 and D = 3 with T); otherwise x, y, z keep the previous measurement.
         """
-        b = self._b7
-        st = self._xfer(_CMD_RM | _ZYX, b, 8)
-        self.take(b, 0)
+        b = self._b9 if t else self._b7
+        st = self._xfer(_CMD_RM | _ZYX | (1 if t else 0), b, 8)
+        self.take(b, 0, t)
         return st
 
-    def take(self, b, o):
-        """Take an RM XYZ answer (status, then X Y Z MSB first) from ``b[o:o + 7]``: x, y, z, saturated and
-        status as ``read_measurement`` sets them (the scan passes read many sensors in one call, passes.py)."""
+    def take(self, b, o, t=0):
+        """Take an RM answer from ``b[o:]``: status, then (with ``t``) T, then X Y Z, each MSB first: x, y, z,
+        saturated, t_raw and status as ``read_measurement`` sets them (the scan passes read many sensors in one
+        call, passes.py)."""
         st = self.status = b[o]
-        if st & ST_ERROR or (st & ST_D) != 2:
+        if st & ST_ERROR or (st & ST_D) != (3 if t else 2):
             return
+        if t:
+            self.t_raw = (b[o + 1] << 8) | b[o + 2]
+            o += 2
         rx = self.res_x
         ry = self.res_y
         rz = self.res_z
@@ -251,6 +260,7 @@ class MLX90393:
                 self.write_reg(reg, want[reg])
         got = (self.read_reg(_REG0), self.read_reg(_REG1), self.read_reg(_REG2))
         self.regs = got
+        self.tref = self.read_reg(_REG_TREF)
         if got != want:
             raise MLXError(5, "readback mismatch, addr 0x%02x" % self.addr)
         self.res_x, self.res_y, self.res_z = res[0], res[1], res[2]

@@ -5,17 +5,19 @@ a call about 7 µs, measured on the emulated RP2040: docs/hardware.md), so the p
 done by a few calls with few arguments, each over all sensors. Everything they share lives in one
 bytearray, the context (``Context``), at fixed offsets from its header:
 
-    header 8 bytes: n_ops (u16 LE), n (sensors), retries, flags (bit 0 burst), resw (RES_X | RES_Y << 2 |
-                    RES_Z << 4), 0, 0
+    header 8 bytes: n_ops (u16 LE), n (sensors), retries, flags (bit 0 burst, bit 1 temperature this cycle),
+                    resw (RES_X | RES_Y << 2 | RES_Z << 4), 0, 0
     plan_sm, plan_rm: 4 bytes per op (m = 3 n ops at most: each sensor, and a mux deselect + select before it)
-    res: one per op     rx: 8 per sensor     healthy, meas, special, attn: one per sensor
+    res: one per op     rx: 10 per sensor     healthy, meas, special, attn: one per sensor
     wrap: 8 per sensor: the last decoded X Y Z (int16 LE), then the wrap state (bit 7: they are set; bits 0-2:
           X Y Z wrapped past +32767; bits 3-5: past -32768), one spare byte
 
 A plan op is ``addr, out, nrd, si``: the 7-bit address; the command byte (SM 0x3E, RM 0x4E) or, for a mux
 op, the TCA9548A control byte; the bytes read after a repeated START (1: status, 7: status + X Y Z; 0: a
 mux write with STOP); the sensor's scan index, or 255 (MUX) for a mux op. A sensor op goes out exactly as
-MLX90393.readfrom_mem_into sends it (command, repeated START, read), a mux op as TCA9548A.select does.
+MLX90393.readfrom_mem_into sends it (command, repeated START, read), a mux op as TCA9548A.select does. With
+the header's temperature flag (F_TEMP) every sensor command also asks for T (zyxt bit 0: SM 0x3F, RM 0x4F)
+and an RM reads 9 bytes: status, T, X, Y, Z (the chip sends T first; rx keeps that order, so X is at +3 then).
 
 An engine runs a plan (``run(ctx, tm, which)``, which = 0 the SM plan gated by ``healthy``, 1 the RM plan
 gated by ``meas``, or by ``healthy`` in burst mode): the bytes read go to ``rx[8 si ...]``, a result per op
@@ -70,6 +72,8 @@ _F_FILLING = const(0x20)
 
 HEADER = const(8)
 F_BURST = const(1)
+F_TEMP = const(2)  # this cycle's commands convert and read the temperature too
+RX = const(10)  # rx bytes per sensor: status, T, X, Y, Z at most
 
 # RES 0/1 wrap detection (``wrapped``): the outer halves of the int16 range, and the band a wrapped axis cannot
 # read (the ADC's +-88 000 counts at RES 0 wrap to at most +-22 464: a reading beyond 24 576 ends the wrap).
@@ -87,7 +91,7 @@ class Context:
         m = 3 * n
         self.n = n
         self.m = m
-        size = HEADER + 9 * m + 20 * n
+        size = HEADER + 9 * m + 22 * n
         self.buf = b = bytearray(size)
         b[2] = n
         mv = memoryview(b)
@@ -98,8 +102,8 @@ class Context:
         self.res = mv[o : o + m]
         o += m
         self.rx_off = o
-        self.rx = mv[o : o + 8 * n]
-        o += 8 * n
+        self.rx = mv[o : o + 10 * n]
+        o += 10 * n
         self.healthy = mv[o : o + n]
         self.meas = mv[o + n : o + 2 * n]
         self.special = mv[o + 2 * n : o + 3 * n]
@@ -124,6 +128,11 @@ class Context:
         b[4] = F_BURST if burst else 0
         b[5] = resw
 
+    def set_temp(self, on):
+        """This cycle's passes convert and read the temperature too (F_TEMP), or not."""
+        b = self.buf
+        b[4] = (b[4] | F_TEMP) if on else (b[4] & ~F_TEMP)
+
     def first_sm(self):
         return self.tm[self.m + self.n]
 
@@ -138,6 +147,7 @@ class BusEngine:
         self.clock = clock
         self._mv1 = None
         self._mv7 = None
+        self._mv9 = None
         self._masks = {}
         for c in range(8):
             self._masks[1 << c] = bytes((1 << c,))
@@ -146,8 +156,9 @@ class BusEngine:
     def bind(self, ctx):
         self.ctx = ctx
         rx = ctx.rx
-        self._mv1 = [rx[8 * i : 8 * i + 1] for i in range(ctx.n)]
-        self._mv7 = [rx[8 * i : 8 * i + 7] for i in range(ctx.n)]
+        self._mv1 = [rx[10 * i : 10 * i + 1] for i in range(ctx.n)]
+        self._mv7 = [rx[10 * i : 10 * i + 7] for i in range(ctx.n)]
+        self._mv9 = [rx[10 * i : 10 * i + 9] for i in range(ctx.n)]
 
     def run(self, buf, tm, which):
         """Run plan ``which`` (0 SM, 1 RM) of the bound context; returns how many ops failed."""
@@ -155,7 +166,8 @@ class BusEngine:
         i2c = self.i2c
         clock = self.clock  # (clock.ticks_us() each time: a bound method kept in a local is a heap object)
         mv1 = self._mv1
-        mv7 = self._mv7
+        mv7 = self._mv9 if buf[4] & F_TEMP else self._mv7
+        tb = 1 if buf[4] & F_TEMP else 0  # zyxt's T bit
         masks = self._masks
         plan = ctx.plan_rm if which else ctx.plan_sm
         gate = ctx.meas if which and not buf[4] & F_BURST else ctx.healthy
@@ -179,9 +191,9 @@ class BusEngine:
                         if nrd == 0:
                             i2c.writeto(a, masks[plan[j + 1]])
                         elif nrd == 1:
-                            i2c.readfrom_mem_into(a, plan[j + 1], mv1[si])
+                            i2c.readfrom_mem_into(a, plan[j + 1] | tb, mv1[si])
                         else:
-                            i2c.readfrom_mem_into(a, plan[j + 1], mv7[si])
+                            i2c.readfrom_mem_into(a, plan[j + 1] | tb, mv7[si])
                         res[k] = OK
                         break
                     except OSError as e:
@@ -215,7 +227,7 @@ def sm_check(buf, tm):
     m = 3 * n
     res = HEADER + 8 * m
     rx = res + m
-    hl = rx + 8 * n
+    hl = rx + RX * n
     meas = hl + n
     attn = hl + 3 * n
     n_ops = buf[0] | (buf[1] << 8)
@@ -227,7 +239,7 @@ def sm_check(buf, tm):
         si = buf[j + 3]
         if si != MUX:
             buf[meas + si] = 0
-            if buf[res + k] != OK or buf[rx + 8 * si] & (_ST_RS | _ST_ERROR):
+            if buf[res + k] != OK or buf[rx + RX * si] & (_ST_RS | _ST_ERROR):
                 buf[attn + si] = 1
                 n_attn += 1
             else:
@@ -266,7 +278,7 @@ def wrapped(buf, si, x, y, z):
     8 | 16 | 32 past -32768. RES 2/3 cannot wrap (their 16-bit words hold the ADC's span): their axes are left
     alone (Scanner.apply forgets every sensor when RES changes). Must match scan_viper.rm_process."""
     n = buf[2]  # the layout above
-    w = HEADER + 9 * 3 * n + 12 * n + 8 * si
+    w = HEADER + 9 * 3 * n + (RX + 4) * n + 8 * si  # the wrap region (the layout above)
     resw = buf[5]
     st = buf[w + 6]
     seen = st & _W_SEEN
@@ -316,8 +328,11 @@ def rm_process(buf, status, raw, flt):
     m = 3 * n
     res = HEADER + 8 * m
     rx = res + m
-    hl = rx + 8 * n
+    hl = rx + RX * n
     burst = buf[4] & F_BURST
+    # with the temperature (F_TEMP) the answer is status, T, X, Y, Z: 8 data bytes (D = 3), X at +3
+    dd = 3 if buf[4] & F_TEMP else 2
+    xo = 2 if dd == 3 else 0
     gate = hl if burst else hl + n
     special = hl + 2 * n
     attn = hl + 3 * n
@@ -332,7 +347,7 @@ def rm_process(buf, status, raw, flt):
     while k < n_ops:
         si = buf[j + 3]
         if si != MUX and buf[gate + si]:
-            b = rx + 8 * si
+            b = rx + RX * si
             r = buf[b]
             # (burst: a status without BURST_MODE is a chip that left burst mode: SB again, per sensor)
             if (
@@ -346,9 +361,10 @@ def rm_process(buf, status, raw, flt):
                 n_attn += 1
             elif r & _ST_ERROR:
                 status[si] = _F_STALE  # burst: no new sample since the last read
-            elif (r & 3) != 2:
-                status[si] = _F_STALE  # D1:D0 says not 6 data bytes: no new data
+            elif (r & 3) != dd:
+                status[si] = _F_STALE  # D1:D0 says not the data bytes asked for: no new data
             else:
+                b += xo
                 x = _decode((buf[b + 1] << 8) | buf[b + 2], r0)
                 y = _decode((buf[b + 3] << 8) | buf[b + 4], r1)
                 z = _decode((buf[b + 5] << 8) | buf[b + 6], r2)

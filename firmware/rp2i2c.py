@@ -11,7 +11,7 @@ The registers (RP2040 datasheet §4.3.17, I2C0 at 0x40044000, I2C1 at 0x40048000
 IC_TAR 0x04, IC_DATA_CMD 0x10 (bit 8 CMD = read, bit 9 STOP, bit 10 RESTART), IC_RAW_INTR_STAT 0x34
 (bit 6 TX_ABRT: NACK or lost arbitration, bit 9 STOP_DET), IC_CLR_TX_ABRT 0x54 and IC_CLR_STOP_DET 0x60
 (cleared by a read), IC_ENABLE 0x6c (bit 0 ENABLE, bit 1 ABORT), IC_RXFLR 0x78. IC_TAR can only change
-while the controller is disabled. The TX FIFO holds 16 entries: an op's bytes (at most 8) all go in at
+while the controller is disabled. The TX FIFO holds 16 entries: an op's bytes (at most 10) all go in at
 once. The timer's TIMERAWL (0x40054028) gives the µs stamps (ticks_us is it modulo 2**30).
 
 An op ends at STOP_DET, which the controller also raises after an abort (it sends STOP itself). An op that
@@ -44,8 +44,9 @@ class Engine:
         m = 3 * n
         res = 8 + 8 * m  # the context layout of passes.py
         rx = res + m
-        hl = rx + 8 * n
+        hl = rx + 10 * n  # rx: 10 bytes per sensor (passes.RX)
         gate = hl + n if which and not int(buf[4]) & 1 else hl
+        tb = 1 if int(buf[4]) & 2 else 0  # passes.F_TEMP: zyxt's T bit on every command, RM reads 9 bytes
         j = 8 + 4 * m if which else 8
         retries = int(buf[3])
         n_ops = int(buf[0]) | (int(buf[1]) << 8)
@@ -62,7 +63,11 @@ class Engine:
             a = int(buf[j])
             out = int(buf[j + 1])
             nrd = int(buf[j + 2])
-            b = rx + 8 * si
+            if si != 255 and tb:
+                out |= 1
+                if nrd > 1:
+                    nrd += 2
+            b = rx + 10 * si
             left = retries
             while True:
                 r[27] = 0  # IC_ENABLE: off, to set the target

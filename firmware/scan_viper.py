@@ -31,8 +31,8 @@ def sm_check(buf: ptr8, tm: ptr32) -> int:
     m = 3 * n
     res = 8 + 8 * m  # the context layout of passes.py
     rx = res + m
-    meas = rx + 9 * n
-    attn = rx + 11 * n
+    meas = rx + 11 * n  # rx: 10 bytes per sensor (passes.RX), then healthy, meas, special, attn
+    attn = rx + 13 * n
     n_ops = int(buf[0]) | (int(buf[1]) << 8)
     n_attn = 0
     first = -1
@@ -42,7 +42,7 @@ def sm_check(buf: ptr8, tm: ptr32) -> int:
         si = int(buf[j + 3])
         if si != 255:
             buf[meas + si] = 0
-            if buf[res + k] != 0 or buf[rx + 8 * si] & 0x14:
+            if buf[res + k] != 0 or buf[rx + 10 * si] & 0x14:
                 buf[attn + si] = 1
                 n_attn += 1
             else:
@@ -70,8 +70,10 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     m = 3 * n
     res = 8 + 8 * m  # the context layout of passes.py
     rx = res + m
-    hl = rx + 8 * n
+    hl = rx + 10 * n
     burst = int(buf[4]) & 1
+    dd = 3 if int(buf[4]) & 2 else 2  # F_TEMP: status, T, X, Y, Z (D = 3), X at +3
+    xo = 3 if dd == 3 else 1
     gate = hl if burst else hl + n
     special = hl + 2 * n
     attn = hl + 3 * n
@@ -84,7 +86,7 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     while k < n_ops:
         si = int(buf[j + 3])
         if si != 255 and buf[gate + si]:
-            b = rx + 8 * si
+            b = rx + 10 * si
             r = int(buf[b])
             if buf[special + si] or buf[res + k] != 0 or r & 0x04:
                 attn_ = 1
@@ -97,7 +99,7 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                 n_attn += 1
             elif r & 0x10:
                 status[si] = 0x02
-            elif (r & 3) != 2:
+            elif (r & 3) != dd:
                 status[si] = 0x02
             else:
                 sat = 0
@@ -107,7 +109,7 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                 ws = int(buf[wb + 6])
                 while a < 3:
                     rs = (resw >> (2 * a)) & 3
-                    word = int((buf[b + 1 + 2 * a] << 8) | buf[b + 2 + 2 * a])
+                    word = int((buf[b + xo + 2 * a] << 8) | buf[b + xo + 1 + 2 * a])
                     # decode (SPEC §3.2.2, mlx90393.MLX90393._decode) and the rails (Rev003 Table 18)
                     if rs <= 1:
                         v = word - 65536 if word >= 32768 else word

@@ -188,7 +188,7 @@ class Scanner:
         self.buf = ctx.buf
         self.tm = ctx.tm  # op stamps; tm[ctx.m + i]: sensor i's SM; tm[self.t_first]: the first SM, or -1
         self.t_first = ctx.m + n
-        self.rx = ctx.rx  # answers by sensor: rx[8 i] status, then X Y Z
+        self.rx = ctx.rx  # answers by sensor: rx[10 i] status, then (T cycles: T) X Y Z
         self.healthy = ctx.healthy  # 1: in the plans (state _OK when they were built)
         self.meas = ctx.meas  # 1: converting this cycle (an SM was accepted)
         self.special = ctx.special  # 1: its RM is handled per sensor (CHIP report, errors, RESET due)
@@ -222,6 +222,14 @@ class Scanner:
         self.reset_wait_us = cfg["reset_wait_us"]
         self.margin_us = cfg["tconv_margin_us"]
         self.remeasure_every = cfg["remeasure_every"]
+        # The temperature: every temp_every-th cycle converts and reads T with X Y Z (SM/RM mode only: in burst
+        # mode the chips' conversions are set up without it). The T conversion adds 2**OSR2 x 192 µs (Rev003
+        # Table 7) to that cycle's wait, with the oscillator's 10 %.
+        self.temp_every = 0 if self.burst else cfg["temp_every"]
+        self.temp_in = 1  # the first cycle measures it
+        self.tcyc = False  # this cycle reads the temperature
+        self.t_extra = (192 << m["osr2"]) * 11 // 10
+        self.ctx.set_temp(False)
         self.ctx.set_mode(self.retries, self.burst, self.resw)
         self.remeasure_in = self.remeasure_every
         self.remeasure_next = 0
@@ -597,6 +605,15 @@ class Scanner:
         raw = frame.raw
         p = self.prof
         self.check_in -= 1
+        te = self.temp_every
+        if te:
+            self.temp_in -= 1
+            tc = self.temp_in <= 0
+            if tc:
+                self.temp_in = te
+            if tc != self.tcyc:
+                self.tcyc = tc
+                self.ctx.set_temp(tc)
         if self.down:
             return self._stuck_cycle(t0, status, raw)
         if self.plan_dirty or self.unhealthy:
@@ -675,7 +692,7 @@ class Scanner:
             elif r != passes.OK:
                 self._lose(s, "NACK on SM")
                 st = wire.ST_MISSING
-            elif self.rx[8 * si] & ST_RS:
+            elif self.rx[passes.RX * si] & ST_RS:
                 self._needcfg(s)
                 st = wire.ST_STALE | wire.ST_RESET
             else:
@@ -697,7 +714,7 @@ class Scanner:
             return t0
         if t_sm < 0:
             return t0
-        if self.remeasure_every:
+        if self.remeasure_every and not self.tcyc:  # (a T cycle's conversion is longer: not a figure to keep)
             self.remeasure_in -= 1
             if self.remeasure_in <= 0:
                 self.remeasure_in = self.remeasure_every
@@ -706,6 +723,8 @@ class Scanner:
         # status byte came back, and RM reaches it rm_lead after the pass starts.
         d = clock.ticks_diff(clock.ticks_us(), t_sm)
         w = self.wait_us - self.rm_lead
+        if self.tcyc:
+            w += self.t_extra
         if d < w:
             clock.sleep_us(w - d)
         return t0
@@ -771,8 +790,10 @@ class Scanner:
         drv = s.drv
         off = 6 * i
         st = 0
+        tc = self.tcyc
+        rx = self.rx
         try:
-            drv.take(self.rx, 8 * i)
+            drv.take(rx, passes.RX * i, tc)
             r = drv.status
             if r & ST_ERROR and not burst and not r & ST_RS:
                 # No data yet: a slow chip. Retry once after a short extra wait.
@@ -780,7 +801,10 @@ class Scanner:
                 self.clock.sleep_us(self.retry_us)
                 if not self._select(s):
                     return wire.ST_MISSING
-                r = drv.read_measurement()
+                r = drv.read_measurement(tc)
+                if tc:  # its T where temps_into looks
+                    rx[passes.RX * i + 1] = (drv.t_raw >> 8) & 0xFF
+                    rx[passes.RX * i + 2] = drv.t_raw & 0xFF
             if s.before is not None:
                 self._report(s, r)
             if burst and not r & (ST_BURST | ST_RS):
@@ -798,8 +822,8 @@ class Scanner:
             elif r & ST_ERROR:
                 # burst: no new sample since the last read, never a fault
                 st |= wire.ST_STALE if burst else wire.ST_CHIP_ERROR | wire.ST_STALE
-            elif (r & 3) != 2:
-                st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
+            elif (r & 3) != (3 if tc else 2):
+                st |= wire.ST_STALE  # D1:D0 says not the data bytes asked for: no new data
             elif passes.wrapped(self.buf, i, drv.x, drv.y, drv.z) or drv.saturated:
                 # Unusable: report the raw sample (a wrapped axis at its rail), restart the filter after it.
                 wr = self.buf[self.ctx.wrap_off + 8 * i + 6]
@@ -819,6 +843,19 @@ class Scanner:
                 self._lose(s, "NACK on RM")
             st = wire.ST_MISSING
         return st
+
+    def temps_into(self, tf, status):
+        """After a cycle that read the temperature (``tcyc``): each sensor's, 0.01 °C, into TempFrame tf; NO_TEMP
+        for a sensor without a fresh answer this cycle (MISSING, STALE, CHIP_ERROR in its status). The chip's
+        T = 35 °C + (raw - TREF) / 45.2 LSB/°C (docs/hardware.md §17), rounded half up."""
+        rx = self.rx
+        for s in self.sensors:
+            i = s.i
+            if status[i] & (wire.ST_MISSING | wire.ST_STALE | wire.ST_CHIP_ERROR):
+                tf.put(i, wire.NO_TEMP)
+            else:
+                d = ((rx[passes.RX * i + 1] << 8) | rx[passes.RX * i + 2]) - s.drv.tref
+                tf.put(i, 3500 + (2000 * d + 452) // 904)
 
     def _finish(self, i, s, st, status, raw):
         """The end of one sensor's cycle on the per-sensor path: error count, zeroed reading, RESET."""

@@ -17,7 +17,7 @@ from crc import crc32_into
 
 # §3, §5: protocol version. Must match protocol/SPEC.md §3.
 PROTO_MAJOR = const(1)
-PROTO_MINOR = const(2)
+PROTO_MINOR = const(3)
 # §2.1 size limits.
 MAX_BODY = const(4096)
 MAX_ENCODED = const(4117)
@@ -26,6 +26,7 @@ HELLO = const(0x01)
 DATA = const(0x02)
 EVENT = const(0x03)
 ACK = const(0x04)
+TEMP = const(0x05)  # 1.3
 START = const(0x10)
 STOP = const(0x11)
 INFO = const(0x12)
@@ -50,6 +51,8 @@ EV_MUX_ERROR = const(8)
 EV_CHIP = const(9)  # 1.2: registers found / read back, first RM status
 EV_SCAN = const(10)  # 1.2: start-up bus scan against the config
 EV_BUS_STUCK = const(11)  # 1.3: a held bus line, and whether clearing it worked
+# §3.5 TEMP: a sensor without a reading this time. Must match protocol/SPEC.md §3.5.
+NO_TEMP = const(-32768)
 # §3.2: DATA timestamps wrap at 2**30 (MicroPython ticks_us period on 32-bit ports).
 TICKS_BITS = const(30)
 TICKS_MASK = const(0x3FFFFFFF)
@@ -270,6 +273,62 @@ class DataFrame:
         if end != self._last_n:
             # A memoryview slice is a heap object: cache it. The length only changes
             # with the COBS overhead, which is constant for N <= 42.
+            self._last_n = end
+            self._last_mv = self.out_mv[0:end]
+        return self._last_mv
+
+
+class TempFrame:
+    """The TEMP body (§3.5) in its canonical fixed layout, filled in place: ``[1, 0x05, seq, temps]``, temps a
+    bin of N int16 LE, 0.01 °C (NO_TEMP: no reading). ``encode(seq_src)`` copies the DATA frame's seq (the
+    cycle that measured them), CRC + COBS, and returns the wire bytes. Allocation-free.
+    Must match protocol/SPEC.md §3.5."""
+
+    def __init__(self, n):
+        hdr = 2 if 2 * n <= 255 else 3
+        size = 8 + hdr + 2 * n
+        b = bytearray(size + 4)
+        b[0] = 0x94
+        b[1] = PROTO_MAJOR
+        b[2] = TEMP
+        b[3] = 0xCE
+        if hdr == 2:
+            b[8] = 0xC4
+            b[9] = 2 * n
+        else:
+            b[8] = 0xC5
+            b[9] = (2 * n) >> 8
+            b[10] = (2 * n) & 0xFF
+        self.n = n
+        self.size = size
+        self.body = b
+        mv = memoryview(b)
+        self.body_mv = mv[0:size]
+        self.temps = mv[8 + hdr : 8 + hdr + 2 * n]
+        self.out = bytearray(cobs_max(size + 4) + 2)
+        self.out_mv = memoryview(self.out)
+        self._last_n = -1
+        self._last_mv = None
+
+    def put(self, i, centi):
+        """Sensor i's temperature, 0.01 °C (NO_TEMP: none)."""
+        t = self.temps
+        t[2 * i] = centi & 0xFF
+        t[2 * i + 1] = (centi >> 8) & 0xFF
+
+    def encode(self, data_body):
+        b = self.body
+        b[4] = data_body[4]  # the DATA frame's seq (wire bytes 4..7, §3.2)
+        b[5] = data_body[5]
+        b[6] = data_body[6]
+        b[7] = data_body[7]
+        crc32_into(b, self.size, self.body_mv)
+        out = self.out
+        out[0] = 0
+        end = _cobs_fast(b, self.size + 4, out, 1)
+        out[end] = 0
+        end += 1
+        if end != self._last_n:
             self._last_n = end
             self._last_mv = self.out_mv[0:end]
         return self._last_mv

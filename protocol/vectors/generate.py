@@ -22,6 +22,7 @@ frame (device-to-host):
   DATA:  {"type": "DATA", "seq", "t_us", "dur_us", "drops", "status": [N ints], "raw": [[x, y, z] * N]}
   EVENT: {"type": "EVENT", "code", "event": name, "arg", "text"}
   ACK:   {"type": "ACK", "cmd": name, "token"}
+  TEMP:  {"type": "TEMP", "seq", "temp_c": [°C or null per sensor, scan order]}
 frame (host-to-device):
   {"type": "START"|"STOP"|"INFO"|"REPL", "token"} or {"type": "SET", "token", "changes": {...}}
 cycle: "t" firmware time in s since the last restart; "status" and "valid" per sensor; "field_ut"
@@ -95,6 +96,7 @@ def hello_info(sensors, filt=1):
         "tconv_meas_us": 1707,
         "tconv_wait_us": 1936,
         "found": [s[1:] for s in sensors],
+        "temp_every": 10,
     }
 
 
@@ -136,6 +138,13 @@ class Stream:
         self.put(P.encode_ack(cmd, token))
         self.frames.append({"type": "ACK", "cmd": P.TYPE_NAMES[cmd], "token": token})
         self.cnt["acks"] += 1
+
+    def temp(self, seq, centi):
+        """A TEMP frame (SPEC §3.5): centi-°C per sensor in scan order, None for no reading."""
+        vals = [P.NO_TEMP if v is None else v for v in centi]
+        self.put(P.encode_temp(seq, vals))
+        self.frames.append({"type": "TEMP", "seq": seq, "temp_c": [None if v is None else v / 100 for v in centi]})
+        self.cnt["temps"] += 1
 
     def data_body(self, seq, status, raw, drops=0, t_us=None):
         if t_us is None:
@@ -376,6 +385,26 @@ def main():
         s.data(seq, st, restart=(seq == 0))
     s.ack(P.INFO, 7)
     s.write("restart")
+
+    s = Stream("temperature: a TEMP frame after every 10th DATA (temp_every 10), sensor id 3 missing in one", seed=8)
+    s.hello(sensors)
+    idx3 = next(i for i, m in enumerate(sensors) if m[0] == 3)
+    for seq in range(31):
+        st = [0] * 20
+        raw = s.random_raw(20)
+        if seq == 20:
+            st[idx3] = P.ST_MISSING
+            raw[idx3] = [0, 0, 0]
+        s.data(seq, st, raw)
+        if seq % 10 == 0:
+            centi = [2500 + 10 * seq + 7 * i for i in range(20)]
+            if seq == 20:
+                centi[idx3] = None
+            s.temp(seq, centi)
+    s.put(P.encode_temp(31, [2500] * 19))  # a TEMP whose length is not 2·N: dropped (bad_size)
+    s.frames.append({"type": "TEMP", "seq": 31, "temp_c": [25.0] * 19})
+    s.cnt["bad_size"] += 1
+    s.write("temperature")
 
     s = Stream("host-to-device commands, with garbage between them", seed=7)
     for kind, token, changes in (

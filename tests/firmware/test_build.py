@@ -48,11 +48,15 @@ def test_no_allocation_in_steady_state(mpy_dir, tmp_path):
     cfg["vboard"] = {"fields": {str(i): [100 * i, -50 * i, 30000] for i in range(20)}}
     r = bench(mpy_dir, cfg, tmp_path)
     assert r["alloc_bytes"] == 0
-    # bus: the topology minimum (mux write per channel per phase, one SM + one RM each), plus the one
-    # sensor re-timed every 1,000 cycles (remeasure_every): a mux write and NOP polls
+    # bus: the topology minimum (mux write per channel per phase, one SM + one RM each), plus the temperature
+    # every 100 cycles (temp_every: RM XYZT reads 2 bytes more, 18 clocks a sensor), plus the one sensor re-timed
+    # every 1,000 cycles (remeasure_every): a mux write and NOP polls
     least = 2 * 5 * 20 + 20 * 39 + 20 * 93
-    assert least < r["clocks_per_cycle"] <= least * 1.001
+    temp = 20 * 18 * 10  # in 1,000 cycles
+    assert (least * 1000 + temp) / 1000 < r["clocks_per_cycle"] <= least * 1.001 + temp / 1000
     r = bench(mpy_dir, dict(cfg, remeasure_every=0), tmp_path)
+    assert r["alloc_bytes"] == 0 and r["clocks_per_cycle"] == (least * 1000 + temp) / 1000
+    r = bench(mpy_dir, dict(cfg, remeasure_every=0, temp_every=0), tmp_path)
     assert r["alloc_bytes"] == 0 and r["clocks_per_cycle"] == least
 
 

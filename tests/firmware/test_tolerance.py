@@ -87,8 +87,9 @@ def test_tcmp_en_left_on_is_corrected_and_reported(vboard):
     res = vboard(cfg_with(chips={"5": {"tcmp_on": True}}), 200_000)
     chip = {e[1]: e[2] for e in res.events_of(P.EV_CHIP)}
     assert sorted(chip) == list(range(20))
-    assert chip[5] == "607c 0400 0000 -> 607c 0000 0008 rm 02"  # TCMP_EN (reg 1 bit 10) found on, now off
-    assert chip[4] == "607c 0000 0000 -> 607c 0000 0008 rm 02"
+    # the first RM's status: D = 3, eight data bytes: the first cycle reads the temperature too (temp_every)
+    assert chip[5] == "607c 0400 0000 -> 607c 0000 0008 rm 03"  # TCMP_EN (reg 1 bit 10) found on, now off
+    assert chip[4] == "607c 0000 0000 -> 607c 0000 0008 rm 03"
     streams_clean(res, 10)  # with TCMP_EN on, sensor 5 would read about -32768 + its field
 
 

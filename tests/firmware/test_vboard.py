@@ -58,16 +58,27 @@ def test_static_fields_streamed(vboard, interp):
     # typical time, 500 + 8 + 1,152 µs; each poll is one ~0.1 ms transaction plus a 50 µs pause.
     assert 1660 <= h["tconv_meas_us"] <= 1660 + 160
     assert h["tconv_wait_us"] == 1760 * 11 // 10  # the datasheet time + 10 % is the larger
-    assert h["proto"] == [1, 2] and sorted(map(tuple, h["found"])) == [(112, i // 4, 12 + i % 4) for i in range(20)]
+    assert h["proto"] == [1, 3] and sorted(map(tuple, h["found"])) == [(112, i // 4, 12 + i % 4) for i in range(20)]
+    assert h["temp_every"] == 100
     assert 25 <= len(res.data) <= 31
     check_aligned(res)
     assert res.data[0][2] == 0
     assert list(res.data[0][6]) == [P.ST_RESET] * 20  # restart visible to the host (SPEC §6)
+    # The first cycle reads the temperature too: RM XYZT is 2 bytes (18 clocks) longer a sensor, and a TEMP
+    # frame follows its DATA: the emulated chips sit at 25 °C (35 °C + (46244 - 46696) / 45.2 LSB/°C).
+    # (its wait is 2**OSR2 x 192 µs x 1.1 longer too: no longer quite hidden by the 2.2 ms SM pass)
+    assert 0 <= res.data[0][4] - (CYCLE_US + 20 * 18 * 2500 // 1000) <= 192 * 11 // 10
+    k = res.frames.index(res.data[0])
+    assert res.frames[k + 1][1] == P.TEMP and res.frames[k + 1][2] == 0
+    assert [int.from_bytes(res.frames[k + 1][3][2 * i : 2 * i + 2], "little", signed=True) for i in range(20)] == [
+        2500
+    ] * 20
+    assert sum(1 for f in res.frames if f[1] == P.TEMP) == 1  # every 100 cycles
     for f in res.data[1:]:
         assert list(f[6]) == [0] * 20
         check_fields(res, f)
         assert f[4] == CYCLE_US  # dur_us: first SM to end of last RM, in virtual µs
-    ts = [f[3] for f in res.data]
+    ts = [f[3] for f in res.data[1:]]
     assert all(b - a == CYCLE_US for a, b in zip(ts, ts[1:]))
 
 

@@ -24,6 +24,8 @@ def test_constants_match_protocol():
         "DATA",
         "EVENT",
         "ACK",
+        "TEMP",
+        "NO_TEMP",
         "START",
         "STOP",
         "INFO",
@@ -62,6 +64,35 @@ def test_data_frame_matches_encode_data(n):
         body = P.encode_data(seq, t, 7100, seq % 3, status, raw)
         assert bytes(df.body_mv) == body
         assert bytes(df.encode()) == P.frame(body)
+
+
+@pytest.mark.parametrize("n", [1, 20, 127, 128, 255])
+def test_temp_frame_matches_encode_temp(n):
+    rng = random.Random(n)
+    tf = wire.TempFrame(n)
+    df = wire.DataFrame(n)
+    for seq in (0, 99, 70000):
+        vals = [rng.choice([wire.NO_TEMP, -4000, 2537, 8500, rng.randrange(-32767, 32768)]) for _ in range(n)]
+        for i, v in enumerate(vals):
+            tf.put(i, v)
+        fill(df, seq, 0, 0, 0, bytes(n), bytes(6 * n))
+        assert bytes(tf.encode(df.body)) == P.frame(P.encode_temp(seq, vals))
+
+
+def test_temp_frames_of_the_golden_vector():
+    from magloc.wire.framing import FrameDecoder
+
+    data = (VECTORS / "temperature.bin").read_bytes()
+    temps = [f for f in FrameDecoder().feed(data) if f[1] == P.TEMP]
+    assert len(temps) == 5
+    for f in temps[:4]:
+        n = len(f[3]) // 2
+        tf = wire.TempFrame(n)
+        df = wire.DataFrame(n)
+        fill(df, f[2], 0, 0, 0, bytes(n), bytes(6 * n))
+        for i in range(n):
+            tf.put(i, int.from_bytes(f[3][2 * i : 2 * i + 2], "little", signed=True))
+        assert bytes(tf.encode(df.body)) in data
 
 
 def test_seq_wraps_in_place():
@@ -153,13 +184,13 @@ def test_golden_vector_data_frames():
         pos = k + len(enc) - 1
 
 
-def test_host_accepts_the_1_2_hello_and_the_older_minors():
+def test_host_accepts_the_1_3_hello_and_the_older_minors():
     from magloc.wire.framing import FrameDecoder
 
     doc = json.loads((VECTORS / "hello_50_data.json").read_text())
     info = {k: v for k, v in doc["frames"][0].items() if k != "type"}
-    assert info["proto"] == [1, 2] and info["found"][0] == [112, 0, 12]
-    for minor, drop in ((2, ()), (1, ("tconv_wait_us", "found"))):
+    assert info["proto"] == [1, 3] and info["found"][0] == [112, 0, 12] and info["temp_every"] == 10
+    for minor, drop in ((3, ()), (2, ("temp_every",)), (1, ("tconv_wait_us", "found", "temp_every"))):
         old = {k: v for k, v in info.items() if k not in drop}
         old["proto"] = [1, minor]
         (got,) = FrameDecoder().feed(P.frame(P.encode_hello(old)))

@@ -117,4 +117,4 @@ def test_the_host_counts_what_the_spec_names_in_its_order():
     gen = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(gen)
     assert gen.CAUSES == REJECTION_CAUSES and len(gen.CAUSES) == 7
-    assert gen.COUNTERS == ALIGN_COUNTERS and len(gen.COUNTERS) == 13
+    assert gen.COUNTERS == ALIGN_COUNTERS and len(gen.COUNTERS) == 14

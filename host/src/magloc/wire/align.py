@@ -32,6 +32,7 @@ ALIGN_COUNTERS = (
     "device_drops",
     "events",
     "acks",
+    "temps",
 )
 
 
@@ -146,6 +147,11 @@ class CycleAligner:
         EVENT frames as ``(code, arg, text)``, most recent last (bounded to ``max_events``).
     acks : list
         ACK frames as ``(cmd_type, token)`` (bounded likewise).
+    temperature_c : numpy.ndarray or None
+        (N,) the last temperature of each sensor, °C, sensor-id order (nan: none yet), from TEMP frames
+        (SPEC §3.5; 1.3 boards send one every ``temp_every`` cycles); reset with each new map.
+    temp_seq : int or None
+        The DATA ``seq`` of the cycle the last TEMP frame measured.
     mismatch : str or None
         Why the last HELLO was refused, for an error message upstream.
     """
@@ -157,6 +163,8 @@ class CycleAligner:
     events: list = field(default_factory=list)
     acks: list = field(default_factory=list)
     mismatch: str | None = None
+    temperature_c: np.ndarray | None = None
+    temp_seq: int | None = None
 
     def __post_init__(self):
         if self.expected_ids is not None:
@@ -253,7 +261,7 @@ class CycleAligner:
         return self._accept_hello(info)
 
     def _other(self, kind: int, obj: list) -> None:
-        """DATA before any accepted HELLO, EVENT and ACK frames: counted (and kept, bounded)."""
+        """DATA before any accepted HELLO, EVENT, ACK and TEMP frames: counted (and kept, bounded)."""
         c = self.counters
         if kind == P.DATA:
             c["before_hello"] += 1
@@ -263,6 +271,26 @@ class CycleAligner:
         elif kind == P.ACK:
             c["acks"] += 1
             self._bounded(self.acks, (obj[2], obj[3]))
+        elif kind == P.TEMP:
+            self._temp(obj)
+
+    def _temp(self, obj: list) -> None:
+        """A TEMP frame (SPEC §6 rule 7): counted; its size checked against the map (``bad_size``); each
+        sensor's reading kept, in id order."""
+        c = self.counters
+        smap = self.sensor_map
+        if smap is None:
+            return  # before a (matching) HELLO: nothing to map it to
+        if len(obj[3]) != 2 * smap.n:
+            c["bad_size"] += 1
+            return
+        c["temps"] += 1
+        t = np.frombuffer(obj[3], dtype="<i2")[smap.order]
+        if self.temperature_c is None or len(self.temperature_c) != smap.n:
+            self.temperature_c = np.full(smap.n, np.nan)
+        got = t != P.NO_TEMP
+        self.temperature_c[got] = t[got] / 100.0
+        self.temp_seq = obj[2]
 
     def _bounded(self, lst: list, item) -> None:
         lst.append(item)
@@ -284,6 +312,7 @@ class CycleAligner:
         self.mismatch = None
         if self.sensor_map is None or not _same_map(self.sensor_map.hello, info):
             self.sensor_map = SensorMap.from_hello(info)
+            self.temperature_c = None
         else:
             self.sensor_map = SensorMap(
                 info, *(getattr(self.sensor_map, k) for k in ("ids_scan", "ids", "order", "scale", "ticks_mod"))

@@ -18,7 +18,7 @@ from cobs import cobs
 
 from magloc.wire import protocol as P
 
-__all__ = ["REJECTION_CAUSES", "FrameDecoder", "frame_to_dict", "check_schema"]
+__all__ = ["REJECTION_CAUSES", "FrameDecoder", "check_schema", "frame_to_dict", "temps_c"]
 
 #: Rejection causes in the order SPEC §2.3 checks them.
 REJECTION_CAUSES = ("oversize", "cobs", "crc", "msgpack", "schema", "version", "type")
@@ -122,6 +122,13 @@ def _parse_canonical_data(dec: bytes):
     return [1, 2, seq, t_us, dur_us, drops, dec[25:p], raw]
 
 
+def _check_temp(obj: list) -> bool:
+    if len(obj) != 4 or type(obj[2]) is not int or not 0 <= obj[2] <= 0xFFFFFFFF:
+        return False
+    t = obj[3]
+    return type(t) is bytes and len(t) >= 2 and len(t) % 2 == 0
+
+
 def _check_event(obj: list) -> bool:
     return len(obj) == 5 and _is_int(obj[2]) and _is_int(obj[3]) and type(obj[4]) is str
 
@@ -143,6 +150,7 @@ _SCHEMA = {
     P.DATA: _check_data,
     P.EVENT: _check_event,
     P.ACK: _check_ack,
+    P.TEMP: _check_temp,
     P.START: _check_simple_cmd,
     P.STOP: _check_simple_cmd,
     P.INFO: _check_simple_cmd,
@@ -297,6 +305,15 @@ class FrameDecoder:
         return out
 
 
+def temps_c(temps: bytes) -> list:
+    """A TEMP frame's temperatures (SPEC §3.5), scan order: °C, or None for a sensor without a reading."""
+    out = []
+    for i in range(0, len(temps), 2):
+        v = int.from_bytes(temps[i : i + 2], "little", signed=True)
+        out.append(None if v == P.NO_TEMP else v / 100)
+    return out
+
+
 def frame_to_dict(obj: list) -> dict:
     """A decoded frame as a JSON-friendly dict (bytes payloads expanded to lists)."""
     kind = obj[1]
@@ -325,6 +342,8 @@ def frame_to_dict(obj: list) -> dict:
         }
     if kind == P.ACK:
         return {"type": name, "cmd": P.TYPE_NAMES.get(obj[2], obj[2]), "token": obj[3]}
+    if kind == P.TEMP:
+        return {"type": name, "seq": obj[2], "temp_c": temps_c(obj[3])}
     if kind == P.SET:
         return {"type": name, "token": obj[2], "changes": obj[3]}
     return {"type": name, "token": obj[2]}

@@ -15,7 +15,7 @@ from cobs import cobs
 
 # §3, §5: protocol version.
 PROTO_MAJOR = 1
-PROTO_MINOR = 2
+PROTO_MINOR = 3
 
 # §2.1: size limits.
 MAX_BODY = 4096
@@ -26,13 +26,14 @@ HELLO = 0x01
 DATA = 0x02
 EVENT = 0x03
 ACK = 0x04
+TEMP = 0x05  # 1.3
 START = 0x10
 STOP = 0x11
 INFO = 0x12
 SET = 0x13
 REPL = 0x14
 
-DEVICE_TYPES = {HELLO: "HELLO", DATA: "DATA", EVENT: "EVENT", ACK: "ACK"}
+DEVICE_TYPES = {HELLO: "HELLO", DATA: "DATA", EVENT: "EVENT", ACK: "ACK", TEMP: "TEMP"}
 COMMAND_TYPES = {START: "START", STOP: "STOP", INFO: "INFO", SET: "SET", REPL: "REPL"}
 TYPE_NAMES = {**DEVICE_TYPES, **COMMAND_TYPES}
 
@@ -52,6 +53,9 @@ STATUS_NAMES = {
     ST_RESET: "reset",
     ST_FILLING: "filling",
 }
+
+# §3.5: a TEMP entry for a sensor without a reading.
+NO_TEMP = -32768
 
 # §3.3: event codes.
 EV_SENSOR_LOST = 1
@@ -98,7 +102,7 @@ HELLO_KEYS = (
     "tconv_us",
     "ticks_bits",
 )
-HELLO_KEYS_ADDED = ("tconv_meas_us", "tconv_wait_us", "found")  # 1.1, then 1.2
+HELLO_KEYS_ADDED = ("tconv_meas_us", "tconv_wait_us", "found", "temp_every")  # 1.1, 1.2, 1.3
 MLX_KEYS = ("gain_sel", "res", "osr", "dig_filt", "hallconf", "osr2", "burst")
 
 # §6: sequence arithmetic.
@@ -148,6 +152,17 @@ def encode_data(seq: int, t_us: int, dur_us: int, drops: int, status: bytes, raw
         out += b"\xc5" + struct.pack(">H", 6 * n)
     out += raw
     return bytes(out)
+
+
+def encode_temp(seq: int, centi_c) -> bytes:
+    """Canonical TEMP body (SPEC §3.5): ``centi_c`` per sensor in scan order, 0.01 °C ints (NO_TEMP: none)."""
+    vals = [int(v) for v in centi_c]
+    if not vals or any(not -32768 <= v <= 32767 for v in vals):
+        raise ValueError(f"Input centi_c must be 1.. int16 values; instead received {list(centi_c)!r}.")
+    temps = struct.pack(f"<{len(vals)}h", *vals)
+    out = bytearray(b"\x94\x01\x05\xce") + struct.pack(">I", seq & 0xFFFFFFFF)
+    out += (b"\xc4" + bytes([len(temps)])) if len(temps) <= 255 else (b"\xc5" + struct.pack(">H", len(temps)))
+    return bytes(out + temps)
 
 
 def encode_event(code: int, arg: int, text: str) -> bytes:

@@ -61,6 +61,16 @@ _T_INTERVAL = 20000
 # OSR 0 / DIG_FILT 0, a forbidden pair). TREF at 0x24.
 _POR = ((0, 0x607C), (1, 0x0000), (2, 0x0000), (0x24, 0xB668))
 _TCMP_EN = 0x0400  # reg 1 bit 10 (DS p.26)
+
+# Temperature (Rev002 p.1 thermal specification; the same in later revisions): 45.2 LSB/°C, 46244 at 25 °C; TREF
+# (reg 0x24) is the reading at 35 °C, 46244 + 10 x 45.2 = 46696 (0xB668). Thermal drift (datasheet revision 011,
+# Table 9, magnetic specification; not checked against Rev003's text): the offset at 0 mT moves by less than
+# +-1000 LSB from its 25 °C value over the temperature range (GAIN_SEL 7, RES 0; "the highest gradient typically
+# occurs at 85 °C"), the sensitivity stays within a +-3 % band around its 25 °C value. A chip's drift is given as
+# its value at 85 °C (``tc_off_nt``, ``tc_sens_10ppm``) and a shape: "quad" (u**2: no slope at 25 °C, the
+# steepest at 85 °C, as the note says) or "lin" (the band's straight line, the worst case near 25 °C).
+_T_REF = 46696
+_T_85 = 600  # deci-°C from 25 °C to 85 °C
 ORDER_BASE = (0x0C, 0x10, 0x14, 0x18)  # address base per ordering code (DS p.21), + A1 A0
 
 
@@ -241,6 +251,24 @@ class VirtualClock:
                 time.sleep(ahead)
 
 
+class Thermal:
+    """The board's temperature in centi-°C: ``t0_c``, rising linearly by ``warm_c`` over ``warm_s`` seconds of
+    virtual time, then constant (a warm-up). Integer arithmetic in 10 ms steps: no float, no long int."""
+
+    def __init__(self, clock, t0_c=25, warm_c=0, warm_s=600):
+        self.clock = clock
+        self.t0 = int(round(t0_c * 100))
+        self.dt = int(round(warm_c * 100))
+        self.ramp = max(1, int(warm_s * 100))
+
+    def cc(self):
+        if not self.dt:
+            return self.t0
+        c = self.clock
+        k = c.wraps * 107374 + c.us // 10000  # 10 ms steps since boot (2**30 µs = 107 374 steps)
+        return self.t0 + (self.dt if k >= self.ramp else self.dt * k // self.ramp)
+
+
 class StaticFields:
     """Constant field per sensor (scan index), nT in the sensor's own axes."""
 
@@ -375,6 +403,9 @@ class ChipSpec:
         self.res0_wrap = False
         self.nack = False
         self.self_reset_us = 0
+        self.tc_off_nt = (0, 0, 0)  # offset change at 85 °C from 25 °C, nT (datasheet: |.| < 1000 LSB)
+        self.tc_sens_10ppm = (0, 0, 0)  # sensitivity change at 85 °C, 10 ppm (datasheet: within +-3 %)
+        self.tc_quad = True  # drift shape: u**2 (True) or u
 
 
 class MLX90393Emu:
@@ -388,6 +419,10 @@ class MLX90393Emu:
         self.rng = Rng(seed)
         self.present = True
         self.force_sat = 0  # +1 / -1: the field is driven far beyond the positive / negative range
+        self.thermal = None  # the board's Thermal (None: 25 °C)
+        self._tc = 2500  # the temperature the drift terms below are for, centi-°C
+        self._doff = [0, 0, 0]  # offset drift now, nT per axis
+        self._dsens = [0, 0, 0]  # sensitivity drift now, 10 ppm per axis
         self.regs = [0] * 64
         self.resp = bytearray(9)
         self.resp_n = 0
@@ -460,6 +495,23 @@ class MLX90393Emu:
             self.rs = False
         return st
 
+    def temp_cc(self):
+        """The chip's temperature now, centi-°C (the board's), with its drift terms brought up to it."""
+        tc = self.thermal.cc() if self.thermal is not None else 2500
+        if tc != self._tc:
+            self._tc = tc
+            s = self.spec
+            u = (tc - 2500) // 10  # deci-°C from 25 °C
+            q = u * u // (_T_85 * _T_85 // 1000) if s.tc_quad else u * 1000 // _T_85  # permille of the 85 °C value
+            for a in range(3):
+                self._doff[a] = s.tc_off_nt[a] * q // 1000
+                self._dsens[a] = s.tc_sens_10ppm[a] * q // 1000
+        return tc
+
+    def temp_word(self):
+        """The temperature output word (45.2 LSB/°C, TREF at 35 °C)."""
+        return (_T_REF + 452 * (self.temp_cc() - 3500) // 1000) & 0xFFFF
+
     def _word(self, axis, t_us):
         """Output word of one axis (0 X, 1 Y, 2 Z) for a measurement that sampled the field at t_us."""
         r2 = self.regs[2]
@@ -469,13 +521,17 @@ class MLX90393Emu:
         if self.force_sat:
             c = (_ADC_RES0 if self.force_sat > 0 else -_ADC_RES0) >> res
         else:
-            b = self.fields.field(self.index, axis, t_us) + s.offset_nt[axis]
+            self.temp_cc()
+            b = self.fields.field(self.index, axis, t_us) + s.offset_nt[axis] + self._doff[axis]
             nt = s.noise_nt
             if nt is not None:
                 b += self.rng.gauss(nt[r2 & 3][(r2 >> 2) & 7][axis])
             g = s.gain_permille[axis]
             if g != 1000:
                 b += b * (g - 1000) // 1000
+            d = self._dsens[axis]
+            if d:
+                b += (b // 1000) * d // 100  # 10 ppm units; b // 1000 keeps the product a small int
             # counts = round(b / (sens * 2**RES)), halves up; the ADC clips first (DS p.11)
             q = (SENS_Z_NT if axis == 2 else SENS_XY_NT)[gain] << res
             c = (2 * b + q) // (2 * q)
@@ -560,8 +616,9 @@ class MLX90393Emu:
         j = 1
         if ok:
             if z & 1:
-                resp[1] = 0xB6  # about 35 degC (TREF)
-                resp[2] = 0x68
+                w = self.temp_word()
+                resp[1] = w >> 8
+                resp[2] = w & 0xFF
                 j = 3
             for axis in range(3):
                 if z & (2 << axis):
@@ -985,6 +1042,7 @@ class Board:
             self.mux[a] = m
             self.bus.add(m)
         self.chips = {}
+        self.thermal = Thermal(clock, vb.get("temp_c", 25), vb.get("warm_c", 0), vb.get("warm_s", 600))
         absent = vb.get("absent") or []
         seed = vb.get("seed", 1)
         rng = Rng(seed)
@@ -999,6 +1057,7 @@ class Board:
             a = ORDER_BASE[spec.code] + (addr & 3) if "code" in knobs else addr
             chip = MLX90393Emu(a, i, self.fields, spec, seed * 131 + i)
             chip.present = sid not in absent
+            chip.thermal = self.thermal
             self.chips[sid] = chip
             self.bus.add(chip, self.mux[mux] if mux else None, ch)
         self.on_fault = on_fault
@@ -1022,6 +1081,14 @@ class Board:
         s.res0_wrap = bool(k.get("res0_wrap", False))
         s.nack = bool(k.get("nack", False))
         s.self_reset_us = int(k.get("self_reset_us", 0))
+        s.tc_quad = k.get("tc_shape", "quad") != "lin"
+        off = k.get("tc_off_lsb", (0, 0, 0))
+        sens = k.get("tc_sens_ppm", (0, 0, 0))
+        # "random": a draw per axis in the datasheet's band (+-1000 LSB at GAIN 7 / RES 0, +-3 %)
+        off = [rng.uniform(-1000, 1000) for _ in range(3)] if off == "random" else off
+        sens = [rng.uniform(-30000, 30000) for _ in range(3)] if sens == "random" else sens
+        s.tc_off_nt = tuple(int(off[a]) * (242 if a == 2 else 150) for a in range(3))
+        s.tc_sens_10ppm = tuple(int(v) // 10 for v in sens)
         if vb.get("noise_nt"):
             v = int(vb["noise_nt"])
             s.noise_nt = [[[v, v, v]] * 8] * 4
