@@ -102,6 +102,11 @@ CASES = {
         ["--rows", "1000", "--small", "500", "--chunk-rows", "200"],
         [rf"whole/stream peak RSS {NUM}x, stream/whole rows/s {NUM}x", r"poses identical on 500 rows: True"],
     ),
+    "temperature": (
+        "temperature.py",
+        ["--frames", "100"],
+        [rf"background\s+quad\s+{NUM} mm\s+{NUM} mm\s+{NUM}", rf"compensated\s+lin\s+{NUM} mm\s+{NUM} mm\s+{NUM}"],
+    ),
 }
 
 

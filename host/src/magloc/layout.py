@@ -87,7 +87,16 @@ _ARRAY_DEFAULTS: dict[str, Any] = {
     "mlx": {"gain_sel": 7, "res": 0, "osr": 0, "dig_filt": 7, "osr2": 0, "burst": 0},
 }
 # [array] keys that `magloc flash` passes to config.json as they are (firmware/config.py checks them).
-FIRMWARE_PASS_THROUGH = ("retry_every", "retries", "watchdog_ms", "tconv_margin_us", "reset_wait_us", "muxes")
+FIRMWARE_PASS_THROUGH = (
+    "retry_every",
+    "retries",
+    "watchdog_ms",
+    "tconv_margin_us",
+    "reset_wait_us",
+    "muxes",
+    "mux_reset_pin",
+    "temp_every",
+)
 
 # The known keys of every table of a layout file, in one place: any other key is an error naming it
 # and the nearest known one (a typo such as `noize` silently became the default before). A change

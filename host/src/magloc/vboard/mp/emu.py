@@ -408,6 +408,16 @@ class ChipSpec:
         self.tc_quad = True  # drift shape: u**2 (True) or u
 
 
+def drift_terms(spec, tc, doff, dsens):
+    """A chip's thermal drift at tc (centi-°C): the offset change per axis into doff (nT) and the sensitivity
+    change into dsens (10 ppm), from its values at 85 °C and its shape (the table above the ChipSpec knobs)."""
+    u = (tc - 2500) // 10  # deci-°C from 25 °C
+    q = u * u // (_T_85 * _T_85 // 1000) if spec.tc_quad else u * 1000 // _T_85  # permille of the 85 °C value
+    for a in range(3):
+        doff[a] = spec.tc_off_nt[a] * q // 1000
+        dsens[a] = spec.tc_sens_10ppm[a] * q // 1000
+
+
 class MLX90393Emu:
     """One MLX90393: command decoding, status rules, registers, conversion timing, output encoding."""
 
@@ -500,12 +510,7 @@ class MLX90393Emu:
         tc = self.thermal.cc() if self.thermal is not None else 2500
         if tc != self._tc:
             self._tc = tc
-            s = self.spec
-            u = (tc - 2500) // 10  # deci-°C from 25 °C
-            q = u * u // (_T_85 * _T_85 // 1000) if s.tc_quad else u * 1000 // _T_85  # permille of the 85 °C value
-            for a in range(3):
-                self._doff[a] = s.tc_off_nt[a] * q // 1000
-                self._dsens[a] = s.tc_sens_10ppm[a] * q // 1000
+            drift_terms(self.spec, tc, self._doff, self._dsens)
         return tc
 
     def temp_word(self):
