@@ -16,6 +16,7 @@ and on the virtual board (host/src/magloc/vboard/mp/vboard_main.py):
 
 import config as configmod
 import wire
+from compat import const
 from mlx90393 import HALLCONF, lsb_pt, tconv_us
 from scanner import P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
 from tca9548a import MuxSet
@@ -23,6 +24,12 @@ from tca9548a import MuxSet
 FW_VERSION = "0.1.0"
 _RX_CHUNK = 256  # bytes of input handled per loop pass, so a flood cannot stall the scan
 _IDLE_US = 1000
+# The port is polled (input waiting? room to write?) every _POLL_EVERY cycles, not every cycle: on a board each
+# poll runs the USB stack (about 0.6 ms a run on the emulated RP2040: docs/hardware.md §16). In between a frame
+# is written while the last poll found room and no write since came up short; a short write (the host stopped
+# reading: the CDC gave up on the rest) stops the writing until a poll finds room again (every cycle till then).
+# Commands wait at most _POLL_EVERY cycles.
+_POLL_EVERY = const(8)
 
 
 class App:
@@ -53,6 +60,8 @@ class App:
         # port.events() where the port has it: one poll a cycle for both directions (port.py)
         self._events = getattr(port, "events", None)
         self.rx_wait = True  # input may be waiting: poll it at the next step
+        self.poll_in = 0  # cycles until the next poll of the port
+        self.room = False  # the last poll found room to write, and no write came up short since
         self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
         self.period_us = 0  # cfg["period_us"], kept apart: read every cycle
@@ -195,13 +204,14 @@ class App:
 
     # --- commands -------------------------------------------------------------------------
     def poll_input(self):
+        """Handle the input waiting, _RX_CHUNK bytes at most. True when it stopped there (more may be waiting)."""
         port = self.port
         rx = self.rx
         k = _RX_CHUNK
         while k:
             b = port.read_byte()
             if b < 0:
-                return
+                return False
             k -= 1
             if b == 0:
                 n = self.rx_n
@@ -212,12 +222,13 @@ class App:
                 elif n:
                     self.handle(bytes(rx[0:n]))
                     if self.exit:
-                        return
+                        return False
             elif self.rx_n < len(rx):
                 rx[self.rx_n] = b
                 self.rx_n += 1
             else:
                 self.rx_over = True
+        return True
 
     def handle(self, enc):
         try:
@@ -310,8 +321,7 @@ class App:
         if p is not None:
             ta = self.clock.ticks_us()
         if self.rx_wait or not self.streaming:
-            self.rx_wait = False
-            self.poll_input()
+            self.rx_wait = self.poll_input()  # (still True while a flood lasts: read on at the next step)
         if self.exit:
             return
         if not self.streaming:
@@ -333,17 +343,27 @@ class App:
         if p is not None:
             tc = self.clock.ticks_us()
             p[P_FRAME] += self.clock.ticks_diff(tc, tb)
-        ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
-        if ev & 2:
-            self.port.write(fr.encode())
+        self.poll_in -= 1
+        if self.poll_in <= 0 or not self.room:
+            self.poll_in = _POLL_EVERY
+            ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
+            self.room = ev & 2
+            self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle
+        if self.room:
+            mv = fr.encode()
+            n = self.port.write(mv)
+            if n is not None and n < len(mv):
+                self.room = False  # came up short: the host is not reading (the frame's rest is lost)
             self.drops = 0
-            if sc.tcyc:
+            if sc.tcyc and self.room:
                 # the cycle read the temperature: a TEMP frame after its DATA (SPEC §3.5)
                 sc.temps_into(self.tframe, fr.status)
-                self.port.write(self.tframe.encode(fr.body))
+                mv = self.tframe.encode(fr.body)
+                n = self.port.write(mv)
+                if n is not None and n < len(mv):
+                    self.room = False
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
-        self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle
         self.cycles = (self.cycles + 1) & 0x3FFFFFFF
         if p is not None:
             td = self.clock.ticks_us()

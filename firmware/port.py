@@ -71,9 +71,13 @@ class CDCPort:
         return r | (2 if self.writable() else 0)
 
     def write(self, mv):
-        self._w(mv)
+        """Write the bytes; returns how many went out (fewer: the host stopped reading and the CDC gave up)."""
+        if self.stalled:
+            return 0  # the test seam: as a full FIFO that nobody drains (the real write waits 500 ms first)
+        n = self._w(mv)
         if not self._mp:
             self.stdout.buffer.flush()
+        return n
 
     def read_byte(self):
         """One input byte, or -1 when none is waiting (or stdin is closed)."""

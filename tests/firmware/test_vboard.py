@@ -223,7 +223,9 @@ def test_stop_start_repl(vboard):
     assert list(res.data[restart[1] + 1][6]) == [0] * 20
     rep = vboard(cfg_with(), 10_000_000, stdin=command(P.REPL, 3), hold_input_us=S + 10 * CYCLE_US)
     assert rep.acks == [(P.REPL, 3)]
-    assert 9 <= len(rep.data) <= 11  # left the loop at once (input seen at 171 ms), not at the 10 s limit
+    # left the loop within a poll of the port (every 8 cycles, app._POLL_EVERY) of the input's arrival at 151 ms,
+    # not at the 10 s limit
+    assert 9 <= len(rep.data) <= 11 + 8
 
 
 def test_inprocess_faults_and_log(inproc):

@@ -46,7 +46,7 @@ class HeldInput:
         return self.p.writable()
 
     def write(self, mv):
-        self.p.write(mv)
+        return self.p.write(mv)
 
     def read_byte(self):
         if self.clock.now_us() < self.hold_us:
@@ -82,7 +82,7 @@ class HostPort:
     def write(self, mv):
         self.clock.enter()
         try:
-            self.p.write(mv)
+            return self.p.write(mv)
         finally:
             self.clock.leave()
 
