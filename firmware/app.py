@@ -62,6 +62,7 @@ class App:
         self.rx_wait = True  # input may be waiting: poll it at the next step
         self.poll_in = 0  # cycles until the next poll of the port
         self.room = False  # the last poll found room to write, and no write came up short since
+        self.temp_due = False  # the last cycle read the temperature: its TEMP frame goes out with its DATA
         self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
         self.period_us = 0  # cfg["period_us"], kept apart: read every cycle
@@ -79,6 +80,7 @@ class App:
 
     # --- output ---------------------------------------------------------------------------
     def send_body(self, body):
+        self.flush()  # the frames keep their order
         if self.port.writable():
             self.port.write(wire.frame(body))
         else:
@@ -163,6 +165,7 @@ class App:
         engine = self.engine_factory(cfg, bus) if self.engine_factory else None
         self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event, engine)
         self.scanner.prof = self.prof
+        self.scanner.job = self._output  # (one bound method, made once)
         if self.busctl_factory is not None:
             f = self.busctl_factory
             self.scanner.busctl_factory = lambda: f(cfg)  # called at the first fault (busclear.py)
@@ -189,6 +192,7 @@ class App:
             self.kbd_intr(c)
 
     def start_streaming(self):
+        self.flush()
         # While streaming, 0x03 bytes inside command frames must not raise KeyboardInterrupt.
         self._kbd(-1)
         self.streaming = True
@@ -199,6 +203,7 @@ class App:
         self.scanner.all_reset = True
 
     def stop_streaming(self):
+        self.flush()
         self.streaming = False
         self._kbd(3)
 
@@ -231,6 +236,7 @@ class App:
         return True
 
     def handle(self, enc):
+        self.flush()  # (a command may change the frame: START resets its seq)
         try:
             body = wire.decode_frame(enc)
         except ValueError as e:
@@ -332,7 +338,7 @@ class App:
         if p is not None:
             tb = self.clock.ticks_us()
             p[P_INPUT] += self.clock.ticks_diff(tb, ta)
-        t0 = sc.cycle(fr)
+        t0 = sc.cycle(fr)  # (the previous cycle's frame went out during it: _output)
         if p is not None:
             tb = self.clock.ticks_us()
         if self.first:
@@ -340,37 +346,59 @@ class App:
         else:
             fr.next_seq()
         fr.set_times(t0, sc.dur_us, self.drops)
+        if sc.tcyc:
+            sc.temps_into(self.tframe, fr.status)  # now: the next cycle's answers replace these
+            self.temp_due = True
+        sc.job_due = True  # this frame goes out during the next cycle (or at a flush)
+        self.cycles = (self.cycles + 1) & 0x3FFFFFFF
+        if p is not None:
+            td = self.clock.ticks_us()
+            p[P_FRAME] += self.clock.ticks_diff(td, tb)
+            p[P_STEP] += self.clock.ticks_diff(td, ta)
+        if self.period_us:
+            self._pace(t0)
+
+    def _output(self):
+        """The last cycle's frames out (Scanner.job: run during the next cycle, while an RM is on the bus): the
+        port polled if due, the DATA frame's CRC and COBS and its write, the TEMP frame after it, or a drop."""
+        p = self.prof
         if p is not None:
             tc = self.clock.ticks_us()
-            p[P_FRAME] += self.clock.ticks_diff(tc, tb)
+        fr = self.frame
         self.poll_in -= 1
         if self.poll_in <= 0 or not self.room:
             self.poll_in = _POLL_EVERY
             ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
             self.room = ev & 2
-            self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle
+            self.rx_wait = ev & 1  # input is read at the next step's start
         if self.room:
             mv = fr.encode()
             n = self.port.write(mv)
             if n is not None and n < len(mv):
-                self.room = False  # came up short: the host is not reading (the frame's rest is lost)
-            self.drops = 0
-            if sc.tcyc and self.room:
+                # came up short: the host is not reading; the frame's rest is lost, so it counts as not sent
+                self.room = False
+                if self.drops < 0x3FFFFFFF:
+                    self.drops += 1
+            else:
+                self.drops = 0
+            if self.temp_due and self.room:
                 # the cycle read the temperature: a TEMP frame after its DATA (SPEC §3.5)
-                sc.temps_into(self.tframe, fr.status)
                 mv = self.tframe.encode(fr.body)
                 n = self.port.write(mv)
                 if n is not None and n < len(mv):
                     self.room = False
         elif self.drops < 0x3FFFFFFF:
             self.drops += 1
-        self.cycles = (self.cycles + 1) & 0x3FFFFFFF
+        self.temp_due = False
         if p is not None:
-            td = self.clock.ticks_us()
-            p[P_USB] += self.clock.ticks_diff(td, tc)
-            p[P_STEP] += self.clock.ticks_diff(td, ta)
-        if self.period_us:
-            self._pace(t0)
+            p[P_USB] += self.clock.ticks_diff(self.clock.ticks_us(), tc)
+
+    def flush(self):
+        """The frame of the last cycle out now, if it has not gone yet (before other frames, or a stop)."""
+        sc = self.scanner
+        if sc is not None and sc.job_due:
+            sc.job_due = False
+            self._output()
 
     def _pace(self, t0):
         clock = self.clock

@@ -6,7 +6,7 @@ done by a few calls with few arguments, each over all sensors. Everything they s
 bytearray, the context (``Context``), at fixed offsets from its header:
 
     header 8 bytes: n_ops (u16 LE), n (sensors), retries, flags (bit 0 burst, bit 1 temperature this cycle),
-                    resw (RES_X | RES_Y << 2 | RES_Z << 4), 0, 0
+                    resw (RES_X | RES_Y << 2 | RES_Z << 4), split (op + 1, 0 none), split pending (0/1)
     plan_sm, plan_rm: 4 bytes per op (m = 3 n ops at most: each sensor, and a mux deselect + select before it)
     res: one per op     rx: 10 per sensor     healthy, meas, special, attn: one per sensor
     wrap: 8 per sensor: the last decoded X Y Z (int16 LE), then the wrap state (bit 7: they are set; bits 0-2:
@@ -25,6 +25,10 @@ to ``res`` (OK, FAIL: NACK or bus error after the retries, TIMEOUT: the bus did 
 run) and the ticks_us (mod 2**30) at each op's end to ``tm[k]``. A sensor op runs only if its gate byte is
 set and the last mux op before it succeeded (else SKIP: it would reach another channel's chip); mux ops
 always run; a timeout is not retried and ends the pass (every later op SKIP: each would wait the timeout).
+The split (``Context.split``): an engine whose transfers run without the CPU (rp2i2c.Engine) may return right
+after issuing that op, with byte 7 set; the caller does other work while the op's bytes are on the bus, then
+calls ``run`` again, which picks the op up and finishes the pass (the two calls' results add up). An engine
+with blocking transfers (BusEngine) never splits.
 Engines: ``BusEngine`` (here, any machine.I2C-like bus, every port) and ``rp2i2c.Engine`` (the RP2040's
 controller from viper; main.py picks it on rp2).
 
@@ -127,6 +131,11 @@ class Context:
         b[3] = retries
         b[4] = F_BURST if burst else 0
         b[5] = resw
+
+    def split(self, k):
+        """The next pass may return after issuing op k (< 255), op in flight (-1: not)."""
+        self.buf[6] = k + 1 if 0 <= k < 255 else 0
+        self.buf[7] = 0
 
     def set_temp(self, on):
         """This cycle's passes convert and read the temperature too (F_TEMP), or not."""

@@ -53,6 +53,13 @@ class Engine:
         fails = 0
         routed = 1
         k = 0
+        # The split (passes.Context.split): return right after issuing op split, its bytes on the bus, so the caller
+        # works meanwhile; called again (buf[7] set), it picks that op up where it left it, its start time in tm.
+        split = int(buf[6]) - 1
+        resume = int(buf[7])
+        if resume:
+            k = split
+            j += 4 * k
         while k < n_ops:
             si = int(buf[j + 3])
             if si != 255 and (not buf[gate + si] or not routed):
@@ -69,26 +76,37 @@ class Engine:
                     nrd += 2
             b = rx + 10 * si
             left = retries
+            once = 1 - resume  # split here at most once
             while True:
-                r[27] = 0  # IC_ENABLE: off, to set the target
-                r[1] = a  # IC_TAR
-                r[27] = 1
-                r[24]  # IC_CLR_STOP_DET (a read clears it)
-                r[21]  # IC_CLR_TX_ABRT
-                if nrd == 0:
-                    r[4] = out | 0x200  # one byte, STOP
+                if resume:
+                    resume = 0
+                    buf[7] = 0
+                    t0 = int(tm[k])  # op k is on the bus since the first call
                 else:
-                    r[4] = out  # the command byte, then a repeated START and nrd reads, the last with STOP
-                    i = 0
-                    while i < nrd:
-                        c = 0x100
-                        if i == 0:
-                            c |= 0x400
-                        if i == nrd - 1:
-                            c |= 0x200
-                        r[4] = c
-                        i += 1
-                t0 = int(tmr[0])
+                    r[27] = 0  # IC_ENABLE: off, to set the target
+                    r[1] = a  # IC_TAR
+                    r[27] = 1
+                    r[24]  # IC_CLR_STOP_DET (a read clears it)
+                    r[21]  # IC_CLR_TX_ABRT
+                    if nrd == 0:
+                        r[4] = out | 0x200  # one byte, STOP
+                    else:
+                        r[4] = out  # the command byte, then a repeated START and nrd reads, the last with STOP
+                        i = 0
+                        while i < nrd:
+                            c = 0x100
+                            if i == 0:
+                                c |= 0x400
+                            if i == nrd - 1:
+                                c |= 0x200
+                            r[4] = c
+                            i += 1
+                    t0 = int(tmr[0])
+                    if k == split and once:
+                        tm[k] = t0
+                        buf[7] = 1
+                        return fails  # its answer waits in the RX FIFO (16 entries; an op reads 9 at most)
+                once = 0
                 got = 0
                 code = 0
                 while True:

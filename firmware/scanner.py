@@ -142,10 +142,10 @@ P_SM = const(1)  # SM phase: recovery steps, the SM pass (bus + engine), its che
 P_WAIT = const(2)  # the conversion wait (and a remeasure inside it)
 P_RM = const(3)  # RM phase: the RM pass (bus + engine), decode, filter, frame bytes
 P_PROC = const(4)  # of P_RM: decode, flags, filter and frame bytes (rm_process and the per-sensor rest)
-P_FRAME = const(5)  # app: the frame's seq, times, CRC and COBS
-P_USB = const(6)  # app: the POLLOUT poll and the USB write
+P_FRAME = const(5)  # app: the frame's seq and times (and the TEMP values)
+P_USB = const(6)  # app._output: poll (every 8th), CRC, COBS, USB write (in P_RM: the split)
 P_INPUT = const(7)  # app: the input poll
-P_STEP = const(8)  # app: the whole step
+P_STEP = const(8)  # app: the whole step (the output of P_USB is in the next step's P_RM)
 P_SLOTS = const(9)
 
 
@@ -208,6 +208,13 @@ class Scanner:
         self.down_in = 0  # cycles to the next try while down
         self.check_in = 0  # cycles before a failed mux write may have the lines read again
         self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
+        # The previous cycle's output (app.App._output: its frame's CRC, COBS and USB write) runs during this cycle,
+        # while an RM goes over the bus (the split, passes.py): ``job`` is set by the app, ``job_due`` after each
+        # cycle. It must run before anything writes the next frame into the body (the status and raw views): at
+        # the cycle's start when a sensor is not healthy, before the per-sensor paths, at a timeout.
+        self.job = None
+        self.job_due = False
+        self.split_k = -1
         self.apply(cfg)
 
     def apply(self, cfg):
@@ -546,6 +553,13 @@ class Scanner:
             muxes.current = cur
         self.n_ops = k
         ctx.set_ops(k)
+        # the RM pass's split (passes.Context.split): the first sensor op, whose 10 bytes (about 230 µs at 400 kHz)
+        # are on the bus while the previous cycle's frame goes out (``job``)
+        self.split_k = -1
+        for q in range(k):
+            if ctx.plan_rm[4 * q + 3] != passes.MUX:
+                self.split_k = q
+                break
         self.route_end = end
         self.route_dirty = True  # the real muxes are not there yet: _restore selects route_end
 
@@ -587,7 +601,14 @@ class Scanner:
             busclear.clear(self)
         return not self.down
 
+    def run_job(self):
+        """The previous cycle's output, if it has not gone out yet (``job``)."""
+        if self.job_due:
+            self.job_due = False
+            self.job()
+
     def _stuck_cycle(self, t0, status, raw):
+        self.run_job()
         import busclear
 
         return busclear.stuck_cycle(self, t0, status, raw)
@@ -617,12 +638,14 @@ class Scanner:
         if self.down:
             return self._stuck_cycle(t0, status, raw)
         if self.plan_dirty or self.unhealthy:
+            self.run_job()
             self._sm_prep(status, raw)
         t_sm = -1
         if self.n_ops and not self.burst and not self.stuck:
             if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 0):
                 self._failed(self.ctx.plan_sm)
             if sm_check(self.buf, self.tm):
+                self.run_job()
                 self._sm_attn(status, raw)
             t_sm = self.tm[self.t_first]
         if self.stuck:
@@ -637,8 +660,20 @@ class Scanner:
         if self.stuck:
             return self._stuck_cycle(t0, status, raw)
         if self.n_ops:
-            if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 1):
-                self._failed(self.ctx.plan_rm)
+            if not self.route_dirty or self._restore():
+                b = self.buf
+                if self.job_due:
+                    self.ctx.split(self.split_k)
+                f = self.engine.run(b, self.tm, 1)
+                if b[7]:  # returned with the split's op on the bus: the output meanwhile
+                    self.run_job()
+                    f += self.engine.run(b, self.tm, 1)
+                b[6] = 0
+                self.run_job()  # (an engine that does not split: after the pass)
+                if f:
+                    self._failed(self.ctx.plan_rm)
+            else:
+                self.run_job()
             if p is not None:
                 t = clock.ticks_us()
             if rm_process(self.buf, status, raw, self.filter):

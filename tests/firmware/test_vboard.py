@@ -231,14 +231,15 @@ def test_stop_start_repl(vboard):
 def test_inprocess_faults_and_log(inproc):
     cfg = cfg_with(
         faults=[
-            {"t_us": S + 115_000, "op": "glitch", "sensor": 2},
-            {"t_us": S + 130_000, "op": "mux_off", "sensor": 112},
-            {"t_us": S + 165_000, "op": "mux_on", "sensor": 112},
+            # after the SET's re-initialisation (EX, RT, configure with TREF, re-timing: about 85 ms from S + 50 ms)
+            {"t_us": S + 145_000, "op": "glitch", "sensor": 2},
+            {"t_us": S + 160_000, "op": "mux_off", "sensor": 112},
+            {"t_us": S + 195_000, "op": "mux_on", "sensor": 112},
         ]
     )
     cfg["retry_every"] = 2
     res, holder = inproc(
-        cfg, S + 250_000, script=[(S + 50_000, command(P.SET, 5, {"gain_sel": 5, "res": 1}))], log_limit=100000
+        cfg, S + 280_000, script=[(S + 50_000, command(P.SET, 5, {"gain_sel": 5, "res": 1}))], log_limit=100000
     )
     assert (P.SET, 5) in res.acks and res.hellos[-1]["mlx"]["res"] == [1, 1, 1]
     assert res.hellos[-1]["lsb_ut"] == pytest.approx([0.150 * 1.667 * 2, 0.242 * 1.667 * 2], rel=1e-6)

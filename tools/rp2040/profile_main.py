@@ -128,6 +128,28 @@ def main():
     for _ in range(reps):
         sc.engine.run(sc.buf, sc.tm, 1)
     out["engine_rm_us"] = d(t(), t0) / reps
+    # The RM pass split (passes.Context.split) with a 300 µs busy job while the split's op is on the bus: the
+    # pass should take about max(job, op) more, not job more, if the transfer runs without the CPU
+    def busy():
+        t1 = t()
+        while d(t(), t1) < 300:
+            pass
+
+    b = sc.buf
+    t0 = t()
+    for _ in range(reps):
+        sc.ctx.split(sc.split_k)
+        sc.engine.run(b, sc.tm, 1)
+        if b[7]:
+            busy()
+            sc.engine.run(b, sc.tm, 1)
+        b[6] = 0
+    out["engine_rm_split_busy300_us"] = d(t(), t0) / reps
+    t0 = t()
+    for _ in range(reps):
+        sc.engine.run(b, sc.tm, 1)
+        busy()
+    out["engine_rm_then_busy300_us"] = d(t(), t0) / reps
     t0 = t()
     for _ in range(reps):
         a.port.writable()
