@@ -9,8 +9,8 @@ bytearray, the context (``Context``), at fixed offsets from its header:
                     resw (RES_X | RES_Y << 2 | RES_Z << 4), split (op + 1, 0 none), split pending (0/1)
     plan_sm, plan_rm: 4 bytes per op (m = 3 n ops at most: each sensor, and a mux deselect + select before it)
     res: one per op     rx: 10 per sensor     healthy, meas, special, attn: one per sensor
-    wrap: 8 per sensor: the last decoded X Y Z (int16 LE), then the wrap state (bit 7: they are set; bits 0-2:
-          X Y Z wrapped past +32767; bits 3-5: past -32768), one spare byte
+    wrap: 2 per sensor: the wrap state (bit 7: a sample was seen; bits 0-2: X Y Z wrapped past +32767; bits 3-5:
+          past -32768), then where the last sample was (bits 0-2: X Y Z at or above +16384; bits 3-5: below -16384)
 
 A plan op is ``addr, out, nrd, si``: the 7-bit address; the command byte (SM 0x3E, RM 0x4E) or, for a mux
 op, the TCA9548A control byte; the bytes read after a repeated START (1: status, 7: status + X Y Z; 0: a
@@ -95,7 +95,7 @@ class Context:
         m = 3 * n
         self.n = n
         self.m = m
-        size = HEADER + 9 * m + 22 * n
+        size = HEADER + 9 * m + 16 * n
         self.buf = b = bytearray(size)
         b[2] = n
         mv = memoryview(b)
@@ -117,7 +117,7 @@ class Context:
 
     def forget(self, si):
         """Sensor si (re)starts: its last sample is unknown, no axis is wrapped (``wrapped``)."""
-        self.buf[self.wrap_off + 8 * si + 6] = 0
+        self.buf[self.wrap_off + 2 * si] = 0
 
     def set_ops(self, n_ops):
         self.buf[0] = n_ops & 0xFF
@@ -287,39 +287,38 @@ def wrapped(buf, si, x, y, z):
     8 | 16 | 32 past -32768. RES 2/3 cannot wrap (their 16-bit words hold the ADC's span): their axes are left
     alone (Scanner.apply forgets every sensor when RES changes). Must match scan_viper.rm_process."""
     n = buf[2]  # the layout above
-    w = HEADER + 9 * 3 * n + (RX + 4) * n + 8 * si  # the wrap region (the layout above)
+    w = HEADER + 9 * 3 * n + (RX + 4) * n + 2 * si  # the wrap region
     resw = buf[5]
-    st = buf[w + 6]
-    seen = st & _W_SEEN
+    st = buf[w]
+    hv = buf[w + 1] if st & _W_SEEN else 0  # where the last sample was: bits 0-2 upper outer half, 3-5 lower
+    nh = 0
     a = 0
     while a < 3:
         if (resw >> (2 * a)) & 3 > 1:
             a += 1
             continue
         v = x if a == 0 else y if a == 1 else z
+        hi = 1 if v >= _HALF else 0
+        lo = 1 if v < -_HALF else 0
+        nh |= (hi << a) | (lo << (a + 3))
         up = (st >> a) & 1
         dn = (st >> (a + 3)) & 1
-        if seen:
-            p = buf[w + 2 * a] | (buf[w + 2 * a + 1] << 8)
-            if p & 0x8000:
-                p -= 0x10000
-            if p >= _HALF and v < -_HALF:  # up across +32767, or back from below -32768
-                if dn:
-                    dn = 0
-                else:
-                    up = 1
-            elif p < -_HALF and v >= _HALF:  # down across -32768, or back from above +32767
-                if up:
-                    up = 0
-                else:
-                    dn = 1
-            elif up and v > _NOWRAP or dn and v < -_NOWRAP:
-                up = dn = 0  # a value a wrapped axis cannot read: the jump was the field's own
-        buf[w + 2 * a] = v & 0xFF
-        buf[w + 2 * a + 1] = (v >> 8) & 0xFF
+        if (hv >> a) & 1 and lo:  # from the upper half straight to the lower: up across +32767, or back
+            if dn:
+                dn = 0
+            else:
+                up = 1
+        elif (hv >> (a + 3)) & 1 and hi:  # down across -32768, or back from above +32767
+            if up:
+                up = 0
+            else:
+                dn = 1
+        elif up and v > _NOWRAP or dn and v < -_NOWRAP:
+            up = dn = 0  # a value a wrapped axis cannot read: the jump was the field's own
         st = (st & ~((1 << a) | (8 << a))) | (up << a) | (dn << (a + 3))
         a += 1
-    buf[w + 6] = st | _W_SEEN
+    buf[w] = st | _W_SEEN
+    buf[w + 1] = nh
     return st & 0x3F
 
 

@@ -64,6 +64,14 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     fc = ptr8(flt.count)
     fp = ptr8(flt.pos)
     w = int(flt.w)
+    sh = -1  # log2(w) when w is a power of two: the full window's mean is then a shift (floor, as //)
+    q = 1
+    e = 0
+    while q < w:
+        q <<= 1
+        e += 1
+    if q == w:
+        sh = e
     one = 1
     sx = one << 31  # sign-extends a ptr32 load on a 64-bit port: (x ^ sx) - sx (a no-op on 32 bits)
     n = int(buf[2])
@@ -105,29 +113,32 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                 sat = 0
                 a = 0
                 o = 6 * si
-                wb = wrr + 8 * si
-                ws = int(buf[wb + 6])
+                wb = wrr + 2 * si
+                ws = int(buf[wb])  # passes.wrapped: bit 7 seen, bits 0-2 wrapped up, 3-5 down
+                hv = int(buf[wb + 1]) if ws & 0x80 else 0  # the last sample's outer halves: 0-2 upper, 3-5 lower
+                nh = 0
+                b += xo
                 while a < 3:
                     rs = (resw >> (2 * a)) & 3
-                    word = int((buf[b + xo + 2 * a] << 8) | buf[b + xo + 1 + 2 * a])
+                    word = int((buf[b + 2 * a] << 8) | buf[b + 1 + 2 * a])
                     # decode (SPEC §3.2.2, mlx90393.MLX90393._decode) and the rails (Rev003 Table 18)
                     if rs <= 1:
                         v = word - 65536 if word >= 32768 else word
                         if v <= -32768 or v >= 32767:
                             sat = 1
-                        # passes.wrapped, inlined: a step between the outer halves is a wrap
-                        up = (ws >> a) & 1
-                        dn = (ws >> (a + 3)) & 1
-                        if ws & 0x80:
-                            pv = int((buf[wb + 2 * a + 1] << 8) | buf[wb + 2 * a])
-                            if pv & 0x8000:
-                                pv -= 0x10000
-                            if pv >= 16384 and v < -16384:
+                        # passes.wrapped, inlined: a step from one outer half straight into the other is a wrap
+                        hi = 1 if v >= 16384 else 0
+                        lo = 1 if v < -16384 else 0
+                        nh |= (hi << a) | (lo << (a + 3))
+                        if (ws & 0x3F) or hv:
+                            up = (ws >> a) & 1
+                            dn = (ws >> (a + 3)) & 1
+                            if (hv >> a) & 1 and lo:
                                 if dn:
                                     dn = 0
                                 else:
                                     up = 1
-                            elif pv < -16384 and v >= 16384:
+                            elif (hv >> (a + 3)) & 1 and hi:
                                 if up:
                                     up = 0
                                 else:
@@ -135,15 +146,13 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                             elif (up and v > 24576) or (dn and v < -24576):
                                 up = 0
                                 dn = 0
-                        buf[wb + 2 * a] = v & 0xFF
-                        buf[wb + 2 * a + 1] = (v >> 8) & 0xFF
-                        ws = (ws & (0xFF ^ ((1 << a) | (8 << a)))) | (up << a) | (dn << (a + 3))
-                        if up:
-                            v = 32767
-                            sat = 1
-                        elif dn:
-                            v = -32768
-                            sat = 1
+                            ws = (ws & (0xFF ^ ((1 << a) | (8 << a)))) | (up << a) | (dn << (a + 3))
+                            if up:
+                                v = 32767
+                                sat = 1
+                            elif dn:
+                                v = -32768
+                                sat = 1
                     elif rs == 2:
                         v = word - 32768
                         if v <= -22000 or v >= 22000:
@@ -158,7 +167,8 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                     raw[o + 2 * a] = v & 0xFF
                     raw[o + 2 * a + 1] = (v >> 8) & 0xFF
                     a += 1
-                buf[wb + 6] = ws | 0x80
+                buf[wb] = ws | 0x80
+                buf[wb + 1] = nh
                 if sat:
                     status[si] = 0x04
                     # MovingAverage.reset: the filter restarts after a saturated sample
@@ -173,29 +183,34 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                     # MovingAverage.push, inlined (scanner.py)
                     c = int(fc[si])
                     p = int(fp[si])
-                    q = 3 * (si * w + p)
-                    if c == w:
-                        a = 0
-                        while a < 3:
-                            old = int(fb[q + a])
-                            if old & 0x8000:
-                                old -= 0x10000
-                            fs[3 * si + a] = ((int(fs[3 * si + a]) ^ sx) - sx) - old
-                            a += 1
-                    else:
+                    qb = 3 * (si * w + p)
+                    full = c == w
+                    if not full:
                         c += 1
                         fc[si] = c
+                    h = c >> 1
                     a = 0
                     while a < 3:
+                        f3 = 3 * si + a
+                        mm = (int(fs[f3]) ^ sx) - sx
+                        if full:
+                            old = int(fb[qb + a])
+                            if old & 0x8000:
+                                old -= 0x10000
+                            mm -= old
                         v = int((raw[o + 2 * a + 1] << 8) | raw[o + 2 * a])
                         if v & 0x8000:
                             v -= 0x10000
-                        fb[q + a] = v & 0xFFFF
-                        mm = ((int(fs[3 * si + a]) ^ sx) - sx) + v
-                        fs[3 * si + a] = mm
-                        # the mean (mm + c // 2) // c with // flooring (SPEC §3.2.2), non-negative divisions only
-                        mm += c >> 1
-                        v = mm // c if mm >= 0 else 0 - ((c - 1 - mm) // c)
+                        fb[qb + a] = v & 0xFFFF
+                        mm += v
+                        fs[f3] = mm
+                        # the mean (mm + c // 2) // c with // flooring (SPEC §3.2.2): a shift for a full
+                        # power-of-two window, else non-negative divisions only
+                        mm += h
+                        if full and sh >= 0:
+                            v = mm >> sh
+                        else:
+                            v = mm // c if mm >= 0 else 0 - ((c - 1 - mm) // c)
                         raw[o + 2 * a] = v & 0xFF
                         raw[o + 2 * a + 1] = (v >> 8) & 0xFF
                         a += 1

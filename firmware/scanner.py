@@ -861,7 +861,7 @@ class Scanner:
                 st |= wire.ST_STALE  # D1:D0 says not the data bytes asked for: no new data
             elif passes.wrapped(self.buf, i, drv.x, drv.y, drv.z) or drv.saturated:
                 # Unusable: report the raw sample (a wrapped axis at its rail), restart the filter after it.
-                wr = self.buf[self.ctx.wrap_off + 8 * i + 6]
+                wr = self.buf[self.ctx.wrap_off + 2 * i]
                 st |= wire.ST_SATURATED
                 flt.reset(i)
                 _put16(raw, off, 32767 if wr & 1 else -32768 if wr & 8 else drv.x)
