@@ -128,6 +128,7 @@ def main():
     for _ in range(reps):
         sc.engine.run(sc.buf, sc.tm, 1)
     out["engine_rm_us"] = d(t(), t0) / reps
+
     # The RM pass split (passes.Context.split) with a 300 µs busy job while the split's op is on the bus: the
     # pass should take about max(job, op) more, not job more, if the transfer runs without the CPU
     def busy():
