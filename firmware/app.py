@@ -341,11 +341,8 @@ class App:
         t0 = sc.cycle(fr)  # (the previous cycle's frame went out during it: _output)
         if p is not None:
             tb = self.clock.ticks_us()
-        if self.first:
-            self.first = False
-        else:
-            fr.next_seq()
-        fr.set_times(t0, sc.dur_us, self.drops)
+        fr.next(t0, sc.dur_us, self.drops, self.first)
+        self.first = False
         if sc.tcyc:
             sc.temps_into(self.tframe, fr.status)  # now: the next cycle's answers replace these
             self.temp_due = True

@@ -253,6 +253,29 @@ def cobs_encode_into(src: ptr8, n: int, dst: ptr8, d0: int) -> int:
 
 
 @micropython.viper
+def times_into(body: ptr8, t_us: int, dur_us: int, drops: int):
+    # wire.times_into: seq + 1, t_us (mod 2**30), dur_us and drops (u32 big-endian at the DATA layout's offsets
+    # 4, 9, 14, 19: SPEC §3.2, wire.py _OFF_*). Four arguments: a viper call with more costs far more.
+    i = 7
+    while i >= 4:
+        v = int(body[i]) + 1
+        if v < 256:
+            body[i] = v
+            break
+        body[i] = 0
+        i -= 1
+    t_us &= 0x3FFFFFFF
+    o = 9
+    while o <= 19:
+        v = t_us if o == 9 else dur_us if o == 14 else drops
+        body[o] = (v >> 24) & 0xFF
+        body[o + 1] = (v >> 16) & 0xFF
+        body[o + 2] = (v >> 8) & 0xFF
+        body[o + 3] = v & 0xFF
+        o += 5
+
+
+@micropython.viper
 def head_into(body: ptr8, size: int, t_us: int, dur_us: int, drops: int, first: int, mv):
     # wire.head_into: seq + 1 unless first, t_us (mod 2**30), dur_us and drops (u32 big-endian at the DATA
     # layout's offsets 4, 9, 14, 19: SPEC §3.2, wire.py _OFF_*), then the CRC-32 (crc_viper.py).

@@ -132,6 +132,22 @@ def head_into(body, size, t_us, dur_us, drops, first, mv):
     crc32_into(body, size, mv)
 
 
+def times_into(body, t_us, dur_us, drops):
+    """seq + 1, t_us (mod 2**30), dur_us and drops into a DATA body (§3.2). Allocation-free; scan_viper.times_into
+    is the same in viper."""
+    i = _OFF_SEQ + 3
+    while i >= _OFF_SEQ:
+        v = body[i] + 1
+        if v < 256:
+            body[i] = v
+            break
+        body[i] = 0
+        i -= 1
+    _put_u32(body, _OFF_T, t_us & TICKS_MASK)
+    _put_u32(body, _OFF_DUR, dur_us)
+    _put_u32(body, _OFF_DROPS, drops)
+
+
 def _load_viper():
     # scan_viper.py where a native emitter exists, else None. Tried once here, for passes.py too: a failed
     # import is not remembered, and compiling the module to find out costs heap each time.
@@ -147,6 +163,7 @@ scan_viper = _load_viper()
 # The viper versions where there are; same bytes (tests/firmware/test_passes.py).
 _cobs_fast = scan_viper.cobs_encode_into if scan_viper else cobs_encode_into
 _head_fast = scan_viper.head_into if scan_viper else head_into
+_times_fast = scan_viper.times_into if scan_viper else times_into
 
 
 def cobs_decode(data):
@@ -232,6 +249,14 @@ class DataFrame:
         # Tests only: (b[4] << 24) is a long int on 32-bit ports once seq >= 2**30.
         b = self.body
         return (b[4] << 24) | (b[5] << 16) | (b[6] << 8) | b[7]
+
+    def next(self, t_us, dur_us, drops, first):
+        """The next cycle's head: seq + 1 (not for the stream's first frame, which keeps seq 0), the times and
+        drops; one viper call where there is a native emitter (times_into)."""
+        _times_fast(self.body, t_us, dur_us, drops)
+        if first:
+            b = self.body
+            b[4] = b[5] = b[6] = b[7] = 0
 
     def set_times(self, t_us, dur_us, drops):
         b = self.body

@@ -114,4 +114,8 @@ for r in range(rounds):
     scan_viper.head_into(b2, size, t, dur, drops, first, None)
     if b1 != b2:
         bad.append("head_into round %d size %d" % (r, size))
+    wire.times_into(b1, t, dur, drops)
+    scan_viper.times_into(b2, t, dur, drops)
+    if b1 != b2:
+        bad.append("times_into round %d" % r)
 print(json.dumps({"rounds": rounds, "mismatches": len(bad), "first": bad[:3]}))
