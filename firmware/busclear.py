@@ -25,10 +25,9 @@ _DOWN_US = const(10000)  # a cycle while the bus is down and could not be cleare
 
 def failed(sc, plan):
     """After a pass with a failed op (Scanner._failed): report a failed mux once per failure run (as
-    Scanner._select does), and forget every mux's channel, deselecting each unless the bus is held, so the next
-    select writes it again."""
+    Scanner._select does), read the lines if due (a held SDA), and forget every mux's channel, deselecting each
+    unless the bus is held, so the next select writes it again."""
     res = sc.ctx.res
-    mux_fail = False
     last = None  # the sensor of the last sensor op before op k: a mux op that times out found its route held
     for k in range(sc.n_ops):
         r = res[k]
@@ -37,13 +36,13 @@ def failed(sc, plan):
             sc.stuck = True
             sc.stuck_at = sc.sensors[si] if si != passes.MUX else last if last is not None else sc.route_end
         elif plan[4 * k + 3] == passes.MUX and r != passes.OK and r != passes.SKIP:
-            mux_fail = True
             sc._mux_failed(plan[4 * k])  # a mux op's address is its TCA9548A's
         if si != passes.MUX:
             last = sc.sensors[si]
-    if mux_fail and not sc.stuck and sc.check_in <= 0:
-        # With SDA held the rp2 controller loses the arbitration at once (EIO, not a timeout): a failed mux write
-        # has the lines read, at most every retry_every cycles (a dead mux fails every cycle).
+    sc.check_in -= 1
+    if not sc.stuck and sc.check_in <= 0:
+        # With SDA held the rp2 controller loses the arbitration at once (EIO, not a timeout): a failed pass has
+        # the lines read, once every retry_every failed passes (a dead mux or chip fails every cycle till lost).
         sc.check_in = sc.retry_every
         ctl = _ctl(sc)
         if ctl is not None and ctl.lines():

@@ -24,7 +24,7 @@ the board: main.py's busclear.PinBusCtl), clocks SCL nine times and sends a STOP
 clear), pulses the muxes' RESET pin if one is wired and a line is still held (that cuts a holder behind a
 mux channel off; the sensors of that channel are then taken out of the scan), and reports the outcome in one
 BUS_STUCK event. A bus it cannot clear is "down": no bus traffic, every sensor MISSING, a new try every
-``retry_every`` cycles. A failed mux write also has the lines read (at most every ``retry_every`` cycles):
+``retry_every`` cycles. A failed mux write also has the lines read (once every ``retry_every`` failed passes):
 with SDA held the rp2 controller reports a lost arbitration (EIO) at once instead of a timeout.
 
 The steady state (``cycle()`` with every sensor healthy, or a sensor merely missing between
@@ -206,7 +206,7 @@ class Scanner:
         self.stuck_at = None  # the sensor whose transfer timed out, if one did (its route may hold the line)
         self.down = False  # the bus stayed held after busclear.clear: no traffic until the next try
         self.down_in = 0  # cycles to the next try while down
-        self.check_in = 0  # cycles before a failed mux write may have the lines read again
+        self.check_in = 0  # failed passes before a failed mux write may have the lines read again (busclear)
         self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
         # The previous cycle's output (app.App._output: its frame's CRC, COBS and USB write) runs during this cycle,
         # while an RM goes over the bus (the split, passes.py): ``job`` is set by the app, ``job_due`` after each
@@ -625,7 +625,6 @@ class Scanner:
         status = frame.status
         raw = frame.raw
         p = self.prof
-        self.check_in -= 1
         te = self.temp_every
         if te:
             self.temp_in -= 1
@@ -722,8 +721,8 @@ class Scanner:
             attn[si] = 0
             s = self.sensors[si]
             r = res[k]
-            if r == passes.SKIP or r == passes.TIMEOUT:
-                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is stuck
+            if r == passes.SKIP or r == passes.TIMEOUT or (r != passes.OK and self.stuck):
+                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is held: not the chip's fault
             elif r != passes.OK:
                 self._lose(s, "NACK on SM")
                 st = wire.ST_MISSING
@@ -809,8 +808,8 @@ class Scanner:
             attn[si] = 0
             s = self.sensors[si]
             r = res[k]
-            if r == passes.SKIP or r == passes.TIMEOUT:
-                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is stuck
+            if r == passes.SKIP or r == passes.TIMEOUT or (r != passes.OK and self.stuck):
+                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is held: not the chip's fault
             elif r != passes.OK:
                 self._lose(s, "NACK on RM")
                 st = wire.ST_MISSING

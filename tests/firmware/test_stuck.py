@@ -75,6 +75,18 @@ def test_a_bus_nothing_clears_is_down_and_the_stream_goes_on(vboard):
     assert not res.events_of(P.EV_SENSOR_LOST)
 
 
+def test_a_held_sda_that_fails_fast_with_eio_is_found_by_the_failed_mux_write(vboard):
+    # As the rp2 controller may report a held SDA: a lost arbitration (EIO) at once, no timeout. The mux write
+    # fails, the firmware reads the lines (SDA low) and clocks it free.
+    c = cfg_with([{"t_us": T, "op": "stuck", "sensor": 6}])
+    c["vboard"]["stuck_eio"] = True
+    res = vboard(c, T + 300_000)
+    assert [e[1] for e in res.events_of(P.EV_BUS_STUCK)] == [1]
+    assert res.events_of(P.EV_MUX_ERROR)  # what the failed write looked like
+    after = [f for f in res.data if f[3] > T + 30_000]
+    assert len(after) > 20 and all(good(res, f) for f in after)
+
+
 def test_a_bus_stuck_at_boot_is_cleared_before_the_scan(vboard):
     c = base_config()
     c["vboard"] = {"fields": FIELDS, "stuck": True}  # SDA held on the main bus from power-up

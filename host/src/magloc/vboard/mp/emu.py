@@ -765,6 +765,9 @@ class VirtualI2C:
         self.holder = None  # a device behind a mux that holds a line, and which: "sda" or "scl"
         self.held = "sda"
         self.timeouts = 0
+        # With SDA held, report a lost arbitration at once (EIO), as the rp2 controller may (its START meets a
+        # low SDA), instead of waiting the timeout: the firmware must notice either
+        self.arb_eio = False
         self.log = []
         self.log_limit = log_limit  # 0: no log (allocation-free)
         self._mb = bytearray(2)  # command byte + packed arguments of readfrom_mem_into
@@ -847,7 +850,11 @@ class VirtualI2C:
         self.clock.advance(ns // 1000, ns % 1000)
 
     def _begin(self, addr):
-        if self.stuck or (self.holder is not None and self._connected(self.holder)):
+        v = self.lines() if self.stuck or self.holder is not None else 0
+        if v:
+            if self.arb_eio and v == 1:
+                self._time(1, 1)
+                raise OSError(_EIO)
             self.timeouts += 1
             self.clock.advance(self.timeout_us, 0)  # machine.I2C waits its timeout, then gives up
             raise OSError(_ETIMEDOUT)
@@ -1029,6 +1036,7 @@ class Board:
         self.clock = clock
         self.bus = VirtualI2C(clock, cfg["i2c"]["freq"], log_limit)
         self.bus.stuck = bool(vb.get("stuck", False))  # SDA held on the main bus from boot
+        self.bus.arb_eio = bool(vb.get("stuck_eio", False))
         self.busctl = BusCtl(self.bus, cfg.get("mux_reset_pin") is not None)
         sensors = cfg["sensors"]
         n = len(sensors)
