@@ -128,8 +128,8 @@ def print_emulated(mode, e, m, burst):
     p = e["profile"]
     k = p["cycles"]
     bus = m  # the bus time of the cycle: the bench holds each byte for its time at 400 kHz
-    sm, rm, proc = p["sm"] / k, p["rm"] / k, p["proc"] / k
-    scan = sm + rm - proc - bus
+    sm, rm, proc, usb = p["sm"] / k, p["rm"] / k, p["proc"] / k, p["usb"] / k
+    scan = sm + rm - proc - usb - bus  # (the previous frame's output runs inside the RM pass: app._output)
     # the engine alone, timed pass by pass on the board (tools/rp2040/profile_main.py), less the bus time
     engine = p["engine_rm_us"] + (0 if burst else p["engine_sm_us"]) - bus
     print(
@@ -140,10 +140,12 @@ def print_emulated(mode, e, m, burst):
     print(
         f"           CPU per cycle (profile run, {k} cycles, {p['step'] / k:.0f} us a profiled step): scan "
         f"{scan:.0f} us (of it the engine's own {engine:.0f} us; the rest checks and calls), decode + filter + "
-        f"frame bytes {proc:.0f} us, framing {p['frame'] / k:.0f} us (CRC alone "
-        f"{p['crc_alone_us']:.0f} us, COBS alone {p['cobs_alone_us']:.0f} us), USB poll + write {p['usb'] / k:.0f}"
-        f" us (write alone {p['usb_write_alone_us']:.0f} us), input poll {p['input'] / k:.0f} us, wait "
-        f"{p['wait'] / k:.0f} us; CRC {p['crc']}, passes {p['passes']}, engine {p['engine']}"
+        f"frame bytes {proc:.0f} us, the frame's head {p['frame'] / k:.0f} us, the previous frame's output "
+        f"{usb:.0f} us while an RM is on the bus (CRC alone {p['crc_alone_us']:.0f} us, COBS alone "
+        f"{p['cobs_alone_us']:.0f} us, USB write alone {p['usb_write_alone_us']:.0f} us, a poll every 8th cycle; a "
+        f"300 us job there costs the pass {p['engine_rm_split_busy300_us'] - p['engine_rm_us']:.0f} us), input poll "
+        f"{p['input'] / k:.0f} us, wait {p['wait'] / k:.0f} us; CRC {p['crc']}, passes {p['passes']}, engine "
+        f"{p['engine']}"
     )
 
 

@@ -22,20 +22,20 @@ FIGURES = {
         "--write-figures",
     ],
     "micropython": "v1.28.0 (rp2, RPI_PICO)",
-    "factor": 20.497,
-    "reference_us": 1643,
+    "factor": 17.848,
+    "reference_us": 1583,
     "modes": {
         "smrm": {
-            "cycle_us": 8996,
+            "cycle_us": 8657,
             "bus_us": 7100.0,
         },
         "burst": {
-            "cycle_us": 6632,
+            "cycle_us": 6270,
             "bus_us": 4900.0,
         },
     },
     "host_cpu_us": {
-        "smrm": 113.0,
-        "burst": 64.0,
+        "smrm": 105.0,
+        "burst": 59.0,
     },
 }
