@@ -8,6 +8,7 @@ from array import array
 
 import passes
 import scan_viper
+from passes import RX
 import wire
 from scanner import MovingAverage
 
@@ -64,13 +65,17 @@ for r in range(rounds):
     fa = MovingAverage(n, w)
     fb = MovingAverage(n, w)
     for cyc in range(1 + rnd(30)):
+        temp = rnd(4) == 0 and not burst
+        ca.set_temp(temp)
         # the answers, results and flags of one pass, the same in both contexts
         for i in range(n):
-            ca.rx[8 * i] = (0x02 | (0x80 if burst and rnd(6) else 0)) if rnd(10) else rnd(256)
-            for k in range(3):
+            # D = 2 (XYZ) or 3 (TXYZ: a temperature cycle), mostly the one the cycle asked for
+            d = (3 if temp else 2) if rnd(8) else 2 + rnd(2)
+            ca.rx[RX * i] = (d | (0x80 if burst and rnd(6) else 0)) if rnd(10) else rnd(256)
+            for k in range(4):
                 v = word()
-                ca.rx[8 * i + 1 + 2 * k] = v >> 8
-                ca.rx[8 * i + 2 + 2 * k] = v & 0xFF
+                ca.rx[RX * i + 1 + 2 * k] = v >> 8
+                ca.rx[RX * i + 2 + 2 * k] = v & 0xFF
             ca.healthy[i] = rnd(8) != 0
             ca.meas[i] = rnd(8) != 0
             ca.special[i] = rnd(10) == 0
