@@ -10,10 +10,13 @@ and on the virtual board (host/src/magloc/vboard/mp/vboard_main.py):
 - ``wdt_factory(timeout_ms)``: machine.WDT-like with feed(), or None
 - ``engine_factory(cfg, bus)``: the engine that runs the scan passes (passes.py), or None for a
   passes.BusEngine on the bus (main.py gives the RP2040's rp2i2c.Engine)
+- ``busctl_factory(cfg)``: the bus lines' control for clearing a stuck bus (busclear.PinBusCtl on a board),
+  or None: a stuck bus is then only noticed, not cleared
 """
 
 import config as configmod
 import wire
+from compat import const
 from mlx90393 import HALLCONF, lsb_pt, tconv_us
 from scanner import P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
 from tca9548a import MuxSet
@@ -21,6 +24,12 @@ from tca9548a import MuxSet
 FW_VERSION = "0.1.0"
 _RX_CHUNK = 256  # bytes of input handled per loop pass, so a flood cannot stall the scan
 _IDLE_US = 1000
+# The port is polled (input waiting? room to write?) every _POLL_EVERY cycles, not every cycle: on a board each
+# poll runs the USB stack (about 0.6 ms a run on the emulated RP2040: docs/hardware.md §16). In between a frame
+# is written while the last poll found room and no write since came up short; a short write (the host stopped
+# reading: the CDC gave up on the rest) stops the writing until a poll finds room again (every cycle till then).
+# Commands wait at most _POLL_EVERY cycles.
+_POLL_EVERY = const(8)
 
 
 class App:
@@ -35,6 +44,7 @@ class App:
         wdt_factory=None,
         watchdog_reset=False,
         engine_factory=None,
+        busctl_factory=None,
     ):
         self.port = port
         self.clock = clock
@@ -46,9 +56,13 @@ class App:
         self.wdt = None
         self.watchdog_reset = watchdog_reset
         self.engine_factory = engine_factory
+        self.busctl_factory = busctl_factory
         # port.events() where the port has it: one poll a cycle for both directions (port.py)
         self._events = getattr(port, "events", None)
         self.rx_wait = True  # input may be waiting: poll it at the next step
+        self.poll_in = 0  # cycles until the next poll of the port
+        self.room = False  # the last poll found room to write, and no write came up short since
+        self.temp_due = False  # the last cycle read the temperature: its TEMP frame goes out with its DATA
         self.prof = None  # array("i", scanner.P_SLOTS) to profile the loop (tools/rp2040/profile_main.py)
         self.cfg = None
         self.period_us = 0  # cfg["period_us"], kept apart: read every cycle
@@ -66,6 +80,7 @@ class App:
 
     # --- output ---------------------------------------------------------------------------
     def send_body(self, body):
+        self.flush()  # the frames keep their order
         if self.port.writable():
             self.port.write(wire.frame(body))
         else:
@@ -114,6 +129,7 @@ class App:
                 ("tconv_meas_us", self.scanner.tconv_meas if self.scanner else -1),
                 ("tconv_wait_us", self.scanner.wait_us if self.scanner else -1),
                 ("found", self.scanner.found if self.scanner else []),
+                ("temp_every", self.scanner.temp_every if self.scanner else 0),
             ]
         )
 
@@ -149,7 +165,12 @@ class App:
         engine = self.engine_factory(cfg, bus) if self.engine_factory else None
         self.scanner = Scanner(bus, self.muxes, cfg, self.clock, self.event, engine)
         self.scanner.prof = self.prof
+        self.scanner.job = self._output  # (one bound method, made once)
+        if self.busctl_factory is not None:
+            f = self.busctl_factory
+            self.scanner.busctl_factory = lambda: f(cfg)  # called at the first fault (busclear.py)
         self.frame = wire.DataFrame(self.scanner.n)
+        self.tframe = wire.TempFrame(self.scanner.n)
         self.scanner.scan()
         self.scanner.init_all()
         if cfg["watchdog_ms"] and self.wdt_factory:
@@ -171,6 +192,7 @@ class App:
             self.kbd_intr(c)
 
     def start_streaming(self):
+        self.flush()
         # While streaming, 0x03 bytes inside command frames must not raise KeyboardInterrupt.
         self._kbd(-1)
         self.streaming = True
@@ -181,18 +203,20 @@ class App:
         self.scanner.all_reset = True
 
     def stop_streaming(self):
+        self.flush()
         self.streaming = False
         self._kbd(3)
 
     # --- commands -------------------------------------------------------------------------
     def poll_input(self):
+        """Handle the input waiting, _RX_CHUNK bytes at most. True when it stopped there (more may be waiting)."""
         port = self.port
         rx = self.rx
         k = _RX_CHUNK
         while k:
             b = port.read_byte()
             if b < 0:
-                return
+                return False
             k -= 1
             if b == 0:
                 n = self.rx_n
@@ -203,14 +227,16 @@ class App:
                 elif n:
                     self.handle(bytes(rx[0:n]))
                     if self.exit:
-                        return
+                        return False
             elif self.rx_n < len(rx):
                 rx[self.rx_n] = b
                 self.rx_n += 1
             else:
                 self.rx_over = True
+        return True
 
     def handle(self, enc):
+        self.flush()  # (a command may change the frame: START resets its seq)
         try:
             body = wire.decode_frame(enc)
         except ValueError as e:
@@ -301,8 +327,7 @@ class App:
         if p is not None:
             ta = self.clock.ticks_us()
         if self.rx_wait or not self.streaming:
-            self.rx_wait = False
-            self.poll_input()
+            self.rx_wait = self.poll_input()  # (still True while a flood lasts: read on at the next step)
         if self.exit:
             return
         if not self.streaming:
@@ -313,31 +338,64 @@ class App:
         if p is not None:
             tb = self.clock.ticks_us()
             p[P_INPUT] += self.clock.ticks_diff(tb, ta)
-        t0 = sc.cycle(fr)
+        t0 = sc.cycle(fr)  # (the previous cycle's frame went out during it: _output)
         if p is not None:
             tb = self.clock.ticks_us()
-        if self.first:
-            self.first = False
-        else:
-            fr.next_seq()
-        fr.set_times(t0, sc.dur_us, self.drops)
-        if p is not None:
-            tc = self.clock.ticks_us()
-            p[P_FRAME] += self.clock.ticks_diff(tc, tb)
-        ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
-        if ev & 2:
-            self.port.write(fr.encode())
-            self.drops = 0
-        elif self.drops < 0x3FFFFFFF:
-            self.drops += 1
-        self.rx_wait = ev & 1  # input is read at the next step's start, as before the cycle
+        fr.next(t0, sc.dur_us, self.drops, self.first)
+        self.first = False
+        if sc.tcyc:
+            sc.temps_into(self.tframe, fr.status)  # now: the next cycle's answers replace these
+            self.temp_due = True
+        sc.job_due = True  # this frame goes out during the next cycle (or at a flush)
         self.cycles = (self.cycles + 1) & 0x3FFFFFFF
         if p is not None:
             td = self.clock.ticks_us()
-            p[P_USB] += self.clock.ticks_diff(td, tc)
+            p[P_FRAME] += self.clock.ticks_diff(td, tb)
             p[P_STEP] += self.clock.ticks_diff(td, ta)
         if self.period_us:
             self._pace(t0)
+
+    def _output(self):
+        """The last cycle's frames out (Scanner.job: run during the next cycle, while an RM is on the bus): the
+        port polled if due, the DATA frame's CRC and COBS and its write, the TEMP frame after it, or a drop."""
+        p = self.prof
+        if p is not None:
+            tc = self.clock.ticks_us()
+        fr = self.frame
+        self.poll_in -= 1
+        if self.poll_in <= 0 or not self.room:
+            self.poll_in = _POLL_EVERY
+            ev = self._events() if self._events is not None else 1 | (2 if self.port.writable() else 0)
+            self.room = ev & 2
+            self.rx_wait = ev & 1  # input is read at the next step's start
+        if self.room:
+            mv = fr.encode()
+            n = self.port.write(mv)
+            if n is not None and n < len(mv):
+                # came up short: the host is not reading; the frame's rest is lost, so it counts as not sent
+                self.room = False
+                if self.drops < 0x3FFFFFFF:
+                    self.drops += 1
+            else:
+                self.drops = 0
+            if self.temp_due and self.room:
+                # the cycle read the temperature: a TEMP frame after its DATA (SPEC §3.5)
+                mv = self.tframe.encode(fr.body)
+                n = self.port.write(mv)
+                if n is not None and n < len(mv):
+                    self.room = False
+        elif self.drops < 0x3FFFFFFF:
+            self.drops += 1
+        self.temp_due = False
+        if p is not None:
+            p[P_USB] += self.clock.ticks_diff(self.clock.ticks_us(), tc)
+
+    def flush(self):
+        """The frame of the last cycle out now, if it has not gone yet (before other frames, or a stop)."""
+        sc = self.scanner
+        if sc is not None and sc.job_due:
+            sc.job_due = False
+            self._output()
 
     def _pace(self, t0):
         clock = self.clock

@@ -21,6 +21,7 @@ _CMD_RR = const(0x50)
 _CMD_WR = const(0x60)
 _CMD_EX = const(0x80)
 _CMD_RT = const(0xF0)
+_ETIMEDOUT = const(110)  # machine.I2C's transfer timeout (rp2, esp32)
 _ZYX = const(0x0E)  # X, Y and Z, no temperature
 SM_XYZ = const(0x3E)  # _CMD_SM | _ZYX: the scan passes send it themselves (passes.py)
 RM_XYZ = const(0x4E)  # _CMD_RM | _ZYX; its answer is 7 bytes
@@ -38,6 +39,7 @@ ST_D = const(0x03)
 _REG0 = const(0x00)  # HALLCONF 3:0, GAIN_SEL 6:4, Z_SERIES 7, BIST 8, reserved 15:9
 _REG1 = const(0x01)  # BURST_DATA_RATE 5:0, BURST_SEL 9:6, ...
 _REG2 = const(0x02)  # OSR 1:0, DIG_FILT 4:2, RES_X 6:5, RES_Y 8:7, RES_Z 10:9, OSR2 12:11
+_REG_TREF = const(0x24)  # the temperature reading at 35 °C, trimmed per part (Melexis area, read-only)
 _REG0_KEEP = const(0xFE00)  # reg 0 bits 15:9 (ANA_RESERVED_LOW, trimming): kept as read; 8:0 are ours
 HALLCONF = const(0x0C)  # the only supported HALLCONF (0x0 sensitivity is disputed)
 
@@ -48,12 +50,12 @@ HALLCONF = const(0x0C)  # the only supported HALLCONF (0x0 sensitivity is disput
 _T_STBY_MAX = const(600)
 _T_ACTIVE = const(8)
 
-# Gain factors x1000 for GAIN_SEL 0..7, and the base sensitivity in pT/LSB at gain 1x, RES 0,
-# HALLCONF 0xC. One formula for all table entries: sens = base * gain * 2**RES
+# Gain factors x1000 for GAIN_SEL 0..7, and the base sensitivity in nT/LSB at gain 1x, RES 0,
+# HALLCONF 0xC (0.150 / 0.242 µT). One formula for all table entries: sens = base * gain * 2**RES
 # (the datasheet table's 4.840 at GAIN 1 / RES 3 is taken to be a typo for 4.808).
 GAIN_MILLI = (5000, 4000, 3000, 2500, 2000, 1667, 1333, 1000)
-BASE_PT_XY = const(150)
-BASE_PT_Z = const(242)
+BASE_NT_XY = const(150)
+BASE_NT_Z = const(242)
 
 # Decoded-count rails per RES for the SATURATED flag (SPEC §3.2.1), from the datasheet's output range
 # (Rev003 Table 18): RES 0/1 span int16; RES 2 is unsigned around 0x8000 with a usable range of
@@ -64,7 +66,7 @@ RAIL_HI = (32767, 32767, 22000, 11000)
 
 def lsb_pt(gain_sel, res, z):
     """Sensitivity in pT per LSB: an exact integer (base nT x gain factor in thousandths)."""
-    return (BASE_PT_Z if z else BASE_PT_XY) * GAIN_MILLI[gain_sel] << res
+    return (BASE_NT_Z if z else BASE_NT_XY) * GAIN_MILLI[gain_sel] << res
 
 
 def osr_df_allowed(osr, dig_filt):
@@ -99,6 +101,7 @@ class MLX90393:
     _b3 = bytearray(3)
     _b4 = bytearray(4)
     _b7 = bytearray(7)
+    _b9 = bytearray(9)
 
     def __init__(self, i2c, addr, retries=1):
         self.i2c = i2c
@@ -109,18 +112,29 @@ class MLX90393:
         self.x = self.y = self.z = 0
         self.saturated = False
         self.regs = (0, 0, 0)  # reg 0-2 as read back by configure()
+        self.tref = 46696  # TREF (reg 0x24), read by configure(); typically 0xB668
+        self.t_raw = -1  # the temperature word of the last RM with T, or -1
 
-    def _xfer(self, memaddr, buf, addrsize):
+    def _xfer(self, memaddr, buf, addrsize, out=None):
+        """One command with bounded retries; the status byte (buf[0]) is returned and kept in ``status``.
+
+        The command goes out as ``memaddr`` (``addrsize`` bits) with a repeated start before the read, or, when
+        ``out`` is given (WR: four bytes), as ``writeto(out, stop=False)`` then ``readfrom_into(buf)``."""
         # Bounded retry: an unbounded `while True` on a dead chip would stall the whole scan.
         n = self.retries
+        i2c = self.i2c
         while True:
             try:
-                self.i2c.readfrom_mem_into(self.addr, memaddr, buf, addrsize=addrsize)
+                if out is None:
+                    i2c.readfrom_mem_into(self.addr, memaddr, buf, addrsize=addrsize)
+                else:
+                    i2c.writeto(self.addr, out, False)
+                    i2c.readfrom_into(self.addr, buf)
                 self.status = buf[0]
                 return buf[0]
-            except OSError:
-                if n <= 0:
-                    raise
+            except OSError as e:
+                if n <= 0 or (e.args and e.args[0] == _ETIMEDOUT):
+                    raise  # (a timeout is not retried: the bus is stuck, each try would wait it again)
                 n -= 1
 
     # --- single-byte commands: the answer is the status byte -------------------------------
@@ -144,23 +158,28 @@ class MLX90393:
         """SB XYZ: continuous conversions at BURST_DATA_RATE; RM then reads the latest."""
         return self._xfer(_CMD_SB | _ZYX, self._b1, 8)
 
-    def read_measurement(self):
-        """RM XYZ into x, y, z (decoded per RES, SPEC §3.2.2). Returns the status byte.
+    def read_measurement(self, t=0):
+        """RM XYZ (with ``t``: RM XYZT) into x, y, z (decoded per RES, SPEC §3.2.2) and t_raw. Returns the
+        status byte.
 
-        Values are only updated when the status has no ERROR and D1:D0 says 6 data bytes
-        (2 + 2·D = 6 → D = 2); otherwise x, y, z keep the previous measurement.
+        Values are only updated when the status has no ERROR and D1:D0 says 6 data bytes (2 + 2·D = 6 → D = 2;
+        8 and D = 3 with T); otherwise x, y, z keep the previous measurement.
         """
-        b = self._b7
-        st = self._xfer(_CMD_RM | _ZYX, b, 8)
-        self.take(b, 0)
+        b = self._b9 if t else self._b7
+        st = self._xfer(_CMD_RM | _ZYX | (1 if t else 0), b, 8)
+        self.take(b, 0, t)
         return st
 
-    def take(self, b, o):
-        """Take an RM XYZ answer (status, then X Y Z MSB first) from ``b[o:o + 7]``: x, y, z, saturated and
-        status as ``read_measurement`` sets them (the scan passes read many sensors in one call, passes.py)."""
+    def take(self, b, o, t=0):
+        """Take an RM answer from ``b[o:]``: status, then (with ``t``) T, then X Y Z, each MSB first: x, y, z,
+        saturated, t_raw and status as ``read_measurement`` sets them (the scan passes read many sensors in one
+        call, passes.py)."""
         st = self.status = b[o]
-        if st & ST_ERROR or (st & ST_D) != 2:
+        if st & ST_ERROR or (st & ST_D) != (3 if t else 2):
             return
+        if t:
+            self.t_raw = (b[o + 1] << 8) | b[o + 2]
+            o += 2
         rx = self.res_x
         ry = self.res_y
         rz = self.res_z
@@ -209,17 +228,7 @@ class MLX90393:
         b[1] = (value >> 8) & 0xFF
         b[2] = value & 0xFF
         b[3] = (reg & 0x3F) << 2
-        n = self.retries
-        while True:
-            try:
-                self.i2c.writeto(self.addr, b, False)
-                self.i2c.readfrom_into(self.addr, self._b1)
-                break
-            except OSError:
-                if n <= 0:
-                    raise
-                n -= 1
-        st = self.status = self._b1[0]
+        st = self._xfer(0, self._b1, 8, b)
         if st & ST_ERROR:
             raise MLXError(5, "WR error, addr 0x%02x reg %d" % (self.addr, reg))
         return st
@@ -251,6 +260,7 @@ class MLX90393:
                 self.write_reg(reg, want[reg])
         got = (self.read_reg(_REG0), self.read_reg(_REG1), self.read_reg(_REG2))
         self.regs = got
+        self.tref = self.read_reg(_REG_TREF)
         if got != want:
             raise MLXError(5, "readback mismatch, addr 0x%02x" % self.addr)
         self.res_x, self.res_y, self.res_z = res[0], res[1], res[2]

@@ -31,8 +31,8 @@ def sm_check(buf: ptr8, tm: ptr32) -> int:
     m = 3 * n
     res = 8 + 8 * m  # the context layout of passes.py
     rx = res + m
-    meas = rx + 9 * n
-    attn = rx + 11 * n
+    meas = rx + 11 * n  # rx: 10 bytes per sensor (passes.RX), then healthy, meas, special, attn
+    attn = rx + 13 * n
     n_ops = int(buf[0]) | (int(buf[1]) << 8)
     n_attn = 0
     first = -1
@@ -42,7 +42,7 @@ def sm_check(buf: ptr8, tm: ptr32) -> int:
         si = int(buf[j + 3])
         if si != 255:
             buf[meas + si] = 0
-            if buf[res + k] != 0 or buf[rx + 8 * si] & 0x14:
+            if buf[res + k] != 0 or buf[rx + 10 * si] & 0x14:
                 buf[attn + si] = 1
                 n_attn += 1
             else:
@@ -64,17 +64,28 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     fc = ptr8(flt.count)
     fp = ptr8(flt.pos)
     w = int(flt.w)
+    sh = -1  # log2(w) when w is a power of two: the full window's mean is then a shift (floor, as //)
+    q = 1
+    e = 0
+    while q < w:
+        q <<= 1
+        e += 1
+    if q == w:
+        sh = e
     one = 1
     sx = one << 31  # sign-extends a ptr32 load on a 64-bit port: (x ^ sx) - sx (a no-op on 32 bits)
     n = int(buf[2])
     m = 3 * n
     res = 8 + 8 * m  # the context layout of passes.py
     rx = res + m
-    hl = rx + 8 * n
+    hl = rx + 10 * n
     burst = int(buf[4]) & 1
+    dd = 3 if int(buf[4]) & 2 else 2  # F_TEMP: status, T, X, Y, Z (D = 3), X at +3
+    xo = 3 if dd == 3 else 1
     gate = hl if burst else hl + n
     special = hl + 2 * n
     attn = hl + 3 * n
+    wrr = hl + 4 * n  # the wrap region (passes.wrapped)
     resw = int(buf[5])
     n_ops = int(buf[0]) | (int(buf[1]) << 8)
     n_attn = 0
@@ -83,7 +94,7 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
     while k < n_ops:
         si = int(buf[j + 3])
         if si != 255 and buf[gate + si]:
-            b = rx + 8 * si
+            b = rx + 10 * si
             r = int(buf[b])
             if buf[special + si] or buf[res + k] != 0 or r & 0x04:
                 attn_ = 1
@@ -96,20 +107,52 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                 n_attn += 1
             elif r & 0x10:
                 status[si] = 0x02
-            elif (r & 3) != 2:
+            elif (r & 3) != dd:
                 status[si] = 0x02
             else:
                 sat = 0
                 a = 0
                 o = 6 * si
+                wb = wrr + 2 * si
+                ws = int(buf[wb])  # passes.wrapped: bit 7 seen, bits 0-2 wrapped up, 3-5 down
+                hv = int(buf[wb + 1]) if ws & 0x80 else 0  # the last sample's outer halves: 0-2 upper, 3-5 lower
+                nh = 0
+                b += xo
                 while a < 3:
                     rs = (resw >> (2 * a)) & 3
-                    word = int((buf[b + 1 + 2 * a] << 8) | buf[b + 2 + 2 * a])
+                    word = int((buf[b + 2 * a] << 8) | buf[b + 1 + 2 * a])
                     # decode (SPEC §3.2.2, mlx90393.MLX90393._decode) and the rails (Rev003 Table 18)
                     if rs <= 1:
                         v = word - 65536 if word >= 32768 else word
                         if v <= -32768 or v >= 32767:
                             sat = 1
+                        # passes.wrapped, inlined: a step from one outer half straight into the other is a wrap
+                        hi = 1 if v >= 16384 else 0
+                        lo = 1 if v < -16384 else 0
+                        nh |= (hi << a) | (lo << (a + 3))
+                        if (ws & 0x3F) or hv:
+                            up = (ws >> a) & 1
+                            dn = (ws >> (a + 3)) & 1
+                            if (hv >> a) & 1 and lo:
+                                if dn:
+                                    dn = 0
+                                else:
+                                    up = 1
+                            elif (hv >> (a + 3)) & 1 and hi:
+                                if up:
+                                    up = 0
+                                else:
+                                    dn = 1
+                            elif (up and v > 24576) or (dn and v < -24576):
+                                up = 0
+                                dn = 0
+                            ws = (ws & (0xFF ^ ((1 << a) | (8 << a)))) | (up << a) | (dn << (a + 3))
+                            if up:
+                                v = 32767
+                                sat = 1
+                            elif dn:
+                                v = -32768
+                                sat = 1
                     elif rs == 2:
                         v = word - 32768
                         if v <= -22000 or v >= 22000:
@@ -124,6 +167,8 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                     raw[o + 2 * a] = v & 0xFF
                     raw[o + 2 * a + 1] = (v >> 8) & 0xFF
                     a += 1
+                buf[wb] = ws | 0x80
+                buf[wb + 1] = nh
                 if sat:
                     status[si] = 0x04
                     # MovingAverage.reset: the filter restarts after a saturated sample
@@ -138,29 +183,34 @@ def rm_process(buf: ptr8, status: ptr8, raw: ptr8, flt) -> int:
                     # MovingAverage.push, inlined (scanner.py)
                     c = int(fc[si])
                     p = int(fp[si])
-                    q = 3 * (si * w + p)
-                    if c == w:
-                        a = 0
-                        while a < 3:
-                            old = int(fb[q + a])
-                            if old & 0x8000:
-                                old -= 0x10000
-                            fs[3 * si + a] = ((int(fs[3 * si + a]) ^ sx) - sx) - old
-                            a += 1
-                    else:
+                    qb = 3 * (si * w + p)
+                    full = c == w
+                    if not full:
                         c += 1
                         fc[si] = c
+                    h = c >> 1
                     a = 0
                     while a < 3:
+                        f3 = 3 * si + a
+                        mm = (int(fs[f3]) ^ sx) - sx
+                        if full:
+                            old = int(fb[qb + a])
+                            if old & 0x8000:
+                                old -= 0x10000
+                            mm -= old
                         v = int((raw[o + 2 * a + 1] << 8) | raw[o + 2 * a])
                         if v & 0x8000:
                             v -= 0x10000
-                        fb[q + a] = v & 0xFFFF
-                        mm = ((int(fs[3 * si + a]) ^ sx) - sx) + v
-                        fs[3 * si + a] = mm
-                        # the mean (mm + c // 2) // c with // flooring (SPEC §3.2.2), non-negative divisions only
-                        mm += c >> 1
-                        v = mm // c if mm >= 0 else 0 - ((c - 1 - mm) // c)
+                        fb[qb + a] = v & 0xFFFF
+                        mm += v
+                        fs[f3] = mm
+                        # the mean (mm + c // 2) // c with // flooring (SPEC §3.2.2): a shift for a full
+                        # power-of-two window, else non-negative divisions only
+                        mm += h
+                        if full and sh >= 0:
+                            v = mm >> sh
+                        else:
+                            v = mm // c if mm >= 0 else 0 - ((c - 1 - mm) // c)
                         raw[o + 2 * a] = v & 0xFF
                         raw[o + 2 * a + 1] = (v >> 8) & 0xFF
                         a += 1
@@ -200,6 +250,29 @@ def cobs_encode_into(src: ptr8, n: int, dst: ptr8, d0: int) -> int:
                 d += 1
     dst[code_i] = code
     return d
+
+
+@micropython.viper
+def times_into(body: ptr8, t_us: int, dur_us: int, drops: int):
+    # wire.times_into: seq + 1, t_us (mod 2**30), dur_us and drops (u32 big-endian at the DATA layout's offsets
+    # 4, 9, 14, 19: SPEC §3.2, wire.py _OFF_*). Four arguments: a viper call with more costs far more.
+    i = 7
+    while i >= 4:
+        v = int(body[i]) + 1
+        if v < 256:
+            body[i] = v
+            break
+        body[i] = 0
+        i -= 1
+    t_us &= 0x3FFFFFFF
+    o = 9
+    while o <= 19:
+        v = t_us if o == 9 else dur_us if o == 14 else drops
+        body[o] = (v >> 24) & 0xFF
+        body[o + 1] = (v >> 16) & 0xFF
+        body[o + 2] = (v >> 8) & 0xFF
+        body[o + 3] = v & 0xFF
+        o += 5
 
 
 @micropython.viper

@@ -17,6 +17,16 @@ only every ``retry_every`` cycles; its re-initialisation (EX, RT, then configure
 later) is spread over cycles instead of sleeping. Per-sensor status bits follow
 protocol/SPEC.md §3.2.1 (must match).
 
+A stuck bus (a device holding SDA or SCL low: every transfer waits machine.I2C's timeout, 50 ms by default)
+costs one timeout, not one per transfer: a pass ends at its first timeout, a command is not retried after one,
+and the cycle ends there with every sensor MISSING. Then ``busclear.clear`` reads the lines (``busctl``, given by
+the board: main.py's busclear.PinBusCtl), clocks SCL nine times and sends a STOP if SDA is held (the I2C bus
+clear), pulses the muxes' RESET pin if one is wired and a line is still held (that cuts a holder behind a
+mux channel off; the sensors of that channel are then taken out of the scan), and reports the outcome in one
+BUS_STUCK event. A bus it cannot clear is "down": no bus traffic, every sensor MISSING, a new try every
+``retry_every`` cycles. A failed mux write also has the lines read (once every ``retry_every`` failed passes):
+with SDA held the rp2 controller reports a lost arbitration (EIO) at once instead of a timeout.
+
 The steady state (``cycle()`` with every sensor healthy, or a sensor merely missing between
 probes) allocates nothing: ints stay small, buffers are preallocated, no tuples or slices.
 """
@@ -37,6 +47,7 @@ _RESETTING = const(2)  # answered a probe, RT sent; configure once reset_wait_us
 _NEEDCFG = const(3)  # chip reset itself (RS seen): registers are defaults, reprogram
 
 _ERR_LIMIT = const(3)  # consecutive ERROR cycles before a sensor is reset
+_ETIMEDOUT = const(110)  # machine.I2C gave up on a transfer after its timeout: the bus may be stuck
 
 
 class MovingAverage:
@@ -131,10 +142,10 @@ P_SM = const(1)  # SM phase: recovery steps, the SM pass (bus + engine), its che
 P_WAIT = const(2)  # the conversion wait (and a remeasure inside it)
 P_RM = const(3)  # RM phase: the RM pass (bus + engine), decode, filter, frame bytes
 P_PROC = const(4)  # of P_RM: decode, flags, filter and frame bytes (rm_process and the per-sensor rest)
-P_FRAME = const(5)  # app: the frame's seq, times, CRC and COBS
-P_USB = const(6)  # app: the POLLOUT poll and the USB write
+P_FRAME = const(5)  # app: the frame's seq and times (and the TEMP values)
+P_USB = const(6)  # app._output: poll (every 8th), CRC, COBS, USB write (in P_RM: the split)
 P_INPUT = const(7)  # app: the input poll
-P_STEP = const(8)  # app: the whole step
+P_STEP = const(8)  # app: the whole step (the output of P_USB is in the next step's P_RM)
 P_SLOTS = const(9)
 
 
@@ -177,7 +188,7 @@ class Scanner:
         self.buf = ctx.buf
         self.tm = ctx.tm  # op stamps; tm[ctx.m + i]: sensor i's SM; tm[self.t_first]: the first SM, or -1
         self.t_first = ctx.m + n
-        self.rx = ctx.rx  # answers by sensor: rx[8 i] status, then X Y Z
+        self.rx = ctx.rx  # answers by sensor: rx[10 i] status, then (T cycles: T) X Y Z
         self.healthy = ctx.healthy  # 1: in the plans (state _OK when they were built)
         self.meas = ctx.meas  # 1: converting this cycle (an SM was accepted)
         self.special = ctx.special  # 1: its RM is handled per sensor (CHIP report, errors, RESET due)
@@ -189,7 +200,21 @@ class Scanner:
         self.route_dirty = True  # the muxes may not be on route_end (something else selected a route)
         self.unhealthy = []  # scan indices not in the plans
         self.feed = None  # the watchdog's feed(), fed in the blocking start-up steps (app.py)
+        self.busctl_factory = None  # makes the board's line control (busclear.PinBusCtl; app.py); None: no clearing
+        self.busctl = None  # made at the first fault
+        self.stuck = False  # a transfer timed out since the last busclear.clear
+        self.stuck_at = None  # the sensor whose transfer timed out, if one did (its route may hold the line)
+        self.down = False  # the bus stayed held after busclear.clear: no traffic until the next try
+        self.down_in = 0  # cycles to the next try while down
+        self.check_in = 0  # failed passes before a failed mux write may have the lines read again (busclear)
         self.prof = None  # array("i", P_SLOTS) to profile (tools/rp2040/profile_main.py), or None
+        # The previous cycle's output (app.App._output: its frame's CRC, COBS and USB write) runs during this cycle,
+        # while an RM goes over the bus (the split, passes.py): ``job`` is set by the app, ``job_due`` after each
+        # cycle. It must run before anything writes the next frame into the body (the status and raw views): at
+        # the cycle's start when a sensor is not healthy, before the per-sensor paths, at a timeout.
+        self.job = None
+        self.job_due = False
+        self.split_k = -1
         self.apply(cfg)
 
     def apply(self, cfg):
@@ -204,6 +229,14 @@ class Scanner:
         self.reset_wait_us = cfg["reset_wait_us"]
         self.margin_us = cfg["tconv_margin_us"]
         self.remeasure_every = cfg["remeasure_every"]
+        # The temperature: every temp_every-th cycle converts and reads T with X Y Z (SM/RM mode only: in burst
+        # mode the chips' conversions are set up without it). The T conversion adds 2**OSR2 x 192 µs (Rev003
+        # Table 7) to that cycle's wait, with the oscillator's 10 %.
+        self.temp_every = 0 if self.burst else cfg["temp_every"]
+        self.temp_in = 1  # the first cycle measures it
+        self.tcyc = False  # this cycle reads the temperature
+        self.t_extra = (192 << m["osr2"]) * 11 // 10
+        self.ctx.set_temp(False)
         self.ctx.set_mode(self.retries, self.burst, self.resw)
         self.remeasure_in = self.remeasure_every
         self.remeasure_next = 0
@@ -215,6 +248,8 @@ class Scanner:
         # command byte, 9 clocks each plus start. Used in the SM -> RM wait.
         self.rm_lead = 19 * 1000000 // cfg["i2c"]["freq"]
         self.filter = MovingAverage(self.n, cfg["filter"])
+        for i in range(self.n):
+            self.ctx.forget(i)  # RES may have changed: no wrap state carries over
         self.t_last = None  # burst mode: start of the previous RM pass
         self.plan_dirty = True
 
@@ -237,9 +272,18 @@ class Scanner:
             if self.mux_bad == s.mux:
                 self.mux_bad = 0
             return True
-        except OSError:
-            self._mux_failed(s.mux)
+        except OSError as e:
+            if not self._timed_out(e):
+                self._mux_failed(s.mux)
             return False
+
+    def _timed_out(self, e, s=None):
+        """True (and the bus is suspect: ``stuck``, on sensor s's route if given) when OSError e is a timeout."""
+        if e.args and e.args[0] == _ETIMEDOUT:
+            self.stuck = True
+            self.stuck_at = s
+            return True
+        return False
 
     def _mux_failed(self, mux):
         if self.mux_bad != mux:
@@ -273,6 +317,7 @@ class Scanner:
         self.plan_dirty = True
         s.retry_in = self.retry_every
         self.filter.reset(s.i)
+        self.ctx.forget(s.i)
         if was_ok:
             self.emit(wire.EV_SENSOR_LOST, s.id, "sensor %d 0x%02x: %s" % (s.id, s.addr, why))
 
@@ -294,9 +339,12 @@ class Scanner:
         b = bytearray(1)
         self.route_dirty = True
         for mux, ch in routes:
+            if not self._settle_bus():
+                break  # a held line nothing clears: no point in waiting a timeout per address
             try:
                 self.muxes.select(mux, ch)
-            except OSError:
+            except OSError as e:
+                self._timed_out(e)
                 continue
             # Each address is probed with a one-byte read, not I2C.scan(): rp2's scan bit-bangs zero-length
             # writes on the pins, which a bus without pull-up modelling (the emulated RP2040) never ACKs, and a
@@ -305,11 +353,17 @@ class Scanner:
             for a in range(_SCAN_LO, _SCAN_HI + 1):
                 try:
                     i2c.readfrom_into(a, b)
-                except OSError:
+                except OSError as e:
+                    if self._timed_out(e):
+                        break  # cleared (or not) before the next route
                     continue
                 if mux == 0 or [0, 0, a] not in found:
                     found.append([mux, ch, a])
-        self.muxes.select(0, 0)
+        if self._settle_bus():
+            try:
+                self.muxes.select(0, 0)
+            except OSError as e:
+                self._timed_out(e)
         want = [[s.mux, s.ch, s.addr] for s in self.sensors]
         missing = [w for w in want if w not in found]
         extra = [f for f in found if f not in want]
@@ -328,20 +382,21 @@ class Scanner:
         for s in self.sensors:
             s.state = _OK
             self.meas[s.i] = 0
-            if not self._select(s):
-                self._lose(s, "mux")
+            if not self._settle_bus() or not self._select(s):
+                self._lose(s, "mux" if not self.down else "bus down")
                 continue
             try:
                 # EX first: RT does not leave burst mode.
                 s.drv.exit_mode()
-            except OSError:
-                self._lose(s, "no answer")
+            except OSError as e:
+                self._lose(s, "bus stuck" if self._timed_out(e, s) else "no answer")
         clock.sleep_us(1000)
         for s in self.sensors:
-            if s.state == _OK and self._select(s):
+            if s.state == _OK and self._settle_bus() and self._select(s):
                 try:
                     s.drv.reset()
-                except OSError:
+                except OSError as e:
+                    self._timed_out(e, s)
                     self._lose(s, "no answer to RT")
         # Power-on reset completes in 1.5 ms at most (datasheet Rev003); reset_wait_us defaults to 2000.
         clock.sleep_us(self.reset_wait_us)
@@ -349,14 +404,17 @@ class Scanner:
             if s.state != _OK:
                 continue
             self.filter.reset(i)
+            self.ctx.forget(i)
             try:
-                if not self._select(s):
+                if not self._settle_bus() or not self._select(s):
                     raise OSError(5, "mux")
                 self._configure(s)
                 s.fresh = True
                 s.errs = 0
-            except OSError:
+            except OSError as e:
+                self._timed_out(e, s)
                 self._lose(s, "configure failed")
+        self._settle_bus()
         self.t_last = None
         self.measure_all()
 
@@ -389,14 +447,15 @@ class Scanner:
         if not self.burst:
             limit = 4 * self.tconv + 20000
             for s in self.sensors:
-                if s.state != _OK or not self._select(s):
+                if s.state != _OK or not self._settle_bus() or not self._select(s):
                     continue
                 try:
                     if s.drv.start_measurement() & ST_ERROR:
                         continue
                     s.tconv = self._time_one(s, self.clock.ticks_us(), limit)
                     s.drv.read_measurement()  # take the sample, so the first cycle starts from idle
-                except OSError:
+                except OSError as e:
+                    self._timed_out(e, s)
                     s.tconv = -1
                 if s.tconv > self.tconv_meas:
                     self.tconv_meas = s.tconv
@@ -415,7 +474,8 @@ class Scanner:
             try:
                 s.drv.exit_mode()
                 s.drv.reset()
-            except OSError:
+            except OSError as e:
+                self._timed_out(e, s)
                 return False
             s.state = _RESETTING
             s.t_reset = self.clock.ticks_us()
@@ -429,7 +489,8 @@ class Scanner:
         was_lost = s.state == _RESETTING
         try:
             self._configure(s)
-        except OSError:
+        except OSError as e:
+            self._timed_out(e, s)
             s.state = _OK  # so _lose reports it if it was NEEDCFG
             self._lose(s, "re-init failed")
             return False
@@ -438,6 +499,7 @@ class Scanner:
         s.errs = 0
         s.fresh = True
         self.filter.reset(i)
+        self.ctx.forget(i)
         if was_lost:
             self.emit(wire.EV_SENSOR_RECOVERED, s.id, "sensor %d back" % s.id)
         return True
@@ -491,6 +553,13 @@ class Scanner:
             muxes.current = cur
         self.n_ops = k
         ctx.set_ops(k)
+        # the RM pass's split (passes.Context.split): the first sensor op, whose 10 bytes (about 230 µs at 400 kHz)
+        # are on the bus while the previous cycle's frame goes out (``job``)
+        self.split_k = -1
+        for q in range(k):
+            if ctx.plan_rm[4 * q + 3] != passes.MUX:
+                self.split_k = q
+                break
         self.route_end = end
         self.route_dirty = True  # the real muxes are not there yet: _restore selects route_end
 
@@ -517,20 +586,32 @@ class Scanner:
         return False
 
     def _failed(self, plan):
-        """After a pass with a failed op: report a failed mux once per failure run (as _select does) and
-        forget every mux's channel (deselecting each), so the next select writes it again."""
-        res = self.ctx.res
-        for k in range(self.n_ops):
-            if plan[4 * k + 3] == passes.MUX and res[k] != passes.OK and res[k] != passes.SKIP:
-                self._mux_failed(plan[4 * k])  # a mux op's address is its TCA9548A's
-        for m in self.muxes.muxes():
-            m.channel = None
-            try:
-                m.select(-1)
-            except OSError:
-                pass
-        self.muxes.current = None
-        self.route_dirty = True
+        import busclear
+
+        busclear.failed(self, plan)
+
+    # --- a stuck bus (busclear.py) ----------------------------------------------------------
+    # busclear.py is the fault path only: imported when a fault first needs it (the heap of a board that never
+    # sees one does not hold it).
+    def _settle_bus(self):
+        """After a timeout (``stuck``): clear the bus now. False while it is down."""
+        if self.stuck:
+            import busclear
+
+            busclear.clear(self)
+        return not self.down
+
+    def run_job(self):
+        """The previous cycle's output, if it has not gone out yet (``job``)."""
+        if self.job_due:
+            self.job_due = False
+            self.job()
+
+    def _stuck_cycle(self, t0, status, raw):
+        self.run_job()
+        import busclear
+
+        return busclear.stuck_cycle(self, t0, status, raw)
 
     # --- the cycle ------------------------------------------------------------------------
     def cycle(self, frame):
@@ -544,15 +625,30 @@ class Scanner:
         status = frame.status
         raw = frame.raw
         p = self.prof
+        te = self.temp_every
+        if te:
+            self.temp_in -= 1
+            tc = self.temp_in <= 0
+            if tc:
+                self.temp_in = te
+            if tc != self.tcyc:
+                self.tcyc = tc
+                self.ctx.set_temp(tc)
+        if self.down:
+            return self._stuck_cycle(t0, status, raw)
         if self.plan_dirty or self.unhealthy:
+            self.run_job()
             self._sm_prep(status, raw)
         t_sm = -1
-        if self.n_ops and not self.burst:
+        if self.n_ops and not self.burst and not self.stuck:
             if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 0):
                 self._failed(self.ctx.plan_sm)
             if sm_check(self.buf, self.tm):
+                self.run_job()
                 self._sm_attn(status, raw)
             t_sm = self.tm[self.t_first]
+        if self.stuck:
+            return self._stuck_cycle(t0, status, raw)
         if p is not None:
             t1 = clock.ticks_us()
             p[P_SM] += clock.ticks_diff(t1, t0)
@@ -560,15 +656,31 @@ class Scanner:
         if p is not None:
             t2 = clock.ticks_us()
             p[P_WAIT] += clock.ticks_diff(t2, t1)
+        if self.stuck:
+            return self._stuck_cycle(t0, status, raw)
         if self.n_ops:
-            if (not self.route_dirty or self._restore()) and self.engine.run(self.buf, self.tm, 1):
-                self._failed(self.ctx.plan_rm)
+            if not self.route_dirty or self._restore():
+                b = self.buf
+                if self.job_due:
+                    self.ctx.split(self.split_k)
+                f = self.engine.run(b, self.tm, 1)
+                if b[7]:  # returned with the split's op on the bus: the output meanwhile
+                    self.run_job()
+                    f += self.engine.run(b, self.tm, 1)
+                b[6] = 0
+                self.run_job()  # (an engine that does not split: after the pass)
+                if f:
+                    self._failed(self.ctx.plan_rm)
+            else:
+                self.run_job()
             if p is not None:
                 t = clock.ticks_us()
             if rm_process(self.buf, status, raw, self.filter):
                 self._rm_attn(status, raw)
             if p is not None:
                 p[P_PROC] += clock.ticks_diff(clock.ticks_us(), t)
+            if self.stuck:
+                return self._stuck_cycle(t0, status, raw)
         if self.all_reset:
             self.all_reset = False
             for s in self.sensors:
@@ -588,6 +700,8 @@ class Scanner:
         if self.plan_dirty:
             self._build_plan()
         for i in self.unhealthy:
+            if self.stuck:
+                break  # a probe found the bus held: the cycle ends (every sensor MISSING), no more timeouts
             s = self.sensors[i]
             if self._recover_step(i, s):
                 continue  # healthy again: in the plans rebuilt below
@@ -607,12 +721,12 @@ class Scanner:
             attn[si] = 0
             s = self.sensors[si]
             r = res[k]
-            if r == passes.SKIP:
-                st = wire.ST_MISSING  # its mux did not answer: not routed
+            if r == passes.SKIP or r == passes.TIMEOUT or (r != passes.OK and self.stuck):
+                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is held: not the chip's fault
             elif r != passes.OK:
                 self._lose(s, "NACK on SM")
                 st = wire.ST_MISSING
-            elif self.rx[8 * si] & ST_RS:
+            elif self.rx[passes.RX * si] & ST_RS:
                 self._needcfg(s)
                 st = wire.ST_STALE | wire.ST_RESET
             else:
@@ -634,7 +748,7 @@ class Scanner:
             return t0
         if t_sm < 0:
             return t0
-        if self.remeasure_every:
+        if self.remeasure_every and not self.tcyc:  # (a T cycle's conversion is longer: not a figure to keep)
             self.remeasure_in -= 1
             if self.remeasure_in <= 0:
                 self.remeasure_in = self.remeasure_every
@@ -643,6 +757,8 @@ class Scanner:
         # status byte came back, and RM reaches it rm_lead after the pass starts.
         d = clock.ticks_diff(clock.ticks_us(), t_sm)
         w = self.wait_us - self.rm_lead
+        if self.tcyc:
+            w += self.t_extra
         if d < w:
             clock.sleep_us(w - d)
         return t0
@@ -667,7 +783,8 @@ class Scanner:
             return
         try:
             t = self._time_one(s, self.tm[self.ctx.m + i], 4 * self.tconv + 20000)
-        except OSError:
+        except OSError as e:
+            self._timed_out(e, s)
             return
         if t > 0:
             s.tconv = t
@@ -691,8 +808,8 @@ class Scanner:
             attn[si] = 0
             s = self.sensors[si]
             r = res[k]
-            if r == passes.SKIP:
-                st = wire.ST_MISSING  # its mux did not answer: not routed
+            if r == passes.SKIP or r == passes.TIMEOUT or (r != passes.OK and self.stuck):
+                st = wire.ST_MISSING  # its mux did not answer (not routed), or the bus is held: not the chip's fault
             elif r != passes.OK:
                 self._lose(s, "NACK on RM")
                 st = wire.ST_MISSING
@@ -707,8 +824,10 @@ class Scanner:
         drv = s.drv
         off = 6 * i
         st = 0
+        tc = self.tcyc
+        rx = self.rx
         try:
-            drv.take(self.rx, 8 * i)
+            drv.take(rx, passes.RX * i, tc)
             r = drv.status
             if r & ST_ERROR and not burst and not r & ST_RS:
                 # No data yet: a slow chip. Retry once after a short extra wait.
@@ -716,7 +835,10 @@ class Scanner:
                 self.clock.sleep_us(self.retry_us)
                 if not self._select(s):
                     return wire.ST_MISSING
-                r = drv.read_measurement()
+                r = drv.read_measurement(tc)
+                if tc:  # its T where temps_into looks
+                    rx[passes.RX * i + 1] = (drv.t_raw >> 8) & 0xFF
+                    rx[passes.RX * i + 2] = drv.t_raw & 0xFF
             if s.before is not None:
                 self._report(s, r)
             if burst and not r & (ST_BURST | ST_RS):
@@ -734,25 +856,40 @@ class Scanner:
             elif r & ST_ERROR:
                 # burst: no new sample since the last read, never a fault
                 st |= wire.ST_STALE if burst else wire.ST_CHIP_ERROR | wire.ST_STALE
-            elif (r & 3) != 2:
-                st |= wire.ST_STALE  # D1:D0 says not 6 data bytes: no new data
-            elif drv.saturated:
-                # Unusable: report the raw sample, restart the filter after it.
+            elif (r & 3) != (3 if tc else 2):
+                st |= wire.ST_STALE  # D1:D0 says not the data bytes asked for: no new data
+            elif passes.wrapped(self.buf, i, drv.x, drv.y, drv.z) or drv.saturated:
+                # Unusable: report the raw sample (a wrapped axis at its rail), restart the filter after it.
+                wr = self.buf[self.ctx.wrap_off + 2 * i]
                 st |= wire.ST_SATURATED
                 flt.reset(i)
-                _put16(raw, off, drv.x)
-                _put16(raw, off + 2, drv.y)
-                _put16(raw, off + 4, drv.z)
+                _put16(raw, off, 32767 if wr & 1 else -32768 if wr & 8 else drv.x)
+                _put16(raw, off + 2, 32767 if wr & 2 else -32768 if wr & 16 else drv.y)
+                _put16(raw, off + 4, 32767 if wr & 4 else -32768 if wr & 32 else drv.z)
             else:
                 if flt.push(i, drv.x, drv.y, drv.z):
                     st |= wire.ST_FILLING
                 _put16(raw, off, flt.x)
                 _put16(raw, off + 2, flt.y)
                 _put16(raw, off + 4, flt.z)
-        except OSError:
-            self._lose(s, "NACK on RM")
+        except OSError as e:
+            if not self._timed_out(e, s):
+                self._lose(s, "NACK on RM")
             st = wire.ST_MISSING
         return st
+
+    def temps_into(self, tf, status):
+        """After a cycle that read the temperature (``tcyc``): each sensor's, 0.01 °C, into TempFrame tf; NO_TEMP
+        for a sensor without a fresh answer this cycle (MISSING, STALE, CHIP_ERROR in its status). The chip's
+        T = 35 °C + (raw - TREF) / 45.2 LSB/°C (docs/hardware.md §17), rounded half up."""
+        rx = self.rx
+        for s in self.sensors:
+            i = s.i
+            if status[i] & (wire.ST_MISSING | wire.ST_STALE | wire.ST_CHIP_ERROR):
+                tf.put(i, wire.NO_TEMP)
+            else:
+                d = ((rx[passes.RX * i + 1] << 8) | rx[passes.RX * i + 2]) - s.drv.tref
+                tf.put(i, 3500 + (2000 * d + 452) // 904)
 
     def _finish(self, i, s, st, status, raw):
         """The end of one sensor's cycle on the per-sensor path: error count, zeroed reading, RESET."""

@@ -21,6 +21,8 @@ _HALF30 = 0x20000000
 _ENODEV = 19  # address NACK (MicroPython SoftI2C / esp32)
 _EIO = 5  # data NACK or bus error (MicroPython rp2)
 _ETIMEDOUT = 110  # SCL held low: clock-stretch timeout
+# machine.I2C(..., timeout=50000): MicroPython's default transfer timeout, µs (rp2 and esp32 ports)
+I2C_TIMEOUT_US = 50000
 
 # Status byte (DS p.13, "Status byte"): BURST_MODE, WOC_MODE, SM_MODE, ERROR, SED, RS, D1:D0.
 _BURST = 0x80
@@ -59,6 +61,16 @@ _T_INTERVAL = 20000
 # OSR 0 / DIG_FILT 0, a forbidden pair). TREF at 0x24.
 _POR = ((0, 0x607C), (1, 0x0000), (2, 0x0000), (0x24, 0xB668))
 _TCMP_EN = 0x0400  # reg 1 bit 10 (DS p.26)
+
+# Temperature (Rev002 p.1 thermal specification; the same in later revisions): 45.2 LSB/°C, 46244 at 25 °C; TREF
+# (reg 0x24) is the reading at 35 °C, 46244 + 10 x 45.2 = 46696 (0xB668). Thermal drift (datasheet revision 011,
+# Table 9, magnetic specification; not checked against Rev003's text): the offset at 0 mT moves by less than
+# +-1000 LSB from its 25 °C value over the temperature range (GAIN_SEL 7, RES 0; "the highest gradient typically
+# occurs at 85 °C"), the sensitivity stays within a +-3 % band around its 25 °C value. A chip's drift is given as
+# its value at 85 °C (``tc_off_nt``, ``tc_sens_10ppm``) and a shape: "quad" (u**2: no slope at 25 °C, the
+# steepest at 85 °C, as the note says) or "lin" (the band's straight line, the worst case near 25 °C).
+_T_REF = 46696
+_T_85 = 600  # deci-°C from 25 °C to 85 °C
 ORDER_BASE = (0x0C, 0x10, 0x14, 0x18)  # address base per ordering code (DS p.21), + A1 A0
 
 
@@ -239,6 +251,24 @@ class VirtualClock:
                 time.sleep(ahead)
 
 
+class Thermal:
+    """The board's temperature in centi-°C: ``t0_c``, rising linearly by ``warm_c`` over ``warm_s`` seconds of
+    virtual time, then constant (a warm-up). Integer arithmetic in 10 ms steps: no float, no long int."""
+
+    def __init__(self, clock, t0_c=25, warm_c=0, warm_s=600):
+        self.clock = clock
+        self.t0 = int(round(t0_c * 100))
+        self.dt = int(round(warm_c * 100))
+        self.ramp = max(1, int(warm_s * 100))
+
+    def cc(self):
+        if not self.dt:
+            return self.t0
+        c = self.clock
+        k = c.wraps * 107374 + c.us // 10000  # 10 ms steps since boot (2**30 µs = 107 374 steps)
+        return self.t0 + (self.dt if k >= self.ramp else self.dt * k // self.ramp)
+
+
 class StaticFields:
     """Constant field per sensor (scan index), nT in the sensor's own axes."""
 
@@ -373,6 +403,19 @@ class ChipSpec:
         self.res0_wrap = False
         self.nack = False
         self.self_reset_us = 0
+        self.tc_off_nt = (0, 0, 0)  # offset change at 85 °C from 25 °C, nT (datasheet: |.| < 1000 LSB)
+        self.tc_sens_10ppm = (0, 0, 0)  # sensitivity change at 85 °C, 10 ppm (datasheet: within +-3 %)
+        self.tc_quad = True  # drift shape: u**2 (True) or u
+
+
+def drift_terms(spec, tc, doff, dsens):
+    """A chip's thermal drift at tc (centi-°C): the offset change per axis into doff (nT) and the sensitivity
+    change into dsens (10 ppm), from its values at 85 °C and its shape (the table above the ChipSpec knobs)."""
+    u = (tc - 2500) // 10  # deci-°C from 25 °C
+    q = u * u // (_T_85 * _T_85 // 1000) if spec.tc_quad else u * 1000 // _T_85  # permille of the 85 °C value
+    for a in range(3):
+        doff[a] = spec.tc_off_nt[a] * q // 1000
+        dsens[a] = spec.tc_sens_10ppm[a] * q // 1000
 
 
 class MLX90393Emu:
@@ -386,6 +429,10 @@ class MLX90393Emu:
         self.rng = Rng(seed)
         self.present = True
         self.force_sat = 0  # +1 / -1: the field is driven far beyond the positive / negative range
+        self.thermal = None  # the board's Thermal (None: 25 °C)
+        self._tc = 2500  # the temperature the drift terms below are for, centi-°C
+        self._doff = [0, 0, 0]  # offset drift now, nT per axis
+        self._dsens = [0, 0, 0]  # sensitivity drift now, 10 ppm per axis
         self.regs = [0] * 64
         self.resp = bytearray(9)
         self.resp_n = 0
@@ -458,6 +505,18 @@ class MLX90393Emu:
             self.rs = False
         return st
 
+    def temp_cc(self):
+        """The chip's temperature now, centi-°C (the board's), with its drift terms brought up to it."""
+        tc = self.thermal.cc() if self.thermal is not None else 2500
+        if tc != self._tc:
+            self._tc = tc
+            drift_terms(self.spec, tc, self._doff, self._dsens)
+        return tc
+
+    def temp_word(self):
+        """The temperature output word (45.2 LSB/°C, TREF at 35 °C)."""
+        return (_T_REF + 452 * (self.temp_cc() - 3500) // 1000) & 0xFFFF
+
     def _word(self, axis, t_us):
         """Output word of one axis (0 X, 1 Y, 2 Z) for a measurement that sampled the field at t_us."""
         r2 = self.regs[2]
@@ -467,13 +526,17 @@ class MLX90393Emu:
         if self.force_sat:
             c = (_ADC_RES0 if self.force_sat > 0 else -_ADC_RES0) >> res
         else:
-            b = self.fields.field(self.index, axis, t_us) + s.offset_nt[axis]
+            self.temp_cc()
+            b = self.fields.field(self.index, axis, t_us) + s.offset_nt[axis] + self._doff[axis]
             nt = s.noise_nt
             if nt is not None:
                 b += self.rng.gauss(nt[r2 & 3][(r2 >> 2) & 7][axis])
             g = s.gain_permille[axis]
             if g != 1000:
                 b += b * (g - 1000) // 1000
+            d = self._dsens[axis]
+            if d:
+                b += (b // 1000) * d // 100  # 10 ppm units; b // 1000 keeps the product a small int
             # counts = round(b / (sens * 2**RES)), halves up; the ADC clips first (DS p.11)
             q = (SENS_Z_NT if axis == 2 else SENS_XY_NT)[gain] << res
             c = (2 * b + q) // (2 * q)
@@ -558,8 +621,9 @@ class MLX90393Emu:
         j = 1
         if ok:
             if z & 1:
-                resp[1] = 0xB6  # about 35 degC (TREF)
-                resp[2] = 0x68
+                w = self.temp_word()
+                resp[1] = w >> 8
+                resp[2] = w & 0xFF
                 j = 3
             for axis in range(3):
                 if z & (2 << axis):
@@ -677,31 +741,84 @@ class TCA9548AEmu:
 class VirtualI2C:
     """machine.I2C look-alike over emulated devices, advancing a VirtualClock.
 
-    ``stuck``: SDA/SCL held low (a stuck line): every transaction times out with ETIMEDOUT after the
-    port's timeout (here 1 ms of virtual time), as rp2/esp32 report a clock-stretch timeout.
+    A stuck line: a device holds SDA low (a chip whose read was cut off mid-byte: it waits for clocks to
+    finish its byte) or SCL low (a chip stretching the clock for ever). While the holder is connected to the
+    main bus (on it, or behind a mux whose channel is enabled) no START gets through: every transfer waits the
+    port's timeout (``timeout_us``, MicroPython's default 50 ms) and raises ETIMEDOUT. The line stays stuck
+    until the master clears it: ``clock_out`` (nine SCL clocks and a STOP, the I2C bus clear, NXP UM10204
+    §3.1.16) releases an SDA holder that the clocks reach; ``reset_muxes`` (the TCA9548A's RESET pin) deselects
+    every channel, which cuts a holder behind a mux off the main bus (its own channel stays held).
+    ``stuck`` is an SDA holder on the main bus itself; ``hold(dev, scl)`` makes a device behind a mux one.
     """
 
-    def __init__(self, clock, freq=400000, log_limit=0):
+    def __init__(self, clock, freq=400000, log_limit=0, timeout_us=I2C_TIMEOUT_US):
         self.clock = clock
         self.freq = freq
+        self.timeout_us = timeout_us
         self.ns_per_clock = 1000000000 // freq  # 2500 at 400 kHz: a small int
         self.direct = {}  # devices on the main bus (muxes, sensors without mux)
         self.muxes = []
         self.clocks = 0  # SCL clocks so far (bus-time benchmark); wraps at 2**30
         self.xfers = 0
         self.nacks = 0
-        self.stuck = False
+        self.stuck = False  # SDA held low on the main bus (not behind a mux)
+        self.holder = None  # a device behind a mux that holds a line, and which: "sda" or "scl"
+        self.held = "sda"
+        self.timeouts = 0
+        # With SDA held, report a lost arbitration at once (EIO), as the rp2 controller may (its START meets a
+        # low SDA), instead of waiting the timeout: the firmware must notice either
+        self.arb_eio = False
         self.log = []
         self.log_limit = log_limit  # 0: no log (allocation-free)
         self._mb = bytearray(2)  # command byte + packed arguments of readfrom_mem_into
 
     def add(self, dev, mux=None, channel=0):
+        dev.seg = None if mux is None else (mux, channel)  # where it sits: the main bus, or (mux, channel)
         if mux is None:
             self.direct[dev.addr] = dev
             if isinstance(dev, TCA9548AEmu):
                 self.muxes.append(dev)
         else:
             mux.chan[channel][dev.addr] = dev
+
+    # --- a stuck line and its clearing -------------------------------------------------------
+    def hold(self, dev, line="sda"):
+        """``dev`` holds ``line`` ("sda" or "scl") low from now on (None: the main bus's own SDA holder)."""
+        if dev is None or dev.seg is None:
+            self.stuck = True
+        else:
+            self.holder = dev
+            self.held = line
+
+    def _connected(self, dev):
+        m, ch = dev.seg
+        return m.present and m.mask & (1 << ch)
+
+    def lines(self):
+        """The line levels a master reads on the main bus: 1 if SDA is low, | 2 if SCL is low (0: idle)."""
+        h = self.holder
+        v = 1 if self.stuck else 0
+        if h is not None and self._connected(h):
+            v |= 2 if self.held == "scl" else 1
+        return v
+
+    def clock_out(self):
+        """Nine SCL clocks with SDA released, then a STOP (bit-banged by the master at this bus's clock): an SDA
+        holder that sees them finishes its byte, reads the NACK and lets go. Nothing clocks a held SCL."""
+        h = self.holder
+        if self.lines() & 2 == 0:
+            self.stuck = False
+            if h is not None and self._connected(h):
+                self.holder = None
+        ns = 11 * self.ns_per_clock  # 9 clocks, STOP's set-up and hold
+        self.clock.advance(ns // 1000, ns % 1000)
+
+    def reset_muxes(self):
+        """A low pulse on every TCA9548A's RESET (SCPS207F: tW(L) >= 6 ns, then 500 ns to SDA clear): its
+        registers and I2C state machine reset, every channel deselected."""
+        for m in self.muxes:
+            m.mask = 0
+        self.clock.advance(2, 0)
 
     def _find(self, addr):
         found = None
@@ -733,8 +850,13 @@ class VirtualI2C:
         self.clock.advance(ns // 1000, ns % 1000)
 
     def _begin(self, addr):
-        if self.stuck:
-            self.clock.advance(1000, 0)
+        v = self.lines() if self.stuck or self.holder is not None else 0
+        if v:
+            if self.arb_eio and v == 1:
+                self._time(1, 1)
+                raise OSError(_EIO)
+            self.timeouts += 1
+            self.clock.advance(self.timeout_us, 0)  # machine.I2C waits its timeout, then gives up
             raise OSError(_ETIMEDOUT)
         dev = self._find(addr)
         if dev is None:
@@ -842,12 +964,53 @@ class VirtualI2C:
         """Addresses 0x08..0x77 that ACK a zero-length write (as machine.I2C.scan)."""
         out = []
         for a in range(0x08, 0x78):
-            if self.stuck:
+            if self.lines():
+                self.clock.advance(self.timeout_us, 0)
                 raise OSError(_ETIMEDOUT)
             self._time(1, 1)
             if self._find(a) is not None:
                 out.append(a)
         return out
+
+
+class BusCtl:
+    """What firmware/busclear.PinBusCtl does on a board, on the emulated bus: the lines read (``lines``), the
+    nine clocks and STOP (``clock_out``), the muxes' RESET pulse (``reset_muxes``; False when the config names
+    no ``mux_reset_pin``: nothing is wired). Each costs its time on the virtual clock: a pin read and the I2C
+    set up again about 10 µs; the clocks are VirtualI2C.clock_out's."""
+
+    def __init__(self, bus, reset_wired):
+        self.bus = bus
+        self.reset_wired = reset_wired
+
+    def lines(self):
+        c = self.bus.clock
+        c.enter()
+        try:
+            c.advance(10, 0)
+            return self.bus.lines()
+        finally:
+            c.leave()
+
+    def clock_out(self):
+        c = self.bus.clock
+        c.enter()
+        try:
+            c.advance(10, 0)
+            self.bus.clock_out()
+        finally:
+            c.leave()
+
+    def reset_muxes(self):
+        if not self.reset_wired:
+            return False
+        c = self.bus.clock
+        c.enter()
+        try:
+            self.bus.reset_muxes()
+        finally:
+            c.leave()
+        return True
 
 
 class Board:
@@ -863,7 +1026,8 @@ class Board:
     "gain_permille" [x, y, z]. Fault ops: unplug, replug (power-on: RS, default registers),
     saturate, saturate_neg, unsaturate, glitch (the chip resets itself), exit_burst (the chip leaves burst
     mode without a reset), nack / ack (the chip NACKs
-    its data from now / stops), stuck / unstuck (the bus), mux_off / mux_on (sensor = mux address),
+    its data from now / stops), stuck (the chip, or without a sensor a device on the main bus, holds SDA low
+    until nine clocks reach it), stuck_scl (the chip holds SCL low for ever), mux_off / mux_on (sensor = mux address),
     stall_out / resume_out (the host stops / resumes reading; needs on_fault).
     """
 
@@ -871,7 +1035,9 @@ class Board:
         vb = cfg.get("vboard") or {}
         self.clock = clock
         self.bus = VirtualI2C(clock, cfg["i2c"]["freq"], log_limit)
-        self.bus.stuck = bool(vb.get("stuck", False))
+        self.bus.stuck = bool(vb.get("stuck", False))  # SDA held on the main bus from boot
+        self.bus.arb_eio = bool(vb.get("stuck_eio", False))
+        self.busctl = BusCtl(self.bus, cfg.get("mux_reset_pin") is not None)
         sensors = cfg["sensors"]
         n = len(sensors)
         if fields_path:
@@ -889,6 +1055,7 @@ class Board:
             self.mux[a] = m
             self.bus.add(m)
         self.chips = {}
+        self.thermal = Thermal(clock, vb.get("temp_c", 25), vb.get("warm_c", 0), vb.get("warm_s", 600))
         absent = vb.get("absent") or []
         seed = vb.get("seed", 1)
         rng = Rng(seed)
@@ -903,6 +1070,7 @@ class Board:
             a = ORDER_BASE[spec.code] + (addr & 3) if "code" in knobs else addr
             chip = MLX90393Emu(a, i, self.fields, spec, seed * 131 + i)
             chip.present = sid not in absent
+            chip.thermal = self.thermal
             self.chips[sid] = chip
             self.bus.add(chip, self.mux[mux] if mux else None, ch)
         self.on_fault = on_fault
@@ -926,6 +1094,14 @@ class Board:
         s.res0_wrap = bool(k.get("res0_wrap", False))
         s.nack = bool(k.get("nack", False))
         s.self_reset_us = int(k.get("self_reset_us", 0))
+        s.tc_quad = k.get("tc_shape", "quad") != "lin"
+        off = k.get("tc_off_lsb", (0, 0, 0))
+        sens = k.get("tc_sens_ppm", (0, 0, 0))
+        # "random": a draw per axis in the datasheet's band (+-1000 LSB at GAIN 7 / RES 0, +-3 %)
+        off = [rng.uniform(-1000, 1000) for _ in range(3)] if off == "random" else off
+        sens = [rng.uniform(-30000, 30000) for _ in range(3)] if sens == "random" else sens
+        s.tc_off_nt = tuple(int(off[a]) * (242 if a == 2 else 150) for a in range(3))
+        s.tc_sens_10ppm = tuple(int(v) // 10 for v in sens)
         if vb.get("noise_nt"):
             v = int(vb["noise_nt"])
             s.noise_nt = [[[v, v, v]] * 8] * 4
@@ -965,9 +1141,9 @@ class Board:
         elif op == "ack":
             chip.spec.nack = False
         elif op == "stuck":
-            self.bus.stuck = True
-        elif op == "unstuck":
-            self.bus.stuck = False
+            self.bus.hold(chip, "sda")  # (no "unstuck": a held line stays held until the master clears it)
+        elif op == "stuck_scl":
+            self.bus.hold(chip, "scl")
         elif op == "mux_off":
             self.mux[sid].present = False
         elif op == "mux_on":
