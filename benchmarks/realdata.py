@@ -70,7 +70,10 @@ def bound_ratio(layout_path, cal_path, samples_path, truth_path, poses_path, row
     return sc.rms / float(np.sqrt(np.mean(bound**2)))
 
 
-def calibrate_and_solve(d: Path, name, layout, samples, truth, fit, rows_fit, rows_solve):
+def calibrate_and_solve(d: Path, name, layout, samples, truth, fit, rows_fit, rows_solve, solve_samples=None):
+    """`calibrate` on ``samples``/``truth`` (their ``rows_fit``), then `solve` ``solve_samples`` (default the
+    first samples file) at ``rows_solve``: (calibration, poses) paths or None, the calibration's seconds
+    and its log."""
     cal, poses = d / f"{name}.toml", d / f"{name}.csv"
     t0 = time.monotonic()
     code, log = magloc(
@@ -96,7 +99,7 @@ def calibrate_and_solve(d: Path, name, layout, samples, truth, fit, rows_fit, ro
         "--layout",
         layout,
         "--samples",
-        samples[0],
+        solve_samples or samples[0],
         "--calibration",
         cal,
         "--rows",
@@ -195,28 +198,17 @@ def recording(layout, pairs, quick: bool) -> None:
 
 def _leave_out(d, k, layout, samples, truths):
     train = [i for i in range(len(samples)) if i != k]
-    cal, poses = d / f"out{k}.toml", d / f"out{k}.csv"
-    t0 = time.monotonic()
-    code, log = magloc(
-        "calibrate",
-        "--layout",
+    return calibrate_and_solve(
+        d,
+        f"out{k}",
         layout,
-        "--samples",
-        *[samples[i] for i in train],
-        "--truth",
-        *[truths[i] for i in train],
-        "--fit",
+        [samples[i] for i in train],
+        [truths[i] for i in train],
         "auto",
-        "--out",
-        cal,
+        "all",
+        "all",
+        solve_samples=samples[k],
     )
-    took = time.monotonic() - t0
-    if code:
-        return None, None, took, log
-    code, _ = magloc(
-        "solve", "--layout", layout, "--samples", samples[k], "--calibration", cal, "--out", poses, "--no-progress"
-    )
-    return cal, (poses if code == 0 else None), took, log
 
 
 def _pooled(scores) -> str:

@@ -68,3 +68,16 @@ def test_the_swapped_axes_matter(jig, tmp_path):
     assert main([*argv, "--out", str(poses), "--no-progress"]) == 0
     sc = score_files(poses, truths[2])
     assert sc.no_pose + sc.gross >= 6
+
+
+def test_one_file_of_ten_rows_calibrates_without_a_traceback(jig, tmp_path, capsys):
+    """One file: 9 frames of one kind of pose and its background row. Its background row, the offsets
+    subtracted, is nothing; a fit of it whose moment goes to zero has a non-finite model (status -3
+    there), which stopped the whole calibration with a LinAlgError before."""
+    layout, samples, truths = jig
+    out = tmp_path / "cal.toml"
+    argv = ["calibrate", "--layout", str(layout), "--samples", str(samples[0]), "--truth", str(truths[0])]
+    code = main([*argv, "--fit", "auto", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert code == 0 and out.exists(), err[-2000:]

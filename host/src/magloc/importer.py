@@ -23,7 +23,7 @@ import numpy as np
 from magloc.checks import nearest
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.samples import read_table
+from magloc.samples import parse_floats, read_table
 
 __all__ = ["FIELD_UNITS", "LENGTH_UNITS", "WideFormat", "WideRecording", "read_wide"]
 
@@ -33,6 +33,7 @@ FIELD_UNITS = {"T": 1.0, "mT": 1e-3, "uT": 1e-6, "µT": 1e-6, "nT": 1e-9, "G": 1
 LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
 # Largest magnitudes accepted (as in magloc.samples): a unit mistake (mm read as m) shows here.
 _FIELD_LIMIT_T = 1.0
+_FIELD_FLOOR_T = 1e-9  # below the median |field| of any real recording (the Earth's is ~50 µT)
 _LENGTH_LIMIT_M = 1e3
 
 
@@ -144,32 +145,24 @@ def read_wide(path, layout: Layout, fmt: WideFormat | None = None) -> WideRecord
             raise InputError(f"{path}: no column {name!r}{nearest(name, header)} (header: {','.join(header[:12])}...).")
         return j
 
-    def floats(cols, scale, limit, what, allow_nan=True):
-        idx = [column(c) for c in cols]
-        out = np.empty((len(rows), len(idx)))
-        for r, (line, fields) in enumerate(rows):
-            for k, j in enumerate(idx):
-                text = fields[j]
-                try:
-                    v = float(text) if text else math.nan
-                except ValueError:
-                    raise InputError(
-                        f"{path}: line {line}, column {j + 1} ({header[j]}): not a number: {text!r}."
-                    ) from None
-                if math.isinf(v) or (math.isnan(v) and not allow_nan) or abs(v * scale) > limit:
-                    raise InputError(
-                        f"{path}: line {line}, column {j + 1} ({header[j]}): {text!r} is not a plausible {what}"
-                    )
-                out[r, k] = v * scale
-        return out
+    def floats(cols, scale, limit, unit, allow_nan=True):
+        """Columns ``cols`` (case-insensitive) × ``scale``, each within ``limit`` (SI) in magnitude."""
+        names = [header[column(c)] for c in cols]
+        return parse_floats(path, header, rows, names, allow_nan=allow_nan, limit=limit / scale, unit=unit) * scale
 
     cols = [c for sid in layout.ids for c in fmt.sensor_columns(sid)]
     unit = FIELD_UNITS[fmt.field_unit]
-    field = floats(cols, unit, _FIELD_LIMIT_T, f"field in {fmt.field_unit} (at most 1 T)").reshape(
-        len(rows), layout.n_sensors, 3
-    )
+    field = floats(cols, unit, _FIELD_LIMIT_T, fmt.field_unit).reshape(len(rows), layout.n_sensors, 3)
+    typical = np.nanmedian(np.abs(field)) if np.isfinite(field).any() else 0.0
+    if 0 < typical < _FIELD_FLOOR_T:
+        # every real magnetometer reads the Earth's field (tens of µT): a median far below a nT is a
+        # unit mistake (a file in T read as µT), not a quiet room
+        raise InputError(
+            f"{path}: the field columns read {typical / unit:.3g} {fmt.field_unit} in median magnitude, "
+            f"{typical * 1e9:.3g} nT: far below the Earth's field. Is --field-unit {fmt.field_unit} right?"
+        )
     if fmt.time_column:
-        t = floats([fmt.time_column], 1.0, 1e12, "time in s", allow_nan=False)[:, 0]
+        t = floats([fmt.time_column], 1.0, 1e12, "s", allow_nan=False)[:, 0]
         back = np.flatnonzero(np.diff(t) < 0)
         if back.size:
             raise InputError(
@@ -184,7 +177,7 @@ def read_wide(path, layout: Layout, fmt: WideFormat | None = None) -> WideRecord
             list(fmt.position_columns) + list(fmt.axis_columns) + list(fmt.quaternion_columns),
             1.0,
             _LENGTH_LIMIT_M / lu,
-            f"position in {fmt.length_unit} or unit vector",
+            f"{fmt.length_unit} (or a unit vector)",
         )
         empty = np.isnan(pose).all(axis=1)
         partial = np.flatnonzero(np.isnan(pose).any(axis=1) & ~empty)

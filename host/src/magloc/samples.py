@@ -46,6 +46,7 @@ __all__ = [
     "Samples",
     "Truth",
     "iter_samples",
+    "parse_floats",
     "pose_edge",
     "read_poses",
     "read_samples",
@@ -209,8 +210,9 @@ LENGTH_LIMIT_MM = 1e6  # 1 km
 TIME_LIMIT_S = 1e12
 
 
-def _floats(path, header, rows, cols, *, allow_nan, limit=None, unit=""):
-    """Float matrix (rows, len(cols)) of the named columns, with precise errors; ``|v| <= limit``."""
+def parse_floats(path, header, rows, cols, *, allow_nan, limit=None, unit=""):
+    """Float matrix (rows, len(cols)) of the named columns of :func:`read_table`'s ``rows``, with errors
+    naming the file, line and column; ``|v| <= limit`` (in the file's ``unit``)."""
     idx = [header.index(c) for c in cols]
     out = np.empty((len(rows), len(cols)))
     for r, (line, fields) in enumerate(rows):
@@ -303,8 +305,8 @@ def _samples_columns(path, header, layout, nan_policy):
 
 def _samples_block(path, header, rows, cols, layout, nan_policy) -> Samples:
     """:class:`Samples` of parsed ``rows`` (list of (line, fields))."""
-    t = _floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
-    vals = _floats(path, header, rows, cols, allow_nan=nan_policy == "mask", limit=FIELD_LIMIT_UT, unit="µT")
+    t = parse_floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
+    vals = parse_floats(path, header, rows, cols, allow_nan=nan_policy == "mask", limit=FIELD_LIMIT_UT, unit="µT")
     field = vals.reshape(len(rows), layout.n_sensors, 3) * 1e-6
     valid = np.isfinite(field).all(axis=-1)
     field[~valid] = np.nan
@@ -380,9 +382,9 @@ def _truth_rows(path, header, rows) -> Truth:
     if has_q and len(has_q) != 4:
         raise InputError(f"{path}: the tool orientation needs all of qw,qx,qy,qz; instead received {has_q}.")
     _require(path, header, cols)
-    t = _floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
+    t = parse_floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
     pose_cols = cols[1:] + (quat if has_q else [])
-    v = _floats(path, header, rows, pose_cols, allow_nan=True, limit=LENGTH_LIMIT_MM, unit="mm")
+    v = parse_floats(path, header, rows, pose_cols, allow_nan=True, limit=LENGTH_LIMIT_MM, unit="mm")
     # A row whose pose cells are all empty is a frame without the magnet (a background row); a pose
     # given only in part is a mistake.
     absent = np.isnan(v).all(axis=1)
@@ -415,7 +417,7 @@ def read_poses(path) -> dict:
     header, rows = read_table(path)
     _require(path, header, ["t", "x", "y", "z", "mx", "my", "mz", "converged"])
     cols = [c for c in MULTI_POSE_COLUMNS if c in header and c != "magnet"]
-    v = _floats(path, header, rows, cols, allow_nan=True)
+    v = parse_floats(path, header, rows, cols, allow_nan=True)
     out = {c: v[:, k] for k, c in enumerate(cols)}
     if "magnet" in header:
         out["magnet"] = np.array([r[1][header.index("magnet")] for r in rows])

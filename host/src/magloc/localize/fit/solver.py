@@ -246,8 +246,13 @@ def _solution(p: dict, unknowns, run: LMRun, w, n_valid, status) -> Solution:
     if unknowns.fit_moment:
         positive_moments(p)
     with np.errstate(all="ignore"):
-        J = run.jacobian
-        cov = np.linalg.pinv(normal_matrix(J), hermitian=True)
+        A = normal_matrix(run.jacobian)
+        finite = np.isfinite(A).all(axis=(1, 2))
+        cov = np.full_like(A, np.nan)
+        # a frame whose model went non-finite (a fit driven to a zero moment, say) has no covariance; the
+        # batched pseudo-inverse would fail for every frame on its account
+        cov[finite] = np.linalg.pinv(A[finite], hermitian=True)
+    status = np.where(finite | (status < 0), status, -3)
     cov[status < 0] = np.nan
     return Solution.from_run(p, run, w, n_valid, unknowns.n, status, cov, names=unknowns.names)
 
