@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import shlex
 import sys
 
@@ -36,6 +37,25 @@ _COMMANDS = {
 }
 
 
+# One number (-45, -.5, -1e-3) or a comma-separated list of them (-60,60,-80,80,10,100).
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_NEGATIVE_VALUES = re.compile(rf"^-(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?:,\s*{_NUMBER})*$")
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser that takes ``--at -45,-60,0`` as written.
+
+    argparse treats an argument starting with ``-`` as an option unless it looks like a negative
+    number, and its test knows only single numbers: ``--workspace -60,60,...`` stopped with "expected
+    one argument". No magloc option is spelled like a number, so a negative number or a list of
+    numbers is always a value. Sub-parsers are made of this class too (argparse uses the parent's).
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_VALUES
+
+
 def _load(name: str):
     try:
         return importlib.import_module(_COMMANDS[name])
@@ -46,7 +66,7 @@ def _load(name: str):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog=_PROG,
         description=(
             "Track a small permanent magnet with an MLX90393 sensor array. "

@@ -59,7 +59,7 @@ def add_arguments(parser) -> None:
         action="append",
         metavar="X,Y,Z",
         help="magnet position in mm (repeatable; with K magnets: once per magnet, in the layout's order; "
-        "a negative x as --at=-20,0,40)",
+        "negative values as written: --at -20,0,40)",
     )
     parser.add_argument("--axis", metavar="MX,MY,MZ", help="magnet axis (normalized); default: worst case")
     parser.add_argument("--fit-moment", action="store_true", help="the moment is an unknown too (per magnet)")
