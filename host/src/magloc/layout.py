@@ -633,6 +633,7 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         ids.append(sid)
     if any(g is not None for g in groups) and not all(g is not None for g in groups):
         _fail(src, "[[sensor]] group", "given for every sensor or for none", groups)
+    _check_wiring(src, ids, mux, chan, addr)
     rotations = None
     if any(r is not None for r in rots):
         rotations = np.stack([np.eye(3) if r is None else r for r in rots])
@@ -656,6 +657,24 @@ def parse_layout(doc: dict, source: str = "<layout>") -> Layout:
         magnets=tuple(specs),
         model_error=float(model_error),
     )
+
+
+def _check_wiring(src, ids, mux, chan, addr) -> None:
+    """Two chips cannot answer one address on one bus segment: refuse it here, not at `magloc flash`.
+
+    A segment is a mux channel, or the bare bus (no mux; channel 0), as magloc.device.flash wires them."""
+    seen = {}
+    for sid, m, c, a in zip(ids, mux, chan, addr, strict=True):
+        if a is None:
+            continue  # no wiring given (a layout for the simulator or the fit only)
+        key = (m or 0, c or 0, a)
+        if key in seen:
+            raise InputError(
+                f"{src}: sensor ids {seen[key]} and {sid} are both wired to mux 0x{key[0]:02x} channel {key[1]} "
+                f"address 0x{key[2]:02x}; two chips cannot share an address on one bus: give each its own "
+                "address or channel"
+            )
+        seen[key] = sid
 
 
 def load_layout(path) -> Layout:
