@@ -25,7 +25,7 @@ def _with_duplicate(tmp_path):
     text = DEFAULT_LAYOUT.read_text()
     block = "id = 5\nposition = [-15.0, -30.0, 0.0]\nchannel = 1\naddress = 0x0D\n"
     assert block in text
-    return _write(tmp_path, text.replace(block, "id = 5\nposition = [-15.0, -30.0, 0.0]\nchannel = 0\naddress = 0x0D\n"))
+    return _write(tmp_path, text.replace(block, block.replace("channel = 1", "channel = 0")))
 
 
 def test_duplicate_wiring_is_refused_in_words(tmp_path):
