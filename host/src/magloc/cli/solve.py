@@ -172,7 +172,8 @@ def run(args) -> int:
     )
     sol, frame = user_frame(sol, cal, args.frame, args.point)
     write_poses(args.out, samples.t, sol, frame)
-    report(F, sol, None)
+    bad = np.flatnonzero(np.asarray(sol.status) == BAD_FIT)[:_PROBE_FRAMES]
+    report(F, sol, None, _Probe(args, cal, bg, layout, field[bad], samples.valid[bad]))
     return 0
 
 
@@ -192,6 +193,7 @@ def _run_stream(args, layout, cal, bg) -> int:
         cold_start=ColdStart(clayout.single(0), fit_background=fit_bg, group_background=True, side=args.side),
     )
     done, read, tally = 0, 0, []  # poses written, rows read
+    probe = _Probe(args, cal, bg, clayout, np.zeros((0, layout.n_sensors, 3)), np.zeros((0, layout.n_sensors), bool))
     show = not args.no_progress
 
     def progress(k):
@@ -212,11 +214,12 @@ def _run_stream(args, layout, cal, bg) -> int:
             write_poses(fh, block.t, sol, header=False)
             done += len(block.t)
             tally.append((sol.status, sol.chi2, sol.dof))  # 24 bytes a frame, for the summary only
+            probe.keep(field, block.valid, sol.status)
             block = next(chunks, None)
     if show and done >= _PROGRESS_MIN_FRAMES:
         print(file=sys.stderr)
     cols = [np.concatenate(c) for c in zip(*tally, strict=True)] if tally else [np.zeros(0, int)] * 3
-    report(done, SimpleNamespace(status=cols[0], chi2=cols[1], dof=cols[2]), None)
+    report(done, SimpleNamespace(status=cols[0], chi2=cols[1], dof=cols[2]), None, probe)
     return 0
 
 
@@ -247,8 +250,65 @@ def _run_joint(args, layout, samples, field, cold, progress, fit_bg) -> int:
     return 0
 
 
-def report(F, sol, stats) -> None:
-    """Counts on stderr: frames without a pose by cause, frames the model explains poorly, tracking counts."""
+# Frames without a pose solved again to find why (a few suffice; they cost a cold start each).
+_PROBE_FRAMES = 20
+
+
+class _Probe:
+    """Why frames fit implausibly: a few of them solved again with a uniform background fitted.
+
+    The usual cause of a whole file of implausible chi²/dof is a field the model lacks: the Earth's
+    (uniform: a background fitted per frame takes it) or the sensors' offsets (per sensor: only a
+    background recorded without the magnet, or a calibration, takes them)."""
+
+    def __init__(self, args, cal, bg, layout, field, valid):
+        self.handled = bool(args.fit_background) or cal is not None or bg is not None
+        self.joint = layout.magnet_labels != ("0",) or getattr(args, "motion", "none") != "none"
+        self.layout, self.side = layout, args.side
+        self.field, self.valid = field, valid
+
+    def keep(self, field, valid, status) -> None:
+        """Keep the first :data:`_PROBE_FRAMES` implausible frames of a streamed block (calibrated field)."""
+        room = _PROBE_FRAMES - len(self.field)
+        if room > 0:
+            bad = np.flatnonzero(np.asarray(status) == BAD_FIT)[:room]
+            self.field = np.concatenate([self.field, field[bad]])
+            self.valid = np.concatenate([self.valid, valid[bad]])
+
+    def uniform(self) -> tuple[int, int]:
+        """(frames that give a pose with a background fitted, frames tried)."""
+        if self.handled or self.joint or not len(self.field):
+            return 0, 0
+        cold = ColdStart(self.layout.single(0), fit_background=True, group_background=True, side=self.side)
+        sol = solve(
+            self.layout, self.field, valid=self.valid, fit_background=True, group_background=True, cold_start=cold
+        )
+        return int(np.count_nonzero(np.asarray(sol.status) > 0)), len(self.field)
+
+
+def _offset_hint(probe: _Probe | None, what: str) -> str | None:
+    """The likely cause of ``what`` (frames fitting implausibly or poorly), in words, or None."""
+    if probe is None or probe.handled:
+        return None
+    good, tried = probe.uniform()
+    if tried and good * 2 >= tried:
+        return (
+            f"{what} in most frames: {good} of {tried} of them, solved again with a background fitted per frame, "
+            "give a pose: the samples hold a "
+            "uniform field the fit lacks (the Earth's, nearby iron). Give --fit-background, or subtract a background "
+            "recorded without the magnet (--background BG.toml, from `magloc calibrate background`)"
+        )
+    return (
+        f"{what} in most frames: most likely an offset left in the samples, uniform (the Earth's field: "
+        "--fit-background) or an offset per sensor (subtract a background recorded without the magnet, --background BG.toml from `magloc "
+        "calibrate background`, or a calibration, --calibration CAL.toml); else the layout's noise is too small for "
+        "the data, or the field is not one magnet's"
+    )
+
+
+def report(F, sol, stats, probe: _Probe | None = None) -> None:
+    """Counts on stderr: frames without a pose by cause, frames the model explains poorly, tracking counts;
+    with ``probe``, the likely cause when many frames fit implausibly (an offset left in the samples)."""
     st = np.asarray(sol.status)
     failed = int(np.count_nonzero(st <= 0))
     if failed:
@@ -264,7 +324,10 @@ def report(F, sol, stats) -> None:
             f"magloc solve: {failed} of {F} frames without a pose ({', '.join(parts)}; converged=0 rows)",
             file=sys.stderr,
         )
-        if np.any(st == BAD_FIT) or (getattr(sol, "n_magnets", 1) > 1 and np.any(st == NO_MAGNET)):
+        hint = _offset_hint(probe, "implausible chi²/dof") if np.count_nonzero(st == BAD_FIT) * 2 >= F else None
+        if hint is not None:
+            print(f"magloc solve: {hint}", file=sys.stderr)
+        elif np.any(st == BAD_FIT) or (getattr(sol, "n_magnets", 1) > 1 and np.any(st == NO_MAGNET)):
             print(
                 f"magloc solve: is the number of magnets in the layout ({getattr(sol, 'n_magnets', 1)}) right? Too few "
                 "leave implausible chi²/dof, too many leave a magnet that explains nothing ('no magnet')",
@@ -277,5 +340,8 @@ def report(F, sol, stats) -> None:
             f"magloc solve: {poor} of {F} frames have chi²/dof > {_POOR_CHI2:g} (the model fits poorly)",
             file=sys.stderr,
         )
+        hint = _offset_hint(probe, f"chi²/dof > {_POOR_CHI2:g}") if poor * 2 >= F else None
+        if hint is not None:
+            print(f"magloc solve: {hint}", file=sys.stderr)
     if stats is not None:
         print(f"magloc solve: tracking: {stats.summary()}", file=sys.stderr)
