@@ -294,15 +294,15 @@ def _offset_hint(probe: _Probe | None, what: str) -> str | None:
     if tried and good * 2 >= tried:
         return (
             f"{what} in most frames: {good} of {tried} of them, solved again with a background fitted per frame, "
-            "give a pose: the samples hold a "
-            "uniform field the fit lacks (the Earth's, nearby iron). Give --fit-background, or subtract a background "
-            "recorded without the magnet (--background BG.toml, from `magloc calibrate background`)"
+            "give a pose: the samples hold a uniform field the fit lacks (the Earth's, nearby iron). Give "
+            "--fit-background, or subtract a background recorded without the magnet (--background BG.toml, from "
+            "`magloc calibrate background`)"
         )
     return (
         f"{what} in most frames: most likely an offset left in the samples, uniform (the Earth's field: "
-        "--fit-background) or an offset per sensor (subtract a background recorded without the magnet, --background BG.toml from `magloc "
-        "calibrate background`, or a calibration, --calibration CAL.toml); else the layout's noise is too small for "
-        "the data, or the field is not one magnet's"
+        "--fit-background) or an offset per sensor (subtract a background recorded without the magnet, "
+        "--background BG.toml from `magloc calibrate background`, or a calibration, --calibration CAL.toml); else "
+        "the layout's noise is too small for the data, or the field is not one magnet's"
     )
 
 
