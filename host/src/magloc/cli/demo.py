@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from magloc.cli.run import add_verbose_argument
 from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
 from magloc.localize.fit.metrics import angle_error, position_error
@@ -44,6 +45,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
+    add_verbose_argument(parser)
     add_view_arguments(parser, truth=False)
 
 
@@ -91,6 +93,8 @@ def run(args) -> int:
                 Localizer(layout),
                 newest_only=True,
                 on_event=lambda c, a, t: log(P.event_text(c, a, t)),
+                on_chips=log,
+                verbose=args.verbose,
                 on_warning=lambda m: log(f"warning: {m}"),
             )
             from magloc.view.model import TruthTrack

@@ -32,6 +32,13 @@ def add_arguments(parser) -> None:
     )
 
 
+def _layout_name(args) -> str | None:
+    """The layout for the recording's header (absolute, so a replay from elsewhere can check it)."""
+    from pathlib import Path
+
+    return str(Path(args.layout).resolve()) if args.layout not in (None, "none") else args.layout
+
+
 def run(args) -> int:
     from magloc.device.flash import resolve_layout
 
@@ -44,7 +51,7 @@ def run(args) -> int:
     def open_recorder():
         # Created once the port opened and the board's HELLO came: a wrong port or a silent board
         # leaves an existing file alone (the bytes before the HELLO are held and recorded too).
-        opened.append(RecordingWriter(args.out, port=args.port, layout=args.layout, force=args.force))
+        opened.append(RecordingWriter(args.out, port=args.port, layout=_layout_name(args), force=args.force))
         return opened[0]
 
     try:

@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import sys
 
-from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks, warn_noise
+from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks, say, warn_noise
 from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary
 from magloc.live.pipeline import Pipeline
 from magloc.live.replay import replay
 from magloc.view.attach import hold, start_view, truth_from_args
+from magloc.wire import protocol as P
 
 
 def add_arguments(parser) -> None:
@@ -29,7 +30,15 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     layout, localizer = build_localizer(args)
     sinks = build_sinks(args)
-    pipeline = Pipeline(localizer, newest_only=False, on_warning=warn_noise)
+    pipeline = Pipeline(
+        localizer,
+        newest_only=False,
+        on_warning=warn_noise,
+        on_event=(lambda c, a, t: say(P.event_text(c, a, t))) if args.verbose else None,
+        on_chips=say if args.verbose else None,
+        verbose=args.verbose,
+        source="the recording's board",
+    )
     stats = None if args.quiet else LiveStats()
 
     def warn(msg):

@@ -51,9 +51,24 @@ def add_pipeline_arguments(parser) -> None:
         "--udp", metavar="HOST:PORT", help="also send each pose as a JSON datagram (host 127.0.0.1 if omitted)"
     )
     parser.add_argument("--quiet", action="store_true", help="no status line")
+    add_verbose_argument(parser)
     add_frame_arguments(parser)
     add_motion_arguments(parser)
     add_view_arguments(parser)
+
+
+def add_verbose_argument(parser) -> None:
+    parser.add_argument(
+        "-v",
+        "--verbose",
+        action="store_true",
+        help="also print every board event as it comes, the chips' registers (CHIP events) included",
+    )
+
+
+def say(msg: str) -> None:
+    """A log line on stderr."""
+    print(f"magloc: {msg}", file=sys.stderr, flush=True)
 
 
 def add_arguments(parser) -> None:
@@ -101,6 +116,12 @@ def build_localizer(args):
     return layout, loc
 
 
+def layout_name(args) -> str | None:
+    """The layout for a recording's header: its absolute path, so a replay from elsewhere finds it
+    (None: the built-in grid)."""
+    return str(Path(args.layout).resolve()) if getattr(args, "layout", None) else None
+
+
 def warn_noise(text: str) -> None:
     """The noise check's warning, on stderr (once per run; see magloc.live.noisecheck)."""
     print(f"magloc: warning: {text}", file=sys.stderr, flush=True)
@@ -133,6 +154,7 @@ def close_sinks(sinks, counts: dict | None = None, ok: bool = True) -> None:
         s.close(ok) if isinstance(s, PoseSink) else s.close()
     if counts is not None:
         counts["poses_dropped"] = sum(getattr(s, "dropped", 0) for s in sinks)
+        counts["poses_failed"] = sum(getattr(s, "failed", 0) for s in sinks)
 
 
 def run(args) -> int:
@@ -150,17 +172,22 @@ def run(args) -> int:
     pipeline = Pipeline(
         localizer,
         newest_only=True,
-        on_event=lambda c, a, t: print(f"magloc: {P.event_text(c, a, t)}", file=sys.stderr),
+        on_event=lambda c, a, t: say(P.event_text(c, a, t)),
+        on_chips=say,
+        verbose=args.verbose,
         on_warning=warn_noise,
     )
     stats = LiveStats(quiet=args.quiet)
     opened: dict = {"sinks": [], "recorder": None}
 
     def open_outputs():
-        # ...and the outputs are created only once the port opened and the board's HELLO passed.
-        opened["sinks"] = build_sinks(args, live=True)
+        # ...and the outputs are created only once the port opened and the board's HELLO passed; the
+        # recording first, so that one that cannot be written (--record /dev/full) leaves no poses file.
         if args.record:
-            opened["recorder"] = RecordingWriter(args.record, port=args.port, layout=args.layout, force=args.force)
+            opened["recorder"] = RecordingWriter(
+                args.record, port=args.port, layout=layout_name(args), force=args.force
+            )
+        opened["sinks"] = build_sinks(args, live=True)
         return opened["sinks"], opened["recorder"]
 
     counts = None

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import queue
+import re
 import signal
 import sys
 import threading
@@ -20,6 +21,7 @@ import numpy as np
 
 from magloc.errors import DeviceError, OutputError, ProtocolError
 from magloc.live.pipeline import Pipeline
+from magloc.live.report import no_pose_text
 from magloc.live.serialport import PortReader, request_hello, resolve_port
 from magloc.live.sinks import pose_dicts
 from magloc.wire import protocol as P
@@ -123,22 +125,69 @@ def counts_text(d: dict) -> str:
     return ", ".join(f"{k} {v}" for k, v in d.items()) or "none"
 
 
+def _rate(counts: dict, elapsed: float) -> str:
+    """The board's cycle rate by its own timestamps; the host's clock only when the board's has too few
+    cycles (a short run's wall clock starts after the first cycles came, and overstates the rate)."""
+    rate = counts.get("board_rate", float("nan"))
+    if rate == rate:
+        return f"{rate:.1f} Hz by the board's clock"
+    cycles = counts["alignment"]["cycles"]
+    return f"{cycles / max(elapsed, 1e-9):.1f} Hz" if cycles else "no cycle"
+
+
+def _setup_hint(counts: dict) -> str | None:
+    """Why most solved cycles fit implausibly, when they do: a field or a correction that does not
+    belong to this set-up (``solve`` says the same for a samples file)."""
+    bad = counts.get("no_pose", {}).get(-6, 0)
+    if counts["solved"] == 0 or bad * 2 < counts["solved"]:
+        return None
+    setup = counts.get("setup", {})
+    given = [k for k in ("calibration", "background") if setup.get(k)]
+    if given:
+        return (
+            f"  most solved cycles ({bad} of {counts['solved']}) fit implausibly: is the {' and the '.join(given)} "
+            f"from this set-up (this array, its mounting, this magnet)? Make {'them' if len(given) > 1 else 'it'} "
+            "again for this one, or run without"
+        )
+    if not setup.get("fit_background"):
+        return (
+            f"  most solved cycles ({bad} of {counts['solved']}) fit implausibly: most likely an offset left in "
+            "the data, uniform (the Earth's field: --fit-background) or per sensor (--background BG.toml from "
+            "`magloc calibrate background`, or --calibration CAL.toml)"
+        )
+    return None
+
+
 def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None) -> str:
     al = counts["alignment"]
     rej = {k: v for k, v in counts["rejections"].items() if v}
     lines = [
-        f"summary: {al['cycles']} cycles in {elapsed:.1f} s ({al['cycles'] / max(elapsed, 1e-9):.1f} Hz); "
+        f"summary: {al['cycles']} cycles in {elapsed:.1f} s ({_rate(counts, elapsed)}); "
         f"solved {counts['solved']} ({counts['converged']} converged), skipped {counts['skipped']} (solver behind)",
         f"  lost cycles: {al['gap_cycles']} in {al['gaps']} gaps; device drops {al['device_drops']}; "
-        f"duplicates {al['duplicates']}; out of order {al['out_of_order']}; restarts {al['restarts']}; "
-        f"before HELLO {al['before_hello']}",
+        f"duplicates {al['duplicates']}; out of order {al['out_of_order']}; "
+        f"restarts {counts.get('restarts', al['restarts'])}; before HELLO {al['before_hello']}",
         f"  rejected frames by cause: {counts_text(rej)}",
     ]
-    if counts.get("poses_dropped") or counts.get("queue_dropped"):
+    if counts.get("no_pose"):
         lines.append(
-            f"  not written: {counts.get('poses_dropped', 0)} poses (output read too slowly); "
+            f"  no pose in {sum(counts['no_pose'].values())} of {counts['solved']} solved cycles: "
+            + no_pose_text(counts["no_pose"])
+        )
+    hint = _setup_hint(counts)
+    if hint:
+        lines.append(hint)
+    slow, failed = counts.get("poses_dropped", 0), counts.get("poses_failed", 0)
+    if slow or failed or counts.get("queue_dropped"):
+        parts = []
+        if slow:
+            parts.append(f"{slow} poses (output read too slowly)")
+        if failed:
+            parts.append(f"{failed} poses after the poses output failed")
+        parts.append(
             f"not decoded: {counts.get('queue_dropped', 0)} chunks (decoder behind; they are in the recording)"
         )
+        lines.append("  not written: " + "; ".join(parts))
     if counts.get("tracking"):
         tr = counts["tracking"]
         lines.append(
@@ -151,9 +200,31 @@ def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None)
     return "\n".join(lines)
 
 
-def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: float) -> Exception:
+# What a MicroPython REPL sends back: its prompt, its banner, or the line editor's cursor moves as it
+# echoes the INFO command's bytes (and completes its tab); the firmware itself never echoes.
+_REPL = re.compile(rb">>> |\x1b\[\d*D|MicroPython v\d|raw REPL|Type \"help\(\)\"")
+_TAIL = 4096  # bytes kept from before the first HELLO, to tell a REPL from other noise
+
+
+class _PreHello:
+    """The last bytes received before the first HELLO (bounded)."""
+
+    def __init__(self):
+        self.data = b""
+
+    def add(self, chunk: bytes) -> None:
+        self.data = (self.data + chunk)[-_TAIL:]
+
+
+def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: float, tail: bytes = b"") -> Exception:
     if dec.version_problem():
         return ProtocolError(f"{port}: {dec.version_problem()}")
+    if _REPL.search(tail):
+        return DeviceError(
+            f"no HELLO from {port} within {waited:.0f} s: the board is at the MicroPython REPL (it echoes what is "
+            f"sent), not running the firmware. Reset it (its reset button, or `mpremote connect {port} reset`) and "
+            f"it starts the firmware; if it still sends no HELLO, flash it: `magloc flash --port {port} --layout L`."
+        )
     rej = {k: v for k, v in dec.rejections.items() if v}
     return DeviceError(
         f"no HELLO from {port} within {waited:.0f} s (received {reader.bytes} bytes, rejected frames "
@@ -162,11 +233,13 @@ def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: floa
     )
 
 
-def _check_hello(reader: PortReader, dec: FrameDecoder, t0: float, hello_timeout: float | None) -> None:
+def _check_hello(
+    reader: PortReader, dec: FrameDecoder, t0: float, hello_timeout: float | None, tail: bytes = b""
+) -> None:
     """Raise the reason when no HELLO came within ``hello_timeout`` s of the first connection."""
     waited = time.monotonic() - t0
     if hello_timeout is not None and waited > hello_timeout and not reader.reconnects:
-        raise _wait_problem(reader.path, reader, dec, waited)
+        raise _wait_problem(reader.path, reader, dec, waited, tail)
 
 
 def _take_all(q: queue.Queue, timeout: float) -> list:
@@ -191,6 +264,7 @@ class _Run:
         self.open_outputs = open_outputs
         self.problem: Exception | None = None  # what stopped the run early (disk full, reader gone)
         self.t0 = self.last_info = time.monotonic()
+        self.pre_hello = _PreHello()
 
     def done(self, seconds, cycles, stop) -> bool:
         return (
@@ -206,11 +280,20 @@ class _Run:
         if now - self.last_info > 1.0:  # ask again: the first INFO may have been lost in a reset
             self.reader.send_command(P.INFO, 0)
             self.last_info = now
-        _check_hello(self.reader, self.pipeline.decoder, self.t0, self.hello_timeout)
+        _check_hello(self.reader, self.pipeline.decoder, self.t0, self.hello_timeout, self.pre_hello.data)
+
+    def never_said_hello(self) -> Exception | None:
+        """Why the run ended without a HELLO (a --seconds shorter than the HELLO timeout), or None."""
+        if self.pipeline.aligner.counters["hellos"] or self.problem is not None or self.reader.error is not None:
+            return None
+        waited = time.monotonic() - self.t0
+        return _wait_problem(self.reader.path, self.reader, self.pipeline.decoder, waited, self.pre_hello.data)
 
     def process(self, items: list) -> None:
         """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
         chunk = b"".join(i[2] for i in items)
+        if self.pipeline.aligner.sensor_map is None:
+            self.pre_hello.add(chunk)
         t_ns, t_perf = items[-1][0], items[-1][1]
         records = self.pipeline.feed(chunk, t_ns * 1e-9, t_perf)
         if self.open_outputs is not None and self.pipeline.aligner.sensor_map is not None:
@@ -229,9 +312,14 @@ class _Run:
         self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
 
     def _open_outputs(self) -> None:
-        """The first HELLO passed the layout check: create the outputs now (see ``run_live``)."""
+        """The first HELLO passed the layout check: create the outputs now (see ``run_live``). An output
+        that cannot be created or written (``--record /dev/full``) stops the run with the summary."""
         opener, self.open_outputs = self.open_outputs, None
-        sinks, recorder = opener()
+        try:
+            sinks, recorder = opener()
+        except OutputError as exc:
+            self.problem = exc
+            return
         self.sinks += sinks
         if recorder is not None:
             try:
@@ -326,8 +414,11 @@ def run_live(
             interrupted = True
         finally:
             stats.end_line()
+        stopped = interrupted or (stop is not None and stop.is_set())
+        if not stopped and (problem := run.never_said_hello()) is not None:
+            raise problem  # --seconds ended before the HELLO timeout: still say why nothing came
     run.count_backlog()
-    return run.counts(interrupted or (stop is not None and stop.is_set()))
+    return run.counts(stopped)
 
 
 def record_live(
@@ -352,6 +443,7 @@ def record_live(
     interrupted = False
     problem = None
     hold = open_recorder is not None
+    pre = _PreHello()
     with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
         t0 = last = time.monotonic()
         try:
@@ -361,9 +453,11 @@ def record_live(
                 and not (stop is not None and stop.is_set())
             ):
                 for _, _, data in _take_all(reader.queue, timeout=0.2):
+                    if al.sensor_map is None:
+                        pre.add(data)
                     al.push(dec.feed(data))
                 if al.sensor_map is None:
-                    _check_hello(reader, dec, t0, hello_timeout)
+                    _check_hello(reader, dec, t0, hello_timeout, pre.data)
                 elif open_recorder is not None:
                     reader.attach_recorder(open_recorder())
                     open_recorder = None

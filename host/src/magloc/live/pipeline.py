@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections import Counter
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,6 +18,7 @@ import numpy as np
 from magloc.errors import ProtocolError
 from magloc.layout import Layout
 from magloc.live.noisecheck import NoiseCheck
+from magloc.live.report import BootCounter, ChipReport, no_pose_key, settings_differences
 from magloc.localize.calibration.background import Background
 from magloc.localize.calibration.result import Calibration, apply_calibration, user_frame
 from magloc.localize.fit.joint import JointSolution
@@ -78,6 +80,7 @@ class Localizer:
         # takes 2-3 iterations instead of 4 (the solver's default 1e-3 is for certified fits) and
         # changes the pose by a negligible fraction of its own uncertainty.
         self.joint = layout.magnet_labels != ("0",) or motion != "none"
+        self.tracker_fit_background = fit_background
         kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor, "xtol": 0.05}
         if self.joint:
             self.tracker = MultiTracker(corrected, motion=motion, model=model, **kw)
@@ -156,7 +159,14 @@ class Pipeline:
         reads it from its own thread; nothing is copied here).
     on_warning : callable(text), optional
         Called once if the data's noise disagrees with the layout's by more than 30 %
-        (:class:`magloc.live.noisecheck.NoiseCheck`, from the chi²/dof of converged fits).
+        (:class:`magloc.live.noisecheck.NoiseCheck`, from the chi²/dof of converged fits), and for a
+        board setting that differs from the layout's without changing the poses (the cycle period).
+    on_chips : callable(text), optional
+        Called with one line in words for the CHIP events of a (re)configuration
+        (:class:`magloc.live.report.ChipReport`); the events themselves go to ``on_event`` only when
+        ``verbose``.
+    source : str
+        What sent the bytes, for messages: "the board" (live) or "the recording".
     """
 
     localizer: Localizer
@@ -164,6 +174,9 @@ class Pipeline:
     on_event: object = None
     tap: object = None
     on_warning: object = None
+    on_chips: object = None
+    verbose: bool = False
+    source: str = "the board"
     decoder: FrameDecoder = field(default_factory=FrameDecoder)
     skipped: int = 0
     solved: int = 0
@@ -174,6 +187,14 @@ class Pipeline:
         self._events_seen = 0
         self.sensor_map: SensorMap | None = None
         self.noise_check = NoiseCheck(self.localizer.layout)
+        self.no_pose: Counter = Counter()  # solved cycles without a pose, by cause (magloc.live.report)
+        self.boots = BootCounter()
+        self.chips = ChipReport()
+        self._checked: dict | None = None  # the last HELLO checked against the layout
+        # the board's own cycle rate: seq steps over firmware time between consecutive cycles
+        self._fw_steps = 0
+        self._fw_seconds = 0.0
+        self._fw_last: tuple | None = None  # (sensor map, seq, t) of the last cycle
 
     def feed(
         self, chunk: bytes, t_host: float = float("nan"), t_arrival: float | None = None, solve: bool = True
@@ -184,10 +205,16 @@ class Pipeline:
         frames = self.decoder.feed(chunk)
         if not frames:
             return []
+        before = dict(self.aligner.counters)
         batches = self.aligner.push(frames, t_host)
-        self._report_events()
+        self._report_events(before)
         if self.aligner.mismatch:
             raise ProtocolError(self.aligner.mismatch)
+        self._check_settings()
+        for b in batches:
+            self._clock(b)
+        if batches:
+            self._say_chips()
         jobs = [(b, i) for b in batches for i in range(len(b))]
         if not solve:
             self.skipped += len(jobs)
@@ -207,6 +234,8 @@ class Pipeline:
             sol = self.localizer.solve(batch.field_ut[i], fit, float(batch.t[i]))
             self.solved += 1
             self.converged += int(sol.status[0] > 0)
+            if sol.status[0] <= 0:
+                self.no_pose[no_pose_key(int(sol.status[0]), bool((batch.status[i] & P.ST_FILLING).any()))] += 1
             msg = self.noise_check.add(float(sol.chi2[0]), float(sol.dof[0]), bool(sol.status[0] > 0))
             if msg is not None and self.on_warning is not None:
                 self.on_warning(msg)
@@ -225,14 +254,65 @@ class Pipeline:
             out.append(rec)
         return out
 
-    def _report_events(self) -> None:
+    def _report_events(self, before: dict) -> None:
         ev = self.aligner.events
         n = self.aligner.counters["events"]
-        new = min(n - self._events_seen, len(ev))
-        if self.on_event is not None and new > 0:
-            for code, arg, text in ev[len(ev) - new :]:
-                self.on_event(code, arg, text)
+        new = ev[len(ev) - min(n - self._events_seen, len(ev)) :] if n > self._events_seen else []
         self._events_seen = n
+        self.boots.update(new, before, self.aligner.counters, before["hellos"] > 0)
+        for code, arg, text in new:
+            if code == P.EV_CHIP:
+                self.chips.add(arg, text)
+                if not self.verbose:
+                    continue
+            if self.on_event is not None:
+                self.on_event(code, arg, text)
+
+    def _say_chips(self) -> None:
+        """The CHIP events of a configuration in one line, once its first cycle came (all sensors
+        report with their first reading, before that cycle's DATA)."""
+        line = self.chips.line()
+        if line is not None and self.on_chips is not None:
+            self.on_chips(line)
+
+    def _check_settings(self) -> None:
+        """A new HELLO against the layout: the wiring, MLX90393 settings and filter must be the layout's
+        (the stated noise comes from them), as ``magloc flash`` checks; the period is only noted."""
+        smap = self.aligner.sensor_map
+        if smap is None or smap.hello is self._checked:
+            return
+        self._checked = smap.hello
+        refused, noted = settings_differences(smap.hello, self.localizer.layout)
+        src = self.localizer.layout.source or "the layout"
+        if refused:
+            raise ProtocolError(
+                f"{self.source} ran other settings than {src} describes: {'; '.join(refused)}. The layout must "
+                "describe the board as it was flashed: give the layout it was flashed with, or flash this one "
+                "(magloc flash --port P --layout L)"
+            )
+        if noted and self.on_warning is not None:
+            self.on_warning(f"{self.source} ran another cycle period than {src} says ({'; '.join(noted)})")
+
+    def _clock(self, batch) -> None:
+        """Add a batch's cycles to the board's rate: seq steps over firmware time, within one HELLO's
+        cycles and never across a restart (its time starts again at 0)."""
+        if not len(batch):
+            return
+        seq = batch.seq.astype(np.int64)
+        t = batch.t
+        if self._fw_last is not None and self._fw_last[0] is batch.sensor_map:
+            seq = np.concatenate([[self._fw_last[1]], seq])
+            t = np.concatenate([[self._fw_last[2]], t])
+        steps = (np.diff(seq) % (1 << 32)).astype(np.int64)
+        dt = np.diff(t)
+        ok = (dt > 0) & (steps >= 1) & (steps < P.SEQ_HALF)
+        self._fw_steps += int(steps[ok].sum())
+        self._fw_seconds += float(dt[ok].sum())
+        self._fw_last = (batch.sensor_map, int(batch.seq[-1]), float(batch.t[-1]))
+
+    def board_rate(self) -> float:
+        """Cycles per second by the board's own clock (nan before two consecutive cycles)."""
+        return self._fw_steps / self._fw_seconds if self._fw_seconds > 0 else float("nan")
 
     def counts(self) -> dict:
         """Every counter: frames by type, rejections by cause, alignment, skipped and solved cycles."""
@@ -245,6 +325,14 @@ class Pipeline:
             "converged": self.converged,
             "tracking": dataclasses.asdict(self.localizer.tracker.stats) if self.localizer.joint else None,
             "decoder_bytes": self.decoder.bytes_in,
+            "no_pose": dict(self.no_pose),
+            "restarts": self.aligner.counters["restarts"] + self.boots.hidden,
+            "board_rate": self.board_rate(),
+            "setup": {
+                "background": self.localizer.background is not None,
+                "calibration": self.localizer.calibration is not None,
+                "fit_background": bool(self.localizer.tracker_fit_background),
+            },
         }
 
     def version_problem(self) -> str | None:

@@ -6,6 +6,7 @@ object's key names).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -16,7 +17,7 @@ import sys
 import threading
 import time
 
-from magloc.atomicio import AtomicFile, WholeRecords, open_stream, os_problem
+from magloc.atomicio import REGULAR, AtomicFile, WholeRecords, open_stream, os_problem, target_kind
 from magloc.errors import InputError, OutputError
 from magloc.samples import POSE_COLUMNS, POSE_DECIMALS, POSE_FRAME_DEFAULT, pose_edge
 
@@ -83,7 +84,8 @@ class _RowWriter(threading.Thread):
     reads slowly (``magloc run | slow-program``) costs poses, never the tracking or its clock.
     Each line goes out in one ``os.write`` once ``select`` says the descriptor takes data (a line is
     far below PIPE_BUF, so a pipe takes it whole); a file is cut back to its last whole line if the
-    disk fills. The first error (disk full, reader gone) is kept in ``error`` and ends the thread.
+    disk fills. The first error (disk full, reader gone) is kept in ``error`` and ends the thread;
+    the lines not written because of it are counted in ``failed``, not ``dropped`` (it was not the reader).
     """
 
     def __init__(self, fh, name: str, maxsize: int = 512):
@@ -94,11 +96,13 @@ class _RowWriter(threading.Thread):
         self._closing = threading.Event()
         self._halt = threading.Event()
         self.dropped = 0
+        self.failed = 0
         self.error: Exception | None = None
         self.start()
 
     def put(self, line: str) -> None:
         if self.error is not None:
+            self.failed += 1
             return
         try:
             self._q.put_nowait(line.encode())
@@ -127,6 +131,7 @@ class _RowWriter(threading.Thread):
             try:
                 self._out.write(data)
             except OutputError as exc:
+                self.failed += 1
                 self.error = exc
                 return
 
@@ -136,7 +141,10 @@ class _RowWriter(threading.Thread):
         self.join(timeout)
         self._halt.set()
         self.join(0.5)
-        self.dropped += self._q.qsize()
+        if self.error is not None:
+            self.failed += self._q.qsize()
+        else:
+            self.dropped += self._q.qsize()
 
 
 class PoseSink:
@@ -176,6 +184,8 @@ class PoseSink:
                 file=sys.stderr,
                 flush=True,
             )
+        # a new regular file that ends without a pose is removed again (a run stopped before any)
+        self._created = self.dest != "-" and target_kind(self.dest) == REGULAR and not os.path.exists(self.dest)
         if live:
             fh = sys.stdout if self.dest == "-" else open_stream(self.dest, force)
             if fh is sys.stdout:
@@ -191,7 +201,13 @@ class PoseSink:
 
     @property
     def dropped(self) -> int:
+        """Poses a slow reader missed."""
         return 0 if self._writer is None else self._writer.dropped
+
+    @property
+    def failed(self) -> int:
+        """Poses not written because the output failed (disk full, reader gone)."""
+        return 0 if self._writer is None else self._writer.failed
 
     @property
     def error(self) -> Exception | None:
@@ -235,6 +251,10 @@ class PoseSink:
             self._writer.close()
             if self._close_fh:
                 self._fh.close()
+            if self._created and self.rows == 0:
+                with contextlib.suppress(OSError):
+                    if os.path.getsize(self.dest) == 0:
+                        os.unlink(self.dest)
         elif self._atomic is not None:
             if ok:
                 self._atomic.commit()
