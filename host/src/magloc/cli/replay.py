@@ -9,14 +9,18 @@ mm, unit axis, degrees, µT.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks, say, warn_noise
 from magloc.errors import InputError, ProtocolError
-from magloc.live.loop import LiveStats, counts_text, format_summary
+from magloc.live.loop import LiveStats, counts_text, format_summary, stop_on_signals
 from magloc.live.pipeline import Pipeline
 from magloc.live.replay import replay
-from magloc.view.attach import hold, start_view, truth_from_args
+from magloc.view.attach import check_truth_covers, hold, start_view, truth_from_args
 from magloc.wire import protocol as P
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder
+from magloc.wire.recording import iter_chunks
 
 
 def add_arguments(parser) -> None:
@@ -29,6 +33,12 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     layout, localizer = build_localizer(args)
+    truth = truth_from_args(args)
+    if truth is not None and getattr(args, "view", False):
+        check_truth_covers(truth, cycle_timestamps(args.file), args.truth)
+    note = recorded_layout_note(args.file, layout)
+    if note:
+        say(f"warning: {note}")
     sinks = build_sinks(args)
     pipeline = Pipeline(
         localizer,
@@ -44,26 +54,34 @@ def run(args) -> int:
     def warn(msg):
         print(f"magloc: warning: {msg}", file=sys.stderr)
 
-    view = start_view(args, pipeline, layout, truth=truth_from_args(args), title=f"magloc replay {args.file}")
-    ok = False
-    try:
-        if view is not None:
-            # Start when a page is there to watch (a replay can be over in a few seconds).
-            print("magloc: view: the replay starts (in real time) when a page connects", file=sys.stderr)
-            while not view.connected.wait(0.2):
-                pass
-        n, elapsed = replay(args.file, pipeline, sinks, args.realtime or view is not None, stats, warn)
-        ok = pipeline.counts()["alignment"]["cycles"] > 0 and pipeline.version_problem() is None
-        hold(view)
-    finally:
-        # The poses file replaces an existing one only if the replay worked (atomic rename).
-        close_sinks(sinks, ok=ok)
-        if view is not None:
-            view.stop()
+    view = start_view(args, pipeline, layout, truth=truth, title=f"magloc replay {args.file}")
+    ok = finished = False
+    elapsed = 0.0
+    with stop_on_signals() as stop:  # Ctrl-C and SIGTERM end it with the summary, as in `magloc run`
+        try:
+            if view is not None:
+                # Start when a page is there to watch (a replay can be over in a few seconds).
+                say("view: the replay starts (in real time) when a page connects")
+                while not view.connected.wait(0.2) and not stop.is_set():
+                    pass
+            n, elapsed = replay(args.file, pipeline, sinks, args.realtime or view is not None, stats, warn, stop)
+            finished = not stop.is_set()
+            ok = finished and pipeline.counts()["alignment"]["cycles"] > 0 and pipeline.version_problem() is None
+            if finished:
+                hold(view, stop=stop)
+        finally:
+            # The poses file replaces an existing one only if the replay worked (atomic rename).
+            close_sinks(sinks, ok=ok)
+            if view is not None:
+                view.stop()
     if stats is not None:
         stats.end_line()
     counts = pipeline.counts()
     print("magloc: " + format_summary(counts, elapsed), file=sys.stderr)
+    if not finished:
+        kept = "" if args.out in (None, "-") else f"; {args.out} not written (an existing one is as it was)"
+        say(f"interrupted after {counts['alignment']['cycles']} cycles{kept}")
+        return 130
     problem = pipeline.version_problem()
     if problem:
         raise ProtocolError(f"{args.file}: {problem}")
@@ -74,3 +92,63 @@ def run(args) -> int:
             f"DATA before any HELLO: {counts['alignment']['before_hello']})"
         )
     return 0
+
+
+def cycle_timestamps(path):
+    """The raw timestamps (µs, the board's clock) of a recording's cycles, decoded and aligned only."""
+    import numpy as np
+
+    dec, al = FrameDecoder(), CycleAligner()
+    out = [b.t_us for _, chunk in iter_chunks(path) for b in al.push(dec.feed(chunk))]
+    return np.concatenate(out) if out else np.zeros(0)
+
+
+# Sensor positions further apart than this between the recording's layout and the one given: not the
+# same array (a remeasured position moves by a fraction of a mm; another pitch by several mm).
+_MOVED_M = 1e-3
+
+
+def recorded_layout_note(path, layout) -> str | None:
+    """A warning when the recording's header names a layout whose sensors sit elsewhere than ``layout``'s.
+
+    `run --record` and `record` write the layout's path into the header (null for the built-in grid).
+    The HELLO cannot tell positions (the pipeline checks what it can: wiring, settings, filter), so a
+    layout of another pitch would give wrong poses that look converged. Only a warning: the file at
+    that path may have been edited since (remeasured positions), and a moved file cannot be checked.
+    """
+    import numpy as np
+
+    from magloc.device.flash import DEFAULT_LAYOUT
+    from magloc.layout import load_layout
+    from magloc.wire.recording import is_recording, read_header
+
+    try:
+        if not is_recording(path):
+            return None
+        with open(path, "rb") as f:
+            name = read_header(f).get("layout")
+    except (OSError, InputError):
+        return None
+    if name == "none":
+        return None
+    recorded = Path(DEFAULT_LAYOUT if name is None else name)
+    if not recorded.is_absolute() and not recorded.is_file():
+        recorded = Path(path).parent / recorded  # a relative path, as older recordings have it
+    try:
+        old = load_layout(recorded)
+    except InputError:
+        return None
+    where = {int(i): old.positions[k] for k, i in enumerate(old.ids)}
+    if set(where) != {int(i) for i in layout.ids}:
+        return None  # other sensor ids: the alignment refuses that in its own words
+    moved = np.array([np.linalg.norm(layout.positions[k] - where[int(i)]) for k, i in enumerate(layout.ids)])
+    worst = int(np.argmax(moved))
+    if moved[worst] <= _MOVED_M:
+        return None
+    shown = "the built-in layout" if name is None else str(recorded)
+    return (
+        f"{path} was recorded with {shown}, whose sensors sit up to {moved[worst] * 1e3:.1f} mm from those of "
+        f"{layout.source or 'the layout given'} (sensor id {int(layout.ids[worst])}; "
+        f"{np.count_nonzero(moved > _MOVED_M)} of them moved): the poses are wrong unless the array was rebuilt "
+        f"that way. Give the recording's layout (--layout {recorded})"
+    )

@@ -15,24 +15,28 @@ from magloc.wire.recording import iter_chunks
 __all__ = ["replay"]
 
 
-def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=None) -> tuple[int, float]:
+def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=None, stop=None) -> tuple[int, float]:
     """Feed a recording through ``pipeline``; return (poses written, elapsed s).
 
     ``realtime`` paces the chunks by their recorded host timestamps; a raw capture has none, so it is
     fed in small pieces paced by the firmware time of its cycles instead. ``stats`` (a
     :class:`magloc.live.loop.LiveStats`) gets the status line; ``warn(msg)`` hears of a damaged file.
+    ``stop`` (a ``threading.Event``, e.g. from :func:`magloc.live.loop.stop_on_signals`) ends it between
+    two chunks.
     """
     t0 = time.monotonic()
     first = None
     fw0 = None
     n = 0
     for t_ns, chunk in iter_chunks(path, report=warn):
+        if stop is not None and stop.is_set():
+            break
         if realtime and t_ns is not None:
             if first is None:
                 first = (t_ns, time.monotonic())
             delay = (t_ns - first[0]) * 1e-9 - (time.monotonic() - first[1])
             if delay > 0:
-                time.sleep(delay)
+                _sleep(delay, stop)
         step = _RAW_PIECE if realtime and t_ns is None else max(len(chunk), 1)
         for k in range(0, len(chunk), step):
             for rec in pipeline.feed(chunk[k : k + step], float("nan") if t_ns is None else t_ns * 1e-9):
@@ -45,10 +49,19 @@ def replay(path, pipeline: Pipeline, sinks=(), realtime=False, stats=None, warn=
                 n += 1
                 if step == _RAW_PIECE:
                     fw0 = fw0 or (rec.t, time.monotonic())
-                    time.sleep(max(0.0, (rec.t - fw0[0]) - (time.monotonic() - fw0[1])))
+                    _sleep(max(0.0, (rec.t - fw0[0]) - (time.monotonic() - fw0[1])), stop)
+            if stop is not None and stop.is_set():
+                break
         if stats is not None:
             stats.maybe_print(pipeline.counts())
     return n, time.monotonic() - t0
+
+
+def _sleep(seconds: float, stop) -> None:
+    if stop is None:
+        time.sleep(seconds)
+    else:
+        stop.wait(seconds)
 
 
 # Bytes fed at a time when pacing a raw capture: about one DATA frame of a 20-sensor array.

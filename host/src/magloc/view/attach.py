@@ -13,7 +13,7 @@ from magloc.errors import MissingExtraError
 from magloc.view.model import TruthTrack
 from magloc.view.tap import LatestSlot
 
-__all__ = ["add_view_arguments", "board_truth", "hold", "start_view", "truth_from_args"]
+__all__ = ["add_view_arguments", "board_truth", "check_truth_covers", "hold", "start_view", "truth_from_args"]
 
 _LOOPBACK = {"127.0.0.1", "localhost", "::1"}
 
@@ -129,14 +129,42 @@ def start_view(args, pipeline, layout, *, truth=None, title="magloc", log=_log):
     return server
 
 
-def hold(server, seconds: float | None = None, log=_log) -> None:
-    """Keep serving the last frame after the source ended, until Ctrl-C or ``seconds``."""
+def hold(server, seconds: float | None = None, log=_log, stop=None) -> None:
+    """Keep serving the last frame after the source ended, until Ctrl-C, SIGTERM (``stop``, from
+    :func:`magloc.live.loop.stop_on_signals`) or ``seconds``."""
     if server is None:
         return
     log("view: the source ended; the page keeps its last frame until Ctrl-C")
     t_end = None if seconds is None else time.monotonic() + seconds
     try:
-        while t_end is None or time.monotonic() < t_end:
-            time.sleep(0.1)
+        while (t_end is None or time.monotonic() < t_end) and not (stop is not None and stop.is_set()):
+            if stop is None:
+                time.sleep(0.1)
+            else:
+                stop.wait(0.1)
     except KeyboardInterrupt:
         pass
+
+
+def check_truth_covers(truth: TruthTrack, t_us, name: str) -> None:
+    """Refuse a truth whose time base is not the recording's: the page would hold its last (or first)
+    pose for every cycle outside it and plot the distance as the error (50 mm and more).
+
+    ``t_us`` the recording's cycle timestamps (the board's clock, µs; the truth's ``t`` is that clock in s).
+    """
+    from magloc.errors import InputError
+
+    t = np.asarray(t_us, float) * 1e-6
+    if truth.period or t.size == 0 or len(truth.t) == 0:
+        return
+    step = float(np.median(np.diff(truth.t))) if len(truth.t) > 1 else 0.0
+    lo, hi = float(truth.t[0]) - step, float(truth.t[-1]) + step
+    inside = np.count_nonzero((t >= lo) & (t <= hi))
+    if inside >= 0.9 * t.size:
+        return
+    raise InputError(
+        f"{name}: the truth covers t {truth.t[0]:.2f}–{truth.t[-1]:.2f} s, but the recording's cycles run at "
+        f"{t.min():.2f}–{t.max():.2f} s by the board's clock ({t.size - inside} of {t.size} cycles outside the "
+        "truth): it is from another time base or another recording. The truth's t must be the board's clock in s "
+        "(t_us of the poses / 1e6), as in a virtual board's truth.csv."
+    )
