@@ -103,6 +103,7 @@ def run(args) -> int:
             samples = _joined([p.take(k) for p, k in zip(parts, keep, strict=True)])
         else:
             samples = samples.take(row_mask(args.rows, len(samples.t)))
+        magnet = _magnet_in(samples, layout, source)  # refuses a magnet that moved; warns of a still one
         bg = mean_background(samples, source=source)
         dump_background(bg, args.out)
         print(
@@ -113,6 +114,8 @@ def run(args) -> int:
         moving = background_moving(bg, layout)
         if moving:
             print(f"magloc: warning: {moving}", file=sys.stderr)
+        if magnet:
+            print(f"magloc: warning: {magnet}", file=sys.stderr)
         return 0
     if args.truth is None:
         raise InputError("Input --truth is required to fit a calibration (or use `magloc calibrate background`).")
@@ -143,6 +146,51 @@ def run(args) -> int:
     with one_blas_thread():
         _fit(args, layout, samples, truth)
     return 0
+
+
+# Frames of a background recording localized to look for a magnet (a cold start each: ~0.05 s).
+_MAGNET_PROBE_FRAMES = 30
+# The probe's poses scatter about their median by their own 1σ when the magnet is still (the median
+# of distance / σ is about 1.5 for 3-D Gaussian errors); beyond this it moved during the recording.
+_MAGNET_MOVED_SIGMAS = 4.0
+
+
+def _magnet_in(samples, layout, source: str) -> str | None:
+    """Look for the magnet in a background recording: localize a few frames spread over it, with a
+    uniform background fitted (the Earth's field is what a background holds).
+
+    A magnet found in most of them and moving: refused (its mean would be subtracted from every
+    later frame). Found but still: a warning (a parked magnet and fixed iron look alike; iron
+    belongs to the background), returned for after the file is written.
+    """
+    from magloc.localize.fit.coldstart import ColdStart
+    from magloc.localize.solving import solve
+
+    F = samples.field.shape[0]
+    idx = np.unique(np.linspace(0, F - 1, min(F, _MAGNET_PROBE_FRAMES)).round().astype(int))
+    field = np.where(samples.valid[idx][..., None], samples.field[idx], 0.0)
+    cold = ColdStart(layout.single(0), fit_background=True, group_background=True, side="both")
+    sol = solve(layout, field, valid=samples.valid[idx], fit_background=True, group_background=True, cold_start=cold)
+    found = np.asarray(sol.status) > 0
+    if found.sum() * 2 <= idx.size:
+        return None
+    pos = sol.position[found]
+    centre = np.median(pos, axis=0)
+    dist = np.linalg.norm(pos - centre, axis=1)
+    spread = float(np.max(dist))
+    where = ", ".join(f"{v * 1e3:.0f}" for v in centre)
+    if np.median(dist / np.maximum(sol.sigma_position[found], 1e-6)) > _MAGNET_MOVED_SIGMAS:
+        raise InputError(
+            f"{source}: a magnet is in this background recording: {int(found.sum())} of {idx.size} frames spread "
+            f"over it localize one, around ({where}) mm and moving by up to {spread * 1e3:.0f} mm. A background "
+            "is recorded without the magnet: take it far from the array and record again (no file written)."
+        )
+    return (
+        f"{int(found.sum())} of {idx.size} frames spread over {source} localize a magnet at ({where}) mm, "
+        "not clearly moving (its poses scatter within their 1σ): "
+        "if the magnet was there, take it away and record the background again; if it is fixed iron near the "
+        "array, it rightly belongs to the background."
+    )
 
 
 def _joined(parts):
@@ -187,6 +235,7 @@ def _fit(args, layout, samples, truth) -> None:
     terms = _terms(args)
     began = time.monotonic()
     known = Known(truth.position, truth.axis, truth.quaternion)
+    _check_frames(terms, layout, samples, known, args.folds)
     noise = args.noise or ("residual" if terms is None else "layout")
     if args.static:
         static = load_background(args.static, layout)
@@ -237,6 +286,45 @@ def _fit(args, layout, samples, truth) -> None:
     dump_calibration(cal, args.out)
     print(describe(cal), file=sys.stderr)
     progress_log(f"{time.monotonic() - began:.1f} s -> {args.out}")
+
+
+# A registration or tool offset starts from the frames localized from the readings alone; fewer than
+# this many and it cannot (magloc.localize.calibration.start.initial_frame: must match its limit).
+_MIN_LOCALIZED = 6
+
+
+def _check_frames(terms, layout, samples, known, folds) -> None:
+    """Refuse, before any fit, frames too few for the terms: the fit would match them exactly (a
+    residual of 0.000 µT says nothing) or fail deep inside with a message about something else."""
+    from magloc.localize.calibration.terms import Plan, normalize_terms
+
+    F = samples.field.shape[0]
+    with_magnet = int(known.present.sum())
+    if terms is None:  # --fit auto: every fold's fit must have enough frames for the registration
+        need = -(-_MIN_LOCALIZED * folds // (folds - 1))
+        if with_magnet < need:
+            raise InputError(
+                f"--fit auto cross-validates {folds} folds: with {with_magnet} frames with the magnet each fit sees "
+                f"about {with_magnet * (folds - 1) // folds}, too few to choose the terms (a registration needs "
+                f"{_MIN_LOCALIZED}). Record at least {need} (dozens, at poses spread over the volume, are better), "
+                "or fit listed terms (--fit offset,...)."
+            )
+        return
+    terms = normalize_terms(terms)
+    frame_terms = [t for t in ("registration", "tool") if t in terms]
+    if frame_terms and with_magnet < _MIN_LOCALIZED:
+        raise InputError(
+            f"{' and '.join(frame_terms)} needs at least {_MIN_LOCALIZED} frames with the magnet; the truth has "
+            f"{with_magnet}. Record more frames at varied poses, or fit without {' and '.join(frame_terms)}."
+        )
+    n = Plan.make(terms, layout.n_sensors, F, len(layout.group_names), True).n
+    readings = int(samples.valid.sum()) * 3
+    if readings <= n:
+        raise InputError(
+            f"{F} frame{'s' * (F != 1)} give{'s' * (F == 1)} {readings} readings for {n} unknowns "
+            f"({', '.join(terms)}): the fit would match them exactly, with nothing left to check it (a residual "
+            "of 0). Record more frames (with the magnet at varied poses), or fit fewer terms."
+        )
 
 
 def _check(err, gross) -> None:

@@ -7,8 +7,10 @@ Path forms (mm): static:X,Y,Z | line:X0,Y0,Z0:X1,Y1,Z1 | circle:CX,CY,CZ:R | gri
 random:X0,Y0,Z0:X1,Y1,Z1 | csv:TRUTH.csv. A layout with K magnets takes K --path options (and one
 --axis for all, or K), in the order of its [[magnet]] tables; the truth CSV is then in long format
 (`magnet` column). The MLX90393 settings come from the layout's [array.mlx]
-table unless given; the noise table is an assumption (UNVERIFIED, see magloc.sim.sensor). The same
---seed gives the same files.
+table unless given. The noise per OSR / DIG_FILT, X/Y and Z apart, is the MLX90393 datasheet's (Rev003,
+Figures 2 and 3) as read off its plots (about ±10 %); the settings between and beyond the points read
+are interpolated or extrapolated, and none is measured on hardware yet (magloc.noise says which value
+is which). --noise replaces it with one figure. The same --seed gives the same files.
 """
 
 from __future__ import annotations
@@ -54,7 +56,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--noise",
         type=float,
         default=None,
-        help="RMS noise per axis, µT, at every setting (default: the assumed OSR/DIG_FILT table)",
+        help="RMS noise per axis, µT, at every setting (default: the datasheet's per OSR/DIG_FILT, read off its plots)",
     )
     parser.add_argument("--earth", default=None, help="uniform background BX,BY,BZ in µT (array frame), or 'default'")
     parser.add_argument("--offset", type=float, default=0.0, help="per-sensor offset errors, µT RMS")
