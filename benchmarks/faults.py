@@ -21,6 +21,7 @@ import pty
 import random
 import re
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -110,6 +111,10 @@ def summary_number(err: str, pattern: str) -> int | None:
     return int(m.group(1)) if m else None
 
 
+# The lines of stderr a row quotes: the message that says what went wrong.
+_MESSAGES = ("disk full", "in use", "no HELLO", "reconnected", "already exists", "board event", "REPL")
+
+
 def describe_saw(rc, err) -> str:
     lines = [ln.removeprefix("magloc: ") for ln in err.splitlines() if ln.strip()]
     if "Traceback" in err:
@@ -121,7 +126,10 @@ def describe_saw(rc, err) -> str:
         (
             ln
             for ln in lines
-            if any(k in ln for k in ("disk full", "in use", "no HELLO", "reconnected", "already exists", "board event"))
+            if any(
+                k in ln
+                for k in ("disk full", "in use", "no HELLO", "reconnected", "already exists", "board event", "REPL")
+            )
         ),
         None,
     )
@@ -133,9 +141,9 @@ def describe_saw(rc, err) -> str:
     restarts = summary_number(err, r"restarts (\d+)")
     if restarts:
         parts.append(f"summary counts {restarts} board restart(s)")
-    nw = re.search(r"not written: (\d+) poses", err)
+    nw = re.search(r"not written: ([^;\n]*)", err)
     if nw:
-        parts.append(f"{nw.group(1)} poses counted as not written")
+        parts.append(f'"not written: {nw.group(1)}"')
     return ", ".join(parts)
 
 
@@ -307,6 +315,278 @@ def scenario_garbage(tmp):
     return o
 
 
+# -- issue 21: what a careful user trips over ----------------------------------------------------------
+
+DATA = ROOT / "tests" / "data"  # the virtual board's capture (filter 1) and the layout it ran
+LAYOUT = ROOT / "host" / "src" / "magloc" / "data" / "grid4x5.toml"
+
+
+def cli(*args, cwd=None, timeout=120.0) -> tuple[int, str, str]:
+    """`magloc ARGS` to the end: exit code, stdout, stderr."""
+    p = subprocess.run(
+        [sys.executable, "-m", "magloc", *map(str, args)],
+        cwd=cwd or ROOT,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+    return p.returncode, p.stdout, p.stderr
+
+
+def quote(err: str, *keys: str, width: int = 90) -> str:
+    """The first stderr line holding one of ``keys``, shortened, in quotes (or "nothing")."""
+    lines = [ln.strip().removeprefix("magloc: ") for ln in err.splitlines() if ln.strip()]
+    hit = next((ln for ln in lines if any(k in ln for k in keys)), None)
+    if hit is None:
+        return "nothing about it"
+    return f'"{hit[:width]}{"..." if len(hit) > width else ""}"'
+
+
+def scenario_negative_values(tmp):
+    """Defect 1: `--at -45,-60,40`, `--axis -1,0,0` stopped with "expected one argument"."""
+    rc, out, err = cli("crlb", "--layout", LAYOUT, "--at", "-45,-60,40", "--axis", "-1,0,0")
+    row = out.strip().splitlines()[-1].split(",") if rc == 0 else []
+    o = Outcome("negative option values (crlb --at -45,-60,40 --axis -1,0,0)", rc, err)
+    o.facts = {"row": row[:6]}
+    o.saw = f"exit {rc}" + (f", {quote(err, 'expected one argument')}" if rc else "")
+    o.kept = f"the bound at ({', '.join(row[:3])}) mm, axis ({', '.join(row[3:6])})" if row else "nothing"
+    return o
+
+
+def scenario_special_outputs(vb, tmp):
+    """Defect 2: solve onto a FIFO replaced it with a 0600 file; `run --out /dev/null` needed --force."""
+    d = tmp / "special"
+    d.mkdir()
+    assert cli("simulate", "--layout", LAYOUT, "--path", "static:0,0,40", "--steps", 20, "--out", d / "s.csv")[0] == 0
+    fifo = d / "poses.fifo"
+    os.mkfifo(fifo)
+    got = {}
+
+    def read():
+        with open(fifo, "rb") as fh:
+            got["data"] = fh.read()
+
+    th = threading.Thread(target=read, daemon=True)
+    th.start()
+    rc, _, err = cli("solve", "--layout", LAYOUT, "--samples", d / "s.csv", "--out", fifo)
+    th.join(10)
+    still = stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    old = os.umask(0o022)
+    try:
+        cli("solve", "--layout", LAYOUT, "--samples", d / "s.csv", "--out", d / "p.csv")
+    finally:
+        os.umask(old)
+    mode = stat.S_IMODE(os.stat(d / "p.csv").st_mode) if (d / "p.csv").exists() else None
+    p = start_run("--port", vb.port, "--out", "/dev/null", "--seconds", 2, "--quiet")
+    rc2, err2 = finish(p)
+    o = Outcome("special files as --out (a FIFO, /dev/null)", rc, err + err2)
+    lines = got.get("data", b"").count(b"\n")
+    o.facts = {"fifo_kept": still, "fifo_lines": lines, "mode": mode, "devnull_rc": rc2}
+    o.saw = f"solve onto a FIFO: exit {rc}; `run --out /dev/null` without --force: exit {rc2}"
+    o.kept = (
+        f"the FIFO is still a FIFO: {still}, its reader got {lines} lines; a new file is mode "
+        f"{'none' if mode is None else oct(mode)} under umask 022; /dev/null still a device: "
+        f"{stat.S_ISCHR(os.stat('/dev/null').st_mode)}"
+    )
+    return o
+
+
+def scenario_other_settings(vb, tmp):
+    """Defect 3: a layout of another OSR gave converged poses and only a noise warning."""
+    d = tmp / "osr"
+    d.mkdir()
+    other = d / "osr1.toml"
+    other.write_text(LAYOUT.read_text().replace("osr = 0", "osr = 1"))
+    p = start_run("--port", vb.port, "--layout", other, "--out", d / "p.csv", "--seconds", 5, "--quiet")
+    rc, err = finish(p)
+    rc2, _, err2 = cli("replay", DATA / "circle_4x5.bin", "--layout", d / "osr1.toml", "--quiet", "--out", d / "q.csv")
+    o = Outcome("a layout of another OSR (run, replay)", rc, err + err2)
+    o.facts = {"replay_rc": rc2, "files": sorted(x.name for x in d.iterdir())}
+    o.saw = f"run: exit {rc}, {quote(err, 'other settings')}; replay: exit {rc2}"
+    o.kept = f"no poses file: {o.facts['files'] == ['osr1.toml']}"
+    return o
+
+
+def scenario_other_pitch(tmp):
+    """Defect 3: a layout of another pitch than the one the recording was made with."""
+    from magloc.layout import dump_layout, load_layout
+    from magloc.wire.recording import RecordingWriter
+
+    d = tmp / "pitch"
+    d.mkdir()
+    rec = d / "r.mlrec"
+    with RecordingWriter(rec, layout=str(DATA / "grid4x5.toml")) as w:  # as `run --record --layout` writes it
+        w.write((DATA / "circle_4x5.bin").read_bytes())
+    lay = load_layout(DATA / "grid4x5.toml")
+    dump_layout(lay.replace(positions=lay.positions * 25 / 30), d / "pitch25.toml")
+    rc, _, err = cli("replay", rec, "--layout", d / "pitch25.toml", "--quiet", "--out", d / "p.csv")
+    o = Outcome("replay with a layout of another pitch (25 mm, recorded at 30 mm)", rc, err)
+    o.facts = {"named": "was recorded with" in err}
+    o.saw = f"exit {rc}, {quote(err, 'was recorded with', width=120)}"
+    o.kept = "the poses (the user was told which layout the recording names)"
+    return o
+
+
+def scenario_background_with_magnet(tmp):
+    """Defect 3: `calibrate background --recording` averaged a circling magnet in without a word."""
+    out = tmp / "bg.toml"
+    rec = ["--layout", DATA / "grid4x5.toml", "--recording", DATA / "circle_4x5.bin"]
+    rc, _, err = cli("calibrate", "background", *rec, "--out", out)
+    o = Outcome("calibrate background of a recording with the magnet", rc, err)
+    o.facts = {"written": out.exists()}
+    o.saw = f"exit {rc}, {quote(err, 'a magnet is in', width=110)}"
+    o.kept = f"background file written: {out.exists()}"
+    return o
+
+
+def scenario_truth_time_base(tmp):
+    """Defect 3: `view REC --truth T.csv` with a truth 100 s off held its last row (a 50 mm error)."""
+    text = (DATA / "circle_4x5_truth.csv").read_text().splitlines()
+    keep = [r for r in text if not r[:1].isdigit()]
+    rows = [r.split(",") for r in text if r[:1].isdigit()]
+    other = tmp / "truth_other_clock.csv"
+    other.write_text("\n".join(keep + [",".join([f"{float(r[0]) + 100:.6f}", *r[1:]]) for r in rows]) + "\n")
+    rc, _, err = cli("view", DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", "--truth", other, timeout=60)
+    o = Outcome("view REC --truth on another clock", rc, err)
+    o.facts = {"served": "view: http" in err}
+    o.saw = f"exit {rc}, {quote(err, 'the truth covers', width=110)}"
+    o.kept = f"page served: {o.facts['served']}"
+    return o
+
+
+def scenario_other_calibration(vb, tmp):
+    """Defect 3: `run --calibration` from another set-up gave 0 poses and no cause in the summary."""
+    d = tmp / "cal"
+    d.mkdir()
+    sim = ["simulate", "--layout", LAYOUT, "--path", "grid:-30,30,4:-30,30,4:25,45,2", "--steps", 32]
+    cli(*sim, "--offset", 20, "--seed", 3, "--out", d / "s.csv", "--truth", d / "t.csv")
+    cli("calibrate", "--layout", LAYOUT, "--samples", d / "s.csv", "--truth", d / "t.csv", "--out", d / "cal.toml")
+    p = start_run("--port", vb.port, "--calibration", d / "cal.toml", "--out", d / "p.csv", "--seconds", 3, "--quiet")
+    rc, err = finish(p)
+    o = Outcome("run --calibration from another set-up", rc, err)
+    o.facts = {"named": "is the calibration from this set-up" in err, "csv": csv_facts(d / "p.csv")}
+    o.saw = f"exit {rc}, {quote(err, 'is the calibration', width=120)}"
+    o.kept = describe_kept({}, o.facts["csv"], None)
+    return o
+
+
+def scenario_readme_simulate_solve(tmp):
+    """Defect 4: simulate --earth default --offset 2, then solve: every frame refused, blaming the magnets."""
+    d = tmp / "readme"
+    d.mkdir()
+    sim = ["simulate", "--layout", LAYOUT, "--path", "circle:0,0,40:30", "--axis", "tangent", "--steps", 100]
+    cli(*sim, "--filter", 4, "--earth", "default", "--offset", 2, "--out", d / "s.csv")
+    rc, _, err = cli("solve", "--layout", LAYOUT, "--samples", d / "s.csv", "--out", d / "p.csv")
+    rc2, _, err2 = cli("solve", "--layout", LAYOUT, "--samples", d / "s.csv", "--fit-background", "--out", d / "q.csv")
+    poses = [r for r in (d / "q.csv").read_text().splitlines()[2:] if r.split(",")[11:12] == ["1"]] if rc2 == 0 else []
+    o = Outcome("simulate with the Earth's field and offsets, then solve", rc, err)
+    o.facts = {
+        "named": "uniform field" in err and "--fit-background" in err,
+        "blamed_magnets": "number of magnets" in err,
+    }
+    o.saw = f"exit {rc}, {quote(err, 'in most frames', width=120)}"
+    o.kept = f"with --fit-background as suggested: {len(poses)} of 100 frames a pose"
+    return o
+
+
+def scenario_repl(vb, tmp):
+    """Defect 6: a board left at the REPL; `run --seconds 3` exited 0 with 0 cycles and no message."""
+    import serial
+
+    from magloc.wire import protocol as P
+
+    with serial.Serial(vb.port, 115200, timeout=0.1) as s:
+        s.write(P.frame(P.encode_command(P.REPL, 0x0101)))
+        time.sleep(1.0)
+        s.read(1 << 16)
+    p = start_run("--port", vb.port, "--seconds", 3, "--quiet")
+    rc, err = finish(p)
+    # the advice it gives: reset the board, and it runs the firmware again
+    r = subprocess.run(
+        [sys.executable, "-m", "mpremote", "connect", vb.port, "reset"], capture_output=True, text=True, timeout=60
+    )
+    time.sleep(2.0)
+    p = start_run("--port", vb.port, "--seconds", 3, "--quiet")
+    rc2, err2 = finish(p)
+    after = summary_number(err2, r"summary: (\d+) cycles")
+    o = Outcome("board left at the REPL (run --seconds 3)", rc, err)
+    o.facts = {"named": "at the MicroPython REPL" in err, "reset_rc": r.returncode, "after_rc": rc2, "after": after}
+    o.saw = f"exit {rc}, {quote(err, 'REPL', width=110)}"
+    o.kept = f"after `mpremote connect P reset`, as it says: run exit {rc2}, {after} cycles"
+    return o
+
+
+def scenario_record_dev_full(vb, tmp):
+    """Defect 7: `--record /dev/full` printed only the error line and left an empty poses CSV."""
+    d = tmp / "devfull"
+    d.mkdir()
+    p = start_run("--port", vb.port, "--record", "/dev/full", "--out", d / "p.csv", "--seconds", 5, "--quiet")
+    rc, err = finish(p)
+    o = Outcome("--record /dev/full", rc, err)
+    o.facts = {"csv_left": (d / "p.csv").exists(), "summary": "summary:" in err, "disk_full": "disk full" in err}
+    o.saw = describe_saw(rc, err)
+    o.kept = f"poses CSV left behind: {o.facts['csv_left']}"
+    return o
+
+
+def scenario_view_sigterm(tmp):
+    """Defect 8: `view REC` ended on SIGTERM without its summary (SIGINT printed it)."""
+    try:
+        import aiohttp
+    except ModuleNotFoundError:
+        return Outcome("view REC, then SIGTERM", saw="skipped: the view extra (aiohttp) is not installed", kept="-")
+    import asyncio
+
+    p = subprocess.Popen(
+        [sys.executable, "-m", "magloc", "view", str(DATA / "circle_4x5.bin"), "--layout", str(DATA / "grid4x5.toml")]
+        + ["--quiet"],
+        cwd=tmp,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    lines: list = []
+
+    async def watch():
+        url = None
+        loop = asyncio.get_running_loop()
+        while url is None:
+            lines.append(await loop.run_in_executor(None, p.stderr.readline))
+            m = re.search(r"view: (http://\S+) ", lines[-1])
+            url = m.group(1) if m else (None if lines[-1] else "")
+        if not url:
+            return
+        async with aiohttp.ClientSession() as s, s.ws_connect(url + "ws", headers={"Origin": url[:-1]}) as ws:
+            await ws.receive(timeout=10)  # a page connected: the replay runs, then the view holds
+            while lines[-1] and "the source ended" not in lines[-1]:
+                lines.append(await loop.run_in_executor(None, p.stderr.readline))
+
+    try:
+        asyncio.run(asyncio.wait_for(watch(), 60))
+    except (TimeoutError, OSError, aiohttp.ClientError) as exc:
+        lines.append(f"(benchmark: {exc!r})")
+    p.send_signal(signal.SIGTERM)
+    rc, rest = finish(p, timeout=20)
+    err = "".join(lines) + rest
+    o = Outcome("view REC, then SIGTERM", rc, err)
+    o.facts = {"summary_cycles": summary_number(err, r"summary: (\d+) cycles")}
+    o.saw = describe_saw(rc, err)
+    o.kept = "nothing to keep (no --out)"
+    return o
+
+
+def scenario_duplicate_wiring(tmp):
+    """Defect 9: two sensors on one mux channel and address passed crlb and failed only at flash."""
+    block = "id = 5\nposition = [-15.0, -30.0, 0.0]\nchannel = 1\naddress = 0x0D\n"
+    dup = tmp / "dup.toml"
+    dup.write_text(LAYOUT.read_text().replace(block, block.replace("channel = 1", "channel = 0")))
+    rc, _, err = cli("crlb", "--layout", dup, "--at", "0,0,40")
+    o = Outcome("a layout with two sensors on one channel and address (crlb)", rc, err)
+    o.saw = f"exit {rc}, {quote(err, 'both wired', width=110)}"
+    o.kept = "nothing written"
+    return o
+
+
 def all_scenarios(seconds: float = 4.0, slow_seconds: float = 20.0) -> list[Outcome]:
     out = []
     with tempfile.TemporaryDirectory(prefix="magloc-faults-") as t:
@@ -320,7 +600,19 @@ def all_scenarios(seconds: float = 4.0, slow_seconds: float = 20.0) -> list[Outc
             out.append(scenario_full_disk(vb, tmp))
             out.append(scenario_slow_consumer(vb, tmp, slow_seconds))
             out.append(scenario_two_readers(vb, tmp))
+            out.append(scenario_special_outputs(vb, tmp))
+            out.append(scenario_other_settings(vb, tmp))
+            out.append(scenario_other_calibration(vb, tmp))
+            out.append(scenario_record_dev_full(vb, tmp))
+            out.append(scenario_repl(vb, tmp))  # last on this board: it leaves the REPL by a reset
         out.append(scenario_garbage(tmp))
+        out.append(scenario_negative_values(tmp))
+        out.append(scenario_other_pitch(tmp))
+        out.append(scenario_background_with_magnet(tmp))
+        out.append(scenario_truth_time_base(tmp))
+        out.append(scenario_view_sigterm(tmp))
+        out.append(scenario_readme_simulate_solve(tmp))
+        out.append(scenario_duplicate_wiring(tmp))
     return out
 
 

@@ -43,6 +43,11 @@ CASES = {
             r"\d+ cycles = summary, 0 torn records",
             # From 2 s the run is too short for the RSS slope (taken from 8 s): nan is printed then.
             r"RSS growth (nan|-?\d+(\.\d+)?) KB/s",
+            # issue 21's rows: each says what the user saw
+            r"\| board left at the REPL \(run --seconds 3\) \| exit 1, .*MicroPython REPL",
+            r"\| --record /dev/full \| exit 1, .*disk full",
+            r"\| special files as --out .* the FIFO is still a FIFO: True",
+            r"\| negative option values .* \| exit 0 \|",
         ],
     ),
     "finite": (

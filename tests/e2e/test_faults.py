@@ -86,3 +86,87 @@ def test_garbage_on_the_port(outcomes):
     _clean(o)
     assert o.rc == 1 and "no HELLO" in o.err and "cobs" in o.err and "{" not in o.err
     assert o.facts["kept_old"]
+
+
+# -- issue 21: each defect's row (benchmarks/faults.py prints them) -----------------------------------
+
+
+def test_a_reboot_is_counted(outcomes):
+    o = _get(outcomes, "killed board")
+    assert "restarts 1;" in o.err, o.err
+
+
+def test_negative_option_values(outcomes):
+    o = _get(outcomes, "negative option values")
+    assert o.rc == 0 and o.facts["row"] == ["-45.000", "-60.000", "40.000", "-1.00000", "0.00000", "0.00000"], o.err
+
+
+def test_special_files_are_written_through(outcomes):
+    o = _get(outcomes, "special files")
+    _clean(o)
+    assert o.rc == 0 and o.facts["fifo_kept"] and o.facts["fifo_lines"] >= 20
+    assert o.facts["mode"] == 0o644 and o.facts["devnull_rc"] == 0
+
+
+def test_a_layout_of_other_settings_is_refused_live_and_in_replay(outcomes):
+    o = _get(outcomes, "a layout of another OSR")
+    assert o.rc == 1 and o.facts["replay_rc"] == 1
+    assert o.err.count("ran other settings than") == 2 and "mlx osr: board 0, layout 1" in o.err
+    assert o.facts["files"] == ["osr1.toml"]  # no poses file created
+
+
+def test_another_pitch_is_named(outcomes):
+    o = _get(outcomes, "replay with a layout of another pitch")
+    assert o.rc == 0 and o.facts["named"]
+
+
+def test_a_calibration_from_another_setup_is_named(outcomes):
+    o = _get(outcomes, "run --calibration from another set-up")
+    _clean(o)
+    assert o.rc == 0 and o.facts["named"] and "implausible chi²/dof" in o.err
+
+
+def test_background_with_the_magnet_is_refused(outcomes):
+    o = _get(outcomes, "calibrate background of a recording")
+    assert o.rc == 1 and "a magnet is in this background recording" in o.err and not o.facts["written"]
+
+
+def test_a_truth_of_another_clock_is_refused(outcomes):
+    o = _get(outcomes, "view REC --truth")
+    assert o.rc == 1 and "another time base" in o.err and not o.facts["served"]
+
+
+def test_the_readme_simulate_solve_names_the_background(outcomes):
+    o = _get(outcomes, "simulate with the Earth")
+    assert o.facts["named"] and not o.facts["blamed_magnets"] and o.facts["poses_suggested"] == 100
+
+
+def test_a_board_at_the_repl_is_named_and_a_reset_helps(outcomes):
+    o = _get(outcomes, "board left at the REPL")
+    assert o.rc == 1 and o.facts["named"] and "mpremote connect" in o.err
+    assert o.facts["reset_rc"] == 0 and o.facts["after_rc"] == 0 and o.facts["after"] > 50
+
+
+def test_record_onto_a_full_device_ends_with_the_summary(outcomes):
+    o = _get(outcomes, "--record /dev/full")
+    _clean(o)
+    assert o.rc == 1 and o.facts["disk_full"] and o.facts["summary"] and not o.facts["csv_left"]
+
+
+def test_a_full_disk_does_not_blame_a_slow_reader(outcomes):
+    o = _get(outcomes, "full disk")
+    if o.rc is None:
+        pytest.skip(o.saw)
+    assert "read too slowly" not in o.err
+
+
+def test_view_of_a_recording_ends_on_sigterm_with_its_summary(outcomes):
+    o = _get(outcomes, "view REC, then SIGTERM")
+    if o.rc is None:
+        pytest.skip(o.saw)
+    assert o.rc == 0 and o.facts["summary_cycles"] == 413, o.err
+
+
+def test_duplicate_wiring_is_refused_at_load(outcomes):
+    o = _get(outcomes, "a layout with two sensors")
+    assert o.rc == 1 and "sensor ids 1 and 5 are both wired to mux 0x70 channel 0 address 0x0d" in o.err

@@ -132,7 +132,9 @@ def _rate(counts: dict, elapsed: float) -> str:
     if rate == rate:
         return f"{rate:.1f} Hz by the board's clock"
     cycles = counts["alignment"]["cycles"]
-    return f"{cycles / max(elapsed, 1e-9):.1f} Hz" if cycles else "no cycle"
+    if cycles < 2:
+        return "too few cycles for a rate"
+    return f"{cycles / max(elapsed, 1e-9):.1f} Hz by the host's clock"
 
 
 def _setup_hint(counts: dict) -> str | None:
@@ -309,7 +311,8 @@ class _Run:
             self.stats.add(ds if "magnet" in ds[0] else ds[0], rec.latency)
             if self.on_pose is not None:
                 self.on_pose(rec, ds[0])
-        self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
+        if self.problem is None:  # the first problem stays the one reported (an output that failed to open)
+            self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
 
     def _open_outputs(self) -> None:
         """The first HELLO passed the layout check: create the outputs now (see ``run_live``). An output
