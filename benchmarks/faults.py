@@ -478,11 +478,13 @@ def scenario_readme_simulate_solve(tmp):
     cli(*sim, "--filter", 4, "--earth", "default", "--offset", 2, "--out", d / "s.csv")
     rc, _, err = cli("solve", "--layout", LAYOUT, "--samples", d / "s.csv", "--out", d / "p.csv")
     rc2, _, err2 = cli("solve", "--layout", LAYOUT, "--samples", d / "s.csv", "--fit-background", "--out", d / "q.csv")
-    poses = [r for r in (d / "q.csv").read_text().splitlines()[2:] if r.split(",")[11:12] == ["1"]] if rc2 == 0 else []
+    rows = (d / "q.csv").read_text().splitlines()[2:] if rc2 == 0 else []
+    poses = [r for r in rows if r.split(",")[11:12] == ["1"]]  # converged = 1
     o = Outcome("simulate with the Earth's field and offsets, then solve", rc, err)
     o.facts = {
         "named": "uniform field" in err and "--fit-background" in err,
         "blamed_magnets": "number of magnets" in err,
+        "poses_suggested": len(poses),
     }
     o.saw = f"exit {rc}, {quote(err, 'in most frames', width=120)}"
     o.kept = f"with --fit-background as suggested: {len(poses)} of 100 frames a pose"
@@ -490,29 +492,28 @@ def scenario_readme_simulate_solve(tmp):
 
 
 def scenario_repl(vb, tmp):
-    """Defect 6: a board left at the REPL; `run --seconds 3` exited 0 with 0 cycles and no message."""
+    """Defect 6: a board left at the REPL; `run --seconds 3` exited 0 with 0 cycles and no message (with 8 s:
+    "no HELLO ... flash it", where a reset would do). Now `run` soft-resets it and tracks."""
     import serial
 
     from magloc.wire import protocol as P
 
     with serial.Serial(vb.port, 115200, timeout=0.1) as s:
-        s.write(P.frame(P.encode_command(P.REPL, 0x0101)))
+        s.write(P.frame(P.encode_command(P.REPL, 0x0101)))  # as `magloc flash --stay` leaves it
         time.sleep(1.0)
         s.read(1 << 16)
-    p = start_run("--port", vb.port, "--seconds", 3, "--quiet")
+    d = tmp / "repl"
+    d.mkdir()
+    p = start_run("--port", vb.port, "--seconds", 4, "--out", d / "p.csv", "--quiet")
     rc, err = finish(p)
-    # the advice it gives: reset the board, and it runs the firmware again
-    r = subprocess.run(
-        [sys.executable, "-m", "mpremote", "connect", vb.port, "reset"], capture_output=True, text=True, timeout=60
-    )
-    time.sleep(2.0)
-    p = start_run("--port", vb.port, "--seconds", 3, "--quiet")
-    rc2, err2 = finish(p)
-    after = summary_number(err2, r"summary: (\d+) cycles")
-    o = Outcome("board left at the REPL (run --seconds 3)", rc, err)
-    o.facts = {"named": "at the MicroPython REPL" in err, "reset_rc": r.returncode, "after_rc": rc2, "after": after}
-    o.saw = f"exit {rc}, {quote(err, 'REPL', width=110)}"
-    o.kept = f"after `mpremote connect P reset`, as it says: run exit {rc2}, {after} cycles"
+    o = Outcome("board left at the REPL (run --seconds 4)", rc, err)
+    o.facts = {
+        "named": "at the MicroPython REPL" in err,
+        "cycles": summary_number(err, r"summary: (\d+) cycles"),
+        "csv": csv_facts(d / "p.csv"),
+    }
+    o.saw = f"exit {rc}, {quote(err, 'REPL', width=100)}"
+    o.kept = f"tracked after the soft reset: {o.facts['cycles']} cycles; " + describe_kept({}, o.facts["csv"], None)
     return o
 
 
@@ -604,7 +605,7 @@ def all_scenarios(seconds: float = 4.0, slow_seconds: float = 20.0) -> list[Outc
             out.append(scenario_other_settings(vb, tmp))
             out.append(scenario_other_calibration(vb, tmp))
             out.append(scenario_record_dev_full(vb, tmp))
-            out.append(scenario_repl(vb, tmp))  # last on this board: it leaves the REPL by a reset
+            out.append(scenario_repl(vb, tmp))
         out.append(scenario_garbage(tmp))
         out.append(scenario_negative_values(tmp))
         out.append(scenario_other_pitch(tmp))

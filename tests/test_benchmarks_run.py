@@ -44,7 +44,7 @@ CASES = {
             # From 2 s the run is too short for the RSS slope (taken from 8 s): nan is printed then.
             r"RSS growth (nan|-?\d+(\.\d+)?) KB/s",
             # issue 21's rows: each says what the user saw
-            r"\| board left at the REPL \(run --seconds 3\) \| exit 1, .*MicroPython REPL",
+            r"\| board left at the REPL \(run --seconds 4\) \| exit 0, .*MicroPython REPL: a soft reset",
             r"\| --record /dev/full \| exit 1, .*disk full",
             r"\| special files as --out .* the FIFO is still a FIFO: True",
             r"\| negative option values .* \| exit 0 \|",

@@ -141,10 +141,11 @@ def test_the_readme_simulate_solve_names_the_background(outcomes):
     assert o.facts["named"] and not o.facts["blamed_magnets"] and o.facts["poses_suggested"] == 100
 
 
-def test_a_board_at_the_repl_is_named_and_a_reset_helps(outcomes):
+def test_a_board_at_the_repl_is_reset_and_tracked(outcomes):
     o = _get(outcomes, "board left at the REPL")
-    assert o.rc == 1 and o.facts["named"] and "mpremote connect" in o.err
-    assert o.facts["reset_rc"] == 0 and o.facts["after_rc"] == 0 and o.facts["after"] > 50
+    _clean(o)
+    assert o.rc == 0 and o.facts["named"] and "soft reset" in o.err
+    assert o.facts["cycles"] > 50 and o.facts["csv"]["rows"] > 50 and o.facts["csv"]["torn"] == 0
 
 
 def test_record_onto_a_full_device_ends_with_the_summary(outcomes):

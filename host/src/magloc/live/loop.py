@@ -218,14 +218,22 @@ class _PreHello:
         self.data = (self.data + chunk)[-_TAIL:]
 
 
-def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: float, tail: bytes = b"") -> Exception:
+def _wait_problem(
+    port: str, reader: PortReader, dec: FrameDecoder, waited: float, tail: bytes = b"", soft_reset: bool = False
+) -> Exception:
     if dec.version_problem():
         return ProtocolError(f"{port}: {dec.version_problem()}")
+    if soft_reset:
+        return DeviceError(
+            f"no HELLO from {port} within {waited:.0f} s: the board was at the MicroPython REPL, and after a soft "
+            "reset (Ctrl-D) it still sends none. Give it longer (--hello-timeout), or its main.py does not start "
+            f"the magloc firmware: flash it, `magloc flash --port {port} --layout L`."
+        )
     if _REPL.search(tail):
         return DeviceError(
             f"no HELLO from {port} within {waited:.0f} s: the board is at the MicroPython REPL (it echoes what is "
-            f"sent), not running the firmware. Reset it (its reset button, or `mpremote connect {port} reset`) and "
-            f"it starts the firmware; if it still sends no HELLO, flash it: `magloc flash --port {port} --layout L`."
+            "sent), not running the firmware. Reset it (its reset button, or Ctrl-D at its REPL) and it starts "
+            f"the firmware; if it still sends no HELLO, flash it: `magloc flash --port {port} --layout L`."
         )
     rej = {k: v for k, v in dec.rejections.items() if v}
     return DeviceError(
@@ -260,13 +268,15 @@ def _take_all(q: queue.Queue, timeout: float) -> list:
 class _Run:
     """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
 
-    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None):
+    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None, log=_log):
         self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, list(sinks), stats
         self.on_pose, self.hello_timeout = on_pose, hello_timeout
         self.open_outputs = open_outputs
         self.problem: Exception | None = None  # what stopped the run early (disk full, reader gone)
         self.t0 = self.last_info = time.monotonic()
         self.pre_hello = _PreHello()
+        self.soft_reset = 0.0  # when a REPL was soft-reset (0: not)
+        self._log = log
 
     def done(self, seconds, cycles, stop) -> bool:
         return (
@@ -279,17 +289,42 @@ class _Run:
 
     def await_hello(self) -> None:
         now = time.monotonic()
+        if not self.soft_reset and _REPL.search(self.pre_hello.data):
+            self._soft_reset()
         if now - self.last_info > 1.0:  # ask again: the first INFO may have been lost in a reset
             self.reader.send_command(P.INFO, 0)
             self.last_info = now
+        if self.soft_reset:  # the HELLO timeout counts from the reset
+            waited = now - self.soft_reset
+            if self.hello_timeout is not None and waited > self.hello_timeout:
+                raise self._no_hello(waited)
+            return
         _check_hello(self.reader, self.pipeline.decoder, self.t0, self.hello_timeout, self.pre_hello.data)
+
+    def _soft_reset(self) -> None:
+        """The board sits at the MicroPython REPL (left there by `magloc flash --stay`, mpremote, a
+        crash): a soft reset runs its main.py, which starts the firmware. Ctrl-C ends a paste mode or a
+        half-typed line (the INFO commands' bytes can start either), Ctrl-B a raw REPL, Ctrl-D resets."""
+        self._log(f"{self.reader.path} is at the MicroPython REPL: a soft reset (Ctrl-D) to start the firmware")
+        self.reader.write(b"\r\x03\x03\x02\x04")
+        self.soft_reset = time.monotonic()
+        self.pre_hello.data = b""
+
+    def _no_hello(self, waited: float) -> Exception:
+        return _wait_problem(
+            self.reader.path,
+            self.reader,
+            self.pipeline.decoder,
+            waited,
+            self.pre_hello.data,
+            soft_reset=bool(self.soft_reset),
+        )
 
     def never_said_hello(self) -> Exception | None:
         """Why the run ended without a HELLO (a --seconds shorter than the HELLO timeout), or None."""
         if self.pipeline.aligner.counters["hellos"] or self.problem is not None or self.reader.error is not None:
             return None
-        waited = time.monotonic() - self.t0
-        return _wait_problem(self.reader.path, self.reader, self.pipeline.decoder, waited, self.pre_hello.data)
+        return self._no_hello(time.monotonic() - self.t0)
 
     def process(self, items: list) -> None:
         """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
@@ -404,7 +439,7 @@ def run_live(
     interrupted = False
     hold = open_outputs is not None
     with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
-        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs)
+        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
         try:
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
@@ -413,13 +448,14 @@ def run_live(
                 if items:
                     run.process(items)
                 stats.maybe_print(pipeline.counts())
+            stopped = stop is not None and stop.is_set()
+            if not stopped and (problem := run.never_said_hello()) is not None:
+                raise problem  # --seconds ended before the HELLO timeout: still say why nothing came
         except KeyboardInterrupt:
             interrupted = True
         finally:
             stats.end_line()
         stopped = interrupted or (stop is not None and stop.is_set())
-        if not stopped and (problem := run.never_said_hello()) is not None:
-            raise problem  # --seconds ended before the HELLO timeout: still say why nothing came
     run.count_backlog()
     return run.counts(stopped)
 
