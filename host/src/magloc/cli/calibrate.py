@@ -311,19 +311,19 @@ def _check_frames(terms, layout, samples, known, folds) -> None:
             )
         return
     terms = normalize_terms(terms)
+    n = Plan.make(terms, layout.n_sensors, F, len(layout.group_names), True).n
+    readings = int(samples.valid.sum()) * 3
+    if readings <= n:
+        raise InputError(
+            f"{F} frame{'s' * (F != 1)} give{'s' * (F == 1)} {readings} equations (readings) for {n} unknowns "
+            f"({', '.join(terms)}): the fit would match them exactly, with nothing left to check it (a residual "
+            "of 0). Record more frames (with the magnet at varied poses), or fit fewer terms."
+        )
     frame_terms = [t for t in ("registration", "tool") if t in terms]
     if frame_terms and with_magnet < _MIN_LOCALIZED:
         raise InputError(
             f"{' and '.join(frame_terms)} needs at least {_MIN_LOCALIZED} frames with the magnet; the truth has "
             f"{with_magnet}. Record more frames at varied poses, or fit without {' and '.join(frame_terms)}."
-        )
-    n = Plan.make(terms, layout.n_sensors, F, len(layout.group_names), True).n
-    readings = int(samples.valid.sum()) * 3
-    if readings <= n:
-        raise InputError(
-            f"{F} frame{'s' * (F != 1)} give{'s' * (F == 1)} {readings} readings for {n} unknowns "
-            f"({', '.join(terms)}): the fit would match them exactly, with nothing left to check it (a residual "
-            "of 0). Record more frames (with the magnet at varied poses), or fit fewer terms."
         )
 
 

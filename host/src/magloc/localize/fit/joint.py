@@ -37,6 +37,7 @@ from magloc.localize.fit.acceptance import (
     MIN_SIGNAL_CHI2,
     NO_MAGNET,
     OUTSIDE,
+    implausible_chi2,
     visible_distance,
 )
 from magloc.localize.fit.coldstart import ColdStart
@@ -188,7 +189,7 @@ def check_unknowns(layout: Layout, unknowns: Unknowns, n_valid: int | None = Non
     K, G = layout.n_magnets, unknowns.n_groups
     N = K * block_size(unknowns) + 3 * G
     have = 3 * layout.n_sensors if n_valid is None else n_valid
-    if N > have:
+    if have < N:
         bg = "" if not G else " + 3 background" if not unknowns.groups else f" + 3 × {G} sensor groups' background"
         raise LocalizationError(
             f"The fit has {N} unknowns ({K} magnets × {block_size(unknowns)}{bg}) but the layout gives only {have} "
@@ -559,11 +560,11 @@ def cold_joint(
     p0, a0, m0 = _label_by_moment(layout, p0, a0, m0)
     best = _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm)
     for _ in range(reseed):  # the costlier search: only for frames the noise makes 5× less likely still
-        bad = np.flatnonzero(_implausible(best, retry_p / 5))
+        bad = np.flatnonzero(implausible_chi2(best, retry_p / 5))
         if bad.size == 0 or K == 1:
             break
         best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
-    bad = np.flatnonzero(_implausible(best, retry_p))
+    bad = np.flatnonzero(implausible_chi2(best, retry_p))
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
         vb = None if valid is None else valid[bad]
@@ -578,36 +579,6 @@ def cold_joint(
     return _x_convention(layout, best) if K > 1 else best
 
 
-def _implausible(sol: JointSolution, p: float) -> np.ndarray:
-    """(F,) bool: chi² above what the noise gives with probability ``p`` (or not finite).
-
-    A wrong minimum of a K-magnet fit often still has chi²/dof well under 2, so the test is tied to
-    the chi² distribution of ``dof`` degrees of freedom (the Wilson-Hilferty quantile, within 1 % of
-    the exact one for dof ≥ 10). When the stated noise is too small for the data, every frame's chi²
-    is too large alike: the threshold is scaled by the median chi²/dof of the converged frames when
-    that exceeds 1 (20 frames or more), so a misstated noise does not send every frame to a retry.
-    """
-    dof = np.maximum(sol.dof, 1).astype(float)
-    z = _normal_isf(p)
-    q = dof * np.maximum(1 - 2 / (9 * dof) + z * np.sqrt(2 / (9 * dof)), 0.0) ** 3
-    ok = (sol.status > 0) & np.isfinite(sol.chi2)
-    scale = 1.0
-    if np.count_nonzero(ok) >= 20:
-        scale = max(1.0, float(np.median(sol.chi2[ok] / dof[ok])))
-    return ~(sol.chi2 <= scale * q)
-
-
-def _normal_isf(p: float) -> float:
-    """z with P(N(0, 1) > z) = p (0 < p < 0.5; bisection on erfc, no scipy.stats import)."""
-    from math import erfc, sqrt
-
-    lo, hi = 0.0, 40.0
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if 0.5 * erfc(mid / sqrt(2)) > p else (lo, mid)
-    return 0.5 * (lo + hi)
-
-
 def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
     """Joint LM from C starts per frame (``p0``, ``a0`` (F·C, K, 3), ``m0`` (F·C, K)); the lowest chi² per frame."""
     rep = lambda x: None if x is None else np.repeat(x, C, axis=0)  # noqa: E731
@@ -617,10 +588,9 @@ def _refine_starts(layout, field, valid, unknowns, p0, a0, m0, C, lm):
 
 
 def _n_combos(K: int) -> int:
-    """Sets of grid candidates refined jointly. For K = 3 a wrong minimum came from the right set ranked
-    below the refined ones by the linear residual (benchmarks/multi.py, seed 13: 8 sets from 12
-    candidates left 8 wrong minima in 10,000 frames; 16 from 16 on the finer grid, with the reseed of
-    :func:`_rest_fields`, left none with a pose and 2 flagged)."""
+    """Sets of grid candidates refined jointly: for K ≥ 3 the right set can rank below others by its
+    linear residual, so more are refined (how many left no wrong minimum with a pose on the K = 3
+    frames of benchmarks/multi.py: docs/localization.md)."""
     return {2: 3, 3: 16}.get(K, 16)
 
 
@@ -683,8 +653,8 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
 def _rest_fields(layout, k, cur: JointSolution, field, valid):
     """The two fields (F, S, 3) T the other magnets are sought in when magnet ``k`` of ``cur`` is kept:
     ``field`` minus its fitted field, and ``field`` with its neighbourhood projected out
-    (:func:`_without_anchor`). Neither alone is enough: on the benchmark's K = 3 frames (seed 13) each
-    found the global minimum of frames where the other stayed in a wrong one (3 and 4 of 10,000)."""
+    (:func:`_without_anchor`). Neither alone is enough: each finds the global minimum in frames where
+    the other stays in a wrong one (docs/localization.md)."""
     sl = slice(k, k + 1)
     own, jac = predict_joint_and_jacobian(
         layout.replace(magnets=(layout.magnets[k],)),

@@ -22,7 +22,7 @@ from magloc.cli import main
 from magloc.device.flash import DEFAULT_LAYOUT
 from magloc.errors import InputError
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parent / "data"
 
 
 @pytest.fixture(scope="module")

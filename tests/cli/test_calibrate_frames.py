@@ -24,7 +24,7 @@ def test_one_frame_for_the_offsets_is_refused(tmp_path, capsys):
     out = tmp_path / "cal.toml"
     assert main(["calibrate", *frames(tmp_path, 1), "--out", str(out)]) == 1
     err = capsys.readouterr().err
-    assert "1 frame gives 60 readings for 60 unknowns (offset)" in err and "nothing left to check" in err
+    assert "1 frame gives 60 equations (readings) for 60 unknowns (offset)" in err and "nothing left to check" in err
     assert "Record more frames" in err and not out.exists()
 
 
