@@ -22,16 +22,22 @@ import numpy as np
 import pytest
 
 from magloc.cli import main
-from magloc.cli.replay import cycle_timestamps
 from magloc.layout import dump_layout, load_layout
 from magloc.samples import read_truth
-from magloc.view.attach import check_truth_covers
 from magloc.view.model import TruthTrack
-from magloc.wire.recording import RecordingWriter
+from magloc.wire.align import CycleAligner
+from magloc.wire.framing import FrameDecoder
+from magloc.wire.recording import RecordingWriter, iter_chunks
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 CAPTURE = DATA / "circle_4x5.bin"  # a raw capture of the virtual board (filter 1, OSR 0 / DIG_FILT 2)
 LAYOUT = DATA / "grid4x5.toml"
+
+
+def cycle_timestamps(path) -> np.ndarray:
+    """The recording's cycles' raw timestamps (µs, the board's clock), decoded and aligned only."""
+    dec, al = FrameDecoder(), CycleAligner()
+    return np.concatenate([b.t_us for _, chunk in iter_chunks(path) for b in al.push(dec.feed(chunk))])
 
 
 def replay(*argv):
@@ -100,6 +106,8 @@ def test_run_and_record_write_the_layout_by_absolute_path(tmp_path, monkeypatch)
 
 
 def test_a_truth_on_the_recordings_clock_passes():
+    from magloc.view.attach import check_truth_covers
+
     truth = read_truth(DATA / "circle_4x5_truth.csv")
     check_truth_covers(TruthTrack(truth.t, truth.position, truth.axis), cycle_timestamps(CAPTURE), "t.csv")
 
