@@ -16,6 +16,8 @@ import re
 import signal
 import subprocess
 import sys
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -112,15 +114,21 @@ def test_a_truth_on_the_recordings_clock_passes():
     check_truth_covers(TruthTrack(truth.t, truth.position, truth.axis), cycle_timestamps(CAPTURE), "t.csv")
 
 
-def test_view_refuses_a_truth_of_another_time_base(tmp_path, capsys):
+def test_view_refuses_a_truth_of_another_time_base(tmp_path):
     text = (DATA / "circle_4x5_truth.csv").read_text().splitlines()
     head = [r for r in text if r.startswith("#") or r.startswith("t,")]
     rows = [r.split(",") for r in text if r and r[0].isdigit()]
     shifted = [",".join([f"{float(r[0]) + 100:.6f}", *r[1:]]) for r in rows]  # another clock: 100 s later
     other = tmp_path / "other_truth.csv"
     other.write_text("\n".join(head + shifted) + "\n")
-    assert main(["view", str(CAPTURE), "--layout", str(LAYOUT), "--truth", str(other)]) == 1
-    err = capsys.readouterr().err
+    # in a process of its own: a view that took the truth would wait for a page until killed
+    cmd = [sys.executable, "-m", "magloc", "view", str(CAPTURE), "--layout", str(LAYOUT), "--truth", str(other)]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired as exc:
+        raise AssertionError(f"the view took the truth and served it: {exc.stderr}") from None
+    err = p.stderr
+    assert p.returncode == 1, err
     assert "the truth covers t 100.00–" in err and "another time base" in err and "board's clock" in err
     assert "view:" not in err  # refused before the page was served
 
@@ -136,29 +144,37 @@ def test_view_of_a_recording_prints_its_summary_on_sigterm(tmp_path):
         text=True,
         cwd=tmp_path,
     )
+    lines: list[str] = []
+    reader = threading.Thread(target=lambda: lines.extend(iter(p.stderr.readline, "")), daemon=True)
+    reader.start()
+
+    def wait_for(text, seconds):
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline and p.poll() is None:
+            if text in "".join(lines):
+                return True
+            time.sleep(0.05)
+        return text in "".join(lines)
+
+    async def page(url):  # a page connects: the replay runs, then the view holds its last frame
+        async with aiohttp.ClientSession() as s, s.ws_connect(url + "ws", headers={"Origin": url[:-1]}) as ws:
+            await ws.receive(timeout=10)
+            await asyncio.get_running_loop().run_in_executor(None, wait_for, "the source ended", 30)
+
     try:
-        lines = []
-        url = None
-        while url is None:
-            line = p.stderr.readline()
-            assert line, "".join(lines)
-            lines.append(line)
-            url = (re.search(r"view: (http://\S+) ", line) or [None, None])[1]
-
-        async def watch():  # a page connects: the replay runs, then the view holds its last frame
-            async with aiohttp.ClientSession() as s, s.ws_connect(url + "ws", headers={"Origin": url[:-1]}) as ws:
-                await ws.receive(timeout=10)
-                while "the source ended" not in "".join(lines):
-                    lines.append(await asyncio.get_running_loop().run_in_executor(None, p.stderr.readline))
-
-        asyncio.run(asyncio.wait_for(watch(), 60))
+        assert wait_for("view: http", 30), "".join(lines)
+        url = re.search(r"view: (http://\S+) ", "".join(lines)).group(1)
+        asyncio.run(asyncio.wait_for(page(url), 60))
+        assert "the source ended" in "".join(lines)
         p.send_signal(signal.SIGTERM)
-        _, rest = p.communicate(timeout=20)
+        p.wait(timeout=20)
     finally:
         if p.poll() is None:
             os.kill(p.pid, signal.SIGKILL)
-            p.communicate()
-    err = "".join(lines) + rest
+            p.wait()
+        reader.join(5)
+        p.stderr.close()
+    err = "".join(lines)
     assert p.returncode == 0, err
     m = re.search(r"summary: (\d+) cycles", err)
     assert m and int(m.group(1)) == len(cycle_timestamps(CAPTURE)), err
