@@ -322,14 +322,19 @@ LAYOUT = ROOT / "host" / "src" / "magloc" / "data" / "grid4x5.toml"
 
 
 def cli(*args, cwd=None, timeout=120.0) -> tuple[int, str, str]:
-    """`magloc ARGS` to the end: exit code, stdout, stderr."""
-    p = subprocess.run(
-        [sys.executable, "-m", "magloc", *map(str, args)],
-        cwd=cwd or ROOT,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-    )
+    """`magloc ARGS` to the end: exit code, stdout, stderr (exit None if it ran past ``timeout`` s and was killed,
+    e.g. a view serving a page that never comes)."""
+    try:
+        p = subprocess.run(
+            [sys.executable, "-m", "magloc", *map(str, args)],
+            cwd=cwd or ROOT,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
+    except subprocess.TimeoutExpired as exc:
+        err = exc.stderr.decode(errors="replace") if isinstance(exc.stderr, bytes) else exc.stderr or ""
+        return None, "", err + f"\n(benchmark: still running after {timeout:g} s, killed)"
     return p.returncode, p.stdout, p.stderr
 
 
@@ -446,7 +451,7 @@ def scenario_truth_time_base(tmp):
     rows = [r.split(",") for r in text if r[:1].isdigit()]
     other = tmp / "truth_other_clock.csv"
     other.write_text("\n".join(keep + [",".join([f"{float(r[0]) + 100:.6f}", *r[1:]]) for r in rows]) + "\n")
-    rc, _, err = cli("view", DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", "--truth", other, timeout=60)
+    rc, _, err = cli("view", DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", "--truth", other, timeout=30)
     o = Outcome("view REC --truth on another clock", rc, err)
     o.facts = {"served": "view: http" in err}
     o.saw = f"exit {rc}, {quote(err, 'the truth covers', width=110)}"
@@ -547,31 +552,39 @@ def scenario_view_sigterm(tmp):
         text=True,
     )
     lines: list = []
+    reader = threading.Thread(target=lambda: lines.extend(iter(p.stderr.readline, "")), daemon=True)
+    reader.start()
 
-    async def watch():
-        url = None
-        loop = asyncio.get_running_loop()
-        while url is None:
-            lines.append(await loop.run_in_executor(None, p.stderr.readline))
-            m = re.search(r"view: (http://\S+) ", lines[-1])
-            url = m.group(1) if m else (None if lines[-1] else "")
-        if not url:
-            return
+    def wait_for(text, seconds):
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline and p.poll() is None and text not in "".join(lines):
+            time.sleep(0.05)
+        return text in "".join(lines)
+
+    async def page(url):  # a page connects: the replay runs, then the view holds its last frame
         async with aiohttp.ClientSession() as s, s.ws_connect(url + "ws", headers={"Origin": url[:-1]}) as ws:
-            await ws.receive(timeout=10)  # a page connected: the replay runs, then the view holds
-            while lines[-1] and "the source ended" not in lines[-1]:
-                lines.append(await loop.run_in_executor(None, p.stderr.readline))
+            await ws.receive(timeout=10)
+            await asyncio.get_running_loop().run_in_executor(None, wait_for, "the source ended", 30)
 
     try:
-        asyncio.run(asyncio.wait_for(watch(), 60))
+        if wait_for("view: http", 30):
+            url = re.search(r"view: (http://\S+) ", "".join(lines)).group(1)
+            asyncio.run(asyncio.wait_for(page(url), 60))
     except (TimeoutError, OSError, aiohttp.ClientError) as exc:
-        lines.append(f"(benchmark: {exc!r})")
+        lines.append(f"(benchmark: {exc!r})\n")
     p.send_signal(signal.SIGTERM)
-    rc, rest = finish(p, timeout=20)
-    err = "".join(lines) + rest
-    o = Outcome("view REC, then SIGTERM", rc, err)
+    try:
+        p.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.wait()
+        lines.append("(benchmark: killed after the timeout)\n")
+    reader.join(5)
+    p.stderr.close()
+    err = "".join(lines)
+    o = Outcome("view REC, then SIGTERM", p.returncode, err)
     o.facts = {"summary_cycles": summary_number(err, r"summary: (\d+) cycles")}
-    o.saw = describe_saw(rc, err)
+    o.saw = describe_saw(p.returncode, err)
     o.kept = "nothing to keep (no --out)"
     return o
 
