@@ -29,7 +29,7 @@ def test_bad_durations_are_refused(argv, capsys):
 
 
 @pytest.mark.parametrize("moving", [False, True])
-def test_background_warns_when_a_magnet_moves(tmp_path, grid_layout, capsys, moving):
+def test_background_refuses_a_magnet_that_moves(tmp_path, grid_layout, capsys, moving):
     rng = np.random.default_rng(9)
     F = 200
     lay = tmp_path / "l.toml"
@@ -42,6 +42,8 @@ def test_background_warns_when_a_magnet_moves(tmp_path, grid_layout, capsys, mov
         field = rng.normal(size=(F, 20, 3)) * grid_layout.noise[0]
     write_samples(tmp_path / "s.csv", np.arange(F) * 0.01, field + 30e-6, grid_layout.ids)
     args = ["calibrate", "background", "--layout", str(lay), "--samples", str(tmp_path / "s.csv")]
-    assert main([*args, "--out", str(tmp_path / "bg.toml")]) == 0
+    # a magnet that moved through the recording is found in its frames: refused, no file (issue 21)
+    assert main([*args, "--out", str(tmp_path / "bg.toml")]) == (1 if moving else 0)
     err = capsys.readouterr().err
-    assert ("was a magnet moving near the array?" in err) == moving
+    assert ("a magnet is in this background recording" in err) == moving
+    assert (tmp_path / "bg.toml").exists() != moving

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import queue
+import re
 import signal
 import sys
 import threading
@@ -20,6 +21,7 @@ import numpy as np
 
 from magloc.errors import DeviceError, OutputError, ProtocolError
 from magloc.live.pipeline import Pipeline
+from magloc.live.report import no_pose_text
 from magloc.live.serialport import PortReader, request_hello, resolve_port
 from magloc.live.sinks import pose_dicts
 from magloc.wire import protocol as P
@@ -123,22 +125,71 @@ def counts_text(d: dict) -> str:
     return ", ".join(f"{k} {v}" for k, v in d.items()) or "none"
 
 
+def _rate(counts: dict, elapsed: float) -> str:
+    """The board's cycle rate by its own timestamps; the host's clock only when the board's has too few
+    cycles (a short run's wall clock starts after the first cycles came, and overstates the rate)."""
+    rate = counts.get("board_rate", float("nan"))
+    if rate == rate:
+        return f"{rate:.1f} Hz by the board's clock"
+    cycles = counts["alignment"]["cycles"]
+    if cycles < 2:
+        return "too few cycles for a rate"
+    return f"{cycles / max(elapsed, 1e-9):.1f} Hz by the host's clock"
+
+
+def _setup_hint(counts: dict) -> str | None:
+    """Why most solved cycles fit implausibly, when they do: a field or a correction that does not
+    belong to this set-up (``solve`` says the same for a samples file)."""
+    bad = counts.get("no_pose", {}).get(-6, 0)
+    if counts["solved"] == 0 or bad * 2 < counts["solved"]:
+        return None
+    setup = counts.get("setup", {})
+    given = [k for k in ("calibration", "background") if setup.get(k)]
+    if given:
+        return (
+            f"  most solved cycles ({bad} of {counts['solved']}) fit implausibly: is the {' and the '.join(given)} "
+            f"from this set-up (this array, its mounting, this magnet)? Make {'them' if len(given) > 1 else 'it'} "
+            "again for this one, or run without"
+        )
+    if not setup.get("fit_background"):
+        return (
+            f"  most solved cycles ({bad} of {counts['solved']}) fit implausibly: most likely an offset left in "
+            "the data, uniform (the Earth's field: --fit-background) or per sensor (--background BG.toml from "
+            "`magloc calibrate background`, or --calibration CAL.toml)"
+        )
+    return None
+
+
 def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None) -> str:
     al = counts["alignment"]
     rej = {k: v for k, v in counts["rejections"].items() if v}
     lines = [
-        f"summary: {al['cycles']} cycles in {elapsed:.1f} s ({al['cycles'] / max(elapsed, 1e-9):.1f} Hz); "
+        f"summary: {al['cycles']} cycles in {elapsed:.1f} s ({_rate(counts, elapsed)}); "
         f"solved {counts['solved']} ({counts['converged']} converged), skipped {counts['skipped']} (solver behind)",
         f"  lost cycles: {al['gap_cycles']} in {al['gaps']} gaps; device drops {al['device_drops']}; "
-        f"duplicates {al['duplicates']}; out of order {al['out_of_order']}; restarts {al['restarts']}; "
-        f"before HELLO {al['before_hello']}",
+        f"duplicates {al['duplicates']}; out of order {al['out_of_order']}; "
+        f"restarts {counts.get('restarts', al['restarts'])}; before HELLO {al['before_hello']}",
         f"  rejected frames by cause: {counts_text(rej)}",
     ]
-    if counts.get("poses_dropped") or counts.get("queue_dropped"):
+    if counts.get("no_pose"):
         lines.append(
-            f"  not written: {counts.get('poses_dropped', 0)} poses (output read too slowly); "
+            f"  no pose in {sum(counts['no_pose'].values())} of {counts['solved']} solved cycles: "
+            + no_pose_text(counts["no_pose"])
+        )
+    hint = _setup_hint(counts)
+    if hint:
+        lines.append(hint)
+    slow, failed = counts.get("poses_dropped", 0), counts.get("poses_failed", 0)
+    if slow or failed or counts.get("queue_dropped"):
+        parts = []
+        if slow:
+            parts.append(f"{slow} poses (output read too slowly)")
+        if failed:
+            parts.append(f"{failed} poses after the poses output failed")
+        parts.append(
             f"not decoded: {counts.get('queue_dropped', 0)} chunks (decoder behind; they are in the recording)"
         )
+        lines.append("  not written: " + "; ".join(parts))
     if counts.get("tracking"):
         tr = counts["tracking"]
         lines.append(
@@ -151,9 +202,39 @@ def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None)
     return "\n".join(lines)
 
 
-def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: float) -> Exception:
+# What a MicroPython REPL sends back: its prompt, its banner, or the line editor's cursor moves as it
+# echoes the INFO command's bytes (and completes its tab); the firmware itself never echoes.
+_REPL = re.compile(rb">>> |\x1b\[\d*D|MicroPython v\d|raw REPL|Type \"help\(\)\"")
+_TAIL = 4096  # bytes kept from before the first HELLO, to tell a REPL from other noise
+
+
+class _PreHello:
+    """The last bytes received before the first HELLO (bounded)."""
+
+    def __init__(self):
+        self.data = b""
+
+    def add(self, chunk: bytes) -> None:
+        self.data = (self.data + chunk)[-_TAIL:]
+
+
+def _wait_problem(
+    port: str, reader: PortReader, dec: FrameDecoder, waited: float, tail: bytes = b"", soft_reset: bool = False
+) -> Exception:
     if dec.version_problem():
         return ProtocolError(f"{port}: {dec.version_problem()}")
+    if soft_reset:
+        return DeviceError(
+            f"no HELLO from {port} within {waited:.0f} s: the board was at the MicroPython REPL, and after a soft "
+            "reset (Ctrl-D) it still sends none. Give it longer (--hello-timeout), or its main.py does not start "
+            f"the magloc firmware: flash it, `magloc flash --port {port} --layout L`."
+        )
+    if _REPL.search(tail):
+        return DeviceError(
+            f"no HELLO from {port} within {waited:.0f} s: the board is at the MicroPython REPL (it echoes what is "
+            "sent), not running the firmware. Reset it (its reset button, or Ctrl-D at its REPL) and it starts "
+            f"the firmware; if it still sends no HELLO, flash it: `magloc flash --port {port} --layout L`."
+        )
     rej = {k: v for k, v in dec.rejections.items() if v}
     return DeviceError(
         f"no HELLO from {port} within {waited:.0f} s (received {reader.bytes} bytes, rejected frames "
@@ -162,11 +243,13 @@ def _wait_problem(port: str, reader: PortReader, dec: FrameDecoder, waited: floa
     )
 
 
-def _check_hello(reader: PortReader, dec: FrameDecoder, t0: float, hello_timeout: float | None) -> None:
+def _check_hello(
+    reader: PortReader, dec: FrameDecoder, t0: float, hello_timeout: float | None, tail: bytes = b""
+) -> None:
     """Raise the reason when no HELLO came within ``hello_timeout`` s of the first connection."""
     waited = time.monotonic() - t0
     if hello_timeout is not None and waited > hello_timeout and not reader.reconnects:
-        raise _wait_problem(reader.path, reader, dec, waited)
+        raise _wait_problem(reader.path, reader, dec, waited, tail)
 
 
 def _take_all(q: queue.Queue, timeout: float) -> list:
@@ -185,12 +268,15 @@ def _take_all(q: queue.Queue, timeout: float) -> list:
 class _Run:
     """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
 
-    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None):
+    def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None, log=_log):
         self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, list(sinks), stats
         self.on_pose, self.hello_timeout = on_pose, hello_timeout
         self.open_outputs = open_outputs
         self.problem: Exception | None = None  # what stopped the run early (disk full, reader gone)
         self.t0 = self.last_info = time.monotonic()
+        self.pre_hello = _PreHello()
+        self.soft_reset = 0.0  # when a REPL was soft-reset (0: not)
+        self._log = log
 
     def done(self, seconds, cycles, stop) -> bool:
         return (
@@ -203,14 +289,48 @@ class _Run:
 
     def await_hello(self) -> None:
         now = time.monotonic()
+        if not self.soft_reset and _REPL.search(self.pre_hello.data):
+            self._soft_reset()
         if now - self.last_info > 1.0:  # ask again: the first INFO may have been lost in a reset
             self.reader.send_command(P.INFO, 0)
             self.last_info = now
-        _check_hello(self.reader, self.pipeline.decoder, self.t0, self.hello_timeout)
+        if self.soft_reset:  # the HELLO timeout counts from the reset
+            waited = now - self.soft_reset
+            if self.hello_timeout is not None and waited > self.hello_timeout:
+                raise self._no_hello(waited)
+            return
+        _check_hello(self.reader, self.pipeline.decoder, self.t0, self.hello_timeout, self.pre_hello.data)
+
+    def _soft_reset(self) -> None:
+        """The board sits at the MicroPython REPL (left there by `magloc flash --stay`, mpremote, a
+        crash): a soft reset runs its main.py, which starts the firmware. Ctrl-C ends a paste mode or a
+        half-typed line (the INFO commands' bytes can start either), Ctrl-B a raw REPL, Ctrl-D resets."""
+        self._log(f"{self.reader.path} is at the MicroPython REPL: a soft reset (Ctrl-D) to start the firmware")
+        self.reader.write(b"\r\x03\x03\x02\x04")
+        self.soft_reset = time.monotonic()
+        self.pre_hello.data = b""
+
+    def _no_hello(self, waited: float) -> Exception:
+        return _wait_problem(
+            self.reader.path,
+            self.reader,
+            self.pipeline.decoder,
+            waited,
+            self.pre_hello.data,
+            soft_reset=bool(self.soft_reset),
+        )
+
+    def never_said_hello(self) -> Exception | None:
+        """Why the run ended without a HELLO (a --seconds shorter than the HELLO timeout), or None."""
+        if self.pipeline.aligner.counters["hellos"] or self.problem is not None or self.reader.error is not None:
+            return None
+        return self._no_hello(time.monotonic() - self.t0)
 
     def process(self, items: list) -> None:
         """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
         chunk = b"".join(i[2] for i in items)
+        if self.pipeline.aligner.sensor_map is None:
+            self.pre_hello.add(chunk)
         t_ns, t_perf = items[-1][0], items[-1][1]
         records = self.pipeline.feed(chunk, t_ns * 1e-9, t_perf)
         if self.open_outputs is not None and self.pipeline.aligner.sensor_map is not None:
@@ -226,12 +346,18 @@ class _Run:
             self.stats.add(ds if "magnet" in ds[0] else ds[0], rec.latency)
             if self.on_pose is not None:
                 self.on_pose(rec, ds[0])
-        self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
+        if self.problem is None:  # the first problem stays the one reported (an output that failed to open)
+            self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
 
     def _open_outputs(self) -> None:
-        """The first HELLO passed the layout check: create the outputs now (see ``run_live``)."""
+        """The first HELLO passed the layout check: create the outputs now (see ``run_live``). An output
+        that cannot be created or written (``--record /dev/full``) stops the run with the summary."""
         opener, self.open_outputs = self.open_outputs, None
-        sinks, recorder = opener()
+        try:
+            sinks, recorder = opener()
+        except OutputError as exc:
+            self.problem = exc
+            return
         self.sinks += sinks
         if recorder is not None:
             try:
@@ -313,7 +439,7 @@ def run_live(
     interrupted = False
     hold = open_outputs is not None
     with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
-        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs)
+        run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
         try:
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
@@ -322,12 +448,16 @@ def run_live(
                 if items:
                     run.process(items)
                 stats.maybe_print(pipeline.counts())
+            stopped = stop is not None and stop.is_set()
+            if not stopped and (problem := run.never_said_hello()) is not None:
+                raise problem  # --seconds ended before the HELLO timeout: still say why nothing came
         except KeyboardInterrupt:
             interrupted = True
         finally:
             stats.end_line()
+        stopped = interrupted or (stop is not None and stop.is_set())
     run.count_backlog()
-    return run.counts(interrupted or (stop is not None and stop.is_set()))
+    return run.counts(stopped)
 
 
 def record_live(
@@ -352,6 +482,7 @@ def record_live(
     interrupted = False
     problem = None
     hold = open_recorder is not None
+    pre = _PreHello()
     with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
         t0 = last = time.monotonic()
         try:
@@ -361,9 +492,11 @@ def record_live(
                 and not (stop is not None and stop.is_set())
             ):
                 for _, _, data in _take_all(reader.queue, timeout=0.2):
+                    if al.sensor_map is None:
+                        pre.add(data)
                     al.push(dec.feed(data))
                 if al.sensor_map is None:
-                    _check_hello(reader, dec, t0, hello_timeout)
+                    _check_hello(reader, dec, t0, hello_timeout, pre.data)
                 elif open_recorder is not None:
                     reader.attach_recorder(open_recorder())
                     open_recorder = None
