@@ -37,9 +37,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
 from magloc.cli import main as magloc  # noqa: E402
 from magloc.layout import Layout, dump_layout, load_layout  # noqa: E402
 from magloc.localize.fit.crlb import crlb  # noqa: E402
-from magloc.samples import read_poses, read_truth, write_truth  # noqa: E402
 from magloc.sim.simulate import ErrorSizes  # noqa: E402
 from magloc.sim.tracked import SetupErrors, simulate_tracked  # noqa: E402
+from magloc.tables import read_poses, read_truth, write_truth  # noqa: E402
 
 GRID = Path(__file__).resolve().parents[1] / "host" / "src" / "magloc" / "data" / "grid4x5.toml"
 
@@ -71,7 +71,7 @@ def poses(rng, n, xy, z, tilt_max_deg=70.0):
 
 def write_split(path_even, path_odd, t, field, ids, point=None, axis=None):
     """Even rows to one file, odd rows to the other (samples, or truth when ``point`` is given)."""
-    from magloc.samples import write_samples, write_truth
+    from magloc.tables import write_samples, write_truth
 
     for dest, rows in ((path_even, slice(0, None, 2)), (path_odd, slice(1, None, 2))):
         if point is None:

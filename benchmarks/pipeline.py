@@ -164,7 +164,7 @@ def view_cost(port, layout, tmp, seconds, rounds=3):
     The modes take turns, ``rounds`` times ``seconds`` each, so that a change in the machine's load
     (2 shared cores) falls on all of them alike; each mode's latencies are pooled over its rounds."""
     from magloc.view.server import ViewServer
-    from magloc.view.tap import LatestSlot
+    from magloc.view.slot import LatestSlot
 
     modes = (
         "no view",

@@ -35,7 +35,7 @@ from magloc.evaluate import score_files
 from magloc.layout import load_layout
 from magloc.localize.calibration.result import apply_calibration, load_calibration
 from magloc.localize.fit.crlb import crlb
-from magloc.samples import read_samples, read_truth, row_mask, write_samples, write_truth
+from magloc.tables import read_samples, read_truth, row_mask, write_samples, write_truth
 
 ROOT = Path(__file__).resolve().parents[1]
 PERMATRACKS = ROOT.parent / "shared" / "data" / "permatracks"

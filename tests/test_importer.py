@@ -5,7 +5,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.layout import Layout, dump_layout
-from magloc.samples import read_samples, read_truth
+from magloc.tables import read_samples, read_truth
 
 
 @pytest.fixture

@@ -18,7 +18,7 @@ def _edit(tmp_path, old, new, count=1):
 
 
 @pytest.mark.parametrize(
-    "old,new,key,near,where",
+    ("old", "new", "key", "near", "where"),
     [
         ("[[sensor]]\nid = 0\n", "[[sensor]]\nid = 0\nnoize = 0.43\n", "noize", "noise", "[[sensor]] number 1"),
         ("units =", "unit = 1\nunits =", "unit", "units", "top level"),

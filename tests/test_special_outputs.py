@@ -140,7 +140,8 @@ def test_a_replaced_file_keeps_its_mode(tmp_path):
 def test_a_failed_write_through_is_still_an_error_and_a_regular_file_is_kept(tmp_path):
     p = tmp_path / "keep.csv"
     p.write_text("old\n")
-    with pytest.raises(RuntimeError), atomic_output(p) as fh:
+    # The failure must come from inside the open output: the with block is what is tested.
+    with pytest.raises(RuntimeError, match="late failure"), atomic_output(p) as fh:  # noqa: PT012
         fh.write("half")
         raise RuntimeError("late failure")
     assert p.read_text() == "old\n"

@@ -154,7 +154,7 @@ def main(cfg_path, cycles, cpu_factor=None, cpu_ref=0):
         "cpu_milli": clock.cpu_milli,
         "freq": cfg["i2c"]["freq"],
         "n": len(cfg["sensors"]),
-        "channels": len(set([(s.get("mux", 0), s.get("channel", 0)) for s in cfg["sensors"]])),
+        "channels": len({(s.get("mux", 0), s.get("channel", 0)) for s in cfg["sensors"]}),
         "tconv_us": a.scanner.tconv,
         "bytes_out": port.bytes_out,
     }

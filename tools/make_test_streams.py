@@ -30,9 +30,9 @@ sys.path.insert(0, str(ROOT / "host" / "src" / "magloc" / "vboard" / "mp"))
 from emu import write_field_file  # noqa: E402
 
 from magloc.layout import Layout, dump_layout  # noqa: E402
-from magloc.samples import write_truth  # noqa: E402
 from magloc.sim.paths import circle  # noqa: E402
 from magloc.sim.simulate import sensor_fields  # noqa: E402
+from magloc.tables import write_truth  # noqa: E402
 
 DT_US = 10_000
 FW = ("wire", "mlx90393", "tca9548a", "scanner", "config", "port", "app")

@@ -18,9 +18,9 @@ from magloc.localize.calibration.result import (
 )
 from magloc.localize.calibration.terms import Known
 from magloc.localize.fit.solver import levenberg_marquardt
-from magloc.samples import read_poses, write_samples, write_truth
 from magloc.sim.simulate import ErrorSizes
 from magloc.sim.tracked import SetupErrors, simulate_tracked
+from magloc.tables import read_poses, write_samples, write_truth
 
 
 def _two_kinds():
@@ -336,7 +336,7 @@ def test_simulate_cli_tracked_setup(tmp_path):
     """`magloc simulate` with a registration and a tool: the truth is the tracker's, 15 mm from the magnet's."""
     from pathlib import Path
 
-    from magloc.samples import read_truth
+    from magloc.tables import read_truth
 
     data = Path(__file__).resolve().parents[1] / "data"
     argv = [
@@ -503,7 +503,7 @@ def test_simulate_cli_writes_the_tools_orientation_and_a_kinds_gain(files, track
     """`magloc simulate` for a tracked set-up: --tool-orientation adds qw,qx,qy,qz (z axis = the tracked axis),
     --kind-gain scales one kind's axes, an unknown kind is refused by name."""
     from magloc.localize.calibration.reference import quaternion_matrix
-    from magloc.samples import read_samples, read_truth
+    from magloc.tables import read_samples, read_truth
 
     lay, rec, _ = tracked
     d = files

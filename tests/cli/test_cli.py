@@ -6,7 +6,7 @@ import pytest
 from helpers.loc import random_axes, simulate
 from magloc.cli import main
 from magloc.layout import dump_layout
-from magloc.samples import read_poses, write_samples, write_truth
+from magloc.tables import read_poses, write_samples, write_truth
 
 
 @pytest.fixture

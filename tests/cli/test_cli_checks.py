@@ -7,7 +7,7 @@ import pytest
 from helpers.loc import random_axes, simulate
 from magloc.cli import main
 from magloc.layout import dump_layout
-from magloc.samples import write_samples
+from magloc.tables import write_samples
 
 
 @pytest.mark.parametrize(

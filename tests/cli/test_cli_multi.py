@@ -5,7 +5,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.layout import Layout, MagnetSpec, dump_layout
-from magloc.samples import read_poses, read_truth, read_truth_multi
+from magloc.tables import read_poses, read_truth, read_truth_multi
 
 M = 6.5e-3
 

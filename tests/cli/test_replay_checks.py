@@ -25,8 +25,8 @@ import pytest
 
 from magloc.cli import main
 from magloc.layout import dump_layout, load_layout
-from magloc.samples import read_truth
-from magloc.view.model import TruthTrack
+from magloc.tables import read_truth
+from magloc.view.messages import TruthTrack
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
 from magloc.wire.recording import RecordingWriter, iter_chunks
@@ -108,7 +108,7 @@ def test_run_and_record_write_the_layout_by_absolute_path(tmp_path, monkeypatch)
 
 
 def test_a_truth_on_the_recordings_clock_passes():
-    from magloc.view.attach import check_truth_covers
+    from magloc.view.launch import check_truth_covers
 
     truth = read_truth(DATA / "circle_4x5_truth.csv")
     check_truth_covers(TruthTrack(truth.t, truth.position, truth.axis), cycle_timestamps(CAPTURE), "t.csv")
@@ -116,7 +116,7 @@ def test_a_truth_on_the_recordings_clock_passes():
 
 def test_view_refuses_a_truth_of_another_time_base(tmp_path):
     text = (DATA / "circle_4x5_truth.csv").read_text().splitlines()
-    head = [r for r in text if r.startswith("#") or r.startswith("t,")]
+    head = [r for r in text if r.startswith(("#", "t,"))]
     rows = [r.split(",") for r in text if r and r[0].isdigit()]
     shifted = [",".join([f"{float(r[0]) + 100:.6f}", *r[1:]]) for r in rows]  # another clock: 100 s later
     other = tmp_path / "other_truth.csv"

@@ -11,7 +11,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.device.flash import DEFAULT_LAYOUT
-from magloc.samples import read_poses
+from magloc.tables import read_poses
 
 L = str(DEFAULT_LAYOUT)
 

@@ -8,7 +8,7 @@ import pytest
 from magloc.cli import main
 from magloc.layout import load_layout
 from magloc.localize.solving import solve
-from magloc.samples import iter_samples, read_samples, write_poses
+from magloc.tables import iter_samples, read_samples, write_poses
 
 LAYOUT = os.path.join(os.path.dirname(__file__), "..", "..", "host", "src", "magloc", "data", "grid4x5.toml")
 

@@ -11,7 +11,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.layout import MagnetSpec, dump_layout, load_layout
-from magloc.samples import read_truth_multi
+from magloc.tables import read_truth_multi
 
 # Equal moments: a cold start labels the magnets by increasing x, so these start in label order.
 PATHS = ["circle:-20,-30,35:15", "circle:10,30,45:15", "static:40,0,30"]

@@ -227,7 +227,7 @@ def test_no_magnet_on_the_board_is_no_magnet_in_the_poses(make_vboard, layout_fi
     the status column says why: no magnet, or (the first W − 1 cycles, every sensor still filling the
     firmware's moving average and left out of the fit) too few valid measurements."""
     from magloc.localize.fit.acceptance import NO_MAGNET
-    from magloc.samples import read_poses
+    from magloc.tables import read_poses
 
     vb = make_vboard("none", layout_file, None, realtime=True, noise_nt="datasheet")
     out = tmp_path / "p.csv"

@@ -9,7 +9,7 @@ from magloc.cli import main
 from magloc.layout import load_layout
 from magloc.live.pipeline import Localizer, Pipeline
 from magloc.live.replay import replay
-from magloc.samples import read_truth
+from magloc.tables import read_truth
 from magloc.wire.recording import RecordingWriter
 
 DATA = Path(__file__).resolve().parents[1] / "data"

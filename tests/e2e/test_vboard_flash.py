@@ -139,10 +139,13 @@ def test_reboot_and_unplug_keep_the_port_path(vboard, serial_io):
     assert not os.path.exists(port) and not vboard.plugged
     import serial
 
-    with pytest.raises((serial.SerialException, OSError)):
-        t_end = time.monotonic() + 3
+    def read_for(seconds):
+        t_end = time.monotonic() + seconds
         while time.monotonic() < t_end:
             io.ser.read(100)
+
+    with pytest.raises((serial.SerialException, OSError)):
+        read_for(3)
     vboard.wait_plugged(5)
     assert os.path.islink(port) and vboard.port == port and os.readlink(port).startswith("/dev/pts/")
     assert old_target.startswith("/dev/pts/")  # (the kernel may reuse the pts number)

@@ -22,7 +22,7 @@ import pytest
 
 from magloc.layout import load_layout
 from magloc.view.server import ViewServer
-from magloc.view.tap import LatestSlot
+from magloc.view.slot import LatestSlot
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
@@ -199,7 +199,7 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
     assert newest - seq < 300, (newest, seq)  # the page is at most a moment (~2 s of cycles) behind
     assert not errors, errors
     # Nothing was loaded from anywhere but this server.
-    assert requests and all(u.startswith(url) or u.startswith(url.replace("http", "ws")) for u in requests), requests
+    assert requests and all(u.startswith((url, url.replace("http", "ws"))) for u in requests), requests
     # The screenshot shows a rendered scene (WebGL on the CPU), not a blank canvas.
     import matplotlib.image as mpimg
 

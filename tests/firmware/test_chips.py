@@ -85,7 +85,7 @@ def test_status_rules(mods):
     assert cmd(bus, 0x4E, 7)[0] & 0x10  # the same measurement read twice
 
 
-@pytest.mark.parametrize("osr,df", [(0, 2), (3, 7), (1, 4)])
+@pytest.mark.parametrize(("osr", "df"), [(0, 2), (3, 7), (1, 4)])
 @pytest.mark.parametrize("osc", [900, 1000, 1100])
 def test_conversion_time_per_table7_and_own_oscillator(mods, osr, df, osc):
     emu, _, _ = mods

@@ -41,7 +41,7 @@ def _set(cfg, path, value):
     d[path[-1]] = value
 
 
-@pytest.mark.parametrize("path,good", INT_FIELDS, ids=[".".join(map(str, p)) for p, _ in INT_FIELDS])
+@pytest.mark.parametrize(("path", "good"), INT_FIELDS, ids=[".".join(map(str, p)) for p, _ in INT_FIELDS])
 @pytest.mark.parametrize("kind", ["float", "bool", "str"])
 def test_int_fields_refuse_other_types(path, good, kind):
     cfg = base_config()

@@ -16,7 +16,7 @@ def emu(monkeypatch):
     return emu
 
 
-@pytest.mark.parametrize("osr,df", [(0, 2), (0, 7), (2, 4)])
+@pytest.mark.parametrize(("osr", "df"), [(0, 2), (0, 7), (2, 4)])
 def test_noise_is_zero_mean_with_the_datasheet_sigma_per_axis(emu, osr, df):
     from magloc.noise import chip_noise
     from magloc.vboard.world import noise_table_nt

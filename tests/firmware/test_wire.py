@@ -117,8 +117,8 @@ def test_hello_event_ack_match_protocol(tmp_path, monkeypatch):
             cfg["mlx"]["gain_sel"] = g
             cfg["mlx"]["res"] = res
             info = a.hello_info()
-            d = {k: v for k, v in info}
-            d["mlx"] = {k: v for k, v in d["mlx"]}
+            d = dict(info)
+            d["mlx"] = dict(d["mlx"])
             d["lsb_ut"] = [f.v for f in d["lsb_ut"]]
             assert bytes(appmod.wire.packb([1, 1, info])) == P.encode_hello(d)
     for code, arg, text in [(1, 7, "x"), (5, -1, "bad frame"), (8, 0x70, "é" * 20), (3, -1, "")]:

@@ -14,7 +14,7 @@ from magloc.localize.fit import acceptance as A
 from magloc.localize.fit.solver import TERMINATION_MESSAGES
 from magloc.localize.solving import solve
 from magloc.localize.tracking.tracker import Tracker
-from magloc.samples import read_poses, write_samples
+from magloc.tables import read_poses, write_samples
 
 
 def test_noise_alone_is_no_magnet_not_a_pose(grid_layout):

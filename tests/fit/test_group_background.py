@@ -11,7 +11,7 @@ from magloc.localize.fit.solver import TERMINATION_MESSAGES
 from magloc.localize.fit.unknowns import Unknowns, predict
 from magloc.localize.solving import solve
 from magloc.localize.tracking.tracker import Tracker
-from magloc.samples import read_poses, write_samples
+from magloc.tables import read_poses, write_samples
 
 DRIFT = 1.0e-6  # T RMS per group and frame: the groups' drifts differ by about this much
 

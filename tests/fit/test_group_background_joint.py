@@ -20,8 +20,8 @@ from magloc.localize.fit.unknowns import Unknowns, retract, start_params
 from magloc.localize.tracking.motion import CVFilter, MotionModel, background_design, posterior_bound
 from magloc.localize.tracking.multi import MultiTracker
 from magloc.localize.tracking.tracker import Tracker
-from magloc.samples import read_poses, write_samples
 from magloc.sim.paths import circle
+from magloc.tables import read_poses, write_samples
 
 DRIFT = 1.0e-6  # T RMS per group and frame: the groups' drifts differ by about this much
 MOMENTS = (0.01, 0.006)  # different moments: the cold start labels the magnets by moment

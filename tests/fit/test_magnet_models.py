@@ -49,7 +49,7 @@ def test_cuboid_matches_magpylib():
     assert err.max() < 1e-6
 
 
-@pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 4e-3, 6e-3))])
+@pytest.mark.parametrize(("model", "dims"), [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 4e-3, 6e-3))])
 def test_rotated_magnet_matches_magpylib_and_tends_to_the_dipole(model, dims):
     from scipy.spatial.transform import Rotation
 
@@ -91,7 +91,7 @@ def test_layout_model_and_dimensions_parse_and_refuse():
 
 def test_solver_fits_the_exact_cylinder_where_the_dipole_is_biased():
     """Noise-free close-range data from the exact cylinder: the cylinder model recovers it, the dipole does not."""
-    spec = dict(magnet_model="cylinder", magnet_dimensions=(5e-3, 5e-3))
+    spec = {"magnet_model": "cylinder", "magnet_dimensions": (5e-3, 5e-3)}
     cyl = Layout.grid(4, 5, 0.030, moment=0.1, noise=0.2e-6, **spec)
     dip = Layout.grid(4, 5, 0.030, moment=0.1, noise=0.2e-6)
     rng = np.random.default_rng(5)
@@ -169,7 +169,7 @@ def test_cuboid_gradient_matches_finite_differences():
     np.testing.assert_allclose(np.einsum("pii->p", G), 0.0, atol=1e-9 * scale.max())  # divergence-free
 
 
-@pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 3e-3, 6e-3))])
+@pytest.mark.parametrize(("model", "dims"), [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 3e-3, 6e-3))])
 def test_pose_jacobian_matches_finite_differences(model, dims):
     """The solver's exact columns (position, the two tangent angles, moment) against differences of the field."""
     from magloc.localize.fit.magnet_models import magnet_jacobian, pose_jacobian
@@ -207,7 +207,7 @@ def test_pose_jacobian_matches_finite_differences(model, dims):
     np.testing.assert_array_equal(dp, cols[..., :3])
 
 
-@pytest.mark.parametrize("model,dims", [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 4e-3, 5e-3))])
+@pytest.mark.parametrize(("model", "dims"), [("cylinder", (5e-3, 5e-3)), ("cuboid", (4e-3, 4e-3, 5e-3))])
 def test_many_frames_go_in_chunks_with_the_same_result(model, dims):
     """Frames × sensors beyond one pass (8192) are computed chunk by chunk: the same numbers, any leading shape."""
     from magloc.localize.fit.magnet_models import pose_jacobian

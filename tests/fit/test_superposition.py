@@ -54,7 +54,7 @@ def test_single_table_is_k1_and_round_trips_as_single(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "text, needle",
+    ("text", "needle"),
     [
         ("magnet = []\n", "K = 0"),
         ('[[magnet]]\nname = "a"\nmoment = 1e-3\n[[magnet]]\nname = "a"\nmoment = 1e-3\n', "unique"),

@@ -15,9 +15,9 @@ import numpy as np
 
 from magloc.layout import Layout, dump_layout, load_layout
 from magloc.localize.calibration.reference import ToolFrame
-from magloc.samples import write_samples, write_truth
 from magloc.sim.simulate import ErrorSizes
 from magloc.sim.tracked import SetupErrors, simulate_tracked
+from magloc.tables import write_samples, write_truth
 
 MOMENT = 0.022  # A·m²: a 3 × 3 mm NdFeB cylinder
 HEIGHT = 0.022  # m above the sensors

@@ -46,7 +46,7 @@ def _write_poses(monkeypatch, fh, live):
 @pytest.mark.parametrize("live", [False, True])
 def test_terminal_gets_at_most_ten_poses_a_second(monkeypatch, capsys, live):
     master, slave = os.openpty()
-    fh = open(slave, "w", encoding="utf-8", newline="")
+    fh = open(slave, "w", encoding="utf-8", newline="")  # noqa: SIM115 (closed in finally, with the pty)
     try:
         sink = _write_poses(monkeypatch, fh, live)
         fh.flush()
@@ -67,7 +67,7 @@ def test_terminal_gets_at_most_ten_poses_a_second(monkeypatch, capsys, live):
 
 def test_pipe_gets_every_pose(monkeypatch, capsys):
     r, w = os.pipe()
-    fh = open(w, "w", encoding="utf-8", newline="")
+    fh = open(w, "w", encoding="utf-8", newline="")  # noqa: SIM115 (closed in finally, with the pipe)
     try:
         sink = _write_poses(monkeypatch, fh, live=False)
         fh.close()

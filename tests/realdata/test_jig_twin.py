@@ -11,7 +11,7 @@ from helpers.jigtwin import write_jig_twin  # noqa: E402
 from magloc.cli import main
 from magloc.evaluate import score_files
 from magloc.layout import load_layout
-from magloc.samples import read_samples, read_truth, write_samples
+from magloc.tables import read_samples, read_truth, write_samples
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,7 @@ import pytest
 
 from magloc.cli import main
 from magloc.evaluate import score_files
-from magloc.samples import read_truth, row_mask, write_truth
+from magloc.tables import read_truth, row_mask, write_truth
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(os.environ.get("MAGLOC_PERMATRACKS", ROOT.parent / "shared" / "data" / "permatracks"))

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from magloc import samples
+from magloc import tables
 from magloc.cli import main
 from magloc.layout import Layout, dump_layout
 from magloc.sim import NoiseTable, SensorConfig, line, moving_average, sensor_fields, simulate, static
@@ -69,8 +69,8 @@ def test_cli_writes_engine_formats(tmp_path):
         "2",
     ]
     assert main(argv) == 0
-    s = samples.read_samples(tmp_path / "s.csv", lay)
-    t = samples.read_truth(tmp_path / "t.csv")
+    s = tables.read_samples(tmp_path / "s.csv", lay)
+    t = tables.read_truth(tmp_path / "t.csv")
     assert s.field.shape == (9, 20, 3)
     np.testing.assert_allclose(t.position[[0, -1]], [[-0.02, 0, 0.03], [0.02, 0, 0.04]], atol=1e-8)
     first = (tmp_path / "s.csv").read_bytes()

@@ -87,7 +87,7 @@ def test_the_estimated_process_noise_follows_the_motion():
 def test_solve_smooth_needs_the_filter_and_smooths(tmp_path, capsys):
     lay_path = tmp_path / "grid.toml"
     from magloc.layout import dump_layout
-    from magloc.samples import write_samples, write_truth
+    from magloc.tables import write_samples, write_truth
 
     lay = _layout(0.5e-6)
     dump_layout(lay.replace(magnets=None), lay_path)

@@ -17,7 +17,7 @@ from magloc.errors import InputError
 from magloc.layout import Layout
 from magloc.live.pipeline import PoseRecord
 from magloc.view.server import ViewServer
-from magloc.view.tap import LatestSlot
+from magloc.view.slot import LatestSlot
 
 LAYOUT = Layout(ids=[1, 2, 3], positions=[[0, 0, 0], [0.03, 0, 0], [0, 0.03, 0]], noise=1e-7, moment=0.01)
 
@@ -94,8 +94,7 @@ def test_same_origin_gets_the_layout_then_decimated_frames(server):
 def test_websocket_from_another_origin_is_refused(server, origin):
     async def go():
         with pytest.raises(aiohttp.WSServerHandshakeError) as e:
-            s, ws = await ws_open(server, origin)
-            await s.close()
+            await ws_open(server, origin)
         return e.value.status
 
     assert run(go()) == 403
@@ -185,13 +184,13 @@ def test_bad_rate_and_busy_port_are_clear_errors():
 def test_start_view_warns_off_loopback_opens_the_browser_and_sets_the_tap(monkeypatch):
     from argparse import Namespace
 
-    import magloc.view.attach as attach
+    import magloc.view.launch as launch
 
     opened, logs = [], []
-    monkeypatch.setattr(attach.webbrowser, "open", opened.append)
+    monkeypatch.setattr(launch.webbrowser, "open", opened.append)
     pipe = SimpleNamespace(counts=counts, tap=None)
     args = Namespace(view=True, host="127.0.0.2", http_port=0, view_rate=30.0, open=True)
-    srv = attach.start_view(args, pipe, LAYOUT, log=logs.append)
+    srv = launch.start_view(args, pipe, LAYOUT, log=logs.append)
     try:
         assert srv.url.startswith("http://127.0.0.2:") and opened == [srv.url]
         assert pipe.tap is srv.tap
@@ -201,16 +200,16 @@ def test_start_view_warns_off_loopback_opens_the_browser_and_sets_the_tap(monkey
         srv.stop()
     logs.clear()
     args = Namespace(view=True, host="127.0.0.1", http_port=0, view_rate=30.0, open=False)
-    srv = attach.start_view(args, pipe, LAYOUT, log=logs.append)
+    srv = launch.start_view(args, pipe, LAYOUT, log=logs.append)
     srv.stop()
     assert not any("warning" in m for m in logs) and opened == [opened[0]]
-    assert attach.start_view(Namespace(view=False), pipe, LAYOUT) is None
+    assert launch.start_view(Namespace(view=False), pipe, LAYOUT) is None
 
 
 def test_a_virtual_boards_truth_is_found_from_its_port(tmp_path):
-    from magloc.samples import write_truth
+    from magloc.tables import write_truth
     from magloc.vboard.board import write_fields
-    from magloc.view.attach import board_truth
+    from magloc.view.launch import board_truth
 
     t = np.arange(5) * 0.01
     write_truth(tmp_path / "truth.csv", t, np.tile([0, 0, 0.04], (5, 1)), np.tile([0, 0, 1.0], (5, 1)))
@@ -247,7 +246,7 @@ def test_without_aiohttp_the_view_names_its_extra(monkeypatch):
     from argparse import Namespace
 
     from magloc.errors import MissingExtraError
-    from magloc.view.attach import start_view
+    from magloc.view.launch import start_view
 
     monkeypatch.setitem(__import__("sys").modules, "aiohttp", None)  # as if not installed
     args = Namespace(view=True, host="127.0.0.1", http_port=0, view_rate=30.0, open=False)

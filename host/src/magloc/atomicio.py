@@ -116,7 +116,8 @@ class AtomicFile:
             return
         if self.kind == SPECIAL:
             try:
-                self.fh = open(self.path, "wb" if binary else "w", **({} if binary else _TEXT))
+                # Kept open by this object until commit() or abort(), as the temporary file below.
+                self.fh = open(self.path, "wb" if binary else "w", **({} if binary else _TEXT))  # noqa: SIM115
             except OSError as exc:
                 raise os_problem(self.path, exc, "cannot open") from exc
             return
@@ -124,7 +125,7 @@ class AtomicFile:
             raise InputError(f"{self.path}: is a directory; give a file name")
         self._target = Path(os.path.realpath(self.path))  # through symlinks: the link itself stays
         fd, self._tmp = _create_beside(self._target, self.path)
-        self.fh = open(fd, "wb") if binary else open(fd, "w", **_TEXT)
+        self.fh = open(fd, "wb") if binary else open(fd, "w", **_TEXT)  # noqa: SIM115 (closed by commit/abort)
 
     def commit(self) -> None:
         if self.done:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.samples import read_poses, read_truth
+from magloc.tables import read_poses, read_truth
 
 __all__ = ["GROSS_MM", "Score", "score", "score_files"]
 

@@ -20,10 +20,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from magloc.checks import nearest
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.samples import parse_floats, read_table
+from magloc.tables import parse_floats, read_table
+from magloc.validate import nearest
 
 __all__ = ["FIELD_UNITS", "LENGTH_UNITS", "WideFormat", "WideRecording", "read_wide"]
 
@@ -31,7 +31,7 @@ __all__ = ["FIELD_UNITS", "LENGTH_UNITS", "WideFormat", "WideRecording", "read_w
 FIELD_UNITS = {"T": 1.0, "mT": 1e-3, "uT": 1e-6, "µT": 1e-6, "nT": 1e-9, "G": 1e-4, "mG": 1e-7}
 #: Length units of its positions, as factors to m.
 LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
-# Largest magnitudes accepted (as in magloc.samples): a unit mistake (mm read as m) shows here.
+# Largest magnitudes accepted (as in magloc.tables): a unit mistake (mm read as m) shows here.
 _FIELD_LIMIT_T = 1.0
 _FIELD_FLOOR_T = 1e-9  # below the median |field| of any real recording (the Earth's is ~50 µT)
 _LENGTH_LIMIT_M = 1e3

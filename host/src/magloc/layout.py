@@ -68,12 +68,12 @@ import numpy as np
 
 from magloc import toml
 from magloc.atomicio import write_text_atomic
-from magloc.checks import show
 from magloc.errors import InputError
 from magloc.localize.fit.dipole import MU0, moment_from_cylinder
 from magloc.localize.fit.magnet_models import MODELS, MagnetSpec, magnet_volume
 from magloc.noise import filtered_noise
 from magloc.sensitivity import sensitivity_ut
+from magloc.validate import show
 
 __all__ = ["DEFAULT_NOISE", "Layout", "axis_map", "default_noise", "dump_layout", "load_layout", "parse_layout"]
 

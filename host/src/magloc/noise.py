@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.checks import integer
+from magloc.validate import integer
 
 __all__ = [
     "FIGURE_SOURCE",

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.checks import integer
+from magloc.validate import integer
 
 __all__ = ["BASE_SENS_UT", "GAIN_FACTOR", "sensitivity_ut"]
 

@@ -1,7 +1,9 @@
 """The ``magloc`` command: a table of sub-commands and one error boundary.
 
 Each sub-command lives in its own module ``magloc.cli.<name>`` that provides
-``add_arguments(parser)`` and ``run(args) -> int``; its docstring's first line is the help text.
+``add_arguments(parser)`` and ``run(args) -> int``; its docstring's first line is the help text. A
+command that is another's variant shares its module (``module:name``: ``add_<name>_arguments``,
+``run_<name>`` and ``<NAME>_DOC`` there): `magloc view` is `replay --view` or `run --view`.
 Data goes to stdout, logs and progress to stderr.
 """
 
@@ -15,6 +17,8 @@ import sys
 
 from magloc import __version__
 from magloc.errors import MaglocError
+
+__all__ = ["Parser", "build_parser", "main"]
 
 _PROG = "magloc"
 
@@ -33,7 +37,7 @@ _COMMANDS = {
     "record": "magloc.cli.record",
     "replay": "magloc.cli.replay",
     "demo": "magloc.cli.demo",
-    "view": "magloc.cli.view",
+    "view": "magloc.cli.replay:view",
 }
 
 
@@ -57,12 +61,21 @@ class Parser(argparse.ArgumentParser):
 
 
 def _load(name: str):
+    """(docstring, add_arguments, run) of command ``name``, or None where its module is not installed."""
+    module, _, variant = _COMMANDS[name].partition(":")
     try:
-        return importlib.import_module(_COMMANDS[name])
+        mod = importlib.import_module(module)
     except ModuleNotFoundError as exc:
-        if exc.name == _COMMANDS[name]:
+        if exc.name == module:
             return None
         raise
+    if variant:
+        return (
+            getattr(mod, f"{variant.upper()}_DOC"),
+            getattr(mod, f"add_{variant}_arguments"),
+            getattr(mod, f"run_{variant}"),
+        )
+    return mod.__doc__, mod.add_arguments, mod.run
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -76,10 +89,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in _COMMANDS:
-        mod = _load(name)
-        if mod is None:
+        command = _load(name)
+        if command is None:
             continue
-        doc = (mod.__doc__ or "").strip()
+        doc, add_arguments, run = command
+        doc = (doc or "").strip()
         summary = doc.splitlines()[0] if doc else name
         p = sub.add_parser(
             name,
@@ -87,8 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
             description=doc,
             formatter_class=argparse.RawDescriptionHelpFormatter,
         )
-        mod.add_arguments(p)
-        p.set_defaults(_run=mod.run)
+        add_arguments(p)
+        p.set_defaults(_run=run)
     return parser
 
 

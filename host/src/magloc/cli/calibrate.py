@@ -31,7 +31,7 @@ from magloc.localize.calibration.background import background_moving, dump_backg
 from magloc.localize.calibration.result import dump_calibration, fit_calibration
 from magloc.localize.calibration.terms import progress_log
 from magloc.localize.fit.crlb import load_solvable_layout
-from magloc.samples import add_rows_argument, read_samples, read_truth, row_mask
+from magloc.tables import add_rows_argument, read_samples, read_truth, row_mask
 
 
 def add_arguments(parser) -> None:

@@ -19,11 +19,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from magloc.checks import floats
 from magloc.errors import InputError
 from magloc.localize.fit.crlb import crlb, dipole_bias, joint_bound, load_solvable_layout, worst_case_crlb
 from magloc.localize.fit.joint import check_unknowns
 from magloc.localize.fit.unknowns import Unknowns
+from magloc.validate import floats
 
 
 def _vec3(text: str, name: str) -> np.ndarray:

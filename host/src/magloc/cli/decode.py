@@ -96,7 +96,7 @@ def run(args) -> int:
     if dec.version_problem():
         warn(dec.version_problem())
     if not dec.accepted:
-        # Empty or garbage: say so (it printed nothing and exited 0 before).
+        # Empty or garbage: an error, not an empty listing and exit 0 that reads as "all is well".
         rej = {k: v for k, v in dec.rejections.items() if v}
         raise InputError(
             f"{args.file}: no frame found in {dec.bytes_in} bytes ({fmt}); rejected: {counts_text(rej)}"

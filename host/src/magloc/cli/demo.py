@@ -22,7 +22,7 @@ from magloc.cli.run import add_verbose_argument
 from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
 from magloc.localize.fit.metrics import angle_error, position_error
-from magloc.view.attach import add_view_arguments, start_view
+from magloc.view.launch import add_view_arguments, start_view
 from magloc.wire import protocol as P
 
 DEFAULT_PATH = "circle:0,0,40:30"  # mm: centre (0, 0, 40), radius 30
@@ -97,7 +97,7 @@ def run(args) -> int:
                 verbose=args.verbose,
                 on_warning=lambda m: log(f"warning: {m}"),
             )
-            from magloc.view.model import TruthTrack
+            from magloc.view.messages import TruthTrack
 
             truth = None if empty else TruthTrack.from_board(vb)
             view = start_view(args, pipeline, layout, truth=truth, title="magloc demo", log=log)

@@ -21,7 +21,7 @@ from pathlib import Path
 from magloc.errors import InputError
 from magloc.importer import FIELD_UNITS, LENGTH_UNITS, WideFormat, read_wide
 from magloc.localize.fit.crlb import load_solvable_layout
-from magloc.samples import write_samples, write_truth
+from magloc.tables import write_samples, write_truth
 
 _DEFAULT = WideFormat()
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 import sys
 
 from magloc.atomicio import check_new
-from magloc.checks import positive_seconds
 from magloc.live.loop import record_live, stop_on_signals
+from magloc.validate import positive_seconds
 from magloc.wire.recording import RecordingWriter
 
 

@@ -11,12 +11,13 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from magloc.cli import run as run_cmd
 from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks, say, warn_noise
 from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary, stop_on_signals
 from magloc.live.pipeline import Pipeline
 from magloc.live.replay import replay
-from magloc.view.attach import check_truth_covers, hold, start_view, truth_from_args
+from magloc.view.launch import check_truth_covers, hold, start_view, truth_from_args
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
@@ -152,3 +153,29 @@ def recorded_layout_note(path, layout) -> str | None:
         f"{np.count_nonzero(moved > _MOVED_M)} of them moved): the poses are wrong unless the array was rebuilt "
         f"that way. Give the recording's layout (--layout {recorded})"
     )
+
+
+# `magloc view` lives here: it is `replay --view` for a recording and `run --view` for a board.
+VIEW_DOC = """Watch a board or a recording live in the browser: the array, the magnet, its 1σ and the status.
+
+SOURCE is a serial port ('auto' finds a board; a virtual board's DIR/ttyVB0 brings its truth along) or
+a recording (.mlrec or raw capture), replayed in real time once a page connects, its last frame held
+until Ctrl-C. The same as `magloc run --view` / `magloc replay --view` with the poses discarded
+(give --out to keep them). The page is served on 127.0.0.1 only unless --host says otherwise, needs no
+network (its scripts ship in the package), and is read-only. Units on the page: mm, µT, degrees.
+"""
+
+
+def add_view_arguments(parser) -> None:
+    parser.add_argument("source", metavar="SOURCE", help="serial port, 'auto', or a recording file")
+    add_pipeline_arguments(parser)
+    parser.add_argument("--seconds", type=float, help="live source: stop after this many seconds")
+    parser.set_defaults(out=None, view=True)  # no poses file unless --out
+
+
+def run_view(args) -> int:
+    if Path(args.source).is_file():
+        args.file, args.realtime = args.source, True
+        return run(args)
+    args.port, args.record, args.cycles, args.hello_timeout, args.force = args.source, None, None, 5.0, False
+    return run_cmd.run(args)

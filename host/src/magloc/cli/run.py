@@ -20,12 +20,12 @@ import sys
 from pathlib import Path
 
 from magloc.atomicio import check_new
-from magloc.checks import positive_int, positive_seconds
 from magloc.cli.solve import add_frame_arguments, add_motion_arguments, background_on, motion_model
 from magloc.errors import InputError
 from magloc.live.loop import LiveStats, format_summary, run_live, stop_on_signals
 from magloc.live.sinks import PoseSink, UdpSink
-from magloc.view.attach import add_view_arguments, start_view, truth_from_args
+from magloc.validate import positive_int, positive_seconds
+from magloc.view.launch import add_view_arguments, start_view, truth_from_args
 from magloc.wire import protocol as P
 from magloc.wire.recording import RecordingWriter
 
@@ -160,8 +160,8 @@ def close_sinks(sinks, counts: dict | None = None, ok: bool = True) -> None:
 def run(args) -> int:
     from magloc.live.pipeline import Pipeline
 
-    # Everything is checked before the port or any output is touched (issue: an existing
-    # recording emptied by a bad --port): inputs first, then existing outputs refused...
+    # Everything is checked before the port or any output is touched, so that a bad --port cannot
+    # empty an existing recording: inputs first, then existing outputs refused...
     layout, localizer = build_localizer(args)
     if args.udp:
         UdpSink(args.udp).close()

@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from magloc.checks import floats
 from magloc.errors import InputError
+from magloc.validate import floats
 
 
 def _vec3(text: str, name: str) -> np.ndarray:
@@ -216,7 +216,7 @@ def _kind_gains(specs, layout, errors):
 
 def _run_tracked(args, layout, path) -> int:
     """The tracked set-up of :mod:`magloc.sim.tracked`: samples and the reference's truth."""
-    from magloc import samples
+    from magloc import tables
     from magloc.sim.tracked import SetupErrors, simulate_tracked
 
     rng = np.random.default_rng(np.random.SeedSequence([args.seed, 2]))
@@ -227,10 +227,10 @@ def _run_tracked(args, layout, path) -> int:
         layout, path.position, path.axis, errors, noise_rng, noiseless=args.noiseless, roll_deg=args.tool_roll
     )
     t = path.t
-    samples.write_samples(args.out, t, rec.field, layout.ids)
+    tables.write_samples(args.out, t, rec.field, layout.ids)
     if args.truth is not None:
         q = rec.quaternion if args.tool_orientation else None
-        samples.write_truth(args.truth, t, rec.point, rec.axis, quaternion=q)
+        tables.write_truth(args.truth, t, rec.point, rec.axis, quaternion=q)
     print(
         f"simulate: {len(t)} samples × {layout.n_sensors} sensors, tracked set-up (layout noise "
         f"{layout.noise.min() * 1e6:.3g}–{layout.noise.max() * 1e6:.3g} µT)",

@@ -6,7 +6,7 @@ t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,iterations,converged,moment,
 (mm, unit axis, mm, deg, µT) to --out or stdout. A frame whose fit fails gets converged=0 and nan pose.
 
 A layout with several magnets ([[magnet]] tables) is fitted jointly and written in long format (one
-row per frame and magnet, `magnet` column; see magloc.samples). With --mode track, --motion cv runs the
+row per frame and magnet, `magnet` column; see magloc.tables). With --mode track, --motion cv runs the
 constant-velocity filter and reports filtered poses: its process noise (--accel-noise, --angular-noise)
 is estimated from the recording when neither is given; --smooth smooths the whole recording.
 """
@@ -21,7 +21,6 @@ from types import SimpleNamespace
 import numpy as np
 
 from magloc.atomicio import atomic_output
-from magloc.checks import positive_int
 from magloc.errors import InputError
 from magloc.localize.calibration.background import load_background
 from magloc.localize.calibration.result import apply_calibration, load_calibration, user_frame
@@ -34,7 +33,8 @@ from magloc.localize.tracking.motion import MOTIONS, MotionModel
 from magloc.localize.tracking.multi import track
 from magloc.localize.tracking.tracker import Tracker
 from magloc.localize.tracking.tuning import estimate_motion_model
-from magloc.samples import add_rows_argument, iter_samples, read_samples, row_mask, write_poses
+from magloc.tables import add_rows_argument, iter_samples, read_samples, row_mask, write_poses
+from magloc.validate import positive_int
 
 _PROGRESS_MIN_FRAMES = 2000
 _POOR_CHI2 = 3.0  # chi²/dof above this: the model (or the number of magnets) does not fit the data

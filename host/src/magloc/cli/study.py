@@ -234,9 +234,9 @@ def run(args) -> int:
 
 def _run_settings(args) -> int:
     from magloc.atomicio import write_text_atomic
-    from magloc.checks import floats
     from magloc.device.flash import resolve_layout
     from magloc.studies.settings import settings_markdown
+    from magloc.validate import floats
 
     layout = resolve_layout(args.layout)
     at = floats(args.at, 3, "--at", "X,Y,Z in mm") * MM

@@ -64,7 +64,7 @@ def add_arguments(parser) -> None:
 def _axis(text):
     if text in ("tangent", "random"):
         return text
-    from magloc.checks import floats
+    from magloc.validate import floats
 
     return floats(text, 3, "--axis", "X,Y,Z, tangent or random").tolist()
 

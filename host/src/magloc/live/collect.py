@@ -14,7 +14,7 @@ import numpy as np
 from magloc.errors import DeviceError, InputError, ProtocolError
 from magloc.layout import Layout
 from magloc.live.serialport import PortReader, request_hello, resolve_port
-from magloc.samples import Samples
+from magloc.tables import Samples
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
 from magloc.wire.recording import iter_chunks

@@ -154,7 +154,7 @@ class Pipeline:
         newest and count the others in ``skipped``. Replays solve every cycle.
     on_event : callable(code, arg, text), optional
         Called for each EVENT frame (SPEC §3.3).
-    tap : magloc.view.tap.LatestSlot, optional
+    tap : magloc.view.slot.LatestSlot, optional
         Gets ``(record, batch, row)`` of every solved cycle with one non-blocking ``put`` (the live view
         reads it from its own thread; nothing is copied here).
     on_warning : callable(text), optional

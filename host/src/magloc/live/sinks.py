@@ -19,12 +19,12 @@ import time
 
 from magloc.atomicio import REGULAR, AtomicFile, WholeRecords, open_stream, os_problem, target_kind
 from magloc.errors import InputError, OutputError
-from magloc.samples import POSE_COLUMNS, POSE_DECIMALS, POSE_FRAME_DEFAULT, pose_edge
+from magloc.tables import POSE_COLUMNS, POSE_DECIMALS, POSE_FRAME_DEFAULT, pose_edge
 
 __all__ = ["LIVE_COLUMNS", "LIVE_MULTI_COLUMNS", "PoseSink", "UdpSink", "parse_udp", "pose_dict", "pose_dicts"]
 
 LIVE_COLUMNS = ("seq", *POSE_COLUMNS, "t_us", "n_valid", "latency_ms")
-# several magnets: one row per cycle and magnet, the magnet's label after t (long format, see magloc.samples)
+# several magnets: one row per cycle and magnet, the magnet's label after t (long format, see magloc.tables)
 LIVE_MULTI_COLUMNS = ("seq", "t", "magnet", *POSE_COLUMNS[1:], "inflation", "t_us", "n_valid", "latency_ms")
 _HEADER = (
     "# magloc live poses: seq cycle number; t [s] firmware time, 0 at the first cycle received or at a board "

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from magloc.checks import floats
 from magloc.errors import InputError
+from magloc.validate import floats
 
 __all__ = [
     "MagnetPath",
@@ -132,9 +132,9 @@ def random_volume(lo, hi, n: int, rng: np.random.Generator, axis=None, rate_hz: 
 
 def from_truth_csv(path: str | Path) -> MagnetPath:
     """Read a truth CSV (``t,x,y,z,mx,my,mz``, mm) with the engine's reader."""
-    from magloc import samples  # engine module: one CSV reader for the project
+    from magloc import tables  # engine module: one CSV reader for the project
 
-    truth = samples.read_truth(path)
+    truth = tables.read_truth(path)
     return MagnetPath(truth.t, truth.position, truth.axis)
 
 

@@ -33,10 +33,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from magloc.checks import integer
 from magloc.errors import InputError
 from magloc.noise import FIGURE_SOURCE, average_noise, noise_table
 from magloc.sensitivity import BASE_SENS_UT, GAIN_FACTOR, sensitivity_ut
+from magloc.validate import integer
 
 __all__ = [
     "BASE_SENS_UT",

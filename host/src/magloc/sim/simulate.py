@@ -9,7 +9,7 @@ Two levels:
 - :func:`simulate` adds the MLX90393 measurement (:mod:`magloc.sim.sensor`: noise by OSR and
   DIG_FILT, quantization by GAIN_SEL and RES, int16 saturation) and the firmware moving average,
   and returns a :class:`Simulation` with the counts, the host-side samples in µT and the truth.
-  :func:`write_simulation` writes the samples and truth CSVs with :mod:`magloc.samples`.
+  :func:`write_simulation` writes the samples and truth CSVs with :mod:`magloc.tables`.
 
 Units: SI in the API (m, T, s); the CSV files use mm and µT (the engine's formats). The same seed
 gives the same output, bit for bit.
@@ -265,9 +265,9 @@ def simulate(
 
 def write_simulation(sim: Simulation, layout, samples_path, truth_path=None) -> None:
     """Write the samples CSV (µT) and, if asked, the truth CSV (mm) in the engine's formats."""
-    from magloc import samples  # the project's one CSV reader/writer
+    from magloc import tables  # the project's one CSV reader/writer
 
-    samples.write_samples(samples_path, sim.t, sim.field_ut * 1e-6, layout.ids)
+    tables.write_samples(samples_path, sim.t, sim.field_ut * 1e-6, layout.ids)
     if truth_path is not None:
         if isinstance(sim.truth, MagnetPath):
             labels = None if layout.magnet_labels == ("0",) else layout.magnet_labels[:1]
@@ -278,4 +278,4 @@ def write_simulation(sim: Simulation, layout, samples_path, truth_path=None) -> 
             labels = layout.magnet_labels[: len(sim.truth)]
             pos = np.stack([p.position for p in sim.truth], axis=1)
             ax = np.stack([p.axis for p in sim.truth], axis=1)
-        samples.write_truth(truth_path, sim.t, pos, ax, labels)
+        tables.write_truth(truth_path, sim.t, pos, ax, labels)

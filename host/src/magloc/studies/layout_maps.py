@@ -14,12 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from magloc.checks import floats
 from magloc.errors import InputError
 from magloc.layout import Layout
 from magloc.localize.fit.crlb import dipole_bias, worst_case_crlb
 from magloc.studies.common import pyplot
 from magloc.studies.runner import run_tasks
+from magloc.validate import floats
 
 __all__ = ["LayoutMaps", "Workspace", "bound_maps", "default_workspace", "run_layout_study"]
 

@@ -5,3 +5,12 @@ its pty, ``world``: the emulated world from the host's tables, ``rp2040_figures`
 factor) is CPython; :mod:`magloc.vboard.mp` holds what runs under MicroPython (the chip emulators and
 the runner). Never flashed to a board.
 """
+
+from magloc._lazy import exports
+
+_EXPORTS = {
+    "VirtualBoard": "board",
+    "write_fields": "board",
+}
+__all__ = sorted(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

@@ -297,7 +297,7 @@ class VirtualBoard:
         self.truth_path = self.root / "truth.csv"
         write_fields(self.fields_path, nt, dt_us, loop)
         ts = np.arange(len(t)) * dt_us * 1e-6
-        from magloc.samples import write_truth
+        from magloc.tables import write_truth
 
         if many:
             pos = np.stack([p.position for p in paths], axis=1)  # (T, K, 3)

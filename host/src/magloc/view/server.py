@@ -2,7 +2,7 @@
 
 Read-only: ``GET /`` and ``/static/*`` serve the page from the package (nothing from the network),
 ``GET /ws`` streams JSON display frames; no endpoint accepts a command. Every display tick (30 Hz by
-default) the server takes the newest item from the pipeline's :class:`~magloc.view.tap.LatestSlot`,
+default) the server takes the newest item from the pipeline's :class:`~magloc.view.slot.LatestSlot`,
 builds one frame and offers it to each client. A client that is still sending the previous frame
 skips this one, so a slow browser only sees fewer frames and never queues data; the tracker never
 waits for any of it.
@@ -27,8 +27,8 @@ from urllib.parse import urlsplit
 import numpy as np
 
 from magloc.errors import InputError
-from magloc.view.model import TruthTrack, frame_message, layout_message
-from magloc.view.tap import LatestSlot
+from magloc.view.messages import TruthTrack, frame_message, layout_message
+from magloc.view.slot import LatestSlot
 
 __all__ = ["ViewServer"]
 

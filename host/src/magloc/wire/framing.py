@@ -84,10 +84,7 @@ def _check_data(obj: list) -> bool:
     n = len(status)
     if n == 0 or len(raw) != 6 * n:
         return False
-    for v in (seq, t_us, dur_us, drops):
-        if type(v) is not int or not 0 <= v <= 0xFFFFFFFF:
-            return False
-    return True
+    return all(type(v) is int and 0 <= v <= 0xFFFFFFFF for v in (seq, t_us, dur_us, drops))
 
 
 _DATA_PREFIX = b"\x98\x01\x02\xce"

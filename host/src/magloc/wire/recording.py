@@ -121,7 +121,7 @@ def iter_chunks(path, report=None):
     """
     path = Path(path)
     try:
-        f = open(path, "rb")
+        f = open(path, "rb")  # noqa: SIM115 (entered below: open errors get their own message)
     except OSError as exc:
         raise InputError(f"cannot open {path}: {exc.strerror}") from exc
     with f:

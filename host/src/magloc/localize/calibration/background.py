@@ -25,7 +25,7 @@ from magloc import toml
 from magloc.atomicio import write_text_atomic
 from magloc.errors import InputError
 from magloc.layout import Layout
-from magloc.samples import Samples
+from magloc.tables import Samples
 
 __all__ = ["Background", "dump_background", "load_background", "mean_background"]
 

@@ -529,7 +529,7 @@ def cold_joint(
     if few.any():
         # Fewer valid components than unknowns (every sensor missing, or still filling): nothing to
         # search. A fit from a plain start reports status -2 there; the other frames are searched.
-        kw = dict(n_candidates=n_candidates, n_combos=n_combos, sequential=sequential, backfit=backfit)
+        kw = {"n_candidates": n_candidates, "n_combos": n_combos, "sequential": sequential, "backfit": backfit}
         kw.update(reseed=reseed, retry_p=retry_p, wide=wide)
         vm = (lambda m: None) if valid is None else (lambda m: valid[m])  # noqa: E731
         p0 = np.zeros((int(few.sum()), K, 3))
@@ -568,7 +568,7 @@ def cold_joint(
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
         vb = None if valid is None else valid[bad]
-        kw = dict(n_candidates=n_cand, n_combos=30, backfit=backfit, reseed=reseed, retry_p=retry_p)
+        kw = {"n_candidates": n_cand, "n_combos": 30, "backfit": backfit, "reseed": reseed, "retry_p": retry_p}
         kw["wide"] = False
         retry = cold_joint(layout, field[bad], vb, unknowns, cold, **kw, **lm)
         cur = best.take(bad)

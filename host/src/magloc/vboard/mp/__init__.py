@@ -5,3 +5,8 @@ port, the emulated RP2040's I2C device) and are written in the MicroPython ∩ C
 import each other *flatly* (``import emu``): put this directory on ``MICROPYPATH`` or ``sys.path``.
 CPython tests import them as ``magloc.vboard.mp.emu``. Never flashed to a board.
 """
+
+# For CPython readers (the tests, the benchmarks): the chip emulators as magloc.vboard.mp.emu.
+from magloc.vboard.mp import emu
+
+__all__ = ["emu"]

@@ -1,4 +1,4 @@
-// magloc live view: draws what /ws sends (magloc/view/model.py: a "layout" message once, then "frame"s).
+// magloc live view: draws what /ws sends (magloc/view/messages.py: a "layout" message once, then "frame"s).
 // Read-only: the page sends nothing to the server. Units as received: mm, µT, degrees, unit axes.
 // Tests read the DOM: #pose-<name> data-pose (JSON: seq, t_us, x, y, z), #frames data-count, .sensor data-flags,
 // #errplot data-points, body data-state.
@@ -17,7 +17,7 @@
 
   const $ = (id) => document.getElementById(id);
   const fmt = (v, nd = 2) => (v === null || v === undefined || Number.isNaN(v) ? "–" : Number(v).toFixed(nd));
-  const worst = (flags) => (flags.length ? flags[0] : "ok");  // model.py sends the worst bit first
+  const worst = (flags) => (flags.length ? flags[0] : "ok");  // messages.py sends the worst bit first
 
   // -- scene ------------------------------------------------------------------------------------
   const host = $("scene");

@@ -6,7 +6,7 @@ import pytest
 from magloc.errors import InputError
 from magloc.layout import Layout
 from magloc.localize.solving import solve
-from magloc.samples import read_poses, read_samples, read_truth, write_poses, write_samples, write_truth
+from magloc.tables import read_poses, read_samples, read_truth, write_poses, write_samples, write_truth
 
 LAY = Layout.grid(2, 2, 0.03)
 

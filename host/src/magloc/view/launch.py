@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 
 from magloc.errors import MissingExtraError
-from magloc.view.model import TruthTrack
-from magloc.view.tap import LatestSlot
+from magloc.view.messages import TruthTrack
+from magloc.view.slot import LatestSlot
 
 __all__ = ["add_view_arguments", "board_truth", "check_truth_covers", "hold", "start_view", "truth_from_args"]
 
@@ -49,7 +49,7 @@ def add_view_arguments(parser, *, flag: bool = True, truth: bool = True) -> None
 
 def board_truth(port: str) -> TruthTrack | None:
     """The truth of a virtual board from its port path (DIR/ttyVB0 next to DIR/truth.csv and DIR/fields.mlxf)."""
-    from magloc.samples import read_truth_multi
+    from magloc.tables import read_truth_multi
     from magloc.vboard.board import FIELD_MAGIC, LINK_NAME
 
     p = Path(port)
@@ -79,7 +79,7 @@ def _stacked(tracks: dict, period=None) -> TruthTrack:
 def truth_from_args(args, port: str | None = None) -> TruthTrack | None:
     """``--truth CSV`` if given, else a virtual board's own truth when ``port`` is one."""
     if getattr(args, "truth", None):
-        from magloc.samples import read_truth_multi
+        from magloc.tables import read_truth_multi
 
         return _stacked(read_truth_multi(args.truth))
     return board_truth(port) if port else None

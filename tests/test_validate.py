@@ -5,9 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from magloc.checks import floats
 from magloc.cli import main
 from magloc.errors import InputError
+from magloc.validate import floats
 
 
 def test_floats_parses_and_refuses():

@@ -10,7 +10,7 @@ import numpy as np
 from helpers.view import solution
 from magloc.layout import Layout
 from magloc.live.pipeline import PoseRecord
-from magloc.view.model import TruthTrack, frame_message, layout_message, magnets_of, status_names
+from magloc.view.messages import TruthTrack, frame_message, layout_message, magnets_of, status_names
 from magloc.wire import protocol as P
 
 
@@ -85,8 +85,8 @@ def test_frame_puts_fields_in_the_array_frame_and_compares_with_truth():
 def test_each_magnet_gets_its_own_truth_and_error(tmp_path):
     from argparse import Namespace
 
-    from magloc.samples import write_truth
-    from magloc.view.attach import truth_from_args
+    from magloc.tables import write_truth
+    from magloc.view.launch import truth_from_args
 
     layout = Layout(ids=[3, 9], positions=[[0, 0, 0], [0.03, 0, 0]], noise=1e-7, moment=0.01)
     cov = np.eye(5) * 1e-8
