@@ -2,7 +2,9 @@
 
 * **Samples**: ``t,s<id>_bx,s<id>_by,s<id>_bz,...`` — t in s, field in µT in each sensor's axes, one
   row per cycle, three columns for every sensor of the layout (other columns are ignored). An empty
-  cell or ``nan`` is a missing value.
+  cell or ``nan`` is a missing value. Optionally ``s<id>_t`` for every sensor: its temperature in °C (for
+  ``magloc solve --thermal``); an empty cell holds the sensor's last temperature (the board reads it every
+  ``temp_every`` cycles), and before its first one the temperature is unknown.
 * **Poses** (written by ``magloc solve``): ``t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,
   iterations,converged,moment,chi2,status`` — mm, unit axis south→north, 1σ RMS position (mm) and
   angle (deg) uncertainty, residual RMS (µT), moment (A·m²), weighted chi², status code
@@ -53,12 +55,14 @@ __all__ = [
     "read_table",
     "read_truth",
     "read_truth_multi",
+    "hold_last",
     "write_poses",
     "write_samples",
     "write_truth",
 ]
 
 _SENSOR_COL = re.compile(r"^s(\d+)_b([xyz])$")
+_TEMP_COL = re.compile(r"^s(\d+)_t$")
 POSE_COLUMNS = (
     "t",
     "x",
@@ -101,16 +105,21 @@ class Samples:
     valid : ndarray of bool, shape (F, S)
         False where a sensor had a missing value in that row.
     ids : ndarray, shape (S,)
+    temperature : ndarray, shape (F, S), or None
+        °C, each sensor's last temperature reading at that row (NaN before its first); None when the
+        source has none.
     """
 
     t: np.ndarray
     field: np.ndarray
     valid: np.ndarray
     ids: np.ndarray
+    temperature: np.ndarray | None = None
 
     def take(self, rows) -> Samples:
         """The rows ``rows`` (index or boolean mask)."""
-        return Samples(self.t[rows], self.field[rows], self.valid[rows], self.ids)
+        temp = None if self.temperature is None else self.temperature[rows]
+        return Samples(self.t[rows], self.field[rows], self.valid[rows], self.ids, temp)
 
 
 @dataclass(frozen=True, eq=False)
@@ -208,6 +217,7 @@ def _iter_table(path):
 FIELD_LIMIT_UT = 1e6  # 1 T; the MLX90393 saturates near 0.05 T
 LENGTH_LIMIT_MM = 1e6  # 1 km
 TIME_LIMIT_S = 1e12
+TEMP_LIMIT_C = 1000.0  # the chip works from -40 to 125 °C; this only keeps garbage out
 
 
 def parse_floats(path, header, rows, cols, *, allow_nan, limit=None, unit=""):
@@ -263,6 +273,18 @@ def read_samples(path, layout: Layout, *, nan_policy: str = "raise") -> Samples:
     return _samples_block(path, header, rows, _samples_columns(path, header, layout, nan_policy), layout, nan_policy)
 
 
+def hold_last(values, carry=None) -> np.ndarray:
+    """(F, S) ``values`` with each NaN replaced by the last finite value above it in its column (``carry``
+    (S,), the row before the first, continues a previous block); NaN before the first one."""
+    v = np.asarray(values, float)
+    if carry is not None:
+        v = np.vstack([np.asarray(carry, float)[None], v])
+    idx = np.where(np.isfinite(v), np.arange(len(v))[:, None], -1)
+    np.maximum.accumulate(idx, axis=0, out=idx)
+    out = np.where(idx >= 0, v[np.maximum(idx, 0), np.arange(v.shape[1])], np.nan)
+    return out[1:] if carry is not None else out
+
+
 def iter_samples(path, layout: Layout, *, nan_policy: str = "raise", chunk_rows: int = 5000):
     """Read a samples CSV in blocks of at most ``chunk_rows`` rows: a generator of :class:`Samples`.
 
@@ -275,14 +297,16 @@ def iter_samples(path, layout: Layout, *, nan_policy: str = "raise", chunk_rows:
     rows = _iter_table(path)
     header = next(rows)
     cols = _samples_columns(path, header, layout, nan_policy)
-    block = []
+    block, carry = [], None  # carry: the last temperatures of the block before (held across blocks)
     for row in rows:
         block.append(row)
         if len(block) == chunk_rows:
-            yield _samples_block(path, header, block, cols, layout, nan_policy)
+            out = _samples_block(path, header, block, cols, layout, nan_policy, carry)
+            carry = None if out.temperature is None else out.temperature[-1]
+            yield out
             block = []
     if block:
-        yield _samples_block(path, header, block, cols, layout, nan_policy)
+        yield _samples_block(path, header, block, cols, layout, nan_policy, carry)
 
 
 def _samples_columns(path, header, layout, nan_policy):
@@ -292,7 +316,7 @@ def _samples_columns(path, header, layout, nan_policy):
     _require(path, header, ["t"])
     known = set(layout.ids.tolist())
     for j, name in enumerate(header):
-        m = _SENSOR_COL.match(name)
+        m = _SENSOR_COL.match(name) or _TEMP_COL.match(name)
         if m and int(m.group(1)) not in known:
             raise InputError(
                 f"{path}: column {j + 1} ({name}): sensor id {int(m.group(1))} is not in the layout "
@@ -300,17 +324,27 @@ def _samples_columns(path, header, layout, nan_policy):
             )
     cols = [f"s{int(i)}_b{c}" for i in layout.ids for c in "xyz"]
     _require(path, header, cols)
-    return cols
+    tcols = [f"s{int(i)}_t" for i in layout.ids]
+    if any(c in header for c in tcols):
+        _require(path, header, tcols)  # every sensor's or none: a partial set would compensate some sensors only
+        return cols, tcols
+    return cols, None
 
 
-def _samples_block(path, header, rows, cols, layout, nan_policy) -> Samples:
-    """:class:`Samples` of parsed ``rows`` (list of (line, fields))."""
+def _samples_block(path, header, rows, cols, layout, nan_policy, carry=None) -> Samples:
+    """:class:`Samples` of parsed ``rows`` (list of (line, fields)); ``carry``: the temperatures held from
+    the block before."""
+    cols, tcols = cols
     t = parse_floats(path, header, rows, ["t"], allow_nan=False, limit=TIME_LIMIT_S, unit="s")[:, 0]
     vals = parse_floats(path, header, rows, cols, allow_nan=nan_policy == "mask", limit=FIELD_LIMIT_UT, unit="µT")
     field = vals.reshape(len(rows), layout.n_sensors, 3) * 1e-6
     valid = np.isfinite(field).all(axis=-1)
     field[~valid] = np.nan
-    return Samples(t=t, field=field, valid=valid, ids=layout.ids.copy())
+    temp = None
+    if tcols is not None:
+        # empty cells are the cycles between two temperature readings: each sensor's last one holds
+        temp = hold_last(parse_floats(path, header, rows, tcols, allow_nan=True, limit=TEMP_LIMIT_C, unit="°C"), carry)
+    return Samples(t=t, field=field, valid=valid, ids=layout.ids.copy(), temperature=temp)
 
 
 def read_truth(path) -> Truth:
@@ -436,14 +470,21 @@ def _sink(dest):
             yield fh
 
 
-def write_samples(dest, t, field, ids) -> None:
-    """Write a samples CSV. ``field`` (F, S, 3) in T, ``ids`` (S,); NaN becomes an empty cell."""
+def write_samples(dest, t, field, ids, temperature=None) -> None:
+    """Write a samples CSV. ``field`` (F, S, 3) in T, ``ids`` (S,); NaN becomes an empty cell.
+    ``temperature`` (F, S) °C, optional: the ``s<id>_t`` columns."""
     with _sink(dest) as fh:
-        fh.write("# magloc samples: t [s]; s<id>_b{x,y,z} [uT] in sensor axes\n")
-        fh.write(",".join(["t"] + [f"s{int(i)}_b{c}" for i in ids for c in "xyz"]) + "\n")
+        temps = "" if temperature is None else "; s<id>_t [degC]"
+        fh.write(f"# magloc samples: t [s]; s<id>_b{{x,y,z}} [uT] in sensor axes{temps}\n")
+        names = [f"s{int(i)}_b{c}" for i in ids for c in "xyz"]
+        names += [] if temperature is None else [f"s{int(i)}_t" for i in ids]
+        fh.write(",".join(["t", *names]) + "\n")
         F = np.asarray(field).reshape(len(t), -1) * 1e6
+        T = None if temperature is None else np.asarray(temperature, float).reshape(len(t), -1)
         for k in range(len(t)):
             cells = ["" if not np.isfinite(x) else f"{x:.4f}" for x in F[k]]
+            if T is not None:
+                cells += ["" if not np.isfinite(x) else f"{x:.2f}" for x in T[k]]
             fh.write(f"{float(t[k]):.6f}," + ",".join(cells) + "\n")
 
 

@@ -13,8 +13,14 @@
   magloc calibrate background --layout L (--samples S | --recording R | --port P) --out BG.toml [--cycles N]
       averages a no-magnet recording per sensor: a samples CSV, a .mlrec recording (or raw capture)
       of the board, or N cycles read live from the board (default 500).
+  magloc calibrate thermal [--layout L] (--recording R | --samples S) --out THERMAL.toml [--t-ref C] [--degree D]
+      fits each sensor's offset drift against its own temperature (°C, the board's TEMP frames; a samples
+      CSV with s<id>_t columns) from a warm-up recorded without the magnet: a polynomial in T - t_ref per
+      axis (quadratic over 5 °C or more, else linear), 0 at t_ref (default: the temperature at the
+      recording's start). `magloc solve/run/replay --thermal` then subtract it; record the background
+      (or calibrate) at t_ref. Default layout: the built-in 4x5 grid.
 
-Units: samples and backgrounds in µT, truth in mm.
+Units: samples and backgrounds in µT, truth in mm, temperatures in °C, drift coefficients in µT/°C^k.
 """
 
 from __future__ import annotations
@@ -36,16 +42,44 @@ from magloc.samples import add_rows_argument, read_samples, read_truth, row_mask
 
 def add_arguments(parser) -> None:
     parser.add_argument(
-        "target", nargs="?", choices=("background",), help="`background`: average a no-magnet recording"
+        "target",
+        nargs="?",
+        choices=("background", "thermal"),
+        help="`background`: average a no-magnet recording; `thermal`: fit the offsets' drift (µT) against each "
+        "sensor's temperature (°C) over a no-magnet warm-up",
     )
-    parser.add_argument("--layout", required=True, help="layout TOML file")
+    parser.add_argument(
+        "--layout", help="layout TOML file (required, except for `thermal`: default the built-in 4x5 grid)"
+    )
     src = parser.add_mutually_exclusive_group(required=True)
     src.add_argument(
         "--samples", nargs="+", metavar="S.csv", help="samples CSV (µT); several files are one set of frames"
     )
-    src.add_argument("--recording", help="background only: a .mlrec recording or raw capture of the board")
+    src.add_argument(
+        "--recording", help="background and thermal: a .mlrec recording or raw capture of the board (µT, °C)"
+    )
     src.add_argument("--port", help="background only: read cycles live from this serial port ('auto' to find it)")
-    parser.add_argument("--cycles", type=int, default=500, help="background only: cycles to average (default 500)")
+    parser.add_argument(
+        "--cycles",
+        type=int,
+        default=None,
+        help="background: cycles to average (default 500); thermal: at most this many of the recording's (default all)",
+    )
+    parser.add_argument(
+        "--t-ref",
+        type=float,
+        default=None,
+        metavar="DEGC",
+        help="thermal only: temperature, °C, where the drift is 0 (the background's; default: the recording's "
+        "first temperature, median over the sensors)",
+    )
+    parser.add_argument(
+        "--degree",
+        type=int,
+        choices=(1, 2),
+        default=None,
+        help="thermal only: polynomial degree in T - t_ref (default: 2 over a span of 5 °C or more, else 1)",
+    )
     parser.add_argument(
         "--truth",
         nargs="+",
@@ -77,12 +111,17 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    if args.target == "thermal":
+        return _thermal(args)
+    if args.layout is None:
+        raise InputError("Input --layout is required (the layout TOML file of the array).")
     layout = load_solvable_layout(args.layout)
     if args.target != "background" and args.samples is None:
         raise InputError(
             "Input --samples is required to fit a calibration (--recording and --port are for "
             "`magloc calibrate background`)."
         )
+    args.cycles = 500 if args.cycles is None else args.cycles
     if args.cycles < 1:
         raise InputError(f"Input --cycles must be at least 1; instead received {args.cycles}.")
     if args.samples is not None:
@@ -148,6 +187,59 @@ def run(args) -> int:
     return 0
 
 
+def _thermal(args) -> int:
+    """`magloc calibrate thermal`: the offsets' drift against temperature from a no-magnet warm-up."""
+    from magloc.device.flash import resolve_layout
+    from magloc.localize.calibration.thermal import dump_thermal, fit_thermal
+
+    layout = resolve_layout(args.layout)
+    if args.port is not None:
+        raise InputError(
+            "Input --port is not for `calibrate thermal`: a warm-up takes minutes; record it "
+            "(magloc record --port P --out WARM.mlrec) and give --recording WARM.mlrec."
+        )
+    if args.cycles is not None and args.cycles < 1:
+        raise InputError(f"Input --cycles must be at least 1; instead received {args.cycles}.")
+    if args.recording is not None:
+        source = args.recording
+        samples = samples_from_recording(args.recording, layout, args.cycles)
+    else:
+        source = ", ".join(args.samples)
+        samples = _joined([read_samples(p, layout, nan_policy=args.nan) for p in args.samples])
+        samples = samples.take(slice(None, args.cycles))
+    samples = samples.take(row_mask(args.rows, len(samples.t)))
+    if samples.temperature is None:
+        raise InputError(
+            f"{source}: no temperatures in it: a thermal fit needs each sensor's temperature (a board with "
+            "protocol 1.3 and temp_every > 0, not in burst mode; in a samples CSV the s<id>_t columns, °C)."
+        )
+    th = fit_thermal(
+        samples.field,
+        samples.temperature,
+        samples.valid,
+        ids=layout.ids,
+        noise=layout.noise,
+        t_ref=args.t_ref,
+        degree=args.degree,
+        source=source,
+    )
+    # With the drift removed the recording is a background's: refused as one if a magnet moved in it.
+    corrected = dataclasses.replace(samples, field=th.correct(samples.field, samples.temperature))
+    magnet = _magnet_in(corrected, layout, source)
+    dump_thermal(th, args.out)
+    at_max = th.drift(np.full(layout.n_sensors, th.t_max))
+    print(
+        f"thermal drift from {th.frames} rows, {th.t_min:.2f}-{th.t_max:.2f} °C, degree {th.degree}, 0 at "
+        f"{th.t_ref:.2f} °C: at {th.t_max:.2f} °C {np.sqrt(np.mean(at_max**2)) * 1e6:.2f} µT RMS "
+        f"(largest {np.abs(at_max).max() * 1e6:.2f} µT); residual {np.sqrt(np.mean(th.residual_rms**2)) * 1e6:.3f} "
+        f"µT RMS -> {args.out}",
+        file=sys.stderr,
+    )
+    if magnet:
+        print(f"magloc: warning: {magnet}", file=sys.stderr)
+    return 0
+
+
 # Frames of a background recording localized to look for a magnet (a cold start each: ~0.05 s).
 _MAGNET_PROBE_FRAMES = 30
 # The probe's poses scatter about their median by their own 1σ when the magnet is still (the median
@@ -203,6 +295,8 @@ def _joined(parts):
         vals = [getattr(p, f.name) for p in parts]
         if f.name == "ids":
             cat[f.name] = vals[0]
+        elif f.name == "temperature" and any(v is None for v in vals):
+            cat[f.name] = None  # files without temperatures: the rows have none (a thermal fit refuses that)
         elif any(v is None for v in vals):
             if not all(v is None for v in vals):
                 raise InputError("Input truth files must all give the tool's orientation (qw,qx,qy,qz) or none.")

@@ -1,7 +1,8 @@
 """Localize the magnet in every frame of a samples CSV and write a poses CSV.
 
-Reads a layout (TOML) and samples (CSV, µT), optionally subtracts a background (BG.toml) and applies
-a calibration (CAL.toml), fits the 5-DOF pose per frame and writes
+Reads a layout (TOML) and samples (CSV, µT; or a board's recording, --recording), optionally removes the
+sensors' thermal drift (THERMAL.toml, from each sensor's temperature in °C), subtracts a background
+(BG.toml) and applies a calibration (CAL.toml), fits the 5-DOF pose per frame and writes
 t,x,y,z,mx,my,mz,sigma_pos,sigma_angle,residual_rms,iterations,converged,moment,chi2,status
 (mm, unit axis, mm, deg, µT) to --out or stdout. A frame whose fit fails gets converged=0 and nan pose.
 
@@ -25,6 +26,7 @@ from magloc.checks import positive_int
 from magloc.errors import InputError
 from magloc.localize.calibration.background import load_background
 from magloc.localize.calibration.result import apply_calibration, load_calibration, user_frame
+from magloc.localize.calibration.thermal import load_thermal
 from magloc.localize.fit.acceptance import BAD_FIT, NO_MAGNET
 from magloc.localize.fit.coldstart import ColdStart
 from magloc.localize.fit.crlb import load_solvable_layout
@@ -42,8 +44,19 @@ _POOR_CHI2 = 3.0  # chi²/dof above this: the model (or the number of magnets) d
 
 def add_arguments(parser) -> None:
     parser.add_argument("--layout", required=True, help="layout TOML file")
-    parser.add_argument("--samples", required=True, help="samples CSV (t in s, field in µT)")
+    src = parser.add_mutually_exclusive_group(required=True)
+    src.add_argument("--samples", help="samples CSV (t in s, field in µT; optional s<id>_t columns: temperature in °C)")
+    src.add_argument(
+        "--recording",
+        help="a .mlrec recording (`magloc run --record`, `magloc record`) or raw capture of the board, "
+        "instead of --samples: its cycles, each with every sensor's last temperature (TEMP frames, °C)",
+    )
     parser.add_argument("--background", help="background TOML (from `magloc calibrate background`)")
+    parser.add_argument(
+        "--thermal",
+        help="thermal drift TOML (from `magloc calibrate thermal`): the offsets' drift (µT) at each sensor's "
+        "temperature (°C) is subtracted first; needs temperatures in the samples",
+    )
     parser.add_argument("--calibration", help="calibration TOML (from `magloc calibrate`)")
     parser.add_argument("--out", help="poses CSV to write (default: stdout)")
     parser.add_argument(
@@ -158,16 +171,24 @@ def run(args) -> int:
     layout = load_solvable_layout(args.layout)
     cal = load_calibration(args.calibration, layout) if args.calibration else None
     bg = load_background(args.background, layout) if args.background else None
+    thermal = load_thermal(args.thermal, layout) if args.thermal else None
     if args.smooth and (args.motion != "cv" or args.mode != "track"):
         raise InputError(
             "Input --smooth needs --mode track --motion cv; instead received "
             f"--mode {args.mode} --motion {args.motion}."
         )
-    if args.mode == "track" and args.motion == "none" and layout.magnet_labels == ("0",):
-        return _run_stream(args, layout, cal, bg)
-    samples = read_samples(args.samples, layout, nan_policy=args.nan)
+    if args.mode == "track" and args.motion == "none" and layout.magnet_labels == ("0",) and args.samples:
+        return _run_stream(args, layout, cal, bg, thermal)
+    if args.recording is not None:
+        from magloc.live.collect import samples_from_recording
+
+        samples = samples_from_recording(args.recording, layout)
+    else:
+        samples = read_samples(args.samples, layout, nan_policy=args.nan)
     samples = samples.take(row_mask(args.rows, len(samples.t)))
-    field, layout = apply_calibration(layout, samples.field, cal, bg)
+    tally = _Thermal(thermal, args.recording or args.samples)
+    field, layout = apply_calibration(layout, tally.correct(samples), cal, bg)
+    tally.report()
     F = field.shape[0]
     progress = None if args.no_progress or F < _PROGRESS_MIN_FRAMES else _progress_bar
     fit_bg = background_on(args, cal)
@@ -195,12 +216,15 @@ def run(args) -> int:
     return 0
 
 
-def _run_stream(args, layout, cal, bg) -> int:
+def _run_stream(args, layout, cal, bg, thermal=None) -> int:
     """One magnet, --mode track: read --chunk-rows rows at a time, track on (the tracker's state carries
     over, so the poses are those of the whole file), write each block's poses as it is done. --out is a
     temporary file renamed over the old one at the end: a failure part-way leaves the old file as it was."""
     chunks = iter_samples(args.samples, layout, nan_policy=args.nan, chunk_rows=args.chunk_rows)
     first = next(chunks, None)  # the header is checked before any output is created
+    drift = _Thermal(thermal, args.samples)
+    if first is not None:
+        drift.check(first)
     no_frames, clayout = apply_calibration(layout, np.zeros((0, layout.n_sensors, 3)), cal, bg)
     fit_bg = background_on(args, cal)
     tracker = Tracker(
@@ -227,7 +251,7 @@ def _run_stream(args, layout, cal, bg) -> int:
             n = len(block.t)
             block = block.take(row_mask(args.rows, n, read))  # parity of the file's row numbers
             read += n
-            field, _ = apply_calibration(layout, block.field, cal, bg)
+            field, _ = apply_calibration(layout, drift.correct(block), cal, bg)
             sol, _ = user_frame(tracker.run(field, block.valid, progress), cal, args.frame, args.point)
             write_poses(fh, block.t, sol, header=False)
             done += len(block.t)
@@ -236,6 +260,7 @@ def _run_stream(args, layout, cal, bg) -> int:
             block = next(chunks, None)
     if show and done >= _PROGRESS_MIN_FRAMES:
         print(file=sys.stderr)
+    drift.report()
     cols = [np.concatenate(c) for c in zip(*tally, strict=True)] if tally else [np.zeros(0, int)] * 3
     report(done, SimpleNamespace(status=cols[0], chi2=cols[1], dof=cols[2]), None, probe)
     return 0
@@ -274,6 +299,48 @@ def _run_joint(args, layout, samples, field, cold, progress, fit_bg) -> int:
     F = len(sol)
     report(F, sol, stats)
     return 0
+
+
+class _Thermal:
+    """--thermal on samples: the drift removed at each row's temperatures, and the readings it could not
+    correct (no temperature yet) or corrected only to the fitted span's end counted for one warning."""
+
+    def __init__(self, thermal, source):
+        self.thermal, self.source = thermal, source
+        self.missing = self.clamped = self.total = 0
+
+    def check(self, samples) -> None:
+        if self.thermal is not None and samples.temperature is None:
+            raise InputError(
+                f"{self.source}: no temperatures in it, so --thermal has nothing to correct with: give a recording "
+                "of a board that sends TEMP frames (protocol 1.3, temp_every > 0, not burst mode), or samples "
+                "with s<id>_t columns (°C)."
+            )
+
+    def correct(self, samples):
+        """The (F, S, 3) field of ``samples`` (T) less the drift at their temperatures."""
+        if self.thermal is None:
+            return samples.field
+        self.check(samples)
+        missing, clamped = self.thermal.outside(samples.temperature)
+        self.missing += missing
+        self.clamped += clamped
+        self.total += samples.temperature.size
+        return self.thermal.correct(samples.field, samples.temperature)
+
+    def report(self) -> None:
+        th = self.thermal
+        if self.missing:
+            _log(
+                f"warning: --thermal: {self.missing} of {self.total} readings have no temperature yet (before the "
+                f"sensor's first TEMP frame): taken as {th.t_ref:.2f} °C, the drift's reference (uncorrected)"
+            )
+        if self.clamped:
+            _log(
+                f"warning: --thermal: {self.clamped} of {self.total} readings lie outside the fitted "
+                f"{th.t_min:.2f}-{th.t_max:.2f} °C: corrected with the drift at the span's end (record a warm-up "
+                "that covers them)"
+            )
 
 
 def _log(message: str) -> None:
