@@ -41,8 +41,9 @@ def temperatures(frames: int, t0: float, t1: float, seed: int) -> np.ndarray:
     return np.linspace(t0, t1, frames)[:, None] + spread[None, :]
 
 
-def field(frames: int, temp, coef, *, poses=None, seed: int = 0):
-    """(F, S, 3) T as the sensors read it: Earth + drift(T) (+ the magnet at ``poses`` = (position, axis)) + noise."""
+def field(frames: int, temp, coef, *, poses=None, seed: int = 0, noise: float = 1.0):
+    """(F, S, 3) T as the sensors read it: Earth + drift(T) (+ the magnet at ``poses`` = (position, axis)) + noise
+    (``noise`` times the layout's)."""
     rng = np.random.default_rng(seed + 11)
     x = temp - T_REF
     drift = coef[..., 0][None] * x[..., None] + coef[..., 1][None] * (x**2)[..., None]
@@ -50,7 +51,7 @@ def field(frames: int, temp, coef, *, poses=None, seed: int = 0):
     if poses is not None:
         pos, axis = poses
         B = B + predict(LAYOUT.positions, LAYOUT.rotations, pos, axis, LAYOUT.moment)
-    return B + rng.normal(size=B.shape) * LAYOUT.noise
+    return B + rng.normal(size=B.shape) * LAYOUT.noise * noise
 
 
 def magnet_poses(frames: int, seed: int):

@@ -11,7 +11,15 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from magloc.cli.run import add_pipeline_arguments, build_localizer, build_sinks, close_sinks, say, warn_noise
+from magloc.cli.run import (
+    add_pipeline_arguments,
+    build_localizer,
+    build_sinks,
+    close_sinks,
+    say,
+    say_thermal,
+    warn_noise,
+)
 from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary, stop_on_signals
 from magloc.live.pipeline import Pipeline
@@ -78,6 +86,7 @@ def run(args) -> int:
         stats.end_line()
     counts = pipeline.counts()
     print("magloc: " + format_summary(counts, elapsed), file=sys.stderr)
+    say_thermal(pipeline)
     if not finished:
         kept = "" if args.out in (None, "-") else f"; {args.out} not written (an existing one is as it was)"
         say(f"interrupted after {counts['alignment']['cycles']} cycles{kept}")

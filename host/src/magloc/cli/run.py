@@ -40,6 +40,11 @@ def add_pipeline_arguments(parser) -> None:
     parser.add_argument("--background", help="background TOML from `magloc calibrate background` (µT)")
     parser.add_argument("--calibration", help="calibration TOML from `magloc calibrate`")
     parser.add_argument(
+        "--thermal",
+        help="thermal drift TOML from `magloc calibrate thermal`: the offsets' drift (µT) at each sensor's latest "
+        "temperature (°C, the board's TEMP frames) is subtracted from every cycle",
+    )
+    parser.add_argument(
         "--fit-background",
         action="store_true",
         help="also estimate a uniform background field per cycle (3 more unknowns; 3 per sensor group when the layout "
@@ -102,6 +107,12 @@ def build_localizer(args):
     layout = resolve_layout(args.layout)
     bg = load_background(args.background, layout) if args.background else None
     cal = load_calibration(args.calibration, layout) if args.calibration else None
+    thermal = None
+    if getattr(args, "thermal", None):
+        from magloc.live.thermal import LiveThermal
+        from magloc.localize.calibration.thermal import load_thermal
+
+        thermal = LiveThermal(load_thermal(args.thermal, layout))
     loc = Localizer(
         layout,
         background=bg,
@@ -111,6 +122,7 @@ def build_localizer(args):
         point=getattr(args, "point", None),
         motion=getattr(args, "motion", "none"),
         model=motion_model(args) if getattr(args, "motion", "none") != "none" else None,
+        thermal=thermal,
     )
     args.frame_description = loc.frame_description  # for the poses header (build_sinks)
     return layout, loc
@@ -120,6 +132,12 @@ def layout_name(args) -> str | None:
     """The layout for a recording's header: its absolute path, so a replay from elsewhere finds it
     (None: the built-in grid)."""
     return str(Path(args.layout).resolve()) if getattr(args, "layout", None) else None
+
+
+def say_thermal(pipeline) -> None:
+    """With --thermal: what the drift correction did (cycles, readings without a temperature or beyond the fit)."""
+    if pipeline.localizer.thermal is not None:
+        say(pipeline.localizer.thermal.summary())
 
 
 def warn_noise(text: str) -> None:
@@ -215,6 +233,7 @@ def run(args) -> int:
         print(f"magloc: {problem}", file=sys.stderr)
     print("magloc: " + format_summary(counts, counts["elapsed"], stats), file=sys.stderr)
     print("magloc: " + pipeline.noise_check.summary(), file=sys.stderr)
+    say_thermal(pipeline)
     rec = opened["recorder"]
     if rec is not None:
         print(f"magloc: recorded {rec.bytes} bytes to {args.record}", file=sys.stderr)

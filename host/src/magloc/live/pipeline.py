@@ -55,6 +55,8 @@ class Localizer:
         ``'cv'``: the constant-velocity filter (:mod:`magloc.localize.tracking.motion`) with process noise ``model``.
         A layout with several (or named) magnets, or ``'cv'``, tracks with
         :class:`magloc.localize.tracking.multi.MultiTracker` and returns joint solutions.
+    thermal : magloc.live.thermal.LiveThermal, optional
+        The sensors' thermal drift, removed before the background and calibration.
     """
 
     def __init__(
@@ -69,8 +71,10 @@ class Localizer:
         point: str | None = None,
         motion: str = "none",
         model: MotionModel | None = None,
+        thermal=None,
     ):
         self.layout = layout
+        self.thermal = thermal  # magloc.live.thermal.LiveThermal or None: the drift removed first
         self.frame, self.point = frame, point
         self.frame_description = user_frame(None, calibration, frame, point)[1]
         self.background = background
@@ -110,6 +114,8 @@ class Localizer:
         the firmware time) paces the motion filter."""
         idx = self._index
         f = field_ut[idx] * 1e-6
+        if self.thermal is not None:
+            f = self.thermal.correct(f, idx)
         if self.calibration is not None or self.background is not None:
             f = apply_calibration(self.layout, f[None], self.calibration, self.background)[0][0]
         # the tracker keeps its own (array-frame) state; only the reported pose is transformed
@@ -184,6 +190,8 @@ class Pipeline:
 
     def __post_init__(self):
         self.aligner = CycleAligner(expected_ids=[int(i) for i in self.localizer.layout.ids])
+        if self.localizer.thermal is not None:
+            self.localizer.thermal.aligner = self.aligner  # its temperatures: the latest TEMP frame's
         self._events_seen = 0
         self.sensor_map: SensorMap | None = None
         self.noise_check = NoiseCheck(self.localizer.layout)

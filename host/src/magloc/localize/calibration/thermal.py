@@ -249,16 +249,16 @@ def dump_thermal(th: ThermalDrift, path) -> None:
         "version = 1",
         f"frames = {th.frames}",
         f"degree = {th.degree}",
-        f"t_ref = {toml.format_value(round(th.t_ref, 4))}  # degC: the drift is 0 here",
-        f"t_min = {toml.format_value(round(th.t_min, 4))}  # degC: the fitted span (clamped outside)",
-        f"t_max = {toml.format_value(round(th.t_max, 4))}",
+        f"t_ref = {toml.format_value(round(th.t_ref, 6))}  # degC: the drift is 0 here",
+        f"t_min = {toml.format_value(round(th.t_min, 6))}  # degC: the fitted span (clamped outside)",
+        f"t_max = {toml.format_value(round(th.t_max, 6))}",
     ]
     unit = "  # uT/degC" + (", uT/degC^2" if th.degree == 2 else "")
     for k, sid in enumerate(th.ids):
         lines += toml.sensor_table(
             sid,
             *(
-                f"{ax} = {toml.format_value([float(f'{v * 1e6:.6g}') for v in th.coef[k, a]])}{unit}"
+                f"{ax} = {toml.format_value([float(f'{v * 1e6:.9g}') for v in th.coef[k, a]])}{unit}"
                 for a, ax in enumerate("xyz")
             ),
             f"rms = {toml.format_value(np.round(th.residual_rms[k] * 1e6, 4))}  # uT, the fit's residual",
