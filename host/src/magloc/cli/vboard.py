@@ -9,6 +9,11 @@ axis) is written to DIR/truth.csv. Runs until Ctrl-C or --seconds.
 
 Path forms: static:X,Y,Z | line:X0,Y0,Z0:X1,Y1,Z1 | circle:CX,CY,CZ:R | grid:... | random:... |
 csv:FILE | none (no magnet).
+
+--warmup T0:T1[:S] warms the board from T0 to T1 °C over S seconds of its clock (then holds T1), and gives
+every chip an offset and sensitivity drift of its own, drawn in the MLX90393 datasheet's bands
+(docs/hardware.md §17; the same --seed draws the same chips): a warm-up recorded with --path none feeds
+`magloc calibrate thermal`, one with the magnet shows what the drift does to the poses.
 """
 
 from __future__ import annotations
@@ -58,7 +63,22 @@ def add_arguments(parser) -> None:
         help="emulated chip noise, µT RMS on every axis (default: the MLX90393 datasheet noise per axis at the "
         "chip's OSR/DIG_FILT, e.g. 3.0 µT X/Y, 4.6 µT Z at OSR 0 / DIG_FILT 2; 0 = off)",
     )
-    parser.add_argument("--seed", type=int, default=1, help="noise seed (default 1)")
+    parser.add_argument("--seed", type=int, default=1, help="noise seed (default 1; also the chips' drift draws)")
+    parser.add_argument(
+        "--warmup",
+        metavar="T0:T1[:S]",
+        default=None,
+        help="the board warms from T0 to T1 °C over S seconds of its clock (default S: --seconds, else 600), every "
+        "chip drifting by its own draw in the datasheet's bands (offset up to ±1000 LSB = ±150 µT X/Y, ±242 µT Z, "
+        "sensitivity ±3 %%, at 85 °C); default: 25 °C throughout, no drift",
+    )
+    parser.add_argument(
+        "--drift-shape",
+        choices=("quad", "lin"),
+        default="quad",
+        help="--warmup: the drift's shape between 25 and 85 °C: quad, (ΔT/60 °C)² as the datasheet describes, or "
+        "lin, its band's straight line (the worst case near room temperature) (default quad)",
+    )
 
 
 def _axis(text):
@@ -67,6 +87,27 @@ def _axis(text):
     from magloc.checks import floats
 
     return floats(text, 3, "--axis", "X,Y,Z, tangent or random").tolist()
+
+
+def warmup_world(spec: str | None, seconds: float | None, shape: str = "quad") -> dict:
+    """The emulator's world keys (firmware/README.md ``vboard`` map) for ``--warmup T0:T1[:S]`` (°C, s)."""
+    if spec is None:
+        return {}
+    from magloc.checks import floats
+    from magloc.errors import InputError
+
+    parts = spec.split(":")
+    if len(parts) not in (2, 3):
+        raise InputError(f"Input --warmup must be T0:T1 or T0:T1:S (°C, °C, s); instead received {spec!r}.")
+    t0, t1 = floats(",".join(parts[:2]), 2, "--warmup", "T0:T1[:S], °C and s")
+    s = float(floats(parts[2], 1, "--warmup", "T0:T1:S, S in seconds")[0]) if len(parts) == 3 else (seconds or 600.0)
+    if not (-40 <= t0 <= 125 and -40 <= t1 <= 125) or not s > 0:
+        raise InputError(
+            f"Input --warmup must give temperatures in the chip's -40..125 °C and a positive time; instead "
+            f"received {spec!r}."
+        )
+    chip = {"tc_off_lsb": "random", "tc_sens_ppm": "random", "tc_shape": shape}
+    return {"temp_c": float(t0), "warm_c": float(t1 - t0), "warm_s": float(s), "chip": chip}
 
 
 def run(args) -> int:
@@ -92,6 +133,7 @@ def run(args) -> int:
         log=log,
         start=False,
         cpu_model=True,  # the rate a Pico reaches (magloc.vboard.rp2040_figures), not the bus-only rate
+        world=warmup_world(args.warmup, args.seconds, args.drift_shape),
     )
     try:
         vb.start()
