@@ -14,14 +14,19 @@ are solved at 25 °C and at 35 °C with the library's batch solve (``magloc.loca
 - ``background``: a uniform background fitted per frame (the built-in board names no groups: one for all);
 - ``none``: no background fitted;
 - ``compensated``: the drift removed by the host from each sensor's streamed temperature (TEMP frames, 0.01 °C,
-  the chip's 1/45.2 °C resolution) with each chip's drift coefficients known: an oracle for a per-chip
-  calibration at two temperatures, which magloc does not have yet.
+  the chip's 1/45.2 °C resolution) with each chip's drift coefficients known: an oracle (offset and
+  sensitivity);
+- ``compensated (fitted)``: the offsets' drift fitted by ``magloc.localize.calibration.thermal`` (what
+  ``magloc calibrate thermal`` does) from a separate simulated warm-up of the same chips without the magnet
+  (25 -> 35 °C over ``--warmup-cycles`` cycles, a uniform field of 50 µT, the same noise, the temperature as
+  the TEMP frames carry it every 100 cycles and held between them), then subtracted at the streamed
+  temperature (``solve/run --thermal``). The sensitivity drift is left in: it is not modelled.
 
 Printed: RMS (and median) position error at 25 °C and at 35 °C over the frames solved at both, their ratio (goal
 of issue 24: ≤ 1.2), and the frames whose solve failed (not converged, or refused by the acceptance test), per
 shape.
 
-    .venv/bin/python benchmarks/temperature.py [--frames F] [--seed S]
+    .venv/bin/python benchmarks/temperature.py [--frames F] [--seed S] [--warmup-cycles W]
 """
 
 from __future__ import annotations
@@ -38,11 +43,37 @@ sys.path.insert(0, str(ROOT / "host" / "src" / "magloc" / "vboard" / "mp"))
 import emu  # noqa: E402  (the virtual board's chip model, MicroPython ∩ CPython)
 
 from magloc.layout import load_layout  # noqa: E402
+from magloc.localize.calibration.thermal import fit_thermal  # noqa: E402
 from magloc.localize.fit.unknowns import predict  # noqa: E402
 from magloc.localize.solving import solve  # noqa: E402
 
 LAYOUT = ROOT / "host" / "src" / "magloc" / "data" / "grid4x5.toml"
 T_WARM = 3500  # centi-°C after the warm-up from 2500
+TEMP_EVERY = 100  # cycles between TEMP frames (the firmware's default temp_every)
+EARTH = np.array([20e-6, -5e-6, 46e-6])  # T, the warm-up's uniform field (about the Earth's)
+
+
+def measured(tc):
+    """The temperature the host gets, °C, for the chips' true tc centi-°C: the chip's word (45.2 LSB/°C) as the
+    firmware converts it to 0.01 °C (SPEC §3.5)."""
+    word = emu._T_REF + 452 * (tc - 3500) // 1000
+    return (3500 + (2000 * (word - emu._T_REF) + 452) // 904) / 100.0
+
+
+def warmup_fit(specs, lay, cycles, rng):
+    """The thermal fit of a no-magnet warm-up of ``specs`` from 25 to 35 °C over ``cycles`` cycles."""
+    S = lay.n_sensors
+    tc = 2500 + (T_WARM - 2500) * np.arange(cycles) // (cycles - 1)  # the true temperature, centi-°C, to 35 °C
+    levels, which = np.unique(tc, return_inverse=True)
+    off_s = np.empty((len(levels), S, 3))
+    sens_s = np.empty((len(levels), S, 3))
+    for k, v in enumerate(levels):  # the chip model per distinct temperature (its integer arithmetic)
+        off_s[k], sens_s[k] = drift(specs, int(v))
+    field = EARTH * sens_s[which] + off_s[which] + rng.normal(size=(cycles, S, 3)) * lay.noise
+    # the TEMP frame of every TEMP_EVERY-th cycle, held until the next one
+    held = measured(tc[(np.arange(cycles) // TEMP_EVERY) * TEMP_EVERY])
+    temp = np.broadcast_to(held[:, None], (cycles, S))
+    return fit_thermal(field, temp, ids=lay.ids, noise=lay.noise, source="simulated warm-up")
 
 
 def chips(n, shape, rng):
@@ -88,6 +119,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=2000)
     ap.add_argument("--seed", type=int, default=24)
+    ap.add_argument("--warmup-cycles", type=int, default=20000, help="cycles of the no-magnet warm-up fitted")
     args = ap.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     lay = load_layout(LAYOUT)
@@ -103,11 +135,10 @@ def main(argv=None):
         f"{lay.noise[0, 2] * 1e6:.2f} uT (X-Y / Z); 25 -> 35 degC; drift in the datasheet's bands, seed {args.seed}"
     )
     # the temperature the host knows: the chip's reading (1/45.2 degC) as the TEMP frame carries it (0.01 degC)
-    word = emu._T_REF + 452 * (T_WARM - 3500) // 1000
-    t_meas = 3500 + (2000 * (word - emu._T_REF) + 452) // 904
+    t_meas = int(round(measured(T_WARM) * 100))
     cold = {bg: errors(solve(lay, clean + noise, fit_background=bg, group_background=True), pos) for bg in (1, 0)}
     print(
-        f"  {'fit':12s} {'shape':5s} {'RMS 25 degC':>12s} {'RMS 35 degC':>12s} {'ratio':>6s}  "
+        f"  {'fit':20s} {'shape':5s} {'RMS 25 degC':>12s} {'RMS 35 degC':>12s} {'ratio':>6s}  "
         f"{'median 25 / 35':>16s}  failed 25 / 35 (ratios over the frames both solved)"
     )
     for shape in ("quad", "lin"):
@@ -120,10 +151,19 @@ def main(argv=None):
             f"  drift at 35 degC ({shape}): offsets RMS {o_xy:.2f} uT X-Y, {o_z:.2f} uT Z; "
             f"sensitivity RMS {np.sqrt(np.mean((sens - 1) ** 2)) * 100:.3f} %"
         )
+        th = warmup_fit(specs, lay, args.warmup_cycles, np.random.default_rng(args.seed + 2))
+        left = off_m - th.drift(np.full(S, t_meas / 100))  # the offsets' drift the fit leaves at 35 degC
+        res = np.sqrt(np.mean(th.residual_rms**2)) * 1e6
+        print(
+            f"  thermal fit ({shape}) of a {args.warmup_cycles}-cycle no-magnet warm-up: {th.t_min:.2f}-"
+            f"{th.t_max:.2f} degC, degree {th.degree}, 0 at {th.t_ref:.2f} degC, residual {res:.2f} uT RMS; "
+            f"offsets' drift left at 35 degC {np.sqrt(np.mean(left**2)) * 1e6:.3f} uT RMS"
+        )
         for name, bg, field in (
             ("background", 1, warm),
             ("none", 0, warm),
             ("compensated", 1, (warm - off_m) / sens_m),
+            ("compensated (fitted)", 1, th.correct(warm, np.full((F, S), t_meas / 100))),
         ):
             ew = errors(solve(lay, field, fit_background=bool(bg), group_background=True), pos)
             ec = cold[bg]
@@ -131,7 +171,7 @@ def main(argv=None):
             c_rms, c_med, _ = stats(ec[both])
             w_rms, w_med, _ = stats(ew[both])
             print(
-                f"  {name:12s} {shape:5s} {c_rms:9.3f} mm {w_rms:9.3f} mm {w_rms / c_rms:6.2f}  "
+                f"  {name:20s} {shape:5s} {c_rms:9.3f} mm {w_rms:9.3f} mm {w_rms / c_rms:6.2f}  "
                 f"{c_med:6.3f} / {w_med:6.3f} mm  {stats(ec)[2]:5d} / {stats(ew)[2]}"
             )
 

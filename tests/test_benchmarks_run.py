@@ -109,8 +109,13 @@ CASES = {
     ),
     "temperature": (
         "temperature.py",
-        ["--frames", "100"],
-        [rf"background\s+quad\s+{NUM} mm\s+{NUM} mm\s+{NUM}", rf"compensated\s+lin\s+{NUM} mm\s+{NUM} mm\s+{NUM}"],
+        ["--frames", "100", "--warmup-cycles", "5000"],
+        [
+            rf"background\s+quad\s+{NUM} mm\s+{NUM} mm\s+{NUM}",
+            rf"compensated\s+lin\s+{NUM} mm\s+{NUM} mm\s+{NUM}",
+            rf"compensated \(fitted\)\s+quad\s+{NUM} mm\s+{NUM} mm\s+{NUM}",
+            rf"thermal fit \(lin\) of a 5000-cycle no-magnet warm-up: .* left at 35 degC {NUM} uT RMS",
+        ],
     ),
 }
 
