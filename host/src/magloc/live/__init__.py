@@ -6,6 +6,7 @@
 * :mod:`magloc.live.loop`: the run and record loops, their signals and summaries.
 * :mod:`magloc.live.replay`, :mod:`magloc.live.collect`: recordings through the same pipeline.
 * :mod:`magloc.live.report`, :mod:`magloc.live.noisecheck`: what the summary says about the board.
+* :mod:`magloc.live.thermal`: the sensors' temperature drift removed as each cycle lands (`--thermal`).
 """
 
 from magloc._lazy import exports
