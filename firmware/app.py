@@ -15,11 +15,12 @@ and on the virtual board (host/src/magloc/vboard/mp/vboard_main.py):
 """
 
 import config as configmod
-import wire
 from compat import const
 from mlx90393 import HALLCONF, lsb_pt, tconv_us
 from scanner import P_FRAME, P_INPUT, P_STEP, P_USB, Scanner
 from tca9548a import MuxSet
+
+import wire
 
 FW_VERSION = "0.1.0"
 _RX_CHUNK = 256  # bytes of input handled per loop pass, so a flood cannot stall the scan

@@ -16,8 +16,9 @@ fault path only; it allocates freely.
 """
 
 import passes
-import wire
 from compat import const
+
+import wire
 
 _HALF_US = const(5)  # half an SCL period of the bit-banged clocks: 100 kHz, Standard mode (any device copes)
 _DOWN_US = const(10000)  # a cycle while the bus is down and could not be cleared: no bus traffic, this long

@@ -54,8 +54,9 @@ Status bits are protocol/SPEC.md §3.2.1 (must match wire.py); decoding and the 
 
 from array import array
 
-import wire
 from compat import const
+
+import wire
 
 OK = const(0)
 FAIL = const(1)

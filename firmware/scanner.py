@@ -34,11 +34,12 @@ probes) allocates nothing: ints stay small, buffers are preallocated, no tuples 
 from array import array
 
 import passes
-import wire
 from compat import const
 from mlx90393 import MLX90393, RM_XYZ, SM_XYZ, ST_BURST, ST_ERROR, ST_RS, ST_SM, tconv_us
 from passes import rm_process_fast as rm_process
 from passes import sm_check_fast as sm_check
+
+import wire
 
 # Sensor states
 _OK = const(0)

@@ -10,6 +10,7 @@ import os
 import sys
 
 import crc
+
 import wire
 
 impls = {"binascii": crc.crc32_binascii_into, "table": crc.crc32_table_into}

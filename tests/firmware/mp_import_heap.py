@@ -3,9 +3,9 @@ build the firmware's objects for 20 sensors with an 8-cycle filter (the config o
 app.setup does before the first scan (the bus is not touched by the constructors)."""
 
 import scanner
-import wire
-
 from mp_import_cfg import cfg
+
+import wire
 
 sc = scanner.Scanner(None, None, cfg, None, None)
 fr = wire.DataFrame(sc.n)

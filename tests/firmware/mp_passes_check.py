@@ -8,9 +8,10 @@ from array import array
 
 import passes
 import scan_viper
-import wire
 from passes import RX
 from scanner import MovingAverage
+
+import wire
 
 seed = int(sys.argv[1]) if len(sys.argv) > 1 else 1
 rounds = int(sys.argv[2]) if len(sys.argv) > 2 else 200

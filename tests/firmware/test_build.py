@@ -6,7 +6,7 @@ import subprocess
 
 import pytest
 
-from fwhelpers import FW, HEAP, MICROPYTHON, MPY_CROSS, compile_mpy, uses_native_code
+from helpers.firmware import FW, HEAP, MICROPYTHON, MPY_CROSS, compile_mpy, uses_native_code
 
 
 @pytest.mark.parametrize("src", sorted(p.name for p in FW.glob("*.py")))

@@ -1,6 +1,6 @@
 """Burst mode (SB): the chips convert continuously and each cycle is an RM pass only."""
 
-from fwhelpers import P, base_config, expected_counts
+from helpers.firmware import P, base_config, expected_counts
 
 FIELDS = {str(i): [900 * i - 6000, -400 * i + 2500, 15000 + 611 * i] for i in range(20)}
 

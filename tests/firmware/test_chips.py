@@ -4,7 +4,7 @@ firmware's formulas."""
 
 import pytest
 
-from fwhelpers import FW, VB, expected_counts
+from helpers.firmware import FW, VB, expected_counts
 
 
 @pytest.fixture

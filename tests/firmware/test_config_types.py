@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from fwhelpers import FW, P, base_config, command
+from helpers.firmware import FW, P, base_config, command
 
 sys.path.insert(0, str(FW))
 import config  # noqa: E402

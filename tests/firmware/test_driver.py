@@ -2,7 +2,7 @@
 
 import pytest
 
-from fwhelpers import FW, VB
+from helpers.firmware import FW, VB
 
 
 @pytest.fixture

@@ -4,7 +4,7 @@ integer arithmetic."""
 import numpy as np
 import pytest
 
-from fwhelpers import FW, VB
+from helpers.firmware import FW, VB
 
 
 @pytest.fixture

@@ -3,7 +3,7 @@ holds 31 bits there, as on an RP2040 or ESP32-S3, so a value >= 2**30 is a heap 
 
 import pytest
 
-from fwhelpers import FW, MICROPYTHON, ROOT, TOOLS, build_mpy, mp32
+from helpers.firmware import FW, MICROPYTHON, ROOT, TOOLS, build_mpy, mp32
 
 pytestmark = pytest.mark.firmware
 HERE = ROOT / "tests" / "firmware"

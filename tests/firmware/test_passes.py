@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from fwhelpers import FW, MICROPYTHON
+from helpers.firmware import FW, MICROPYTHON
 
 HERE = Path(__file__).resolve().parent
 

@@ -12,7 +12,7 @@ import subprocess
 
 import pytest
 
-from fwhelpers import FW, HEAP, MICROPYTHON
+from helpers.firmware import FW, HEAP, MICROPYTHON
 from magloc.vboard.mp import emu
 from magloc.vboard.rp2040_figures import FIGURES
 

@@ -3,9 +3,9 @@ device holds a line low, and nothing but the master clears it (emu.VirtualI2C). 
 resets the muxes if a RESET pin is wired, and says so in one BUS_STUCK event (protocol/SPEC.md §3.3)."""
 
 import pytest
-
-from fwhelpers import P, base_config, expected_counts
 from test_vboard import CYCLE_US, FIELDS, S
+
+from helpers.firmware import P, base_config, expected_counts
 
 T = S + 40 * CYCLE_US  # the fault, after some good cycles
 
@@ -101,7 +101,7 @@ def test_a_bus_stuck_at_boot_is_cleared_before_the_scan(vboard):
 def test_pin_bus_ctl_clocks_until_sda_is_released(monkeypatch):
     # firmware/busclear.PinBusCtl on a fake machine.Pin: a device holds SDA until it has seen 5 falling edges of
     # SCL; the clearing stops clocking once SDA reads high, ends with a STOP, and hands the pins back to I2C.
-    from fwhelpers import FW
+    from helpers.firmware import FW
 
     monkeypatch.syspath_prepend(str(FW))
     import busclear

@@ -2,9 +2,9 @@
 its DATA (protocol/SPEC.md §3.5); the emulated chips warm up and drift as the datasheet's bands allow."""
 
 import pytest
-
-from fwhelpers import P, base_config, expected_counts
 from test_vboard import CYCLE_US, S
+
+from helpers.firmware import P, base_config, expected_counts
 
 FIELD = [20_000, -15_000, 30_000]  # nT, every sensor
 

@@ -4,7 +4,7 @@ frames and the chips' drift feed `magloc calibrate thermal`, whose fit takes the
 import numpy as np
 import pytest
 
-from fwhelpers import base_config
+from helpers.firmware import base_config
 from magloc.cli import main
 from magloc.cli.vboard import warmup_world
 from magloc.device.flash import DEFAULT_LAYOUT

@@ -7,7 +7,7 @@ passed there too (its fixed overhead exceeded 10 % of a 1.7 ms conversion) and g
 
 import pytest
 
-from fwhelpers import P, base_config, expected_counts
+from helpers.firmware import P, base_config, expected_counts
 
 FIELDS = {str(i): [1000 * i - 7000, -450 * i + 3000, 20000 + 731 * i] for i in range(20)}
 

@@ -4,7 +4,7 @@ import struct
 
 import pytest
 
-from fwhelpers import P, base_config, command, expected_counts
+from helpers.firmware import P, base_config, command, expected_counts
 
 FIELDS = {str(i): [1000 * i - 7000, -450 * i + 3000, 20000 + 731 * i] for i in range(20)}
 # 20 sensors, 5 channels, 400 kHz: the bus time (7,100 µs); the SM -> RM wait (1.10 x 1,760 µs from the

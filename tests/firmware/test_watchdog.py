@@ -1,6 +1,6 @@
 """The watchdog on the virtual board (emu.VirtualWDT): the firmware feeds it, in the blocking steps too."""
 
-from fwhelpers import P, base_config, command
+from helpers.firmware import P, base_config, command
 
 S = 80_000  # start-up, as test_vboard.py
 

@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from fwhelpers import FW, ROOT, P
+from helpers.firmware import FW, ROOT, P
 
 sys.path.insert(0, str(FW))
 import wire  # noqa: E402

@@ -2,9 +2,9 @@
 them SATURATED instead of streaming a valid-looking wrapped count (protocol/SPEC.md §3.2.1)."""
 
 import pytest
-
-from fwhelpers import P, base_config, expected_counts
 from test_vboard import S, write_field_file
+
+from helpers.firmware import P, base_config, expected_counts
 
 DT = 20_000  # µs per field step: about three cycles each
 UP = 28  # steps up, then as many down

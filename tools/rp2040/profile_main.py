@@ -17,10 +17,11 @@ import machine
 import passes
 import port
 import scanner
-import wire
 from crc import IMPL as CRC_IMPL
 from crc import crc32_into
 from passes import IMPL as PASS_IMPL
+
+import wire
 
 WARMUP = 20
 PROFILE_CYCLES = 100

@@ -1,5 +1,4 @@
-"""Helpers and fixtures for the firmware tests (imported by conftest.py; a module name of its own so
-that `from fwhelpers import ...` cannot clash with another directory's conftest.py): build .mpy files,
+"""Helpers and fixtures for the firmware tests (tests/firmware/conftest.py imports the fixtures): build .mpy files,
 run the virtual board under the real ``micropython`` unix port (or in-process under CPython for coverage),
 decode its output with the host decoder (magloc.wire.framing.FrameDecoder)."""
 
@@ -101,7 +100,7 @@ def mpy32_dir(tmp_path_factory):
         pytest.skip("mpy-cross not installed")
     d = tmp_path_factory.mktemp("mpy32")
     build_mpy(d, march=None)
-    shutil.copy(Path(__file__).parent / "mp_vboard_run.py", d)
+    shutil.copy(ROOT / "tests" / "firmware" / "mp_vboard_run.py", d)
     return d
 
 
