@@ -411,7 +411,7 @@ def fit_terms(
         x0 = x_start
     r0 = prob.residual(np.zeros(plan.n))[: prob.w.size].reshape(prob.w.shape)  # no corrections at all
     before = float(np.sqrt(np.mean((r0 / np.where(prob.w > 0, prob.w, 1.0))[prob.w > 0] ** 2)))
-    x, nfev = levenberg_marquardt(prob, x0, robust=loss != "linear", max_iter=max_iter, log=log)
+    x, nfev = robust_lm(prob, x0, robust=loss != "linear", max_iter=max_iter, log=log)
     x = _regauge_background(prob, x)
     st, pred, _ = prob._parts(x, False)
     names = plan.names(layout.ids)
@@ -433,7 +433,7 @@ def _robust(r, robust):
     return float(np.sum(_F_SCALE**2 * (np.sqrt(z) - 1.0))), 1.0 / np.sqrt(z)
 
 
-def levenberg_marquardt(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7, log=None):
+def robust_lm(prob: Problem, x, *, robust=True, max_iter=60, ftol=1e-7, log=None):
     """Robust (IRLS soft-L1) Levenberg-Marquardt with the per-frame background eliminated (Schur complement,
     :meth:`magloc.localize.calibration.normal.Normal.step`): each step solves a dense system in the per-sensor and
     global terms only. The damping and its scaling are the pose fits' (:mod:`magloc.localize.fit.lm`, with a
