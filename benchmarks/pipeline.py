@@ -1,23 +1,39 @@
-"""Live latency and replay throughput of the host pipeline, on the virtual board.
+"""Live latency, where it goes, and replay throughput of the host pipeline, on the virtual board.
 
 1. Latency: a virtual board (`magloc vboard` in its own process: real firmware under the MicroPython
-   unix port, emulated chips, behind a pty) runs the built-in 4×5 layout in real time at its full cycle rate
-   (20 sensors, 400 kHz). The same loop as `magloc run` reads, decodes, aligns, tracks and writes each
-   pose to a CSV file.
+   unix port, emulated chips, behind a pty, its clock charged with the CPU time an RP2040 would take)
+   runs the built-in 4×5 layout in real time at its full cycle rate (20 sensors, 400 kHz). The same
+   loop as `magloc run` (``run_live``) reads, decodes, aligns, tracks and writes each pose to a CSV file,
+   in a process of its own (as `magloc run` is).
    Latency = from the read that delivered a frame's last byte to its pose being written. Printed:
-   median and p99, and p99's ratio to the cycle period (goal: p99 < 20 % of the period).
-2. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
+   median and p99 (the first 50 poses of a run, its cold start, left out), p99's ratio to the cycle
+   period (goal: ≤ 25 %) by the board's clock (the period the board runs at, its CPU time charged:
+   ~8.66 ms) and to the tighter bus-only cycle of the layout's settings (the rate a board without CPU
+   cost would reach, 7.10 ms for the 4×5 board).
+2. Stages: each pose's time split into read -> taken up by the loop (the wait between the reader
+   and the loop: a thread hand-off or none), decode, align, solve, write; and the part of it the
+   loop's thread did not run (wall minus its CPU time: the OS ran something else, or another thread
+   held the GIL). Printed: median and p99 of each and its share of the mean latency, over all poses
+   and over the slowest 1 % (the tail).
+3. ``--compare REV``: the same live runs with the loop of git revision REV (its host/src, from
+   `git archive`), taking turns with this tree's, ``--rounds`` times each, on the same board: the
+   before and after measured side by side. ``--magnets 2``: the live runs with two magnets (a second
+   board, two paths; the layout's two named magnets tracked jointly) beside one.
+4. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
    possible (`magloc replay`), in cycles per second and as a ratio to real time (the board's rate).
-3. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
-   three times for --view-seconds each: no view (the baseline); view served, no browser; a WebSocket
-   client in another process that reads every frame (the server's share); a headless Chromium showing
-   the page (rendering WebGL in software on the same cores); a stalled client (never reads).
+5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
+   ``--rounds`` times for --view-seconds each: no view (the baseline); view served, no browser; a
+   WebSocket client in another process that reads every frame (the server's share); a headless
+   Chromium showing the page (rendering WebGL in software on the same cores); a stalled client.
    Printed: latency median and p99 of each, and their ratios to the baseline.
 
-Usage: python benchmarks/pipeline.py [--seconds S] [--view-seconds S] [--rounds N]
+Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
+                                     [--view-seconds S | --no-view]
 """
 
 import argparse
+import json
+import os
 import shutil
 import socket
 import subprocess
@@ -28,109 +44,297 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host" / "src"))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "host" / "src"))
 
-from magloc.device import flash as flashing  # noqa: E402
-from magloc.live.loop import LiveStats, run_live  # noqa: E402
-from magloc.live.pipeline import Localizer, Pipeline  # noqa: E402
-from magloc.live.replay import replay  # noqa: E402
-from magloc.live.sinks import PoseSink  # noqa: E402
-from magloc.wire.recording import RecordingWriter  # noqa: E402
+STAGES = ("wait for the loop", "decode", "align", "solve", "write")
+# The first poses of a run are its cold start (a global search, first calls into numpy and scipy): they
+# are left out of every figure, which are the steady state's.
+WARMUP = 50
+# Two magnets far enough apart to tell apart, starting in label order (x ascending), as tests/e2e.
+TWO_PATHS = ("circle:-20,-30,35:15", "circle:10,30,45:15")
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seconds", type=float, default=15.0, help="live run length (default 15)")
-    ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5, x3)")
-    ap.add_argument("--rounds", type=int, default=3, help="turns of the view comparison (default 3)")
+    ap.add_argument("--seconds", type=float, default=10.0, help="each live run (default 10, x --rounds)")
+    ap.add_argument("--rounds", type=int, default=3, help="turns of each comparison (default 3)")
+    ap.add_argument("--magnets", type=int, default=1, choices=(1, 2), help="2: also two magnets live, beside one")
+    ap.add_argument("--compare", metavar="REV", help="also the live loop of git revision REV, taking turns")
+    ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
+    ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
+    ap.add_argument("--child", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.child:
+        return _child(json.loads(args.child))
+    from magloc.device import flash as flashing
+    from magloc.layout import MagnetSpec, dump_layout
+
     layout = flashing.resolve_layout(None)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        # The board runs in its own process (`magloc vboard`), as a real board would be a separate
-        # device: in this process its pty bridge thread would compete with the pipeline for the GIL.
-        vb = subprocess.Popen(
-            [
-                sys.executable,
-                "-m",
-                "magloc",
-                "vboard",
-                "--dir",
-                str(tmp / "vb"),
-                "--seconds",
-                str(args.seconds + 5 * args.rounds * args.view_seconds + 120),
-                "--steps",
-                "20000",
-                "--rate",
-                "1000",
-                "--axis",
-                "tangent",
-            ],
-            stdout=subprocess.PIPE,
-            stderr=subprocess.DEVNULL,
-            text=True,
-        )
+        srcs = {"this tree": str(ROOT / "host" / "src")}
+        if args.compare:
+            srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
+        total = args.rounds * (len(srcs) * args.seconds * args.magnets + 5 * args.view_seconds) + 300
+        boards = {1: _board(tmp / "vb1", None, total)}
+        lay_files = {1: None}
+        if args.magnets == 2:
+            lay2 = layout.replace(magnets=tuple(MagnetSpec(layout.moment, name=n) for n in ("m1", "m2")))
+            lay_files[2] = str(tmp / "two.toml")
+            dump_layout(lay2, lay_files[2])
+            boards[2] = _board(tmp / "vb2", lay_files[2], total, TWO_PATHS)
         try:
-            port = vb.stdout.readline().strip()
-            if not port:
-                sys.exit("the virtual board did not start")
-            pipe = Pipeline(Localizer(layout), newest_only=True)
-            t_us = []
-            stats = LiveStats(quiet=True)
-            sink = PoseSink(str(tmp / "poses.csv"))
-            with RecordingWriter(tmp / "live.mlrec") as rec:
-                counts = run_live(
-                    port,
-                    pipe,
-                    sinks=[sink],
-                    recorder=rec,
-                    seconds=args.seconds,
-                    stats=stats,
-                    on_pose=lambda r, d: t_us.append(r.t_us),
-                    log=lambda m: None,
-                )
-            sink.close()
-            view_rows = view_cost(port, layout, tmp, args.view_seconds, args.rounds)
+            ports = {k: _port(b) for k, b in boards.items()}
+            runs = {(name, k): [] for name in srcs for k in boards}
+            for r in range(args.rounds):
+                for k in boards:
+                    for j, (name, src) in enumerate(srcs.items()):
+                        out = tmp / f"poses-{r}-{k}-{j}.csv"
+                        rec = str(tmp / "live.mlrec") if (r, k, name) == (0, 1, "this tree") else None
+                        runs[(name, k)].append(
+                            _run_child(src, ports[k], lay_files[k], args.seconds, out=str(out), record=rec)
+                        )
+            view_rows = [] if args.no_view else view_cost(ports[1], tmp, args.view_seconds, args.rounds)
         finally:
-            vb.terminate()
-            vb.wait(10)
-        lat = np.fromiter(stats.latency, float)
-        period = float(np.median(np.diff(np.array(t_us)))) * 1e-6
-        p50, p99 = np.median(lat), np.percentile(lat, 99)
-        cyc = counts["alignment"]["cycles"]
+            for b in boards.values():
+                b.terminate()
+                b.wait(10)
+        bus_s = _bus_cycle_s(layout)
         print(
-            f"live: {cyc} cycles in {counts['elapsed']:.1f} s ({cyc / counts['elapsed']:.1f} Hz), cycle period "
-            f"{period * 1e3:.2f} ms; solved {counts['solved']}, skipped {counts['skipped']}, "
-            f"lost {counts['alignment']['gap_cycles']}"
+            f"live, {args.rounds} runs of {args.seconds:g} s each taking turns; period = the board's own cycle "
+            f"(its clock, CPU time charged); bus-only cycle of these settings {bus_s * 1e3:.2f} ms"
         )
-        print(
-            f"latency frame arrival -> pose written: median {p50 * 1e3:.2f} ms, p99 {p99 * 1e3:.2f} ms "
-            f"= {p99 / period:.1%} of the cycle period (goal < 20 %)"
-        )
-        pipe2 = Pipeline(Localizer(layout), newest_only=False)
-        n, dt = replay(tmp / "live.mlrec", pipe2)
-        board_rate = 1.0 / period
-        print(
-            f"replay: {n} cycles in {dt:.2f} s = {n / dt:,.0f} cycles/s, {n / dt / board_rate:.1f}x real time "
-            f"(board {board_rate:.1f} Hz)"
-        )
-        base = view_rows[0]
-        print("live view cost (latency frame arrival -> pose written, same board, one run after the other):")
-        for name, p50, p99, note in view_rows:
+        p99s = {}
+        for (name, k), rs in runs.items():
+            res = _pool(rs)
+            p99s[(name, k)] = res["p99"]
             print(
-                f"  {name:<34} median {p50 * 1e3:5.2f} ms ({p50 / base[1]:4.2f}x)  p99 {p99 * 1e3:5.2f} ms "
-                f"({p99 / base[2]:4.2f}x){note}"
+                f"  {name:<10} {k} magnet{'s' if k > 1 else ' '}: {res['cycles']} cycles in {res['elapsed']:.1f} s "
+                f"({res['cycles'] / res['elapsed']:.1f} Hz), period {res['period'] * 1e3:.2f} ms; solved "
+                f"{res['solved']}, skipped {res['skipped']}, lost {res['lost']}; latency median "
+                f"{res['p50'] * 1e3:.2f} ms, p99 {res['p99'] * 1e3:.2f} ms = {res['p99'] / res['period']:.1%} of the "
+                f"period, {res['p99'] / bus_s:.1%} of the bus-only cycle (goal <= 25 %); runs' p99 "
+                + ", ".join(f"{x * 1e3:.2f}" for x in res["p99_runs"])
+                + " ms"
             )
+            if res["stages"] is not None:
+                _print_stages(res)
+        for name in srcs:
+            if (name, 2) in p99s:
+                print(f"  {name}: p99 two magnets / one = {p99s[(name, 2)] / p99s[(name, 1)]:.2f}x (goal <= 2x)")
+        if args.compare:
+            for k in boards:
+                old, new = p99s[(args.compare, k)], p99s[("this tree", k)]
+                rev = args.compare
+                print(f"  {k} magnet(s): p99 {old * 1e3:.2f} ms ({rev}) -> {new * 1e3:.2f} ms, {new / old:.2f}x")
+        from magloc.live.pipeline import Localizer, Pipeline
+        from magloc.live.replay import replay
+
+        period = _pool(runs[("this tree", 1)])["period"]
+        n, dt = replay(tmp / "live.mlrec", Pipeline(Localizer(layout), newest_only=False))
+        print(
+            f"replay: {n} cycles in {dt:.2f} s = {n / dt:,.0f} cycles/s, {n / dt * period:.1f}x real time "
+            f"(board {1 / period:.1f} Hz)"
+        )
+        if view_rows:
+            base = view_rows[0]
+            print("live view cost (latency frame arrival -> pose written, same board, the modes taking turns):")
+            for name, p50, p99, note in view_rows:
+                print(
+                    f"  {name:<34} median {p50 * 1e3:5.2f} ms ({p50 / base[1]:4.2f}x)  p99 {p99 * 1e3:5.2f} ms "
+                    f"({p99 / base[2]:4.2f}x){note}"
+                )
+    return 0
 
 
-def _live(port, layout, seconds, view=None):
-    """One live run; returns (stats, pipeline). ``view`` a started ViewServer or None."""
+def _board(root, layout, seconds, paths=None):
+    """A `magloc vboard` process (its own, as a real board is a separate device: in this process its
+    pty bridge thread would compete with the pipeline for the GIL)."""
+    cmd = [sys.executable, "-m", "magloc", "vboard", "--dir", str(root), "--seconds", str(seconds)]
+    if layout:
+        cmd += ["--layout", layout]
+    if paths:
+        cmd += [x for p in paths for x in ("--path", p)] + ["--steps", "400", "--rate", "50"]
+    else:
+        cmd += ["--steps", "20000", "--rate", "1000", "--axis", "tangent"]
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT)
+
+
+def _port(proc) -> str:
+    port = proc.stdout.readline().strip()
+    if not port:
+        sys.exit("the virtual board did not start")
+    return port
+
+
+def _archive(rev: str, dest: Path) -> str:
+    """REV's host/src in ``dest`` (git archive): its loop, run by the same harness."""
+    dest.mkdir(parents=True)
+    tar = subprocess.run(["git", "archive", rev, "host/src"], cwd=ROOT, capture_output=True, check=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(dest)], input=tar, check=True)
+    return str(dest / "host" / "src")
+
+
+def _bus_cycle_s(layout) -> float:
+    from magloc.device.timing import cycle_us
+    from magloc.studies.settings import n_channels
+
+    mlx, freq = layout.array["mlx"], int(layout.array["i2c"]["freq"])
+    return cycle_us(layout.n_sensors, n_channels(layout), mlx["osr"], mlx["dig_filt"], freq=freq) * 1e-6
+
+
+def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
+    spec = {"src": src, "port": port, "layout": layout, "seconds": seconds, "out": out, "record": record}
+    spec["view"] = view
+    env = dict(os.environ, PYTHONPATH=src)
+    p = subprocess.run(
+        [sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True, text=True, env=env, cwd=ROOT
+    )
+    if p.returncode != 0:
+        sys.exit(f"a live run failed: {p.stderr[-2000:]}")
+    return json.loads(p.stdout.splitlines()[-1])
+
+
+def _child(spec) -> int:
+    """One live run in this process, with ``spec["src"]``'s magloc; its figures as one JSON line."""
+    sys.path.insert(0, spec["src"])
+    for m in [m for m in sys.modules if m == "magloc" or m.startswith("magloc.")]:
+        del sys.modules[m]
+    import magloc
+
+    assert Path(magloc.__file__).resolve().is_relative_to(Path(spec["src"]).resolve()), magloc.__file__
+    from magloc.device import flash as flashing
+    from magloc.live.loop import LiveStats, run_live
+    from magloc.live.pipeline import Localizer, Pipeline
+    from magloc.live.sinks import PoseSink
+    from magloc.wire.recording import RecordingWriter
+
+    layout = flashing.resolve_layout(spec["layout"])
     pipe = Pipeline(Localizer(layout), newest_only=True)
-    if view is not None:
-        pipe.tap = view.tap
-    stats = LiveStats(quiet=True)
-    run_live(port, pipe, seconds=seconds, stats=stats, log=lambda m: None)
-    return stats, pipe
+    try:
+        stats = LiveStats(quiet=True, stages=True)
+    except TypeError:  # a revision without the stage figures
+        stats = LiveStats(quiet=True)
+    view = None
+    if spec["view"]:
+        view = _view_mode(spec["view"], layout, pipe)
+    t_us = []
+    sinks = [PoseSink(spec["out"], live=True)] if spec["out"] else []
+    rec = RecordingWriter(spec["record"]) if spec["record"] else None
+    try:
+        counts = run_live(
+            spec["port"],
+            pipe,
+            sinks=sinks,
+            recorder=rec,
+            seconds=spec["seconds"],
+            stats=stats,
+            on_pose=lambda r, d: t_us.append(r.t_us),
+            log=lambda m: None,
+        )
+    finally:
+        for s in sinks:
+            s.close()
+        if rec is not None:
+            rec.close()
+        notes = view.finish() if view is not None else None
+    st = getattr(stats, "stages", None)
+    out = {
+        "latency": list(stats.latency)[WARMUP:],
+        "period": float(np.median(np.diff(np.array(t_us)))) * 1e-6,
+        "cycles": counts["alignment"]["cycles"],
+        "elapsed": counts["elapsed"],
+        "solved": counts["solved"],
+        "skipped": counts["skipped"],
+        "lost": counts["alignment"]["gap_cycles"],
+        "stages": None if st is None else [_stage_row(s) for s in list(st)[WARMUP:]],
+        "view": notes,
+    }
+    print(json.dumps(out))
+    return 0
+
+
+def _stage_row(s):
+    """(wait, decode, align, solve, write, not run) s from the loop's times (see LiveStats.stages)."""
+    t_read, t_got, t_dec, t_al, t_sol, t_wr, cpu = s
+    return [t_got - t_read, t_dec - t_got, t_al - t_dec, t_sol - t_al, t_wr - t_sol, max(t_wr - t_got - cpu, 0.0)]
+
+
+def _pool(rs):
+    lat = np.concatenate([np.asarray(r["latency"], float) for r in rs])
+    st = [r["stages"] for r in rs if r["stages"]]
+    return {
+        "p50": float(np.median(lat)),
+        "p99": float(np.percentile(lat, 99)),
+        "p99_runs": [float(np.percentile(r["latency"], 99)) for r in rs],
+        "period": float(np.median([r["period"] for r in rs])),
+        "stages": np.concatenate([np.asarray(s, float) for s in st]) if st else None,
+        **{k: sum(r[k] for r in rs) for k in ("cycles", "elapsed", "solved", "skipped", "lost")},
+    }
+
+
+def _print_stages(res) -> None:
+    a = res["stages"]
+    total = a[:, :5].sum(1)
+    tail = total >= np.percentile(total, 99)
+    print(f"    {'stage':<34} median     p99   share of mean   share in the slowest 1 %")
+    for j, name in enumerate((*STAGES, "(of those: the loop's thread not running)")):
+        col = a[:, j]
+        print(
+            f"    {name:<34} {np.median(col) * 1e3:5.3f} {np.percentile(col, 99) * 1e3:7.3f} ms "
+            f"{col.mean() / total.mean():8.1%} {col[tail].mean() / total[tail].mean():18.1%}"
+        )
+
+
+class _ViewMode:
+    """A view server beside the child's pipeline and the client a mode asks for."""
+
+    def __init__(self, mode, layout, pipe):
+        from magloc.view.server import ViewServer
+        from magloc.view.tap import LatestSlot
+
+        self.view = ViewServer(LatestSlot(), layout, counts=pipe.counts)
+        self.view.start()
+        pipe.tap = self.view.tap
+        self.proc = self.sock = None
+        chromium = shutil.which("chromium") or "/usr/bin/chromium"
+        if mode == "chromium":
+            self.tmp = tempfile.mkdtemp()
+            self.proc = subprocess.Popen(
+                [
+                    chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                    "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                    "--disable-sync", f"--user-data-dir={self.tmp}", self.view.url,
+                ],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )  # fmt: skip
+        elif mode == "reader":
+            # Another process that reads and parses every frame: the server's side of a browser,
+            # without a browser's rendering on these same cores.
+            self.proc = subprocess.Popen([sys.executable, "-c", _READER, self.view.url], stdout=subprocess.DEVNULL)
+        elif mode == "stalled":
+            self.sock = _stalled_client(self.view)
+        if mode != "served":
+            deadline = time.monotonic() + 30
+            while not self.view.clients and time.monotonic() < deadline:
+                time.sleep(0.1)
+            time.sleep(0.5)
+
+    def finish(self):
+        notes = [self.view.frames_built, sum(c.sent for c in self.view.clients)]
+        if self.proc is not None:
+            self.proc.terminate()
+            self.proc.wait(10)
+        if self.sock is not None:
+            self.sock.close()
+        self.view.stop()
+        return notes
+
+
+def _view_mode(mode, layout, pipe):
+    return _ViewMode(mode, layout, pipe)
 
 
 def _stalled_client(view) -> socket.socket:
@@ -157,77 +361,41 @@ async def main(url):
 asyncio.run(main(sys.argv[1]))
 """
 
+_MODES = (
+    ("no view", None),
+    ("served, no browser", "served"),
+    ("a client reading every frame", "reader"),
+    ("Chromium showing the page", "chromium"),
+    ("stalled client", "stalled"),
+)
 
-def view_cost(port, layout, tmp, seconds, rounds=3):
-    """Rows (name, p50 s, p99 s, note) for the live view comparison (see the module docstring, 3).
+
+def view_cost(port, tmp, seconds, rounds=3):
+    """Rows (name, p50 s, p99 s, note) for the live view comparison (see the module docstring, 5).
 
     The modes take turns, ``rounds`` times ``seconds`` each, so that a change in the machine's load
     (2 shared cores) falls on all of them alike; each mode's latencies are pooled over its rounds."""
-    from magloc.view.server import ViewServer
-    from magloc.view.tap import LatestSlot
-
-    modes = (
-        "no view",
-        "served, no browser",
-        "a client reading every frame",
-        "Chromium showing the page",
-        "stalled client",
-    )
-    lat = {m: [] for m in modes}
-    notes = {m: [0, 0] for m in modes}  # frames built, frames sent
-    chromium = shutil.which("chromium") or "/usr/bin/chromium"
-    for r in range(rounds):
-        for mode in modes:
-            if mode == "no view":
-                lat[mode] += list(_live(port, layout, seconds)[0].latency)
+    has_chromium = Path(shutil.which("chromium") or "/usr/bin/chromium").exists()
+    lat = {m: [] for m, _ in _MODES}
+    notes = {m: [0, 0] for m, _ in _MODES}  # frames built, frames sent
+    for _ in range(rounds):
+        for name, mode in _MODES:
+            if mode == "chromium" and not has_chromium:
                 continue
-            if mode.startswith("Chromium") and not Path(chromium).exists():
-                continue
-            view = ViewServer(LatestSlot(), layout)
-            view.start()
-            proc = sock = None
-            try:
-                if mode.startswith("Chromium"):
-                    proc = subprocess.Popen(
-                        [
-                            chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                            "--no-first-run", "--disable-background-networking", "--disable-component-update",
-                            "--disable-sync", f"--user-data-dir={tmp / f'chromium{r}'}", view.url,
-                        ],
-                        stdout=subprocess.DEVNULL,
-                        stderr=subprocess.DEVNULL,
-                    )  # fmt: skip
-                elif mode.startswith("a client"):
-                    # Another process that reads and parses every frame: the server's side of a browser,
-                    # without a browser's rendering on these same cores.
-                    proc = subprocess.Popen([sys.executable, "-c", _READER, view.url], stdout=subprocess.DEVNULL)
-                elif mode.startswith("stalled"):
-                    sock = _stalled_client(view)
-                deadline = time.monotonic() + 30
-                while not view.clients and time.monotonic() < deadline:
-                    time.sleep(0.1)
-                time.sleep(0.5)
-                lat[mode] += list(_live(port, layout, seconds, view)[0].latency)
-                notes[mode][0] += view.frames_built
-                notes[mode][1] += sum(c.sent for c in view.clients)
-            finally:
-                if proc is not None:
-                    proc.terminate()
-                    proc.wait(10)
-                if sock is not None:
-                    sock.close()
-                view.stop()
+            r = _run_child(str(ROOT / "host" / "src"), port, None, seconds, view=mode)
+            lat[name] += r["latency"]
+            if r["view"]:
+                notes[name] = [a + b for a, b in zip(notes[name], r["view"], strict=True)]
     rows = []
-    for mode in modes:
-        if not lat[mode]:
-            rows.append((mode, float("nan"), float("nan"), "  (skipped: no chromium)"))
+    for name, mode in _MODES:
+        if not lat[name]:
+            rows.append((name, float("nan"), float("nan"), "  (skipped: no chromium)"))
             continue
-        a = np.array(lat[mode])
-        built, sent = notes[mode]
-        note = f"  ({built} frames built, {sent} sent)" if mode != "no view" else ""
-        rows.append((mode, float(np.median(a)), float(np.percentile(a, 99)), note))
+        a = np.array(lat[name])
+        note = f"  ({notes[name][0]} frames built, {notes[name][1]} sent)" if mode else ""
+        rows.append((name, float(np.median(a)), float(np.percentile(a, 99)), note))
     return rows
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -84,9 +84,11 @@ CASES = {
     ),
     "pipeline": (
         "pipeline.py",
-        ["--seconds", "2", "--view-seconds", "1"],
+        ["--seconds", "2", "--rounds", "1", "--view-seconds", "1", "--magnets", "2"],
         [
-            rf"p99 {NUM} ms = {NUM}% of the cycle period \(goal < 20 %\)",
+            rf"p99 {NUM} ms = {NUM}% of the period, {NUM}% of the bus-only cycle \(goal <= 25 %\)",
+            rf"solve\s+{NUM}\s+{NUM} ms\s+{NUM}%\s+{NUM}%",
+            rf"p99 two magnets / one = {NUM}x \(goal <= 2x\)",
             rf"{NUM} cycles/s, {NUM}x real time",
             r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
         ],

@@ -7,6 +7,11 @@ on stdout, one line; logs go to stderr. The magnet follows --path (mm; default a
 above the board, one lap in 20 s, looping); its truth (t in s of the board's clock since boot, mm, unit
 axis) is written to DIR/truth.csv. Runs until Ctrl-C or --seconds.
 
+Several magnets: --magnets K gives the layout K named magnets (m1, m2, ...; the layout's own names if it
+has K [[magnet]]s), each on its own path (--path once per magnet; default two circles apart); their
+fields are summed, the truth has a magnet column, and the layout to track them with is written to
+DIR/layout.toml (`magloc run --port DIR/ttyVB0 --layout DIR/layout.toml`).
+
 Path forms: static:X,Y,Z | line:X0,Y0,Z0:X1,Y1,Z1 | circle:CX,CY,CZ:R | grid:... | random:... |
 csv:FILE | none (no magnet).
 """
@@ -18,6 +23,9 @@ import tempfile
 import time
 
 DEFAULT_PATH = "circle:0,0,40:30"
+# Two magnets, 40 mm apart and at different heights so that neither hides the other; they start in label
+# order (x ascending: a cold start of equal moments labels them so).
+DEFAULT_PATHS = ("circle:-20,-30,35:15", "circle:10,30,45:15")
 
 
 def add_arguments(parser) -> None:
@@ -25,7 +33,19 @@ def add_arguments(parser) -> None:
         "--layout", "-l", default=None, help="layout TOML (default: the built-in 4x5 grid, 30 mm pitch, mux 0x70)"
     )
     parser.add_argument(
-        "--path", default=DEFAULT_PATH, metavar="SPEC", help=f"magnet path, mm (default {DEFAULT_PATH})"
+        "--path",
+        action="append",
+        default=None,
+        metavar="SPEC",
+        help=f"magnet path, mm (default {DEFAULT_PATH}); once per magnet with --magnets "
+        f"(default {' and '.join(DEFAULT_PATHS)})",
+    )
+    parser.add_argument(
+        "--magnets",
+        type=int,
+        default=None,
+        metavar="K",
+        help="magnets on the board, each on its own --path (default: the layout's, 1 for the built-in one)",
     )
     parser.add_argument("--steps", type=int, default=2000, help="poses of the path (default 2000)")
     parser.add_argument(
@@ -69,14 +89,37 @@ def _axis(text):
     return floats(text, 3, "--axis", "X,Y,Z, tangent or random").tolist()
 
 
+def magnet_paths(layout, paths, magnets):
+    """``(layout, paths)``: the layout with ``magnets`` magnets (named m1, m2, ... unless it has that many
+    already) and one path spec per magnet (the defaults where none are given)."""
+    from magloc.errors import InputError
+    from magloc.layout import MagnetSpec
+
+    k = layout.n_magnets if magnets is None else magnets
+    if not 1 <= k <= 4:
+        raise InputError(f"Input --magnets must be 1 to 4; instead received {k}.")
+    if k != layout.n_magnets:
+        layout = layout.replace(magnets=tuple(MagnetSpec(layout.moment, name=f"m{i + 1}") for i in range(k)))
+    if not paths:
+        paths = [DEFAULT_PATH] if k == 1 else list(DEFAULT_PATHS[:k])
+        if len(paths) < k:
+            raise InputError(f"Input --magnets {k} needs one --path per magnet; instead received none.")
+    if len(paths) != k:
+        raise InputError(f"Input --path must be given once per magnet ({k}); instead received {len(paths)}.")
+    if k > 1 and "none" in paths:
+        raise InputError("Input --path none is for a board without a magnet; with --magnets give a path each.")
+    return layout, list(paths)
+
+
 def run(args) -> int:
     from magloc.device import flash as flashing
     from magloc.vboard.board import DEFAULT_HEAP, VirtualBoard
 
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
     layout = flashing.resolve_layout(args.layout)
+    layout, paths = magnet_paths(layout, args.path, args.magnets)
     root = args.dir or tempfile.mkdtemp(prefix="magloc-vboard-")
-    path = None if args.path == "none" else args.path
+    path = paths if layout.n_magnets > 1 else None if paths[0] == "none" else paths[0]
     vb = VirtualBoard.create(
         root,
         layout,
@@ -100,14 +143,27 @@ def run(args) -> int:
             f"vboard: {layout.n_sensors} sensors from {layout.source or 'the built-in layout'}; filesystem "
             f"{vb.board_dir}"
         )
+        track = ""
+        if layout.n_magnets > 1:
+            from pathlib import Path
+
+            from magloc.layout import dump_layout
+
+            lay_file = Path(root) / "layout.toml"
+            dump_layout(layout, lay_file)
+            track = f" --layout {lay_file}"
+            log(
+                f"vboard: {layout.n_magnets} magnets ({', '.join(layout.magnet_labels)}) on {' and '.join(paths)}; "
+                f"track them with `magloc run --port {vb.port} --layout {lay_file}`"
+            )
         if vb.truth_path:
             log(
-                f"vboard: magnet path {args.path}: {vb.n_steps} steps of {vb.dt_us} us"
+                f"vboard: magnet path {' and '.join(paths)}: {vb.n_steps} steps of {vb.dt_us} us"
                 f"{' (looping)' if vb.loop else ''}; "
                 f"truth in {vb.truth_path}"
             )
         log(
-            f"vboard: try `magloc run --port {vb.port}`, or `magloc flash --port {vb.port} --stay` and then "
+            f"vboard: try `magloc run --port {vb.port}{track}`, or `magloc flash --port {vb.port} --stay` and then "
             f'`mpremote connect {vb.port} resume exec "print(1)"` (the firmware streams until --stay stops it)'
         )
         t_end = None if args.seconds is None else time.monotonic() + args.seconds

@@ -50,7 +50,7 @@ _NO_POSE = {-4: "no magnet", -5: "outside the visible volume", -6: "implausible 
 class LiveStats:
     """Rates, latencies and the status line (``quiet=True``: the figures without the line)."""
 
-    def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False):
+    def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False, stages: bool = False):
         # sys.stderr is looked up now, not at import: it may have been replaced since.
         self.stream = _Discard() if quiet else (sys.stderr if stream is None else stream)
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
@@ -59,6 +59,9 @@ class LiveStats:
         self._last_print = self.t0
         self._last_cycles = 0
         self.latency: deque = deque(maxlen=100_000)
+        # stages=True (benchmarks/pipeline.py): per pose, the perf_counter() times it was read, taken up by
+        # the loop, decoded, aligned, solved and written, and the loop thread's CPU seconds in between
+        self.stages: deque | None = deque(maxlen=100_000) if stages else None
         self.last: dict | None = None
         self.rate = 0.0
 
@@ -328,6 +331,7 @@ class _Run:
 
     def process(self, items: list) -> None:
         """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
+        t_got, cpu0 = time.perf_counter(), time.thread_time()
         chunk = b"".join(i[2] for i in items)
         if self.pipeline.aligner.sensor_map is None:
             self.pre_hello.add(chunk)
@@ -340,7 +344,13 @@ class _Run:
             for d in ds:
                 for s in self.sinks:
                     s.write(d)
-            rec.latency = time.perf_counter() - t_perf
+            t_written = time.perf_counter()
+            rec.latency = t_written - t_perf
+            if self.stats.stages is not None:
+                p = self.pipeline
+                self.stats.stages.append(
+                    (t_perf, t_got, p.t_decoded, p.t_aligned, p.t_solved, t_written, time.thread_time() - cpu0)
+                )
             for d in ds:
                 d["latency_ms"] = round(rec.latency * 1e3, 3)
             self.stats.add(ds if "magnet" in ds[0] else ds[0], rec.latency)

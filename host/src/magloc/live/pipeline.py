@@ -181,6 +181,11 @@ class Pipeline:
     skipped: int = 0
     solved: int = 0
     converged: int = 0
+    # perf_counter() when the last feed had decoded, aligned, and solved its last cycle: the live loop's
+    # stage figures (benchmarks/pipeline.py); three floats overwritten per feed, nothing kept
+    t_decoded: float = 0.0
+    t_aligned: float = 0.0
+    t_solved: float = 0.0
 
     def __post_init__(self):
         self.aligner = CycleAligner(expected_ids=[int(i) for i in self.localizer.layout.ids])
@@ -203,10 +208,12 @@ class Pipeline:
         chunk was read, for the latency figure. ``solve=False`` only decodes and aligns (counting
         the cycles as skipped), e.g. for what is still queued when a live run stops."""
         frames = self.decoder.feed(chunk)
+        self.t_decoded = time.perf_counter()
         if not frames:
             return []
         before = dict(self.aligner.counters)
         batches = self.aligner.push(frames, t_host)
+        self.t_aligned = time.perf_counter()
         self._report_events(before)
         if self.aligner.mismatch:
             raise ProtocolError(self.aligner.mismatch)
@@ -247,8 +254,9 @@ class Pipeline:
                 int(batch.valid[i].sum()),
                 sol,
             )
+            self.t_solved = time.perf_counter()
             if t_arrival is not None:
-                rec.latency = time.perf_counter() - t_arrival
+                rec.latency = self.t_solved - t_arrival
             if self.tap is not None:
                 self.tap.put((rec, batch, i))
             out.append(rec)
