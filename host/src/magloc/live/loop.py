@@ -1,14 +1,19 @@
 """The live loop behind ``magloc run``, ``magloc record`` and ``magloc demo``.
 
-A reader thread (:class:`magloc.live.serialport.PortReader`) reads, records and queues; this loop
-decodes, aligns and solves what is queued. When the solver falls behind, the whole backlog is
-decoded and aligned (so every counter stays exact) but only the newest cycle is solved; the
-others are counted as skipped. The recording, written by the reader thread, never loses a byte.
+``run_live`` is one thread that reads, records, decodes, aligns, solves and writes each frame as it
+lands: no thread hands a frame to another (a hand-off waits for the GIL: up to the 5 ms switch
+interval) and no queue sits between them. It reads whatever the port holds: when the solver falls
+behind, the bytes wait in the port (the kernel's buffer) and the next read takes them all; the whole
+backlog is recorded, decoded and aligned (so every counter stays exact) but only the newest cycle is
+solved; the others are counted as skipped. The recording, written as soon as the bytes are read,
+before anything else, never loses a byte. The garbage collector is kept out of the frames: frozen
+after start-up and run between frames (:class:`_Collector`). ``record_live`` keeps the reader thread.
 """
 
 from __future__ import annotations
 
 import contextlib
+import gc
 import queue
 import re
 import signal
@@ -77,10 +82,14 @@ class LiveStats:
         a = np.fromiter(self.latency, float)
         return float(np.median(a)), float(np.percentile(a, 99))
 
-    def maybe_print(self, counts: dict, force: bool = False) -> None:
+    def maybe_print(self, counts, force: bool = False) -> None:
+        """``counts``: the pipeline's counts, or a callable giving them (called only when a line is due:
+        the live loop calls this after every frame, and the counts are a dozen new dicts)."""
         now = time.monotonic()
         if not force and now - self._last_print < self.interval:
             return
+        if callable(counts):
+            counts = counts()
         cycles = counts["alignment"]["cycles"]
         self.rate = (cycles - self._last_cycles) / max(now - self._last_print, 1e-9)
         self._last_print, self._last_cycles = now, cycles
@@ -268,6 +277,52 @@ def _take_all(q: queue.Queue, timeout: float) -> list:
             return items
 
 
+class _Collector:
+    """The garbage collector out of the frames' way, for the length of a live run.
+
+    Automatic collections start at any allocation, in the middle of a frame's solve: a full one over
+    the objects numpy, scipy and the layout leave takes milliseconds, the tail of the latency. Here
+    the collector is off; :meth:`start_up` (after the first pose: the solver's caches exist) collects
+    once and freezes what is left (:func:`gc.freeze`: never scanned again), and :meth:`between_frames`
+    (after each frame's pose is written, the board's next frame a cycle away) runs what the
+    thresholds would have run, the same generations at the same counts, so memory behaves as before.
+    The process's own settings come back at the end.
+    """
+
+    def __init__(self):
+        self.threshold = gc.get_threshold()
+        self.was_enabled = gc.isenabled()
+        self.frozen = False
+
+    def __enter__(self) -> _Collector:
+        gc.disable()
+        return self
+
+    def start_up(self) -> None:
+        gc.collect()
+        gc.freeze()
+        self.frozen = True
+
+    def between_frames(self) -> None:
+        t0, t1, t2 = self.threshold
+        c0, c1, c2 = gc.get_count()
+        if c0 < t0:
+            return
+        # collect(g) counts one collection of g + 1, as the automatic ones do
+        gc.collect(2 if c1 + 1 >= t1 and c2 + 1 >= t2 else 1 if c1 + 1 >= t1 else 0)
+
+    def __exit__(self, *exc) -> None:
+        if self.frozen:
+            gc.unfreeze()
+        if self.was_enabled:
+            gc.enable()
+
+
+# While the loop runs, another thread that holds the GIL (the view's server building a frame) keeps it
+# at most this long once the loop's read returns, not the default 5 ms.
+_SWITCH_INTERVAL = 0.0005
+
+
 class _Run:
     """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
 
@@ -359,6 +414,13 @@ class _Run:
         if self.problem is None:  # the first problem stays the one reported (an output that failed to open)
             self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
 
+    def pump(self) -> None:
+        """Poses a slow reader left waiting: written as far as their outputs take them now."""
+        for s in self.sinks:
+            pump = getattr(s, "pump", None)
+            if pump is not None:
+                pump()
+
     def _open_outputs(self) -> None:
         """The first HELLO passed the layout check: create the outputs now (see ``run_live``). An output
         that cannot be created or written (``--record /dev/full``) stops the run with the summary."""
@@ -448,22 +510,32 @@ def run_live(
     stats = stats if stats is not None else LiveStats()
     interrupted = False
     hold = open_outputs is not None
-    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
+    reader = PortReader(
+        resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold, threaded=False
+    )
+    switch = sys.getswitchinterval()
+    with reader, _Collector() as collector:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
+        sys.setswitchinterval(_SWITCH_INTERVAL)
         try:
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
                     run.await_hello()
-                items = _take_all(reader.queue, timeout=0.1)
-                if items:
-                    run.process(items)
-                stats.maybe_print(pipeline.counts())
+                got = reader.poll(0.1)
+                if got is not None:
+                    run.process((got,))
+                    if not collector.frozen and pipeline.solved:
+                        collector.start_up()
+                run.pump()
+                stats.maybe_print(pipeline.counts)
+                collector.between_frames()
             stopped = stop is not None and stop.is_set()
             if not stopped and (problem := run.never_said_hello()) is not None:
                 raise problem  # --seconds ended before the HELLO timeout: still say why nothing came
         except KeyboardInterrupt:
             interrupted = True
         finally:
+            sys.setswitchinterval(switch)
             stats.end_line()
         stopped = interrupted or (stop is not None and stop.is_set())
     run.count_backlog()

@@ -7,7 +7,9 @@ queued for decoding.
 
 from __future__ import annotations
 
+import os
 import queue
+import select
 import threading
 import time
 
@@ -22,6 +24,8 @@ __all__ = ["BOARD_VIDS", "PortBusyError", "PortReader", "find_board", "open_port
 # Chunks waiting for the decoder (one chunk is one read, ~ one frame at 139 Hz: minutes of backlog).
 # Beyond that the decoder is dropped behind, counted in ``queue_dropped``; the recording keeps them.
 MAX_QUEUED = 20_000
+# One read takes what the port holds, up to this (a 20-sensor cycle is ~150 bytes).
+_READ_MAX = 1 << 16
 # Bytes held for a recording that opens after the HELLO (5 s of a 20-sensor stream is ~100 kB).
 MAX_BACKLOG = 16 << 20
 
@@ -84,7 +88,8 @@ class PortReader(threading.Thread):
     """Read a serial port into a queue of ``(t_ns, t_perf, bytes)``; reconnect with backoff.
 
     Use it as a context manager: entering opens the port in the caller's thread (a bad path is a
-    clear error at once) and starts the thread; leaving stops it and waits for it.
+    clear error at once) and starts the thread; leaving stops it and waits for it. ``threaded=False``:
+    no thread; the caller reads with :meth:`poll` (the queue stays empty).
 
     Parameters
     ----------
@@ -110,6 +115,7 @@ class PortReader(threading.Thread):
         max_backoff: float = 2.0,
         hold: bool = False,
         max_queued: int = MAX_QUEUED,
+        threaded: bool = True,
     ):
         super().__init__(name="magloc-reader", daemon=True)
         self.path = path
@@ -130,6 +136,10 @@ class PortReader(threading.Thread):
         self._port: serial.Serial | None = None
         self._lock = threading.Lock()
         self.error: Exception | None = None
+        self.threaded = threaded
+        self._backoff = 0.1
+        self._retry_at = 0.0
+        self._lost_at: float | None = None
 
     def open_first(self) -> None:
         """Open the port once in the caller's thread, so a bad path is a clear error at once."""
@@ -140,12 +150,16 @@ class PortReader(threading.Thread):
 
     def __enter__(self) -> PortReader:
         self.open_first()
-        self.start()
+        if self.threaded:
+            self.start()
         return self
 
     def __exit__(self, *exc) -> None:
         self.stop()
-        self.join(timeout=2.0)
+        if self.threaded:
+            self.join(timeout=2.0)
+        else:
+            self.close_port()
 
     def write(self, data: bytes) -> bool:
         """Send bytes to the board if connected (commands); False if not connected."""
@@ -187,60 +201,85 @@ class PortReader(threading.Thread):
         self._halt.set()
 
     def run(self) -> None:
-        backoff = 0.1
-        lost_at = None
         while not self._halt.is_set():
-            if self._port is None:
+            got = self.poll(0.05)
+            if got is not None:
                 try:
-                    port = open_port(self.path)
-                except DeviceError:
-                    self._halt.wait(backoff)
-                    backoff = min(backoff * 2, self.max_backoff)
-                    continue
-                with self._lock:
-                    self._port = port
-                self.reconnects += 1
-                self.connected.set()
-                self.log(
-                    f"reconnected to {self.path} after {time.monotonic() - lost_at:.1f} s"
-                    if lost_at
-                    else f"connected to {self.path}"
-                )
-                backoff = 0.1
-                if self.on_open:
-                    try:
-                        self.on_open(port)
-                    except (serial.SerialException, OSError):
-                        pass
-            try:
-                data = self._port.read(self._port.in_waiting or 1)
-            except (serial.SerialException, OSError, TypeError) as exc:
-                # TypeError: pyserial reading a port closed under it. The board was unplugged, reset
-                # or its pty went away: close and try again with backoff; the rest keeps running.
-                self.log(f"lost {self.path} ({exc.__class__.__name__}: {exc}); reconnecting")
-                lost_at = time.monotonic()
-                self.connected.clear()
-                with self._lock:
-                    try:
-                        self._port.close()
-                    except Exception:  # noqa: BLE001 - the port is already broken
-                        pass
-                    self._port = None
-                continue
-            if data:
-                t_ns = time.time_ns()
-                t_perf = time.perf_counter()
-                try:
-                    self._keep(data, t_ns)
-                except MaglocError as exc:  # disk full: stop cleanly, the loop reports it
-                    self.error = exc
-                    self._halt.set()
-                    break
-                self.bytes += len(data)
-                try:
-                    self.queue.put_nowait((t_ns, t_perf, data))
+                    self.queue.put_nowait(got)
                 except queue.Full:
                     self.queue_dropped += 1
+        self.close_port()
+
+    def poll(self, timeout: float):
+        """One step of reading: reconnect when due, else wait up to ``timeout`` s for bytes and read all
+        that are there. Returns ``(t_ns, t_perf, bytes)`` (recorded already) or None.
+
+        The thread (``start()``) calls it in a loop and queues; ``magloc run``'s loop calls it itself
+        (``threaded=False``): then no thread hands a frame over and none competes for the GIL.
+        """
+        if self._halt.is_set():
+            return None
+        if self._port is None:
+            now = time.monotonic()
+            if now < self._retry_at:
+                self._halt.wait(min(timeout, self._retry_at - now))
+                return None
+            try:
+                port = open_port(self.path)
+            except DeviceError:
+                self._retry_at = time.monotonic() + self._backoff
+                self._backoff = min(self._backoff * 2, self.max_backoff)
+                return None
+            with self._lock:
+                self._port = port
+            self.reconnects += 1
+            self.connected.set()
+            self.log(
+                f"reconnected to {self.path} after {time.monotonic() - self._lost_at:.1f} s"
+                if self._lost_at
+                else f"connected to {self.path}"
+            )
+            self._backoff = 0.1
+            if self.on_open:
+                try:
+                    self.on_open(port)
+                except (serial.SerialException, OSError):
+                    pass
+        try:
+            fd = self._port.fileno()
+            ready, _, _ = select.select([fd], [], [], timeout)
+            # Everything there in one read; readable but empty is a port gone (pyserial says the same).
+            data = os.read(fd, _READ_MAX) if ready else b""
+            if ready and not data:
+                raise serial.SerialException("device reports readiness to read but returned no data")
+        except (serial.SerialException, OSError, TypeError, ValueError) as exc:
+            # TypeError, ValueError: a port closed under us. The board was unplugged, reset or its pty
+            # went away: close and try again with backoff; the rest keeps running.
+            self.log(f"lost {self.path} ({exc.__class__.__name__}: {exc}); reconnecting")
+            self._lost_at = time.monotonic()
+            self._retry_at = 0.0
+            self.connected.clear()
+            with self._lock:
+                try:
+                    self._port.close()
+                except Exception:  # noqa: BLE001 - the port is already broken
+                    pass
+                self._port = None
+            return None
+        if not data:
+            return None
+        t_ns = time.time_ns()
+        t_perf = time.perf_counter()
+        try:
+            self._keep(data, t_ns)
+        except MaglocError as exc:  # disk full: stop cleanly, the loop reports it
+            self.error = exc
+            self._halt.set()
+            return None
+        self.bytes += len(data)
+        return t_ns, t_perf, data
+
+    def close_port(self) -> None:
         with self._lock:
             if self._port is not None:
                 try:

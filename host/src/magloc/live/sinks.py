@@ -10,12 +10,12 @@ import contextlib
 import json
 import math
 import os
-import queue
 import select
 import socket
+import stat
 import sys
-import threading
 import time
+from collections import deque
 
 from magloc.atomicio import REGULAR, AtomicFile, WholeRecords, open_stream, os_problem, target_kind
 from magloc.errors import InputError, OutputError
@@ -77,80 +77,78 @@ def pose_dict(rec, solution=None) -> dict:
     }
 
 
-class _RowWriter(threading.Thread):
-    """Write lines to a file descriptor from a bounded queue, so the producer never waits.
+class _RowWriter:
+    """Write lines to a file descriptor without ever waiting for it, in the caller's thread.
 
-    A line that does not fit in the queue is dropped and counted (``dropped``): a consumer that
-    reads slowly (``magloc run | slow-program``) costs poses, never the tracking or its clock.
-    Each line goes out in one ``os.write`` once ``select`` says the descriptor takes data (a line is
-    far below PIPE_BUF, so a pipe takes it whole); a file is cut back to its last whole line if the
-    disk fills. The first error (disk full, reader gone) is kept in ``error`` and ends the thread;
+    A line goes out at once, in one ``os.write``, when ``select`` says the descriptor takes data (a
+    line is far below PIPE_BUF, so a pipe takes it whole; a regular file always does); otherwise it
+    waits in a bounded list for the next :meth:`pump` (the live loop calls it between frames). A line
+    that does not fit in that list is dropped and counted (``dropped``): a consumer that reads slowly
+    (``magloc run | slow-program``) costs poses, never the tracking or its clock. No thread: a writer
+    thread would take the GIL from the loop just when the next frame lands. A file is cut back to its
+    last whole line if the disk fills. The first error (disk full, reader gone) is kept in ``error``;
     the lines not written because of it are counted in ``failed``, not ``dropped`` (it was not the reader).
     """
 
     def __init__(self, fh, name: str, maxsize: int = 512):
-        super().__init__(name="magloc-poses", daemon=True)
         self._fh = fh
+        self._fd = fh.fileno()
         self._out = WholeRecords(fh, name)
-        self._q: queue.Queue = queue.Queue(maxsize)
-        self._closing = threading.Event()
-        self._halt = threading.Event()
+        self._pending: deque = deque()
+        self._maxsize = maxsize
+        try:
+            self._always_ready = stat.S_ISREG(os.fstat(self._fd).st_mode)
+        except OSError:
+            self._always_ready = False
         self.dropped = 0
         self.failed = 0
         self.error: Exception | None = None
-        self.start()
 
     def put(self, line: str) -> None:
         if self.error is not None:
             self.failed += 1
             return
-        try:
-            self._q.put_nowait(line.encode())
-        except queue.Full:
+        if len(self._pending) >= self._maxsize:
             self.dropped += 1
+            return
+        self._pending.append(line.encode())
+        self.pump()
 
-    def run(self) -> None:
-        fd = self._fh.fileno()
-        while not self._halt.is_set():
-            try:
-                data = self._q.get(timeout=0.05)
-            except queue.Empty:
-                if self._closing.is_set():
-                    return
-                continue
-            while not self._halt.is_set():
-                try:
-                    _, ready, _ = select.select([], [fd], [], 0.1)
-                except (OSError, ValueError):
-                    ready = [fd]
-                if ready:
-                    break
-            else:
-                self.dropped += 1
-                break
-            try:
-                self._out.write(data)
-            except OutputError as exc:
-                self.failed += 1
-                self.error = exc
+    def _ready(self, timeout: float) -> bool:
+        if self._always_ready:
+            return True
+        try:
+            return bool(select.select([], [self._fd], [], timeout)[1])
+        except (OSError, ValueError):
+            return True  # the write says what is wrong
+
+    def pump(self, timeout: float = 0.0) -> None:
+        """Write the waiting lines the descriptor takes now (or within ``timeout`` s)."""
+        deadline = time.monotonic() + timeout
+        while self._pending and self.error is None:
+            if not self._ready(max(0.0, deadline - time.monotonic())):
                 return
+            try:
+                self._out.write(self._pending.popleft())
+            except OutputError as exc:
+                self.failed += 1 + len(self._pending)
+                self._pending.clear()
+                self.error = exc
 
     def close(self, timeout: float = 0.5) -> None:
-        """Write what is queued for up to ``timeout`` s; what is left then is counted as dropped."""
-        self._closing.set()
-        self.join(timeout)
-        self._halt.set()
-        self.join(0.5)
-        if self.error is not None:
-            self.failed += self._q.qsize()
-        else:
-            self.dropped += self._q.qsize()
+        """Write what is waiting for up to ``timeout`` s; what is left then is counted as dropped."""
+        deadline = time.monotonic() + timeout
+        while self._pending and self.error is None and time.monotonic() < deadline:
+            self.pump(min(0.05, max(0.0, deadline - time.monotonic())))
+        self.dropped += len(self._pending)
+        self._pending.clear()
 
 
 class PoseSink:
     """Write poses as CSV (``fmt='csv'``) or JSON lines (``fmt='jsonl'``) to a path or ``-`` (stdout).
 
-    ``live=True`` (``run``, ``demo``): through a :class:`_RowWriter`, never blocking the caller; a
+    ``live=True`` (``run``, ``demo``): through a :class:`_RowWriter`, never blocking the caller (call
+    :meth:`pump` between poses: it writes what a slow reader left waiting); a
     file is opened with :func:`magloc.atomicio.open_stream` (an existing one is refused unless
     ``force``), and ``dropped`` counts poses a slow consumer missed. ``live=False`` (``replay``):
     every row is written; a file is written whole through a temporary file and replaces ``dest``
@@ -189,7 +187,7 @@ class PoseSink:
         if live:
             fh = sys.stdout if self.dest == "-" else open_stream(self.dest, force)
             if fh is sys.stdout:
-                fh.flush()  # nothing of ours may sit in its buffer: the thread writes to the descriptor
+                fh.flush()  # nothing of ours may sit in its buffer: the writer writes to the descriptor
             self._writer = _RowWriter(fh, "standard output" if self.dest == "-" else self.dest)
             self._close_fh = fh is not sys.stdout
             self._fh = fh
@@ -198,6 +196,11 @@ class PoseSink:
         else:
             self._atomic = AtomicFile(self.dest)
             self._fh = self._atomic.fh
+
+    def pump(self) -> None:
+        """Write poses a slow reader left waiting, as far as it takes them now (live; never waits)."""
+        if self._writer is not None:
+            self._writer.pump()
 
     @property
     def dropped(self) -> int:
