@@ -51,8 +51,8 @@ STAGES = ("wait for the loop", "decode", "align", "solve", "write")
 # The first poses of a run are its cold start (a global search, first calls into numpy and scipy): they
 # are left out of every figure, which are the steady state's.
 WARMUP = 50
-# Two magnets far enough apart to tell apart, starting in label order (x ascending), as tests/e2e.
-TWO_PATHS = ("circle:-20,-30,35:15", "circle:10,30,45:15")
+# Two magnets: the default of `magloc vboard --magnets 2` and `magloc demo --magnets 2`.
+TWO_PATHS = ("circle:-20,-20,25:12", "circle:20,20,25:12")
 
 
 def main(argv=None):
@@ -118,6 +118,12 @@ def main(argv=None):
                 + ", ".join(f"{x * 1e3:.2f}" for x in res["p99_runs"])
                 + " ms"
             )
+            if res["tracking"]:
+                tr = res["tracking"]
+                print(
+                    f"    tracking: {tr['cold_starts']} cold starts, {tr['reacquisitions']} re-acquisitions, "
+                    f"{tr['swaps']} identity swaps corrected"
+                )
             if res["stages"] is not None:
                 _print_stages(res)
         for name in srcs:
@@ -249,6 +255,7 @@ def _child(spec) -> int:
         "skipped": counts["skipped"],
         "lost": counts["alignment"]["gap_cycles"],
         "stages": None if st is None else [_stage_row(s) for s in list(st)[WARMUP:]],
+        "tracking": counts.get("tracking"),
         "view": notes,
     }
     print(json.dumps(out))
@@ -271,6 +278,9 @@ def _pool(rs):
         "period": float(np.median([r["period"] for r in rs])),
         "stages": np.concatenate([np.asarray(s, float) for s in st]) if st else None,
         **{k: sum(r[k] for r in rs) for k in ("cycles", "elapsed", "solved", "skipped", "lost")},
+        "tracking": None
+        if not rs[0].get("tracking")
+        else {k: sum(r["tracking"][k] for r in rs) for k in ("cold_starts", "reacquisitions", "swaps")},
     }
 
 
@@ -278,6 +288,11 @@ def _print_stages(res) -> None:
     a = res["stages"]
     total = a[:, :5].sum(1)
     tail = total >= np.percentile(total, 99)
+    own = a[:, :5].sum(1) - a[:, 5]
+    print(
+        f"    the loop's own time (latency minus its thread not running): median {np.median(own) * 1e3:.2f} ms, "
+        f"p99 {np.percentile(own, 99) * 1e3:.2f} ms"
+    )
     print(f"    {'stage':<34} median     p99   share of mean   share in the slowest 1 %")
     for j, name in enumerate((*STAGES, "(of those: the loop's thread not running)")):
         col = a[:, j]

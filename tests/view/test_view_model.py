@@ -103,3 +103,39 @@ def test_each_magnet_gets_its_own_truth_and_error(tmp_path):
     assert msg["truth"][1]["position_mm"] == [20.0, 4.0, 30.0]
     assert math.isclose(msg["magnets"][0]["error_mm"], 3.0) and math.isclose(msg["magnets"][0]["error_deg"], 0.0)
     assert math.isclose(msg["magnets"][1]["error_mm"], 4.0) and math.isclose(msg["magnets"][1]["error_deg"], 90.0)
+
+
+def test_a_joint_solution_is_one_named_magnet_each_with_its_own_truth():
+    from magloc.localize.fit.joint import JointSolution
+
+    # K = 2 magnets of one frame, labels as a two-magnet layout names them; 5 unknowns each
+    cov = np.zeros((1, 10, 10))
+    cov[0, :5, :5] = np.eye(5) * 1e-8
+    cov[0, 5:, 5:] = np.eye(5) * 4e-8
+    names = tuple(f"{m}.{p}" for m in ("thumb", "index") for p in ("x", "y", "z", "theta", "phi"))
+    sol = JointSolution(
+        position=np.array([[[0.0, 0.0, 0.03], [0.02, 0.0, 0.04]]]),
+        axis=np.array([[[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]]),
+        moment=np.array([[0.01, 0.01]]),
+        background=np.zeros((1, 3)),
+        covariance=cov,
+        residual_rms=np.array([1e-6]),
+        chi2=np.array([50.0]),
+        dof=np.array([50]),
+        iterations=np.array([3]),
+        status=np.array([1]),
+        names=names,
+        inflation=np.ones((1, 2)),
+        labels=("thumb", "index"),
+    )
+    m = magnets_of(sol)
+    assert [x["name"] for x in m] == ["thumb", "index"]
+    assert m[0]["position_mm"] == [0.0, 0.0, 30.0] and m[1]["position_mm"] == [20.0, 0.0, 40.0]
+    assert math.isclose(m[1]["sigma_pos_mm"], math.sqrt(3 * 4e-8) * 1e3, rel_tol=1e-4)
+    layout = Layout(ids=[3, 9], positions=[[0, 0, 0], [0.03, 0, 0]], noise=1e-7, moment=0.01)
+    rec = PoseRecord(1, 0.0, 0, 0.0, 2, sol, 0.001)
+    truth = TruthTrack(np.array([0.0]), np.array([[[0, 0, 0.031], [0.02, 0, 0.038]]]), np.array([[[0, 0, 1.0]] * 2]))
+    msg = frame_message(rec, np.zeros((2, 3)), np.zeros(2, np.uint8), layout, {"rate_hz": 100.0}, truth)
+    assert [x["name"] for x in msg["truth"]] == ["thumb", "index"]  # the page pairs them by name
+    assert math.isclose(msg["magnets"][0]["error_mm"], 1.0) and math.isclose(msg["magnets"][1]["error_mm"], 2.0)
+    assert math.isclose(msg["magnets"][1]["error_deg"], 90.0)

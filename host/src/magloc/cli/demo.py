@@ -6,6 +6,10 @@ then runs the same pipeline as `magloc run` over the pty: decode, align, track. 
 poses with their error against the truth (mm, degrees), stops by itself after --seconds, and ends
 with a summary (cycles, drops, mean and p95 error, rate) and a PNG of the estimated track
 against the truth in --out.
+
+--magnets 2: two named magnets (m1, m2), each on its own --path (default two circles apart), tracked
+jointly with their identities kept; each pose is compared with its own magnet's truth, and a pose
+nearer the other magnet's truth is counted as an identity error.
 """
 
 from __future__ import annotations
@@ -33,9 +37,18 @@ def add_arguments(parser) -> None:
     parser.add_argument("--layout", help="layout TOML (default: the built-in 4×5 grid, 30 mm pitch)")
     parser.add_argument(
         "--path",
-        default=DEFAULT_PATH,
+        action="append",
+        default=None,
         help="magnet path spec in mm, as for `magloc simulate`, or none: a board without a magnet, where every "
-        "pose is a false alarm (default: %(default)s)",
+        f"pose is a false alarm (default: {DEFAULT_PATH}); once per magnet with --magnets",
+    )
+    parser.add_argument(
+        "--magnets",
+        type=int,
+        default=None,
+        metavar="K",
+        help="magnets on the board, named m1, m2, ..., each on its own --path, tracked jointly (default: the "
+        "layout's, 1 for the built-in one)",
     )
     parser.add_argument("--period", type=float, default=10.0, help="time for one pass of the path, s (default 10)")
     parser.add_argument(
@@ -60,7 +73,13 @@ def run(args) -> int:
         raise InputError(
             f"Input --seconds and --period must be positive; instead received {args.seconds!r}, {args.period!r}."
         )
+    from magloc.cli.vboard import magnet_paths
+    from magloc.live.sinks import pose_dicts
+
     layout = load_solvable_layout(args.layout) if args.layout else flashing.resolve_layout(None)
+    layout, paths = magnet_paths(layout, args.path, args.magnets)
+    labels = layout.magnet_labels
+    multi = layout.n_magnets > 1
     noise_ut = flashing.chip_noise_ut(layout) if args.noise is None else [args.noise] * 3
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -71,11 +90,11 @@ def run(args) -> int:
     log = lambda m: print(f"magloc: {m}", file=sys.stderr, flush=True)  # noqa: E731
     with tempfile.TemporaryDirectory(prefix="magloc-demo-") as tmp:
         log(f"starting a virtual board (real firmware under MicroPython, emulated chips) in {tmp}")
-        empty = args.path == "none"
+        empty = paths == ["none"]
         vb = VirtualBoard.create(
             Path(tmp) / "board",
             layout,
-            None if empty else args.path,
+            paths if multi else None if empty else paths[0],
             realtime=True,
             steps=steps,
             rate_hz=rate,
@@ -86,7 +105,9 @@ def run(args) -> int:
         )
         with vb:
             log(
-                f"virtual board on {vb.port}; magnet path {args.path} (mm), {args.period:g} s per pass; "
+                f"virtual board on {vb.port}; magnet path{'s' if multi else ''} "
+                + " and ".join(f"{lb} {p}" if multi else p for lb, p in zip(labels, paths, strict=True))
+                + f" (mm), {args.period:g} s per pass; "
                 f"emulated chip noise {noise_ut[0]:.2f} µT X/Y, {noise_ut[2]:.2f} µT Z RMS per reading"
             )
             pipeline = Pipeline(
@@ -102,34 +123,48 @@ def run(args) -> int:
             truth = None if empty else TruthTrack.from_board(vb)
             view = start_view(args, pipeline, layout, truth=truth, title="magloc demo", log=log)
             sink = PoseSink(str(out / "poses.csv"), "csv", live=True, force=True)
-            track = {"t": [], "est": [], "truth": [], "err": [], "ang": [], "sig": []}
+            # per magnet (its label): firmware time, estimate and truth (m), errors (mm, °), 1σ (mm)
+            track = {lb: {"t": [], "est": [], "truth": [], "err": [], "ang": [], "sig": []} for lb in labels}
+            false_alarms = []
+            swaps = [0]  # poses nearer another magnet's truth than their own
             last_print = [0.0]
 
             def on_pose(rec, d):
-                if not d["converged"]:
-                    return
+                ds = pose_dicts(rec) if multi else [d]
                 if empty:  # no magnet on the board: a pose is a false alarm
-                    track["t"].append(rec.t)
-                    print(f"t {rec.t:7.2f} s  FALSE pose ({d['x']:7.2f}, {d['y']:7.2f}, {d['z']:7.2f}) mm", flush=True)
+                    if d["converged"]:
+                        false_alarms.append(rec.t)
+                        print(
+                            f"t {rec.t:7.2f} s  FALSE pose ({d['x']:7.2f}, {d['y']:7.2f}, {d['z']:7.2f}) mm", flush=True
+                        )
                     return
-                p_true, a_true = vb.truth_at(rec.t_us)
-                est = np.array([d["x"], d["y"], d["z"]]) * 1e-3
-                err, ang = pose_error(d, p_true, a_true)
-                track["t"].append(rec.t)
-                track["est"].append(est)
-                track["truth"].append(p_true)
-                track["err"].append(err)
-                track["ang"].append(ang)
-                track["sig"].append(d["sigma_pos"])
-                now = time.monotonic()
-                if now - last_print[0] >= args.every:
-                    last_print[0] = now
-                    print(
-                        f"t {rec.t:7.2f} s  pose ({d['x']:7.2f}, {d['y']:7.2f}, {d['z']:7.2f}) mm "
-                        f"± {d['sigma_pos']:.2f}  truth ({p_true[0] * 1e3:7.2f}, {p_true[1] * 1e3:7.2f}, "
-                        f"{p_true[2] * 1e3:7.2f})  error {err:5.2f} mm {ang:5.2f}°",
-                        flush=True,
+                p_all, a_all = vb.truth_at(rec.t_us)
+                p_all, a_all = np.reshape(p_all, (-1, 3)), np.reshape(a_all, (-1, 3))
+                parts = []
+                for k, dk in enumerate(ds):
+                    if not dk["converged"]:
+                        continue
+                    est = np.array([dk["x"], dk["y"], dk["z"]]) * 1e-3
+                    err, ang = pose_error(dk, p_all[k], a_all[k])
+                    if multi and np.argmin(np.linalg.norm(p_all - est, axis=1)) != k:
+                        swaps[0] += 1
+                    tr = track[labels[k]]
+                    tr["t"].append(rec.t)
+                    tr["est"].append(est)
+                    tr["truth"].append(p_all[k])
+                    tr["err"].append(err)
+                    tr["ang"].append(ang)
+                    tr["sig"].append(dk["sigma_pos"])
+                    p = p_all[k] * 1e3
+                    parts.append(
+                        f"{labels[k] + ' ' if multi else ''}pose ({dk['x']:7.2f}, {dk['y']:7.2f}, {dk['z']:7.2f}) mm "
+                        f"± {dk['sigma_pos']:.2f}  truth ({p[0]:7.2f}, {p[1]:7.2f}, {p[2]:7.2f})  "
+                        f"error {err:5.2f} mm {ang:5.2f}°"
                     )
+                now = time.monotonic()
+                if parts and now - last_print[0] >= args.every:
+                    last_print[0] = now
+                    print(f"t {rec.t:7.2f} s  " + ("\n            " if multi else "").join(parts), flush=True)
 
             stats = LiveStats(quiet=True)
             try:
@@ -147,31 +182,37 @@ def run(args) -> int:
                 sink.close()
                 if view is not None:
                     view.stop()
-    err = np.array(track["err"])
-    ang = np.array(track["ang"])
     print(format_summary(counts, counts["elapsed"], stats))
     if empty:
-        print(f"  no magnet on the board: {len(track['t'])} poses (false alarms) of {counts['solved']} solved cycles")
-        return 1 if track["t"] else 0
-    if len(err):
+        print(f"  no magnet on the board: {len(false_alarms)} poses (false alarms) of {counts['solved']} solved cycles")
+        return 1 if false_alarms else 0
+    if not any(track[lb]["err"] for lb in labels):
+        print("  no converged pose: nothing to compare")
+        return 1
+    for lb in labels:
+        err, ang = np.array(track[lb]["err"]), np.array(track[lb]["ang"])
+        if not len(err):
+            print(f"  {lb}: no converged pose")
+            continue
+        who = f"{lb}: " if multi else ""
         print(
-            f"  error against the truth: position mean {err.mean():.2f} mm, p95 {np.percentile(err, 95):.2f} mm; "
+            f"  {who}error against the truth: position mean {err.mean():.2f} mm, p95 {np.percentile(err, 95):.2f} mm; "
             f"axis mean {ang.mean():.2f}°, p95 {np.percentile(ang, 95):.2f}° over {len(err)} converged poses"
         )
         print(
-            f"  position RMS error {np.sqrt(np.mean(err**2)):.2f} mm; the solver's 1σ (RMS bound at the estimate): "
-            f"median {np.median(track['sig']):.2f} mm"
+            f"  {who}position RMS error {np.sqrt(np.mean(err**2)):.2f} mm; the solver's 1σ (RMS bound at the "
+            f"estimate): median {np.median(track[lb]['sig']):.2f} mm"
         )
-        print("  " + pipeline.noise_check.summary())
-        png = out / "demo_track.png"
-        try:
-            _plot(track, png)
-            print(f"  wrote {png} and {out / 'poses.csv'}")
-        except MissingExtraError as exc:  # the tracking is the demo; the figure is a bonus
-            print(f"  wrote {out / 'poses.csv'}; no figure: {exc}")
-    else:
-        print("  no converged pose: nothing to compare")
-        return 1
+    if multi:
+        n = sum(len(track[lb]["err"]) for lb in labels)
+        print(f"  identities: {n - swaps[0]} of {n} poses nearest their own magnet's truth ({swaps[0]} swapped)")
+    print("  " + pipeline.noise_check.summary())
+    png = out / "demo_track.png"
+    try:
+        _plot(track, png)
+        print(f"  wrote {png} and {out / 'poses.csv'}")
+    except MissingExtraError as exc:  # the tracking is the demo; the figure is a bonus
+        print(f"  wrote {out / 'poses.csv'}; no figure: {exc}")
     return 0
 
 
@@ -188,21 +229,27 @@ def _plot(track, png: Path) -> None:
 
     plt = pyplot()
 
-    est = np.array(track["est"]) * 1e3
-    tru = np.array(track["truth"]) * 1e3
-    t = np.array(track["t"])
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
-    a.plot(tru[:, 0], tru[:, 1], "-", color="0.6", lw=3, label="truth")
-    a.plot(est[:, 0], est[:, 1], ".", ms=2, label="estimated")
+    many = len(track) > 1
+    for lb, tr in track.items():
+        if not tr["t"]:
+            continue
+        est = np.array(tr["est"]) * 1e3
+        tru = np.array(tr["truth"]) * 1e3
+        name = f"{lb} " if many else ""
+        a.plot(tru[:, 0], tru[:, 1], "-", color="0.6", lw=3, label=f"{name}truth")
+        a.plot(est[:, 0], est[:, 1], ".", ms=2, label=f"{name}estimated")
+        b.plot(np.array(tr["t"]), tr["err"], lw=0.8, label=lb if many else None)
     a.set_xlabel("x (mm)")
     a.set_ylabel("y (mm)")
     a.set_aspect("equal")
     a.set_title("Magnet track above the 4×5 grid (top view)")
     a.legend()
-    b.plot(t, track["err"], lw=0.8)
     b.set_xlabel("firmware time (s)")
     b.set_ylabel("position error (mm)")
     b.set_title("Error against the truth")
+    if many:
+        b.legend()
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)

@@ -23,9 +23,10 @@ import tempfile
 import time
 
 DEFAULT_PATH = "circle:0,0,40:30"
-# Two magnets, 40 mm apart and at different heights so that neither hides the other; they start in label
-# order (x ascending: a cold start of equal moments labels them so).
-DEFAULT_PATHS = ("circle:-20,-30,35:15", "circle:10,30,45:15")
+# Two magnets 57 mm apart (in phase: the distance holds), 25 mm above the board: each is then found as well
+# as one alone (~1.1 mm 1σ at the datasheet noise; higher, the second magnet's 1σ grows to 2-7 mm). They
+# start in label order (x ascending: a cold start of equal moments labels them so) and never cross.
+DEFAULT_PATHS = ("circle:-20,-20,25:12", "circle:20,20,25:12")
 
 
 def add_arguments(parser) -> None:

@@ -95,14 +95,19 @@ def layout_message(layout: Layout, *, title: str, rate_hz: float, has_truth: boo
 
 def magnets_of(solution) -> list[dict]:
     """One dict per magnet of a :class:`magloc.localize.fit.solver.Solution` (one row per magnet; a list
-    of solutions is read as one magnet each): mm, unit axis, mm² covariance, its 1σ ellipsoid
-    (``radii_mm`` along the columns of ``rotation``), degrees."""
+    of solutions is read as one magnet each; a :class:`magloc.localize.fit.joint.JointSolution` of one
+    frame gives one per magnet, named by its label, in the layout's order): mm, unit axis, mm² covariance,
+    its 1σ ellipsoid (``radii_mm`` along the columns of ``rotation``), degrees."""
+    names = None
+    if hasattr(solution, "labels"):  # a joint solution of K named magnets (one frame): one row each, by name
+        names = list(solution.labels)
+        solution = [solution.magnet_solution(k) for k in range(solution.n_magnets)]
     sols = list(solution) if isinstance(solution, (list, tuple)) else [solution]
     rows = [(s, j) for s in sols for j in range(len(s))]
     out = []
     for k, (s, j) in enumerate(rows):
         ok = bool(s.status[j] > 0)
-        m = {"name": f"m{k + 1}", "converged": ok}
+        m = {"name": names[k] if names else f"m{k + 1}", "converged": ok}
         if ok:
             cov = np.asarray(s.covariance[j][:3, :3], float) * 1e6  # m² -> mm²
             w, v = np.linalg.eigh(0.5 * (cov + cov.T))
@@ -156,8 +161,10 @@ def frame_message(rec, field_ut, status, layout: Layout, stats: dict, truth: Tru
         ps, axs = (np.reshape(x, (-1, 3)) for x in truth.at(rec.t_us * 1e-6))
         msg["truth"] = []
         for k, (p, a) in enumerate(zip(ps, axs, strict=True)):
-            msg["truth"].append({"name": f"m{k + 1}", "position_mm": _rl(p * 1e3), "axis": _rl(a, 5)})
             m = mags[k] if k < len(mags) else None
+            # the truth of magnet k has its estimate's name (the page pairs them by name)
+            name = m["name"] if m is not None else f"m{k + 1}"
+            msg["truth"].append({"name": name, "position_mm": _rl(p * 1e3), "axis": _rl(a, 5)})
             if m is not None and m["converged"]:
                 m["error_mm"] = _r(float(np.linalg.norm(np.array(m["position_mm"]) - p * 1e3)), 4)
                 m["error_deg"] = _r(_angle_deg(m["axis"], a), 4)
