@@ -289,3 +289,26 @@ def _probe_handler(body: str):
             pass
 
     return Handler
+
+
+def test_demo_with_two_magnets_shows_both_by_name_each_beside_its_own_truth(browser):
+    cli = Cli("demo", "--magnets", "2", "--view", "--seconds", 60, "--every", 100)
+    try:
+        url = cli.url(60)
+        pg = browser()
+        pg.goto(url)
+        wait_for(lambda: frames_shown(pg) > 30, 40, "live frames on the page")
+        shown = {}
+        for name in ("m1", "m2"):
+            wait_for(lambda n=name: "truth (" in pg.locator(f"#pose-{n}").inner_text(), 10, f"{name} and its truth")
+            text = pg.locator(f"#pose-{name}").inner_text()
+            err = [float(x) for x in re.findall(r"error ([\d.]+) mm", text)]
+            # its own truth (1σ ~1.1 mm at the datasheet noise); the other magnet is 57 mm away
+            assert len(err) == 1 and err[0] < 6.0, text
+            shown[name] = json.loads(attr(pg, f"#pose-{name}", "data-pose"))
+        errors = list(pg.errors)
+    finally:
+        cli.stop()
+    assert not errors, errors
+    a, b = (np.array([shown[n][k] for k in "xyz"]) for n in ("m1", "m2"))
+    assert a[0] < 0 < b[0] and np.linalg.norm(a - b) > 30, shown  # two magnets, apart, each where its path is
