@@ -32,6 +32,7 @@ Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [-
 """
 
 import argparse
+import gc
 import json
 import os
 import shutil
@@ -95,7 +96,7 @@ def main(argv=None):
                         runs[(name, k)].append(
                             _run_child(src, ports[k], lay_files[k], args.seconds, out=str(out), record=rec)
                         )
-            view_rows = [] if args.no_view else view_cost(ports[1], tmp, args.view_seconds, args.rounds)
+            view_rows = {} if args.no_view else view_cost(srcs, ports[1], args.view_seconds, args.rounds)
         finally:
             for b in boards.values():
                 b.terminate()
@@ -124,6 +125,11 @@ def main(argv=None):
                     f"    tracking: {tr['cold_starts']} cold starts, {tr['reacquisitions']} re-acquisitions, "
                     f"{tr['swaps']} identity swaps corrected"
                 )
+            n_gc, t_gc, max_gc, in_frames = res["gc"]
+            print(
+                f"    garbage collections: {n_gc}, {t_gc * 1e3:.1f} ms in all, the longest {max_gc * 1e3:.2f} ms; "
+                + (f"{in_frames * 1e3:.1f} ms of them inside a frame" if res["stages"] is not None else "")
+            )
             if res["stages"] is not None:
                 _print_stages(res)
         for name in srcs:
@@ -143,10 +149,13 @@ def main(argv=None):
             f"replay: {n} cycles in {dt:.2f} s = {n / dt:,.0f} cycles/s, {n / dt * period:.1f}x real time "
             f"(board {1 / period:.1f} Hz)"
         )
-        if view_rows:
-            base = view_rows[0]
-            print("live view cost (latency frame arrival -> pose written, same board, the modes taking turns):")
-            for name, p50, p99, note in view_rows:
+        for design, rows in view_rows.items():
+            base = rows[0]
+            print(
+                f"live view cost, {design} (latency frame arrival -> pose written, same board, the modes taking turns; "
+                "goal: Chromium p99 <= 1.1x no view):"
+            )
+            for name, p50, p99, note in rows:
                 print(
                     f"  {name:<34} median {p50 * 1e3:5.2f} ms ({p50 / base[1]:4.2f}x)  p99 {p99 * 1e3:5.2f} ms "
                     f"({p99 / base[2]:4.2f}x){note}"
@@ -226,6 +235,16 @@ def _child(spec) -> int:
     if spec["view"]:
         view = _view_mode(spec["view"], layout, pipe)
     t_us = []
+    gc_pauses = []  # (perf_counter at the start, seconds) of every collection during the run
+    gc_t0 = [0.0]
+
+    def on_gc(phase, info):
+        if phase == "start":
+            gc_t0[0] = time.perf_counter()
+        else:
+            gc_pauses.append((gc_t0[0], time.perf_counter() - gc_t0[0]))
+
+    gc.callbacks.append(on_gc)
     sinks = [PoseSink(spec["out"], live=True)] if spec["out"] else []
     rec = RecordingWriter(spec["record"]) if spec["record"] else None
     try:
@@ -245,17 +264,28 @@ def _child(spec) -> int:
         if rec is not None:
             rec.close()
         notes = view.finish() if view is not None else None
+        gc.callbacks.remove(on_gc)
     st = getattr(stats, "stages", None)
+    warm = min(WARMUP, len(stats.latency) // 4)  # a short run (the view's 1 s smoke test) keeps 3/4
+    # a collection inside a frame: between its read and its pose written (the stage times say when)
+    frames = [(s[0], s[5]) for s in list(st)[warm:]] if st is not None else []
+    starts = np.array([a for a, _ in frames])
+    inside = 0.0
+    for t, d in gc_pauses:
+        k = np.searchsorted(starts, t) - 1
+        if k >= 0 and t < frames[k][1]:
+            inside += d
     out = {
-        "latency": list(stats.latency)[WARMUP:],
+        "latency": list(stats.latency)[warm:],
         "period": float(np.median(np.diff(np.array(t_us)))) * 1e-6,
         "cycles": counts["alignment"]["cycles"],
         "elapsed": counts["elapsed"],
         "solved": counts["solved"],
         "skipped": counts["skipped"],
         "lost": counts["alignment"]["gap_cycles"],
-        "stages": None if st is None else [_stage_row(s) for s in list(st)[WARMUP:]],
+        "stages": None if st is None else [_stage_row(s) for s in list(st)[warm:]],
         "tracking": counts.get("tracking"),
+        "gc": [len(gc_pauses), sum(d for _, d in gc_pauses), max((d for _, d in gc_pauses), default=0.0), inside],
         "view": notes,
     }
     print(json.dumps(out))
@@ -278,6 +308,8 @@ def _pool(rs):
         "period": float(np.median([r["period"] for r in rs])),
         "stages": np.concatenate([np.asarray(s, float) for s in st]) if st else None,
         **{k: sum(r[k] for r in rs) for k in ("cycles", "elapsed", "solved", "skipped", "lost")},
+        "gc": [sum(r["gc"][0] for r in rs), sum(r["gc"][1] for r in rs), max(r["gc"][2] for r in rs)]
+        + [sum(r["gc"][3] for r in rs)],
         "tracking": None
         if not rs[0].get("tracking")
         else {k: sum(r["tracking"][k] for r in rs) for k in ("cold_starts", "reacquisitions", "swaps")},
@@ -312,7 +344,7 @@ class _ViewMode:
         self.view = ViewServer(LatestSlot(), layout, counts=pipe.counts)
         self.view.start()
         pipe.tap = self.view.tap
-        self.proc = self.sock = None
+        self.proc = self.sock = self.tmp = None
         chromium = shutil.which("chromium") or "/usr/bin/chromium"
         if mode == "chromium":
             self.tmp = tempfile.mkdtemp()
@@ -345,6 +377,8 @@ class _ViewMode:
         if self.sock is not None:
             self.sock.close()
         self.view.stop()
+        if self.tmp is not None:
+            shutil.rmtree(self.tmp, ignore_errors=True)
         return notes
 
 
@@ -385,31 +419,36 @@ _MODES = (
 )
 
 
-def view_cost(port, tmp, seconds, rounds=3):
-    """Rows (name, p50 s, p99 s, note) for the live view comparison (see the module docstring, 5).
+def view_cost(srcs, port, seconds, rounds=3):
+    """``{design: rows (name, p50 s, p99 s, note)}`` for the live view comparison (module docstring, 5).
 
-    The modes take turns, ``rounds`` times ``seconds`` each, so that a change in the machine's load
-    (2 shared cores) falls on all of them alike; each mode's latencies are pooled over its rounds."""
+    The modes (and designs) take turns, ``rounds`` times ``seconds`` each, so that a change in the
+    machine's load (2 shared cores) falls on all of them alike; each mode's latencies are pooled over
+    its rounds."""
     has_chromium = Path(shutil.which("chromium") or "/usr/bin/chromium").exists()
-    lat = {m: [] for m, _ in _MODES}
-    notes = {m: [0, 0] for m, _ in _MODES}  # frames built, frames sent
+    lat = {(d, m): [] for d in srcs for m, _ in _MODES}
+    notes = {(d, m): [0, 0] for d in srcs for m, _ in _MODES}  # frames built, frames sent
     for _ in range(rounds):
         for name, mode in _MODES:
             if mode == "chromium" and not has_chromium:
                 continue
-            r = _run_child(str(ROOT / "host" / "src"), port, None, seconds, view=mode)
-            lat[name] += r["latency"]
-            if r["view"]:
-                notes[name] = [a + b for a, b in zip(notes[name], r["view"], strict=True)]
-    rows = []
-    for name, mode in _MODES:
-        if not lat[name]:
-            rows.append((name, float("nan"), float("nan"), "  (skipped: no chromium)"))
-            continue
-        a = np.array(lat[name])
-        note = f"  ({notes[name][0]} frames built, {notes[name][1]} sent)" if mode else ""
-        rows.append((name, float(np.median(a)), float(np.percentile(a, 99)), note))
-    return rows
+            for design, src in srcs.items():
+                r = _run_child(src, port, None, seconds, view=mode)
+                lat[(design, name)] += r["latency"]
+                if r["view"]:
+                    notes[(design, name)] = [a + b for a, b in zip(notes[(design, name)], r["view"], strict=True)]
+    out = {}
+    for design in srcs:
+        rows = []
+        for name, mode in _MODES:
+            if not lat[(design, name)]:
+                rows.append((name, float("nan"), float("nan"), "  (skipped: no chromium)"))
+                continue
+            a = np.array(lat[(design, name)])
+            note = f"  ({notes[(design, name)][0]} frames built, {notes[(design, name)][1]} sent)" if mode else ""
+            rows.append((name, float(np.median(a)), float(np.percentile(a, 99)), note))
+        out[design] = rows
+    return out
 
 
 if __name__ == "__main__":
