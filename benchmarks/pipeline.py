@@ -62,6 +62,13 @@ def main(argv=None):
     ap.add_argument("--rounds", type=int, default=3, help="turns of each comparison (default 3)")
     ap.add_argument("--magnets", type=int, default=1, choices=(1, 2), help="2: also two magnets live, beside one")
     ap.add_argument("--compare", metavar="REV", help="also the live loop of git revision REV, taking turns")
+    ap.add_argument(
+        "--nice",
+        type=int,
+        metavar="N",
+        help="also this tree's loop at niceness N (below 0 needs root): how much of the tail is the OS running "
+        "other processes on the shared cores",
+    )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
     ap.add_argument("--child", help=argparse.SUPPRESS)
@@ -77,6 +84,8 @@ def main(argv=None):
         srcs = {"this tree": str(ROOT / "host" / "src")}
         if args.compare:
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
+        if args.nice is not None:
+            srcs[f"nice {args.nice}"] = srcs["this tree"] + f"@nice={args.nice}"
         total = args.rounds * (len(srcs) * args.seconds * args.magnets + 5 * args.view_seconds) + 300
         boards = {1: _board(tmp / "vb1", None, total)}
         lay_files = {1: None}
@@ -96,7 +105,13 @@ def main(argv=None):
                         runs[(name, k)].append(
                             _run_child(src, ports[k], lay_files[k], args.seconds, out=str(out), record=rec)
                         )
-            view_rows = {} if args.no_view else view_cost(srcs, ports[1], args.view_seconds, args.rounds)
+            view_rows = (
+                {}
+                if args.no_view
+                else view_cost(
+                    {k: v for k, v in srcs.items() if "@nice=" not in v}, ports[1], args.view_seconds, args.rounds
+                )
+            )
         finally:
             for b in boards.values():
                 b.terminate()
@@ -200,7 +215,9 @@ def _bus_cycle_s(layout) -> float:
 
 
 def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
+    src, _, nice = src.partition("@nice=")
     spec = {"src": src, "port": port, "layout": layout, "seconds": seconds, "out": out, "record": record}
+    spec["nice"] = int(nice) if nice else None
     spec["view"] = view
     env = dict(os.environ, PYTHONPATH=src)
     p = subprocess.run(
@@ -213,6 +230,8 @@ def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
 
 def _child(spec) -> int:
     """One live run in this process, with ``spec["src"]``'s magloc; its figures as one JSON line."""
+    if spec["nice"] is not None:
+        os.nice(spec["nice"])  # PermissionError below 0 without root: the run fails, saying so
     sys.path.insert(0, spec["src"])
     for m in [m for m in sys.modules if m == "magloc" or m.startswith("magloc.")]:
         del sys.modules[m]

@@ -7,7 +7,7 @@ behind, the bytes wait in the port (the kernel's buffer) and the next read takes
 backlog is recorded, decoded and aligned (so every counter stays exact) but only the newest cycle is
 solved; the others are counted as skipped. The recording, written as soon as the bytes are read,
 before anything else, never loses a byte. The garbage collector is kept out of the frames: frozen
-after start-up and run between frames (:class:`_Collector`). ``record_live`` keeps the reader thread.
+at the start and run between frames (:class:`_Collector`). ``record_live`` keeps the reader thread.
 """
 
 from __future__ import annotations
@@ -282,26 +282,29 @@ class _Collector:
 
     Automatic collections start at any allocation, in the middle of a frame's solve: a full one over
     the objects numpy, scipy and the layout leave takes milliseconds, the tail of the latency. Here
-    the collector is off; :meth:`start_up` (after the first pose: the solver's caches exist) collects
-    once and freezes what is left (:func:`gc.freeze`: never scanned again), and :meth:`between_frames`
-    (after each frame's pose is written, the board's next frame a cycle away) runs what the
-    thresholds would have run, the same generations at the same counts, so memory behaves as before.
-    The process's own settings come back at the end.
+    the collector is off. Entering collects once and freezes what is left (:func:`gc.freeze`: never
+    scanned again), before the board's first frame (30-150 ms on a loaded machine: it would hold up the
+    frames behind it); :meth:`settle`, after the first pose, freezes the solver's caches made since
+    (cheap: only those are scanned). :meth:`between_frames` (after each frame's pose is written, the
+    board's next frame a cycle away) runs what the thresholds would have run, the same generations at
+    the same counts, so memory behaves as before. The process's own settings come back at the end.
     """
 
     def __init__(self):
         self.threshold = gc.get_threshold()
         self.was_enabled = gc.isenabled()
-        self.frozen = False
+        self.settled = False
 
     def __enter__(self) -> _Collector:
         gc.disable()
-        return self
-
-    def start_up(self) -> None:
         gc.collect()
         gc.freeze()
-        self.frozen = True
+        return self
+
+    def settle(self) -> None:
+        gc.collect()
+        gc.freeze()
+        self.settled = True
 
     def between_frames(self) -> None:
         t0, t1, t2 = self.threshold
@@ -312,8 +315,7 @@ class _Collector:
         gc.collect(2 if c1 + 1 >= t1 and c2 + 1 >= t2 else 1 if c1 + 1 >= t1 else 0)
 
     def __exit__(self, *exc) -> None:
-        if self.frozen:
-            gc.unfreeze()
+        gc.unfreeze()
         if self.was_enabled:
             gc.enable()
 
@@ -514,7 +516,7 @@ def run_live(
         resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold, threaded=False
     )
     switch = sys.getswitchinterval()
-    with reader, _Collector() as collector:
+    with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
         sys.setswitchinterval(_SWITCH_INTERVAL)
         try:
@@ -524,8 +526,8 @@ def run_live(
                 got = reader.poll(0.1)
                 if got is not None:
                     run.process((got,))
-                    if not collector.frozen and pipeline.solved:
-                        collector.start_up()
+                    if not collector.settled and pipeline.solved:
+                        collector.settle()
                 run.pump()
                 stats.maybe_print(pipeline.counts)
                 collector.between_frames()
