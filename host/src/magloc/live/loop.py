@@ -293,6 +293,7 @@ class _Collector:
     def __init__(self):
         self.threshold = gc.get_threshold()
         self.was_enabled = gc.isenabled()
+        self.was_frozen = gc.get_freeze_count() > 0  # the program froze its own: leave them so
         self.settled = False
 
     def __enter__(self) -> _Collector:
@@ -315,7 +316,8 @@ class _Collector:
         gc.collect(2 if c1 + 1 >= t1 and c2 + 1 >= t2 else 1 if c1 + 1 >= t1 else 0)
 
     def __exit__(self, *exc) -> None:
-        gc.unfreeze()
+        if not self.was_frozen:
+            gc.unfreeze()
         if self.was_enabled:
             gc.enable()
 
@@ -326,7 +328,7 @@ _SWITCH_INTERVAL = 0.0005
 
 
 class _Run:
-    """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
+    """One ``run_live``: the port's reads through the pipeline into the sinks, until told to stop."""
 
     def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None, log=_log):
         self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, list(sinks), stats
@@ -387,8 +389,10 @@ class _Run:
         return self._no_hello(time.monotonic() - self.t0)
 
     def process(self, items: list) -> None:
-        """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
-        t_got, cpu0 = time.perf_counter(), time.thread_time()
+        """Decode, align and solve one batch of reads ``(t_ns, t_perf, bytes)``; the poses go to the sinks and
+        ``on_pose``."""
+        t_got = time.perf_counter()
+        cpu0 = time.thread_time() if self.stats.stages is not None else 0.0  # a system call: only when asked
         chunk = b"".join(i[2] for i in items)
         if self.pipeline.aligner.sensor_map is None:
             self.pre_hello.add(chunk)
