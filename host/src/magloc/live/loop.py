@@ -1,14 +1,19 @@
 """The live loop behind ``magloc run``, ``magloc record`` and ``magloc demo``.
 
-A reader thread (:class:`magloc.live.serialport.PortReader`) reads, records and queues; this loop
-decodes, aligns and solves what is queued. When the solver falls behind, the whole backlog is
-decoded and aligned (so every counter stays exact) but only the newest cycle is solved; the
-others are counted as skipped. The recording, written by the reader thread, never loses a byte.
+``run_live`` is one thread that reads, records, decodes, aligns, solves and writes each frame as it
+lands: no thread hands a frame to another (a hand-off waits for the GIL: up to the 5 ms switch
+interval) and no queue sits between them. It reads whatever the port holds: when the solver falls
+behind, the bytes wait in the port (the kernel's buffer) and the next read takes them all; the whole
+backlog is recorded, decoded and aligned (so every counter stays exact) but only the newest cycle is
+solved; the others are counted as skipped. The recording, written as soon as the bytes are read,
+before anything else, never loses a byte. The garbage collector is kept out of the frames: frozen
+at the start and run between frames (:class:`_Collector`). ``record_live`` keeps the reader thread.
 """
 
 from __future__ import annotations
 
 import contextlib
+import gc
 import queue
 import re
 import signal
@@ -50,7 +55,7 @@ _NO_POSE = {-4: "no magnet", -5: "outside the visible volume", -6: "implausible 
 class LiveStats:
     """Rates, latencies and the status line (``quiet=True``: the figures without the line)."""
 
-    def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False):
+    def __init__(self, stream=None, interval: float = 0.5, quiet: bool = False, stages: bool = False):
         # sys.stderr is looked up now, not at import: it may have been replaced since.
         self.stream = _Discard() if quiet else (sys.stderr if stream is None else stream)
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
@@ -59,6 +64,9 @@ class LiveStats:
         self._last_print = self.t0
         self._last_cycles = 0
         self.latency: deque = deque(maxlen=100_000)
+        # stages=True (benchmarks/pipeline.py): per pose, the perf_counter() times it was read, taken up by
+        # the loop, decoded, aligned, solved and written, and the loop thread's CPU seconds in between
+        self.stages: deque | None = deque(maxlen=100_000) if stages else None
         self.last: dict | None = None
         self.rate = 0.0
 
@@ -74,10 +82,14 @@ class LiveStats:
         a = np.fromiter(self.latency, float)
         return float(np.median(a)), float(np.percentile(a, 99))
 
-    def maybe_print(self, counts: dict, force: bool = False) -> None:
+    def maybe_print(self, counts, force: bool = False) -> None:
+        """``counts``: the pipeline's counts, or a callable giving them (called only when a line is due:
+        the live loop calls this after every frame, and the counts are a dozen new dicts)."""
         now = time.monotonic()
         if not force and now - self._last_print < self.interval:
             return
+        if callable(counts):
+            counts = counts()
         cycles = counts["alignment"]["cycles"]
         self.rate = (cycles - self._last_cycles) / max(now - self._last_print, 1e-9)
         self._last_print, self._last_cycles = now, cycles
@@ -265,8 +277,58 @@ def _take_all(q: queue.Queue, timeout: float) -> list:
             return items
 
 
+class _Collector:
+    """The garbage collector out of the frames' way, for the length of a live run.
+
+    Automatic collections start at any allocation, in the middle of a frame's solve: a full one over
+    the objects numpy, scipy and the layout leave takes milliseconds, the tail of the latency. Here
+    the collector is off. Entering collects once and freezes what is left (:func:`gc.freeze`: never
+    scanned again), before the board's first frame (30-150 ms on a loaded machine: it would hold up the
+    frames behind it); :meth:`settle`, after the first pose, freezes the solver's caches made since
+    (cheap: only those are scanned). :meth:`between_frames` (after each frame's pose is written, the
+    board's next frame a cycle away) runs what the thresholds would have run, the same generations at
+    the same counts, so memory behaves as before. The process's own settings come back at the end.
+    """
+
+    def __init__(self):
+        self.threshold = gc.get_threshold()
+        self.was_enabled = gc.isenabled()
+        self.was_frozen = gc.get_freeze_count() > 0  # the program froze its own: leave them so
+        self.settled = False
+
+    def __enter__(self) -> _Collector:
+        gc.disable()
+        gc.collect()
+        gc.freeze()
+        return self
+
+    def settle(self) -> None:
+        gc.collect()
+        gc.freeze()
+        self.settled = True
+
+    def between_frames(self) -> None:
+        t0, t1, t2 = self.threshold
+        c0, c1, c2 = gc.get_count()
+        if c0 < t0:
+            return
+        # collect(g) counts one collection of g + 1, as the automatic ones do
+        gc.collect(2 if c1 + 1 >= t1 and c2 + 1 >= t2 else 1 if c1 + 1 >= t1 else 0)
+
+    def __exit__(self, *exc) -> None:
+        if not self.was_frozen:
+            gc.unfreeze()
+        if self.was_enabled:
+            gc.enable()
+
+
+# While the loop runs, another thread that holds the GIL (the view's server building a frame) keeps it
+# at most this long once the loop's read returns, not the default 5 ms.
+_SWITCH_INTERVAL = 0.0005
+
+
 class _Run:
-    """One ``run_live``: the reader's queue through the pipeline into the sinks, until told to stop."""
+    """One ``run_live``: the port's reads through the pipeline into the sinks, until told to stop."""
 
     def __init__(self, reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs=None, log=_log):
         self.reader, self.pipeline, self.sinks, self.stats = reader, pipeline, list(sinks), stats
@@ -327,7 +389,10 @@ class _Run:
         return self._no_hello(time.monotonic() - self.t0)
 
     def process(self, items: list) -> None:
-        """Decode, align and solve one batch of queued reads; the poses go to the sinks and ``on_pose``."""
+        """Decode, align and solve one batch of reads ``(t_ns, t_perf, bytes)``; the poses go to the sinks and
+        ``on_pose``."""
+        t_got = time.perf_counter()
+        cpu0 = time.thread_time() if self.stats.stages is not None else 0.0  # a system call: only when asked
         chunk = b"".join(i[2] for i in items)
         if self.pipeline.aligner.sensor_map is None:
             self.pre_hello.add(chunk)
@@ -340,7 +405,13 @@ class _Run:
             for d in ds:
                 for s in self.sinks:
                     s.write(d)
-            rec.latency = time.perf_counter() - t_perf
+            t_written = time.perf_counter()
+            rec.latency = t_written - t_perf
+            if self.stats.stages is not None:
+                p = self.pipeline
+                self.stats.stages.append(
+                    (t_perf, t_got, p.t_decoded, p.t_aligned, p.t_solved, t_written, time.thread_time() - cpu0)
+                )
             for d in ds:
                 d["latency_ms"] = round(rec.latency * 1e3, 3)
             self.stats.add(ds if "magnet" in ds[0] else ds[0], rec.latency)
@@ -348,6 +419,13 @@ class _Run:
                 self.on_pose(rec, ds[0])
         if self.problem is None:  # the first problem stays the one reported (an output that failed to open)
             self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
+
+    def pump(self) -> None:
+        """Poses a slow reader left waiting: written as far as their outputs take them now."""
+        for s in self.sinks:
+            pump = getattr(s, "pump", None)
+            if pump is not None:
+                pump()
 
     def _open_outputs(self) -> None:
         """The first HELLO passed the layout check: create the outputs now (see ``run_live``). An output
@@ -438,22 +516,32 @@ def run_live(
     stats = stats if stats is not None else LiveStats()
     interrupted = False
     hold = open_outputs is not None
-    with PortReader(resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold) as reader:
+    reader = PortReader(
+        resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold, threaded=False
+    )
+    switch = sys.getswitchinterval()
+    with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
+        sys.setswitchinterval(_SWITCH_INTERVAL)
         try:
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
                     run.await_hello()
-                items = _take_all(reader.queue, timeout=0.1)
-                if items:
-                    run.process(items)
-                stats.maybe_print(pipeline.counts())
+                got = reader.poll(0.1)
+                if got is not None:
+                    run.process((got,))
+                    if not collector.settled and pipeline.solved:
+                        collector.settle()
+                run.pump()
+                stats.maybe_print(pipeline.counts)
+                collector.between_frames()
             stopped = stop is not None and stop.is_set()
             if not stopped and (problem := run.never_said_hello()) is not None:
                 raise problem  # --seconds ended before the HELLO timeout: still say why nothing came
         except KeyboardInterrupt:
             interrupted = True
         finally:
+            sys.setswitchinterval(switch)
             stats.end_line()
         stopped = interrupted or (stop is not None and stop.is_set())
     run.count_backlog()
