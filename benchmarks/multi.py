@@ -152,7 +152,8 @@ def cold_section(K, F, rng):
         )
     print(f"  gross errors (> 10 mm or > 20 deg) among the frames reported as poses: {gross} of {F}  (goal 0)")
     n_wrong = int(np.count_nonzero(is_gross & posed & wrong))
-    print(f"    in a wrong minimum (chi2 above the fit started at the truth): {n_wrong}")
+    shown = _frames(is_gross & posed & wrong)
+    print(f"    in a wrong minimum (chi2 above the fit started at the truth): {n_wrong}{shown}")
     noise = np.flatnonzero(is_gross & posed & ~wrong)
     print(f"    at the global minimum (the noise: chi2 at or below the truth-started fit's): {noise.size}")
     if noise.size:
@@ -171,8 +172,17 @@ def cold_section(K, F, rng):
     print(
         f"  frames flagged instead (no pose; status -7 too close / -6 implausible chi2 ...): "
         f"{int(np.count_nonzero(flagged))}, of which {int(np.count_nonzero(flagged & is_gross))} would have been "
-        f"gross ({int(np.count_nonzero(flagged & wrong))} in a wrong minimum)"
+        f"gross ({int(np.count_nonzero(flagged & wrong))} in a wrong minimum){_frames(flagged & wrong)}"
     )
+
+
+def _frames(mask, most=20):
+    """' (frames i, j, ...)': the indices of the frames where ``mask`` holds (at most ``most``), to rerun them."""
+    idx = np.flatnonzero(mask)
+    if idx.size == 0:
+        return ""
+    more = f", ... {idx.size - most} more" if idx.size > most else ""
+    return f" (frames {', '.join(str(i) for i in idx[:most])}{more})"
 
 
 def truth_swaps(est, pos, apart=0.010):

@@ -2,8 +2,9 @@
 
 Gives the same poses as the live run that recorded it (cycles the live run skipped because its
 solver fell behind are solved here too). --realtime paces the replay by the recorded host
-timestamps; otherwise it runs as fast as it can and reports the rate. Units as in `magloc run`:
-mm, unit axis, degrees, µT.
+timestamps; otherwise it runs as fast as it can and reports the rate. --smooth (with the motion
+filter, which it implies) writes the poses once the whole recording is in, each smoothed with the
+frames after it too. Units as in `magloc run`: mm, unit axis, degrees, µT.
 """
 
 from __future__ import annotations
@@ -29,9 +30,41 @@ def add_arguments(parser) -> None:
     parser.add_argument(
         "--realtime", action="store_true", help="pace by the recorded timestamps (always so with --view)"
     )
+    parser.add_argument(
+        "--smooth",
+        action="store_true",
+        help="smooth the recording (Rauch-Tung-Striebel over the motion filter's states, each stretch between "
+        "two filter starts on its own): each pose from the frames after it too, with the smoother's sigma; the "
+        "same rows and columns, written once the whole recording is replayed. Implies --motion cv (--motion none "
+        "is refused); not with --view",
+    )
+    # --motion not given: none, or cv with --smooth (resolved in run)
+    parser.set_defaults(motion=None)
+
+
+def check_smooth(args) -> None:
+    """--smooth needs the motion filter and the whole recording: it sets --motion cv when not given and
+    refuses --motion none and --view."""
+    args.smooth = getattr(args, "smooth", False)  # `magloc view REC` comes here without it
+    if not args.smooth:
+        args.motion = args.motion or "none"
+        return
+    if args.motion == "none":
+        raise InputError(
+            "Input --smooth smooths the motion filter's poses and needs --motion cv (which it implies); "
+            "instead received --motion none."
+        )
+    if getattr(args, "view", False):
+        raise InputError(
+            "Input --smooth writes its poses once the whole recording is replayed, so the view would show "
+            "other poses than the output; instead received --view with it. Replay with --smooth --out FILE, "
+            "then watch the recording with --view (without --smooth)."
+        )
+    args.motion = "cv"
 
 
 def run(args) -> int:
+    check_smooth(args)
     layout, localizer = build_localizer(args)
     truth = truth_from_args(args)
     if truth is not None and getattr(args, "view", False):
@@ -64,7 +97,9 @@ def run(args) -> int:
                 say("view: the replay starts (in real time) when a page connects")
                 while not view.connected.wait(0.2) and not stop.is_set():
                     pass
-            n, elapsed = replay(args.file, pipeline, sinks, args.realtime or view is not None, stats, warn, stop)
+            n, elapsed = replay(
+                args.file, pipeline, sinks, args.realtime or view is not None, stats, warn, stop, smooth=args.smooth
+            )
             finished = not stop.is_set()
             ok = finished and pipeline.counts()["alignment"]["cycles"] > 0 and pipeline.version_problem() is None
             if finished:

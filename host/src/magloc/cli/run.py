@@ -111,6 +111,7 @@ def build_localizer(args):
         point=getattr(args, "point", None),
         motion=getattr(args, "motion", "none"),
         model=motion_model(args) if getattr(args, "motion", "none") != "none" else None,
+        record=getattr(args, "smooth", False),  # replay --smooth: the filter's states for the smoother
     )
     args.frame_description = loc.frame_description  # for the poses header (build_sinks)
     return layout, loc

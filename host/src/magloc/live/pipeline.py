@@ -55,6 +55,9 @@ class Localizer:
         ``'cv'``: the constant-velocity filter (:mod:`magloc.localize.tracking.motion`) with process noise ``model``.
         A layout with several (or named) magnets, or ``'cv'``, tracks with
         :class:`magloc.localize.tracking.multi.MultiTracker` and returns joint solutions.
+    record : bool
+        With ``'cv'``: the tracker keeps the filter's states for the smoother
+        (:func:`magloc.localize.tracking.multi.smoothed_segments`; ``magloc replay --smooth``).
     """
 
     def __init__(
@@ -69,6 +72,7 @@ class Localizer:
         point: str | None = None,
         motion: str = "none",
         model: MotionModel | None = None,
+        record: bool = False,
     ):
         self.layout = layout
         self.frame, self.point = frame, point
@@ -83,7 +87,7 @@ class Localizer:
         self.tracker_fit_background = fit_background
         kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor, "xtol": 0.05}
         if self.joint:
-            self.tracker = MultiTracker(corrected, motion=motion, model=model, **kw)
+            self.tracker = MultiTracker(corrected, motion=motion, model=model, record=record, **kw)
         else:
             self.tracker = Tracker(corrected, **kw)
         self._index: np.ndarray | None = None

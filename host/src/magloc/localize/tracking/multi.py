@@ -39,7 +39,7 @@ from magloc.localize.tracking.motion import MOTIONS, CVFilter, MotionModel, pose
 from magloc.localize.tracking.smoother import smooth_segment
 from magloc.localize.tracking.tracker import warm_options, warm_or_cold
 
-__all__ = ["MultiTracker", "TrackStats", "track"]
+__all__ = ["MultiTracker", "TrackStats", "smoothed_segments", "track"]
 
 
 @dataclass
@@ -265,15 +265,26 @@ def track(
     return sol, tr.stats
 
 
-def _smoothed(tr: MultiTracker, sol: JointSolution) -> JointSolution:
-    """``sol`` with the filtered frames' poses and pose covariances replaced by the smoother's."""
-    position, axis, cov = sol.position.copy(), sol.axis.copy(), sol.covariance.copy()
+def smoothed_segments(tr: MultiTracker):
+    """The smoother's poses of a run of ``tr`` (made with ``record=True``), one recorded segment (the
+    filtered frames between two filter starts) at a time, those of at least two frames: yields
+    ``(frames, position, axis, covariance)``, the tracker's frame indices (n,) (0 = its first
+    :meth:`MultiTracker.update`), position and axis (n, K, 3) in the array frame (m, unit) and the
+    smoothed pose covariance (n, 5K, 5K) in the order of a :class:`JointSolution`'s pose block."""
+    if tr.filter is None or tr.filter.segments is None:
+        raise InputError("Input tracker must have run the motion filter with record=True; instead it has no record.")
     pi = pose_index(tr.layout.n_magnets)
     for steps, frames in zip(tr.filter.segments, tr.segment_frames, strict=True):
         if len(steps) < 2:
             continue
         p, u, P = smooth_segment(steps)
-        idx = np.asarray(frames)
+        yield np.asarray(frames), p, u, P[:, pi][:, :, pi]
+
+
+def _smoothed(tr: MultiTracker, sol: JointSolution) -> JointSolution:
+    """``sol`` with the filtered frames' poses and pose covariances replaced by the smoother's."""
+    position, axis, cov = sol.position.copy(), sol.axis.copy(), sol.covariance.copy()
+    for idx, p, u, P in smoothed_segments(tr):
         position[idx], axis[idx] = p, u
-        cov[idx, : pi.size, : pi.size] = P[:, pi][:, :, pi]
+        cov[idx, : P.shape[-1], : P.shape[-1]] = P
     return replace(sol, position=position, axis=axis, covariance=cov)
