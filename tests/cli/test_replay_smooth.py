@@ -20,7 +20,7 @@ from magloc.layout import load_layout
 from magloc.samples import read_table
 
 LAYOUT = load_layout(DEFAULT_LAYOUT)
-F = 500  # 3.6 s at 140.8 Hz
+F = 400  # 2.8 s at 140.8 Hz
 
 
 def smooth_path(t, centre, radius, phase=0.0):
@@ -44,10 +44,11 @@ def rms_error(path, truth_pos, labels):
     (equal moments: which label is which magnet is the cold start's convention, so the labels' order
     that fits the whole run best); and the RMS of the reported sigma_pos (mm)."""
     header, rows = table(path)
-    col = {c: header.index(c) for c in ("seq", "magnet", "x", "y", "z", "sigma_pos", "converged")}
+    col = {c: header.index(c) for c in ("seq", "x", "y", "z", "sigma_pos", "converged")}
     assert all(r[col["converged"]] == "1" for r in rows)
     seq = np.array([int(r[col["seq"]]) for r in rows])
-    k = np.array([labels.index(r[col["magnet"]]) for r in rows])
+    # one magnet frame by frame: the single-magnet columns, without `magnet`
+    k = np.array([labels.index(r[header.index("magnet")]) if "magnet" in header else 0 for r in rows])
     p = np.array([[float(r[col[c]]) for c in "xyz"] for r in rows])
     sig = np.array([float(r[col["sigma_pos"]]) for r in rows])
     best = min(
@@ -73,35 +74,44 @@ def two_magnet_layout(tmp_path):
 
 
 @pytest.mark.parametrize("K", [1, 2])
-def test_smoothing_a_recording_beats_the_filter(tmp_path, K):
+def test_smoothing_a_recording_beats_the_filter(tmp_path, capsys, K):
+    """K = 1 as a user runs it (the process noise estimated from the recording); K = 2 with the filter's
+    defaults given (the estimate's 20-odd filter runs of two magnets would make the test slow)."""
     rng = np.random.default_rng(23 + K)
     t = np.arange(F) * 7100e-6
     if K == 1:
-        lay_path, labels = None, ["0"]
+        lay_path, labels, noise = None, ["0"], []
         paths = [smooth_path(t, (0.0, 0.0, 0.035), 0.020)]
     else:
-        lay_path, labels = two_magnet_layout(tmp_path), ["a", "b"]
+        lay_path, labels, noise = (
+            two_magnet_layout(tmp_path),
+            ["a", "b"],
+            ["--accel-noise", "0.5", "--angular-noise", "20"],
+        )
         paths = [smooth_path(t, (0.0, -0.030, 0.030), 0.012), smooth_path(t, (0.0, 0.030, 0.035), 0.012, np.pi)]
     layout = LAYOUT if lay_path is None else load_layout(lay_path)
     pos = np.stack([p[0] for p in paths], 1)
     ax = np.stack([p[1] for p in paths], 1)
     rec = tmp_path / "r.mlrec"
     write_recording(rec, layout, pos, ax, rng, layout_name=None if lay_path is None else str(lay_path))
-    filt, smoo = tmp_path / "filtered.csv", tmp_path / "smoothed.csv"
-    assert replay(rec, filt, "--motion", "cv", layout=lay_path) == 0
-    assert replay(rec, smoo, "--smooth", layout=lay_path) == 0  # --motion cv implied
-    hf, rf = table(filt)
-    hs, rs = table(smoo)
+    outs = {name: tmp_path / f"{name}.csv" for name in ("frames", "filtered", "smoothed")}
+    assert replay(rec, outs["frames"], layout=lay_path) == 0
+    assert replay(rec, outs["filtered"], "--motion", "cv", *noise, layout=lay_path) == 0
+    capsys.readouterr()
+    assert replay(rec, outs["smoothed"], "--smooth", *noise, layout=lay_path) == 0  # --motion cv implied
+    err = capsys.readouterr().err
+    assert ("process noise estimated from 400 frames" in err) == (K == 1), err
+    hf, rf = table(outs["filtered"])
+    hs, rs = table(outs["smoothed"])
     assert hs == hf and len(rs) == len(rf) == F * K
     keep = [hf.index(c) for c in ("seq", "t", "magnet", "status", "t_us", "n_valid")]
     assert [[r[i] for i in keep] for r in rs] == [[r[i] for i in keep] for r in rf]
-    e_f, s_f = rms_error(filt, pos, labels)
-    e_s, s_s = rms_error(smoo, pos, labels)
-    print(f"K = {K}: RMS error filtered {e_f:.3f} mm (sigma {s_f:.3f}), smoothed {e_s:.3f} mm (sigma {s_s:.3f})")
-    assert e_s < 0.7 * e_f, (e_s, e_f)
+    e = {name: rms_error(path, pos, labels) for name, path in outs.items()}
+    print(K, {name: f"RMS error {v[0]:.3f} mm, sigma {v[1]:.3f} mm" for name, v in e.items()})
+    assert e["smoothed"][0] < 0.7 * e["filtered"][0] < 0.7 * e["frames"][0], e
     # the smoother's sigma is its own (smaller) and about as honest as the filter's
-    assert s_s < s_f
-    assert 0.6 < e_s / s_s < 1.6, (e_s, s_s)
+    assert e["smoothed"][1] < e["filtered"][1]
+    assert 0.6 < e["smoothed"][0] / e["smoothed"][1] < 1.6, e
 
 
 def test_bad_combinations_are_refused(tmp_path, capsys):

@@ -9,6 +9,7 @@ frames after it too. Units as in `magloc run`: mm, unit axis, degrees, µT.
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -36,7 +37,8 @@ def add_arguments(parser) -> None:
         help="smooth the recording (Rauch-Tung-Striebel over the motion filter's states, each stretch between "
         "two filter starts on its own): each pose from the frames after it too, with the smoother's sigma; the "
         "same rows and columns, written once the whole recording is replayed. Implies --motion cv (--motion none "
-        "is refused); not with --view",
+        "is refused); without --accel-noise and --angular-noise the process noise is estimated from the "
+        "recording first, as `solve` does; not with --view",
     )
     # --motion not given: none, or cv with --smooth (resolved in run)
     parser.set_defaults(motion=None)
@@ -66,6 +68,13 @@ def check_smooth(args) -> None:
 def run(args) -> int:
     check_smooth(args)
     layout, localizer = build_localizer(args)
+    if args.smooth and args.accel_noise is None and args.angular_noise is None:
+        # the recording's own process noise, as `solve --motion cv` estimates it (a smoother is only as
+        # good as the motion model it assumes), then the localizer again with it
+        model = estimate_recording_model(args.file, localizer, say)  # said as the summary is, --quiet too
+        if model is not None:
+            args.accel_noise, args.angular_noise = model.accel, math.degrees(model.angular)
+            layout, localizer = build_localizer(args)
     truth = truth_from_args(args)
     if truth is not None and getattr(args, "view", False):
         check_truth_covers(truth, cycle_timestamps(args.file), args.truth)
@@ -127,6 +136,53 @@ def run(args) -> int:
             f"DATA before any HELLO: {counts['alignment']['before_hello']})"
         )
     return 0
+
+
+def recording_fields(path, localizer):
+    """The aligned cycles of a recording as the localizer fits them: field (F, S, 3) T in the layout's
+    order with the background and calibration applied, the sensors that count (F, S) (valid and not
+    FILLING, as :meth:`magloc.live.pipeline.Pipeline.feed` has it) and the firmware times (F,) s."""
+    import numpy as np
+
+    from magloc.localize.calibration.result import apply_calibration
+
+    lay = localizer.layout
+    dec, al = FrameDecoder(), CycleAligner(expected_ids=[int(i) for i in lay.ids])
+    fields, valid, times = [], [], []
+    for _, chunk in iter_chunks(path):
+        for b in al.push(dec.feed(chunk)):
+            where = {int(sid): k for k, sid in enumerate(b.ids)}
+            if set(where) != {int(i) for i in lay.ids}:
+                continue  # the replay itself says what is wrong with these
+            idx = np.array([where[int(i)] for i in lay.ids])
+            fields.append(b.field_ut[:, idx] * 1e-6)
+            valid.append(b.valid[:, idx] & ((b.status[:, idx] & P.ST_FILLING) == 0))
+            times.append(b.t)
+    if not fields:
+        return None
+    field = np.concatenate(fields)
+    if localizer.calibration is not None or localizer.background is not None:
+        field = apply_calibration(lay, field, localizer.calibration, localizer.background)[0]
+    return field, np.concatenate(valid), np.concatenate(times)
+
+
+def estimate_recording_model(path, localizer, log=None):
+    """The motion filter's process noise for a recording (:func:`magloc.localize.tracking.tuning.estimate_motion_model`
+    over its first cycles, through the localizer's tracker settings); None without enough cycles."""
+    import numpy as np
+
+    from magloc.localize.tracking.tuning import estimate_motion_model
+
+    got = recording_fields(path, localizer)
+    if got is None or len(got[0]) < 3:
+        return None
+    field, valid, t = got
+    steps = np.diff(t)
+    steps = steps[steps > 0]
+    dt = float(np.median(steps)) if steps.size else 0.02
+    tr = localizer.tracker
+    kw = {"fit_background": localizer.tracker_fit_background, "group_background": True, "xtol": 0.05}
+    return estimate_motion_model(tr.layout, field, t, valid=valid, dt=dt, cold_start=tr.cold, log=log, **kw)
 
 
 def cycle_timestamps(path):

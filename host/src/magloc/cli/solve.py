@@ -119,15 +119,15 @@ def add_motion_arguments(parser) -> None:
         "--accel-noise",
         type=float,
         default=None,
-        help="cv process noise: white-acceleration spectral density, m/s²/√Hz (default: `solve` estimates it from "
-        f"the recording, `run` and `replay` take {MotionModel.accel})",
+        help="cv process noise: white-acceleration spectral density, m/s²/√Hz (default: `solve` and `replay --smooth` "
+        f"estimate it from the recording, `run` and `replay` take {MotionModel.accel})",
     )
     parser.add_argument(
         "--angular-noise",
         type=float,
         default=None,
         help="cv process noise of the axis: angular-acceleration spectral density, deg/s²/√Hz (default: estimated "
-        f"by `solve`, {math.degrees(MotionModel.angular):.0f} for `run` and `replay`)",
+        f"by `solve` and `replay --smooth`, {math.degrees(MotionModel.angular):.0f} for `run` and `replay`)",
     )
 
 
