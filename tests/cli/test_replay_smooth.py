@@ -131,3 +131,40 @@ def test_bad_combinations_are_refused(tmp_path, capsys):
     # without --smooth nothing changes: --motion stays none (frame by frame, no filter restarts line)
     assert replay(rec, out) == 0
     assert "tracking:" not in capsys.readouterr().err
+
+
+def test_smoothed_poses_are_reported_in_the_calibrations_frame(tmp_path):
+    """The smoother runs in the array frame; its poses go out through the same transform as the filter's:
+    with a registration and a tool, the reference-frame poses are that transform of the array-frame ones."""
+    from magloc.localize.calibration.reference import ToolFrame, rotvec_matrix
+    from magloc.localize.calibration.result import Calibration, dump_calibration
+    from magloc.samples import read_poses
+
+    data = Path(__file__).resolve().parents[1] / "data"
+    lay = load_layout(data / "grid4x5.toml")
+    S = lay.n_sensors
+    frame = ToolFrame(rotvec_matrix([0.0, 0.0, 0.02]), np.array([0.001, -0.002, -0.007]), 0.005)
+    cal = Calibration(
+        ids=lay.ids,
+        offset=np.zeros((S, 3)),
+        matrix=np.broadcast_to(np.eye(3), (S, 3, 3)).copy(),
+        position_correction=np.zeros((S, 3)),
+        moment=None,
+        frame=frame,
+        fitted=("offset", "registration", "tool"),
+    )
+    dump_calibration(cal, tmp_path / "cal.toml")
+    rec = data / "circle_4x5.bin"
+    opts = ["--smooth", "--accel-noise", "0.01", "--angular-noise", "1", "--layout", str(data / "grid4x5.toml")]
+    assert replay(rec, tmp_path / "raw.csv", *opts, "--frame", "array", "--point", "magnet") == 0
+    assert replay(rec, tmp_path / "ref.csv", *opts, "--calibration", str(tmp_path / "cal.toml")) == 0
+    assert replay(rec, tmp_path / "filtered.csv", *opts[1:], "--motion", "cv", "--frame", "array") == 0
+    raw, ref, filt = (read_poses(tmp_path / f"{n}.csv") for n in ("raw", "ref", "filtered"))
+    p = np.column_stack([raw["x"], raw["y"], raw["z"]]) * 1e-3
+    a = np.column_stack([raw["mx"], raw["my"], raw["mz"]])
+    q, b = frame.to_reference(p, a)
+    np.testing.assert_allclose(np.column_stack([ref["x"], ref["y"], ref["z"]]) * 1e-3, q, atol=2e-8)
+    np.testing.assert_allclose(np.column_stack([ref["mx"], ref["my"], ref["mz"]]), b, atol=2e-7)
+    # and they are the smoother's, not the filter's (which differ by a fair part of the filter's sigma)
+    moved = np.sqrt((raw["x"] - filt["x"]) ** 2 + (raw["y"] - filt["y"]) ** 2 + (raw["z"] - filt["z"]) ** 2)
+    assert np.median(moved) > 0.2 * np.median(filt["sigma_pos"]), (np.median(moved), np.median(filt["sigma_pos"]))
