@@ -516,8 +516,10 @@ def cold_joint(
     alone (:func:`_strongest`) continued by the sequential search (:func:`_sequential`, ``backfit``
     rounds; by default for K < 3) and for K ≥ 3 by the peel (:func:`_peel`). Each start is refined
     jointly and the lowest chi² kept; frames whose chi² is implausible for the noise afterwards
-    (:func:`_implausible`, false-alarm rate ``retry_p``) get, with ``wide``, one more cold start from
-    30 candidate sets, and before that those at ``retry_p / 5`` ``reseed`` rounds of :func:`_reseed`.
+    (:func:`magloc.localize.fit.acceptance.implausible_chi2`, false-alarm rate ``retry_p``) get, with
+    ``wide``, the peel again from the joint fit (:func:`_repeel`, K ≥ 3, with ``reseed``) and then one
+    more cold start from 30 candidate sets; before that those at ``retry_p / 5`` get ``reseed`` rounds
+    of :func:`_reseed`.
     """
     field = np.asarray(field, float)
     F, S = field.shape[:2]
@@ -565,6 +567,11 @@ def cold_joint(
             break
         best = _reseed(layout, field, valid, unknowns, cold, best, bad, lm)
     bad = np.flatnonzero(implausible_chi2(best, retry_p))
+    if wide and reseed and K >= 3 and bad.size:
+        # doubtful (above the retry_p quantile): the strongest magnet of the joint fit kept, the others
+        # found together in the rest; the cheap part of the reseed, for the frames it does not reach
+        best = _repeel(layout, field, valid, unknowns, cold, best, bad, lm)
+        bad = np.flatnonzero(implausible_chi2(best, retry_p))
     if wide and K > 1 and bad.size:
         # still implausible: once more from more candidate sets (a wider grid pick, more combinations)
         vb = None if valid is None else valid[bad]
@@ -602,7 +609,9 @@ def _n_candidates(K: int) -> int:
 def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
     """For frames ``bad``: each magnet in turn re-found by the single-magnet cold start on the field
     minus the other magnets' current fits, then a joint refit; kept where chi² drops. For K ≥ 3 then
-    each magnet in turn kept and the other K − 1 re-found together (:func:`_rest_fields`)."""
+    each magnet in turn dropped, the other K − 1 refitted without it and it re-found in what they
+    leave (a split: two fits on one magnet); then each kept and the other K − 1 re-found together
+    (:func:`_rest_fields`)."""
     K = layout.n_magnets
     lay1 = layout.single(0)
     one = _alone(unknowns)
@@ -633,6 +642,35 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
             m = cur.moment.copy()
             m[:, k] = s1.moment
         cur = refit(p, a, m)
+    for k in range(K) if K >= 3 else ():
+        # two fitted magnets sharing one real magnet (a split), another real one unexplained: re-found
+        # as above it comes back beside the others, whose fits it was absorbing. Drop it, refit the
+        # other K − 1 without it (the pair merges onto its magnet, the rest moves to where it should
+        # be), and find it in what they leave.
+        others = [j for j in range(K) if j != k]
+        sub = layout.replace(magnets=tuple(layout.magnets[j] for j in others))
+        bg = cur.background if unknowns.fit_background else None
+        mo = cur.moment[:, others] if unknowns.fit_moment else None
+        s2 = joint_lm(
+            sub,
+            fb,
+            cur.position[:, others],
+            cur.axis[:, others],
+            moment=mo,
+            background=bg,
+            valid=vb,
+            unknowns=unknowns,
+            **lm,
+        )
+        s1 = cold_solve(lay1, fb - predict_joint(sub, s2.position, s2.axis, s2.moment), vb, one, cold, **lm)
+        p, a = cur.position.copy(), cur.axis.copy()
+        p[:, others], a[:, others] = s2.position, s2.axis
+        p[:, k], a[:, k] = s1.position, s1.axis
+        m = None
+        if unknowns.fit_moment:
+            m = cur.moment.copy()
+            m[:, others], m[:, k] = s2.moment, s1.moment
+        cur = refit(p, a, m)
     if K >= 3:
         # two or more wrong at once: keep one magnet, find the other K-1 jointly in the rest of the field
         for k in range(K):
@@ -648,6 +686,55 @@ def _reseed(layout, field, valid, unknowns, cold, best, bad, lm):
     pos_in_bad[bad] = np.arange(bad.size)
     merged = JointSolution.concatenate([best, cur])
     return merged.take(np.where(pos_in_bad >= 0, len(best) + pos_in_bad, idx))
+
+
+def _repeel(layout, field, valid, unknowns, cold, best, bad, lm):
+    """For frames ``bad`` (K ≥ 3): the peel (:func:`_peel`) again, from the joint fit: its strongest
+    magnet (the most field energy) kept, its fitted field subtracted, the other K − 1 found together
+    in the rest by the (K − 1)-magnet cold start, then a joint refit; kept where chi² drops.
+
+    The first pass's peel starts from the strongest magnet fitted alone, which the other magnets'
+    fields pull off; the joint fit's is nearer, and two weak, far magnets it hid then show. One of the
+    reseed's 2K searches (:func:`_reseed`), about a fifth of its cost, for the frames whose chi² is
+    doubtful but not implausible enough for the whole reseed: the one that finds their wrong minima."""
+    K = layout.n_magnets
+    fb = np.nan_to_num(field[bad])
+    vb = None if valid is None else valid[bad]
+    cur = best.take(bad)
+    w, _ = whiten(layout.noise, field[bad], vb)
+    with np.errstate(all="ignore"):
+        each = each_field(layout, cur.position, cur.axis, cur.moment).reshape(len(bad), K, -1) * w[:, None, :]
+    strongest = np.argmax(np.nan_to_num(np.einsum("fkm,fkm->fk", each, each), nan=-np.inf), axis=1)
+    parts, order = [], []
+    for k in range(K):
+        fr = np.flatnonzero(strongest == k)
+        if fr.size == 0:
+            continue
+        c = cur.take(fr)
+        others = [j for j in range(K) if j != k]
+        sub = layout.replace(magnets=tuple(layout.magnets[j] for j in others))
+        own = predict_joint(
+            layout.replace(magnets=(layout.magnets[k],)),
+            c.position[:, k : k + 1],
+            c.axis[:, k : k + 1],
+            c.moment[:, k : k + 1],
+        )
+        vf = None if vb is None else vb[fr]
+        s2 = cold_joint(sub, fb[fr] - own, vf, replace(unknowns, fit_moment=False), cold, reseed=0, wide=False, **lm)
+        p, a = c.position.copy(), c.axis.copy()
+        p[:, others], a[:, others] = s2.position, s2.axis
+        bg = c.background if unknowns.fit_background else None
+        mom = c.moment if unknowns.fit_moment else None
+        trial = joint_lm(layout, field[bad][fr], p, a, moment=mom, background=bg, valid=vf, unknowns=unknowns, **lm)
+        better = np.isfinite(trial.chi2) & ~(trial.chi2 >= c.chi2) & (trial.status != 0)
+        parts.append(
+            JointSolution.concatenate([c, trial]).take(np.where(better, len(c) + np.arange(len(c)), np.arange(len(c))))
+        )
+        order.append(fr)
+    new = JointSolution.concatenate(parts).take(np.argsort(np.concatenate(order), kind="stable"))
+    idx = np.arange(len(best))
+    idx[bad] = len(best) + np.arange(bad.size)
+    return JointSolution.concatenate([best, new]).take(idx)
 
 
 def _rest_fields(layout, k, cur: JointSolution, field, valid):
