@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from tests.helpers.stream import write_recording
 
+from helpers.stream import write_recording
 from magloc.cli import main
 from magloc.device.flash import DEFAULT_LAYOUT
 from magloc.layout import load_layout
