@@ -2,12 +2,14 @@
 
 Gives the same poses as the live run that recorded it (cycles the live run skipped because its
 solver fell behind are solved here too). --realtime paces the replay by the recorded host
-timestamps; otherwise it runs as fast as it can and reports the rate. Units as in `magloc run`:
-mm, unit axis, degrees, µT.
+timestamps; otherwise it runs as fast as it can and reports the rate. --smooth (with the motion
+filter, which it implies) writes the poses once the whole recording is in, each smoothed with the
+frames after it too. Units as in `magloc run`: mm, unit axis, degrees, µT.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -38,10 +40,50 @@ def add_arguments(parser) -> None:
     parser.add_argument(
         "--realtime", action="store_true", help="pace by the recorded timestamps (always so with --view)"
     )
+    parser.add_argument(
+        "--smooth",
+        action="store_true",
+        help="smooth the recording (Rauch-Tung-Striebel over the motion filter's states, each stretch between "
+        "two filter starts on its own): each pose from the frames after it too, with the smoother's sigma; the "
+        "same rows and columns, written once the whole recording is replayed. Implies --motion cv (--motion none "
+        "is refused); without --accel-noise and --angular-noise the process noise is estimated from the "
+        "recording first, as `solve` does; not with --view",
+    )
+    # --motion not given: none, or cv with --smooth (resolved in run)
+    parser.set_defaults(motion=None)
+
+
+def check_smooth(args) -> None:
+    """--smooth needs the motion filter and the whole recording: it sets --motion cv when not given and
+    refuses --motion none and --view."""
+    args.smooth = getattr(args, "smooth", False)  # `magloc view REC` comes here without it
+    if not args.smooth:
+        args.motion = args.motion or "none"
+        return
+    if args.motion == "none":
+        raise InputError(
+            "Input --smooth smooths the motion filter's poses and needs --motion cv (which it implies); "
+            "instead received --motion none."
+        )
+    if getattr(args, "view", False):
+        raise InputError(
+            "Input --smooth writes its poses once the whole recording is replayed, so the view would show "
+            "other poses than the output; instead received --view with it. Replay with --smooth --out FILE, "
+            "then watch the recording with --view (without --smooth)."
+        )
+    args.motion = "cv"
 
 
 def run(args) -> int:
+    check_smooth(args)
     layout, localizer = build_localizer(args)
+    if args.smooth and args.accel_noise is None and args.angular_noise is None:
+        # the recording's own process noise, as `solve --motion cv` estimates it (a smoother is only as
+        # good as the motion model it assumes), then the localizer again with it
+        model = estimate_recording_model(args.file, localizer, say)  # said as the summary is, --quiet too
+        if model is not None:
+            args.accel_noise, args.angular_noise = model.accel, math.degrees(model.angular)
+            layout, localizer = build_localizer(args)
     truth = truth_from_args(args)
     if truth is not None and getattr(args, "view", False):
         check_truth_covers(truth, cycle_timestamps(args.file), args.truth)
@@ -73,7 +115,9 @@ def run(args) -> int:
                 say("view: the replay starts (in real time) when a page connects")
                 while not view.connected.wait(0.2) and not stop.is_set():
                     pass
-            n, elapsed = replay(args.file, pipeline, sinks, args.realtime or view is not None, stats, warn, stop)
+            n, elapsed = replay(
+                args.file, pipeline, sinks, args.realtime or view is not None, stats, warn, stop, smooth=args.smooth
+            )
             finished = not stop.is_set()
             ok = finished and pipeline.counts()["alignment"]["cycles"] > 0 and pipeline.version_problem() is None
             if finished:
@@ -102,6 +146,53 @@ def run(args) -> int:
             f"DATA before any HELLO: {counts['alignment']['before_hello']})"
         )
     return 0
+
+
+def recording_fields(path, localizer):
+    """The aligned cycles of a recording as the localizer fits them: field (F, S, 3) T in the layout's
+    order with the background and calibration applied, the sensors that count (F, S) (valid and not
+    FILLING, as :meth:`magloc.live.pipeline.Pipeline.feed` has it) and the firmware times (F,) s."""
+    import numpy as np
+
+    from magloc.localize.calibration.result import apply_calibration
+
+    lay = localizer.layout
+    dec, al = FrameDecoder(), CycleAligner(expected_ids=[int(i) for i in lay.ids])
+    fields, valid, times = [], [], []
+    for _, chunk in iter_chunks(path):
+        for b in al.push(dec.feed(chunk)):
+            where = {int(sid): k for k, sid in enumerate(b.ids)}
+            if set(where) != {int(i) for i in lay.ids}:
+                continue  # the replay itself says what is wrong with these
+            idx = np.array([where[int(i)] for i in lay.ids])
+            fields.append(b.field_ut[:, idx] * 1e-6)
+            valid.append(b.valid[:, idx] & ((b.status[:, idx] & P.ST_FILLING) == 0))
+            times.append(b.t)
+    if not fields:
+        return None
+    field = np.concatenate(fields)
+    if localizer.calibration is not None or localizer.background is not None:
+        field = apply_calibration(lay, field, localizer.calibration, localizer.background)[0]
+    return field, np.concatenate(valid), np.concatenate(times)
+
+
+def estimate_recording_model(path, localizer, log=None):
+    """The motion filter's process noise for a recording (:func:`magloc.localize.tracking.tuning.estimate_motion_model`
+    over its first cycles, through the localizer's tracker settings); None without enough cycles."""
+    import numpy as np
+
+    from magloc.localize.tracking.tuning import estimate_motion_model
+
+    got = recording_fields(path, localizer)
+    if got is None or len(got[0]) < 3:
+        return None
+    field, valid, t = got
+    steps = np.diff(t)
+    steps = steps[steps > 0]
+    dt = float(np.median(steps)) if steps.size else 0.02
+    tr = localizer.tracker
+    kw = {"fit_background": localizer.tracker_fit_background, "group_background": True, "xtol": 0.05}
+    return estimate_motion_model(tr.layout, field, t, valid=valid, dt=dt, cold_start=tr.cold, log=log, **kw)
 
 
 def cycle_timestamps(path):

@@ -123,6 +123,7 @@ def build_localizer(args):
         motion=getattr(args, "motion", "none"),
         model=motion_model(args) if getattr(args, "motion", "none") != "none" else None,
         thermal=thermal,
+        record=getattr(args, "smooth", False),  # replay --smooth: the filter's states for the smoother
     )
     args.frame_description = loc.frame_description  # for the poses header (build_sinks)
     return layout, loc

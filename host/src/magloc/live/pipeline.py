@@ -57,6 +57,9 @@ class Localizer:
         :class:`magloc.localize.tracking.multi.MultiTracker` and returns joint solutions.
     thermal : magloc.live.thermal.LiveThermal, optional
         The sensors' thermal drift, removed before the background and calibration.
+    record : bool
+        With ``'cv'``: the tracker keeps the filter's states for the smoother
+        (:func:`magloc.localize.tracking.multi.smoothed_segments`; ``magloc replay --smooth``).
     """
 
     def __init__(
@@ -72,6 +75,7 @@ class Localizer:
         motion: str = "none",
         model: MotionModel | None = None,
         thermal=None,
+        record: bool = False,
     ):
         self.layout = layout
         self.thermal = thermal  # magloc.live.thermal.LiveThermal or None: the drift removed first
@@ -87,7 +91,7 @@ class Localizer:
         self.tracker_fit_background = fit_background
         kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor, "xtol": 0.05}
         if self.joint:
-            self.tracker = MultiTracker(corrected, motion=motion, model=model, **kw)
+            self.tracker = MultiTracker(corrected, motion=motion, model=model, record=record, **kw)
         else:
             self.tracker = Tracker(corrected, **kw)
         self._index: np.ndarray | None = None
