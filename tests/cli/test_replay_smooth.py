@@ -17,7 +17,7 @@ from helpers.stream import write_recording
 from magloc.cli import main
 from magloc.device.flash import DEFAULT_LAYOUT
 from magloc.layout import load_layout
-from magloc.samples import read_table
+from magloc.tables import read_table
 
 LAYOUT = load_layout(DEFAULT_LAYOUT)
 F = 400  # 2.8 s at 140.8 Hz
@@ -138,7 +138,7 @@ def test_smoothed_poses_are_reported_in_the_calibrations_frame(tmp_path):
     with a registration and a tool, the reference-frame poses are that transform of the array-frame ones."""
     from magloc.localize.calibration.reference import ToolFrame, rotvec_matrix
     from magloc.localize.calibration.result import Calibration, dump_calibration
-    from magloc.samples import read_poses
+    from magloc.tables import read_poses
 
     data = Path(__file__).resolve().parents[1] / "data"
     lay = load_layout(data / "grid4x5.toml")

@@ -21,7 +21,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from magloc.errors import InputError
 from magloc.localize.fit.acceptance import BAD_FIT, visible_distance
@@ -155,6 +154,10 @@ class MultiTracker:
         # magnets of different moment must not trade labels: make that expensive
         mom = self.layout.moments
         cost = cost + 1.0 * (np.abs(mom[:, None] - mom[None, :]) > 1e-3 * mom.max())
+        # Imported here: scipy.optimize takes about 0.8 s to import, and every `magloc` command (its
+        # --help too) loads this module through the live pipeline; only a K-magnet track needs it.
+        from scipy.optimize import linear_sum_assignment
+
         rows, cols = linear_sum_assignment(cost)
         perm = cols[np.argsort(rows)]
         if np.any(perm != np.arange(len(perm))):
