@@ -4,6 +4,7 @@ cross-validated term choice; clear errors on bad input."""
 import numpy as np
 import pytest
 
+from helpers.loc import registered_tool_calibration
 from magloc.cli import main
 from magloc.errors import InputError, LocalizationError
 from magloc.layout import Layout, dump_layout
@@ -304,22 +305,9 @@ def test_replay_reports_the_reference_frame_with_a_registration(tmp_path):
     from pathlib import Path
 
     from magloc.layout import load_layout
-    from magloc.localize.calibration.result import Calibration
 
     data = Path(__file__).resolve().parents[1] / "data"
-    lay = load_layout(data / "grid4x5.toml")
-    S = lay.n_sensors
-    frame = ToolFrame(rotvec_matrix([0.0, 0.0, 0.02]), np.array([0.001, -0.002, -0.007]), 0.005)
-    cal = Calibration(
-        ids=lay.ids,
-        offset=np.zeros((S, 3)),
-        matrix=np.broadcast_to(np.eye(3), (S, 3, 3)).copy(),
-        position_correction=np.zeros((S, 3)),
-        moment=None,
-        frame=frame,
-        fitted=("offset", "registration", "tool"),
-    )
-    dump_calibration(cal, tmp_path / "cal.toml")
+    frame = registered_tool_calibration(tmp_path / "cal.toml", load_layout(data / "grid4x5.toml")).frame
     base = ["replay", str(data / "circle_4x5.bin"), "--layout", str(data / "grid4x5.toml"), "--quiet"]
     assert main([*base, "--out", str(tmp_path / "raw.csv"), "--frame", "array", "--point", "magnet"]) == 0
     assert main([*base, "--out", str(tmp_path / "ref.csv"), "--calibration", str(tmp_path / "cal.toml")]) == 0

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from helpers.loc import registered_tool_calibration
 from helpers.stream import write_recording
 from magloc.cli import main
 from magloc.device.flash import DEFAULT_LAYOUT
@@ -136,24 +137,10 @@ def test_bad_combinations_are_refused(tmp_path, capsys):
 def test_smoothed_poses_are_reported_in_the_calibrations_frame(tmp_path):
     """The smoother runs in the array frame; its poses go out through the same transform as the filter's:
     with a registration and a tool, the reference-frame poses are that transform of the array-frame ones."""
-    from magloc.localize.calibration.reference import ToolFrame, rotvec_matrix
-    from magloc.localize.calibration.result import Calibration, dump_calibration
     from magloc.tables import read_poses
 
     data = Path(__file__).resolve().parents[1] / "data"
-    lay = load_layout(data / "grid4x5.toml")
-    S = lay.n_sensors
-    frame = ToolFrame(rotvec_matrix([0.0, 0.0, 0.02]), np.array([0.001, -0.002, -0.007]), 0.005)
-    cal = Calibration(
-        ids=lay.ids,
-        offset=np.zeros((S, 3)),
-        matrix=np.broadcast_to(np.eye(3), (S, 3, 3)).copy(),
-        position_correction=np.zeros((S, 3)),
-        moment=None,
-        frame=frame,
-        fitted=("offset", "registration", "tool"),
-    )
-    dump_calibration(cal, tmp_path / "cal.toml")
+    frame = registered_tool_calibration(tmp_path / "cal.toml", load_layout(data / "grid4x5.toml")).frame
     rec = data / "circle_4x5.bin"
     opts = ["--smooth", "--accel-noise", "0.01", "--angular-noise", "1", "--layout", str(data / "grid4x5.toml")]
     assert replay(rec, tmp_path / "raw.csv", *opts, "--frame", "array", "--point", "magnet") == 0

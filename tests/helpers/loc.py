@@ -39,3 +39,24 @@ def random_frames(layout, rng, F, x, y, z, **sim):
     pos = random_box(rng, F, x, y, z)
     axis = random_axes(rng, F)
     return pos, axis, simulate(layout, pos, axis, rng, **sim)
+
+
+def registered_tool_calibration(path, layout):
+    """Write a calibration of only a registration and a tool offset (no sensor terms) for ``layout`` to
+    ``path``: the calibration with which reported poses are that transform of the array-frame ones."""
+    from magloc.localize.calibration.reference import ToolFrame, rotvec_matrix
+    from magloc.localize.calibration.result import Calibration, dump_calibration
+
+    S = layout.n_sensors
+    frame = ToolFrame(rotvec_matrix([0.0, 0.0, 0.02]), np.array([0.001, -0.002, -0.007]), 0.005)
+    cal = Calibration(
+        ids=layout.ids,
+        offset=np.zeros((S, 3)),
+        matrix=np.broadcast_to(np.eye(3), (S, 3, 3)).copy(),
+        position_correction=np.zeros((S, 3)),
+        moment=None,
+        frame=frame,
+        fitted=("offset", "registration", "tool"),
+    )
+    dump_calibration(cal, path)
+    return cal
