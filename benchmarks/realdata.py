@@ -1,12 +1,14 @@
 """Real recordings: calibrate with `--fit auto`, solve held-out frames, score them against the truth.
 
-(1) The public permatracks recording (41 sensors of two kinds, an optical tracker's truth; the copy in
-    ../shared/data/permatracks, or --permatracks DIR): imported with `magloc import`, calibrated on the
-    even rows, solved on the odd rows, exactly the commands of docs/realdata.md. Printed beside the
-    baseline of offsets alone (`--fit offset`), measured in the same run: median, p90, gross errors
-    (> 10 mm), frames without a pose, RMS error / reported σ, and RMS error / the Cramér-Rao bound with
-    the noise the calibration measured. Then the same with the truth turned 90° about z and moved
-    300 mm (the calibration must not depend on the truth's frame): its median's ratio to the first.
+(1) The public permatracks recording (41 sensors of two kinds, an optical tracker's truth; not in this
+    repository: --permatracks DIR, else the folder MAGLOC_PERMATRACKS names, else the developers' data
+    folder beside the checkout, as tests/realdata/test_permatracks.py finds it): imported with
+    `magloc import`, calibrated on the even rows, solved on the odd rows, exactly the commands of
+    docs/realdata.md. Printed beside the baseline of offsets alone (`--fit offset`), measured in the
+    same run: median, p90, gross errors (> 10 mm), frames without a pose, RMS error / reported σ, and
+    RMS error / the Cramér-Rao bound with the noise the calibration measured. Then the same with the
+    truth turned 90° about z and moved 300 mm (the calibration must not depend on the truth's frame):
+    its median's ratio to the first.
 (2) With --recording LAYOUT S1.csv T1.csv [S2.csv T2.csv ...]: another recording of samples and truth
     files (as `magloc solve` and `magloc calibrate` read them). One pair: calibrated on the even rows,
     solved on the odd; several: leave one file out, pooled. Out of the box too: each file solved with
@@ -23,6 +25,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import os
 import sys
 import tempfile
 import time
@@ -38,7 +41,8 @@ from magloc.localize.fit.crlb import crlb
 from magloc.tables import read_samples, read_truth, row_mask, write_samples, write_truth
 
 ROOT = Path(__file__).resolve().parents[1]
-PERMATRACKS = ROOT.parent / "shared" / "data" / "permatracks"
+# Must match tests/realdata/test_permatracks.py (DATA).
+PERMATRACKS = Path(os.environ.get("MAGLOC_PERMATRACKS", ROOT.parent / "shared" / "data" / "permatracks"))
 PT_FILE = "result_6_6_6_3_150_correct_coordinate_system_corrected.csv"
 PT_LAYOUT = ROOT / "docs" / "examples" / "permatracks.toml"
 
