@@ -52,6 +52,7 @@ __all__ = [
     "VISIBLE_SNR",
     "accept",
     "assess",
+    "assess_frame",
     "classify",
     "frame_misfit",
     "implausible_chi2",
@@ -169,30 +170,66 @@ def typical_model_error(eps2, weight) -> float:
     return float(np.sqrt(e[order][np.searchsorted(cw, 0.5 * cw[-1])]))
 
 
-def assess(solution, layout, field, valid=None, fit_background: bool = False, groups=(), model_error=None, pool=None):
+def assess(
+    solution, layout, field, valid=None, fit_background: bool = False, groups=(), model_error=None, pool=None, reach=None
+):
     """:func:`classify` with the frames' own model error (:class:`Assessment`). ``model_error`` is the ε to
     allow for; default: the layout's ``model_error`` or what these frames show (with ``pool``, earlier
-    frames' ``(misfit, weight)`` arrays, e.g. a track's), the larger."""
+    frames' ``(misfit, weight)`` arrays, e.g. a track's), the larger. ``reach``: the layout's
+    :func:`visible_distance` (m), when the caller keeps it (it costs a search over distances)."""
+    status = np.asarray(solution.status)
+    if not ((status > 0) | (status == 0)).any():
+        return Assessment(status.astype(int), np.full(status.shape[0], np.inf), np.zeros(status.shape[0]))
+    null = _null_chi2(layout, field, valid, fit_background, groups)
+    return _judge(
+        solution, layout, null, lambda: frame_misfit(solution, layout, field, valid, groups), model_error, pool, reach
+    )
+
+
+def assess_frame(solution, layout, parts, model_error=None, pool=None, reach=None):
+    """:func:`assess` of a one-frame, pose-only fit from the fit's own numbers (the tracker's fast path).
+
+    ``parts`` is the :class:`magloc.localize.fit.lm_frame.FrameParts` of the fit (its whitened
+    measurement, model field and residual at the pose), so nothing is computed again: the null χ² is
+    the whitened measurement's square, the misfit's residual and field are the fit's. It gives what
+    :func:`assess` gives for that frame (tests/fit/test_acceptance_frame.py).
+    """
+    status = np.asarray(solution.status)
+    if not (status[0] >= 0):
+        return Assessment(status.astype(int), np.full(1, np.inf), np.zeros(1))
+    m = parts.measured
+    null = np.array([m @ m])
+
+    def misfit():
+        ok = (parts.weight > 0).reshape(1, -1, 3)
+        r2 = (parts.residual * parts.residual).reshape(1, -1, 3)
+        b2 = (parts.model * parts.model).reshape(1, -1, 3)
+        return (r2, b2, *misfit_slope(r2, b2, ok))
+
+    return _judge(solution, layout, null, misfit, model_error, pool, reach)
+
+
+def _judge(solution, layout, null, misfit, model_error, pool, reach) -> Assessment:
+    """The tests of the module docstring, given the null χ² (F,) and ``misfit()`` giving
+    :func:`frame_misfit`'s ``(r2, b2, eps2, weight)`` (only called when some frame shows a magnet)."""
     status = np.array(solution.status, dtype=int, copy=True)
     F = status.shape[0]
     ok = status > 0
     stopped = status == 0  # iteration limit: with no magnet the fit may wander instead of converging
     nothing = np.zeros(F)
-    if not (ok | stopped).any():
-        return Assessment(status, np.full(F, np.inf), nothing)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        null = _null_chi2(layout, field, valid, fit_background, groups)
         gain = null - solution.chi2
         # Not converged: is there any field above the noise at all (chi2_null above its mean, n)?
         excess = null - (solution.dof + len(solution.names))
-        d = np.linalg.norm(solution.position[:, None, :] - layout.positions[None], axis=-1).min(axis=1)
+        dp = solution.position[:, None, :] - layout.positions[None]
+        d = np.sqrt(np.einsum("fsi,fsi->fs", dp, dp).min(axis=1))
     status[stopped & ~(excess >= MIN_SIGNAL_CHI2)] = NO_MAGNET
     no_magnet = ok & ~(gain >= MIN_SIGNAL_CHI2)
-    outside = ok & ~no_magnet & ~(d <= visible_distance(layout))
+    outside = ok & ~no_magnet & ~(d <= (visible_distance(layout) if reach is None else reach))
     seen = ok & ~no_magnet & ~outside
     eps2, weight = np.full(F, np.inf), nothing
     if seen.any():
-        r2, b2, eps2, weight = frame_misfit(solution, layout, field, valid, groups)
+        r2, b2, eps2, weight = misfit()
         eps2, weight = np.where(seen, eps2, np.inf), np.where(seen, weight, 0.0)
         if model_error is not None:
             eps = float(model_error)

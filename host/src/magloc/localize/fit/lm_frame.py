@@ -11,15 +11,30 @@ same fit. SI units: m, T, A·m², rad.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from magloc.localize.fit.dipole import DIPOLE_K
 from magloc.localize.fit.lm import Stopping, iterate_one, whiten
 from magloc.localize.fit.magnet_models import pose_jacobian
 
-__all__ = ["lm_frame", "lm_frame_joint", "weighted_dipoles"]
+__all__ = ["FrameParts", "lm_frame", "lm_frame_joint", "lm_frame_parts", "weighted_dipoles"]
 
 _EYE3 = np.eye(3)  # must stay float64
+
+
+@dataclass(frozen=True, eq=False)
+class FrameParts:
+    """A one-frame fit's own numbers at its final pose, each (3S,) in :func:`magloc.localize.fit.lm.whiten`'s
+    component order: the weights ``1/σ`` (1/T, 0 where excluded), the whitened measurement, the
+    whitened model field and the whitened residual (their difference). The acceptance test reads them
+    instead of computing the field again (:func:`magloc.localize.fit.acceptance.assess_frame`)."""
+
+    weight: np.ndarray
+    measured: np.ndarray
+    model: np.ndarray
+    residual: np.ndarray
 
 
 def frame_basis(u):
@@ -87,6 +102,11 @@ def lm_frame(layout, field, position, axis, moment, valid=None, stop: Stopping =
         ``position (1,3), axis (1,3), moment (1,), covariance (1,5,5), residual_rms (1,), chi2 (1,),
         dof (1,), iterations (1,), status (1,)`` as in :class:`magloc.localize.fit.solver.Solution`.
     """
+    return lm_frame_parts(layout, field, position, axis, moment, valid, stop)[0]
+
+
+def lm_frame_parts(layout, field, position, axis, moment, valid=None, stop: Stopping = Stopping()):  # noqa: B008
+    """:func:`lm_frame` and the fit's :class:`FrameParts` at its final pose."""
     with np.errstate(all="ignore"):  # once: a trial step may overflow; the tests below reject it
         return _lm_frame(layout, field, position, axis, moment, valid, stop)
 
@@ -99,7 +119,7 @@ def lm_frame_joint(layout, field, position, axis, moments, valid=None, stop: Sto
     iterations, status (1,)``, the parameters magnet-major as :mod:`magloc.localize.fit.superposition`.
     """
     with np.errstate(all="ignore"):
-        return _lm_frame(layout, field, position, axis, moments, valid, stop)
+        return _lm_frame(layout, field, position, axis, moments, valid, stop)[0]
 
 
 def _finite_model(spec, s, rot, p, u, moment, w):
@@ -137,7 +157,8 @@ def _weighted_magnets(layout, s, rot, P, U, moments, w):
 
 
 def _lm_frame(layout, field, position, axis, moment, valid, stop):
-    """The body of :func:`lm_frame` and :func:`lm_frame_joint` (K magnets; K = 1 for the former)."""
+    """The body of :func:`lm_frame` and :func:`lm_frame_joint` (K magnets; K = 1 for the former): the
+    arrays of the fit and its :class:`FrameParts`."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
     w, meas_w = whiten(
@@ -172,7 +193,7 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
     wf = w.reshape(-1)
     resid = run.residual / np.where(wf > 0, wf, 1.0)
     rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan  # lm.residual_rms, in plain arithmetic
-    return {
+    out = {
         "position": p if K == 1 else p[None],
         "axis": u if K == 1 else u[None],
         "moment": mom.copy() if K == 1 else mom[None].copy(),
@@ -183,6 +204,7 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
         "iterations": np.array([run.iterations]),
         "status": np.array([status]),
     }
+    return out, FrameParts(wf, meas_w, meas_w - run.residual, run.residual)
 
 
 def _retract(x, bases, step):

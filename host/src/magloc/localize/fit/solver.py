@@ -23,7 +23,7 @@ from magloc.layout import Layout
 from magloc.localize.fit.acceptance import implausible_chi2
 from magloc.localize.fit.coldstart import ColdStart
 from magloc.localize.fit.lm import LMRun, Stopping, iterate, normal_matrix, residual_rms, whiten, whitened
-from magloc.localize.fit.lm_frame import lm_frame
+from magloc.localize.fit.lm_frame import FrameParts, lm_frame_parts
 from magloc.localize.fit.unknowns import Unknowns, positive_moments, predict_and_jacobian, retract, start_params
 
 __all__ = [
@@ -37,6 +37,7 @@ __all__ = [
     "Solution",
     "cold_solve",
     "levenberg_marquardt",
+    "single_frame",
 ]
 
 TERMINATION_MESSAGES = {
@@ -289,10 +290,13 @@ class FitOptions:
         return Stopping(self.max_iter, self.ftol, self.xtol)
 
 
-def _single_frame(layout, field, position, axis, o: FitOptions) -> Solution:
-    """One frame, pose only (the live tracker's case): the same algorithm without batch bookkeeping."""
+def single_frame(layout, field, position, axis, **options) -> tuple[Solution, FrameParts]:
+    """One frame ``(1, S, 3)`` T, pose only (the live tracker's case; :class:`FitOptions` without a
+    background or optional unknowns): the algorithm of :func:`levenberg_marquardt` without batch
+    bookkeeping, and the fit's :class:`magloc.localize.fit.lm_frame.FrameParts`."""
+    o = FitOptions(**options)
     mom0 = layout.moment if o.moment is None else float(np.asarray(o.moment, float).reshape(-1)[0])
-    out = lm_frame(
+    out, parts = lm_frame_parts(
         layout,
         field[0],
         np.asarray(position, float).reshape(3),
@@ -301,7 +305,7 @@ def _single_frame(layout, field, position, axis, o: FitOptions) -> Solution:
         None if o.valid is None else np.asarray(o.valid, bool).reshape(layout.n_sensors),
         o.stop,
     )
-    return Solution(background=np.zeros((1, 3)), names=o.unknowns.names, **out)
+    return Solution(background=np.zeros((1, 3)), names=o.unknowns.names, **out), parts
 
 
 def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Solution:
@@ -329,7 +333,7 @@ def levenberg_marquardt(layout: Layout, field, position, axis, **options) -> Sol
     if layout.n_sensors != S:
         raise InputError(f"Input field must have {layout.n_sensors} sensors; instead received shape {field.shape!r}.")
     if F == 1 and unknowns.n == 5 and o.background is None:
-        return _single_frame(layout, field, position, axis, o)
+        return single_frame(layout, field, position, axis, **options)[0]
     p = start_params((F,), position, axis, layout.moment if o.moment is None else o.moment, o.background, unknowns)
     w, meas_w = whiten(layout.noise, field, o.valid)  # a NaN component never enters the fit
     n_valid = np.count_nonzero(w, axis=1)

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 
 from magloc.layout import Layout
-from magloc.localize.fit.acceptance import assess
+from magloc.localize.fit.acceptance import assess, assess_frame, visible_distance
 from magloc.localize.fit.coldstart import ColdStart
 from magloc.localize.fit.solver import (
     Fits,
@@ -18,6 +18,7 @@ from magloc.localize.fit.solver import (
     empty_solution,
     levenberg_marquardt,
     matching_cold_start,
+    single_frame,
 )
 from magloc.localize.fit.unknowns import Unknowns
 
@@ -83,6 +84,10 @@ class Tracker:
         self.lost_factor = lost_factor
         self.lm = lm
         self._misfit = np.zeros((_MISFIT_FRAMES, 2))  # recent frames' (ε_f², weight)
+        self._reach = visible_distance(layout)  # a search over distances: once, not per frame
+        # a warm fit of the pose alone takes the single-frame path, whose own numbers the acceptance
+        # test reads (levenberg_marquardt dispatches there too, but returns the solution only)
+        self._frame_path = self.unknowns.n == 5
         self._n_misfit = self._next_misfit = 0
         self.reset()
 
@@ -91,18 +96,22 @@ class Tracker:
         self._prev = None
         self._typical = None
 
-    def _accept(self, best, fr, vf):
+    def _accept(self, best, fr, vf, parts=None):
         """The acceptance test allowing for the model error the recent frames show (their ε_f² pooled
-        with this frame's, :func:`magloc.localize.fit.acceptance.assess`)."""
+        with this frame's, :func:`magloc.localize.fit.acceptance.assess`); ``parts``: the fit's own
+        numbers, when it is a single-frame fit (:func:`magloc.localize.fit.acceptance.assess_frame`)."""
         unk = self.unknowns
         n = self._n_misfit
         pool = (self._misfit[:n, 0], self._misfit[:n, 1])
-        a = assess(best, self.layout, fr, vf, unk.fit_background, unk.groups, pool=pool)
+        if parts is not None:
+            a = assess_frame(best, self.layout, parts, pool=pool, reach=self._reach)
+        else:
+            a = assess(best, self.layout, fr, vf, unk.fit_background, unk.groups, pool=pool, reach=self._reach)
         if a.weight[0] > 0:  # a magnet seen in the volume: its misfit joins the pool (a ring buffer)
             self._misfit[self._next_misfit] = a.misfit[0], a.weight[0]
             self._next_misfit = (self._next_misfit + 1) % len(self._misfit)
             self._n_misfit = min(n + 1, len(self._misfit))
-        if np.array_equal(a.status, best.status):
+        if a.status[0] == best.status[0]:
             return best
         return replace(best, status=a.status)
 
@@ -111,18 +120,20 @@ class Tracker:
         fr = np.asarray(field, float).reshape(1, self.layout.n_sensors, 3)
         vf = None if valid is None else np.asarray(valid, bool).reshape(1, -1)
         prev, unk = self._prev, self.unknowns
-        warm = None
+        warm = parts = None
         if prev is not None:
-            warm = levenberg_marquardt(
-                self.layout, fr, prev.position, prev.axis, **warm_options(prev, unk, vf), **self.lm
-            )
+            opts = warm_options(prev, unk, vf)
+            if self._frame_path:
+                warm, parts = single_frame(self.layout, fr, prev.position, prev.axis, **opts, **self.lm)
+            else:
+                warm = levenberg_marquardt(self.layout, fr, prev.position, prev.axis, **opts, **self.lm)
         best, _ = warm_or_cold(
             warm,
             lambda chi2, dof: chi2 / max(int(dof), 1) <= self.lost_factor * max(1.0, self._typical),
             lambda: cold_solve(self.layout, fr, vf, unk, self.cold, **self.lm),
         )
         if self.acceptance:
-            best = self._accept(best, fr, vf)
+            best = self._accept(best, fr, vf, parts if best is warm else None)
         if best.status[0] > 0:
             self._prev = best
             red = best.chi2[0] / max(int(best.dof[0]), 1)
