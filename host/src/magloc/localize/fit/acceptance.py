@@ -171,7 +171,15 @@ def typical_model_error(eps2, weight) -> float:
 
 
 def assess(
-    solution, layout, field, valid=None, fit_background: bool = False, groups=(), model_error=None, pool=None, reach=None
+    solution,
+    layout,
+    field,
+    valid=None,
+    fit_background: bool = False,
+    groups=(),
+    model_error=None,
+    pool=None,
+    reach=None,
 ):
     """:func:`classify` with the frames' own model error (:class:`Assessment`). ``model_error`` is the ε to
     allow for; default: the layout's ``model_error`` or what these frames show (with ``pool``, earlier
