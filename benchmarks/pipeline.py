@@ -18,7 +18,9 @@
 3. ``--compare REV``: the same live runs with the loop of git revision REV (its host/src, from
    `git archive`), taking turns with this tree's, ``--rounds`` times each, on the same board: the
    before and after measured side by side. ``--magnets 2``: the live runs with two magnets (a second
-   board, two paths; the layout's two named magnets tracked jointly) beside one.
+   board, two paths; the layout's two named magnets tracked jointly) beside one. ``--wait``: this
+   tree's loop waiting by sleeping (`magloc run`'s default), by spinning (`--wait spin`: the core never
+   idles, so its caches stay warm), or both, taking turns.
 4. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
    possible (`magloc replay`), in cycles per second and as a ratio to real time (the board's rate).
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
@@ -28,7 +30,7 @@
    Printed: latency median and p99 of each, and their ratios to the baseline.
 
 Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
-                                     [--view-seconds S | --no-view]
+                                     [--wait sleep|spin|both] [--view-seconds S | --no-view]
 """
 
 import argparse
@@ -69,6 +71,12 @@ def main(argv=None):
         help="also this tree's loop at niceness N (below 0 needs root): how much of the tail is the OS running "
         "other processes on the shared cores",
     )
+    ap.add_argument(
+        "--wait",
+        choices=("sleep", "spin", "both"),
+        default="both",
+        help="how this tree's loop waits for a frame (`magloc run --wait`); both (default): each, taking turns",
+    )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
     ap.add_argument("--child", help=argparse.SUPPRESS)
@@ -81,11 +89,17 @@ def main(argv=None):
     layout = flashing.resolve_layout(None)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        srcs = {"this tree": str(ROOT / "host" / "src")}
+        tree = str(ROOT / "host" / "src")
+        srcs = {"this tree": tree}
+        if args.wait == "spin":
+            srcs = {"this tree, spin": tree + "@wait=spin"}
+        elif args.wait == "both":
+            srcs["this tree, spin"] = tree + "@wait=spin"
         if args.compare:
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
+        base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
         if args.nice is not None:
-            srcs[f"nice {args.nice}"] = srcs["this tree"] + f"@nice={args.nice}"
+            srcs[f"nice {args.nice}"] = next(iter(srcs.values())) + f"@nice={args.nice}"
         total = args.rounds * (len(srcs) * args.seconds * args.magnets + 5 * args.view_seconds) + 300
         boards = {1: _board(tmp / "vb1", None, total)}
         lay_files = {1: None}
@@ -101,7 +115,7 @@ def main(argv=None):
                 for k in boards:
                     for j, (name, src) in enumerate(srcs.items()):
                         out = tmp / f"poses-{r}-{k}-{j}.csv"
-                        rec = str(tmp / "live.mlrec") if (r, k, name) == (0, 1, "this tree") else None
+                        rec = str(tmp / "live.mlrec") if (r, k, name) == (0, 1, base) else None
                         runs[(name, k)].append(
                             _run_child(src, ports[k], lay_files[k], args.seconds, out=str(out), record=rec)
                         )
@@ -152,13 +166,20 @@ def main(argv=None):
                 print(f"  {name}: p99 two magnets / one = {p99s[(name, 2)] / p99s[(name, 1)]:.2f}x (goal <= 2x)")
         if args.compare:
             for k in boards:
-                old, new = p99s[(args.compare, k)], p99s[("this tree", k)]
-                rev = args.compare
-                print(f"  {k} magnet(s): p99 {old * 1e3:.2f} ms ({rev}) -> {new * 1e3:.2f} ms, {new / old:.2f}x")
+                for name in (n for n in srcs if n.startswith("this tree")):
+                    old, new = p99s[(args.compare, k)], p99s[(name, k)]
+                    print(
+                        f"  {k} magnet(s): p99 {old * 1e3:.2f} ms ({args.compare}) -> {new * 1e3:.2f} ms ({name}), "
+                        f"{new / old:.2f}x"
+                    )
+        if ("this tree", 1) in p99s and ("this tree, spin", 1) in p99s:
+            for k in boards:
+                sleep, spin = p99s[("this tree", k)], p99s[("this tree, spin", k)]
+                print(f"  {k} magnet(s): p99 --wait spin / --wait sleep = {spin / sleep:.2f}x")
         from magloc.live.pipeline import Localizer, Pipeline
         from magloc.live.replay import replay
 
-        period = _pool(runs[("this tree", 1)])["period"]
+        period = _pool(runs[(base, 1)])["period"]
         n, dt = replay(tmp / "live.mlrec", Pipeline(Localizer(layout), newest_only=False))
         print(
             f"replay: {n} cycles in {dt:.2f} s = {n / dt:,.0f} cycles/s, {n / dt * period:.1f}x real time "
@@ -216,8 +237,10 @@ def _bus_cycle_s(layout) -> float:
 
 def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
     src, _, nice = src.partition("@nice=")
+    src, _, wait = src.partition("@wait=")
     spec = {"src": src, "port": port, "layout": layout, "seconds": seconds, "out": out, "record": record}
     spec["nice"] = int(nice) if nice else None
+    spec["wait"] = wait or None  # None: the loop's default (a revision before --wait has only that)
     spec["view"] = view
     env = dict(os.environ, PYTHONPATH=src)
     p = subprocess.run(
@@ -276,6 +299,7 @@ def _child(spec) -> int:
             stats=stats,
             on_pose=lambda r, d: t_us.append(r.t_us),
             log=lambda m: None,
+            **({"wait": spec["wait"]} if spec["wait"] else {}),
         )
     finally:
         for s in sinks:

@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 
 from magloc.cli import main
+from magloc.errors import InputError
 from magloc.layout import dump_layout, load_layout
 from magloc.live.loop import LiveStats, run_live
 from magloc.live.pipeline import Localizer, Pipeline
@@ -393,3 +394,24 @@ def test_run_warns_once_when_the_noise_disagrees_with_the_layout(
         ratio = float(re.search(r"noise is ([0-9.]+) ×", err).group(1))
         assert 2.0 < ratio < 3.2, err
         assert "too low" in err and "magloc calibrate background" in err
+
+
+def test_spin_wait_keeps_the_core_busy_and_loses_nothing(vboard, layout_file, tmp_path):
+    """``wait="spin"`` (``magloc run --wait spin``) tracks and records as the default does, but its thread
+    never idles between frames: it uses a far larger share of the wall time than the sleeping loop."""
+    layout = load_layout(layout_file)
+    share = {}
+    for wait in ("sleep", "spin"):
+        pipe = Pipeline(Localizer(layout), newest_only=True)
+        rec = tmp_path / f"{wait}.mlrec"
+        with RecordingWriter(rec) as w:
+            t0, c0 = time.monotonic(), time.thread_time()
+            c = run_live(vboard.port, pipe, recorder=w, seconds=3.0, stats=quiet_stats(), log=lambda m: None, wait=wait)
+            share[wait] = (time.thread_time() - c0) / (time.monotonic() - t0)
+        assert c["solved"] > 100 and c["converged"] == c["solved"], wait
+        dec, al = FrameDecoder(), CycleAligner()
+        n = sum(sum(len(b) for b in al.push(dec.feed(chunk))) for _, chunk in iter_chunks(rec))
+        assert n == c["alignment"]["cycles"] and al.counters["gap_cycles"] == 0, wait
+    assert share["spin"] > 2 * share["sleep"], share
+    with pytest.raises(InputError, match="wait must be one of"):
+        run_live(vboard.port, Pipeline(Localizer(layout)), seconds=1.0, stats=quiet_stats(), wait="busy")

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from magloc.cli.run import add_verbose_argument
+from magloc.cli.run import add_verbose_argument, add_wait_argument
 from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
 from magloc.localize.fit.metrics import angle_error, position_error
@@ -58,6 +58,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
+    add_wait_argument(parser)
     add_verbose_argument(parser)
     add_view_arguments(parser, truth=False)
 
@@ -177,6 +178,7 @@ def run(args) -> int:
                     on_pose=on_pose,
                     hello_timeout=15.0,
                     log=log,
+                    wait=args.wait,
                 )
             finally:
                 sink.close()

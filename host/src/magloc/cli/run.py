@@ -22,7 +22,7 @@ from pathlib import Path
 from magloc.atomicio import check_new
 from magloc.cli.solve import add_frame_arguments, add_motion_arguments, background_on, motion_model
 from magloc.errors import InputError
-from magloc.live.loop import LiveStats, format_summary, run_live, stop_on_signals
+from magloc.live.loop import WAITS, LiveStats, format_summary, run_live, stop_on_signals
 from magloc.live.sinks import PoseSink, UdpSink
 from magloc.validate import positive_int, positive_seconds
 from magloc.view.launch import add_view_arguments, start_view, truth_from_args
@@ -56,10 +56,22 @@ def add_pipeline_arguments(parser) -> None:
         "--udp", metavar="HOST:PORT", help="also send each pose as a JSON datagram (host 127.0.0.1 if omitted)"
     )
     parser.add_argument("--quiet", action="store_true", help="no status line")
+    add_wait_argument(parser)
     add_verbose_argument(parser)
     add_frame_arguments(parser)
     add_motion_arguments(parser)
     add_view_arguments(parser)
+
+
+def add_wait_argument(parser) -> None:
+    parser.add_argument(
+        "--wait",
+        choices=WAITS,
+        default="sleep",
+        help="how the loop waits for the next frame: sleep (default; the core idles between frames) or spin (it "
+        "polls and never idles: one core stays busy, and each frame is solved 2-3x sooner, since a core that idled "
+        "comes back with cold caches; for the lowest latency, see docs/running.md)",
+    )
 
 
 def add_verbose_argument(parser) -> None:
@@ -222,6 +234,7 @@ def run(args) -> int:
                 hello_timeout=args.hello_timeout,
                 stats=stats,
                 stop=stop,
+                wait=args.wait,
             )
     finally:
         close_sinks(opened["sinks"], counts)

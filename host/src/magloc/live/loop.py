@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import os
 import queue
 import re
 import signal
@@ -24,7 +25,7 @@ from collections import deque
 
 import numpy as np
 
-from magloc.errors import DeviceError, OutputError, ProtocolError
+from magloc.errors import DeviceError, InputError, OutputError, ProtocolError
 from magloc.live.pipeline import Pipeline
 from magloc.live.report import no_pose_text
 from magloc.live.serialport import PortReader, request_hello, resolve_port
@@ -33,7 +34,7 @@ from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
 
-__all__ = ["LiveStats", "counts_text", "format_summary", "record_live", "run_live", "stop_on_signals"]
+__all__ = ["WAITS", "LiveStats", "counts_text", "format_summary", "record_live", "run_live", "stop_on_signals"]
 
 
 def _log(msg: str) -> None:
@@ -322,6 +323,9 @@ class _Collector:
             gc.enable()
 
 
+#: How ``run_live`` waits for a frame (``magloc run --wait``, ``magloc demo --wait``).
+WAITS = ("sleep", "spin")
+
 # While the loop runs, another thread that holds the GIL (the view's server building a frame) keeps it
 # at most this long once the loop's read returns, not the default 5 ms.
 _SWITCH_INTERVAL = 0.0005
@@ -501,9 +505,19 @@ def run_live(
     on_pose=None,
     log=_log,
     stop=None,
+    wait: str = "sleep",
 ) -> dict:
     """Run until Ctrl-C, ``seconds`` (wall clock) or ``cycles``; return the counts plus elapsed time
     and latency.
+
+    ``wait``: how the loop waits for the next frame. ``"sleep"`` blocks in the port's ``select``
+    (the core idles). ``"spin"`` polls the port without blocking and yields the core between polls
+    (``sched_yield``, which releases the GIL and lets any other runnable process run) but never lets
+    it idle: one core stays busy for the length of the run. The frames are then solved 2-3x faster:
+    a core that idles between two frames (for 50 µs or 10 ms alike) comes back with its caches cold,
+    and a frame's solve takes 1.6-1.8 ms there instead of 0.5-0.6 ms on a core kept busy (measured
+    on this project's 2-core build machine, a virtual one; a CPU's deep sleep states flush a core's
+    caches too). See docs/running.md, "Latency".
 
     ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first
     HELLO has passed the checks against the layout: outputs are created only once the port and
@@ -513,12 +527,15 @@ def run_live(
     is the error. ``on_pose(record, pose_dict)`` is called for every solved cycle, after the sinks.
     ``stop`` is an optional ``threading.Event`` that ends the run.
     """
+    if wait not in WAITS:
+        raise InputError(f"Input wait must be one of {list(WAITS)}; instead received {wait!r}.")
     stats = stats if stats is not None else LiveStats()
     interrupted = False
     hold = open_outputs is not None
     reader = PortReader(
         resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold, threaded=False
     )
+    spin = wait == "spin"
     switch = sys.getswitchinterval()
     with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
@@ -527,11 +544,13 @@ def run_live(
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
                     run.await_hello()
-                got = reader.poll(0.1)
+                got = reader.poll(0.0 if spin else 0.1)
                 if got is not None:
                     run.process((got,))
                     if not collector.settled and pipeline.solved:
                         collector.settle()
+                elif spin:
+                    os.sched_yield()
                 run.pump()
                 stats.maybe_print(pipeline.counts)
                 collector.between_frames()
