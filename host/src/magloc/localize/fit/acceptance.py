@@ -199,22 +199,50 @@ def assess_frame(solution, layout, parts, model_error=None, pool=None, reach=Non
 
     ``parts`` is the :class:`magloc.localize.fit.lm_frame.FrameParts` of the fit (its whitened
     measurement, model field and residual at the pose), so nothing is computed again: the null χ² is
-    the whitened measurement's square, the misfit's residual and field are the fit's. It gives what
-    :func:`assess` gives for that frame (tests/fit/test_acceptance_frame.py).
+    the whitened measurement's square, the misfit's residual and field are the fit's. The tests are
+    those of :func:`_judge`, in scalars (must match it: tests/fit/test_acceptance_frame.py checks that
+    both give the same status, misfit and weight).
     """
-    status = np.asarray(solution.status)
-    if not (status[0] >= 0):
-        return Assessment(status.astype(int), np.full(1, np.inf), np.zeros(1))
-    m = parts.measured
-    null = np.array([m @ m])
-
-    def misfit():
-        ok = (parts.weight > 0).reshape(1, -1, 3)
-        r2 = (parts.residual * parts.residual).reshape(1, -1, 3)
-        b2 = (parts.model * parts.model).reshape(1, -1, 3)
-        return (r2, b2, *misfit_slope(r2, b2, ok))
-
-    return _judge(solution, layout, null, misfit, model_error, pool, reach)
+    code = int(solution.status[0])
+    if code < 0:
+        return Assessment(np.array([code]), np.full(1, np.inf), np.zeros(1))
+    null = float(parts.measured @ parts.measured)
+    chi2, dof = float(solution.chi2[0]), int(solution.dof[0])
+    if code == 0:  # the iteration limit: a pose only if there is any field above the noise
+        return Assessment(
+            np.array([code if null - (dof + len(solution.names)) >= MIN_SIGNAL_CHI2 else NO_MAGNET]),
+            np.full(1, np.inf),
+            np.zeros(1),
+        )
+    if not (null - chi2 >= MIN_SIGNAL_CHI2):
+        return Assessment(np.array([NO_MAGNET]), np.full(1, np.inf), np.zeros(1))
+    dp = layout.positions - solution.position[0]
+    d = float(np.sqrt(np.einsum("si,si->s", dp, dp).min()))
+    if not (d <= (visible_distance(layout) if reach is None else reach)):
+        return Assessment(np.array([OUTSIDE]), np.full(1, np.inf), np.zeros(1))
+    # the misfit (frame_misfit, misfit_slope): the residual and field are 0 where a component sits out
+    ok = parts.weight > 0
+    r2, b2 = parts.residual * parts.residual, parts.model * parts.model
+    n = max(int(np.count_nonzero(ok)), 1)
+    weight = float(b2.sum())
+    with np.errstate(all="ignore"):
+        db = np.where(ok, b2 - weight / n, 0.0)
+        dr = np.where(ok, r2 - float(r2.sum()) / n, 0.0)
+        num, den = float(db @ dr), float(db @ db)
+    # as np.maximum(num / den, 0) of the array path, where a zero den gives inf, 0 or nan (then inf)
+    eps2 = max(num / den, 0.0) if den != 0 else (0.0 if num < 0 else np.inf)
+    eps2 = eps2 if np.isfinite(eps2) else np.inf
+    weight = weight if np.isfinite(weight) else 0.0
+    if model_error is not None:
+        eps = float(model_error)
+    elif pool is not None:
+        eps = typical_model_error(np.append(pool[0], eps2), np.append(pool[1], weight))
+    else:
+        eps = typical_model_error(np.array([eps2]), np.array([weight]))
+    eps = min(max(eps, layout.model_error), MAX_MODEL_ERROR)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        red = float((r2 / (1.0 + eps**2 * b2)).sum()) / max(dof, 1)
+    return Assessment(np.array([code if red <= MAX_REDUCED_CHI2 else BAD_FIT]), np.array([eps2]), np.array([weight]))
 
 
 def _judge(solution, layout, null, misfit, model_error, pool, reach) -> Assessment:

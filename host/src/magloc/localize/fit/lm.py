@@ -315,10 +315,14 @@ def iterate_one(
         status = -3
     lam = damping.initial
     fresh = True  # at the start or just after an accepted step
+    n_diag = None
     while status == 0 and iters < stop.max_iter:
         A = J.T @ J
         g = J.T @ r
-        damped = A + np.diag(lam * floored_diagonal(np.diag(A)))
+        if n_diag is None:
+            n_diag = slice(None, None, A.shape[0] + 1)  # the diagonal of the flattened (n, n) matrix
+        damped = A.copy()
+        damped.flat[n_diag] += lam * floored_diagonal(A.diagonal())
         try:
             step = np.linalg.solve(damped, g)
         except np.linalg.LinAlgError:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from magloc.localize.fit.dipole import DIPOLE_K
-from magloc.localize.fit.lm import Stopping, iterate_one, whiten
+from magloc.localize.fit.lm import Stopping, iterate_one
 from magloc.localize.fit.magnet_models import pose_jacobian
 
 __all__ = ["FrameParts", "lm_frame", "lm_frame_joint", "lm_frame_parts", "weighted_dipoles"]
@@ -40,6 +40,13 @@ class FrameParts:
 def frame_basis(u):
     """:func:`magloc.localize.fit.sphere.tangent_basis` for one axis, in plain floats (numpy calls on 3-vectors cost
     more than the arithmetic)."""
+    V = axis_frame(u)
+    return V[:, 1], V[:, 2]
+
+
+def axis_frame(u):
+    """(3, 3) array whose columns are the unit axis ``u`` and its tangent basis ``e1, e2``
+    (:func:`frame_basis`), built in one call."""
     x, y, z = (float(v) for v in u)
     ax, ay, az = abs(x), abs(y), abs(z)
     k = 0 if ax <= ay and ax <= az else (1 if ay <= az else 2)  # np.argmin: first of the smallest
@@ -51,34 +58,35 @@ def frame_basis(u):
         a, b, c = y, -x, 0.0
     n = (a * a + b * b + c * c) ** 0.5
     a, b, c = a / n, b / n, c / n
-    return np.array((a, b, c)), np.array((y * c - z * b, z * a - x * c, x * b - y * a))
+    return np.array(((x, a, y * c - z * b), (y, b, z * a - x * c), (z, c, x * b - y * a)))
 
 
 def _model(s, rot, p, u, km, w):
-    """Weighted prediction (3S,) and weighted Jacobian (3S, 5) at pose (p, u)."""
+    """Weighted prediction (3S,) and weighted Jacobian (3S, 5) at pose (p, u), and the tangent basis.
+
+    Written for few numpy calls (each costs more than its arithmetic at S = 20): with ``V = [u e1 e2]``
+    the field and its derivatives along the tangents share one expression,
+    ``T[:, :, k] = 3km (r·V_k) r / R⁵ − km V_k / R³`` (``B = T[:, :, 0]``), and the position columns are
+    ``dB_i/dp_j = −(3km/R⁵) [r_i u_j + u_i r_j + (u·r) δ_ij − 5 (u·r) r_i r_j / R²]``.
+    """
     r = s - p  # (S, 3)
-    R2 = np.einsum("si,si->s", r, r)
-    iR2 = 1.0 / R2
-    iR3 = iR2 * np.sqrt(iR2)
-    a = r @ u
-    q5 = 3.0 * km * iR3 * iR2  # 3 k m / R^5
-    B = (q5 * a)[:, None] * r - (km * iR3)[:, None] * u
-    e1, e2 = frame_basis(u)
-    # dB/dr_j = 3km/R^5 [u_j r + (u.r) e_j + u r_j - 5 (u.r) r r_j / R^2]; dB/dp = -dB/dr
-    dBdr = q5[:, None, None] * (
-        r[:, :, None] * u[None, None, :]
-        + a[:, None, None] * _EYE3
-        + u[None, :, None] * r[:, None, :]
-        - (5.0 * a * iR2)[:, None, None] * r[:, :, None] * r[:, None, :]
-    )
-    # dB/dt_k = (dB/du) e_k = 3km r (r.e_k)/R^5 - km e_k / R^3
-    d1 = (q5 * (r @ e1))[:, None] * r - (km * iR3)[:, None] * e1
-    d2 = (q5 * (r @ e2))[:, None] * r - (km * iR3)[:, None] * e2
-    J = np.concatenate((-dBdr, d1[:, :, None], d2[:, :, None]), axis=2)  # (S, 3, 5)
+    iR2 = 1.0 / np.einsum("si,si->s", r, r)
+    kiR3 = km * iR2 * np.sqrt(iR2)  # k m / R^3
+    q5 = 3.0 * kiR3 * iR2  # 3 k m / R^5
+    V = axis_frame(u)
+    rV = r @ V  # (S, 3): u·r, e1·r, e2·r
+    T = (q5[:, None] * rV)[:, None, :] * r[:, :, None] - kiR3[:, None, None] * V
+    a = rV[:, 0]
+    qr = q5[:, None] * r
+    X = (5.0 * a * iR2)[:, None] * qr - q5[:, None] * u
+    J = np.empty((s.shape[0], 3, 5))
+    J[:, :, :3] = r[:, :, None] * X[:, None, :] - u[None, :, None] * qr[:, None, :] - (q5 * a)[:, None, None] * _EYE3
+    J[:, :, 3:] = T[:, :, 1:]
+    B = T[:, :, 0]
     if rot is not None:
         B = np.einsum("sij,sj->si", rot, B)
         J = np.einsum("sij,sjk->sik", rot, J)
-    return (B * w).reshape(-1), (J * w[:, :, None]).reshape(-1, 5), (e1, e2)
+    return (B * w).reshape(-1), (J * w[:, :, None]).reshape(-1, 5), (V[:, 1], V[:, 2])
 
 
 def lm_frame(layout, field, position, axis, moment, valid=None, stop: Stopping = Stopping()):  # noqa: B008 (frozen)
@@ -161,12 +169,14 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
     arrays of the fit and its :class:`FrameParts`."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
-    w, meas_w = whiten(
-        layout.noise, np.asarray(field, float)[None], None if valid is None else np.asarray(valid, bool)[None]
-    )
-    w, meas_w = w[0], meas_w[0]
+    # lm.whiten for one frame, in fewer calls: 1/σ where valid and finite, 0 elsewhere
+    f = np.asarray(field, float)
+    finite = np.isfinite(f)
+    w = np.where(finite, 1.0 / layout.noise, 0.0)
+    if valid is not None:
+        w *= np.asarray(valid, bool)[:, None]
+    meas_w = (np.where(finite, f, 0.0) * w).reshape(-1)
     n_valid = int(np.count_nonzero(w))
-    w = w.reshape(-1, 3)
     mom = np.asarray(moment, float).reshape(-1)
     K = mom.size
     p = np.array(position, float).reshape(K, 3)
