@@ -318,6 +318,16 @@ class Pipeline:
         cycles and never across a restart (its time starts again at 0)."""
         if not len(batch):
             return
+        if len(batch) == 1:  # the live case, one cycle per read: the same sums in scalars
+            seq1, t1 = int(batch.seq[0]), float(batch.t[0])
+            last = self._fw_last
+            if last is not None and last[0] is batch.sensor_map:
+                step, dt = (seq1 - last[1]) % (1 << 32), t1 - last[2]
+                if dt > 0 and 1 <= step < P.SEQ_HALF:
+                    self._fw_steps += step
+                    self._fw_seconds += dt
+            self._fw_last = (batch.sensor_map, seq1, t1)
+            return
         seq = batch.seq.astype(np.int64)
         t = batch.t
         if self._fw_last is not None and self._fw_last[0] is batch.sensor_map:

@@ -283,6 +283,29 @@ def residual_rms(r, w, n_valid):
         return np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
 
 
+_posv = []  # LAPACK's dposv, looked up on first use (scipy.linalg is not imported by every command)
+
+
+def _solve_spd(A, b):
+    """``A⁻¹ b`` for one small damped normal matrix ``A`` (positive definite unless the fit degenerated).
+
+    LAPACK's Cholesky solve called directly: ``np.linalg.solve`` spends 4 of its 5 µs on a 5×5 system in
+    Python checks (each trial step of the live tracker solves one). Not positive definite, or not
+    finite: ``np.linalg.solve``, then the pseudo-inverse, as before.
+    """
+    if not _posv:
+        from scipy.linalg.lapack import dposv
+
+        _posv.append(dposv)
+    _, x, info = _posv[0](A, b)
+    if info == 0:
+        return x
+    try:
+        return np.linalg.solve(A, b)
+    except np.linalg.LinAlgError:
+        return np.linalg.pinv(A) @ b
+
+
 def iterate_one(
     evaluate,
     retract,
@@ -323,10 +346,7 @@ def iterate_one(
             n_diag = slice(None, None, A.shape[0] + 1)  # the diagonal of the flattened (n, n) matrix
         damped = A.copy()
         damped.flat[n_diag] += lam * floored_diagonal(A.diagonal())
-        try:
-            step = np.linalg.solve(damped, g)
-        except np.linalg.LinAlgError:
-            step = np.linalg.pinv(damped) @ g
+        step = _solve_spd(damped, g)
         if fresh and np.sqrt(abs(step @ A @ step)) < stop.xtol:
             status = 2
             break
