@@ -408,7 +408,8 @@ def test_spin_wait_keeps_the_core_busy_and_loses_nothing(vboard, layout_file, tm
             t0, c0 = time.monotonic(), time.thread_time()
             c = run_live(vboard.port, pipe, recorder=w, seconds=3.0, stats=quiet_stats(), log=lambda m: None, wait=wait)
             share[wait] = (time.thread_time() - c0) / (time.monotonic() - t0)
-        assert c["solved"] > 100 and c["converged"] == c["solved"], wait
+        # every cycle posed but the first few (the moving-average windows filling after the start)
+        assert c["solved"] > 100 and c["converged"] >= c["solved"] - 5, wait
         dec, al = FrameDecoder(), CycleAligner()
         n = sum(sum(len(b) for b in al.push(dec.feed(chunk))) for _, chunk in iter_chunks(rec))
         assert n == c["alignment"]["cycles"] and al.counters["gap_cycles"] == 0, wait

@@ -25,7 +25,7 @@ from magloc.cli.run import (
 )
 from magloc.errors import InputError, ProtocolError
 from magloc.live.loop import LiveStats, counts_text, format_summary, stop_on_signals
-from magloc.live.pipeline import Pipeline
+from magloc.live.pipeline import JOINT_XTOL, Pipeline
 from magloc.live.replay import replay
 from magloc.view.launch import check_truth_covers, hold, start_view, truth_from_args
 from magloc.wire import protocol as P
@@ -191,7 +191,7 @@ def estimate_recording_model(path, localizer, log=None):
     steps = steps[steps > 0]
     dt = float(np.median(steps)) if steps.size else 0.02
     tr = localizer.tracker
-    kw = {"fit_background": localizer.tracker_fit_background, "group_background": True, "xtol": 0.05}
+    kw = {"fit_background": localizer.tracker_fit_background, "group_background": True, "xtol": JOINT_XTOL}
     return estimate_motion_model(tr.layout, field, t, valid=valid, dt=dt, cold_start=tr.cold, log=log, **kw)
 
 

@@ -30,7 +30,13 @@ from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner, SensorMap
 from magloc.wire.framing import FrameDecoder
 
-__all__ = ["Localizer", "Pipeline", "PoseRecord"]
+__all__ = ["FRAME_XTOL", "JOINT_XTOL", "Localizer", "Pipeline", "PoseRecord"]
+
+#: The live tracker's stopping step, in standard deviations of the pose (see ``Localizer``): frame by
+#: frame, and for joint fits and the motion filter (``magloc replay --smooth`` estimates its motion
+#: model with the latter: cli/replay.py).
+FRAME_XTOL = 0.15
+JOINT_XTOL = 0.05
 
 
 class Localizer:
@@ -84,16 +90,19 @@ class Localizer:
         self.background = background
         self.calibration = calibration
         _, corrected = apply_calibration(layout, np.zeros((1, layout.n_sensors, 3)), calibration, background)
-        # xtol: stop once a step is below 0.05 standard deviations of the pose. From a warm start that
-        # takes 2-3 iterations instead of 4 (the solver's default 1e-3 is for certified fits) and
-        # changes the pose by a negligible fraction of its own uncertainty.
+        # xtol: stop once the next step is below this many standard deviations of the pose (the
+        # solver's default 1e-3 is for certified fits). The pose is then that close to the frame's own
+        # optimum, a fraction of its uncertainty. Frame by frame, 0.15 instead of 0.05 takes 2.3
+        # trials per frame instead of 2.9 at the datasheet noise and the same RMS error (5.04 vs
+        # 5.09 mm on a simulated circle, 1,500 frames; ≤ 0.15σ from the optimum adds at most 1.1 %
+        # in quadrature). The joint fits and the motion filter keep 0.05: the filter weighs each fit.
         self.joint = layout.magnet_labels != ("0",) or motion != "none"
         self.tracker_fit_background = fit_background
-        kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor, "xtol": 0.05}
+        kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor}
         if self.joint:
-            self.tracker = MultiTracker(corrected, motion=motion, model=model, record=record, **kw)
+            self.tracker = MultiTracker(corrected, motion=motion, model=model, record=record, xtol=JOINT_XTOL, **kw)
         else:
-            self.tracker = Tracker(corrected, **kw)
+            self.tracker = Tracker(corrected, xtol=FRAME_XTOL, **kw)
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
 

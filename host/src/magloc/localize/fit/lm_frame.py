@@ -11,6 +11,7 @@ same fit. SI units: m, T, A·m², rad.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -225,8 +226,14 @@ def _retract(x, bases, step):
     st = step.reshape(K, 5)
     t_u = np.empty_like(u)
     for k in range(K):
-        v = st[k, 3] * bases[k][0] + st[k, 4] * bases[k][1]
-        ang = np.sqrt(v @ v)
-        t = np.cos(ang) * u[k] + (np.sin(ang) / ang if ang > 0 else 1.0) * v
-        t_u[k] = t / np.sqrt(t @ t)
+        # in floats: a dozen numpy calls on 3-vectors cost more than the arithmetic
+        s3, s4 = float(st[k, 3]), float(st[k, 4])
+        (a0, a1, a2), (b0, b1, b2) = bases[k][0].tolist(), bases[k][1].tolist()
+        v0, v1, v2 = s3 * a0 + s4 * b0, s3 * a1 + s4 * b1, s3 * a2 + s4 * b2
+        ang = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+        c, sc = math.cos(ang), (math.sin(ang) / ang if ang > 0 else 1.0)
+        u0, u1, u2 = u[k].tolist()
+        t0, t1, t2 = c * u0 + sc * v0, c * u1 + sc * v1, c * u2 + sc * v2
+        n = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+        t_u[k] = (t0 / n, t1 / n, t2 / n)
     return p + st[:, :3], t_u
