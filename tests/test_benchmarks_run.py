@@ -89,6 +89,7 @@ CASES = {
             rf"p99 {NUM} ms = {NUM}% of the period, {NUM}% of the bus-only cycle \(goal <= 25 %\)",
             rf"solve\s+{NUM}\s+{NUM} ms\s+{NUM}%\s+{NUM}%",
             rf"p99 two magnets / one = {NUM}x \(goal <= 2x\)",
+            rf"p99 --wait spin / --wait sleep = {NUM}x",
             rf"{NUM} cycles/s, {NUM}x real time",
             r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
         ],
