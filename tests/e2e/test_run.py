@@ -52,8 +52,9 @@ def pose_errors(vb, rows):
 def test_flash_then_run_then_replay(vboard, layout_file, tmp_path, capsys):
     assert main(["flash", "--port", vboard.port, "--layout", str(layout_file)]) == 0
     # This board emulates no noise: the layout states 0.2 µT, the order of its rounding and of the
-    # magnet's motion within a cycle, not the datasheet's 1.5 µT (with which every fit's xtol, 0.05 σ,
-    # would be wide enough to leave live and replay apart for many cycles after each skipped one).
+    # magnet's motion within a cycle, not the datasheet's 1.5 µT (with which every fit's stopping step,
+    # 0.15 σ, FRAME_XTOL, would be wide enough to leave live and replay apart for many cycles after each
+    # skipped one).
     stated = tmp_path / "stated.toml"
     dump_layout(load_layout(layout_file).replace(noise=0.2e-6), stated)
     layout_file = stated
@@ -416,3 +417,17 @@ def test_spin_wait_keeps_the_core_busy_and_loses_nothing(vboard, layout_file, tm
     assert share["spin"] > 2 * share["sleep"], share
     with pytest.raises(InputError, match="wait must be one of"):
         run_live(vboard.port, Pipeline(Localizer(layout)), seconds=1.0, stats=quiet_stats(), wait="busy")
+
+
+def test_run_wait_spin_from_the_command_line(vboard, layout_file, tmp_path, capsys):
+    out = tmp_path / "spin.csv"
+    args = ["run", "--port", vboard.port, "--layout", str(layout_file), "--seconds", "3", "--quiet"]
+    assert main([*args, "--wait", "spin", "--out", str(out)]) == 0
+    rows = [r for r in out.read_text().splitlines()[2:] if r]  # after the header comment and the column names
+    assert len(rows) > 100
+    assert "latency (frame arrival to pose written)" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exc:  # argparse: a wait it does not know, before the port is opened
+        main([*args, "--wait", "busy", "--out", str(tmp_path / "no.csv")])
+    assert exc.value.code == 2
+    assert "invalid choice: 'busy'" in capsys.readouterr().err
+    assert not (tmp_path / "no.csv").exists()
