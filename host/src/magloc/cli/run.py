@@ -63,14 +63,14 @@ def add_pipeline_arguments(parser) -> None:
     add_view_arguments(parser)
 
 
-def add_wait_argument(parser) -> None:
+def add_wait_argument(parser, default: str = "sleep", why: str = "") -> None:
     parser.add_argument(
         "--wait",
         choices=WAITS,
-        default="sleep",
-        help="how the loop waits for the next frame: sleep (default; the core idles between frames) or spin (it "
-        "polls and never idles: one core stays busy, and each frame is solved 2-3x sooner, since a core that idled "
-        "comes back with cold caches; for the lowest latency, see docs/running.md)",
+        default=default,
+        help="how the loop waits for the next frame: sleep (the core idles between frames) or spin (it polls and "
+        "never idles: one core stays busy, and each frame is solved 2-3x sooner, since a core that idled comes back "
+        f"with cold caches; for the lowest latency, see docs/running.md) (default: {default}{why})",
     )
 
 
