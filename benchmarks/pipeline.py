@@ -99,7 +99,7 @@ def main(argv=None):
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
         if args.nice is not None:
-            srcs[f"nice {args.nice}"] = next(iter(srcs.values())) + f"@nice={args.nice}"
+            srcs[f"nice {args.nice}"] = srcs[base] + f"@nice={args.nice}"
         total = args.rounds * (len(srcs) * args.seconds * args.magnets + 5 * args.view_seconds) + 300
         boards = {1: _board(tmp / "vb1", None, total)}
         lay_files = {1: None}

@@ -69,8 +69,8 @@ def add_wait_argument(parser, default: str = "sleep", why: str = "") -> None:
         choices=WAITS,
         default=default,
         help="how the loop waits for the next frame: sleep (the core idles between frames) or spin (it polls and "
-        "never idles: one core stays busy, and each frame is solved 2-3x sooner, since a core that idled comes back "
-        f"with cold caches; for the lowest latency, see docs/running.md) (default: {default}{why})",
+        "never idles: one core stays busy, and each frame is solved sooner, since a core that idled comes back with "
+        f"cold caches; for the lowest latency, measured in docs/running.md) (default: {default}{why})",
     )
 
 

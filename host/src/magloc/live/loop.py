@@ -513,10 +513,11 @@ def run_live(
     ``wait``: how the loop waits for the next frame. ``"sleep"`` blocks in the port's ``select``
     (the core idles). ``"spin"`` polls the port without blocking and yields the core between polls
     (``sched_yield``, which releases the GIL and lets any other runnable process run) but never lets
-    it idle: one core stays busy for the length of the run. The frames are then solved 2-3x faster:
-    a core that idles between two frames (for 50 µs or 10 ms alike) comes back with its caches cold,
-    and a frame's solve takes 1.6-1.8 ms there instead of 0.5-0.6 ms on a core kept busy (measured
-    on this project's 2-core build machine, a virtual one; a CPU's deep sleep states flush a core's
+    it idle: one core stays busy for the length of the run. A core that idles between two frames (for
+    50 µs or 10 ms alike) comes back with its caches cold: offline, one update over a live recording's
+    frames took 1.6-1.8 ms after each sleep and 0.5-0.6 ms on a core kept busy; live, beside the
+    virtual board, the solve's median went from 1.27 to 1.06 ms and the latency's p99 by 0.71x
+    (this project's 2-core build machine, a virtual one; a CPU's deep sleep states flush a core's
     caches too). See docs/running.md, "Latency".
 
     ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first

@@ -327,27 +327,17 @@ class Pipeline:
         cycles and never across a restart (its time starts again at 0)."""
         if not len(batch):
             return
-        if len(batch) == 1:  # the live case, one cycle per read: the same sums in scalars
-            seq1, t1 = int(batch.seq[0]), float(batch.t[0])
-            last = self._fw_last
-            if last is not None and last[0] is batch.sensor_map:
-                step, dt = (seq1 - last[1]) % (1 << 32), t1 - last[2]
+        # in scalars: a live batch is one cycle, for which numpy's diff and concatenate cost 20x more
+        last = self._fw_last
+        prev = last[1:] if last is not None and last[0] is batch.sensor_map else None
+        for seq, t in zip(batch.seq.tolist(), batch.t.tolist()):
+            if prev is not None:
+                step, dt = (seq - prev[0]) % (1 << 32), t - prev[1]
                 if dt > 0 and 1 <= step < P.SEQ_HALF:
                     self._fw_steps += step
                     self._fw_seconds += dt
-            self._fw_last = (batch.sensor_map, seq1, t1)
-            return
-        seq = batch.seq.astype(np.int64)
-        t = batch.t
-        if self._fw_last is not None and self._fw_last[0] is batch.sensor_map:
-            seq = np.concatenate([[self._fw_last[1]], seq])
-            t = np.concatenate([[self._fw_last[2]], t])
-        steps = (np.diff(seq) % (1 << 32)).astype(np.int64)
-        dt = np.diff(t)
-        ok = (dt > 0) & (steps >= 1) & (steps < P.SEQ_HALF)
-        self._fw_steps += int(steps[ok].sum())
-        self._fw_seconds += float(dt[ok].sum())
-        self._fw_last = (batch.sensor_map, int(batch.seq[-1]), float(batch.t[-1]))
+            prev = (seq, t)
+        self._fw_last = (batch.sensor_map, *prev)
 
     def board_rate(self) -> float:
         """Cycles per second by the board's own clock (nan before two consecutive cycles)."""

@@ -186,7 +186,7 @@ def assess(
     frames' ``(misfit, weight)`` arrays, e.g. a track's), the larger. ``reach``: the layout's
     :func:`visible_distance` (m), when the caller keeps it (it costs a search over distances)."""
     status = np.asarray(solution.status)
-    if not ((status > 0) | (status == 0)).any():
+    if not (status >= 0).any():  # every fit failed: nothing to judge
         return Assessment(status.astype(int), np.full(status.shape[0], np.inf), np.zeros(status.shape[0]))
     null = _null_chi2(layout, field, valid, fit_background, groups)
     return _judge(

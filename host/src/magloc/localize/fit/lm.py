@@ -22,6 +22,7 @@ that both give the same fit. The cost of a frame is ``½ rᵀr`` of its whitened
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -283,7 +284,12 @@ def residual_rms(r, w, n_valid):
         return np.sqrt(np.einsum("fm,fm->f", resid, resid) / n_valid)
 
 
-_posv = []  # LAPACK's dposv, looked up on first use (scipy.linalg is not imported by every command)
+@functools.cache
+def _dposv():
+    """LAPACK's dposv, looked up on first use (scipy.linalg is not imported by every command)."""
+    from scipy.linalg.lapack import dposv
+
+    return dposv
 
 
 def _solve_spd(A, b):
@@ -293,11 +299,7 @@ def _solve_spd(A, b):
     Python checks (each trial step of the live tracker solves one). Not positive definite, or not
     finite: ``np.linalg.solve``, then the pseudo-inverse, as before.
     """
-    if not _posv:
-        from scipy.linalg.lapack import dposv
-
-        _posv.append(dposv)
-    _, x, info = _posv[0](A, b)
+    _, x, info = _dposv()(A, b)
     if info == 0:
         return x
     try:
@@ -338,14 +340,11 @@ def iterate_one(
         status = -3
     lam = damping.initial
     fresh = True  # at the start or just after an accepted step
-    n_diag = None
     while status == 0 and iters < stop.max_iter:
         A = J.T @ J
         g = J.T @ r
-        if n_diag is None:
-            n_diag = slice(None, None, A.shape[0] + 1)  # the diagonal of the flattened (n, n) matrix
         damped = A.copy()
-        damped.flat[n_diag] += lam * floored_diagonal(A.diagonal())
+        damped.flat[:: A.shape[0] + 1] += lam * floored_diagonal(A.diagonal())  # the flattened diagonal
         step = _solve_spd(damped, g)
         if fresh and np.sqrt(abs(step @ A @ step)) < stop.xtol:
             status = 2
