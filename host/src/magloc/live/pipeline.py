@@ -94,8 +94,9 @@ class Localizer:
         # solver's default 1e-3 is for certified fits). The pose is then that close to the frame's own
         # optimum, a fraction of its uncertainty. Frame by frame, 0.15 instead of 0.05 takes 2.3
         # trials per frame instead of 2.9 at the datasheet noise and the same RMS error (5.04 vs
-        # 5.09 mm on a simulated circle, 1,500 frames; ≤ 0.15σ from the optimum adds at most 1.1 %
-        # in quadrature). The joint fits and the motion filter keep 0.05: the filter weighs each fit.
+        # 5.09 mm on a simulated circle, 1,500 frames; on the real permatracks recording, tracked frame
+        # by frame, median 0.699 vs 0.697 mm, no pose moved by more than 0.13σ). The joint fits and the
+        # motion filter keep 0.05: the filter weighs each fit.
         self.joint = layout.magnet_labels != ("0",) or motion != "none"
         self.tracker_fit_background = fit_background
         kw = {"fit_background": fit_background, "group_background": True, "lost_factor": lost_factor}
