@@ -8,6 +8,9 @@ STAMP  := $(VENV)/.installed-stamp
 # The developer tools from npm, in tools/: the 32-bit MicroPython (WebAssembly port) that the firmware
 # tests run under node, and rp2040js for the emulated-RP2040 bench.
 NODE_STAMP := tools/node_modules/.installed-stamp
+# The compiled one-frame fit (the live tracker's kernel). The install builds it too (tools/hatch_build.py);
+# this rule rebuilds it when its source changes. Without a C compiler magloc runs its numpy path instead.
+KERNEL := host/src/magloc/localize/fit/_framefit.so
 
 .PHONY: demo test test-fast lint bench clean vectors browser view-bundle
 
@@ -18,12 +21,15 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[all]' --group dev
 	touch $(STAMP)
 
+$(KERNEL): host/src/magloc/localize/fit/_framefit.c tools/build_kernel.py
+	$(PYTHON) tools/build_kernel.py --optional
+
 $(NODE_STAMP): tools/package.json tools/package-lock.json
 	cd tools && npm ci --no-audit --no-fund
 	touch $(NODE_STAMP)
 
 # `make demo VIEW=1`: also serve the live browser view and open it.
-demo: $(STAMP)
+demo: $(STAMP) $(KERNEL)
 	$(VENV)/bin/magloc demo $(if $(VIEW),--view --open --seconds 60)
 
 # The view tests drive Debian's Chromium (no browser download): installed here when missing (CI runs
@@ -44,18 +50,18 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
 
-test: $(STAMP) $(NODE_STAMP) lint browser
+test: $(STAMP) $(KERNEL) $(NODE_STAMP) lint browser
 	$(PY) -m pytest -q
 
 # The host-only loop: no virtual board, no MicroPython, nothing slow (markers in pyproject.toml).
-test-fast: $(STAMP)
+test-fast: $(STAMP) $(KERNEL)
 	$(PY) -m pytest -q -m "not e2e and not firmware and not slow"
 
-bench: $(STAMP) $(NODE_STAMP)
+bench: $(STAMP) $(KERNEL) $(NODE_STAMP)
 	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 vectors: $(STAMP)
 	$(PY) protocol/vectors/generate.py
 
 clean:
-	rm -rf $(VENV) tools/node_modules .pytest_cache .hypothesis build dist host/src/*.egg-info
+	rm -rf $(VENV) tools/node_modules .pytest_cache .hypothesis build dist host/src/*.egg-info $(KERNEL)

@@ -17,4 +17,6 @@ def test_curated_api_names_resolve():
 def test_version_comes_from_the_package_metadata():
     assert magloc.__version__ == importlib.metadata.version("magloc")
     out = subprocess.run([sys.executable, "-m", "magloc", "--version"], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == f"magloc {magloc.__version__}"
+    first, kernel = out.stdout.strip().splitlines()
+    assert first == f"magloc {magloc.__version__}"
+    assert kernel.startswith(("fit kernel: compiled (C)", "fit kernel: numpy ("))

@@ -78,6 +78,17 @@ def _load(name: str):
     return mod.__doc__, mod.add_arguments, mod.run
 
 
+class _Version(argparse.Action):
+    """``--version``: the version and the one-frame fit kernel in use, looked up only when asked (the
+    lookup imports numpy, which ``magloc --help`` does not need)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from magloc.localize.fit import framekernel
+
+        print(f"{_PROG} {__version__}\nfit kernel: {framekernel.status()}")
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog=_PROG,
@@ -86,7 +97,9 @@ def build_parser() -> argparse.ArgumentParser:
             "Units at this edge: positions in mm, fields in µT, angles in degrees."
         ),
     )
-    parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
+    parser.add_argument(
+        "--version", action=_Version, nargs=0, help="show the version and the fit kernel in use (compiled or numpy)"
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in _COMMANDS:
         command = _load(name)

@@ -16,8 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from magloc.localize.fit import framekernel
 from magloc.localize.fit.dipole import DIPOLE_K
-from magloc.localize.fit.lm import Stopping, iterate_one
+from magloc.localize.fit.lm import DAMPING, Stopping, iterate_one
 from magloc.localize.fit.magnet_models import pose_jacobian
 
 __all__ = ["FrameParts", "lm_frame", "lm_frame_joint", "lm_frame_parts", "weighted_dipoles"]
@@ -170,6 +171,10 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
     arrays of the fit and its :class:`FrameParts`."""
     s = np.asarray(layout.positions, float)
     rot = layout.rotations
+    if all(spec.model == "dipole" for spec in layout.magnets):
+        done = _compiled(layout, s, rot, field, position, axis, moment, valid, stop)
+        if done is not None:
+            return done
     # lm.whiten for one frame, in fewer calls: 1/σ where valid and finite, 0 elsewhere
     f = np.asarray(field, float)
     finite = np.isfinite(f)
@@ -192,15 +197,8 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
 
     run = iterate_one(evaluate, _retract, (p, u), -2 if n_valid < n else 0, stop)
     (p, u), status, J = run.x, run.status, run.jacobian
-    A = J.T @ J
-    try:
-        cov = np.linalg.inv(A)  # 5×5 and well conditioned in practice; pinv costs 5× more
-    except np.linalg.LinAlgError:
-        cov = np.linalg.pinv(A, hermitian=True)
-    if not np.all(np.isfinite(cov)):
-        cov = np.linalg.pinv(A, hermitian=True)
-    if status < 0:
-        cov[:] = np.nan
+    # a failed fit has no covariance (and its Jacobian may not be finite: a start at a sensor)
+    cov = np.full((n, n), np.nan) if status < 0 else _inverse(J.T @ J)
     wf = w.reshape(-1)
     resid = run.residual / np.where(wf > 0, wf, 1.0)
     rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan  # lm.residual_rms, in plain arithmetic
@@ -216,6 +214,55 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
         "status": np.array([status]),
     }
     return out, FrameParts(wf, meas_w, meas_w - run.residual, run.residual)
+
+
+def _inverse(A):
+    """The covariance ``A⁻¹`` of a fit's normal matrix ``A``; the pseudo-inverse when ``A`` is singular."""
+    try:
+        cov = np.linalg.inv(A)  # 5×5 and well conditioned in practice; pinv costs 5× more
+    except np.linalg.LinAlgError:
+        return np.linalg.pinv(A, hermitian=True)
+    return cov if np.all(np.isfinite(cov)) else np.linalg.pinv(A, hermitian=True)
+
+
+def _compiled(layout, s, rot, field, position, axis, moment, valid, stop):
+    """:func:`_lm_frame` by the compiled kernel (:mod:`magloc.localize.fit.framekernel`, point dipoles
+    only), or None where the numpy path has to run (kernel not built, or its fallback case)."""
+    mom = np.asarray(moment, float).reshape(-1)
+    K = mom.size
+    d = DAMPING
+    opts = (stop.xtol, stop.ftol, stop.max_iter, d.initial, d.down, d.up, d.floor, d.ceiling)
+    k = framekernel.fit(
+        np.ascontiguousarray(s),
+        None if rot is None else np.ascontiguousarray(rot, float),
+        field,
+        valid,
+        np.ascontiguousarray(layout.noise, float),
+        (DIPOLE_K * mom).tolist(),
+        opts,
+        np.asarray(position, float).reshape(K, 3),
+        np.asarray(axis, float).reshape(K, 3),
+    )
+    if k is None:
+        return None
+    p, u, status = k["p"], k["u"], k["status"]
+    cov = k["cov"]
+    if cov is None:  # JᵀJ not positive definite: the numpy path's inverse
+        cov = _inverse(k["J"].T @ k["J"])
+    n_valid = k["n_valid"]
+    out = {
+        "position": p if K == 1 else p[None],
+        "axis": u if K == 1 else u[None],
+        "moment": mom.copy() if K == 1 else mom[None].copy(),
+        "covariance": cov[None],
+        "residual_rms": np.array([k["rms"]]),
+        "chi2": np.array([2 * k["cost"]]),
+        "dof": np.array([n_valid - 5 * K]),
+        "iterations": np.array([k["iterations"]]),
+        "status": np.array([status]),
+    }
+    meas_w, r = k["meas_w"], k["r"]
+    return out, FrameParts(k["w"], meas_w, meas_w - r, r)
 
 
 def _retract(x, bases, step):
