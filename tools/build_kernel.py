@@ -1,5 +1,5 @@
 """Compile the one-frame fit kernel (host/src/magloc/localize/fit/_framefit.c) into a shared library
-beside its source, where magloc.localize.fit.framekernel loads it with ctypes.
+beside its source, where magloc.localize.fit.lm_frame loads it with ctypes.
 
 Run by `make` (the install step of `make test` and `make demo`) and by the wheel's build hook
 (tools/hatch_build.py). Without a C compiler nothing is built and magloc runs the numpy path, which
@@ -20,7 +20,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "host" / "src" / "magloc" / "localize" / "fit" / "_framefit.c"
-# must match magloc/localize/fit/framekernel.py (LIB_NAME)
+# must match magloc/localize/fit/lm_frame.py (KERNEL_LIB)
 LIB_NAME = "_framefit.dll" if sys.platform == "win32" else "_framefit.so"
 # -O2 without -ffast-math: the kernel's NaN and infinity tests are part of the algorithm (a trial step
 # that overflows is rejected), and -march is left to the compiler's default so a wheel runs anywhere.

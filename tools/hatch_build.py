@@ -3,7 +3,7 @@ one-frame fit kernel with tools/build_kernel.py.
 
 An editable install (`make`) loads the library from the checkout, where it is built; a wheel carries it
 and is tagged for this platform. Without a C compiler the wheel is pure Python and magloc runs its numpy
-path (magloc.localize.fit.framekernel says so).
+path (magloc --version says so).
 """
 
 import sys

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from magloc.layout import Layout, MagnetSpec
-from magloc.localize.fit import framekernel
+from magloc.localize.fit import lm_frame as framekernel
+from magloc.localize.fit.acceptance import _frame_sums
 from magloc.localize.fit.dipole import dipole_field, to_sensor_frame
 from magloc.localize.fit.lm import Stopping
 from magloc.localize.fit.lm_frame import lm_frame_joint, lm_frame_parts
@@ -20,13 +21,13 @@ def numpy_path(monkeypatch):
     """Run a call with the kernel switched off, as MAGLOC_KERNEL=numpy does."""
 
     def run(fn, *args):
-        monkeypatch.setenv(framekernel.ENV, "numpy")
-        framekernel.reset()
+        monkeypatch.setenv(framekernel.KERNEL_ENV, "numpy")
+        framekernel.reset_kernel()
         try:
             return fn(*args)
         finally:
-            monkeypatch.delenv(framekernel.ENV)
-            framekernel.reset()
+            monkeypatch.delenv(framekernel.KERNEL_ENV)
+            framekernel.reset_kernel()
 
     return run
 
@@ -48,9 +49,9 @@ def _compiler():
 def test_the_kernel_is_built_where_a_compiler_is():
     if not _compiler():
         pytest.skip("no C compiler here: magloc runs the numpy path (tools/build_kernel.py)")
-    framekernel.reset()
-    assert framekernel.available(), framekernel.status()
-    assert framekernel.status() == "compiled (C)"
+    framekernel.reset_kernel()
+    assert framekernel.kernel_available(), framekernel.kernel_status()
+    assert framekernel.kernel_status() == "compiled (C)"
 
 
 def _frames(rng, lay, n, K=1):
@@ -86,8 +87,8 @@ def _same(a, b, cov_rtol=1e-7):
 @pytest.mark.parametrize("rotated", [False, True])
 @pytest.mark.parametrize("xtol", [1e-3, 0.15])
 def test_the_kernel_fits_as_the_numpy_path(numpy_path, rotated, xtol):
-    if not framekernel.available():
-        pytest.skip(f"the kernel is not in use: {framekernel.status()}")
+    if not framekernel.kernel_available():
+        pytest.skip(f"the kernel is not in use: {framekernel.kernel_status()}")
     rng = np.random.default_rng(5)
     lay = Layout.grid(4, 5, 0.03)
     if rotated:
@@ -104,12 +105,15 @@ def test_the_kernel_fits_as_the_numpy_path(numpy_path, rotated, xtol):
             np.testing.assert_array_equal(x, y)
         np.testing.assert_allclose(pa.residual, pb.residual, rtol=0, atol=1e-9)
         np.testing.assert_allclose(pa.model, pb.model, rtol=1e-9, atol=1e-9)
+        # the acceptance test's sums: the kernel's, and those the numpy path's arrays give
+        assert pb.summary is None
+        np.testing.assert_allclose(pa.summary, _frame_sums(pb), rtol=1e-8, atol=1e-12)
     assert statuses & {1, 2}  # fits that converged, by either test
 
 
 def test_the_kernel_fits_two_magnets_jointly_as_the_numpy_path(numpy_path):
-    if not framekernel.available():
-        pytest.skip(f"the kernel is not in use: {framekernel.status()}")
+    if not framekernel.kernel_available():
+        pytest.skip(f"the kernel is not in use: {framekernel.kernel_status()}")
     rng = np.random.default_rng(8)
     lay = Layout.grid(4, 5, 0.03)
     lay = lay.replace(magnets=tuple(MagnetSpec(lay.moment, name=n) for n in ("m1", "m2")))
@@ -133,21 +137,21 @@ def test_the_kernel_reports_what_the_numpy_path_does_for_frames_it_cannot_fit(nu
 
 
 def test_the_kernel_can_be_switched_off_and_says_why(monkeypatch):
-    monkeypatch.setenv(framekernel.ENV, "numpy")
-    framekernel.reset()
+    monkeypatch.setenv(framekernel.KERNEL_ENV, "numpy")
+    framekernel.reset_kernel()
     try:
-        assert not framekernel.available()
-        assert framekernel.status() == "numpy (the compiled kernel is switched off by MAGLOC_KERNEL=numpy)"
-        monkeypatch.setenv(framekernel.ENV, "fast")
-        framekernel.reset()
-        assert framekernel.status() == "numpy (MAGLOC_KERNEL='fast' is neither auto nor numpy)"
+        assert not framekernel.kernel_available()
+        assert framekernel.kernel_status() == "numpy (the compiled kernel is switched off by MAGLOC_KERNEL=numpy)"
+        monkeypatch.setenv(framekernel.KERNEL_ENV, "fast")
+        framekernel.reset_kernel()
+        assert framekernel.kernel_status() == "numpy (MAGLOC_KERNEL='fast' is neither auto nor numpy)"
         out = subprocess.run(
             [sys.executable, "-m", "magloc", "--version"], capture_output=True, text=True, check=True
         ).stdout
         assert "fit kernel: numpy (MAGLOC_KERNEL='fast' is neither auto nor numpy)" in out
     finally:
-        monkeypatch.delenv(framekernel.ENV)
-        framekernel.reset()
+        monkeypatch.delenv(framekernel.KERNEL_ENV)
+        framekernel.reset_kernel()
 
 
 def test_a_stale_or_missing_library_is_named(tmp_path, monkeypatch):
@@ -155,16 +159,16 @@ def test_a_stale_or_missing_library_is_named(tmp_path, monkeypatch):
         pytest.skip("no C compiler here to build a library of another ABI")
     src = tmp_path / "_framefit.c"
     src.write_text("int magloc_framefit_abi(void) { return 999; }\n")
-    lib = tmp_path / framekernel.LIB_NAME
+    lib = tmp_path / framekernel.KERNEL_LIB
     subprocess.run(["cc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
-    monkeypatch.setattr(framekernel, "__file__", str(tmp_path / "framekernel.py"))
-    framekernel.reset()
+    monkeypatch.setattr(framekernel, "__file__", str(tmp_path / "lm_frame.py"))
+    framekernel.reset_kernel()
     try:
-        assert framekernel.status() == (
-            f"numpy ({lib.name} is stale (ABI 999, this magloc needs {framekernel.ABI}: rebuild it with `make`))"
+        assert framekernel.kernel_status() == (
+            f"numpy ({lib.name} is stale (ABI 999, this magloc needs {framekernel.KERNEL_ABI}: rebuild it with `make`))"
         )
         lib.unlink()
-        framekernel.reset()
-        assert "missing" in framekernel.status() and not framekernel.available()
+        framekernel.reset_kernel()
+        assert "missing" in framekernel.kernel_status() and not framekernel.kernel_available()
     finally:
-        framekernel.reset()
+        framekernel.reset_kernel()

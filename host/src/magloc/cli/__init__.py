@@ -83,9 +83,9 @@ class _Version(argparse.Action):
     lookup imports numpy, which ``magloc --help`` does not need)."""
 
     def __call__(self, parser, namespace, values, option_string=None):
-        from magloc.localize.fit import framekernel
+        from magloc.localize.fit.lm_frame import kernel_status
 
-        print(f"{_PROG} {__version__}\nfit kernel: {framekernel.status()}")
+        print(f"{_PROG} {__version__}\nfit kernel: {kernel_status()}")
         parser.exit()
 
 

@@ -9,7 +9,7 @@ Modules, each one concept (shapes and units in their docstrings; SI):
 ``unknowns``       the parameter vector (pose, moment, background) and the forward model
 ``superposition``  K magnets' summed field and its Jacobian
 ``lm``             the batched Levenberg-Marquardt core
-``lm_frame``       one frame's Levenberg-Marquardt in plain floats (one magnet or K)
+``lm_frame``       one frame's Levenberg-Marquardt in plain floats, or compiled (one magnet or K)
 ``solver``         fits of a batch of frames: warm-started LM, the cold-started fit, the result
 ``coldstart``      the grid search with the moment solved linearly
 ``joint``          K magnets fitted jointly, their cold start and acceptance

@@ -5,16 +5,16 @@
  * Jacobian, the damped step, the stopping tests and the axis retraction. It exists because at S = 20
  * sensors each numpy call costs more than its arithmetic: a frame's fit is ~40 numpy calls a trial.
  * tests/fit/test_framekernel.py checks it against the numpy path. Loaded with ctypes by
- * magloc/localize/fit/framekernel.py; built by tools/build_kernel.py (make, and the wheel's build hook).
+ * magloc/localize/fit/lm_frame.py (kernel_fit); built by tools/build_kernel.py (make, and the wheel's build hook).
  * Plain C99, no Python headers, no allocation: the caller passes every buffer. SI units (m, T, A·m²).
  *
- * Must match framekernel.py: FRAMEFIT_ABI, the argument list and the order of opts[] and info[].
+ * Must match lm_frame.py: FRAMEFIT_ABI (KERNEL_ABI), the argument list and the order of opts[] and info[].
  */
 
 #include <math.h>
 #include <string.h>
 
-#define FRAMEFIT_ABI 1
+#define FRAMEFIT_ABI 2
 
 int magloc_framefit_abi(void) { return FRAMEFIT_ABI; }
 
@@ -168,8 +168,10 @@ static void retract(int K, const double *x, const double *E, const double *step,
  * floor, ceiling}; x (6K) the start: positions (K x 3), then unit axes (K x 3).
  * Out: x the final poses; w, meas_w, r (3S) the weights, whitened measurement and residual; J (3S x 5K);
  * cov (5K x 5K) the inverse of JᵀJ (NaN when the status is negative); info = {cost, trials, status,
- * n_valid, cov_ok (0: JᵀJ not positive definite, the caller inverts it), rms (T)}.
- * work: at least 3S (5K + 1) + 3 (5K)² + 28K doubles (framekernel.work_size).
+ * n_valid, cov_ok (0: JᵀJ not positive definite, the caller inverts it), rms (T), and the acceptance
+ * test's sums (acceptance.assess_frame, must match its numpy path): null χ² Σ meas_w², the magnet field's
+ * whitened energy Σ b², the misfit slope's numerator and denominator}.
+ * work: at least 3S (5K + 1) + 3 (5K)² + 28K doubles (lm_frame.kernel_work_size).
  * Returns 0, or 1 when a damped system was not positive definite: the caller then runs the numpy
  * path, which has a fallback for that case (np.linalg.solve, then the pseudo-inverse). */
 int magloc_framefit(int S, int K, const double *s, const double *rot, const double *field, const unsigned char *valid,
@@ -264,11 +266,31 @@ int magloc_framefit(int S, int K, const double *s, const double *rot, const doub
         double e = r[m] / (w[m] > 0 ? w[m] : 1.0);
         ss += e * e;
     }
+    /* the acceptance test's sums: b = meas_w - r the whitened model field, 0 where a component sits out */
+    double null = 0.0, b2s = 0.0, r2s = 0.0;
+    for (int m = 0; m < M; m++) {
+        double b = meas_w[m] - r[m];
+        null += meas_w[m] * meas_w[m];
+        b2s += b * b;
+        r2s += r[m] * r[m];
+    }
+    double nn = n_valid > 1 ? n_valid : 1, num = 0.0, den = 0.0;
+    for (int m = 0; m < M; m++) {
+        if (!(w[m] > 0)) continue;
+        double b = meas_w[m] - r[m];
+        double db = b * b - b2s / nn, dr = r[m] * r[m] - r2s / nn;
+        num += db * dr;
+        den += db * db;
+    }
     info[0] = cost;
     info[1] = iters;
     info[2] = status;
     info[3] = n_valid;
     info[4] = cov_ok || status < 0;
     info[5] = n_valid ? sqrt(ss / n_valid) : NAN;
+    info[6] = null;
+    info[7] = b2s;
+    info[8] = num;
+    info[9] = den;
     return 0;
 }

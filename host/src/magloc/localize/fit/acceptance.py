@@ -206,7 +206,7 @@ def assess_frame(solution, layout, parts, model_error=None, pool=None, reach=Non
     code = int(solution.status[0])
     if code < 0:
         return Assessment(np.array([code]), np.full(1, np.inf), np.zeros(1))
-    null = float(parts.measured @ parts.measured)
+    null, weight, num, den = parts.summary or _frame_sums(parts)
     chi2, dof = float(solution.chi2[0]), int(solution.dof[0])
     if code == 0:  # the iteration limit: a pose only if there is any field above the noise
         return Assessment(
@@ -220,15 +220,6 @@ def assess_frame(solution, layout, parts, model_error=None, pool=None, reach=Non
     d = float(np.sqrt(np.einsum("si,si->s", dp, dp).min()))
     if not (d <= (visible_distance(layout) if reach is None else reach)):
         return Assessment(np.array([OUTSIDE]), np.full(1, np.inf), np.zeros(1))
-    # the misfit (frame_misfit, misfit_slope): the residual and field are 0 where a component sits out
-    ok = parts.weight > 0
-    r2, b2 = parts.residual * parts.residual, parts.model * parts.model
-    n = max(int(np.count_nonzero(ok)), 1)
-    weight = float(b2.sum())
-    with np.errstate(all="ignore"):
-        db = np.where(ok, b2 - weight / n, 0.0)
-        dr = np.where(ok, r2 - float(r2.sum()) / n, 0.0)
-        num, den = float(db @ dr), float(db @ db)
     # as np.maximum(num / den, 0) of the array path, where a zero den gives inf, 0 or nan (then inf)
     eps2 = max(num / den, 0.0) if den != 0 else (0.0 if num < 0 else np.inf)
     eps2 = eps2 if np.isfinite(eps2) else np.inf
@@ -240,9 +231,26 @@ def assess_frame(solution, layout, parts, model_error=None, pool=None, reach=Non
     else:
         eps = typical_model_error(np.array([eps2]), np.array([weight]))
     eps = min(max(eps, layout.model_error), MAX_MODEL_ERROR)
+    r, b = parts.residual, parts.model
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        red = float((r2 / (1.0 + eps**2 * b2)).sum()) / max(dof, 1)
+        red = float((r * r / (1.0 + eps**2 * (b * b))).sum()) / max(dof, 1)
     return Assessment(np.array([code if red <= MAX_REDUCED_CHI2 else BAD_FIT]), np.array([eps2]), np.array([weight]))
+
+
+def _frame_sums(parts) -> tuple:
+    """:attr:`magloc.localize.fit.lm_frame.FrameParts.summary` from the arrays (the numpy path's fit): the
+    null χ², the field's energy and the misfit slope's numerator and denominator (:func:`frame_misfit`,
+    :func:`misfit_slope`: the residual and field are 0 where a component sits out; must match
+    _framefit.c)."""
+    ok = parts.weight > 0
+    r2, b2 = parts.residual * parts.residual, parts.model * parts.model
+    n = max(int(np.count_nonzero(ok)), 1)
+    weight = float(b2.sum())
+    with np.errstate(all="ignore"):
+        db = np.where(ok, b2 - weight / n, 0.0)
+        dr = np.where(ok, r2 - float(r2.sum()) / n, 0.0)
+        num, den = float(db @ dr), float(db @ db)
+    return float(parts.measured @ parts.measured), weight, num, den
 
 
 def _judge(solution, layout, null, misfit, model_error, pool, reach) -> Assessment:

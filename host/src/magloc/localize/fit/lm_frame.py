@@ -7,21 +7,51 @@ bookkeeping (:func:`magloc.localize.fit.lm.iterate_one`), specialized to one fra
 exact columns from :func:`magloc.localize.fit.magnet_models.pose_jacobian`). The solver dispatches here for
 single frames without optional unknowns; tests/fit/test_lm_frame.py checks that both give the
 same fit. SI units: m, T, A·m², rad.
+
+For point dipoles the whole fit also exists compiled: ``_framefit.c`` (beside this file) runs the
+whitening, the field and Jacobian, the damped steps, the stopping tests and the axis retraction of one
+frame in one call, loaded with ctypes (:func:`kernel_fit`). At 20 sensors the numpy path spends most
+of a frame's fit on the cost of its numpy calls (about 40 a trial), the kernel on the arithmetic;
+tests/fit/test_framekernel.py checks that both give the same fit. The library is built by ``make``
+(tools/build_kernel.py) and by the wheel's build hook. Where it is absent (no C compiler), stale
+(another ABI than this file's) or switched off with the environment variable ``MAGLOC_KERNEL=numpy``,
+the numpy path runs: :func:`kernel_status` says which and why (``magloc --version`` prints it).
 """
 
 from __future__ import annotations
 
+import ctypes
+import functools
 import math
+import os
+import sys
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from magloc.localize.fit import framekernel
 from magloc.localize.fit.dipole import DIPOLE_K
 from magloc.localize.fit.lm import DAMPING, Stopping, iterate_one
 from magloc.localize.fit.magnet_models import pose_jacobian
 
-__all__ = ["FrameParts", "lm_frame", "lm_frame_joint", "lm_frame_parts", "weighted_dipoles"]
+__all__ = [
+    "FrameParts",
+    "kernel_available",
+    "kernel_status",
+    "lm_frame",
+    "lm_frame_joint",
+    "lm_frame_parts",
+    "reset_kernel",
+    "weighted_dipoles",
+]
+
+# The compiled kernel (_framefit.c beside this file, loaded with ctypes). Must match _framefit.c
+# (FRAMEFIT_ABI) and tools/build_kernel.py (LIB_NAME).
+KERNEL_ABI = 2
+KERNEL_LIB = "_framefit.dll" if sys.platform == "win32" else "_framefit.so"
+KERNEL_ENV = "MAGLOC_KERNEL"
+
+_kernel: dict = {}
 
 _EYE3 = np.eye(3)  # must stay float64
 
@@ -37,6 +67,10 @@ class FrameParts:
     measured: np.ndarray
     model: np.ndarray
     residual: np.ndarray
+    #: The compiled kernel's sums for the acceptance test, or None (the test sums the arrays): the null
+    #: χ² ``Σ measured²``, the field's energy ``Σ model²``, and the misfit slope's numerator and
+    #: denominator.
+    summary: tuple | None = None
 
 
 def frame_basis(u):
@@ -226,13 +260,13 @@ def _inverse(A):
 
 
 def _compiled(layout, s, rot, field, position, axis, moment, valid, stop):
-    """:func:`_lm_frame` by the compiled kernel (:mod:`magloc.localize.fit.framekernel`, point dipoles
+    """:func:`_lm_frame` by the compiled kernel (:func:`kernel_fit`, point dipoles
     only), or None where the numpy path has to run (kernel not built, or its fallback case)."""
     mom = np.asarray(moment, float).reshape(-1)
     K = mom.size
     d = DAMPING
     opts = (stop.xtol, stop.ftol, stop.max_iter, d.initial, d.down, d.up, d.floor, d.ceiling)
-    k = framekernel.fit(
+    k = kernel_fit(
         np.ascontiguousarray(s),
         None if rot is None else np.ascontiguousarray(rot, float),
         field,
@@ -262,7 +296,7 @@ def _compiled(layout, s, rot, field, position, axis, moment, valid, stop):
         "status": np.array([status]),
     }
     meas_w, r = k["meas_w"], k["r"]
-    return out, FrameParts(k["w"], meas_w, meas_w - r, r)
+    return out, FrameParts(k["w"], meas_w, meas_w - r, r, k["summary"])
 
 
 def _retract(x, bases, step):
@@ -284,3 +318,153 @@ def _retract(x, bases, step):
         n = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
         t_u[k] = (t0 / n, t1 / n, t2 / n)
     return p + st[:, :3], t_u
+
+
+def _load_kernel():
+    """The library's entry point, or None with the reason kept in _kernel."""
+    if "fn" in _kernel:
+        return _kernel["fn"]
+    fn, why = None, None
+    choice = os.environ.get(KERNEL_ENV, "auto")
+    path = Path(__file__).with_name(KERNEL_LIB)
+    if choice == "numpy":
+        why = f"the compiled kernel is switched off by {KERNEL_ENV}=numpy"
+    elif choice != "auto":
+        why = f"{KERNEL_ENV}={choice!r} is neither auto nor numpy"
+    elif not path.exists():
+        why = f"not built ({path.name} missing: run `make` or `python tools/build_kernel.py`)"
+    else:
+        try:
+            lib = ctypes.CDLL(str(path))
+            abi = lib.magloc_framefit_abi()
+        except (OSError, AttributeError) as e:
+            why = f"{path.name} did not load ({e})"
+        else:
+            if abi != KERNEL_ABI:
+                why = f"{path.name} is stale (ABI {abi}, this magloc needs {KERNEL_ABI}: rebuild it with `make`)"
+            else:
+                fn = lib.magloc_framefit
+                fn.restype = ctypes.c_int
+                fn.argtypes = [ctypes.c_int, ctypes.c_int] + [ctypes.c_void_p] * 15
+    _kernel["fn"], _kernel["why"] = fn, why
+    return fn
+
+
+def reset_kernel() -> None:
+    """Forget the library looked up (the next fit looks again: after ``MAGLOC_KERNEL`` changed, or a
+    rebuild)."""
+    _kernel.clear()
+
+
+def kernel_available() -> bool:
+    """Whether :func:`fit` runs the compiled kernel."""
+    return _load_kernel() is not None
+
+
+def kernel_status() -> str:
+    """One line: the kernel in use, or why the numpy path is."""
+    return "compiled (C)" if kernel_available() else f"numpy ({_kernel['why']})"
+
+
+def kernel_work_size(S: int, K: int) -> int:
+    """Doubles of scratch the compiled kernel needs for S sensors and K magnets (must match _framefit.c)."""
+    n = 5 * K
+    return 3 * S * (n + 1) + 3 * n * n + 28 * K
+
+
+def _ptr(a) -> int | None:
+    """The address of an array's first element (None for None)."""
+    return None if a is None else a.__array_interface__["data"][0]
+
+
+def kernel_fit(s, rot, field, valid, noise, km, opts, position, axis):
+    """One frame's fit by the kernel, or None (not available, or a damped system that was not positive
+    definite: the numpy path has the fallbacks for that).
+
+    Parameters
+    ----------
+    s : ndarray, shape (S, 3)
+        Sensor positions, m (float64, C order).
+    rot : ndarray, shape (S, 3, 3) or None
+        Sensor rotations (float64, C order).
+    field : ndarray, shape (S, 3)
+        T; a non-finite component is excluded.
+    valid : ndarray of bool, shape (S,), or None
+    noise : ndarray, shape (S, 3)
+        σ per component, T.
+    km : sequence of float, length K
+        μ0 m / 4π of each dipole, T·m³.
+    opts : tuple of 8 floats
+        xtol, ftol, max_iter, and the damping's initial, down, up, floor, ceiling.
+    position, axis : ndarray, shape (K, 3)
+        Start, m and axis (normalized here).
+
+    Returns
+    -------
+    dict or None
+        ``p, u (K, 3), w, meas_w, r (3S,), J (3S, 5K), cov (5K, 5K) or None (JᵀJ not positive
+        definite: the caller inverts it), cost, iterations, status, n_valid, rms`` and ``summary``
+        (:attr:`FrameParts.summary`).
+    """
+    fn = _load_kernel()
+    if fn is None:
+        return None
+    S, K = s.shape[0], len(km)
+    M, n = 3 * S, 5 * K
+    lay = _layout_of(S, K)
+    # one buffer for the outputs (fresh: a caller keeps the poses) and the kernel's scratch
+    buf = np.empty(lay[0])
+    b = _ptr(buf)
+    buf[: 3 * K] = position.reshape(-1)
+    buf[3 * K : 6 * K] = axis.reshape(-1)
+    o_opt, o_info = lay[6], lay[7]
+    buf[o_opt : o_opt + 8 + K] = (*opts, *km)
+    if valid is not None and valid.dtype != np.uint8:
+        valid = np.ascontiguousarray(valid, bool).view(np.uint8)  # numpy's bool is one byte, 0 or 1
+    rc = fn(
+        S,
+        K,
+        _ptr(s),
+        _ptr(rot),
+        _ptr(np.ascontiguousarray(field, float)),
+        _ptr(valid),
+        _ptr(noise),
+        b + 8 * (o_opt + 8),
+        b + 8 * o_opt,
+        b,
+        *(b + 8 * o for o in lay[1:6]),
+        b + 8 * o_info,
+        b + 8 * (o_info + 10),
+    )
+    if rc != 0:
+        return None
+    cost, iters, st, n_valid, cov_ok, rms, *summary = buf[o_info : o_info + 10].tolist()
+    o_w, o_mw, o_r, o_J, o_cov = lay[1:6]
+    return {
+        "p": buf[: 3 * K].reshape(K, 3),
+        "u": buf[3 * K : 6 * K].reshape(K, 3),
+        "w": buf[o_w : o_w + M],
+        "meas_w": buf[o_mw : o_mw + M],
+        "r": buf[o_r : o_r + M],
+        "J": buf[o_J : o_J + M * n].reshape(M, n),
+        "cov": buf[o_cov : o_cov + n * n].reshape(n, n) if cov_ok else None,
+        "cost": cost,
+        "iterations": int(iters),
+        "status": int(st),
+        "n_valid": int(n_valid),
+        "rms": rms,
+        "summary": tuple(summary),
+    }
+
+
+@functools.cache
+def _layout_of(S: int, K: int) -> tuple:
+    """The kernel buffer's size and offsets (doubles) for S sensors and K magnets: x (6K), then w, meas_w,
+    r (3S each), J (3S x 5K), cov (5K x 5K), opts (8) and km (K), info (10), scratch."""
+    M, n = 3 * S, 5 * K
+    o_w = 6 * K
+    o_mw, o_r, o_J = o_w + M, o_w + 2 * M, o_w + 3 * M
+    o_cov = o_J + M * n
+    o_opt = o_cov + n * n
+    o_info = o_opt + 8 + K
+    return (o_info + 10 + kernel_work_size(S, K), o_w, o_mw, o_r, o_J, o_cov, o_opt, o_info)
