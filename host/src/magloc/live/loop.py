@@ -27,6 +27,7 @@ import numpy as np
 
 from magloc.errors import DeviceError, InputError, OutputError, ProtocolError
 from magloc.live.pipeline import Pipeline
+from magloc.live.rehearsal import Rehearsal
 from magloc.live.report import no_pose_text
 from magloc.live.serialport import PortReader, request_hello, resolve_port
 from magloc.live.sinks import pose_dicts
@@ -343,6 +344,7 @@ class _Run:
         self.pre_hello = _PreHello()
         self.soft_reset = 0.0  # when a REPL was soft-reset (0: not)
         self._log = log
+        self.rehearsal: Rehearsal | None = None  # --wait spin: the last frame rehearsed while waiting
 
     def done(self, seconds, cycles, stop) -> bool:
         return (
@@ -421,6 +423,8 @@ class _Run:
             self.stats.add(ds if "magnet" in ds[0] else ds[0], rec.latency)
             if self.on_pose is not None:
                 self.on_pose(rec, ds[0])
+        if records and self.rehearsal is not None:
+            self.rehearsal.note(chunk)
         if self.problem is None:  # the first problem stays the one reported (an output that failed to open)
             self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
 
@@ -464,6 +468,7 @@ class _Run:
         counts["bytes"] = self.reader.bytes
         counts["reconnects"] = self.reader.reconnects
         counts["latency_p50"], counts["latency_p99"] = self.stats.percentiles()
+        counts["rehearsals"] = 0 if self.rehearsal is None else self.rehearsal.runs
         return counts
 
 
@@ -506,6 +511,7 @@ def run_live(
     log=_log,
     stop=None,
     wait: str = "sleep",
+    rehearse: bool | None = None,
 ) -> dict:
     """Run until Ctrl-C, ``seconds`` (wall clock) or ``cycles``; return the counts plus elapsed time
     and latency.
@@ -518,7 +524,9 @@ def run_live(
     frames took 1.6-1.8 ms after each sleep and 0.5-0.6 ms on a core kept busy; live, beside the
     virtual board, the solve's median went from 1.27 to 1.06 ms and the latency's p99 by 0.71x
     (this project's 2-core build machine, a virtual one; a CPU's deep sleep states flush a core's
-    caches too). See docs/running.md, "Latency".
+    caches too). See docs/running.md, "Latency". ``rehearse`` (default: with ``"spin"``): while
+    waiting, run the last frame's path again on copies every millisecond, so the next frame finds it
+    in the caches (:mod:`magloc.live.rehearsal`; nothing it makes is kept or written).
 
     ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first
     HELLO has passed the checks against the layout: outputs are created only once the port and
@@ -540,6 +548,9 @@ def run_live(
     switch = sys.getswitchinterval()
     with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
+        if spin if rehearse is None else rehearse:
+            run.rehearsal = Rehearsal(pipeline, run.sinks, log=log)
+        rehearsal = run.rehearsal
         sys.setswitchinterval(_SWITCH_INTERVAL)
         try:
             while not run.done(seconds, cycles, stop):
@@ -551,6 +562,8 @@ def run_live(
                     if not collector.settled and pipeline.solved:
                         collector.settle()
                 elif spin:
+                    if rehearsal is not None:
+                        rehearsal.maybe_run()
                     os.sched_yield()
                 run.pump()
                 stats.maybe_print(pipeline.counts)

@@ -8,6 +8,7 @@ live run had to skip cycles because the solver fell behind; those are counted).
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import time
 from collections import Counter
@@ -106,6 +107,12 @@ class Localizer:
             self.tracker = Tracker(corrected, xtol=FRAME_XTOL, **kw)
         self._index: np.ndarray | None = None
         self._ids: tuple | None = None
+
+    def twin(self) -> Localizer:
+        """A copy with its own tracking state (the live loop's rehearsal solves on it), sharing what no
+        solve changes: the layout, calibration, background, thermal model and the cold start's tables."""
+        shared = (self.layout, self.calibration, self.background, self.thermal, self.tracker.layout, self.tracker.cold)
+        return copy.deepcopy(self, {id(o): o for o in shared if o is not None})
 
     def bind(self, ids) -> None:
         """Map the cycle's sensor order (ascending ids, SPEC §6) to the layout's order."""
@@ -206,6 +213,8 @@ class Pipeline:
     t_decoded: float = 0.0
     t_aligned: float = 0.0
     t_solved: float = 0.0
+    # (batch, row) of the last cycle solved: what the live loop's rehearsal runs again
+    last_cycle: tuple | None = None
 
     def __post_init__(self):
         self.aligner = CycleAligner(expected_ids=[int(i) for i in self.localizer.layout.ids])
@@ -281,6 +290,7 @@ class Pipeline:
                 rec.latency = self.t_solved - t_arrival
             if self.tap is not None:
                 self.tap.put((rec, batch, i))
+            self.last_cycle = (batch, i)
             out.append(rec)
         return out
 

@@ -227,6 +227,10 @@ class PoseSink:
             return out + ",".join("nan" if d[c] is None else str(d[c]) for c in cols) + "\n"
         return out + json.dumps(d) + "\n"
 
+    def rehearse(self, d: dict) -> str:
+        """The text :meth:`write` would write for ``d``, written nowhere (the live loop's rehearsal)."""
+        return self._lines(d)
+
     def write(self, d: dict) -> None:
         if self._thin:
             now = self.clock()

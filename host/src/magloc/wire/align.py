@@ -231,6 +231,15 @@ class CycleAligner:
         c["cycles"] += sum(len(b) for b in out)
         return out
 
+    def rehearse(self, frame) -> CycleBatch | None:
+        """The arrays ``push`` builds for one decoded DATA frame of the current map, with nothing counted
+        or kept: the live loop's rehearsal (:mod:`magloc.live.rehearsal`). None without a map or for
+        another frame."""
+        smap = self.sensor_map
+        if smap is None or frame[1] != P.DATA or len(frame[6]) != smap.n or len(frame[7]) != 6 * smap.n:
+            return None
+        return _build_batch(smap, [frame], [0], float("nan"))
+
     def _sequence(self, seq: int, last: int | None, status: bytes) -> bool | None:
         """A DATA frame off the hot path (the first after a HELLO, a gap, a repeat, a restart; SPEC §6).
 
