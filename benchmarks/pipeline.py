@@ -20,7 +20,9 @@
    before and after measured side by side. ``--magnets 2``: the live runs with two magnets (a second
    board, two paths; the layout's two named magnets tracked jointly) beside one. ``--wait``: this
    tree's loop waiting by sleeping (`magloc run`'s default), by spinning (`--wait spin`: the core never
-   idles, so its caches stay warm), or both, taking turns.
+   idles, and the last frame's path is rehearsed every millisecond so its code and data stay in the
+   caches, magloc.live.rehearsal), or both, taking turns; ``--wait all`` adds spinning without the
+   rehearsals, to show what they buy.
 4. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
    possible (`magloc replay`), in cycles per second and as a ratio to real time (the board's rate).
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
@@ -30,7 +32,7 @@
    Printed: latency median and p99 of each, and their ratios to the baseline.
 
 Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
-                                     [--wait sleep|spin|both] [--view-seconds S | --no-view]
+                                     [--wait sleep|spin|both|all] [--view-seconds S | --no-view]
 """
 
 import argparse
@@ -73,9 +75,10 @@ def main(argv=None):
     )
     ap.add_argument(
         "--wait",
-        choices=("sleep", "spin", "both"),
+        choices=("sleep", "spin", "both", "all"),
         default="both",
-        help="how this tree's loop waits for a frame (`magloc run --wait`); both (default): each, taking turns",
+        help="how this tree's loop waits for a frame (`magloc run --wait`); both (default): each, taking turns; "
+        "all: also spinning without the rehearsals",
     )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
@@ -93,8 +96,10 @@ def main(argv=None):
         srcs = {"this tree": tree}
         if args.wait == "spin":
             srcs = {"this tree, spin": tree + "@wait=spin"}
-        elif args.wait == "both":
+        elif args.wait in ("both", "all"):
             srcs["this tree, spin"] = tree + "@wait=spin"
+        if args.wait == "all":
+            srcs["this tree, spin, no rehearsal"] = tree + "@wait=spin@rehearse=0"
         if args.compare:
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
@@ -123,7 +128,10 @@ def main(argv=None):
                 {}
                 if args.no_view
                 else view_cost(
-                    {k: v for k, v in srcs.items() if "@nice=" not in v}, ports[1], args.view_seconds, args.rounds
+                    {k: v for k, v in srcs.items() if "@nice=" not in v and "@rehearse=" not in v},
+                    ports[1],
+                    args.view_seconds,
+                    args.rounds,
                 )
             )
         finally:
@@ -148,6 +156,9 @@ def main(argv=None):
                 + ", ".join(f"{x * 1e3:.2f}" for x in res["p99_runs"])
                 + " ms"
             )
+            if res["rehearsals"]:
+                per = res["rehearsals"] / max(res["solved"], 1)
+                print(f"    rehearsals while waiting: {res['rehearsals']} ({per:.1f} a solved cycle)")
             if res["tracking"]:
                 tr = res["tracking"]
                 print(
@@ -176,6 +187,10 @@ def main(argv=None):
             for k in boards:
                 sleep, spin = p99s[("this tree", k)], p99s[("this tree, spin", k)]
                 print(f"  {k} magnet(s): p99 --wait spin / --wait sleep = {spin / sleep:.2f}x")
+        if ("this tree, spin, no rehearsal", 1) in p99s:
+            for k in boards:
+                bare, spin = p99s[("this tree, spin, no rehearsal", k)], p99s[("this tree, spin", k)]
+                print(f"  {k} magnet(s): p99 spin with rehearsals / without = {spin / bare:.2f}x")
         from magloc.live.pipeline import Localizer, Pipeline
         from magloc.live.replay import replay
 
@@ -237,10 +252,12 @@ def _bus_cycle_s(layout) -> float:
 
 def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
     src, _, nice = src.partition("@nice=")
+    src, _, rehearse = src.partition("@rehearse=")
     src, _, wait = src.partition("@wait=")
     spec = {"src": src, "port": port, "layout": layout, "seconds": seconds, "out": out, "record": record}
     spec["nice"] = int(nice) if nice else None
     spec["wait"] = wait or None  # None: the loop's default (a revision before --wait has only that)
+    spec["rehearse"] = None if not rehearse else rehearse == "1"  # None: the loop's default
     spec["view"] = view
     env = dict(os.environ, PYTHONPATH=src)
     p = subprocess.run(
@@ -300,6 +317,7 @@ def _child(spec) -> int:
             on_pose=lambda r, d: t_us.append(r.t_us),
             log=lambda m: None,
             **({"wait": spec["wait"]} if spec["wait"] else {}),
+            **({"rehearse": spec["rehearse"]} if spec["rehearse"] is not None else {}),
         )
     finally:
         for s in sinks:
@@ -328,6 +346,7 @@ def _child(spec) -> int:
         "lost": counts["alignment"]["gap_cycles"],
         "stages": None if st is None else [_stage_row(s) for s in list(st)[warm:]],
         "tracking": counts.get("tracking"),
+        "rehearsals": counts.get("rehearsals", 0),
         "gc": [len(gc_pauses), sum(d for _, d in gc_pauses), max((d for _, d in gc_pauses), default=0.0), inside],
         "view": notes,
     }
@@ -350,7 +369,7 @@ def _pool(rs):
         "p99_runs": [float(np.percentile(r["latency"], 99)) for r in rs],
         "period": float(np.median([r["period"] for r in rs])),
         "stages": np.concatenate([np.asarray(s, float) for s in st]) if st else None,
-        **{k: sum(r[k] for r in rs) for k in ("cycles", "elapsed", "solved", "skipped", "lost")},
+        **{k: sum(r.get(k, 0) for r in rs) for k in ("cycles", "elapsed", "solved", "skipped", "lost", "rehearsals")},
         "gc": [sum(r["gc"][0] for r in rs), sum(r["gc"][1] for r in rs), max(r["gc"][2] for r in rs)]
         + [sum(r["gc"][3] for r in rs)],
         "tracking": None

@@ -414,6 +414,8 @@ def test_spin_wait_keeps_the_core_busy_and_loses_nothing(vboard, layout_file, tm
         dec, al = FrameDecoder(), CycleAligner()
         n = sum(sum(len(b) for b in al.push(dec.feed(chunk))) for _, chunk in iter_chunks(rec))
         assert n == c["alignment"]["cycles"] and al.counters["gap_cycles"] == 0, wait
+        # spinning, the last frame is rehearsed every millisecond of the wait (magloc.live.rehearsal)
+        assert (c["rehearsals"] > c["solved"]) if wait == "spin" else (c["rehearsals"] == 0), (wait, c["rehearsals"])
     assert share["spin"] > 2 * share["sleep"], share
     with pytest.raises(InputError, match="wait must be one of"):
         run_live(vboard.port, Pipeline(Localizer(layout)), seconds=1.0, stats=quiet_stats(), wait="busy")
