@@ -84,3 +84,16 @@ def test_a_rehearsal_waits_for_its_period():
         reh.note(chunk)
         reh.maybe_run()  # the period is a minute away
     assert reh.runs == 0 and pipe.solved > 0
+
+
+def test_the_twin_shares_the_models_and_keeps_its_own_state():
+    from magloc.live.thermal import LiveThermal
+
+    drift = object()  # a thermal model is read, never changed, by a solve
+    loc = Localizer(LAYOUT, thermal=LiveThermal(drift))
+    pipe = Pipeline(loc, newest_only=True)  # gives the thermal model its aligner
+    twin = loc.twin()
+    assert twin.layout is loc.layout and twin.tracker.cold is loc.tracker.cold
+    assert twin.tracker is not loc.tracker and twin.tracker._misfit is not loc.tracker._misfit
+    assert twin.thermal is not loc.thermal  # its counters (cycles corrected, missing) are its own
+    assert twin.thermal.thermal is drift and twin.thermal.aligner is pipe.aligner

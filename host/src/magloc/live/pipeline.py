@@ -110,8 +110,11 @@ class Localizer:
 
     def twin(self) -> Localizer:
         """A copy with its own tracking state (the live loop's rehearsal solves on it), sharing what no
-        solve changes: the layout, calibration, background, thermal model and the cold start's tables."""
-        shared = (self.layout, self.calibration, self.background, self.thermal, self.tracker.layout, self.tracker.cold)
+        solve changes: the layout, calibration, background, the cold start's tables, the thermal model and
+        the aligner it reads the temperatures from (the twin's thermal counters are its own)."""
+        shared = [self.layout, self.calibration, self.background, self.tracker.layout, self.tracker.cold]
+        if self.thermal is not None:
+            shared += [self.thermal.thermal, self.thermal.aligner]
         return copy.deepcopy(self, {id(o): o for o in shared if o is not None})
 
     def bind(self, ids) -> None:
