@@ -69,8 +69,9 @@ def add_wait_argument(parser, default: str = "sleep", why: str = "") -> None:
         choices=WAITS,
         default=default,
         help="how the loop waits for the next frame: sleep (the core idles between frames) or spin (it polls and "
-        "never idles: one core stays busy, and each frame is solved sooner, since a core that idled comes back with "
-        f"cold caches; for the lowest latency, measured in docs/running.md) (default: {default}{why})",
+        "never idles, and every millisecond it rehearses the last frame's path on copies so that its code stays in "
+        "the caches: one core stays busy, and each frame is solved sooner; the lowest latency, p99 1.3 ms against "
+        f"3.6 ms sleeping on the virtual board, docs/running.md) (default: {default}{why})",
     )
 
 

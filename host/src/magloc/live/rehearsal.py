@@ -14,7 +14,8 @@ state is never touched: a rehearsal that fails stops the rehearsals (the message
 leaves the run alone.
 
 The price is CPU time, which ``--wait spin`` spends anyway, and a frame that lands during a rehearsal
-waits for it to end (one rehearsal is one warm frame's work, about 0.1-0.2 ms here).
+waits for it to end (one rehearsal is one warm frame's work: median 0.26 ms, p99 1.2 ms here, measured
+live beside a replayed recording).
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from magloc.wire.framing import FrameDecoder
 
 __all__ = ["PERIOD", "Rehearsal"]
 
-#: Seconds of waiting between two rehearsals: at 0.1-0.2 ms each, about a tenth of the wait.
+#: Seconds of waiting between two rehearsals: at about 0.26 ms each, a quarter of the wait is rehearsing.
 PERIOD = 0.001
 
 
