@@ -8,6 +8,7 @@ import sys
 import numpy as np
 import pytest
 
+from helpers.loc import tilted_rotations
 from magloc.layout import Layout, MagnetSpec
 from magloc.localize.fit import lm_frame as framekernel
 from magloc.localize.fit.acceptance import _frame_sums
@@ -30,16 +31,6 @@ def numpy_path(monkeypatch):
             framekernel.reset_kernel()
 
     return run
-
-
-def rot(angles):
-    """Rotations about x, then z, by each row's first and last angle."""
-    out = []
-    for a, _b, c in angles:
-        Rx = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
-        Rz = np.array([[np.cos(c), -np.sin(c), 0], [np.sin(c), np.cos(c), 0], [0, 0, 1]])
-        out.append(Rz @ Rx)
-    return np.array(out)
 
 
 def _compiler():
@@ -92,7 +83,7 @@ def test_the_kernel_fits_as_the_numpy_path(numpy_path, rotated, xtol):
     rng = np.random.default_rng(5)
     lay = Layout.grid(4, 5, 0.03)
     if rotated:
-        lay = lay.replace(rotations=rot(rng.normal(0, 0.3, (20, 3))))
+        lay = lay.replace(rotations=tilted_rotations(rng.normal(0, 0.3, (20, 3))))
     stop = Stopping(xtol=xtol)
     statuses = set()
     for field, valid, p0, u0 in _frames(rng, lay, 40):

@@ -3,18 +3,10 @@
 import numpy as np
 import pytest
 
+from helpers.loc import tilted_rotations
 from magloc.layout import Layout
 from magloc.localize.fit.dipole import dipole_field, to_sensor_frame
 from magloc.localize.fit.solver import TERMINATION_MESSAGES, levenberg_marquardt
-
-
-def rot(angles):
-    out = []
-    for a, _b, c in angles:
-        Rx = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
-        Rz = np.array([[np.cos(c), -np.sin(c), 0], [np.sin(c), np.cos(c), 0], [0, 0, 1]])
-        out.append(Rz @ Rx)
-    return np.array(out)
 
 
 @pytest.mark.parametrize("rotated", [False, True])
@@ -22,7 +14,7 @@ def test_single_frame_path_matches_the_batch_path(rotated):
     rng = np.random.default_rng(11)
     lay = Layout.grid(4, 5, 0.03)
     if rotated:
-        lay = lay.replace(rotations=rot(rng.normal(0, 0.3, (20, 3))))
+        lay = lay.replace(rotations=tilted_rotations(rng.normal(0, 0.3, (20, 3))))
     for _ in range(25):
         p = rng.uniform([-0.04, -0.05, 0.02], [0.04, 0.05, 0.07])
         u = rng.normal(size=3)

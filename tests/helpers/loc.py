@@ -12,6 +12,16 @@ from magloc.localize.fit.unknowns import predict
 NOISE = 0.2e-6
 
 
+def tilted_rotations(angles):
+    """(S, 3, 3) sensor rotations: about x by each row's first angle, then about z by its last (rad)."""
+    out = []
+    for a, _b, c in angles:
+        Rx = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+        Rz = np.array([[np.cos(c), -np.sin(c), 0], [np.sin(c), np.cos(c), 0], [0, 0, 1]])
+        out.append(Rz @ Rx)
+    return np.array(out)
+
+
 def random_axes(rng, n):
     a = rng.normal(size=(n, 3))
     return a / np.linalg.norm(a, axis=1, keepdims=True)
