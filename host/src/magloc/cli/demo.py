@@ -15,6 +15,7 @@ nearer the other magnet's truth is counted as an identity error.
 from __future__ import annotations
 
 import math
+import os
 import sys
 import tempfile
 import time
@@ -104,7 +105,10 @@ def run(args) -> int:
             noise_nt="datasheet" if args.noise is None else int(round(args.noise * 1e3)),
             log=None,
             cpu_model=True,  # the rate a Pico reaches (magloc.vboard.rp2040_figures), not the bus-only rate
+            start=False,
         )
+        # in a process of its own, as a real board is a device of its own (where fork exists)
+        vb.start_in_child() if hasattr(os, "fork") else vb.start()
         with vb:
             log(
                 f"virtual board on {vb.port}; magnet path{'s' if multi else ''} "

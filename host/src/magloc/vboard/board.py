@@ -175,6 +175,7 @@ class VirtualBoard:
         self._replug_at: float | None = None
         self._reboot_on_replug = False
         self._thread: threading.Thread | None = None
+        self._child = None  # the process start_in_child runs the board in
         self._wake_r, self._wake_w = os.pipe()
         os.set_blocking(self._wake_r, False)
         self._last_spawn = 0.0
@@ -349,6 +350,33 @@ class VirtualBoard:
         self._thread = threading.Thread(target=self._bridge, name=f"vboard-bridge-{self.board_id}", daemon=True)
         self._thread.start()
         self.wait_running(1, timeout if timeout is not None else self.boot_timeout)
+        return self
+
+    def start_in_child(self, timeout: float | None = None) -> VirtualBoard:
+        """:meth:`start` in a child process of its own (forked, POSIX), returning once it has booted.
+
+        A board is a separate device: run in the tracking process, its bridge thread would take the
+        GIL from the live loop whenever the firmware writes (``magloc demo`` measured p99 1.69 ms with
+        the board in-process against 1.29 ms for ``magloc run`` beside a board of its own). This object
+        keeps the path and the truth (:meth:`truth_at`) and the port's path; :meth:`close` stops the
+        child, which stops the firmware and removes the port. The child also stops when this process
+        is gone.
+        """
+        import multiprocessing
+
+        ctx = multiprocessing.get_context("fork")
+        ready_r, ready_w = ctx.Pipe(duplex=False)
+        child = ctx.Process(target=_serve_in_child, args=(self, ready_w, timeout, os.getpid()), daemon=True)
+        child.start()
+        ready_w.close()
+        wait = (timeout if timeout is not None else self.boot_timeout) + 10.0
+        problem = ready_r.recv() if ready_r.poll(wait) else f"it did not boot within {wait:g} s"
+        ready_r.close()
+        if problem is not None:
+            child.terminate()
+            child.join(10)
+            raise DeviceError(f"virtual board did not start: {problem}")
+        self._child = child
         return self
 
     def boot_line(self) -> str:
@@ -526,6 +554,14 @@ class VirtualBoard:
             self._unplug()
 
     def close(self) -> None:
+        child, self._child = self._child, None
+        if child is not None:  # started by start_in_child: the child stops the board
+            child.terminate()
+            child.join(10)
+            if child.is_alive():
+                child.kill()
+                child.join(5)
+            return
         self.stop()
         for fd in (self._wake_r, self._wake_w):
             try:
@@ -535,7 +571,7 @@ class VirtualBoard:
         self._wake_r = self._wake_w = -1
 
     def __enter__(self) -> VirtualBoard:
-        if self._thread is None:
+        if self._thread is None and self._child is None:
             self.start()
         return self
 
@@ -665,3 +701,26 @@ class VirtualBoard:
         with self._lock:
             if data and m2 == self._m2 and self._state == "running" and self._m1 is not None:
                 self._to_child += data  # before the boot line is typed, input is dropped
+
+
+def _serve_in_child(vb: VirtualBoard, ready, timeout, parent: int) -> None:
+    """The child of :meth:`VirtualBoard.start_in_child`: boot, say so (None, or what went wrong), and run
+    until SIGTERM or until the parent is gone; then stop the board (firmware and port) on the way out."""
+
+    def stop(*_):
+        raise SystemExit(0)
+
+    signal.signal(signal.SIGTERM, stop)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's: it stops the board when done
+    try:
+        try:
+            vb.start(timeout)
+        except (DeviceError, OSError) as exc:
+            ready.send(str(exc))
+            return
+        ready.send(None)
+        ready.close()
+        while os.getppid() == parent:
+            time.sleep(0.2)
+    finally:
+        vb.stop()
