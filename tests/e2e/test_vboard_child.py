@@ -50,6 +50,8 @@ def test_a_board_in_a_child_process_streams_and_stops(tmp_path, layout_file, mak
                 log=lambda m: None,
                 on_pose=lambda r, d: seen.append(r),
             )
+        # leaving the block closed it once: the child is gone and this process's descriptors are closed
+        assert vb._child is None and vb._wake_r == vb._wake_w == -1
         assert counts["alignment"]["cycles"] >= 200 and counts["converged"] >= 100, counts
         # the truth is this process's: the poses are where the path puts the magnet
         good = [r for r in seen if r.solution.status[0] > 0]

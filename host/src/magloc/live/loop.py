@@ -511,7 +511,7 @@ def run_live(
     log=_log,
     stop=None,
     wait: str = "sleep",
-    rehearse: bool | None = None,
+    rehearse: bool = True,
 ) -> dict:
     """Run until Ctrl-C, ``seconds`` (wall clock) or ``cycles``; return the counts plus elapsed time
     and latency.
@@ -520,13 +520,11 @@ def run_live(
     (the core idles). ``"spin"`` polls the port without blocking and yields the core between polls
     (``sched_yield``, which releases the GIL and lets any other runnable process run) but never lets
     it idle: one core stays busy for the length of the run. A core that idles between two frames (for
-    50 µs or 10 ms alike) comes back with its caches cold: offline, one update over a live recording's
-    frames took 1.6-1.8 ms after each sleep and 0.5-0.6 ms on a core kept busy; live, beside the
-    virtual board, the solve's median went from 1.27 to 1.06 ms and the latency's p99 by 0.71x
-    (this project's 2-core build machine, a virtual one; a CPU's deep sleep states flush a core's
-    caches too). See docs/running.md, "Latency". ``rehearse`` (default: with ``"spin"``): while
+    50 µs or 10 ms alike) comes back with its caches cold. ``rehearse`` (with ``"spin"`` only): while
     waiting, run the last frame's path again on copies every millisecond, so the next frame finds it
-    in the caches (:mod:`magloc.live.rehearsal`; nothing it makes is kept or written).
+    in the caches (:mod:`magloc.live.rehearsal`; nothing it makes is kept or written). Live beside the
+    virtual board (this project's 2-core build machine, a virtual one), the latency's p99 was 3.60 ms
+    sleeping, 1.99 ms spinning without rehearsals and 1.29 ms with them. See docs/running.md, "Latency".
 
     ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first
     HELLO has passed the checks against the layout: outputs are created only once the port and
@@ -548,7 +546,7 @@ def run_live(
     switch = sys.getswitchinterval()
     with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
-        if spin if rehearse is None else rehearse:
+        if spin and rehearse:
             run.rehearsal = Rehearsal(pipeline, run.sinks, log=log)
         rehearsal = run.rehearsal
         sys.setswitchinterval(_SWITCH_INTERVAL)

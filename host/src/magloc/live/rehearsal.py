@@ -89,7 +89,7 @@ class Rehearsal:
                 p.aligner.rehearse(frame)
         fit = batch.valid[i] & ((batch.status[i] & P.ST_FILLING) == 0)
         sol = self._twin.solve(batch.field_ut[i], fit, float(batch.t[i]))
-        rec = PoseRecord(int(batch.seq[i]), float(batch.t[i]), int(batch.t_us[i]), 0.0, int(fit.sum()), sol, 0.0)
+        rec = PoseRecord(int(batch.seq[i]), float(batch.t[i]), int(batch.t_us[i]), 0.0, int(batch.valid[i].sum()), sol)
         for d in pose_dicts(rec):
             for s in self.sinks:
                 if hasattr(s, "rehearse"):

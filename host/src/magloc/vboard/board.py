@@ -356,8 +356,8 @@ class VirtualBoard:
         """:meth:`start` in a child process of its own (forked, POSIX), returning once it has booted.
 
         A board is a separate device: run in the tracking process, its bridge thread would take the
-        GIL from the live loop whenever the firmware writes (``magloc demo`` measured p99 1.69 ms with
-        the board in-process against 1.29 ms for ``magloc run`` beside a board of its own). This object
+        GIL from the live loop whenever the firmware writes (``magloc demo``, two 12 s runs each way
+        taking turns: p99 2.02 and 2.20 ms with the board in a child, 3.65 and 2.51 ms in-process). This object
         keeps the path and the truth (:meth:`truth_at`) and the port's path; :meth:`close` stops the
         child, which stops the firmware and removes the port. The child also stops when this process
         is gone.
@@ -561,8 +561,8 @@ class VirtualBoard:
             if child.is_alive():
                 child.kill()
                 child.join(5)
-            return
-        self.stop()
+        else:
+            self.stop()
         for fd in (self._wake_r, self._wake_w):
             try:
                 os.close(fd)

@@ -236,18 +236,26 @@ def _lm_frame(layout, field, position, axis, moment, valid, stop):
     wf = w.reshape(-1)
     resid = run.residual / np.where(wf > 0, wf, 1.0)
     rms = np.sqrt((resid @ resid) / n_valid) if n_valid else np.nan  # lm.residual_rms, in plain arithmetic
-    out = {
+    out = _result(p, u, mom, cov, rms, run.cost, n_valid, run.iterations, status)
+    return out, FrameParts(wf, meas_w, meas_w - run.residual, run.residual)
+
+
+def _result(p, u, mom, cov, rms, cost, n_valid, iterations, status) -> dict:
+    """The arrays of a one-frame :class:`magloc.localize.fit.solver.Solution` (K = 1) or joint fit (the
+    K magnets on a second axis) from a fit's final poses ``p``, ``u`` (K, 3), moments (K,), covariance
+    (5K, 5K), residual RMS (T), cost ``½ rᵀr``, valid components, trials and status."""
+    K = mom.size
+    return {
         "position": p if K == 1 else p[None],
         "axis": u if K == 1 else u[None],
         "moment": mom.copy() if K == 1 else mom[None].copy(),
         "covariance": cov[None],
         "residual_rms": np.array([rms]),
-        "chi2": np.array([2 * run.cost]),
-        "dof": np.array([n_valid - n]),
-        "iterations": np.array([run.iterations]),
+        "chi2": np.array([2 * cost]),
+        "dof": np.array([n_valid - 5 * K]),
+        "iterations": np.array([iterations]),
         "status": np.array([status]),
     }
-    return out, FrameParts(wf, meas_w, meas_w - run.residual, run.residual)
 
 
 def _inverse(A):
@@ -279,22 +287,10 @@ def _compiled(layout, s, rot, field, position, axis, moment, valid, stop):
     )
     if k is None:
         return None
-    p, u, status = k["p"], k["u"], k["status"]
     cov = k["cov"]
     if cov is None:  # JᵀJ not positive definite: the numpy path's inverse
         cov = _inverse(k["J"].T @ k["J"])
-    n_valid = k["n_valid"]
-    out = {
-        "position": p if K == 1 else p[None],
-        "axis": u if K == 1 else u[None],
-        "moment": mom.copy() if K == 1 else mom[None].copy(),
-        "covariance": cov[None],
-        "residual_rms": np.array([k["rms"]]),
-        "chi2": np.array([2 * k["cost"]]),
-        "dof": np.array([n_valid - 5 * K]),
-        "iterations": np.array([k["iterations"]]),
-        "status": np.array([status]),
-    }
+    out = _result(k["p"], k["u"], mom, cov, k["rms"], k["cost"], k["n_valid"], k["iterations"], k["status"])
     meas_w, r = k["meas_w"], k["r"]
     return out, FrameParts(k["w"], meas_w, meas_w - r, r, k["summary"])
 
@@ -357,7 +353,7 @@ def reset_kernel() -> None:
 
 
 def kernel_available() -> bool:
-    """Whether :func:`fit` runs the compiled kernel."""
+    """Whether :func:`kernel_fit` runs the compiled kernel."""
     return _load_kernel() is not None
 
 
