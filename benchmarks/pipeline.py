@@ -28,8 +28,11 @@
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
    ``--rounds`` times for --view-seconds each: no view (the baseline); view served, no browser; a
    WebSocket client in another process that reads every frame (the server's share); a headless
-   Chromium showing the page (rendering WebGL in software on the same cores); a stalled client.
-   Printed: latency median and p99 of each, and their ratios to the baseline.
+   Chromium showing the page (this machine has no GPU: the page paints with Canvas 2D) and the same
+   page told to draw in 3D (``?draw=3d``: WebGL rendered in software); a stalled client. Each of this
+   tree's loops runs with the server as `--view` runs it (a process of its own) and in the loop's
+   process (as before magloc.view.process). Printed: latency median and p99 of each, and their ratios
+   to the baseline.
 
 Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
                                      [--wait sleep|spin|both|all] [--view-seconds S | --no-view]
@@ -105,7 +108,9 @@ def main(argv=None):
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
         if args.nice is not None:
             srcs[f"nice {args.nice}"] = srcs[base] + f"@nice={args.nice}"
-        total = args.rounds * (len(srcs) * args.seconds * args.magnets + 5 * args.view_seconds) + 300
+        n_view = 0 if args.no_view else len(_MODES) * len(_view_designs(srcs))
+        # the boards' lifetime: every run, a view run's start-up (a browser's) included, and some slack
+        total = args.rounds * (len(srcs) * (args.seconds + 2) * args.magnets + n_view * (args.view_seconds + 6)) + 300
         boards = {1: _board(tmp / "vb1", None, total)}
         lay_files = {1: None}
         if args.magnets == 2:
@@ -128,7 +133,7 @@ def main(argv=None):
                 {}
                 if args.no_view
                 else view_cost(
-                    {k: v for k, v in srcs.items() if "@nice=" not in v and "@rehearse=" not in v},
+                    _view_designs(srcs),
                     ports[1],
                     args.view_seconds,
                     args.rounds,
@@ -251,6 +256,7 @@ def _bus_cycle_s(layout) -> float:
 
 
 def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
+    src, _, view_in = src.partition("@view=")
     src, _, nice = src.partition("@nice=")
     src, _, rehearse = src.partition("@rehearse=")
     src, _, wait = src.partition("@wait=")
@@ -259,6 +265,7 @@ def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
     spec["wait"] = wait or None  # None: the loop's default (a revision before --wait has only that)
     spec["rehearse"] = None if not rehearse else rehearse == "1"  # None: the loop's default
     spec["view"] = view
+    spec["view_in"] = view_in or None  # "thread": the server in the loop's process (before the view's own)
     env = dict(os.environ, PYTHONPATH=src)
     p = subprocess.run(
         [sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True, text=True, env=env, cwd=ROOT
@@ -292,7 +299,7 @@ def _child(spec) -> int:
         stats = LiveStats(quiet=True)
     view = None
     if spec["view"]:
-        view = _view_mode(spec["view"], layout, pipe)
+        view = _ViewMode(spec["view"], layout, pipe, spec["view_in"])
     t_us = []
     gc_pauses = []  # (perf_counter at the start, seconds) of every collection during the run
     gc_t0 = [0.0]
@@ -397,24 +404,34 @@ def _print_stages(res) -> None:
 
 
 class _ViewMode:
-    """A view server beside the child's pipeline and the client a mode asks for."""
+    """A view server beside the child's pipeline and the client a mode asks for. The server runs as
+    `magloc run --view` runs it (in a process of its own where the tree has magloc.view.process), or in
+    the loop's process (``where="thread"``, and any tree before the view's own process)."""
 
-    def __init__(self, mode, layout, pipe):
+    def __init__(self, mode, layout, pipe, where=None):
         from magloc.view.server import ViewServer
         from magloc.view.slot import LatestSlot
 
-        self.view = ViewServer(LatestSlot(), layout, counts=pipe.counts)
+        try:
+            from magloc.view.process import ViewProcess
+        except ImportError:  # a revision before it
+            ViewProcess = None
+        if ViewProcess is not None and where != "thread":
+            self.view = ViewProcess(LatestSlot(), layout, counts=pipe.counts)
+        else:
+            self.view = ViewServer(LatestSlot(), layout, counts=pipe.counts)
         self.view.start()
         pipe.tap = self.view.tap
         self.proc = self.sock = self.tmp = None
         chromium = shutil.which("chromium") or "/usr/bin/chromium"
-        if mode == "chromium":
+        if mode in ("chromium", "chromium-3d"):
             self.tmp = tempfile.mkdtemp()
+            url = self.view.url + ("?draw=3d" if mode == "chromium-3d" else "")
             self.proc = subprocess.Popen(
                 [
                     chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                     "--no-first-run", "--disable-background-networking", "--disable-component-update",
-                    "--disable-sync", f"--user-data-dir={self.tmp}", self.view.url,
+                    "--disable-sync", f"--user-data-dir={self.tmp}", url,
                 ],
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
@@ -427,12 +444,19 @@ class _ViewMode:
             self.sock = _stalled_client(self.view)
         if mode != "served":
             deadline = time.monotonic() + 30
-            while not self.view.clients and time.monotonic() < deadline:
+            while not self._clients() and time.monotonic() < deadline:
                 time.sleep(0.1)
             time.sleep(0.5)
 
+    def _clients(self) -> int:
+        c = self.view.clients
+        return c if isinstance(c, int) else len(c)  # the view's process reports a count; the server has the set
+
     def finish(self):
-        notes = [self.view.frames_built, sum(c.sent for c in self.view.clients)]
+        time.sleep(0.3)  # the view's process reports its counters a few times a second
+        c = self.view.clients
+        sent = self.view.sent if isinstance(c, int) else sum(x.sent for x in c)
+        notes = [self.view.frames_built, sent]
         if self.proc is not None:
             self.proc.terminate()
             self.proc.wait(10)
@@ -442,10 +466,6 @@ class _ViewMode:
         if self.tmp is not None:
             shutil.rmtree(self.tmp, ignore_errors=True)
         return notes
-
-
-def _view_mode(mode, layout, pipe):
-    return _ViewMode(mode, layout, pipe)
 
 
 def _stalled_client(view) -> socket.socket:
@@ -477,8 +497,22 @@ _MODES = (
     ("served, no browser", "served"),
     ("a client reading every frame", "reader"),
     ("Chromium showing the page", "chromium"),
+    ("Chromium, the page drawn in 3D", "chromium-3d"),
     ("stalled client", "stalled"),
 )
+
+
+def _view_designs(srcs: dict) -> dict:
+    """The loops the view is measured beside: each wait of this tree with the view as `--view` runs it
+    (its own process) and with the server in the loop's process (as before), and a --compare revision."""
+    out = {}
+    for name, src in srcs.items():
+        if "@nice=" in src or "@rehearse=" in src:
+            continue
+        out[name] = src
+        if name.startswith("this tree"):
+            out[f"{name}, view server in the loop's process"] = src + "@view=thread"
+    return out
 
 
 def view_cost(srcs, port, seconds, rounds=3):
@@ -492,7 +526,7 @@ def view_cost(srcs, port, seconds, rounds=3):
     notes = {(d, m): [0, 0] for d in srcs for m, _ in _MODES}  # frames built, frames sent
     for _ in range(rounds):
         for name, mode in _MODES:
-            if mode == "chromium" and not has_chromium:
+            if mode and mode.startswith("chromium") and not has_chromium:
                 continue
             for design, src in srcs.items():
                 r = _run_child(src, port, None, seconds, view=mode)

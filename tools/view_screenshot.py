@@ -1,6 +1,6 @@
 """Screenshot of the live view for the README: `magloc demo --view` in headless Chromium.
 
-Usage: .venv/bin/python tools/view_screenshot.py [--out docs/figures/view.png] [--after S]
+Usage: .venv/bin/python tools/view_screenshot.py [--out docs/figures/view.png] [--after S] [--draw 3d|2d]
 Needs /usr/bin/chromium and playwright (both come with `make test`).
 """
 
@@ -24,6 +24,13 @@ def main():
     ap.add_argument("--out", default=str(ROOT / "docs" / "figures" / "view.png"))
     ap.add_argument("--after", type=float, default=12.0, help="seconds of tracking before the shot (default 12)")
     ap.add_argument("--sigma", default="10", help="ellipsoid scale shown (1, 10 or 100)")
+    ap.add_argument(
+        "--draw",
+        choices=("3d", "2d"),
+        default="3d",
+        help="the page's drawing: 3d (WebGL, as with a GPU; the default) or 2d (Canvas 2D, what a machine "
+        "without a GPU shows)",
+    )
     args = ap.parse_args()
     demo = subprocess.Popen(
         [sys.executable, "-m", "magloc", "demo", "--view", "--seconds", str(args.after + 30)]
@@ -47,7 +54,7 @@ def main():
                 viewport={"width": 1280, "height": 720},
             )  # fmt: skip
             pg = ctx.new_page()
-            pg.goto(url)
+            pg.goto(f"{url}?draw={args.draw}")
             pg.select_option("#sigma-scale", args.sigma)
             time.sleep(args.after)
             pg.screenshot(path=args.out)

@@ -87,6 +87,11 @@ def frames_shown(pg) -> int:
     return int(attr(pg, "#frames", "data-count") or 0)
 
 
+def renders(pg) -> int:
+    """How often the flat (Canvas 2D) scene has been painted."""
+    return int(attr(pg, "#scene canvas", "data-renders") or 0)
+
+
 class Cli:
     """`python -m magloc ...` in a subprocess; stderr collected by a thread; the view URL parsed."""
 
@@ -161,6 +166,9 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
         time.sleep(1.0)
         assert frames_shown(pg) > n1 + 5  # still updating: live
         assert attr(pg, "body", "data-state") == "live"
+        # No GPU here (Chromium's WebGL is SwiftShader, software): the scene is painted with Canvas 2D.
+        assert attr(pg, "body", "data-draw") == "2d"
+        assert "WebGL runs in software here" in attr(pg, "#help", "title")
         lock = json.loads((ROOT / "host" / "web" / "package-lock.json").read_text())
         assert attr(pg, "#help", "data-three") == lock["packages"]["node_modules/three"]["version"].split(".")[1]
         # The unplugged sensor shows as missing; every other one is fine.
@@ -176,13 +184,15 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
         assert "truth (" in pg.locator("#pose-m1").inner_text()
         # Pause: the page stops changing while frames keep arriving; resume: it goes on.
         pg.click("#pause")
-        held = frames_shown(pg)
+        held, painted = frames_shown(pg), renders(pg)
         time.sleep(1.0)
         assert frames_shown(pg) == held and attr(pg, "body", "data-state") == "paused"
+        assert renders(pg) == painted  # nothing changes, nothing is painted
         assert int(attr(pg, "#pause", "data-held")) > 5  # ... they arrive, held back
         assert pg.locator("#pause").inner_text().startswith("Resume")
         pg.click("#pause")
         wait_for(lambda: frames_shown(pg) > held + 5, 10, "frames after resume")
+        assert renders(pg) > painted
         shot = tmp_path / "view.png"
         pg.screenshot(path=str(shot))
         # The pose the page shows is the pipeline's pose of the same cycle (its --out file).
@@ -200,19 +210,34 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
     assert not errors, errors
     # Nothing was loaded from anywhere but this server.
     assert requests and all(u.startswith((url, url.replace("http", "ws"))) for u in requests), requests
-    # The screenshot shows a rendered scene (WebGL on the CPU), not a blank canvas.
+    # The screenshot shows a painted scene, not a blank canvas.
+    _check_scene(shot, flat=True)
+
+
+def _check_scene(shot, flat):
+    """A drawn scene, not a blank canvas: many colours and the magnet's red; painted flat, also the
+    board's plate and the sensor chips in their exact colours (WebGL shades them with its lights)."""
     import matplotlib.image as mpimg
 
-    img = mpimg.imread(str(shot))[:, :900, :3]
-    assert len(np.unique((img * 255).astype(np.uint8).reshape(-1, 3), axis=0)) > 200
+    px = (mpimg.imread(str(shot))[:, :900, :3] * 255).astype(np.uint8).reshape(-1, 3)
+    assert len(np.unique(px, axis=0)) > 200
+
+    def share(rgb, tol):
+        return np.mean(np.abs(px.astype(int) - rgb).max(axis=1) <= tol)
+
+    assert share((216, 74, 58), 30) > 1e-5  # the magnet's north half and its trail (MAGNET_COLOURS[0])
+    if flat:
+        assert share((29, 77, 54), 12) > 0.05  # the board (flat.js plate colour)
+        assert share((76, 195, 138), 25) > 1e-4  # chips with status ok (STATUS_COLOURS.ok)
 
 
 def _check_same_pose(shown, row):
     assert max(abs(shown[i] - row[k]) for i, k in enumerate("xyz")) < 1e-3, (shown, row)
 
 
-@pytest.mark.parametrize("command", [("replay", "--view"), ("view",)])
-def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command):
+@pytest.mark.parametrize(("command", "draw"), [(("replay", "--view"), ""), (("view",), "?draw=3d")])
+def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command, draw):
+    """Also: the page drawn in 3D when asked (?draw=3d: WebGL, in software here), else flat."""
     poses = tmp_path / "poses.jsonl"
     cli = Cli(
         command[0], DATA / "circle_4x5.bin", "--layout", DATA / "grid4x5.toml", *command[1:], "--quiet",
@@ -221,8 +246,9 @@ def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command):
     try:
         url = cli.url()
         pg = browser()
-        pg.goto(url)  # the replay starts when the page connects, in real time (~3 s of cycles)
+        pg.goto(url + draw)  # the replay starts when the page connects, in real time (~3 s of cycles)
         wait_for(lambda: "source ended" in cli.log, 30, "the end of the replay")
+        drawn = attr(pg, "body", "data-draw")
         points = int(attr(pg, "#errplot", "data-points") or 0)
         assert pg.locator("#err-section").is_visible()
         text = pg.locator("#pose-m1").inner_text()
@@ -238,6 +264,8 @@ def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command):
     assert n > 400 and 40 <= points <= n, (points, n)
     err = [float(x) for x in re.findall(r"error ([\d.]+) mm", text)]
     assert len(err) == 1 and err[0] < 1.5, text  # quantization-only recording: sub-mm errors
+    assert drawn == ("3d" if draw else "2d")
+    _check_scene(shot, flat=not draw)
 
 
 def test_a_page_from_another_origin_cannot_open_the_websocket(browser):

@@ -3,7 +3,6 @@ display-rate decimation, and a pipeline that never waits for it."""
 
 from __future__ import annotations
 
-import asyncio
 import json
 import time
 from types import SimpleNamespace
@@ -12,26 +11,10 @@ import aiohttp
 import numpy as np
 import pytest
 
-from helpers.view import solution
+from helpers.view import LAYOUT, counts, item, run, ws_open
 from magloc.errors import InputError
-from magloc.layout import Layout
-from magloc.live.pipeline import PoseRecord
 from magloc.view.server import ViewServer
 from magloc.view.slot import LatestSlot
-
-LAYOUT = Layout(ids=[1, 2, 3], positions=[[0, 0, 0], [0.03, 0, 0], [0, 0.03, 0]], noise=1e-7, moment=0.01)
-
-
-def item(seq):
-    rec = PoseRecord(seq, seq * 0.01, seq * 10_000, 0.0, 3, solution([[0, 0, 0.04]], [[0, 0, 1]], [np.eye(5) * 1e-8]))
-    rec.latency = 0.002
-    batch = SimpleNamespace(ids=np.array([3, 1, 2]), field_ut=np.ones((1, 3, 3)), status=np.zeros((1, 3), np.uint8))
-    return rec, batch, 0
-
-
-def counts():
-    al = {"cycles": 10, "gap_cycles": 1, "device_drops": 0}
-    return {"alignment": al, "rejections": {"crc": 2}, "skipped": 3, "solved": 7, "converged": 7}
 
 
 @pytest.fixture
@@ -41,20 +24,6 @@ def server():
     srv.start()
     yield srv
     srv.stop()
-
-
-def run(coro):
-    return asyncio.run(asyncio.wait_for(coro, 20))
-
-
-async def ws_open(srv, origin, **kw):
-    s = aiohttp.ClientSession()
-    headers = {} if origin is None else {"Origin": origin}
-    try:
-        return s, await s.ws_connect(srv.url + "ws", headers=headers, **kw)
-    except BaseException:
-        await s.close()
-        raise
 
 
 def test_same_origin_gets_the_layout_then_decimated_frames(server):

@@ -92,11 +92,13 @@ def _log(msg: str) -> None:
 def start_view(args, pipeline, layout, *, truth=None, title="magloc", log=_log):
     """Start the view server for ``pipeline`` if ``args.view``; return it (or None).
 
-    Sets ``pipeline.tap``: the pipeline puts each solved cycle there and goes on; the server's own
-    thread reads it at the display rate.
+    Sets ``pipeline.tap``: the pipeline puts each solved cycle there and goes on. The server runs in a
+    process of its own (:class:`magloc.view.process.ViewProcess`, forked), fed the newest cycle at the
+    display rate; where this system cannot fork, in a thread of this process (:class:`ViewServer`).
     """
     if not getattr(args, "view", True):
         return None
+    from magloc.view.process import ViewProcess, fork_available
     from magloc.view.server import ViewServer
 
     try:
@@ -111,16 +113,11 @@ def start_view(args, pipeline, layout, *, truth=None, title="magloc", log=_log):
             "(read-only). Use an SSH tunnel to 127.0.0.1 instead where you can."
         )
     tap = LatestSlot()
-    server = ViewServer(
-        tap,
-        layout,
-        counts=pipeline.counts,
-        truth=truth,
-        host=args.host,
-        port=args.http_port,
-        rate_hz=args.view_rate,
-        title=title,
-    )
+    kw = {"host": args.host, "port": args.http_port, "rate_hz": args.view_rate, "title": title}
+    if fork_available():
+        server = ViewProcess(tap, layout, counts=pipeline.counts, truth=truth, log=log, **kw)
+    else:
+        server = ViewServer(tap, layout, counts=pipeline.counts, truth=truth, **kw)
     url = server.start()
     pipeline.tap = tap
     log(f"view: {url} (read-only; Ctrl-C stops)")

@@ -35,6 +35,7 @@ __all__ = ["ViewServer"]
 _STATIC = {
     "index.html": "text/html",
     "view.js": "text/javascript",
+    "flat.js": "text/javascript",
     "view.css": "text/css",
     "three.bundle.js": "text/javascript",
 }

@@ -1,7 +1,9 @@
 // magloc live view: draws what /ws sends (magloc/view/messages.py: a "layout" message once, then "frame"s).
 // Read-only: the page sends nothing to the server. Units as received: mm, µT, degrees, unit axes.
 // Tests read the DOM: #pose-<name> data-pose (JSON: seq, t_us, x, y, z), #frames data-count, .sensor data-flags,
-// #errplot data-points, body data-state.
+// #errplot data-points, body data-state and data-draw (3d or 2d).
+// Two ways to draw the scene: three.js WebGL (3d), or flat.js painting the same scene with Canvas 2D (2d) where
+// WebGL is missing or runs in software; ?draw=3d or ?draw=2d in the URL picks one.
 "use strict";
 
 (() => {
@@ -14,19 +16,43 @@
   const MAGNET_COLOURS = [0xd84a3a, 0x3a8dd8, 0xd8b43a, 0x9b59d0];
   const TRAIL = 240;          // points in a magnet's fading trail
   const ERR_WINDOW_S = 10;    // error plot span
+  // The panel's text is rewritten at most this often (the scene still follows every frame): at 30 Hz it
+  // cost the browser more CPU than painting the scene, and figures changing faster cannot be read anyway.
+  const PANEL_HZ = 10;
 
   const $ = (id) => document.getElementById(id);
   const fmt = (v, nd = 2) => (v === null || v === undefined || Number.isNaN(v) ? "–" : Number(v).toFixed(nd));
   const worst = (flags) => (flags.length ? flags[0] : "ok");  // messages.py sends the worst bit first
 
-  // -- scene ------------------------------------------------------------------------------------
-  const host = $("scene");
-  let renderer = null;
-  try {
-    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-  } catch (e) {
-    host.insertAdjacentHTML("afterbegin", '<div class="nogl">No WebGL in this browser: the 3D view is off; the panel still updates.</div>');
+  // -- how to draw ------------------------------------------------------------------------------
+  // Software WebGL (SwiftShader, llvmpipe: a machine without a GPU, or a browser that blocks it) spent
+  // 40-60 ms a frame on this scene in our measurements, a whole core at 30 Hz; Canvas 2D paints it in ~1.5 ms.
+  const SOFTWARE_GL = /swiftshader|llvmpipe|softpipe|software|basic render/i;
+  function pickDrawing() {
+    const asked = new URLSearchParams(location.search).get("draw");
+    let gl = null;
+    try { gl = document.createElement("canvas").getContext("webgl2") || document.createElement("canvas").getContext("webgl"); } catch (e) { gl = null; }
+    if (!gl) return { mode: "2d", why: "no WebGL in this browser" };
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    const lose = gl.getExtension("WEBGL_lose_context");
+    if (lose) lose.loseContext();  // the probe's context: give it back at once
+    if (asked === "3d" || asked === "2d") return { mode: asked, why: `asked for (?draw=${asked}; WebGL: ${name})` };
+    if (SOFTWARE_GL.test(name)) return { mode: "2d", why: `WebGL runs in software here (${name}); ?draw=3d draws in 3D anyway` };
+    return { mode: "3d", why: name };
   }
+  const host = $("scene");
+  const drawing = pickDrawing();
+  let renderer = null, flat = null;
+  if (drawing.mode === "3d") {
+    try {
+      renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    } catch (e) {
+      drawing.mode = "2d";
+      drawing.why = `WebGL failed (${e.message || e})`;
+    }
+  }
+  document.body.dataset.draw = drawing.mode;
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x10141a);
   const camera = new THREE.PerspectiveCamera(45, 1, 0.5, 5000);
@@ -36,8 +62,15 @@
     renderer.setPixelRatio(window.devicePixelRatio || 1);
     host.prepend(renderer.domElement);
     controls = new OrbitControls(camera, renderer.domElement);
-    controls.enableDamping = true;
+  } else {
+    flat = window.MAGLOC_FLAT.create(host, camera, THREE, {
+      ok: STATUS_COLOURS.ok, arrow: ARROW_OK, background: "#10141a", trail: TRAIL, sigmaScale: () => sigmaScale,
+    });
+    controls = new OrbitControls(camera, flat.canvas);
   }
+  controls.enableDamping = true;
+  // A drag or a wheel moves the camera: draw until it settles (damping), then stop.
+  controls.addEventListener("change", () => { if (!scheduled) { scheduled = true; requestAnimationFrame(animate); } });
   scene.add(new THREE.AmbientLight(0xffffff, 0.55));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(80, -120, 200);
@@ -46,13 +79,20 @@
   const world = { sensors: [], magnets: new Map(), truths: new Map(), extent: 60, centre: new THREE.Vector3() };
   let sigmaScale = Number($("sigma-scale").value);
   let dirty = true;  // the scene changed since it was last rendered
+  let scheduled = false;
+  // Draw on the next animation frame (once, however often asked): nothing runs while nothing changes.
+  function redraw() {
+    dirty = true;
+    if (!scheduled) { scheduled = true; requestAnimationFrame(animate); }
+  }
 
   function resize() {
     const w = host.clientWidth, h = host.clientHeight || window.innerHeight;
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
     if (renderer) renderer.setSize(w, h);
-    dirty = true;
+    if (flat) flat.setSize(w, h);
+    redraw();
   }
   window.addEventListener("resize", resize);
 
@@ -61,13 +101,14 @@
     const dirs = { iso: [0.45, -1.0, 1.0], top: [0, -0.001, 1], side: [0, -1, 0.12] };
     const v = new THREE.Vector3(...dirs[view]).normalize().multiplyScalar(d);
     camera.position.copy(c).add(v);
-    if (controls) { controls.target.copy(c); controls.update(); } else camera.lookAt(c);
-    dirty = true;
+    controls.target.copy(c);
+    controls.update();
+    redraw();
   }
   $("cam-iso").onclick = () => setCamera("iso");
   $("cam-top").onclick = () => setCamera("top");
   $("cam-side").onclick = () => setCamera("side");
-  $("sigma-scale").onchange = (e) => { sigmaScale = Number(e.target.value); $("key-sigma").textContent = e.target.value; if (lastFrame) { draw(lastFrame); dirty = true; } };
+  $("sigma-scale").onchange = (e) => { sigmaScale = Number(e.target.value); $("key-sigma").textContent = e.target.value; if (lastFrame) { draw(lastFrame); redraw(); } };
 
   function line(points, colour, opacity = 1) {
     const g = new THREE.BufferGeometry().setFromPoints(points);
@@ -81,6 +122,8 @@
     const size = box.getSize(new THREE.Vector3());
     world.extent = Math.max(size.x, size.y, 40);
     world.centre.z = Math.max(world.centre.z, 0) + 15;
+    buildPanelSensors(layout);
+    if (flat) { flat.setLayout(layout, box, world.extent); return; }
     // The board: a thin plate under the sensors, with a 10 mm grid.
     const plate = new THREE.Mesh(
       new THREE.BoxGeometry(size.x + 30, size.y + 30, 1.6),
@@ -106,8 +149,12 @@
       scene.add(arrow);
       world.sensors.push({ id: s.id, chip, arrow });
     }
+  }
+
+  function buildPanelSensors(layout) {
     const grid5 = $("sensors");
     grid5.innerHTML = "";
+    sensorTiles = [];
     for (const s of layout.sensors) {
       const d = document.createElement("div");
       d.className = "sensor st-ok";
@@ -115,6 +162,7 @@
       d.dataset.flags = "";
       d.innerHTML = `${s.id}<small>–</small>`;
       grid5.appendChild(d);
+      sensorTiles.push(d);
     }
   }
 
@@ -226,44 +274,77 @@
       row("frames shown", `<span id="frames" data-count="${framesShown}">${framesShown}</span>`),
     ].join("");
     const bad = {};
-    document.querySelectorAll("#sensors .sensor").forEach((el, k) => {
+    sensorTiles.forEach((el, k) => {
       const flags = f.sensors.flags[k], b = f.sensors.field_ut[k];
-      const st = worst(flags);
-      el.className = `sensor st-${st}`;
-      el.dataset.flags = flags.join(" ");
-      el.title = `sensor ${el.dataset.sensor}: status 0x${f.sensors.status[k].toString(16).padStart(2, "0")} ${flags.join(", ") || "ok"}`;
-      const mag = Math.hypot(...b);
-      el.querySelector("small").textContent = st === "missing" ? "missing" : `${fmt(mag, 0)} µT`;
+      const st = worst(flags), joined = flags.join(" ");
+      if (el.dataset.flags !== joined || el.dataset.status !== String(f.sensors.status[k])) {  // status rarely changes
+        el.className = `sensor st-${st}`;
+        el.dataset.flags = joined;
+        el.dataset.status = String(f.sensors.status[k]);
+        el.title = `sensor ${el.dataset.sensor}: status 0x${f.sensors.status[k].toString(16).padStart(2, "0")} ${flags.join(", ") || "ok"}`;
+      }
+      const text = st === "missing" ? "missing" : `${fmt(Math.hypot(...b), 0)} µT`;
+      if (el.lastChild.textContent !== text) el.lastChild.textContent = text;
       if (st !== "ok" && st !== "filling" && st !== "reset") bad[st] = (bad[st] || 0) + 1;
     });
     $("sensor-summary").textContent = Object.keys(bad).length
       ? "(" + Object.entries(bad).map(([k, n]) => `${n} ${k}`).join(", ") + ")" : "(all ok)";
-    const m0 = f.magnets[0];
-    if (f.truth && m0 && m0.error_mm !== undefined && m0.error_mm !== null) {
-      errHistory.push([f.t, m0.error_mm]);
+    if (errHistory.length) {
       $("err-section").hidden = false;
       drawErrPlot();
     }
   }
 
+  // The first magnet's error against the truth, every frame (the plot is drawn with the panel).
+  function recordError(f) {
+    const m0 = f.magnets[0];
+    if (f.truth && m0 && m0.error_mm !== undefined && m0.error_mm !== null) errHistory.push([f.t, m0.error_mm]);
+  }
+
+  // The panel shows the newest frame at most PANEL_HZ times a second; a frame that came sooner is shown
+  // when the interval is up, so the last frame of a stream is always the one on the panel.
+  let panelAt = -Infinity, panelTimer = null;
+  function showPanel(now) {
+    if (panelTimer !== null) { clearTimeout(panelTimer); panelTimer = null; }
+    panelAt = now;
+    if (lastFrame) panel(lastFrame);
+  }
+  function panelSoon() {
+    const now = performance.now(), wait = panelAt + 1000 / PANEL_HZ - now;
+    if (wait <= 0) showPanel(now);
+    else if (panelTimer === null) panelTimer = setTimeout(() => showPanel(performance.now()), wait);
+  }
+
   // -- frames -------------------------------------------------------------------------------------
   let layout = null, lastFrame = null, framesShown = 0, paused = false, heldBack = 0, latestWhilePaused = null;
+  let sensorTiles = [];
 
   function draw(f) {
     const size = layout.magnet_size_mm;
     f.sensors.field_ut.forEach((b, k) => {
-      const s = world.sensors[k], st = worst(f.sensors.flags[k]);
+      const st = worst(f.sensors.flags[k]);
       const colour = STATUS_COLOURS[st] ?? STATUS_COLOURS.ok;
-      s.chip.material.color.setHex(colour);
       const v = new THREE.Vector3(...b), mag = v.length();
       // Arrow length grows with log |B| so that 1 µT and 5 mT both read; no arrow for a missing sensor.
-      s.arrow.visible = st !== "missing" && mag > 0;
-      if (s.arrow.visible) {
+      const shown = st !== "missing" && mag > 0;
+      const length = 4 + 6 * Math.log10(1 + mag);
+      const arrowColour = st === "ok" || st === "filling" || st === "reset" ? ARROW_OK : colour;
+      if (flat) { flat.setSensor(k, colour, shown ? v.normalize() : null, length, arrowColour); return; }
+      const s = world.sensors[k];
+      s.chip.material.color.setHex(colour);
+      s.arrow.visible = shown;
+      if (shown) {
         s.arrow.setDirection(v.normalize());
-        s.arrow.setLength(4 + 6 * Math.log10(1 + mag), 2.4, 1.5);
-        s.arrow.setColor(st === "ok" || st === "filling" || st === "reset" ? ARROW_OK : colour);
+        s.arrow.setLength(length, 2.4, 1.5);
+        s.arrow.setColor(arrowColour);
       }
     });
+    if (flat) {
+      f.magnets.forEach((m, k) => flat.place(m.name, MAGNET_COLOURS[k % MAGNET_COLOURS.length], false,
+        m.converged ? m.position_mm : null, m.axis, m.ellipsoid));
+      for (const t of f.truth || []) flat.place(`truth ${t.name}`, 0x9aa4ae, true, t.position_mm, t.axis, null);
+      return;
+    }
     f.magnets.forEach((m, k) => {
       if (!world.magnets.has(m.name)) world.magnets.set(m.name, magnetMesh(MAGNET_COLOURS[k % MAGNET_COLOURS.length], size, false));
       const obj = world.magnets.get(m.name);
@@ -287,12 +368,14 @@
     framesShown++;
     lastFrame = f;
     draw(f);
-    dirty = true;
-    panel(f);
+    redraw();
+    recordError(f);
+    panelSoon();
   }
 
   $("pause").onclick = () => {
     paused = !paused;
+    if (paused) showPanel(performance.now());  // the panel shows the frame the view stops at
     $("pause").textContent = paused ? "Resume" : "Pause";
     document.body.dataset.state = paused ? "paused" : "live";
     $("conn").textContent = paused ? "paused" : "live";
@@ -332,13 +415,17 @@
   // Render only when something changed (a frame, the camera): a browser on the tracker's machine then
   // uses as little CPU as it can (WebGL may be rendered in software there).
   function animate() {
-    requestAnimationFrame(animate);
-    const moved = controls ? controls.update() : false;
-    if (renderer && (dirty || moved)) { renderer.render(scene, camera); dirty = false; }
+    scheduled = false;
+    const moved = controls.update();  // true while the camera still glides after a drag
+    if (dirty || moved) {
+      if (renderer) renderer.render(scene, camera); else flat.render();
+      dirty = false;
+    }
+    if (moved && !scheduled) { scheduled = true; requestAnimationFrame(animate); }
   }
   $("help").dataset.three = THREE.REVISION;
-  $("help").textContent += ` · three.js r${THREE.REVISION}`;
+  $("help").textContent += ` · three.js r${THREE.REVISION} · drawn in ${drawing.mode.toUpperCase()}`;
+  $("help").title = `drawn in ${drawing.mode.toUpperCase()}: ${drawing.why}`;
   resize();
-  animate();
   connect();
 })();
