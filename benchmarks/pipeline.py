@@ -28,8 +28,9 @@
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
    ``--rounds`` times for --view-seconds each: no view (the baseline); view served, no browser; a
    WebSocket client in another process that reads every frame (the server's share); a headless
-   Chromium showing the page (this machine has no GPU: the page paints with Canvas 2D) and the same
-   page told to draw in 3D (``?draw=3d``: WebGL rendered in software); a stalled client. Each of this
+   Chromium showing the page (this machine has no GPU: the page paints with Canvas 2D, at most 15 times
+   a second), the same page painting every frame (``?fps=30``) and told to draw in 3D (``?draw=3d``:
+   WebGL rendered in software); a stalled client. Each of this
    tree's loops runs with the server as `--view` runs it (a process of its own) and in the loop's
    process (as before magloc.view.process). Printed: latency median and p99 of each, and their ratios
    to the baseline.
@@ -85,6 +86,13 @@ def main(argv=None):
     )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
+    ap.add_argument(
+        "--view-modes",
+        default="all",
+        help="the view modes to run, comma-separated from: "
+        + ", ".join(m for _, m in _MODES if m)
+        + ", or chromium?QUERY for the page with other options (default all; no view, the baseline, always runs)",
+    )
     ap.add_argument("--child", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
@@ -108,7 +116,8 @@ def main(argv=None):
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
         if args.nice is not None:
             srcs[f"nice {args.nice}"] = srcs[base] + f"@nice={args.nice}"
-        n_view = 0 if args.no_view else len(_MODES) * len(_view_designs(srcs))
+        modes = _view_modes(args.view_modes)
+        n_view = 0 if args.no_view else len(modes) * len(_view_designs(srcs))
         # the boards' lifetime: every run, a view run's start-up (a browser's) included, and some slack
         total = args.rounds * (len(srcs) * (args.seconds + 2) * args.magnets + n_view * (args.view_seconds + 6)) + 300
         boards = {1: _board(tmp / "vb1", None, total)}
@@ -137,6 +146,7 @@ def main(argv=None):
                     ports[1],
                     args.view_seconds,
                     args.rounds,
+                    modes,
                 )
             )
         finally:
@@ -424,9 +434,9 @@ class _ViewMode:
         pipe.tap = self.view.tap
         self.proc = self.sock = self.tmp = None
         chromium = shutil.which("chromium") or "/usr/bin/chromium"
-        if mode in ("chromium", "chromium-3d"):
+        if mode.startswith("chromium"):
             self.tmp = tempfile.mkdtemp()
-            url = self.view.url + ("?draw=3d" if mode == "chromium-3d" else "")
+            url = self.view.url + mode[len("chromium") :]  # the page's options (?draw=3d, ?fps=N)
             self.proc = subprocess.Popen(
                 [
                     chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
@@ -497,7 +507,8 @@ _MODES = (
     ("served, no browser", "served"),
     ("a client reading every frame", "reader"),
     ("Chromium showing the page", "chromium"),
-    ("Chromium, the page drawn in 3D", "chromium-3d"),
+    ("Chromium, the page drawn in 3D", "chromium?draw=3d"),
+    ("Chromium, painting every frame", "chromium?fps=30"),
     ("stalled client", "stalled"),
 )
 
@@ -515,17 +526,31 @@ def _view_designs(srcs: dict) -> dict:
     return out
 
 
-def view_cost(srcs, port, seconds, rounds=3):
+def _view_modes(spec: str) -> tuple:
+    """The ``_MODES`` that ``--view-modes`` names (the baseline, no view, always first)."""
+    if spec == "all":
+        return _MODES
+    names = {m for _, m in _MODES if m}
+    asked = [x.strip() for x in spec.split(",") if x.strip()]
+    unknown = [x for x in asked if x not in names and not x.startswith("chromium?")]
+    if unknown:
+        choose = ", ".join(sorted(names))
+        sys.exit(f"--view-modes: unknown {', '.join(unknown)}; choose from {choose} or chromium?QUERY")
+    known = {m: name for name, m in _MODES}
+    return (_MODES[0], *((known.get(m, f"Chromium, the page with {m[len('chromium') :]}"), m) for m in asked))
+
+
+def view_cost(srcs, port, seconds, rounds=3, modes=_MODES):
     """``{design: rows (name, p50 s, p99 s, note)}`` for the live view comparison (module docstring, 5).
 
     The modes (and designs) take turns, ``rounds`` times ``seconds`` each, so that a change in the
     machine's load (2 shared cores) falls on all of them alike; each mode's latencies are pooled over
     its rounds."""
     has_chromium = Path(shutil.which("chromium") or "/usr/bin/chromium").exists()
-    lat = {(d, m): [] for d in srcs for m, _ in _MODES}
-    notes = {(d, m): [0, 0] for d in srcs for m, _ in _MODES}  # frames built, frames sent
+    lat = {(d, m): [] for d in srcs for m, _ in modes}
+    notes = {(d, m): [0, 0] for d in srcs for m, _ in modes}  # frames built, frames sent
     for _ in range(rounds):
-        for name, mode in _MODES:
+        for name, mode in modes:
             if mode and mode.startswith("chromium") and not has_chromium:
                 continue
             for design, src in srcs.items():
@@ -536,7 +561,7 @@ def view_cost(srcs, port, seconds, rounds=3):
     out = {}
     for design in srcs:
         rows = []
-        for name, mode in _MODES:
+        for name, mode in modes:
             if not lat[(design, name)]:
                 rows.append((name, float("nan"), float("nan"), "  (skipped: no chromium)"))
                 continue

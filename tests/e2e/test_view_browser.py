@@ -162,9 +162,13 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
         pg = browser()
         pg.goto(url)
         wait_for(lambda: frames_shown(pg) > 30, 30, "live frames on the page")
-        n1 = frames_shown(pg)
-        time.sleep(1.0)
-        assert frames_shown(pg) > n1 + 5  # still updating: live
+        n1, r1 = frames_shown(pg), renders(pg)
+        time.sleep(2.0)
+        n2, r2 = frames_shown(pg), renders(pg)
+        assert n2 > n1 + 10  # still updating: live
+        # Painted flat at most 15 times a second however many frames come (30 a second, the display rate).
+        assert attr(pg, "#scene", "data-paint-hz") == "15"
+        assert 10 <= r2 - r1 <= 32 and r2 - r1 < n2 - n1, (r2 - r1, n2 - n1)
         assert attr(pg, "body", "data-state") == "live"
         # No GPU here (Chromium's WebGL is SwiftShader, software): the scene is painted with Canvas 2D.
         assert attr(pg, "body", "data-draw") == "2d"
@@ -225,7 +229,9 @@ def _check_scene(shot, flat):
     def share(rgb, tol):
         return np.mean(np.abs(px.astype(int) - rgb).max(axis=1) <= tol)
 
-    assert share((216, 74, 58), 30) > 1e-5  # the magnet's north half and its trail (MAGNET_COLOURS[0])
+    r, g, b = px.astype(int).T
+    # the magnet's north half and its trail (MAGNET_COLOURS[0], lit or flat): red pixels
+    assert np.count_nonzero((r > 110) & (r - g > 60) & (r - b > 60)) > 50
     if flat:
         assert share((29, 77, 54), 12) > 0.05  # the board (flat.js plate colour)
         assert share((76, 195, 138), 25) > 1e-4  # chips with status ok (STATUS_COLOURS.ok)

@@ -70,7 +70,10 @@
   }
   controls.enableDamping = true;
   // A drag or a wheel moves the camera: draw until it settles (damping), then stop.
-  controls.addEventListener("change", () => { if (!scheduled) { scheduled = true; requestAnimationFrame(animate); } });
+  controls.addEventListener("change", () => schedule());
+  let dragging = false;  // while the user moves the camera the scene follows at the screen's rate
+  controls.addEventListener("start", () => { dragging = true; });
+  controls.addEventListener("end", () => { dragging = false; });
   scene.add(new THREE.AmbientLight(0xffffff, 0.55));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(80, -120, 200);
@@ -79,11 +82,24 @@
   const world = { sensors: [], magnets: new Map(), truths: new Map(), extent: 60, centre: new THREE.Vector3() };
   let sigmaScale = Number($("sigma-scale").value);
   let dirty = true;  // the scene changed since it was last rendered
-  let scheduled = false;
-  // Draw on the next animation frame (once, however often asked): nothing runs while nothing changes.
+  let scheduled = false, paintedAt = -Infinity;
+  // The scene is painted at most PAINT_HZ times a second (?fps=N, 1-60). In 3D that is as often as frames
+  // come. Painted flat, on a machine without a GPU, it is 15: each painted frame costs a software browser
+  // several ms of CPU on the cores the tracker needs. benchmarks/pipeline.py measured the p99 latency
+  // with Chromium showing the page at 1.26-1.60× the no-view figure at 15 Hz, 1.72-1.81× at 30 Hz.
+  const PAINT_HZ = Math.min(Math.max(Number(new URLSearchParams(location.search).get("fps")) || (flat ? 15 : 60), 1), 60);
+  // Draw on the next animation frame (once, however often asked; at most PAINT_HZ a second unless the
+  // camera is being dragged): nothing runs while nothing changes.
+  function schedule() {
+    if (scheduled) return;
+    scheduled = true;
+    const wait = dragging ? 0 : paintedAt + 1000 / PAINT_HZ - performance.now();
+    if (wait <= 1) requestAnimationFrame(animate);
+    else setTimeout(() => requestAnimationFrame(animate), wait);
+  }
   function redraw() {
     dirty = true;
-    if (!scheduled) { scheduled = true; requestAnimationFrame(animate); }
+    schedule();
   }
 
   function resize() {
@@ -301,18 +317,15 @@
     if (f.truth && m0 && m0.error_mm !== undefined && m0.error_mm !== null) errHistory.push([f.t, m0.error_mm]);
   }
 
-  // The panel shows the newest frame at most PANEL_HZ times a second; a frame that came sooner is shown
-  // when the interval is up, so the last frame of a stream is always the one on the panel.
-  let panelAt = -Infinity, panelTimer = null;
+  // The panel shows the newest frame at most PANEL_HZ times a second, in the same animation frame as a
+  // paint of the scene: a browser without a GPU pays several ms for every frame it composes, so the two
+  // share one. A frame that came sooner is shown when the interval is up: the last frame of a stream is
+  // always the one on the panel.
+  let panelAt = -Infinity, panelStale = false;
   function showPanel(now) {
-    if (panelTimer !== null) { clearTimeout(panelTimer); panelTimer = null; }
     panelAt = now;
+    panelStale = false;
     if (lastFrame) panel(lastFrame);
-  }
-  function panelSoon() {
-    const now = performance.now(), wait = panelAt + 1000 / PANEL_HZ - now;
-    if (wait <= 0) showPanel(now);
-    else if (panelTimer === null) panelTimer = setTimeout(() => showPanel(performance.now()), wait);
   }
 
   // -- frames -------------------------------------------------------------------------------------
@@ -370,7 +383,7 @@
     draw(f);
     redraw();
     recordError(f);
-    panelSoon();
+    panelStale = true;
   }
 
   $("pause").onclick = () => {
@@ -416,16 +429,23 @@
   // uses as little CPU as it can (WebGL may be rendered in software there).
   function animate() {
     scheduled = false;
+    const now = performance.now();
     const moved = controls.update();  // true while the camera still glides after a drag
     if (dirty || moved) {
+      paintedAt = now;
       if (renderer) renderer.render(scene, camera); else flat.render();
       dirty = false;
     }
-    if (moved && !scheduled) { scheduled = true; requestAnimationFrame(animate); }
+    if (panelStale && !paused) {
+      if (now - panelAt >= 1000 / PANEL_HZ - 2) showPanel(now);  // 2 ms: the animation frames' jitter
+      else setTimeout(schedule, panelAt + 1000 / PANEL_HZ - now);
+    }
+    if (moved) schedule();
   }
   $("help").dataset.three = THREE.REVISION;
   $("help").textContent += ` · three.js r${THREE.REVISION} · drawn in ${drawing.mode.toUpperCase()}`;
-  $("help").title = `drawn in ${drawing.mode.toUpperCase()}: ${drawing.why}`;
+  $("help").title = `drawn in ${drawing.mode.toUpperCase()}: ${drawing.why}; painted at most ${PAINT_HZ} times a second (?fps=N)`;
+  $("scene").dataset.paintHz = String(PAINT_HZ);
   resize();
   connect();
 })();
