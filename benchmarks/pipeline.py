@@ -452,7 +452,11 @@ class _ViewMode:
             self.proc = subprocess.Popen([sys.executable, "-c", _READER, self.view.url], stdout=subprocess.DEVNULL)
         elif mode == "stalled":
             self.sock = _stalled_client(self.view)
-        if mode != "served":
+        elif mode == "busy":
+            # No page: a process using the CPU a browser showing it uses (Chromium painting the flat
+            # page: about a quarter of a core here), in bursts at the display rate.
+            self.proc = subprocess.Popen([sys.executable, "-c", _BUSY], stdout=subprocess.DEVNULL)
+        if mode not in ("served", "busy"):
             deadline = time.monotonic() + 30
             while not self._clients() and time.monotonic() < deadline:
                 time.sleep(0.1)
@@ -502,6 +506,15 @@ async def main(url):
 asyncio.run(main(sys.argv[1]))
 """
 
+_BUSY = """
+import time
+while True:
+    t = time.perf_counter()
+    while time.perf_counter() - t < 0.0083:
+        pass
+    time.sleep(0.025)
+"""
+
 _MODES = (
     ("no view", None),
     ("served, no browser", "served"),
@@ -510,6 +523,7 @@ _MODES = (
     ("Chromium, the page drawn in 3D", "chromium?draw=3d"),
     ("Chromium, painting every frame", "chromium?fps=30"),
     ("stalled client", "stalled"),
+    ("no page; a process busy 25 % of a core", "busy"),
 )
 
 

@@ -84,7 +84,7 @@ CASES = {
     ),
     "pipeline": (
         "pipeline.py",
-        ["--seconds", "2", "--rounds", "1", "--view-seconds", "1", "--magnets", "2"],
+        ["--seconds", "2", "--rounds", "1", "--view-seconds", "1", "--magnets", "2", "--view-modes", "reader,chromium"],
         [
             rf"p99 {NUM} ms = {NUM}% of the period, {NUM}% of the bus-only cycle \(goal <= 25 %\)",
             rf"solve\s+{NUM}\s+{NUM} ms\s+{NUM}%\s+{NUM}%",
@@ -92,6 +92,7 @@ CASES = {
             rf"p99 --wait spin / --wait sleep = {NUM}x",
             rf"{NUM} cycles/s, {NUM}x real time",
             r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
+            r"live view cost, this tree, spin, view server in the loop's process",
         ],
     ),
     "realdata": (

@@ -35,7 +35,13 @@ def add_view_arguments(parser, *, flag: bool = True, truth: bool = True) -> None
         "--http-port", type=int, default=0, metavar="N", help="with the view: TCP port (default: any free port)"
     )
     parser.add_argument(
-        "--view-rate", type=float, default=30.0, metavar="HZ", help="with the view: display rate, 1-60 Hz (default 30)"
+        "--view-rate",
+        type=float,
+        default=30.0,
+        metavar="HZ",
+        help="with the view: frames sent to the page a second, 1-60 Hz (default 30). A browser without a GPU "
+        "paints the scene flat (Canvas 2D) at most 15 times a second; ?fps=N in the page's URL changes that, "
+        "?draw=3d or ?draw=2d picks the drawing",
     )
     if not truth:
         return
