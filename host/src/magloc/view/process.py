@@ -245,7 +245,7 @@ def _child_main(sock: socket.socket, layout, truth, server_kw: dict, parent: int
     try:
         while os.getppid() == parent:
             try:
-                msg = pickle.loads(sock.recv(1 << 20))
+                msg = pickle.loads(sock.recv(1 << 18))
             except TimeoutError:
                 msg = None
             except OSError:

@@ -1,7 +1,7 @@
 // magloc live view, drawn flat: the scene of view.js projected with its own camera and painted with Canvas 2D.
 // view.js uses it where WebGL is missing or rendered in software (no GPU). On our 2-core test machine,
 // headless Chromium's software WebGL (SwiftShader) took 40-60 ms to render one frame of the 3D scene at 940×720.
-// At 30 Hz that kept a whole core busy beside the tracker. This painter takes about 1.5 ms a frame.
+// At 30 Hz that kept a whole core busy beside the tracker. This painter takes about 1 ms of script a frame.
 // It gets the same data as the 3D scene (must match view.js: sensors, magnets, truths, sigma scale). It
 // draws in painter's order: board, sensors, trails, truths, ellipsoids, magnets. The magnets sit above the board.
 "use strict";

@@ -16,8 +16,8 @@
   const MAGNET_COLOURS = [0xd84a3a, 0x3a8dd8, 0xd8b43a, 0x9b59d0];
   const TRAIL = 240;          // points in a magnet's fading trail
   const ERR_WINDOW_S = 10;    // error plot span
-  // The panel's text is rewritten at most this often (the scene still follows every frame): at 30 Hz it
-  // cost the browser more CPU than painting the scene, and figures changing faster cannot be read anyway.
+  // The panel's text is rewritten at most this often: each rewrite makes the browser lay out and compose
+  // the page again (several ms of CPU without a GPU), and figures changing faster cannot be read anyway.
   const PANEL_HZ = 10;
 
   const $ = (id) => document.getElementById(id);
@@ -26,7 +26,8 @@
 
   // -- how to draw ------------------------------------------------------------------------------
   // Software WebGL (SwiftShader, llvmpipe: a machine without a GPU, or a browser that blocks it) spent
-  // 40-60 ms a frame on this scene in our measurements, a whole core at 30 Hz; Canvas 2D paints it in ~1.5 ms.
+  // 40-60 ms a frame on this scene in our measurements, a whole core at 30 Hz; flat.js paints it with about
+  // 1 ms of script.
   const SOFTWARE_GL = /swiftshader|llvmpipe|softpipe|software|basic render/i;
   function pickDrawing() {
     const asked = new URLSearchParams(location.search).get("draw");
@@ -321,7 +322,7 @@
   // paint of the scene: a browser without a GPU pays several ms for every frame it composes, so the two
   // share one. A frame that came sooner is shown when the interval is up: the last frame of a stream is
   // always the one on the panel.
-  let panelAt = -Infinity, panelStale = false;
+  let panelAt = -Infinity, panelStale = false, panelTimer = null;
   function showPanel(now) {
     panelAt = now;
     panelStale = false;
@@ -438,7 +439,7 @@
     }
     if (panelStale && !paused) {
       if (now - panelAt >= 1000 / PANEL_HZ - 2) showPanel(now);  // 2 ms: the animation frames' jitter
-      else setTimeout(schedule, panelAt + 1000 / PANEL_HZ - now);
+      else if (panelTimer === null) panelTimer = setTimeout(() => { panelTimer = null; schedule(); }, panelAt + 1000 / PANEL_HZ - now);
     }
     if (moved) schedule();
   }
