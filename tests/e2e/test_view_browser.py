@@ -254,7 +254,7 @@ def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command, draw
         pg = browser()
         pg.goto(url + draw)  # the replay starts when the page connects, in real time (~3 s of cycles)
         wait_for(lambda: "source ended" in cli.log, 30, "the end of the replay")
-        drawn = attr(pg, "body", "data-draw")
+        drawn, why = attr(pg, "body", "data-draw"), attr(pg, "#help", "title")
         points = int(attr(pg, "#errplot", "data-points") or 0)
         assert pg.locator("#err-section").is_visible()
         text = pg.locator("#pose-m1").inner_text()
@@ -270,7 +270,9 @@ def test_replay_with_truth_draws_the_error_plot(tmp_path, browser, command, draw
     assert n > 400 and 40 <= points <= n, (points, n)
     err = [float(x) for x in re.findall(r"error ([\d.]+) mm", text)]
     assert len(err) == 1 and err[0] < 1.5, text  # quantization-only recording: sub-mm errors
-    assert drawn == ("3d" if draw else "2d")
+    if draw and "no WebGL in this browser" in why:
+        pytest.skip(f"this Chromium has no WebGL at all, not even in software ({why})")
+    assert drawn == ("3d" if draw else "2d"), why
     _check_scene(shot, flat=not draw)
 
 
