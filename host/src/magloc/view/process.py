@@ -66,9 +66,10 @@ class ViewProcess:
     """
 
     def __init__(self, tap, layout, *, counts=None, truth=None, log=None, **server_kw):
+        from magloc.view.server import check_rate
+
         rate = float(server_kw.get("rate_hz", 30.0))
-        if not 1.0 <= rate <= 60.0:  # as ViewServer, before a process is made
-            raise InputError(f"Input view rate must be 1 to 60 Hz; instead received {rate!r}.")
+        check_rate(rate)  # before a process is made
         self.tap, self.layout, self.truth = tap, layout, truth
         self._counts = counts or (lambda: None)
         self._server_kw = server_kw
@@ -108,18 +109,18 @@ class ViewProcess:
         child.start()
         theirs.close()
         mine.settimeout(timeout)
-        host, port = self._server_kw.get("host", "127.0.0.1"), self._server_kw.get("port", 0)
+        where = f"cannot serve the view on {self._server_kw.get('host', '127.0.0.1')}:{self._server_kw.get('port', 0)}"
         try:
             data = mine.recv(1 << 16)
-            msg = pickle.loads(data) if data else ("error", f"its process ended (exit code {child.exitcode})")
+            # the child's own error is ViewServer.start's message, whole; an empty read: it ended first
+            msg = pickle.loads(data) if data else ("error", f"{where}: its process ended (exit code {child.exitcode})")
         except OSError as exc:  # TimeoutError included
-            msg = ("error", f"the view's process did not start within {timeout:g} s ({exc})")
+            msg = ("error", f"{where}: the view's process did not start within {timeout:g} s ({exc})")
         if msg[0] != "ready":
             child.terminate()
             child.join(5)
             mine.close()
-            text = msg[1] if msg[1].startswith("cannot serve") else f"cannot serve the view on {host}:{port}: {msg[1]}"
-            raise InputError(text)
+            raise InputError(msg[1])
         _, self.url, self.port = msg
         mine.setblocking(False)
         self._sock, self._child = mine, child

@@ -30,7 +30,7 @@ from magloc.errors import InputError
 from magloc.view.messages import TruthTrack, frame_message, layout_message
 from magloc.view.slot import LatestSlot
 
-__all__ = ["ViewServer"]
+__all__ = ["ViewServer", "check_rate"]
 
 _STATIC = {
     "index.html": "text/html",
@@ -42,6 +42,12 @@ _STATIC = {
 # Scripts and connections from this server only: the page cannot load anything from elsewhere.
 _CSP = "default-src 'self'; connect-src 'self'; img-src 'self' data:; object-src 'none'; base-uri 'none'"
 _LOOPBACK_NAMES = {"localhost", "127.0.0.1", "::1"}
+
+
+def check_rate(rate_hz) -> None:
+    """Refuse a display rate outside 1-60 Hz (``--view-rate``)."""
+    if not 1.0 <= rate_hz <= 60.0:
+        raise InputError(f"Input view rate must be 1 to 60 Hz; instead received {rate_hz!r}.")
 
 
 def _static(name: str) -> bytes:
@@ -120,8 +126,7 @@ class ViewServer:
         max_msgs: int = 64,
         max_out_bps: float = 4e6,
     ):
-        if not 1.0 <= rate_hz <= 60.0:
-            raise InputError(f"Input view rate must be 1 to 60 Hz; instead received {rate_hz!r}.")
+        check_rate(rate_hz)
         self.tap, self.layout, self.truth = tap, layout, truth
         self._counts = counts or (lambda: None)
         self.host, self.port, self.rate_hz = host, int(port), float(rate_hz)
