@@ -19,10 +19,12 @@
    `git archive`), taking turns with this tree's, ``--rounds`` times each, on the same board: the
    before and after measured side by side. ``--magnets 2``: the live runs with two magnets (a second
    board, two paths; the layout's two named magnets tracked jointly) beside one. ``--wait``: this
-   tree's loop waiting by sleeping (`magloc run`'s default), by spinning (`--wait spin`: the core never
-   idles, and the last frame's path is rehearsed every millisecond so its code and data stay in the
-   caches, magloc.live.rehearsal), or both, taking turns; ``--wait all`` adds spinning without the
-   rehearsals, to show what they buy.
+   tree's loop waiting by sleeping, by spinning (`--wait spin`: the core never idles, and the last
+   frame's path is rehearsed every millisecond so its code and data stay in the caches,
+   magloc.live.rehearsal), hybrid (`magloc run`'s default: sleeping until shortly before the next
+   frame is due, spinning from there, magloc.live.pacing), or each of them (the default), taking
+   turns; ``both`` is sleep and spin, ``all`` adds spinning without the rehearsals, to show what they
+   buy. Each prints the CPU the loop's process used, as a share of one core.
 4. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
    possible (`magloc replay`), in cycles per second and as a ratio to real time (the board's rate).
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
@@ -36,7 +38,7 @@
    to the baseline.
 
 Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
-                                     [--wait sleep|spin|both|all] [--view-seconds S | --no-view]
+                                     [--wait sleep|hybrid|spin|both|each|all] [--view-seconds S | --no-view]
 """
 
 import argparse
@@ -79,10 +81,10 @@ def main(argv=None):
     )
     ap.add_argument(
         "--wait",
-        choices=("sleep", "spin", "both", "all"),
-        default="both",
-        help="how this tree's loop waits for a frame (`magloc run --wait`); both (default): each, taking turns; "
-        "all: also spinning without the rehearsals",
+        choices=("sleep", "hybrid", "spin", "both", "each", "all"),
+        default="each",
+        help="how this tree's loop waits for a frame (`magloc run --wait`); each (default): sleep, hybrid and spin, "
+        "taking turns; both: sleep and spin; all: also spinning without the rehearsals",
     )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
@@ -104,13 +106,19 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         tree = str(ROOT / "host" / "src")
-        srcs = {"this tree": tree}
-        if args.wait == "spin":
-            srcs = {"this tree, spin": tree + "@wait=spin"}
-        elif args.wait in ("both", "all"):
-            srcs["this tree, spin"] = tree + "@wait=spin"
-        if args.wait == "all":
-            srcs["this tree, spin, no rehearsal"] = tree + "@wait=spin@rehearse=0"
+        waits = {
+            "both": ("sleep", "spin"),
+            "each": ("sleep", "hybrid", "spin"),
+            "all": ("sleep", "hybrid", "spin", "bare"),
+        }
+        srcs = {}
+        for w in waits.get(args.wait, (args.wait,)):
+            if w == "sleep":
+                srcs["this tree"] = tree + "@wait=sleep"
+            elif w == "bare":
+                srcs["this tree, spin, no rehearsal"] = tree + "@wait=spin@rehearse=0"
+            else:
+                srcs[f"this tree, {w}"] = tree + f"@wait={w}"
         if args.compare:
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
@@ -171,6 +179,7 @@ def main(argv=None):
                 + ", ".join(f"{x * 1e3:.2f}" for x in res["p99_runs"])
                 + " ms"
             )
+            print(f"    CPU: the loop's process used {res['cpu'] / res['elapsed']:.0%} of a core")
             if res["rehearsals"]:
                 per = res["rehearsals"] / max(res["solved"], 1)
                 print(f"    rehearsals while waiting: {res['rehearsals']} ({per:.1f} a solved cycle)")
@@ -198,10 +207,11 @@ def main(argv=None):
                         f"  {k} magnet(s): p99 {old * 1e3:.2f} ms ({args.compare}) -> {new * 1e3:.2f} ms ({name}), "
                         f"{new / old:.2f}x"
                     )
-        if ("this tree", 1) in p99s and ("this tree, spin", 1) in p99s:
-            for k in boards:
-                sleep, spin = p99s[("this tree", k)], p99s[("this tree, spin", k)]
-                print(f"  {k} magnet(s): p99 --wait spin / --wait sleep = {spin / sleep:.2f}x")
+        for other in ("spin", "hybrid"):
+            if ("this tree", 1) in p99s and (f"this tree, {other}", 1) in p99s:
+                for k in boards:
+                    sleep, x = p99s[("this tree", k)], p99s[(f"this tree, {other}", k)]
+                    print(f"  {k} magnet(s): p99 --wait {other} / --wait sleep = {x / sleep:.2f}x")
         if ("this tree, spin, no rehearsal", 1) in p99s:
             for k in boards:
                 bare, spin = p99s[("this tree, spin, no rehearsal", k)], p99s[("this tree, spin", k)]
@@ -323,6 +333,12 @@ def _child(spec) -> int:
     gc.callbacks.append(on_gc)
     sinks = [PoseSink(spec["out"], live=True)] if spec["out"] else []
     rec = RecordingWriter(spec["record"]) if spec["record"] else None
+    import inspect
+
+    extra = {}
+    if view is not None and "after_cycle" in inspect.signature(run_live).parameters:
+        extra["after_cycle"] = getattr(view.view, "pump", None)  # the loop feeds the view's process
+    cpu0 = time.process_time()
     try:
         counts = run_live(
             spec["port"],
@@ -335,8 +351,10 @@ def _child(spec) -> int:
             log=lambda m: None,
             **({"wait": spec["wait"]} if spec["wait"] else {}),
             **({"rehearse": spec["rehearse"]} if spec["rehearse"] is not None else {}),
+            **extra,
         )
     finally:
+        cpu = time.process_time() - cpu0
         for s in sinks:
             s.close()
         if rec is not None:
@@ -358,6 +376,7 @@ def _child(spec) -> int:
         "period": float(np.median(np.diff(np.array(t_us)))) * 1e-6,
         "cycles": counts["alignment"]["cycles"],
         "elapsed": counts["elapsed"],
+        "cpu": cpu,
         "solved": counts["solved"],
         "skipped": counts["skipped"],
         "lost": counts["alignment"]["gap_cycles"],
@@ -386,7 +405,10 @@ def _pool(rs):
         "p99_runs": [float(np.percentile(r["latency"], 99)) for r in rs],
         "period": float(np.median([r["period"] for r in rs])),
         "stages": np.concatenate([np.asarray(s, float) for s in st]) if st else None,
-        **{k: sum(r.get(k, 0) for r in rs) for k in ("cycles", "elapsed", "solved", "skipped", "lost", "rehearsals")},
+        **{
+            k: sum(r.get(k, 0) for r in rs)
+            for k in ("cycles", "elapsed", "solved", "skipped", "lost", "rehearsals", "cpu")
+        },
         "gc": [sum(r["gc"][0] for r in rs), sum(r["gc"][1] for r in rs), max(r["gc"][2] for r in rs)]
         + [sum(r["gc"][3] for r in rs)],
         "tracking": None

@@ -90,6 +90,8 @@ CASES = {
             rf"solve\s+{NUM}\s+{NUM} ms\s+{NUM}%\s+{NUM}%",
             rf"p99 two magnets / one = {NUM}x \(goal <= 2x\)",
             rf"p99 --wait spin / --wait sleep = {NUM}x",
+            rf"p99 --wait hybrid / --wait sleep = {NUM}x",
+            rf"CPU: the loop's process used {NUM}% of a core",
             rf"{NUM} cycles/s, {NUM}x real time",
             r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
             r"live view cost, this tree, spin, view server in the loop's process",

@@ -397,12 +397,14 @@ def test_run_warns_once_when_the_noise_disagrees_with_the_layout(
         assert "too low" in err and "magloc calibrate background" in err
 
 
-def test_spin_wait_keeps_the_core_busy_and_loses_nothing(vboard, layout_file, tmp_path):
-    """``wait="spin"`` (``magloc run --wait spin``) tracks and records as the default does, but its thread
-    never idles between frames: it uses a far larger share of the wall time than the sleeping loop."""
+def test_each_wait_tracks_and_loses_nothing_and_only_spin_keeps_the_core_busy(vboard, layout_file, tmp_path):
+    """``wait="spin"`` (``magloc run --wait spin``) tracks and records as sleeping does, but its thread
+    never idles between frames: it uses a far larger share of the wall time than the sleeping loop.
+    ``wait="hybrid"`` (the default of ``magloc run``) spins only where each next frame is due: it
+    rehearses about every cycle, yet uses far less of the core than spinning."""
     layout = load_layout(layout_file)
     share = {}
-    for wait in ("sleep", "spin"):
+    for wait in ("sleep", "hybrid", "spin"):
         pipe = Pipeline(Localizer(layout), newest_only=True)
         rec = tmp_path / f"{wait}.mlrec"
         with RecordingWriter(rec) as w:
@@ -415,8 +417,12 @@ def test_spin_wait_keeps_the_core_busy_and_loses_nothing(vboard, layout_file, tm
         n = sum(sum(len(b) for b in al.push(dec.feed(chunk))) for _, chunk in iter_chunks(rec))
         assert n == c["alignment"]["cycles"] and al.counters["gap_cycles"] == 0, wait
         # spinning, the last frame is rehearsed every millisecond of the wait (magloc.live.rehearsal)
-        assert (c["rehearsals"] > c["solved"]) if wait == "spin" else (c["rehearsals"] == 0), (wait, c["rehearsals"])
+        want = {"sleep": c["rehearsals"] == 0, "spin": c["rehearsals"] > c["solved"]}
+        # hybrid: rehearsed once the period is learned (8 cycles), where each next frame is due
+        want["hybrid"] = c["rehearsals"] > 0.5 * c["solved"]
+        assert want[wait], (wait, c["rehearsals"], c["solved"])
     assert share["spin"] > 2 * share["sleep"], share
+    assert share["hybrid"] < 0.75 * share["spin"], share
     with pytest.raises(InputError, match="wait must be one of"):
         run_live(vboard.port, Pipeline(Localizer(layout)), seconds=1.0, stats=quiet_stats(), wait="busy")
 

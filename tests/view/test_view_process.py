@@ -7,6 +7,7 @@ import json
 import os
 import signal
 import socket
+import threading
 import time
 
 import aiohttp
@@ -81,6 +82,50 @@ def test_a_page_gets_the_layout_and_the_newest_cycle_built_in_the_child(view):
     assert view.connected.is_set()
     wait_for(lambda: view.clients == 0, what="the page's leaving reported")
     assert view.dropped == 0 and not view.logs
+
+
+def test_the_loops_pump_feeds_the_child_and_the_feeder_thread_stands_aside_until_pumps_stop(view):
+    senders = []  # the thread of each cycle sent to the child
+    send = view._send
+    view._send = lambda it: (senders.append(threading.get_ident()), send(it))
+    for n in range(1, 50):  # no page: a pump sends nothing
+        view.tap.put(item(n))
+        view.pump()
+    assert view.fed == 0
+
+    async def go():
+        s, ws = await ws_open(view, view.url.rstrip("/"))
+        try:
+            await ws.receive(timeout=5)  # the layout
+            frames = []
+
+            async def take(seconds, pump):
+                t0 = time.monotonic()
+                while time.monotonic() - t0 < seconds:
+                    view.tap.put(item(view.tap.latest()[0] + 1))
+                    if pump:
+                        view.pump()  # as run_live's after_cycle: right after each cycle
+                    try:
+                        frames.append(json.loads((await ws.receive(timeout=0.005)).data))
+                    except TimeoutError:
+                        pass
+
+            await take(1.0, pump=True)
+            pumped = (len(frames), list(senders))
+            await take(1.5, pump=False)  # the source went quiet for the loop: the thread feeds again
+            return pumped, len(frames)
+        finally:
+            await ws.close()
+            await s.close()
+
+    (n_pumped, by_pump), n_all = run(go())
+    main = threading.get_ident()
+    # pumps came every few ms: every cycle sent while they came was sent by the loop's thread itself
+    assert by_pump and all(t == main for t in by_pump), by_pump
+    assert 20 <= n_pumped <= 60, n_pumped  # the display rate (50 Hz), not every pump
+    later = senders[len(by_pump) :]
+    assert later and any(t != main for t in later), later  # the feeder thread took over
+    assert n_all - n_pumped >= 20, (n_pumped, n_all)
 
 
 def test_a_refused_origin_is_counted_by_the_child_and_reported(view):

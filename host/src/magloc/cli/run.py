@@ -63,15 +63,17 @@ def add_pipeline_arguments(parser) -> None:
     add_view_arguments(parser)
 
 
-def add_wait_argument(parser, default: str = "sleep", why: str = "") -> None:
+def add_wait_argument(parser, default: str = "hybrid", why: str = "") -> None:
     parser.add_argument(
         "--wait",
         choices=WAITS,
         default=default,
-        help="how the loop waits for the next frame: sleep (the core idles between frames) or spin (it polls and "
-        "never idles, and every millisecond it rehearses the last frame's path on copies so that its code stays in "
-        "the caches: one core stays busy, and each frame is solved sooner; the lowest latency, p99 1.3 ms against "
-        f"3.6 ms sleeping on the virtual board, docs/running.md) (default: {default}{why})",
+        help="how the loop waits for the next frame: sleep (the core idles between frames; a core that idled "
+        "solves the next frame slower), spin (it polls and never idles, and every millisecond it rehearses the "
+        "last frame's path on copies so that its code stays in the caches: one core stays busy), or hybrid (it "
+        "learns the board's period, sleeps until shortly before the next frame is due and spins from there). "
+        "On the virtual board, latency p99 3.2 ms sleeping, 1.6 ms hybrid, 1.3 ms spinning, using 19 %%, 39 %% "
+        f"and 101 %% of a core (docs/running.md) (default: {default}{why})",
     )
 
 
@@ -236,6 +238,7 @@ def run(args) -> int:
                 stats=stats,
                 stop=stop,
                 wait=args.wait,
+                after_cycle=getattr(view, "pump", None),  # the view's process fed from the loop
             )
     finally:
         close_sinks(opened["sinks"], counts)

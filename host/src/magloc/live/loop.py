@@ -26,6 +26,7 @@ from collections import deque
 import numpy as np
 
 from magloc.errors import DeviceError, InputError, OutputError, ProtocolError
+from magloc.live.pacing import Pacer
 from magloc.live.pipeline import Pipeline
 from magloc.live.rehearsal import Rehearsal
 from magloc.live.report import no_pose_text
@@ -325,7 +326,7 @@ class _Collector:
 
 
 #: How ``run_live`` waits for a frame (``magloc run --wait``, ``magloc demo --wait``).
-WAITS = ("sleep", "spin")
+WAITS = ("sleep", "hybrid", "spin")
 
 # While the loop runs, another thread that holds the GIL (the view's server building a frame) keeps it
 # at most this long once the loop's read returns, not the default 5 ms.
@@ -394,9 +395,9 @@ class _Run:
             return None
         return self._no_hello(time.monotonic() - self.t0)
 
-    def process(self, items: list) -> None:
+    def process(self, items: list) -> int:
         """Decode, align and solve one batch of reads ``(t_ns, t_perf, bytes)``; the poses go to the sinks and
-        ``on_pose``."""
+        ``on_pose``. Returns the number of cycles it completed."""
         t_got = time.perf_counter()
         cpu0 = time.thread_time() if self.stats.stages is not None else 0.0  # a system call: only when asked
         chunk = b"".join(i[2] for i in items)
@@ -427,6 +428,7 @@ class _Run:
             self.rehearsal.note(chunk)
         if self.problem is None:  # the first problem stays the one reported (an output that failed to open)
             self.problem = next((s.error for s in self.sinks if getattr(s, "error", None) is not None), None)
+        return len(records)
 
     def pump(self) -> None:
         """Poses a slow reader left waiting: written as far as their outputs take them now."""
@@ -512,6 +514,7 @@ def run_live(
     stop=None,
     wait: str = "sleep",
     rehearse: bool = True,
+    after_cycle=None,
 ) -> dict:
     """Run until Ctrl-C, ``seconds`` (wall clock) or ``cycles``; return the counts plus elapsed time
     and latency.
@@ -520,11 +523,17 @@ def run_live(
     (the core idles). ``"spin"`` polls the port without blocking and yields the core between polls
     (``sched_yield``, which releases the GIL and lets any other runnable process run) but never lets
     it idle: one core stays busy for the length of the run. A core that idles between two frames (for
-    50 µs or 10 ms alike) comes back with its caches cold. ``rehearse`` (with ``"spin"`` only): while
-    waiting, run the last frame's path again on copies every millisecond, so the next frame finds it
-    in the caches (:mod:`magloc.live.rehearsal`; nothing it makes is kept or written). Live beside the
-    virtual board (this project's 2-core build machine, a virtual one), the latency's p99 was 3.60 ms
-    sleeping, 1.99 ms spinning without rehearsals and 1.29 ms with them. See docs/running.md, "Latency".
+    50 µs or 10 ms alike) comes back with its caches cold. ``"hybrid"`` sleeps until shortly before the
+    next cycle is due and spins from there until it lands (:mod:`magloc.live.pacing` learns the board's
+    period and how early its cycles come). ``rehearse`` (spin and hybrid): while spinning, run the
+    last frame's path again on copies every millisecond, so the next frame finds it in the caches
+    (:mod:`magloc.live.rehearsal`; nothing it makes is kept or written). Live beside the virtual board
+    (this project's 2-core build machine, a virtual one), the latency's p99 was 3.17 ms sleeping (19 %
+    of a core), 1.57 ms hybrid (39 %) and 1.31 ms spinning (101 %). See docs/running.md, "Latency".
+
+    ``after_cycle()`` is called right after each read that completed a cycle (its poses written): the
+    view's feeder (:meth:`magloc.view.process.ViewProcess.pump`) does its work there, the longest way
+    from the next frame.
 
     ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first
     HELLO has passed the checks against the layout: outputs are created only once the port and
@@ -542,11 +551,12 @@ def run_live(
     reader = PortReader(
         resolve_port(port), recorder=recorder, log=log, on_open=request_hello, hold=hold, threaded=False
     )
-    spin = wait == "spin"
+    pacer = Pacer() if wait == "hybrid" else None
+    fixed = 0.0 if wait == "spin" else 0.1  # the poll's timeout, unless the pacer sets it
     switch = sys.getswitchinterval()
     with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
-        if spin and rehearse:
+        if wait != "sleep" and rehearse:
             run.rehearsal = Rehearsal(pipeline, run.sinks, log=log)
         rehearsal = run.rehearsal
         sys.setswitchinterval(_SWITCH_INTERVAL)
@@ -554,12 +564,17 @@ def run_live(
             while not run.done(seconds, cycles, stop):
                 if pipeline.aligner.sensor_map is None:
                     run.await_hello()
-                got = reader.poll(0.0 if spin else 0.1)
+                timeout = fixed if pacer is None else pacer.timeout(time.perf_counter())
+                got = reader.poll(timeout)
                 if got is not None:
-                    run.process((got,))
+                    if run.process((got,)):
+                        if pacer is not None:
+                            pacer.arrived(got[1])
+                        if after_cycle is not None:
+                            after_cycle()
                     if not collector.settled and pipeline.solved:
                         collector.settle()
-                elif spin:
+                elif timeout == 0.0:
                     if rehearsal is not None:
                         rehearsal.maybe_run()
                     os.sched_yield()

@@ -1,4 +1,4 @@
-"""The view server in a process of its own. The tracker's process keeps a slot and a small feeder thread.
+"""The view server in a process of its own. The tracker's process keeps a slot and feeds the child.
 
 Why a process: in the tracker's process the server's thread built every display frame while it held
 the GIL (the JSON, the rounding, each magnet's ellipsoid). A frame that landed meanwhile waited for it.
@@ -6,9 +6,12 @@ With ``--wait spin``, a client reading every frame made the p99 latency 1.9× th
 (benchmarks/pipeline.py, docs/benchmarks.md).
 
 Now the pipeline still puts every solved cycle into a :class:`~magloc.view.slot.LatestSlot`, one store.
-At the display rate, and only while a page is connected, the feeder thread pickles the newest cycle and
-the pipeline's counters and sends them as one datagram to the child. That takes tens of µs, and the
-send never blocks: a datagram the child has no room for is dropped and counted. The child (forked,
+At the display rate, and only while a page is connected, the newest cycle and the pipeline's counters
+are pickled and sent as one datagram to the child. That takes tens of µs, and the send never blocks:
+a datagram the child has no room for is dropped and counted. The live loop does this itself, right
+after a cycle's pose is written (:meth:`ViewProcess.pump`, ``run_live``'s ``after_cycle``): a feeder
+thread that woke on its own could hold the GIL when the next frame lands. Where nothing pumps (a
+replay, or the loop has gone quiet for half a second), a feeder thread does it. The child (forked,
 with the layout and the truth inherited) runs the unchanged :class:`~magloc.view.server.ViewServer`,
 builds the frames and serves the page. The child reports its clients and counters back a few times a
 second.
@@ -38,6 +41,8 @@ from magloc.errors import InputError
 __all__ = ["ViewProcess", "fork_available"]
 
 STATUS_PERIOD = 0.25  # s between the child's reports (clients, frames built and sent, refusals)
+_PUMP_STATUS = 0.05  # s: the loop's pump takes the child's reports at most this often
+_PUMPS_LAPSE = 0.5  # s without a pump after which the feeder thread feeds again (the source went quiet)
 
 
 def fork_available() -> bool:
@@ -88,6 +93,11 @@ class ViewProcess:
         self._sock: socket.socket | None = None
         self._wake_r = self._wake_w = None
         self._feeder: threading.Thread | None = None
+        self._lock = threading.Lock()  # one feeder at a time: the loop's pump or the thread
+        self._pumped = -1e9  # monotonic s of the loop's last pump
+        self._status_due = 0.0
+        self._due = 0.0  # when the next cycle may be sent (the display rate)
+        self._last_n = 0  # the tap's count of the cycle sent last
         self._stopped = False
         self._gone = False
 
@@ -155,29 +165,57 @@ class ViewProcess:
     def __exit__(self, *exc) -> None:
         self.stop()
 
-    # -- the feeder thread ------------------------------------------------------------------------
+    # -- feeding the child: the tracker's loop (pump) or the feeder thread -------------------------
+    def pump(self) -> None:
+        """Feed the child from the tracker's own loop: call it right after a cycle was solved and its
+        pose written. It takes the child's reports and, when the display rate says so and a page is
+        connected, sends the newest cycle; it never blocks. The feeder thread then stands aside (for as
+        long as pumps keep coming), so no second thread of the tracker's process takes the GIL when a frame
+        lands; the work is done where the loop has the most time before the next frame."""
+        if self._gone or self._stopped or self._sock is None or not self._lock.acquire(blocking=False):
+            return
+        try:
+            self._pumped = now = time.monotonic()
+            if now >= self._status_due:  # the reports come a few times a second: no need to look each cycle
+                self._status_due = now + _PUMP_STATUS
+                self._take_status()
+            self._maybe_send(now)
+        finally:
+            self._lock.release()
+
     def _feed(self) -> None:
-        period = 1.0 / self.rate_hz
-        last_n, due = 0, 0.0
+        """The feeder thread: where nothing pumps (a replay, the page's last frame held after the run)."""
         while True:
-            wait = None if not self.clients else max(due - time.monotonic(), 0.0)
-            ready, _, _ = select.select([self._sock, self._wake_r], [], [], wait)
+            pumped = time.monotonic() - self._pumped < _PUMPS_LAPSE
+            if pumped:  # the loop feeds: sleep on the wake pipe alone, the child's reports are the loop's
+                ready, _, _ = select.select([self._wake_r], [], [], _PUMPS_LAPSE / 2)
+            else:
+                wait = None if not self.clients else max(self._due - time.monotonic(), 0.0)
+                ready, _, _ = select.select([self._sock, self._wake_r], [], [], min(wait or 1.0, 1.0))
             if self._wake_r in ready:
                 return
-            if self._sock in ready:
-                new_page = self._read_status()
-                if self._gone:
-                    return
-                if new_page:
-                    last_n, due = 0, 0.0  # a page just connected: the newest cycle at once
-            if not self.clients or time.monotonic() < due:
+            if time.monotonic() - self._pumped < _PUMPS_LAPSE:  # pumps came (or began while it waited)
                 continue
-            due = time.monotonic() + period
-            n, item = self.tap.latest()
-            if item is None or n == last_n:
-                continue
-            last_n = n
-            self._send(item)
+            with self._lock:
+                if self._sock in ready:
+                    self._take_status()
+                    if self._gone:
+                        return
+                self._maybe_send(time.monotonic())
+
+    def _take_status(self) -> None:
+        if self._read_status():
+            self._last_n, self._due = 0, 0.0  # a page just connected: the newest cycle at once
+
+    def _maybe_send(self, now: float) -> None:
+        if not self.clients or now < self._due:
+            return
+        self._due = now + 1.0 / self.rate_hz
+        n, item = self.tap.latest()
+        if item is None or n == self._last_n:
+            return
+        self._last_n = n
+        self._send(item)
 
     def _send(self, item) -> None:
         rec, batch, i = item
