@@ -180,6 +180,13 @@ def main(argv=None):
                 + " ms"
             )
             print(f"    CPU: the loop's process used {res['cpu'] / res['elapsed']:.0%} of a core")
+            if res["pacing"]:
+                pc = res["pacing"]
+                print(
+                    f"    hybrid: {pc['caught']} cycles came while it spun for them, {pc['missed']} while it slept "
+                    f"({pc['caught'] / max(pc['caught'] + pc['missed'], 1):.1%} caught); learned period "
+                    f"{pc['period_ms']:.2f} ms, lead {pc['lead_ms']:.2f} ms (the last run's)"
+                )
             if res["rehearsals"]:
                 per = res["rehearsals"] / max(res["solved"], 1)
                 print(f"    rehearsals while waiting: {res['rehearsals']} ({per:.1f} a solved cycle)")
@@ -383,6 +390,7 @@ def _child(spec) -> int:
         "stages": None if st is None else [_stage_row(s) for s in list(st)[warm:]],
         "tracking": counts.get("tracking"),
         "rehearsals": counts.get("rehearsals", 0),
+        "pacing": counts.get("pacing"),
         "gc": [len(gc_pauses), sum(d for _, d in gc_pauses), max((d for _, d in gc_pauses), default=0.0), inside],
         "view": notes,
     }
@@ -411,6 +419,14 @@ def _pool(rs):
         },
         "gc": [sum(r["gc"][0] for r in rs), sum(r["gc"][1] for r in rs), max(r["gc"][2] for r in rs)]
         + [sum(r["gc"][3] for r in rs)],
+        "pacing": None
+        if not rs[0].get("pacing")
+        else {
+            "caught": sum(r["pacing"]["caught"] for r in rs),
+            "missed": sum(r["pacing"]["missed"] for r in rs),
+            "period_ms": rs[-1]["pacing"]["period_ms"] or float("nan"),
+            "lead_ms": rs[-1]["pacing"]["lead_ms"] or float("nan"),
+        },
         "tracking": None
         if not rs[0].get("tracking")
         else {k: sum(r["tracking"][k] for r in rs) for k in ("cold_starts", "reacquisitions", "swaps")},

@@ -346,6 +346,7 @@ class _Run:
         self.soft_reset = 0.0  # when a REPL was soft-reset (0: not)
         self._log = log
         self.rehearsal: Rehearsal | None = None  # --wait spin: the last frame rehearsed while waiting
+        self.pacer: Pacer | None = None  # --wait hybrid: when to sleep and when to spin
 
     def done(self, seconds, cycles, stop) -> bool:
         return (
@@ -471,6 +472,13 @@ class _Run:
         counts["reconnects"] = self.reader.reconnects
         counts["latency_p50"], counts["latency_p99"] = self.stats.percentiles()
         counts["rehearsals"] = 0 if self.rehearsal is None else self.rehearsal.runs
+        if self.pacer is not None:  # --wait hybrid: how many cycles came while it spun for them
+            counts["pacing"] = {
+                "caught": self.pacer.caught,
+                "missed": self.pacer.missed,
+                "period_ms": None if self.pacer.period is None else self.pacer.period * 1e3,
+                "lead_ms": None if self.pacer.lead is None else self.pacer.lead * 1e3,
+            }
         return counts
 
 
@@ -556,6 +564,7 @@ def run_live(
     switch = sys.getswitchinterval()
     with _Collector() as collector, reader:
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
+        run.pacer = pacer
         if wait != "sleep" and rehearse:
             run.rehearsal = Rehearsal(pipeline, run.sinks, log=log)
         rehearsal = run.rehearsal

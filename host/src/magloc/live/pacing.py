@@ -1,17 +1,22 @@
 """``--wait hybrid``: sleep through most of the wait for a frame, and spin only where it is due.
 
-A board sends its cycles at its own steady period. ``--wait sleep`` lets the core idle for the whole
-wait, and a core that idled comes back with its caches cold: the next frame's solve runs several
-times slower (docs/running.md, "Latency"). ``--wait spin`` never idles, but keeps one core busy for the
-length of the run. Between the two, :class:`Pacer` learns the board's period from the cycles'
-arrivals and tells the loop to sleep until shortly before the next cycle is due, then to spin (and
-rehearse the last frame's path, :mod:`magloc.live.rehearsal`) until it lands.
+A board sends its cycles at its own period. ``--wait sleep`` lets the core idle for the whole wait,
+and a core that idled comes back with its caches cold: the next frame's solve runs several times
+slower (docs/running.md, "Latency"). ``--wait spin`` never idles, but keeps one core busy for the
+length of the run. Between the two, :class:`Pacer` learns the period from the cycles' arrivals and
+tells the loop to sleep until shortly before the next cycle is due (one period after the last one
+came), then to spin (and rehearse the last frame's path, :mod:`magloc.live.rehearsal`) until it lands.
 
-How early the spinning starts (the lead) is learned too: a cycle that arrives late (the host was busy)
-makes the next one arrive early, counted from the late one, and the lead covers the earliest
-arrivals of the recent cycles (their 98th percentile) plus a margin. A cycle that has not come half a
-period after it was due (the board stopped, a lost cycle) ends the spinning: the loop sleeps until
-bytes come. Until the period is known (the first cycles, before the HELLO) the loop sleeps.
+How early the spinning starts (the lead) is learned too, as the 99th percentile of how early the
+recent cycles came (counted from one period after the one before) plus a margin. The arrivals are not
+on a steady clock: a cycle read late (the host was busy) makes the next one come early counted from
+it, and the virtual board's own pace wanders with the host's load (its gaps spread from 0.75 to 1.6
+periods here). Phase-locking the schedule to the earliest arrivals, which suits a steady crystal with
+delays, caught as many cycles on the virtual board (96.8 % against 96.3 %) and spun longer (a lead of
+4.9 ms against 3.3 ms). A cycle that has not come half a
+period after it was due is taken as lost and the loop spins for the next one; after ``SKIP_MAX`` in a
+row (the board stopped) it sleeps until bytes come. Until the period is known (the first cycles, before
+the HELLO) the loop sleeps.
 """
 
 from __future__ import annotations
@@ -20,15 +25,17 @@ from collections import deque
 
 __all__ = ["Pacer"]
 
-#: Cycles whose gaps and earliness the period and the lead are learned from.
-WINDOW = 64
-#: The period and the lead are learned again every this many cycles (a sort of ``WINDOW`` floats).
+#: Cycles whose gaps and early arrivals the period and the lead are learned from.
+WINDOW = 128
+#: The period and the lead are learned again every this many cycles (two sorts of ``WINDOW`` floats).
 REFRESH = 16
 #: Seconds: the least lead, and what is added to the learned earliness.
-LEAD_MIN = 0.0012
+LEAD_MIN = 0.001
 MARGIN = 0.0005
 #: The lead is at most this share of the period (beyond it spinning saves little).
 LEAD_MAX = 0.6
+#: Cycles that may not come in a row (lost on the way) before the loop sleeps until bytes come.
+SKIP_MAX = 3
 #: Seconds the loop sleeps at most in one wait (it checks for a stop between two).
 SLEEP_MAX = 0.1
 
@@ -38,7 +45,8 @@ class Pacer:
 
     ``arrived(t)`` after every read that completed a cycle (``t``: ``time.perf_counter()`` of the read);
     ``timeout(now)`` before every poll: the seconds to sleep in the port's ``select``, 0.0 to poll and
-    spin. ``period`` and ``lead`` (seconds) are None until learned (``min_cycles`` cycles).
+    spin. ``period`` and ``lead`` (seconds) are None until learned (``min_cycles`` gaps). ``caught`` and
+    ``missed`` count the cycles that came while the loop spun for them and while it slept.
     """
 
     def __init__(self, min_cycles: int = 8):
@@ -46,32 +54,48 @@ class Pacer:
         self.period: float | None = None
         self.lead: float | None = None
         self._gaps: deque = deque(maxlen=WINDOW)  # s between two cycles' arrivals
-        self._early: deque = deque(maxlen=WINDOW)  # s a cycle came before last + period (< 0: late)
+        self._early: deque = deque(maxlen=WINDOW)  # s a cycle came before last + period (0: on time or late)
         self._last: float | None = None
+        self._due = 0.0  # when the next cycle is due: one period after the last
         self._seen = 0
+        self._skipped = 0  # cycles due that did not come, since the last that did
         self._spin_from = self._give_up = float("inf")
+        self.caught = 0
+        self.missed = 0
 
     def arrived(self, t: float) -> None:
         """A cycle was read at ``t`` (s, ``perf_counter``)."""
+        if self._spin_from <= t < self._give_up:
+            self.caught += 1
+        elif self.period is not None:
+            self.missed += 1
         last, self._last = self._last, t
+        self._skipped = 0
         if last is None:
             return
         self._gaps.append(t - last)
         if self.period is not None:
-            self._early.append(last + self.period - t)
+            early = last + self.period - t
+            # cycles lost on the way since the last one: counted off, so a lost one is not a late one
+            if early < -0.75 * self.period:
+                early -= round(early / self.period) * self.period
+            self._early.append(max(early, 0.0))
         self._seen += 1
         if self._seen >= self.min_cycles and (self.period is None or self._seen % REFRESH == 0):
             self._learn()
         if self.period is not None:
-            due = t + self.period
-            self._spin_from = due - self.lead
-            self._give_up = due + 0.5 * self.period
+            self._due = t + self.period
+            self._window()
+
+    def _window(self) -> None:
+        self._spin_from = self._due - self.lead
+        self._give_up = self._due + 0.5 * self.period
 
     def _learn(self) -> None:
         gaps = sorted(self._gaps)
         self.period = gaps[len(gaps) // 2]  # the median: a lost cycle (a gap of two periods) moves it not
         early = sorted(self._early)
-        learned = early[min(len(early) - 1, int(0.98 * len(early)))] + MARGIN if early else 0.0
+        learned = early[min(len(early) - 1, int(0.99 * len(early)))] + MARGIN if early else 0.0
         self.lead = min(max(learned, LEAD_MIN), LEAD_MAX * self.period)
 
     def timeout(self, now: float) -> float:
@@ -80,4 +104,9 @@ class Pacer:
             return min(self._spin_from - now, SLEEP_MAX)
         if now < self._give_up:
             return 0.0
-        return SLEEP_MAX  # not come half a period after it was due: sleep until bytes come
+        if self._skipped < SKIP_MAX:  # not come half a period after it was due: lost; spin for the next
+            self._skipped += 1
+            self._due += self.period
+            self._window()
+            return self.timeout(now)
+        return SLEEP_MAX  # several in a row: the board stopped; sleep until bytes come
