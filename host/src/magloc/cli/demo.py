@@ -59,7 +59,7 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--out", default="demo-out", help="folder for the PNG and the poses CSV (default demo-out)")
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
-    # A demo is short and shows what the pipeline can do: it spins (magloc run sleeps unless told).
+    # A demo is short and shows what the pipeline can do: it spins (magloc run spins only where a frame is due).
     add_wait_argument(parser, "spin", "; a demo is short, `magloc run` waits hybrid unless told")
     add_verbose_argument(parser)
     add_view_arguments(parser, truth=False)
