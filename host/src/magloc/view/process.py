@@ -190,8 +190,9 @@ class ViewProcess:
             if pumped:  # the loop feeds: sleep on the wake pipe alone, the child's reports are the loop's
                 ready, _, _ = select.select([self._wake_r], [], [], _PUMPS_LAPSE / 2)
             else:
-                wait = None if not self.clients else max(self._due - time.monotonic(), 0.0)
-                ready, _, _ = select.select([self._sock, self._wake_r], [], [], min(wait or 1.0, 1.0))
+                # no page: until the child reports one (or a second passes); a page: until the next is due
+                wait = 1.0 if not self.clients else min(max(self._due - time.monotonic(), 0.0), 1.0)
+                ready, _, _ = select.select([self._sock, self._wake_r], [], [], wait)
             if self._wake_r in ready:
                 return
             if time.monotonic() - self._pumped < _PUMPS_LAPSE:  # pumps came (or began while it waited)
@@ -255,9 +256,9 @@ class ViewProcess:
 
     def _child_gone(self, exc) -> None:
         if not self._gone and not self._stopped:
-            self._child.join(1.0)
+            self._child.join(0.2)  # it has closed its end: its exit is a moment away (this may be the loop's pump)
             code = self._child.exitcode
-            why = f"exit code {code}" if code is not None else str(exc)
+            why = f"exit code {code}" if code is not None else str(exc) if exc is not None else "its socket closed"
             self._log(f"view: its process ended ({why}); tracking goes on without it")
         self._gone = True
         self.clients = 0
