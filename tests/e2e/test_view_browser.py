@@ -188,7 +188,10 @@ def test_run_view_on_a_virtual_board_shows_the_live_pose_and_an_unplugged_sensor
         assert "truth (" in pg.locator("#pose-m1").inner_text()
         # Pause: the page stops changing while frames keep arriving; resume: it goes on.
         pg.click("#pause")
-        held, painted = frames_shown(pg), renders(pg)
+        held = frames_shown(pg)
+        # The frame the view stops at may still be waiting for its paint (at most 1/15 s away): let it land.
+        time.sleep(0.3)
+        painted = renders(pg)
         time.sleep(1.0)
         assert frames_shown(pg) == held and attr(pg, "body", "data-state") == "paused"
         assert renders(pg) == painted  # nothing changes, nothing is painted
