@@ -188,12 +188,18 @@ def test_replay_interrupted_prints_its_summary_and_keeps_the_old_poses(tmp_path)
         + ["--quiet", "--out", str(out)],
         stderr=subprocess.PIPE,
         text=True,
+        env=dict(os.environ, PYTHONFAULTHANDLER="1"),  # a hang below: SIGABRT prints where each thread is
     )
     try:
         line = p.stderr.readline()  # the noise check's warning comes after 100 converged cycles (~1 s)
         assert "warning" in line, line
         p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=20)
+        try:
+            _, err = p.communicate(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.send_signal(signal.SIGABRT)
+            _, err = p.communicate(timeout=20)
+            raise AssertionError(f"replay did not end within 20 s of SIGTERM; where it was:\n{err[-6000:]}") from None
     finally:
         if p.poll() is None:
             p.kill()
