@@ -43,6 +43,7 @@ Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [-
 
 import argparse
 import gc
+import inspect
 import json
 import os
 import shutil
@@ -340,8 +341,6 @@ def _child(spec) -> int:
     gc.callbacks.append(on_gc)
     sinks = [PoseSink(spec["out"], live=True)] if spec["out"] else []
     rec = RecordingWriter(spec["record"]) if spec["record"] else None
-    import inspect
-
     extra = {}
     if view is not None and "after_cycle" in inspect.signature(run_live).parameters:
         extra["after_cycle"] = getattr(view.view, "pump", None)  # the loop feeds the view's process

@@ -80,7 +80,7 @@ def test_the_lead_covers_cycles_that_come_early_after_a_late_one_and_nearly_all_
 
 
 def test_cycles_that_keep_coming_early_lengthen_the_lead():
-    # the period is a little shorter than at the start (the estimate lags): cycles come before their due time
+    # the cycles' gaps jitter by 0.8 ms after a steady start: many come before one period after the last
     rng = np.random.default_rng(5)
     t = np.cumsum(np.r_[np.full(40, PERIOD), PERIOD + rng.normal(0, 8e-4, 400)])
     p = Pacer()

@@ -72,8 +72,8 @@ def add_wait_argument(parser, default: str = "hybrid", why: str = "") -> None:
         "solves the next frame slower), spin (it polls and never idles, and every millisecond it rehearses the "
         "last frame's path on copies so that its code stays in the caches: one core stays busy), or hybrid (it "
         "learns the board's period, sleeps until shortly before the next frame is due and spins from there). "
-        "On the virtual board, latency p99 3.2 ms sleeping, 1.6 ms hybrid, 1.3 ms spinning, using 19 %%, 39 %% "
-        f"and 101 %% of a core (docs/running.md) (default: {default}{why})",
+        "On the virtual board, latency p99 3.9 ms sleeping, 2.5 ms hybrid, 1.7 ms spinning, using 24 %%, 48 %% "
+        f"and 100 %% of a core (docs/running.md) (default: {default}{why})",
     )
 
 

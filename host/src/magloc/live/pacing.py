@@ -11,9 +11,9 @@ How early the spinning starts (the lead) is learned too, as the 99th percentile 
 recent cycles came (counted from one period after the one before) plus a margin. The arrivals are not
 on a steady clock: a cycle read late (the host was busy) makes the next one come early counted from
 it, and the virtual board's own pace wanders with the host's load (its gaps spread from 0.75 to 1.6
-periods here). Phase-locking the schedule to the earliest arrivals, which suits a steady crystal with
-delays, caught as many cycles on the virtual board (96.8 % against 96.3 %) and spun longer (a lead of
-4.9 ms against 3.3 ms). A cycle that has not come half a
+periods here). Phase-locking the schedule to the earliest arrivals instead, which suits a steady
+crystal with delays, caught as many cycles on the virtual board as this pacer's first version (96.8 %
+against 96.3 %) and spun longer (a lead of 4.9 ms against 3.3 ms). A cycle that has not come half a
 period after it was due is taken as lost and the loop spins for the next one; after ``SKIP_MAX`` in a
 row (the board stopped) it sleeps until bytes come. Until the period is known (the first cycles, before
 the HELLO) the loop sleeps.
