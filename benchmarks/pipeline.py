@@ -87,6 +87,13 @@ def main(argv=None):
         help="how this tree's loop waits for a frame (`magloc run --wait`); each (default): sleep, hybrid and spin, "
         "taking turns; both: sleep and spin; all: also spinning without the rehearsals",
     )
+    ap.add_argument(
+        "--priority",
+        choices=("normal", "realtime", "both"),
+        default="normal",
+        help="the loop's thread at normal priority (default), at real-time priority (`magloc run --priority "
+        "realtime`: SCHED_FIFO, needs root or RLIMIT_RTPRIO), or both, taking turns",
+    )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
     ap.add_argument(
@@ -120,6 +127,9 @@ def main(argv=None):
                 srcs["this tree, spin, no rehearsal"] = tree + "@wait=spin@rehearse=0"
             else:
                 srcs[f"this tree, {w}"] = tree + f"@wait={w}"
+        if args.priority != "normal":
+            rt = {f"{n}, real-time": s + "@priority=realtime" for n, s in srcs.items()}
+            srcs = rt if args.priority == "realtime" else {**srcs, **rt}
         if args.compare:
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
@@ -181,6 +191,8 @@ def main(argv=None):
                 + " ms"
             )
             print(f"    CPU: the loop's process used {res['cpu'] / res['elapsed']:.0%} of a core")
+            if res["priority"] != "normal":
+                print(f"    priority: {res['priority']}")
             if res["pacing"]:
                 pc = res["pacing"]
                 print(
@@ -220,6 +232,11 @@ def main(argv=None):
                 for k in boards:
                     sleep, x = p99s[("this tree", k)], p99s[(f"this tree, {other}", k)]
                     print(f"  {k} magnet(s): p99 --wait {other} / --wait sleep = {x / sleep:.2f}x")
+        for name in srcs:
+            if name.endswith(", real-time") and (name[: -len(", real-time")], 1) in p99s:
+                for k in boards:
+                    normal, rt = p99s[(name[: -len(", real-time")], k)], p99s[(name, k)]
+                    print(f"  {k} magnet(s): p99 {name} / normal priority = {rt / normal:.2f}x")
         if ("this tree, spin, no rehearsal", 1) in p99s:
             for k in boards:
                 bare, spin = p99s[("this tree, spin, no rehearsal", k)], p99s[("this tree, spin", k)]
@@ -285,11 +302,13 @@ def _bus_cycle_s(layout) -> float:
 
 def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
     src, _, view_in = src.partition("@view=")
+    src, _, priority = src.partition("@priority=")
     src, _, nice = src.partition("@nice=")
     src, _, rehearse = src.partition("@rehearse=")
     src, _, wait = src.partition("@wait=")
     spec = {"src": src, "port": port, "layout": layout, "seconds": seconds, "out": out, "record": record}
     spec["nice"] = int(nice) if nice else None
+    spec["priority"] = priority or None  # None: the loop's default (normal; a revision before has only that)
     spec["wait"] = wait or None  # None: the loop's default (a revision before --wait has only that)
     spec["rehearse"] = None if not rehearse else rehearse == "1"  # None: the loop's default
     spec["view"] = view
@@ -344,6 +363,8 @@ def _child(spec) -> int:
     extra = {}
     if view is not None and "after_cycle" in inspect.signature(run_live).parameters:
         extra["after_cycle"] = getattr(view.view, "pump", None)  # the loop feeds the view's process
+    if spec["priority"]:
+        extra["priority"] = spec["priority"]
     cpu0 = time.process_time()
     try:
         counts = run_live(
@@ -390,6 +411,7 @@ def _child(spec) -> int:
         "tracking": counts.get("tracking"),
         "rehearsals": counts.get("rehearsals", 0),
         "pacing": counts.get("pacing"),
+        "priority": counts.get("priority", "normal"),
         "gc": [len(gc_pauses), sum(d for _, d in gc_pauses), max((d for _, d in gc_pauses), default=0.0), inside],
         "view": notes,
     }
@@ -418,6 +440,7 @@ def _pool(rs):
         },
         "gc": [sum(r["gc"][0] for r in rs), sum(r["gc"][1] for r in rs), max(r["gc"][2] for r in rs)]
         + [sum(r["gc"][3] for r in rs)],
+        "priority": rs[-1].get("priority", "normal"),
         "pacing": None
         if not rs[0].get("pacing")
         else {

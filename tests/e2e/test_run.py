@@ -439,3 +439,70 @@ def test_run_wait_spin_from_the_command_line(vboard, layout_file, tmp_path, caps
     assert exc.value.code == 2
     assert "invalid choice: 'busy'" in capsys.readouterr().err
     assert not (tmp_path / "no.csv").exists()
+
+
+def _may_raise_a_thread() -> bool:
+    from magloc.live.priority import RealTime
+
+    out = []
+
+    def probe():
+        with RealTime("auto") as rt:
+            out.append(rt.active)
+
+    t = threading.Thread(target=probe)
+    t.start()
+    t.join()
+    return out[0]
+
+
+@pytest.mark.skipif(
+    not hasattr(os, "sched_setscheduler") or not _may_raise_a_thread(),
+    reason="this user may not raise a thread to real-time priority (root, or RLIMIT_RTPRIO)",
+)
+def test_run_at_real_time_priority_tracks_says_so_and_gives_the_priority_back(vboard, layout_file, tmp_path, capsys):
+    """``magloc run --priority realtime``: the loop's thread under SCHED_FIFO for the run, said in the
+    log and the summary; the command's thread is back at normal priority once it returns. Spinning at
+    real-time priority (it naps in select rather than yielding) still rehearses and loses nothing."""
+    out = tmp_path / "rt.csv"
+    args = ["run", "--port", vboard.port, "--layout", str(layout_file), "--seconds", "3", "--quiet"]
+    assert main([*args, "--priority", "realtime", "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "magloc: priority: real-time (SCHED_FIFO 10)" in err
+    assert re.search(r"latency \(frame arrival to pose written\): .*; the loop at real-time \(SCHED_FIFO 10\)", err)
+    assert len([r for r in out.read_text().splitlines()[2:] if r]) > 100
+    assert os.sched_getscheduler(0) == os.SCHED_OTHER
+    # --priority auto with --wait spin: left normal (it holds its core already), and says so
+    assert main([*args, "--wait", "spin", "--out", str(tmp_path / "spin.csv")]) == 0
+    err = capsys.readouterr().err
+    assert "priority: normal (--wait spin holds its core already" in err and "the loop at normal priority" in err
+
+    layout = load_layout(layout_file)
+    pipe = Pipeline(Localizer(layout), newest_only=True)
+    rec = tmp_path / "rt-spin.mlrec"
+    with RecordingWriter(rec) as w:
+        c = run_live(
+            vboard.port,
+            pipe,
+            recorder=w,
+            seconds=3.0,
+            stats=quiet_stats(),
+            log=lambda m: None,
+            wait="spin",
+            priority="realtime",
+        )
+    assert c["priority"] == "real-time (SCHED_FIFO 10)"
+    assert c["solved"] > 100 and c["rehearsals"] > c["solved"], (c["solved"], c["rehearsals"])
+    dec, al = FrameDecoder(), CycleAligner()
+    n = sum(sum(len(b) for b in al.push(dec.feed(chunk))) for _, chunk in iter_chunks(rec))
+    assert n == c["alignment"]["cycles"] and al.counters["gap_cycles"] == 0
+    assert os.sched_getscheduler(0) == os.SCHED_OTHER
+
+
+def test_run_priority_that_it_does_not_know_is_refused_before_the_port_opens(layout_file, tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["run", "--port", "/dev/nonexistent-port", "--layout", str(layout_file), "--priority", "high"])
+    assert exc.value.code == 2
+    assert "invalid choice: 'high'" in capsys.readouterr().err
+    with pytest.raises(InputError, match="priority must be one of"):
+        run_live("/dev/nonexistent-port", Pipeline(Localizer(load_layout(layout_file))), seconds=1.0, priority="high")

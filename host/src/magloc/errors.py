@@ -31,3 +31,7 @@ class OutputError(MaglocError, OSError):
 
 class MissingExtraError(MaglocError, ModuleNotFoundError):
     """An optional dependency is not installed; the message names the extra that brings it."""
+
+
+class PermissionDeniedError(MaglocError, PermissionError):
+    """The system refuses what was asked for (real-time priority for a user without the right)."""

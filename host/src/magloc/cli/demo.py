@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from magloc.cli.run import add_verbose_argument, add_wait_argument
+from magloc.cli.run import add_priority_argument, add_verbose_argument, add_wait_argument
 from magloc.errors import InputError, MissingExtraError
 from magloc.live.loop import LiveStats, format_summary, run_live
 from magloc.localize.fit.metrics import angle_error, position_error
@@ -61,6 +61,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--every", type=float, default=0.5, help="print a live pose every this many s (default 0.5)")
     # A demo is short and shows what the pipeline can do: it spins (magloc run spins only where a frame is due).
     add_wait_argument(parser, "spin", "; a demo is short, `magloc run` waits hybrid unless told")
+    add_priority_argument(parser)
     add_verbose_argument(parser)
     add_view_arguments(parser, truth=False)
 
@@ -184,6 +185,7 @@ def run(args) -> int:
                     hello_timeout=15.0,
                     log=log,
                     wait=args.wait,
+                    priority=args.priority,
                     after_cycle=getattr(view, "pump", None),  # the view's process fed from the loop
                 )
             finally:

@@ -23,6 +23,7 @@ from magloc.atomicio import check_new
 from magloc.cli.solve import add_frame_arguments, add_motion_arguments, background_on, motion_model
 from magloc.errors import InputError
 from magloc.live.loop import WAITS, LiveStats, format_summary, run_live, stop_on_signals
+from magloc.live.priority import PRIORITIES
 from magloc.live.sinks import PoseSink, UdpSink
 from magloc.validate import positive_int, positive_seconds
 from magloc.view.launch import add_view_arguments, start_view, truth_from_args
@@ -57,6 +58,7 @@ def add_pipeline_arguments(parser) -> None:
     )
     parser.add_argument("--quiet", action="store_true", help="no status line")
     add_wait_argument(parser)
+    add_priority_argument(parser)
     add_verbose_argument(parser)
     add_frame_arguments(parser)
     add_motion_arguments(parser)
@@ -74,6 +76,18 @@ def add_wait_argument(parser, default: str = "hybrid", why: str = "") -> None:
         "learns the board's period, sleeps until shortly before the next frame is due and spins from there). "
         "On the virtual board, latency p99 3.9 ms sleeping, 2.5 ms hybrid, 1.7 ms spinning, using 24 %%, 48 %% "
         f"and 100 %% of a core (docs/running.md) (default: {default}{why})",
+    )
+
+
+def add_priority_argument(parser) -> None:
+    parser.add_argument(
+        "--priority",
+        choices=PRIORITIES,
+        default="auto",
+        help="the loop's thread at real-time priority (SCHED_FIFO, Linux), so that other programs (a browser "
+        "showing the view) do not delay a frame: realtime (an error where this user may not have it), normal, "
+        "or auto (real-time where permitted: root, or a user whose `ulimit -r` allows it; else normal, saying "
+        'why). Only the loop\'s thread, only for the run (docs/running.md, "Real-time priority") (default: auto)',
     )
 
 
@@ -238,6 +252,7 @@ def run(args) -> int:
                 stats=stats,
                 stop=stop,
                 wait=args.wait,
+                priority=args.priority,
                 after_cycle=getattr(view, "pump", None),  # the view's process fed from the loop
             )
     finally:

@@ -28,6 +28,7 @@ import numpy as np
 from magloc.errors import DeviceError, InputError, OutputError, ProtocolError
 from magloc.live.pacing import Pacer
 from magloc.live.pipeline import Pipeline
+from magloc.live.priority import NAP, RealTime
 from magloc.live.rehearsal import Rehearsal
 from magloc.live.report import no_pose_text
 from magloc.live.serialport import PortReader, request_hello, resolve_port
@@ -213,7 +214,8 @@ def format_summary(counts: dict, elapsed: float, stats: LiveStats | None = None)
         )
     if stats is not None and stats.latency:
         p50, p99 = stats.percentiles()
-        lines.append(f"  latency (frame arrival to pose written): median {p50 * 1e3:.2f} ms, p99 {p99 * 1e3:.2f} ms")
+        lat = f"  latency (frame arrival to pose written): median {p50 * 1e3:.2f} ms, p99 {p99 * 1e3:.2f} ms"
+        lines.append(lat + (f"; the loop at {counts['priority']} priority" if "priority" in counts else ""))
     return "\n".join(lines)
 
 
@@ -523,6 +525,7 @@ def run_live(
     wait: str = "sleep",
     rehearse: bool = True,
     after_cycle=None,
+    priority: str = "normal",
 ) -> dict:
     """Run until Ctrl-C, ``seconds`` (wall clock) or ``cycles``; return the counts plus elapsed time
     and latency.
@@ -543,6 +546,12 @@ def run_live(
     view's feeder (:meth:`magloc.view.process.ViewProcess.pump`) does its work there, the longest way
     from the next frame.
 
+    ``priority``: ``"realtime"`` runs the loop's thread under ``SCHED_FIFO`` for the run (an
+    error where this user may not), ``"auto"`` does where it may, ``"normal"`` never
+    (:mod:`magloc.live.priority`), but not for ``wait="spin"``, whose thread holds its core
+    already; ``counts["priority"]`` says which it ran at. ``wait="spin"`` at real-time priority
+    waits in ``select`` for 0.2 ms at most where it would yield.
+
     ``open_outputs()`` -> ``(sinks, recorder or None)`` is called once, when the board's first
     HELLO has passed the checks against the layout: outputs are created only once the port and
     the board are known good, so a bad port or a wrong board leaves existing files alone. The
@@ -553,6 +562,11 @@ def run_live(
     """
     if wait not in WAITS:
         raise InputError(f"Input wait must be one of {list(WAITS)}; instead received {wait!r}.")
+    rt = RealTime(priority)  # the choice checked before the port opens; raised (or refused) there too
+    if priority == "auto" and wait == "spin":
+        # A spinning loop holds its core already; raised, it would only keep other programs off it.
+        rt = RealTime("normal")
+        rt.why = "--wait spin holds its core already; --priority realtime raises it too"
     stats = stats if stats is not None else LiveStats()
     interrupted = False
     hold = open_outputs is not None
@@ -562,7 +576,14 @@ def run_live(
     pacer = Pacer() if wait == "hybrid" else None
     fixed = 0.0 if wait == "spin" else 0.1  # the poll's timeout, unless the pacer sets it
     switch = sys.getswitchinterval()
-    with _Collector() as collector, reader:
+    with rt, _Collector() as collector, reader:
+        # A real-time thread spinning with sched_yield keeps ordinary programs off its core (it yields
+        # only to real-time ones). Hybrid's spinning ends with each frame (at most 1.1 periods, then
+        # it sleeps); spin's never does, so a real-time spin naps in select instead, woken the moment
+        # bytes come. (Beside Chromium here, hybrid's p99 was lower yielding than napping in 2 runs.)
+        nap = NAP if rt.active and wait == "spin" else 0.0
+        if priority != "normal" or rt.why:
+            log(f"priority: {rt.text}" + (f" ({rt.why})" if rt.why else ""))
         run = _Run(reader, pipeline, sinks, stats, on_pose, hello_timeout, open_outputs, log)
         run.pacer = pacer
         if wait != "sleep" and rehearse:
@@ -574,7 +595,7 @@ def run_live(
                 if pipeline.aligner.sensor_map is None:
                     run.await_hello()
                 timeout = fixed if pacer is None else pacer.timeout(time.perf_counter())
-                got = reader.poll(timeout)
+                got = reader.poll(timeout or nap)
                 if got is not None:
                     if run.process((got,)):
                         if pacer is not None:
@@ -586,7 +607,8 @@ def run_live(
                 elif timeout == 0.0:
                     if rehearsal is not None:
                         rehearsal.maybe_run()
-                    os.sched_yield()
+                    if not nap:
+                        os.sched_yield()
                 run.pump()
                 stats.maybe_print(pipeline.counts)
                 collector.between_frames()
@@ -600,7 +622,9 @@ def run_live(
             stats.end_line()
         stopped = interrupted or (stop is not None and stop.is_set())
     run.count_backlog()
-    return run.counts(stopped)
+    counts = run.counts(stopped)
+    counts["priority"] = rt.text
+    return counts
 
 
 def record_live(

@@ -1,0 +1,148 @@
+"""``--priority``: the loop's thread at real-time priority (magloc.live.priority), against the real OS.
+
+Where this user may raise a thread (root here and in CI), the tests raise one and check the kernel's
+own answer; where a user may not, a child process gives up the right (RLIMIT_RTPRIO 0, and root's
+capabilities with ``setuid``) and checks what it is told."""
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+import threading
+
+import pytest
+
+from magloc.errors import InputError, PermissionDeniedError
+from magloc.live.priority import RT_PRIORITY, RealTime
+
+pytestmark = pytest.mark.skipif(not hasattr(os, "sched_setscheduler"), reason="SCHED_FIFO is Linux's")
+RESET = getattr(os, "SCHED_RESET_ON_FORK", 0)
+
+
+def _may_raise() -> bool:
+    """Whether this process may put a thread at real-time priority (tried in a thread of its own)."""
+    out = []
+
+    def probe():
+        with RealTime("auto") as rt:
+            out.append(rt.active)
+
+    t = threading.Thread(target=probe)
+    t.start()
+    t.join()
+    return out[0]
+
+
+def _in_thread(fn):
+    """``fn()``'s result, run in a thread of its own (so the test's own thread is never raised)."""
+    out = []
+    t = threading.Thread(target=lambda: out.append(fn()))
+    t.start()
+    t.join()
+    return out[0]
+
+
+def test_normal_leaves_the_thread_as_it_is_and_a_bad_choice_is_refused():
+    def run():
+        before = (os.sched_getscheduler(0), os.sched_getparam(0).sched_priority)
+        with RealTime("normal") as rt:
+            inside = (os.sched_getscheduler(0), os.sched_getparam(0).sched_priority)
+        return before, inside, rt.active, rt.text, rt.why
+
+    before, inside, active, text, why = _in_thread(run)
+    assert inside == before and before[0] == os.SCHED_OTHER
+    assert (active, text, why) == (False, "normal", None)
+    with pytest.raises(InputError, match=r"priority must be one of \['auto', 'normal', 'realtime'\]; .*'high'"):
+        RealTime("high")
+
+
+@pytest.mark.skipif(not _may_raise(), reason="this user may not raise a thread to real-time priority")
+@pytest.mark.parametrize("choice", ["auto", "realtime"])
+def test_the_thread_runs_under_sched_fifo_for_the_run_only_and_its_children_start_normal(choice):
+    def run():
+        with RealTime(choice) as rt:
+            inside = (os.sched_getscheduler(0), os.sched_getparam(0).sched_priority)
+            # a child (the view's process, a subprocess) is not raised with it: SCHED_RESET_ON_FORK
+            child = subprocess.run(
+                [sys.executable, "-c", "import os; print(os.sched_getscheduler(0))"],
+                capture_output=True,
+                text=True,
+                check=True,
+            ).stdout.strip()
+        after = os.sched_getscheduler(0)
+        return inside, child, after, rt.active, rt.text, rt.why
+
+    (policy, prio), child, after, active, text, why = _in_thread(run)
+    assert policy & ~RESET == os.SCHED_FIFO and prio == RT_PRIORITY
+    assert int(child) == os.SCHED_OTHER
+    assert after == os.SCHED_OTHER and active is False  # the old policy is back once the run ends
+    assert text == f"real-time (SCHED_FIFO {RT_PRIORITY})" and why is None
+
+
+def _as_unprivileged(limit: int) -> dict:
+    """What RealTime says in a child that gave up the right to real-time priority but ``limit``."""
+    code = textwrap.dedent(
+        f"""
+        import json, os, resource
+        from magloc.errors import PermissionDeniedError
+        from magloc.live.priority import RealTime
+        try:
+            resource.setrlimit(resource.RLIMIT_RTPRIO, ({limit}, {limit}))
+        except ValueError as exc:  # above the hard limit, without CAP_SYS_RESOURCE (a container's root)
+            print(json.dumps({{"skip": f"RLIMIT_RTPRIO cannot be set to {limit} here: {{exc}}"}}))
+            raise SystemExit(0)
+        if os.geteuid() == 0:  # root may do anything whatever the limit: become nobody, with no capabilities
+            os.setgid(65534)
+            os.setuid(65534)
+        out = {{}}
+        with RealTime("auto") as rt:
+            out["auto"] = [rt.active, rt.text, rt.why, os.sched_getscheduler(0), os.sched_getparam(0).sched_priority]
+        try:
+            with RealTime("realtime") as rt:
+                out["realtime"] = ["raised", rt.text]
+        except PermissionDeniedError as exc:
+            out["realtime"] = ["refused", str(exc), isinstance(exc, PermissionError)]
+        print(json.dumps(out))
+        """
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    if "skip" in out:
+        pytest.skip(out["skip"])
+    return out
+
+
+def test_a_user_without_the_right_runs_normal_under_auto_and_is_told_why_under_realtime():
+    out = _as_unprivileged(0)
+    active, text, why, policy, _ = out["auto"]
+    assert (active, text, policy) == (False, "normal", os.SCHED_OTHER)
+    assert "not permitted for this user (RLIMIT_RTPRIO 0)" in why and "ulimit -r 10" in why
+    kind, msg, is_permission = out["realtime"]
+    assert kind == "refused" and is_permission
+    assert msg.startswith("--priority realtime: real-time priority is not permitted") and "docs/running.md" in msg
+
+
+def test_a_user_whose_limit_is_below_the_priority_gets_the_limit():
+    # RLIMIT_RTPRIO 5 (below RT_PRIORITY): SCHED_FIFO at 5, the most this user may have
+    out = _as_unprivileged(5)
+    active, text, why, policy, prio = out["auto"]
+    assert active and policy & ~RESET == os.SCHED_FIFO and prio == 5
+    assert text == "real-time (SCHED_FIFO 5)" and why is None
+    assert out["realtime"] == ["raised", "real-time (SCHED_FIFO 5)"]
+
+
+def test_a_raised_thread_that_fails_still_gets_its_old_priority_back():
+    if not _may_raise():
+        pytest.skip("this user may not raise a thread to real-time priority")
+
+    def run():
+        try:
+            with RealTime("realtime"):
+                raise PermissionDeniedError("inside")
+        except PermissionDeniedError:
+            pass
+        return os.sched_getscheduler(0)
+
+    assert _in_thread(run) == os.SCHED_OTHER
