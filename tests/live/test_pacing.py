@@ -5,7 +5,7 @@ the board stops."""
 import numpy as np
 import pytest
 
-from magloc.live.pacing import LEAD_MAX, LEAD_MIN, MARGIN, SKIP_MAX, SLEEP_MAX, Pacer
+from magloc.live.pacing import GIVE_UP, LEAD_MAX, LEAD_MIN, MARGIN, SKIP_MAX, SLEEP_MAX, Pacer
 
 PERIOD = 0.00866  # s: the virtual board's period at the 4x5 layout's settings
 
@@ -46,9 +46,9 @@ def test_sleeps_then_spins_where_the_next_cycle_is_due_then_sleeps_when_the_boar
     assert p.timeout(last + 1e-4) == pytest.approx(due - LEAD_MIN - (last + 1e-4))
     assert p.timeout(due - LEAD_MIN - 1e-6) > 0
     assert p.timeout(due - LEAD_MIN) == 0.0
-    assert p.timeout(due + 0.4 * PERIOD) == 0.0  # late a little: still spinning
-    # half a period late: taken as lost, the loop sleeps until the next one is due, and spins for it
-    t = due + 0.5 * PERIOD
+    assert p.timeout(due + 0.7 * PERIOD) == 0.0  # late a little: still spinning
+    # GIVE_UP periods late: taken as lost, the loop sleeps until the next one is due, and spins for it
+    t = due + GIVE_UP * PERIOD
     assert p.timeout(t) == pytest.approx(due + PERIOD - LEAD_MIN - t)
     assert p.timeout(due + PERIOD) == 0.0
     # SKIP_MAX cycles in a row not come: the board stopped, sleep until bytes come
@@ -74,9 +74,17 @@ def test_the_lead_covers_cycles_that_come_early_after_a_late_one_and_nearly_all_
     p = Pacer()
     _loop(p, t)
     assert p.period == pytest.approx(PERIOD, abs=2e-4)
-    # a cycle that follows a 2 ms late one comes up to 2.2 ms early, counted from it
-    assert 2.0e-3 + MARGIN - 1e-4 < p.lead < 2.2e-3 + MARGIN + 1e-4
+    # A cycle that follows a 2 ms late one comes up to 2.2 ms early, counted from it. That is the late
+    # one's lateness, not a lead to learn: the lead stays at the jitter (0.2 ms) and its margin, and
+    # only the wait after a late cycle starts spinning earlier, by its lateness.
+    assert p.lead == pytest.approx(max(LEAD_MIN, 2e-4 + MARGIN), abs=1e-4)
     assert p.caught >= 0.99 * (p.caught + p.missed) and p.caught + p.missed >= n - 10
+    q = Pacer()
+    _feed(q, np.arange(40) * PERIOD)
+    late = 40 * PERIOD + 2e-3
+    q.arrived(late)
+    due = late + PERIOD  # the next, 2 ms early counted from the late one, is spun for from 2 ms + lead before
+    assert q.timeout(due - 2e-3 - q.lead - 1e-4) > 0 and q.timeout(due - 2e-3 - q.lead + 1e-5) == 0.0
 
 
 def test_cycles_that_keep_coming_early_lengthen_the_lead():
