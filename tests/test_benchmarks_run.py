@@ -146,3 +146,31 @@ def test_benchmark_runs(name, tmp_path):
     )
     missing = [pat for pat in patterns if not re.search(pat, p.stdout)]
     assert not missing, f"{script} printed none of {missing}:\n{p.stdout[-3000:]}"
+
+
+def _may_raise_a_thread() -> bool:
+    sys.path.insert(0, str(BENCH))
+    try:
+        import pipeline
+    finally:
+        sys.path.remove(str(BENCH))
+    return pipeline._no_real_time() is None
+
+
+def test_pipeline_at_real_time_priority_prints_its_ratio_or_says_why_not(tmp_path):
+    """``--priority both``: each wait at normal and at real-time priority; where this user may not
+    have real-time priority, a one-line reason and exit status 1 before any board starts."""
+    args = ["--seconds", "2", "--rounds", "1", "--wait", "hybrid", "--priority", "both", "--no-view"]
+    p = subprocess.run(
+        [sys.executable, str(BENCH / "pipeline.py"), *args], capture_output=True, text=True, timeout=600, cwd=tmp_path
+    )
+    if not _may_raise_a_thread():
+        assert p.returncode == 1 and "--priority both: real-time priority is not permitted" in p.stderr, p.stderr
+        return
+    assert p.returncode == 0, p.stderr[-3000:]
+    for pat in (
+        r"this tree, hybrid, real-time 1 magnet : .* p99 " + NUM + " ms",
+        r"priority: real-time \(SCHED_FIFO 10\)",
+        rf"p99 this tree, hybrid, real-time / normal priority = {NUM}x",
+    ):
+        assert re.search(pat, p.stdout), (pat, p.stdout[-3000:])
