@@ -109,8 +109,9 @@ def main(argv=None):
         return _child(json.loads(args.child))
     from magloc.device import flash as flashing
     from magloc.layout import MagnetSpec, dump_layout
+    from magloc.live.priority import why_not_real_time
 
-    if args.priority != "normal" and (why := _no_real_time()) is not None:
+    if args.priority != "normal" and (why := why_not_real_time()) is not None:
         sys.exit(f"--priority {args.priority}: {why}")
     layout = flashing.resolve_layout(None)
     with tempfile.TemporaryDirectory() as tmp:
@@ -264,24 +265,6 @@ def main(argv=None):
                     f"({p99 / base[2]:4.2f}x){note}"
                 )
     return 0
-
-
-def _no_real_time():
-    """None where this user may raise a thread to real-time priority, else why not (tried in a thread)."""
-    import threading
-
-    from magloc.live.priority import RealTime
-
-    out = []
-
-    def probe():
-        with RealTime("auto") as rt:
-            out.append(None if rt.active else rt.why)
-
-    t = threading.Thread(target=probe)
-    t.start()
-    t.join()
-    return out[0]
 
 
 def _board(root, layout, seconds, paths=None):

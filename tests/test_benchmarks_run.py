@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from magloc.live.priority import why_not_real_time
+
 pytestmark = pytest.mark.slow
 
 BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
@@ -148,15 +150,6 @@ def test_benchmark_runs(name, tmp_path):
     assert not missing, f"{script} printed none of {missing}:\n{p.stdout[-3000:]}"
 
 
-def _may_raise_a_thread() -> bool:
-    sys.path.insert(0, str(BENCH))
-    try:
-        import pipeline
-    finally:
-        sys.path.remove(str(BENCH))
-    return pipeline._no_real_time() is None
-
-
 def test_pipeline_at_real_time_priority_prints_its_ratio_or_says_why_not(tmp_path):
     """``--priority both``: each wait at normal and at real-time priority; where this user may not
     have real-time priority, a one-line reason and exit status 1 before any board starts."""
@@ -164,7 +157,7 @@ def test_pipeline_at_real_time_priority_prints_its_ratio_or_says_why_not(tmp_pat
     p = subprocess.run(
         [sys.executable, str(BENCH / "pipeline.py"), *args], capture_output=True, text=True, timeout=600, cwd=tmp_path
     )
-    if not _may_raise_a_thread():
+    if why_not_real_time() is not None:
         assert p.returncode == 1 and "--priority both: real-time priority is not permitted" in p.stderr, p.stderr
         return
     assert p.returncode == 0, p.stderr[-3000:]

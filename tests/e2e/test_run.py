@@ -27,6 +27,7 @@ from magloc.errors import InputError
 from magloc.layout import dump_layout, load_layout
 from magloc.live.loop import LiveStats, run_live
 from magloc.live.pipeline import Localizer, Pipeline
+from magloc.live.priority import why_not_real_time
 from magloc.wire import protocol as P
 from magloc.wire.align import CycleAligner
 from magloc.wire.framing import FrameDecoder
@@ -441,23 +442,8 @@ def test_run_wait_spin_from_the_command_line(vboard, layout_file, tmp_path, caps
     assert not (tmp_path / "no.csv").exists()
 
 
-def _may_raise_a_thread() -> bool:
-    from magloc.live.priority import RealTime
-
-    out = []
-
-    def probe():
-        with RealTime("auto") as rt:
-            out.append(rt.active)
-
-    t = threading.Thread(target=probe)
-    t.start()
-    t.join()
-    return out[0]
-
-
 @pytest.mark.skipif(
-    not hasattr(os, "sched_setscheduler") or not _may_raise_a_thread(),
+    not hasattr(os, "sched_setscheduler") or why_not_real_time() is not None,
     reason="this user may not raise a thread to real-time priority (root, or RLIMIT_RTPRIO)",
 )
 def test_run_at_real_time_priority_tracks_says_so_and_gives_the_priority_back(vboard, layout_file, tmp_path, capsys):

@@ -14,24 +14,10 @@ import threading
 import pytest
 
 from magloc.errors import InputError, PermissionDeniedError
-from magloc.live.priority import RT_PRIORITY, RealTime
+from magloc.live.priority import RT_PRIORITY, RealTime, why_not_real_time
 
 pytestmark = pytest.mark.skipif(not hasattr(os, "sched_setscheduler"), reason="SCHED_FIFO is Linux's")
 RESET = getattr(os, "SCHED_RESET_ON_FORK", 0)
-
-
-def _may_raise() -> bool:
-    """Whether this process may put a thread at real-time priority (tried in a thread of its own)."""
-    out = []
-
-    def probe():
-        with RealTime("auto") as rt:
-            out.append(rt.active)
-
-    t = threading.Thread(target=probe)
-    t.start()
-    t.join()
-    return out[0]
 
 
 def _in_thread(fn):
@@ -57,7 +43,7 @@ def test_normal_leaves_the_thread_as_it_is_and_a_bad_choice_is_refused():
         RealTime("high")
 
 
-@pytest.mark.skipif(not _may_raise(), reason="this user may not raise a thread to real-time priority")
+@pytest.mark.skipif(why_not_real_time() is not None, reason="this user may not raise a thread to real-time priority")
 @pytest.mark.parametrize("choice", ["auto", "realtime"])
 def test_the_thread_runs_under_sched_fifo_for_the_run_only_and_its_children_start_normal(choice):
     def run():
@@ -86,7 +72,7 @@ def _as_unprivileged(limit: int) -> dict:
         f"""
         import json, os, resource
         from magloc.errors import PermissionDeniedError
-        from magloc.live.priority import RealTime
+        from magloc.live.priority import RealTime, why_not_real_time
         try:
             resource.setrlimit(resource.RLIMIT_RTPRIO, ({limit}, {limit}))
         except ValueError as exc:  # above the hard limit, without CAP_SYS_RESOURCE (a container's root)
@@ -95,7 +81,7 @@ def _as_unprivileged(limit: int) -> dict:
         if os.geteuid() == 0:  # root may do anything whatever the limit: become nobody, with no capabilities
             os.setgid(65534)
             os.setuid(65534)
-        out = {{}}
+        out = {{"probe": why_not_real_time()}}
         with RealTime("auto") as rt:
             out["auto"] = [rt.active, rt.text, rt.why, os.sched_getscheduler(0), os.sched_getparam(0).sched_priority]
         try:
@@ -119,6 +105,7 @@ def test_a_user_without_the_right_runs_normal_under_auto_and_is_told_why_under_r
     active, text, why, policy, _ = out["auto"]
     assert (active, text, policy) == (False, "normal", os.SCHED_OTHER)
     assert "not permitted for this user (RLIMIT_RTPRIO 0)" in why and "ulimit -r 10" in why
+    assert out["probe"] == why  # why_not_real_time() says the same, before anything is raised
     kind, msg, is_permission = out["realtime"]
     assert kind == "refused" and is_permission
     assert msg.startswith("--priority realtime: real-time priority is not permitted") and "docs/running.md" in msg
@@ -134,7 +121,7 @@ def test_a_user_whose_limit_is_below_the_priority_gets_the_limit():
 
 
 def test_a_raised_thread_that_fails_still_gets_its_old_priority_back():
-    if not _may_raise():
+    if why_not_real_time() is not None:
         pytest.skip("this user may not raise a thread to real-time priority")
 
     def run():

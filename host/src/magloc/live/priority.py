@@ -27,10 +27,11 @@ Linux lets root (``CAP_SYS_NICE``) do this, and any user whose ``RLIMIT_RTPRIO``
 from __future__ import annotations
 
 import os
+import threading
 
 from magloc.errors import PermissionDeniedError
 
-__all__ = ["NAP", "PRIORITIES", "RT_PRIORITY", "RealTime"]
+__all__ = ["NAP", "PRIORITIES", "RT_PRIORITY", "RealTime", "why_not_real_time"]
 
 #: ``--priority`` choices: auto (real-time where this user may have it, else normal), normal, realtime
 #: (an error where it may not be had).
@@ -129,3 +130,19 @@ class RealTime:
             f"allow it with `ulimit -r {RT_PRIORITY}` (limits.conf: `<user> - rtprio {RT_PRIORITY}`), "
             "see docs/running.md"
         )
+
+
+def why_not_real_time() -> str | None:
+    """None where this process may raise a thread to real-time priority, else why not.
+
+    Tried for real, in a thread of its own that ends at once: the caller's thread is never raised."""
+    out = []
+
+    def probe():
+        with RealTime("auto") as rt:
+            out.append(None if rt.active else rt.why)
+
+    t = threading.Thread(target=probe, name="magloc-priority-probe")
+    t.start()
+    t.join()
+    return out[0]
