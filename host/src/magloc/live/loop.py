@@ -19,7 +19,6 @@ import queue
 import re
 import signal
 import sys
-import threading
 import time
 from collections import deque
 
@@ -484,12 +483,46 @@ class _Run:
         return counts
 
 
+class SignalStop:
+    """A stop flag that a signal handler may set: ``is_set()``, ``set()`` and ``wait(timeout)``, as
+    ``threading.Event`` has them.
+
+    ``threading.Event.set()`` takes the event's lock. A signal handler runs in the main thread
+    between two bytecodes, so if that thread was inside ``Event.wait()`` at the moment it held that
+    same lock (it is not re-entrant), ``set()`` waited for itself forever: `magloc replay --realtime`
+    hung so on a SIGTERM (twice, in fresh-clone CI runs; faulthandler showed the handler in
+    ``Event.set`` above ``Event.wait``). Here ``set()`` only stores a flag, and ``wait()`` sleeps in
+    slices of at most :attr:`SLICE` seconds, looking at the flag between two (a signal cuts a slice
+    short: the handler runs, and the sleep goes on for the rest of the slice)."""
+
+    SLICE = 0.05
+
+    def __init__(self):
+        self._set = False
+
+    def is_set(self) -> bool:
+        return self._set
+
+    def set(self) -> None:
+        self._set = True
+
+    def wait(self, timeout: float | None = None) -> bool:
+        end = None if timeout is None else time.monotonic() + timeout
+        while not self._set:
+            left = self.SLICE if end is None else min(self.SLICE, end - time.monotonic())
+            if left <= 0:
+                break
+            time.sleep(left)
+        return self._set
+
+
 @contextlib.contextmanager
 def stop_on_signals():
     """Ctrl-C and SIGTERM end a live loop at a clean point, between two reads: ``with stop_on_signals()
     as stop: run_live(..., stop=stop)``. A KeyboardInterrupt raised anywhere (inside a decode) could
-    leave the counters one cycle behind the recording; a second Ctrl-C still interrupts at once."""
-    stop = threading.Event()
+    leave the counters one cycle behind the recording; a second Ctrl-C still interrupts at once.
+    ``stop`` is a :class:`SignalStop` (an Event's set from a handler can deadlock)."""
+    stop = SignalStop()
 
     def handler(signum, frame):
         if stop.is_set():
