@@ -32,7 +32,7 @@ def replay(
     ``realtime`` paces the chunks by their recorded host timestamps; a raw capture has none, so it is
     fed in small pieces paced by the firmware time of its cycles instead. ``stats`` (a
     :class:`magloc.live.loop.LiveStats`) gets the status line; ``warn(msg)`` hears of a damaged file.
-    ``stop`` (a ``threading.Event``, e.g. from :func:`magloc.live.loop.stop_on_signals`) ends it between
+    ``stop`` (a ``threading.Event``, or the flag :func:`magloc.live.loop.stop_on_signals` yields) ends it between
     two chunks. ``smooth`` (the pipeline's localizer built with ``motion='cv', record=True``): the
     poses are written only at the end, smoothed (:func:`smooth_records`); none when stopped.
     """
