@@ -24,7 +24,9 @@
    magloc.live.rehearsal), hybrid (`magloc run`'s default: sleeping until shortly before the next
    frame is due, spinning from there, magloc.live.pacing), or each of them (the default), taking
    turns; ``both`` is sleep and spin, ``all`` adds spinning without the rehearsals, to show what they
-   buy. Each prints the CPU the loop's process used, as a share of one core.
+   buy. Each prints the CPU the loop's process used, as a share of one core. ``--priority realtime``
+   runs them with the loop's thread at real-time priority (`magloc run --priority`, magloc.live.priority;
+   root or RLIMIT_RTPRIO), ``both`` at each priority, taking turns, and prints the ratio of the two.
 4. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
    possible (`magloc replay`), in cycles per second and as a ratio to real time (the board's rate).
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
@@ -38,7 +40,8 @@
    to the baseline.
 
 Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
-                                     [--wait sleep|hybrid|spin|both|each|all] [--view-seconds S | --no-view]
+                                     [--wait sleep|hybrid|spin|both|each|all] [--priority normal|realtime|both]
+                                     [--view-seconds S | --no-view]
 """
 
 import argparse

@@ -595,10 +595,11 @@ def run_live(
     """
     if wait not in WAITS:
         raise InputError(f"Input wait must be one of {list(WAITS)}; instead received {wait!r}.")
-    rt = RealTime(priority)  # the choice checked before the port opens; raised (or refused) there too
-    if priority == "auto" and wait == "spin":
-        # A spinning loop holds its core already; raised, it would only keep other programs off it.
-        rt = RealTime("normal")
+    # The choice checked before the port opens; the thread raised (or refused) as it opens. A spinning
+    # loop holds its core already: raised by "auto", it would only keep other programs off it.
+    spin_auto = priority == "auto" and wait == "spin"
+    rt = RealTime("normal" if spin_auto else priority)
+    if spin_auto:
         rt.why = "--wait spin holds its core already; --priority realtime raises it too"
     stats = stats if stats is not None else LiveStats()
     interrupted = False
@@ -613,7 +614,8 @@ def run_live(
         # A real-time thread spinning with sched_yield keeps ordinary programs off its core (it yields
         # only to real-time ones). Hybrid's spinning ends with each frame (at most 1.1 periods, then
         # it sleeps); spin's never does, so a real-time spin naps in select instead, woken the moment
-        # bytes come. (Beside Chromium here, hybrid's p99 was lower yielding than napping in 2 runs.)
+        # bytes come. (Hybrid's p99 was lower yielding than napping in the one run that compared them
+        # here, with Chromium showing the view and without.)
         nap = NAP if rt.active and wait == "spin" else 0.0
         if priority != "normal" or rt.why:
             log(f"priority: {rt.text}" + (f" ({rt.why})" if rt.why else ""))

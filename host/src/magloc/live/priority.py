@@ -29,7 +29,7 @@ from __future__ import annotations
 import os
 import threading
 
-from magloc.errors import PermissionDeniedError
+from magloc.errors import InputError, PermissionDeniedError
 
 __all__ = ["NAP", "PRIORITIES", "RT_PRIORITY", "RealTime", "why_not_real_time"]
 
@@ -66,8 +66,6 @@ class RealTime:
 
     def __init__(self, priority: str = "normal"):
         if priority not in PRIORITIES:
-            from magloc.errors import InputError
-
             raise InputError(f"Input priority must be one of {list(PRIORITIES)}; instead received {priority!r}.")
         self.priority = priority
         self.active = False
@@ -102,12 +100,12 @@ class RealTime:
             return "this platform has no SCHED_FIFO (Linux only)"
         flags = getattr(os, "SCHED_RESET_ON_FORK", 0)  # children (the view's process) start normal
         old = (os.sched_getscheduler(0), os.sched_getparam(0))
-        limit = _rtprio_limit()
         tried = RT_PRIORITY
         try:
             os.sched_setscheduler(0, os.SCHED_FIFO | flags, os.sched_param(RT_PRIORITY))
         except PermissionError:
             # An unprivileged user may go up to RLIMIT_RTPRIO: use what it allows, if anything.
+            limit = _rtprio_limit()
             if not limit or limit >= RT_PRIORITY:
                 return self._why_not(limit)
             tried = limit
