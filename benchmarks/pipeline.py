@@ -24,9 +24,11 @@
    magloc.live.rehearsal), hybrid (`magloc run`'s default: sleeping until shortly before the next
    frame is due, spinning from there, magloc.live.pacing), or each of them (the default), taking
    turns; ``both`` is sleep and spin, ``all`` adds spinning without the rehearsals, to show what they
-   buy. Each prints the CPU the loop's process used, as a share of one core. ``--priority realtime``
-   runs them with the loop's thread at real-time priority (`magloc run --priority`, magloc.live.priority;
-   root or RLIMIT_RTPRIO), ``both`` at each priority, taking turns, and prints the ratio of the two.
+   buy. Each prints the CPU the loop's process used, as a share of one core. The loop's thread runs as
+   `magloc run` runs it (``--priority auto``, the default: at real-time priority where this user may
+   have it, magloc.live.priority, but not for spin); ``--priority normal`` or ``realtime`` (root or
+   RLIMIT_RTPRIO) runs every wait at that priority, ``both`` at each, taking turns, and prints the ratio
+   of the two.
 4. Replay throughput: the recording made during (1) replayed through the same pipeline as fast as
    possible (`magloc replay`), in cycles per second and as a ratio to real time (the board's rate).
 5. The live view's cost to the tracker (`--view`), same board, same loop, the modes taking turns
@@ -40,7 +42,8 @@
    to the baseline.
 
 Usage: python benchmarks/pipeline.py [--seconds S] [--rounds N] [--magnets K] [--compare REV]
-                                     [--wait sleep|hybrid|spin|both|each|all] [--priority normal|realtime|both]
+                                     [--wait sleep|hybrid|spin|both|each|all]
+                                     [--priority auto|normal|realtime|both]
                                      [--view-seconds S | --no-view]
 """
 
@@ -49,6 +52,7 @@ import gc
 import inspect
 import json
 import os
+import re
 import shutil
 import socket
 import subprocess
@@ -92,10 +96,11 @@ def main(argv=None):
     )
     ap.add_argument(
         "--priority",
-        choices=("normal", "realtime", "both"),
-        default="normal",
-        help="the loop's thread at normal priority (default), at real-time priority (`magloc run --priority "
-        "realtime`: SCHED_FIFO, needs root or RLIMIT_RTPRIO), or both, taking turns",
+        choices=("auto", "normal", "realtime", "both"),
+        default="auto",
+        help="the loop's thread as `magloc run` runs it (auto, the default: real-time priority where permitted, "
+        "but not for --wait spin), at normal priority, at real-time priority (`magloc run --priority realtime`: "
+        "SCHED_FIFO, needs root or RLIMIT_RTPRIO), or both of the last two, taking turns",
     )
     ap.add_argument("--view-seconds", type=float, default=5.0, help="each view comparison run (default 5)")
     ap.add_argument("--no-view", action="store_true", help="leave out the view comparison")
@@ -114,7 +119,8 @@ def main(argv=None):
     from magloc.layout import MagnetSpec, dump_layout
     from magloc.live.priority import why_not_real_time
 
-    if args.priority != "normal" and (why := why_not_real_time()) is not None:
+    why = why_not_real_time()
+    if args.priority in ("realtime", "both") and why is not None:
         sys.exit(f"--priority {args.priority}: {why}")
     layout = flashing.resolve_layout(None)
     with tempfile.TemporaryDirectory() as tmp:
@@ -133,14 +139,17 @@ def main(argv=None):
                 srcs["this tree, spin, no rehearsal"] = tree + "@wait=spin@rehearse=0"
             else:
                 srcs[f"this tree, {w}"] = tree + f"@wait={w}"
-        if args.priority != "normal":
+        if args.priority == "auto":
+            srcs = {n: s + "@priority=auto" for n, s in srcs.items()}
+        elif args.priority != "normal":
             rt = {f"{n}, real-time": s + "@priority=realtime" for n, s in srcs.items()}
             srcs = rt if args.priority == "realtime" else {**srcs, **rt}
         if args.compare:
             srcs = {f"{args.compare}": _archive(args.compare, tmp / "before"), **srcs}
         base = next(n for n in srcs if n.startswith("this tree"))  # the recording, the replay, the comparison
         if args.nice is not None:
-            srcs[f"nice {args.nice}"] = srcs[base] + f"@nice={args.nice}"
+            # niceness orders only normal threads: this design's loop runs at normal priority
+            srcs[f"nice {args.nice}"] = srcs[base].split("@priority=")[0] + f"@nice={args.nice}@priority=normal"
         modes = _view_modes(args.view_modes)
         n_view = 0 if args.no_view else len(modes) * len(_view_designs(srcs))
         # the boards' lifetime: every run, a view run's start-up (a browser's) included, and some slack
@@ -183,6 +192,12 @@ def main(argv=None):
             f"live, {args.rounds} runs of {args.seconds:g} s each taking turns; period = the board's own cycle "
             f"(its clock, CPU time charged); bus-only cycle of these settings {bus_s * 1e3:.2f} ms"
         )
+        if args.priority == "auto":
+            # what `magloc run --priority auto` does for each wait: the "priority:" line of each says
+            print(
+                "priority auto (as `magloc run`): "
+                + (f"normal for every wait, {why}" if why else "real-time where the loop sleeps, normal for spin")
+            )
         p99s = {}
         for (name, k), rs in runs.items():
             res = _pool(rs)
@@ -197,8 +212,7 @@ def main(argv=None):
                 + " ms"
             )
             print(f"    CPU: the loop's process used {res['cpu'] / res['elapsed']:.0%} of a core")
-            if res["priority"] != "normal":
-                print(f"    priority: {res['priority']}")
+            print(f"    priority: {res['priority']}")
             if res["pacing"]:
                 pc = res["pacing"]
                 print(
@@ -307,11 +321,11 @@ def _bus_cycle_s(layout) -> float:
 
 
 def _run_child(src, port, layout, seconds, out=None, record=None, view=None):
-    src, _, view_in = src.partition("@view=")
-    src, _, priority = src.partition("@priority=")
-    src, _, nice = src.partition("@nice=")
-    src, _, rehearse = src.partition("@rehearse=")
-    src, _, wait = src.partition("@wait=")
+    # the design's options, "@NAME=VALUE" after its source tree, in any order
+    src, *opts = re.split(r"@(?=(?:view|priority|nice|rehearse|wait)=)", src)
+    opts = dict(o.split("=", 1) for o in opts)
+    view_in, priority, nice = opts.get("view"), opts.get("priority"), opts.get("nice")
+    rehearse, wait = opts.get("rehearse"), opts.get("wait")
     spec = {"src": src, "port": port, "layout": layout, "seconds": seconds, "out": out, "record": record}
     spec["nice"] = int(nice) if nice else None
     spec["priority"] = priority or None  # None: the loop's default (normal; a revision before has only that)

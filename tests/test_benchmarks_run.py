@@ -97,6 +97,12 @@ CASES = {
             rf"{NUM} cycles/s, {NUM}x real time",
             r"no view\s+median\s+" + NUM + r" ms \(1.00x\)",
             r"live view cost, this tree, spin, view server in the loop's process",
+            # --priority auto, the default, as `magloc run`: spin stays normal; hybrid is raised where permitted
+            r"priority auto \(as `magloc run`\): ",
+            r"this tree, spin 1 magnet : .*\n(?:    .*\n)*?    priority: normal\n",
+            r"this tree, hybrid 1 magnet : .*\n(?:    .*\n)*?    priority: "
+            + ("normal" if why_not_real_time() else r"real-time \(SCHED_FIFO 10\)")
+            + "\n",
         ],
     ),
     "realdata": (
