@@ -74,8 +74,8 @@ def add_wait_argument(parser, default: str = "hybrid", why: str = "") -> None:
         "solves the next frame slower), spin (it polls and never idles, and every millisecond it rehearses the "
         "last frame's path on copies so that its code stays in the caches: one core stays busy), or hybrid (it "
         "learns the board's period, sleeps until shortly before the next frame is due and spins from there). "
-        "On the virtual board (a 2-core VM, whose host's load moves these 2-3x), latency p99 1.3-5.0 ms "
-        "sleeping, 0.9-2.5 ms hybrid, 0.6-1.7 ms spinning, using 12-24 %%, 27-48 %% and 100 %% of a core "
+        "On the virtual board (a 2-core VM, whose host's load moves these 2-3x), latency p99 0.9-5.0 ms "
+        "sleeping, 0.6-2.5 ms hybrid, 0.6-1.7 ms spinning, using 10-24 %%, 27-54 %% and 100 %% of a core "
         f"(docs/running.md) (default: {default}{why})",
     )
 

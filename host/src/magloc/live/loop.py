@@ -572,9 +572,9 @@ def run_live(
     period and how early its cycles come). ``rehearse`` (spin and hybrid): while spinning, run the
     last frame's path again on copies every millisecond, so the next frame finds it in the caches
     (:mod:`magloc.live.rehearsal`; nothing it makes is kept or written). Live beside the virtual board
-    (this project's 2-core build machine, a virtual one), the latency's p99 was 1.3–5.0 ms sleeping
-    (12–24 % of a core), 0.9–2.5 ms hybrid (27–48 %) and 0.6–1.7 ms spinning (100 %) over the runs of
-    2026-12-21, the host's load moving all three. See docs/running.md, "Latency".
+    (this project's 2-core build machine, a virtual one), the latency's p99 was 0.9–5.0 ms sleeping
+    (10–24 % of a core), 0.6–2.5 ms hybrid (27–54 %) and 0.6–1.7 ms spinning (100 %) over the runs of
+    2026-12-21, at either priority, the host's load moving all three. See docs/running.md, "Latency".
 
     ``after_cycle()`` is called right after each read that completed a cycle (its poses written): the
     view's feeder (:meth:`magloc.view.process.ViewProcess.pump`) does its work there, the longest way
