@@ -133,3 +133,43 @@ def test_a_raised_thread_that_fails_still_gets_its_old_priority_back():
         return os.sched_getscheduler(0)
 
     assert _in_thread(run) == os.SCHED_OTHER
+
+
+class _RefusingKernel:
+    """``os.sched_setscheduler`` as Linux answers a user without ``CAP_SYS_NICE`` whose
+    ``RLIMIT_RTPRIO`` is ``limit``: a real-time priority above it is refused (EPERM), any other
+    request is taken. It records every request, and changes nothing."""
+
+    def __init__(self, limit):
+        self.limit, self.calls = limit, []
+
+    def __call__(self, pid, policy, param):
+        fifo = policy & ~RESET == os.SCHED_FIFO
+        ok = not fifo or param.sched_priority <= self.limit
+        self.calls.append((policy & ~RESET, param.sched_priority, ok))
+        if not ok:
+            raise PermissionError(1, "Operation not permitted")
+
+
+@pytest.mark.parametrize("limit", [5, 0])
+def test_the_limit_fallback_against_a_kernel_that_refuses_above_the_limit(monkeypatch, limit):
+    # The real-kernel test above needs a hard RLIMIT_RTPRIO of 5, which this VM's root may not set
+    # (no CAP_SYS_RESOURCE): here the kernel's refusal is simulated, so RealTime's own fallback runs.
+    import magloc.live.priority as priority
+
+    kernel = _RefusingKernel(limit)
+    monkeypatch.setattr(os, "sched_setscheduler", kernel)
+    monkeypatch.setattr(priority, "_rtprio_limit", lambda: limit)
+    with RealTime("auto") as rt:
+        inside = (rt.active, rt.text, rt.why)
+    if limit:
+        # refused at 10, raised at the limit, then put back to the thread's old policy
+        assert inside == (True, "real-time (SCHED_FIFO 5)", None)
+        assert kernel.calls[:2] == [(os.SCHED_FIFO, RT_PRIORITY, False), (os.SCHED_FIFO, 5, True)]
+        assert kernel.calls[2][0] == os.sched_getscheduler(0) and len(kernel.calls) == 3
+    else:
+        # refused at 10, and with no limit to fall back to nothing more is asked; normal, saying why
+        assert inside[:2] == (False, "normal") and "(RLIMIT_RTPRIO 0)" in inside[2]
+        assert kernel.calls == [(os.SCHED_FIFO, RT_PRIORITY, False)]
+        with pytest.raises(PermissionDeniedError, match=r"^--priority realtime: .*RLIMIT_RTPRIO 0"):
+            RealTime("realtime").__enter__()
