@@ -26,7 +26,7 @@ def test_a_signal_during_a_wait_ends_it_at_once_every_time():
     for _ in range(30):
         with stop_on_signals() as stop:
             assert isinstance(stop, SignalStop)
-            _signal_soon(signal.SIGTERM, 0.005).join(0)
+            _signal_soon(signal.SIGTERM, 0.005)
             t0 = time.monotonic()
             while not stop.wait(0.003):  # short waits, as the replay's
                 assert time.monotonic() - t0 < 2.0, "the SIGTERM was not seen"

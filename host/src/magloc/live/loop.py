@@ -592,7 +592,7 @@ def run_live(
     recording still holds every byte from the port's opening (the reader holds them until then).
     A sink or the recording failing (disk full, reader gone) stops the run; ``counts["stopped_by"]``
     is the error. ``on_pose(record, pose_dict)`` is called for every solved cycle, after the sinks.
-    ``stop`` is an optional ``threading.Event`` that ends the run.
+    ``stop`` is an optional ``threading.Event`` (or the flag :func:`stop_on_signals` yields) that ends the run.
     """
     if wait not in WAITS:
         raise InputError(f"Input wait must be one of {list(WAITS)}; instead received {wait!r}.")
